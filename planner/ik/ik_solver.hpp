@@ -1,0 +1,81 @@
+#pragma once
+// Inverse kinematics: the pose of a named end-effector frame -> joint positions.
+//
+// Thread safety: solve() and track() are const and keep no state, so one solver may be used
+// from several threads at once.
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+
+#include "planner/model/kinematic_model.hpp"
+
+namespace planner {
+
+enum class IkStatus {
+  Success,        ///< q reaches the target
+  OutOfReach,     ///< no configuration of this branch reaches the target
+  JointLimit,     ///< the branch's solution exists but violates a joint limit (q is still filled)
+  Singular,       ///< the target sits on a singularity where this branch is undefined
+  NoConvergence,  ///< the numeric solver stopped short of the tolerance
+};
+const char* toString(IkStatus status);
+
+struct IkResult {
+  IkStatus status = IkStatus::NoConvergence;
+  Eigen::VectorXd q;        ///< dim model.nq(); filled for Success and JointLimit
+  double residual = 0.0;    ///< |position error| + |orientation error| (m + rad) at q
+  std::string message;      ///< why not, in words, when status != Success
+  bool ok() const { return status == IkStatus::Success; }
+};
+
+class IkSolver {
+ public:
+  /// `frame` is a link of `model` (URDF tool frames are links behind fixed joints).
+  IkSolver(KinematicModelPtr model, const std::string& frame);
+  virtual ~IkSolver() = default;
+  IkSolver(const IkSolver&) = delete;
+  IkSolver& operator=(const IkSolver&) = delete;
+
+  /// Number of solution branches (closed form: the distinct solutions; numeric: seeds).
+  virtual int numBranches() const = 0;
+
+  /// Solves for the pose X_BT of the end-effector frame T in the model's root frame B.
+  /// Joints that do not move T keep the values of `rest` (dim nq; empty: zeros).
+  virtual IkResult solve(const Eigen::Isometry3d& X_BT, int branch, const Eigen::VectorXd& rest = {}) const = 0;
+
+  /// The solution that continues q_prev: the planners call this along a path so that the arm
+  /// changes continuously. The default tries every branch and returns the nearest valid one
+  /// (revolute angles shifted by 2*pi where the limits allow, to stay close to q_prev).
+  virtual IkResult track(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q_prev) const;
+
+  /// A short name of the method ("planar3", "scara", "spherical-wrist", "numeric").
+  virtual std::string method() const = 0;
+
+  const KinematicModel& model() const { return *model_; }
+  const KinematicModelPtr& modelPtr() const { return model_; }
+  int frame() const { return frame_; }
+  const std::string& frameName() const { return model_->link(frame_).name; }
+
+ protected:
+  /// Finishes a raw solution: puts revolute angles into the limits by multiples of 2*pi
+  /// (nearest to `near` when given), sets status JointLimit if that fails, and the residual.
+  IkResult finish(Eigen::VectorXd q, const Eigen::Isometry3d& X_BT, const Eigen::VectorXd* near = nullptr) const;
+  /// Pose error between the frame at q and the target: |dp| + |dtheta|.
+  double poseError(const Eigen::VectorXd& q, const Eigen::Isometry3d& X_BT) const;
+
+  KinematicModelPtr model_;
+  int frame_;
+};
+using IkSolverPtr = std::shared_ptr<const IkSolver>;
+
+/// Chooses the solver for a model by name: "planar3", "scara", "spherical-wrist" (PUMA 560 and
+/// other arms with three intersecting wrist axes) or "numeric"; "auto" picks the closed form
+/// whose structure the chain matches, else numeric. Throws planner::Error for unknown names or a
+/// chain that does not fit the asked closed form.
+IkSolverPtr makeIkSolver(const std::string& kind, KinematicModelPtr model, const std::string& frame);
+
+/// Wraps an angle into (-pi, pi].
+double wrapAngle(double angle);
+
+}  // namespace planner

@@ -1,0 +1,125 @@
+#include "planner/ik/numeric_ik.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "planner/core/error.hpp"
+#include "planner/core/random.hpp"
+#include "planner/model/kinematics.hpp"
+
+namespace planner {
+namespace {
+
+Eigen::Matrix<double, 6, 1> poseResidual(const Eigen::Isometry3d& X, const Eigen::Isometry3d& target) {
+  Eigen::Matrix<double, 6, 1> e;
+  e.head<3>() = target.translation() - X.translation();
+  const Eigen::AngleAxisd aa(target.linear() * X.linear().transpose());
+  e.tail<3>() = aa.angle() * aa.axis();
+  return e;
+}
+
+double finiteOr(double value, double fallback) { return std::isfinite(value) ? value : fallback; }
+
+}  // namespace
+
+NumericIk::NumericIk(KinematicModelPtr model, const std::string& frame, NumericIkOptions options)
+    : IkSolver(std::move(model), frame), options_(options), chain_(model_->chainTo(frame_)) {
+  if (chain_.empty()) fail("numeric IK: no movable joint between the root of '", model_->name(), "' and '", frame, "'");
+  if (options_.branches < 1) fail("numeric IK: branches must be at least 1, got ", options_.branches);
+}
+
+Eigen::VectorXd NumericIk::seed(int branch, const Eigen::VectorXd& rest) const {
+  if (branch < 0 || branch >= options_.branches)
+    fail("numeric IK: branch ", branch, " out of range 0..", options_.branches - 1);
+  Eigen::VectorXd q = rest.size() ? rest : Eigen::VectorXd::Zero(model_->nq());
+  if (q.size() != model_->nq()) fail("numeric IK: 'rest' has ", q.size(), " entries, expected ", model_->nq());
+  Rng rng(options_.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(branch));
+  for (int i : chain_) {
+    const JointLimits& lim = model_->jointOfQ(i).limits;
+    const double lo = finiteOr(lim.lower, -M_PI);
+    const double hi = finiteOr(lim.upper, M_PI);
+    if (branch == 0) {
+      if (rest.size() == 0) q[i] = 0.5 * (lo + hi);
+    } else {
+      q[i] = lo + (hi - lo) * rng.uniform();
+    }
+  }
+  return q;
+}
+
+IkResult NumericIk::solveFrom(const Eigen::Isometry3d& X_BT, Eigen::VectorXd q) const {
+  KinematicData data(*model_);
+  const int n = static_cast<int>(chain_.size());
+  Eigen::MatrixXd Jc(6, n);
+  Matrix6Xd J(6, model_->nq());
+  // Joints that turn a full circle or more are not clamped: finish() brings them back into
+  // their range by whole turns. Clamping them would strand the search at +-pi.
+  auto clampToLimits = [&](Eigen::VectorXd& v) {
+    for (int i : chain_) {
+      const Joint& joint = model_->jointOfQ(i);
+      const JointLimits& lim = joint.limits;
+      if (joint.type != JointType::Prismatic && lim.upper - lim.lower >= 2.0 * M_PI - 1e-9) continue;
+      v[i] = std::clamp(v[i], lim.lower, lim.upper);
+    }
+  };
+  clampToLimits(q);
+  forwardKinematics(*model_, data, q);
+  Eigen::Matrix<double, 6, 1> e = poseResidual(data.X_WL[static_cast<std::size_t>(frame_)], X_BT);
+  double err = e.head<3>().norm() + e.tail<3>().norm();
+  double lambda = 1e-3;
+  IkResult result;
+  for (int it = 0; it < options_.max_iterations && err > options_.tolerance; ++it) {
+    frameJacobian(*model_, data, frame_, Eigen::Vector3d::Zero(), J);
+    for (int k = 0; k < n; ++k) Jc.col(k) = J.col(chain_[static_cast<std::size_t>(k)]);
+    const Eigen::MatrixXd JtJ = Jc.transpose() * Jc;
+    const Eigen::VectorXd g = Jc.transpose() * e;
+    bool improved = false;
+    for (int attempt = 0; attempt < 12 && !improved; ++attempt) {
+      Eigen::MatrixXd H = JtJ;
+      H.diagonal().array() += lambda * (1.0 + JtJ.diagonal().array());
+      const Eigen::VectorXd dq = H.ldlt().solve(g);
+      Eigen::VectorXd q_new = q;
+      for (int k = 0; k < n; ++k) q_new[chain_[static_cast<std::size_t>(k)]] += dq[k];
+      clampToLimits(q_new);
+      forwardKinematics(*model_, data, q_new);
+      const Eigen::Matrix<double, 6, 1> e_new = poseResidual(data.X_WL[static_cast<std::size_t>(frame_)], X_BT);
+      const double err_new = e_new.head<3>().norm() + e_new.tail<3>().norm();
+      if (err_new < err) {
+        q = q_new;
+        e = e_new;
+        err = err_new;
+        lambda = std::max(lambda / 5.0, 1e-12);
+        improved = true;
+      } else {
+        lambda *= 8.0;
+      }
+    }
+    if (!improved) break;  // stuck in a local minimum or on a limit
+  }
+  if (err > options_.tolerance * 100) {
+    result.status = IkStatus::NoConvergence;
+    result.q = q;
+    result.residual = err;
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << "stopped at pose error " << err << " (tolerance " << options_.tolerance << ")";
+    result.message = msg.str();
+    return result;
+  }
+  return finish(q, X_BT, &q);
+}
+
+IkResult NumericIk::solve(const Eigen::Isometry3d& X_BT, int branch, const Eigen::VectorXd& rest) const {
+  return solveFrom(X_BT, seed(branch, rest));
+}
+
+IkResult NumericIk::track(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q_prev) const {
+  if (q_prev.size() != model_->nq()) fail("numeric IK track: q_prev has ", q_prev.size(), " entries, expected ", model_->nq());
+  IkResult r = solveFrom(X_BT, q_prev);
+  if (r.ok()) return r;
+  return IkSolver::track(X_BT, q_prev);
+}
+
+}  // namespace planner

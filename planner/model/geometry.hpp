@@ -1,0 +1,58 @@
+#pragma once
+// Shapes of links, objects and obstacles: primitives and triangle meshes, each placed in its
+// body's frame.
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace planner {
+
+/// A triangle mesh in its own frame (metres, scale already applied).
+struct TriangleMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::Vector3i> triangles;  ///< indices into vertices, counter-clockwise outward
+};
+using TriangleMeshPtr = std::shared_ptr<const TriangleMesh>;
+
+/// Reads every mesh of a file that assimp understands (OBJ, STL, glTF, COLLADA, ...) into one
+/// triangle mesh, applying the node transforms and the per-axis scale. Throws planner::Error
+/// naming the file when it cannot be read or holds no triangles.
+TriangleMeshPtr loadMesh(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
+
+enum class ShapeType { Box, Sphere, Cylinder, Mesh };
+
+/// One primitive or mesh. Box: full edge lengths `size`; Sphere: `radius`; Cylinder: `radius`
+/// and `length` along its local z, centred on its origin (URDF convention); Mesh: `mesh`.
+struct Shape {
+  ShapeType type = ShapeType::Box;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+  double length = 0.0;
+  std::string mesh_path;  ///< resolved file name, for messages and renderers
+  TriangleMeshPtr mesh;
+
+  static Shape box(const Eigen::Vector3d& size);
+  static Shape sphere(double radius);
+  static Shape cylinder(double radius, double length);
+  static Shape fromMesh(TriangleMeshPtr mesh, std::string path);
+
+  /// Triangles of this shape for counting and drawing (primitives are tessellated).
+  std::size_t triangleCount() const;
+  /// Axis-aligned bounds in the shape's own frame.
+  Eigen::AlignedBox3d localBounds() const;
+};
+
+/// A shape placed in a body: X_BS is the pose of the shape S in the body B.
+struct PlacedShape {
+  Eigen::Isometry3d X_BS = Eigen::Isometry3d::Identity();
+  Shape shape;
+  Eigen::Vector4d rgba{0.7, 0.7, 0.7, 1.0};  ///< colour for renderers (visuals only)
+  std::string material;
+};
+
+/// Human-readable name of a shape type ("box", "sphere", "cylinder", "mesh").
+const char* toString(ShapeType type);
+
+}  // namespace planner
