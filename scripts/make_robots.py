@@ -29,7 +29,7 @@ def inertial(mass, com, ixx, iyy, izz, ixy=0.0, ixz=0.0, iyz=0.0):
             f'    </inertial>\n')
 
 
-def geom(kind, xyz, rpy, spec, material=None):
+def geom(kind, xyz, rpy, spec, material=None, collision=True):
     if kind == "box":
         g = f'<box size="{v3(spec)}"/>'
     elif kind == "cylinder":
@@ -39,7 +39,7 @@ def geom(kind, xyz, rpy, spec, material=None):
     else:
         g = f'<mesh filename="{spec}"/>'
     out = ""
-    for tag in ("visual", "collision"):
+    for tag in ("visual", "collision") if collision else ("visual",):
         out += f'    <{tag}>\n      <origin xyz="{v3(xyz)}" rpy="{v3(rpy)}"/>\n      <geometry>{g}</geometry>\n'
         if tag == "visual" and material:
             out += f'      <material name="{material}"/>\n'
@@ -195,17 +195,18 @@ def puma560():
     shapes = [
         ("cylinder", (0, 0, 0.0), (0, 0, 0), (0.1, 0.24), "cream"),                 # shoulder turret
         ("mesh", (0, 0, 0.0), (0, 0, 0), "meshes/puma_upper_arm.obj", "cream"),     # upper arm
-        ("box", (-0.0203, -0.20, 0), (0, 0, 0), (0.09, 0.42, 0.09), "cream"),        # forearm
-        ("cylinder", (0, 0, 0), (0, 0, 0), (0.04, 0.07), "steel"),                  # wrist 1
-        ("sphere", (0, 0, 0), (0, 0, 0), 0.035, "steel"),                           # wrist 2
-        ("cylinder", (0, 0, 0.075), (0, 0, 0), (0.03, 0.09), "dark"),               # flange + gripper
+        ("box", (-0.0203, -0.185, 0), (0, 0, 0), (0.09, 0.39, 0.09), "cream"),        # forearm
+        ("cylinder", (0, 0, 0), (0, 0, 0), (0.04, 0.07), "steel"),                  # wrist 1 (inside wrist 2)
+        ("sphere", (0, 0, 0), (0, 0, 0), 0.045, "steel"),                           # wrist 2
+        ("cylinder", (0, 0, 0.095), (0, 0, 0), (0.03, 0.09), "dark"),               # flange + gripper
     ]
     parent = "base_link"
     for i in range(6):
         name = f"link_{i + 1}"
         kind, xyz, rpy, spec, mat = shapes[i]
         ixx, iyy, izz = inert[i]
-        s += link(name, inertial(mass[i], com[i], ixx, iyy, izz) + geom(kind, xyz, rpy, spec, mat))
+        # Wrist 1 sits inside the wrist sphere: drawn, but not a collision body of its own.
+        s += link(name, inertial(mass[i], com[i], ixx, iyy, izz) + geom(kind, xyz, rpy, spec, mat, collision=(i != 3)))
         alpha, a, d = mdh[i]
         oxyz, orpy = mdh_origin(alpha, a, d)
         if i == 0:

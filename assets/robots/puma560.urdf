@@ -74,13 +74,13 @@
       <inertia ixx="0.066" ixy="0" ixz="0" iyy="0.0125" iyz="0" izz="0.066"/>
     </inertial>
     <visual>
-      <origin xyz="-0.0203 -0.2 0" rpy="0 0 0"/>
-      <geometry><box size="0.09 0.42 0.09"/></geometry>
+      <origin xyz="-0.0203 -0.185 0" rpy="0 0 0"/>
+      <geometry><box size="0.09 0.39 0.09"/></geometry>
       <material name="cream"/>
     </visual>
     <collision>
-      <origin xyz="-0.0203 -0.2 0" rpy="0 0 0"/>
-      <geometry><box size="0.09 0.42 0.09"/></geometry>
+      <origin xyz="-0.0203 -0.185 0" rpy="0 0 0"/>
+      <geometry><box size="0.09 0.39 0.09"/></geometry>
     </collision>
   </link>
   <joint name="joint_3" type="revolute">
@@ -101,10 +101,6 @@
       <geometry><cylinder radius="0.04" length="0.07"/></geometry>
       <material name="steel"/>
     </visual>
-    <collision>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.04" length="0.07"/></geometry>
-    </collision>
   </link>
   <joint name="joint_4" type="revolute">
     <parent link="link_3"/>
@@ -121,12 +117,12 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.035"/></geometry>
+      <geometry><sphere radius="0.045"/></geometry>
       <material name="steel"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.035"/></geometry>
+      <geometry><sphere radius="0.045"/></geometry>
     </collision>
   </link>
   <joint name="joint_5" type="revolute">
@@ -143,12 +139,12 @@
       <inertia ixx="0.00015" ixy="0" ixz="0" iyy="0.00015" iyz="0" izz="4e-05"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.075" rpy="0 0 0"/>
+      <origin xyz="0 0 0.095" rpy="0 0 0"/>
       <geometry><cylinder radius="0.03" length="0.09"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.075" rpy="0 0 0"/>
+      <origin xyz="0 0 0.095" rpy="0 0 0"/>
       <geometry><cylinder radius="0.03" length="0.09"/></geometry>
     </collision>
   </link>

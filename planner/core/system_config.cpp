@@ -1,0 +1,38 @@
+#include "planner/core/system_config.hpp"
+
+#include "planner/core/error.hpp"
+
+namespace planner {
+namespace {
+void requireSameShape(const SystemConfig& a, const SystemConfig& b) {
+  if (a.arms.size() != b.arms.size())
+    fail("system configurations differ: ", a.arms.size(), " arms against ", b.arms.size());
+  for (std::size_t i = 0; i < a.arms.size(); ++i)
+    if (a.arms[i].size() != b.arms[i].size())
+      fail("system configurations differ: arm ", i, " has ", a.arms[i].size(), " joints against ", b.arms[i].size());
+}
+}  // namespace
+
+SystemConfig interpolate(const SystemConfig& a, const SystemConfig& b, double t) {
+  requireSameShape(a, b);
+  SystemConfig c;
+  c.arms.resize(a.arms.size());
+  for (std::size_t i = 0; i < a.arms.size(); ++i) c.arms[i] = a.arms[i] + t * (b.arms[i] - a.arms[i]);
+  const Eigen::Quaterniond qa(a.object.linear()), qb(b.object.linear());
+  c.object = Eigen::Isometry3d::Identity();
+  c.object.linear() = qa.slerp(t, qb).toRotationMatrix();
+  c.object.translation() = a.object.translation() + t * (b.object.translation() - a.object.translation());
+  return c;
+}
+
+double maxStep(const SystemConfig& a, const SystemConfig& b) {
+  requireSameShape(a, b);
+  double m = 0.0;
+  for (std::size_t i = 0; i < a.arms.size(); ++i)
+    if (a.arms[i].size() > 0) m = std::max(m, (b.arms[i] - a.arms[i]).cwiseAbs().maxCoeff());
+  m = std::max(m, (b.object.translation() - a.object.translation()).norm());
+  m = std::max(m, Eigen::AngleAxisd(a.object.linear().transpose() * b.object.linear()).angle());
+  return m;
+}
+
+}  // namespace planner
