@@ -1,0 +1,119 @@
+#include "anim/cli/commands.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "planner/core/error.hpp"
+#include "planner/scene/workcell.hpp"
+
+namespace taskanim::cli {
+namespace {
+
+bool wantsHelp(const Args& args) {
+  for (const auto& a : args)
+    if (a == "--help" || a == "-h") return true;
+  return false;
+}
+
+int usageError(const char* command, const std::string& message) {
+  std::fprintf(stderr, "taskanim %s: %s (see 'taskanim %s --help')\n", command, message.c_str(), command);
+  return 2;
+}
+
+const char* kCheckHelp =
+    "usage: taskanim check SCENE.yaml\n\n"
+    "Loads a workcell scene and checks it: URDFs, meshes and frames exist, values are in range,\n"
+    "the initial and goal configurations are collision-free, every grasp they name is reachable\n"
+    "by the arm's IK and every home configuration is free. Prints every problem as\n"
+    "FILE:LINE:COL: error: MESSAGE on stderr, then a summary of a sound scene on stdout.\n\n"
+    "exit status: 0 the scene is sound, 1 it has problems, 2 usage error\n"
+    "format: docs/formats.md\n";
+
+const char* kInfoHelp =
+    "usage: taskanim info ROBOT.urdf\n\n"
+    "Prints a URDF's kinematic tree: links, joints with their types and limits, masses and\n"
+    "collision geometry, and which IK solver 'auto' would choose for the frame 'tool' (if any).\n\n"
+    "exit status: 0 the model loaded, 1 it did not, 2 usage error\n";
+
+}  // namespace
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> list = {
+      {"check", "check a workcell scene and print its summary", runCheck},
+      {"info", "print a robot's kinematic tree from its URDF", runInfo},
+  };
+  return list;
+}
+
+int runCheck(const Args& args) {
+  if (wantsHelp(args)) {
+    std::fputs(kCheckHelp, stdout);
+    return 0;
+  }
+  if (args.size() != 1) return usageError("check", "expected one scene file");
+  const std::string& path = args[0];
+  const planner::SceneCheck check = planner::checkScene(path);
+  if (!check.ok()) {
+    for (const auto& p : check.problems) std::fprintf(stderr, "%s\n", p.toString().c_str());
+    std::fprintf(stderr, "%s: %zu problem%s\n", path.c_str(), check.problems.size(), check.problems.size() == 1 ? "" : "s");
+    return 1;
+  }
+  const planner::Workcell& cell = *check.workcell;
+  const auto world = cell.buildCollisionWorld();
+  std::printf("%s: scene '%s'\n", path.c_str(), cell.name.c_str());
+  int arm_dof = 0;
+  for (const auto& arm : cell.arms) arm_dof += arm.model->nq();
+  std::printf("  arms       %zu\n", cell.arms.size());
+  for (const auto& arm : cell.arms) {
+    const auto p = arm.X_WB.translation();
+    std::printf("    %-10s %-10s %d dof, IK %s (%d branches) at %s, base at [%.3f, %.3f, %.3f] m\n", arm.name.c_str(),
+                arm.model->name().c_str(), arm.model->nq(), arm.ik->method().c_str(), arm.ik->numBranches(),
+                arm.end_effector.c_str(), p.x(), p.y(), p.z());
+  }
+  std::printf("  dof        %d (arms %d + object 6)\n", cell.dof(), arm_dof);
+  const auto& o = cell.object;
+  std::printf("  object     %s: %zu shape%s, %.3g kg, %zu grasp%s, %zu placement%s, inertia %s\n", o.name.c_str(),
+              o.shapes.size(), o.shapes.size() == 1 ? "" : "s", o.mass, o.grasps.size(), o.grasps.size() == 1 ? "" : "s",
+              o.placements.size(), o.placements.size() == 1 ? "" : "s",
+              o.inertia_from_bounds ? "from its bounding box" : "given");
+  std::printf("  obstacles  %zu\n", cell.obstacles.size());
+  for (const auto& ob : cell.obstacles) std::printf("    %s (%zu shape%s)\n", ob.name.c_str(), ob.shapes.size(), ob.shapes.size() == 1 ? "" : "s");
+  std::printf("  bodies     %d collision bodies, %zu triangles, %zu allowed pairs\n", world->numBodies(),
+              world->triangleCount(), world->allowedPairs().size());
+  for (const auto& note : check.notes) std::printf("  check      %s\n", note.c_str());
+  std::printf("OK\n");
+  return 0;
+}
+
+int runInfo(const Args& args) {
+  if (wantsHelp(args)) {
+    std::fputs(kInfoHelp, stdout);
+    return 0;
+  }
+  if (args.size() != 1) return usageError("info", "expected one URDF file");
+  const auto model = planner::KinematicModel::fromUrdfFile(args[0]);
+  std::printf("%s: robot '%s', %d links, %d joints, %d dof, %.3f kg, %zu collision triangles\n", args[0].c_str(),
+              model->name().c_str(), model->numLinks(), model->numJoints(), model->nq(), model->totalMass(),
+              model->triangleCount(false));
+  for (int j = 0; j < model->numJoints(); ++j) {
+    const auto& joint = model->joint(j);
+    std::printf("  %-16s %-10s %s -> %s", joint.name.c_str(), planner::toString(joint.type),
+                model->link(joint.parent_link).name.c_str(), model->link(joint.child_link).name.c_str());
+    if (joint.type == planner::JointType::Revolute)
+      std::printf("  [%.1f, %.1f] deg, %.3g rad/s, %.4g N·m", joint.limits.lower * 180 / M_PI,
+                  joint.limits.upper * 180 / M_PI, joint.limits.velocity, joint.limits.effort);
+    else if (joint.type == planner::JointType::Prismatic)
+      std::printf("  [%.3f, %.3f] m, %.3g m/s, %.4g N", joint.limits.lower, joint.limits.upper, joint.limits.velocity,
+                  joint.limits.effort);
+    else if (joint.type == planner::JointType::Continuous)
+      std::printf("  unlimited, %.3g rad/s, %.4g N·m", joint.limits.velocity, joint.limits.effort);
+    std::printf("\n");
+  }
+  if (model->findLink("tool")) {
+    const auto solver = planner::makeIkSolver("auto", model, "tool");
+    std::printf("  IK for 'tool': %s, %d branches\n", solver->method().c_str(), solver->numBranches());
+  }
+  return 0;
+}
+
+}  // namespace taskanim::cli

@@ -1,0 +1,756 @@
+// Reads the YAML scene format (docs/formats.md) into a Workcell, collecting every problem with
+// its file, line and column.
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <sstream>
+
+#include "planner/core/error.hpp"
+#include "planner/model/kinematics.hpp"
+#include "planner/scene/workcell.hpp"
+
+namespace planner {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream out;
+  out.precision(6);
+  out << v;
+  return out.str();
+}
+
+struct Place {
+  int line = 0, column = 0;
+};
+
+class Reader {
+ public:
+  Reader(std::string file, std::string base_dir) : file_(std::move(file)), base_dir_(std::move(base_dir)) {}
+
+  std::vector<Diagnostic> problems;
+
+  Place place(const YAML::Node& node) const {
+    const YAML::Mark m = node.Mark();
+    if (m.is_null()) return {};
+    return {m.line + 1, m.column + 1};
+  }
+  void error(const Place& at, const std::string& message) { problems.push_back({file_, at.line, at.column, message}); }
+  void error(const YAML::Node& node, const std::string& message) { error(place(node), message); }
+
+  std::string resolve(const std::string& path) const {
+    if (path.empty() || path[0] == '/') return path;
+    return base_dir_ + "/" + path;
+  }
+
+  /// A map with only the given keys; reports unknown keys and the missing `required` ones.
+  bool map(const YAML::Node& node, const std::string& what, const std::vector<std::string>& allowed,
+           const std::vector<std::string>& required = {}) {
+    if (!node.IsMap()) {
+      error(node, what + ": expected a mapping of keys to values");
+      return false;
+    }
+    for (const auto& kv : node) {
+      const std::string key = kv.first.as<std::string>();
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+        error(kv.first, what + ": unknown key '" + key + "' (expected one of: " + join(allowed) + ")");
+    }
+    bool ok = true;
+    for (const auto& key : required)
+      if (!node[key]) {
+        error(node, what + ": missing key '" + key + "'");
+        ok = false;
+      }
+    return ok;
+  }
+
+  std::optional<double> number(const YAML::Node& node, const std::string& what) {
+    if (node.IsScalar()) {
+      try {
+        const double v = node.as<double>();
+        if (std::isfinite(v)) return v;
+      } catch (const YAML::Exception&) {
+      }
+    }
+    error(node, what + ": expected a number, got '" + (node.IsScalar() ? node.Scalar() : std::string("a structure")) + "'");
+    return std::nullopt;
+  }
+
+  std::optional<double> positive(const YAML::Node& node, const std::string& what) {
+    auto v = number(node, what);
+    if (v && *v <= 0) {
+      error(node, what + ": must be positive, got " + formatNumber(*v));
+      return std::nullopt;
+    }
+    return v;
+  }
+
+  std::optional<std::string> text(const YAML::Node& node, const std::string& what) {
+    if (node.IsScalar()) return node.Scalar();
+    error(node, what + ": expected a name or text");
+    return std::nullopt;
+  }
+
+  std::optional<Eigen::VectorXd> numbers(const YAML::Node& node, const std::string& what, int count = -1) {
+    if (!node.IsSequence()) {
+      error(node, what + ": expected a list of numbers like [0, 0, 1]");
+      return std::nullopt;
+    }
+    if (count >= 0 && static_cast<int>(node.size()) != count) {
+      error(node, what + ": expected " + std::to_string(count) + " numbers, got " + std::to_string(node.size()));
+      return std::nullopt;
+    }
+    Eigen::VectorXd v(static_cast<Eigen::Index>(node.size()));
+    bool ok = true;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      auto x = number(node[i], what + " entry " + std::to_string(i + 1));
+      if (x) v[static_cast<Eigen::Index>(i)] = *x; else ok = false;
+    }
+    if (!ok) return std::nullopt;
+    return v;
+  }
+
+  /// {xyz: [x, y, z] (m), rpy: [roll, pitch, yaw] (degrees, fixed axes x, y, z as in URDF)}
+  std::optional<Eigen::Isometry3d> pose(const YAML::Node& node, const std::string& what) {
+    if (!node || node.IsNull()) return Eigen::Isometry3d::Identity();
+    if (!map(node, what, {"xyz", "rpy"})) return std::nullopt;
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    bool ok = true;
+    if (node["xyz"]) {
+      if (auto p = numbers(node["xyz"], what + " xyz", 3)) X.translation() = *p; else ok = false;
+    }
+    if (node["rpy"]) {
+      if (auto r = numbers(node["rpy"], what + " rpy", 3)) {
+        X.linear() = (Eigen::AngleAxisd((*r)[2] * kDeg, Eigen::Vector3d::UnitZ()) *
+                      Eigen::AngleAxisd((*r)[1] * kDeg, Eigen::Vector3d::UnitY()) *
+                      Eigen::AngleAxisd((*r)[0] * kDeg, Eigen::Vector3d::UnitX()))
+                         .toRotationMatrix();
+      } else {
+        ok = false;
+      }
+    }
+    if (!ok) return std::nullopt;
+    return X;
+  }
+
+  /// A list of shapes: {box: [x, y, z]} | {sphere: r} | {cylinder: {radius, length}} |
+  /// {mesh: file, scale: [sx, sy, sz]}, each with optional xyz/rpy placement and color.
+  std::optional<std::vector<PlacedShape>> shapes(const YAML::Node& node, const std::string& what) {
+    if (!node.IsSequence() || node.size() == 0) {
+      error(node, what + ": expected a non-empty list of shapes");
+      return std::nullopt;
+    }
+    std::vector<PlacedShape> out;
+    bool ok = true;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const YAML::Node s = node[i];
+      const std::string w = what + " shape " + std::to_string(i + 1);
+      if (!map(s, w, {"box", "sphere", "cylinder", "mesh", "scale", "xyz", "rpy", "color"})) {
+        ok = false;
+        continue;
+      }
+      PlacedShape placed;
+      int kinds = 0;
+      bool shape_ok = true;
+      if (s["box"]) {
+        ++kinds;
+        auto size = numbers(s["box"], w + " box", 3);
+        if (size && (size->array() <= 0).any()) {
+          error(s["box"], w + " box: every edge must be positive");
+          size.reset();
+        }
+        if (size) placed.shape = Shape::box(*size); else shape_ok = false;
+      }
+      if (s["sphere"]) {
+        ++kinds;
+        if (auto r = positive(s["sphere"], w + " sphere radius")) placed.shape = Shape::sphere(*r); else shape_ok = false;
+      }
+      if (s["cylinder"]) {
+        ++kinds;
+        const YAML::Node c = s["cylinder"];
+        if (map(c, w + " cylinder", {"radius", "length"}, {"radius", "length"})) {
+          auto r = positive(c["radius"], w + " cylinder radius");
+          auto l = positive(c["length"], w + " cylinder length");
+          if (r && l) placed.shape = Shape::cylinder(*r, *l); else shape_ok = false;
+        } else {
+          shape_ok = false;
+        }
+      }
+      if (s["mesh"]) {
+        ++kinds;
+        auto file = text(s["mesh"], w + " mesh");
+        Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+        if (s["scale"]) {
+          if (auto sc = numbers(s["scale"], w + " scale", 3)) scale = *sc; else shape_ok = false;
+        }
+        if (file) {
+          const std::string path = resolve(*file);
+          try {
+            placed.shape = Shape::fromMesh(loadMesh(path, scale), path);
+          } catch (const Error& e) {
+            error(s["mesh"], w + ": " + e.what());
+            shape_ok = false;
+          }
+        } else {
+          shape_ok = false;
+        }
+      } else if (s["scale"]) {
+        error(s["scale"], w + ": 'scale' applies to meshes only");
+      }
+      if (kinds != 1) {
+        error(s, w + ": give exactly one of box, sphere, cylinder or mesh");
+        ok = false;
+        continue;
+      }
+      YAML::Node placement;
+      if (s["xyz"]) placement["xyz"] = s["xyz"];
+      if (s["rpy"]) placement["rpy"] = s["rpy"];
+      if (s["xyz"] || s["rpy"]) {
+        if (auto X = pose(placement, w)) placed.X_BS = *X; else shape_ok = false;
+      }
+      if (s["color"]) {
+        auto c = numbers(s["color"], w + " color");
+        if (c && (c->size() == 3 || c->size() == 4) && (c->array() >= 0).all() && (c->array() <= 1).all()) {
+          placed.rgba = Eigen::Vector4d((*c)[0], (*c)[1], (*c)[2], c->size() == 4 ? (*c)[3] : 1.0);
+        } else {
+          error(s["color"], w + " color: expected [r, g, b] or [r, g, b, a] with values from 0 to 1");
+          shape_ok = false;
+        }
+      }
+      if (shape_ok) out.push_back(std::move(placed)); else ok = false;
+    }
+    if (!ok) return std::nullopt;
+    return out;
+  }
+
+  /// Joint values: revolute and continuous joints in degrees, prismatic joints in metres.
+  std::optional<Eigen::VectorXd> joints(const YAML::Node& node, const KinematicModel& model, const std::string& what) {
+    auto v = numbers(node, what, model.nq());
+    if (!v) return std::nullopt;
+    bool ok = true;
+    for (int i = 0; i < model.nq(); ++i) {
+      const Joint& joint = model.jointOfQ(i);
+      const bool angular = joint.type != JointType::Prismatic;
+      const double value = angular ? (*v)[i] * kDeg : (*v)[i];
+      const double shown_lo = angular ? joint.limits.lower / kDeg : joint.limits.lower;
+      const double shown_hi = angular ? joint.limits.upper / kDeg : joint.limits.upper;
+      const char* unit = angular ? " deg" : " m";
+      if (value < joint.limits.lower - 1e-9 || value > joint.limits.upper + 1e-9) {
+        error(node[static_cast<std::size_t>(i)], what + ": joint " + std::to_string(i + 1) + " (" + joint.name + ") " +
+                                                     formatNumber((*v)[i]) + unit + " is outside its limits " +
+                                                     formatNumber(shown_lo) + " .. " + formatNumber(shown_hi) + unit);
+        ok = false;
+      }
+      (*v)[i] = value;
+    }
+    if (!ok) return std::nullopt;
+    return v;
+  }
+
+ private:
+  std::string file_;
+  std::string base_dir_;
+};
+
+// Where a task state's parts were written, for messages about them.
+struct StatePlaces {
+  Place state, object, resting_on;
+  std::map<std::string, Place> grasps;   // arm -> grasp entry
+  std::map<std::string, Place> configs;  // arm -> config entry
+  std::set<std::string> from_grasp;      // arms whose config is "grasp": solved by IK
+};
+
+Eigen::Matrix3d boxInertia(double mass, const Eigen::Vector3d& size) {
+  Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+  I(0, 0) = mass * (size.y() * size.y() + size.z() * size.z()) / 12.0;
+  I(1, 1) = mass * (size.x() * size.x() + size.z() * size.z()) / 12.0;
+  I(2, 2) = mass * (size.x() * size.x() + size.y() * size.y()) / 12.0;
+  return I;
+}
+
+Eigen::AlignedBox3d shapesBounds(const std::vector<PlacedShape>& shapes) {
+  Eigen::AlignedBox3d box;
+  for (const auto& s : shapes) {
+    const Eigen::AlignedBox3d local = s.shape.localBounds();
+    for (int c = 0; c < 8; ++c) box.extend(s.X_BS * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+  }
+  return box;
+}
+
+}  // namespace
+
+std::string Diagnostic::toString() const {
+  std::string out = file;
+  if (line > 0) out += ":" + std::to_string(line) + ":" + std::to_string(column);
+  return out + ": error: " + message;
+}
+
+int MovableObject::findGrasp(const std::string& grasp) const {
+  for (std::size_t i = 0; i < grasps.size(); ++i)
+    if (grasps[i].name == grasp) return static_cast<int>(i);
+  return -1;
+}
+
+int Workcell::findArm(const std::string& arm) const {
+  for (std::size_t i = 0; i < arms.size(); ++i)
+    if (arms[i].name == arm) return static_cast<int>(i);
+  return -1;
+}
+
+int Workcell::findObstacle(const std::string& obstacle) const {
+  for (std::size_t i = 0; i < obstacles.size(); ++i)
+    if (obstacles[i].name == obstacle) return static_cast<int>(i);
+  return -1;
+}
+
+int Workcell::dof() const {
+  int n = 6;
+  for (const auto& arm : arms) n += arm.model->nq();
+  return n;
+}
+
+std::shared_ptr<CollisionWorld> Workcell::buildCollisionWorld() const {
+  auto world = std::make_shared<CollisionWorld>();
+  for (const auto& arm : arms) world->addArm(arm.name, arm.model, arm.X_WB);
+  if (!object.shapes.empty()) world->addObject(object.name, object.shapes);
+  for (const auto& obstacle : obstacles) world->addObstacle(obstacle.name, obstacle.shapes, obstacle.X_WO);
+  world->allowAlwaysColliding();
+  return world;
+}
+
+ContactAllowance Workcell::allowedContacts(const CollisionWorld& world, const TaskState& state) const {
+  ContactAllowance allowed;
+  const int object_body = world.objectBody();
+  if (object_body < 0) return allowed;
+  if (!state.resting_on.empty())
+    if (auto support = world.findBody(state.resting_on)) allowed.emplace_back(object_body, *support);
+  for (const auto& [arm_name, grasp] : state.grasps) {
+    const int a = findArm(arm_name);
+    if (a < 0) continue;
+    const auto& arm = arms[static_cast<std::size_t>(a)];
+    const auto& model = *arm.model;
+    // The hand: the links rigidly attached to the end effector, up to the last movable joint,
+    // and the link just before it (the fingers' palm may sit there).
+    int l = arm.end_effector_link;
+    while (l > 0 && model.joint(model.link(l).parent_joint).type == JointType::Fixed) l = model.link(l).parent_link;
+    for (int k = 0; k < model.numLinks(); ++k) {
+      if (!model.isAncestorOrSelf(l, k)) continue;
+      const int body = world.arm(a).link_body[static_cast<std::size_t>(k)];
+      if (body >= 0) allowed.emplace_back(object_body, body);
+    }
+  }
+  return allowed;
+}
+
+Eigen::Isometry3d Workcell::graspTarget(int arm, int grasp, const Eigen::Isometry3d& X_WO) const {
+  return arms.at(static_cast<std::size_t>(arm)).X_WB.inverse() * X_WO * object.grasps.at(static_cast<std::size_t>(grasp)).X_OG;
+}
+
+SceneCheck checkScene(const std::string& path) {
+  SceneCheck result;
+  const auto slash = path.find_last_of('/');
+  const std::string base_dir = slash == std::string::npos ? std::string(".") : path.substr(0, slash);
+  Reader r(path, base_dir);
+  YAML::Node root;
+  {
+    std::ifstream in(path);
+    if (!in) {
+      result.problems.push_back({path, 0, 0, "cannot open the scene file"});
+      return result;
+    }
+    try {
+      root = YAML::Load(in);
+    } catch (const YAML::ParserException& e) {
+      result.problems.push_back({path, e.mark.line + 1, e.mark.column + 1, "YAML syntax: " + e.msg});
+      return result;
+    }
+  }
+  auto cell = std::make_shared<Workcell>();
+  cell->source = path;
+  if (!r.map(root, "scene", {"name", "gravity", "arms", "object", "obstacles", "initial", "goal"},
+             {"name", "arms", "object", "initial", "goal"})) {
+    result.problems = r.problems;
+    return result;
+  }
+  if (auto name = r.text(root["name"], "scene name")) cell->name = *name;
+  if (root["gravity"])
+    if (auto g = r.numbers(root["gravity"], "gravity", 3)) cell->gravity = *g;
+
+  // Arms.
+  const YAML::Node arms = root["arms"];
+  std::map<std::string, Place> arm_places;
+  if (!arms.IsSequence() || arms.size() == 0) {
+    r.error(arms, "arms: expected a list of arms");
+  } else {
+    for (std::size_t i = 0; i < arms.size(); ++i) {
+      const YAML::Node a = arms[i];
+      const std::string fallback = "arm " + std::to_string(i + 1);
+      if (!r.map(a, fallback, {"name", "urdf", "base", "end_effector", "ik", "home"}, {"name", "urdf", "end_effector", "home"}))
+        continue;
+      WorkcellArm arm;
+      const auto name = r.text(a["name"], fallback + " name");
+      if (!name) continue;
+      arm.name = *name;
+      const std::string what = "arm '" + arm.name + "'";
+      if (cell->findArm(arm.name) >= 0 || arm_places.count(arm.name)) {
+        r.error(a["name"], what + ": the name is used twice");
+        continue;
+      }
+      arm_places[arm.name] = r.place(a);
+      if (a["base"])
+        if (auto X = r.pose(a["base"], what + " base")) arm.X_WB = *X;
+      const auto urdf = r.text(a["urdf"], what + " urdf");
+      if (!urdf) continue;
+      arm.urdf_path = r.resolve(*urdf);
+      if (!std::ifstream(arm.urdf_path).good()) {
+        r.error(a["urdf"], what + ": URDF file '" + *urdf + "' not found (looked for " + arm.urdf_path + ")");
+        continue;
+      }
+      try {
+        arm.model = KinematicModel::fromUrdfFile(arm.urdf_path);
+      } catch (const Error& e) {
+        r.error(a["urdf"], what + ": " + e.what());
+        continue;
+      }
+      if (auto ee = r.text(a["end_effector"], what + " end_effector")) {
+        arm.end_effector = *ee;
+        if (auto link = arm.model->findLink(*ee)) {
+          arm.end_effector_link = *link;
+        } else {
+          std::vector<std::string> names;
+          for (int l = 0; l < arm.model->numLinks(); ++l) names.push_back(arm.model->link(l).name);
+          r.error(a["end_effector"], what + ": no frame '" + *ee + "' in " + *urdf + " (it has: " + join(names) + ")");
+          continue;
+        }
+      } else {
+        continue;
+      }
+      std::string ik_kind = "auto";
+      if (a["ik"])
+        if (auto k = r.text(a["ik"], what + " ik")) ik_kind = *k;
+      try {
+        arm.ik = makeIkSolver(ik_kind, arm.model, arm.end_effector);
+      } catch (const Error& e) {
+        r.error(a["ik"] ? a["ik"] : a, what + ": " + e.what());
+        continue;
+      }
+      if (auto home = r.joints(a["home"], *arm.model, what + " home")) arm.home = *home; else continue;
+      cell->arms.push_back(std::move(arm));
+    }
+  }
+
+  // The movable object.
+  const YAML::Node obj = root["object"];
+  std::map<std::string, Place> grasp_places;
+  if (r.map(obj, "object", {"name", "shapes", "mass", "center_of_mass", "inertia", "grasps", "placements"},
+            {"name", "shapes", "mass"})) {
+    MovableObject& o = cell->object;
+    if (auto n = r.text(obj["name"], "object name")) o.name = *n;
+    if (auto s = r.shapes(obj["shapes"], "object '" + o.name + "'")) o.shapes = *s;
+    if (auto m = r.positive(obj["mass"], "object mass (kg)")) o.mass = *m;
+    const Eigen::AlignedBox3d bounds = shapesBounds(o.shapes);
+    o.p_OC = o.shapes.empty() ? Eigen::Vector3d(Eigen::Vector3d::Zero()) : Eigen::Vector3d(bounds.center());
+    if (obj["center_of_mass"])
+      if (auto c = r.numbers(obj["center_of_mass"], "object center_of_mass", 3)) o.p_OC = *c;
+    if (obj["inertia"]) {
+      // [ixx, iyy, izz] or [ixx, iyy, izz, ixy, ixz, iyz] about the centre of mass, kg·m².
+      auto I = r.numbers(obj["inertia"], "object inertia");
+      if (I && (I->size() == 3 || I->size() == 6)) {
+        o.I_C.diagonal() = I->head<3>();
+        if (I->size() == 6) {
+          o.I_C(0, 1) = o.I_C(1, 0) = (*I)[3];
+          o.I_C(0, 2) = o.I_C(2, 0) = (*I)[4];
+          o.I_C(1, 2) = o.I_C(2, 1) = (*I)[5];
+        }
+        const Eigen::Vector3d d = o.I_C.diagonal();
+        if ((d.array() <= 0).any() || d.x() + d.y() < d.z() || d.x() + d.z() < d.y() || d.y() + d.z() < d.x())
+          r.error(obj["inertia"], "object inertia: the diagonal must be positive and obey the triangle inequality");
+      } else if (I) {
+        r.error(obj["inertia"], "object inertia: expected [ixx, iyy, izz] or [ixx, iyy, izz, ixy, ixz, iyz]");
+      }
+    } else if (!o.shapes.empty()) {
+      o.I_C = boxInertia(o.mass, bounds.sizes());
+      o.inertia_from_bounds = true;
+    }
+    if (obj["grasps"]) {
+      const YAML::Node g = obj["grasps"];
+      if (!g.IsSequence()) r.error(g, "object grasps: expected a list");
+      for (std::size_t i = 0; g.IsSequence() && i < g.size(); ++i) {
+        const std::string w = "object grasp " + std::to_string(i + 1);
+        if (!r.map(g[i], w, {"name", "xyz", "rpy"}, {"name"})) continue;
+        auto n = r.text(g[i]["name"], w + " name");
+        if (!n) continue;
+        YAML::Node p;
+        if (g[i]["xyz"]) p["xyz"] = g[i]["xyz"];
+        if (g[i]["rpy"]) p["rpy"] = g[i]["rpy"];
+        auto X = r.pose(p, "grasp '" + *n + "'");
+        if (!X) continue;
+        if (o.findGrasp(*n) >= 0) {
+          r.error(g[i]["name"], "grasp '" + *n + "': the name is used twice");
+          continue;
+        }
+        o.grasps.push_back({*n, *X});
+        grasp_places[*n] = r.place(g[i]);
+      }
+    }
+    if (obj["placements"]) {
+      const YAML::Node p = obj["placements"];
+      if (!p.IsSequence()) r.error(p, "object placements: expected a list");
+      for (std::size_t i = 0; p.IsSequence() && i < p.size(); ++i) {
+        const std::string w = "object placement " + std::to_string(i + 1);
+        if (!r.map(p[i], w, {"name", "rpy"}, {"name", "rpy"})) continue;
+        auto n = r.text(p[i]["name"], w + " name");
+        YAML::Node only;
+        only["rpy"] = p[i]["rpy"];
+        auto X = r.pose(only, w);
+        if (n && X) o.placements.push_back({*n, X->linear()});
+      }
+    }
+  }
+
+  // Obstacles.
+  if (root["obstacles"]) {
+    const YAML::Node obs = root["obstacles"];
+    if (!obs.IsSequence()) r.error(obs, "obstacles: expected a list");
+    for (std::size_t i = 0; obs.IsSequence() && i < obs.size(); ++i) {
+      const std::string w = "obstacle " + std::to_string(i + 1);
+      if (!r.map(obs[i], w, {"name", "xyz", "rpy", "shapes"}, {"name", "shapes"})) continue;
+      Obstacle o;
+      auto n = r.text(obs[i]["name"], w + " name");
+      if (!n) continue;
+      o.name = *n;
+      if (cell->findObstacle(o.name) >= 0 || o.name == cell->object.name || arm_places.count(o.name)) {
+        r.error(obs[i]["name"], "obstacle '" + o.name + "': the name is used twice");
+        continue;
+      }
+      YAML::Node p;
+      if (obs[i]["xyz"]) p["xyz"] = obs[i]["xyz"];
+      if (obs[i]["rpy"]) p["rpy"] = obs[i]["rpy"];
+      auto X = r.pose(p, "obstacle '" + o.name + "'");
+      auto s = r.shapes(obs[i]["shapes"], "obstacle '" + o.name + "'");
+      if (!X || !s) continue;
+      o.X_WO = *X;
+      o.shapes = *s;
+      cell->obstacles.push_back(std::move(o));
+    }
+  }
+
+  // Initial and goal states.
+  const bool arms_complete = arms.IsSequence() && cell->arms.size() == arms.size();
+  auto readState = [&](const YAML::Node& node, const std::string& what, TaskState& state, StatePlaces& places) {
+    places.state = r.place(node);
+    if (!r.map(node, what, {"object", "resting_on", "grasps", "arms"}, {"object"})) return;
+    places.object = r.place(node["object"]);
+    if (auto X = r.pose(node["object"], what + " object")) state.config.object = *X;
+    if (node["resting_on"]) {
+      places.resting_on = r.place(node["resting_on"]);
+      if (auto s = r.text(node["resting_on"], what + " resting_on")) {
+        if (cell->findObstacle(*s) < 0) {
+          std::vector<std::string> names;
+          for (const auto& o : cell->obstacles) names.push_back(o.name);
+          r.error(node["resting_on"], what + ": no obstacle '" + *s + "' to rest on (obstacles: " + join(names) + ")");
+        } else {
+          state.resting_on = *s;
+        }
+      }
+    }
+    if (node["grasps"]) {
+      const YAML::Node g = node["grasps"];
+      if (r.map(g, what + " grasps", [&] {
+            std::vector<std::string> names;
+            for (const auto& [n, p] : arm_places) names.push_back(n);
+            return names;
+          }())) {
+        for (const auto& kv : g) {
+          const std::string arm = kv.first.as<std::string>();
+          auto grasp = r.text(kv.second, what + " grasp of arm '" + arm + "'");
+          if (!grasp) continue;
+          if (cell->object.findGrasp(*grasp) < 0) {
+            std::vector<std::string> names;
+            for (const auto& gl : cell->object.grasps) names.push_back(gl.name);
+            r.error(kv.second, what + ": arm '" + arm + "' holds unknown grasp '" + *grasp + "' (grasps: " + join(names) + ")");
+            continue;
+          }
+          state.grasps[arm] = *grasp;
+          places.grasps[arm] = r.place(kv.second);
+        }
+      }
+    }
+    // Arm configurations: "home", "grasp" (solved by IK from the arm's grasp) or joint values.
+    state.config.arms.clear();
+    for (const auto& arm : cell->arms) state.config.arms.push_back(arm.home);
+    if (node["arms"]) {
+      const YAML::Node a = node["arms"];
+      std::vector<std::string> names;
+      for (const auto& [n, p] : arm_places) names.push_back(n);
+      if (!r.map(a, what + " arms", names)) return;
+      for (const auto& kv : a) {
+        const std::string arm_name = kv.first.as<std::string>();
+        const int ai = cell->findArm(arm_name);
+        if (ai < 0) continue;  // unknown (reported) or failed to load (reported)
+        places.configs[arm_name] = r.place(kv.second);
+        if (kv.second.IsScalar() && kv.second.Scalar() == "home") continue;
+        if (kv.second.IsScalar() && kv.second.Scalar() == "grasp") {
+          places.from_grasp.insert(arm_name);
+          continue;
+        }
+        const auto& model = *cell->arms[static_cast<std::size_t>(ai)].model;
+        if (kv.second.IsScalar()) {
+          r.error(kv.second, what + " arm '" + arm_name + "': expected 'home', 'grasp' or " + std::to_string(model.nq()) +
+                                 " joint values, got '" + kv.second.Scalar() + "'");
+          continue;
+        }
+        if (auto q = r.joints(kv.second, model, what + " arm '" + arm_name + "'"))
+          state.config.arms[static_cast<std::size_t>(ai)] = *q;
+      }
+    }
+  };
+  StatePlaces initial_places, goal_places;
+  readState(root["initial"], "initial", cell->initial, initial_places);
+  readState(root["goal"], "goal", cell->goal, goal_places);
+
+  // Semantic checks, possible once the parts loaded.
+  const bool parts_ok = r.problems.empty() && arms_complete;
+  if (parts_ok) {
+    auto checkState = [&](TaskState& state, const StatePlaces& places, const std::string& what) {
+      // Grasps: reachable by IK; arms marked "grasp" take that solution (nearest to home).
+      for (const auto& [arm_name, grasp_name] : state.grasps) {
+        const int ai = cell->findArm(arm_name);
+        const int gi = cell->object.findGrasp(grasp_name);
+        const auto& arm = cell->arms[static_cast<std::size_t>(ai)];
+        const Eigen::Isometry3d target = cell->graspTarget(ai, gi, state.config.object);
+        const IkResult ik = arm.ik->track(target, arm.home);
+        const Place at = places.grasps.at(arm_name);
+        if (!ik.ok()) {
+          std::ostringstream p;
+          p.precision(4);
+          p << target.translation().transpose();
+          r.error(at, what + ": arm '" + arm_name + "' cannot reach grasp '" + grasp_name + "' (" + toString(ik.status) +
+                          ": " + ik.message + "; target in the arm's base frame at [" + p.str() + "] m)");
+          continue;
+        }
+        if (places.from_grasp.count(arm_name)) {
+          state.config.arms[static_cast<std::size_t>(ai)] = ik.q;
+        } else if (places.configs.count(arm_name)) {
+          KinematicData data(*arm.model);
+          const Eigen::Isometry3d X = linkPose(*arm.model, data, state.config.arms[static_cast<std::size_t>(ai)], arm.end_effector_link);
+          const double dp = (X.translation() - target.translation()).norm();
+          const double dr = Eigen::AngleAxisd(X.linear().transpose() * target.linear()).angle();
+          if (dp > 1e-3 || dr > 1e-2)
+            r.error(places.configs.at(arm_name), what + ": arm '" + arm_name + "' holds grasp '" + grasp_name +
+                                                     "' but its joints put the end effector " + formatNumber(dp) +
+                                                     " m and " + formatNumber(dr / kDeg) + " deg away from it");
+        } else {
+          r.error(at, what + ": arm '" + arm_name + "' holds grasp '" + grasp_name +
+                          "': set its configuration to 'grasp' (solved by IK) or to joint values at the grasp");
+        }
+      }
+      for (const auto& arm_name : places.from_grasp)
+        if (!state.grasps.count(arm_name))
+          r.error(places.configs.at(arm_name), what + ": arm '" + arm_name + "' is set to 'grasp' but holds no grasp");
+    };
+    checkState(cell->initial, initial_places, "initial");
+    checkState(cell->goal, goal_places, "goal");
+    if (r.problems.empty()) {
+      const auto world = cell->buildCollisionWorld();
+      CollisionContext context(world);
+      auto collide = [&](const TaskState& state, const StatePlaces& places, const std::string& what) {
+        const CollisionReport report = context.check(state.config, cell->allowedContacts(*world, state), true);
+        if (report.collision)
+          r.error(places.state, what + " configuration collides: " + report.describe(*world));
+        else
+          result.notes.push_back(what + " configuration: collision-free");
+      };
+      collide(cell->initial, initial_places, "initial");
+      collide(cell->goal, goal_places, "goal");
+      // Every arm's home must be collision-free with the object where it starts and ends
+      // (home is where idle arms wait, thesis 4.1). Only collisions of that arm count here; the
+      // others are reported above.
+      auto armPairs = [&](const CollisionReport& report, std::size_t a) {
+        CollisionReport mine;
+        for (const auto& p : report.pairs)
+          if (world->body(p.first).arm == static_cast<int>(a) || world->body(p.second).arm == static_cast<int>(a))
+            mine.pairs.push_back(p);
+        mine.collision = !mine.pairs.empty();
+        return mine;
+      };
+      for (std::size_t a = 0; a < cell->arms.size(); ++a) {
+        for (const auto* state : {&cell->initial, &cell->goal}) {
+          if (state->grasps.count(cell->arms[a].name)) continue;
+          TaskState s = *state;
+          s.config.arms[a] = cell->arms[a].home;
+          const CollisionReport report = armPairs(context.check(s.config, cell->allowedContacts(*world, s), true), a);
+          if (report.collision) {
+            r.error(arm_places.at(cell->arms[a].name), "arm '" + cell->arms[a].name + "': home configuration collides (" +
+                                                           std::string(state == &cell->initial ? "initial" : "goal") +
+                                                           " object pose): " + report.describe(*world));
+            break;
+          }
+        }
+      }
+      // Which grasp locations each arm reaches, collision-free, where the object starts and
+      // ends: an object no arm can take hold of cannot be manipulated at all.
+      for (const auto* state : {&cell->initial, &cell->goal}) {
+        const std::string what = state == &cell->initial ? "initial" : "goal";
+        const StatePlaces& places = state == &cell->initial ? initial_places : goal_places;
+        std::string summary;
+        int total = 0;
+        for (std::size_t a = 0; a < cell->arms.size(); ++a) {
+          const auto& arm = cell->arms[a];
+          int reachable = 0;
+          for (std::size_t g = 0; g < cell->object.grasps.size(); ++g) {
+            const IkResult ik = arm.ik->track(cell->graspTarget(static_cast<int>(a), static_cast<int>(g), state->config.object), arm.home);
+            if (!ik.ok()) continue;
+            TaskState held;
+            held.config = state->config;
+            for (std::size_t b = 0; b < cell->arms.size(); ++b) held.config.arms[b] = cell->arms[b].home;
+            held.config.arms[a] = ik.q;
+            held.resting_on = state->resting_on;
+            held.grasps[arm.name] = cell->object.grasps[g].name;
+            if (!armPairs(context.check(held.config, cell->allowedContacts(*world, held), true), a).collision) ++reachable;
+          }
+          total += reachable;
+          summary += (summary.empty() ? "" : ", ") + arm.name + " " + std::to_string(reachable) + "/" +
+                     std::to_string(cell->object.grasps.size());
+        }
+        if (!cell->object.grasps.empty()) {
+          if (total == 0)
+            r.error(places.object, what + ": no arm reaches any grasp location of '" + cell->object.name +
+                                       "' without collision here (" + summary + ")");
+          else
+            result.notes.push_back(what + " object pose: grasps reachable collision-free: " + summary);
+        }
+      }
+      for (const auto& [arm_name, grasp_name] : cell->initial.grasps)
+        result.notes.push_back("initial: arm '" + arm_name + "' reaches grasp '" + grasp_name + "'");
+      for (const auto& [arm_name, grasp_name] : cell->goal.grasps)
+        result.notes.push_back("goal: arm '" + arm_name + "' reaches grasp '" + grasp_name + "'");
+    }
+  }
+  result.problems = r.problems;
+  if (result.problems.empty()) result.workcell = cell;
+  return result;
+}
+
+std::shared_ptr<Workcell> loadScene(const std::string& path) {
+  SceneCheck check = checkScene(path);
+  if (!check.ok()) {
+    std::string text;
+    for (const auto& p : check.problems) text += (text.empty() ? "" : "\n") + p.toString();
+    throw Error(text);
+  }
+  return check.workcell;
+}
+
+}  // namespace planner

@@ -1,0 +1,115 @@
+#pragma once
+// A workcell (thesis section 2.1): arms with their IK, one movable object with grasp locations
+// and stable placements, static obstacles, and the initial and goal system configurations.
+// Loaded from the YAML scene format of docs/formats.md.
+
+#include <Eigen/Geometry>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planner/collision/collision_world.hpp"
+#include "planner/core/system_config.hpp"
+#include "planner/ik/ik_solver.hpp"
+#include "planner/model/kinematic_model.hpp"
+
+namespace planner {
+
+struct WorkcellArm {
+  std::string name;
+  KinematicModelPtr model;
+  std::string urdf_path;
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< the arm's base in the world
+  std::string end_effector;                                 ///< frame that grasps
+  int end_effector_link = -1;
+  IkSolverPtr ik;
+  Eigen::VectorXd home;  ///< the non-obstructive configuration q_home (thesis 4.1)
+};
+
+/// A grasp location: the pose X_OG of the end-effector frame G in the object frame O.
+struct GraspLocation {
+  std::string name;
+  Eigen::Isometry3d X_OG = Eigen::Isometry3d::Identity();
+};
+
+/// A stable placement: an orientation of the object in which it rests on a horizontal surface.
+struct Placement {
+  std::string name;
+  Eigen::Matrix3d R_WO = Eigen::Matrix3d::Identity();
+};
+
+struct MovableObject {
+  std::string name;
+  std::vector<PlacedShape> shapes;
+  double mass = 0.0;                                    ///< kg
+  Eigen::Vector3d p_OC = Eigen::Vector3d::Zero();       ///< centre of mass in the object frame
+  Eigen::Matrix3d I_C = Eigen::Matrix3d::Zero();        ///< inertia about it, object axes
+  bool inertia_from_bounds = false;                     ///< I_C was computed, not given
+  std::vector<GraspLocation> grasps;
+  std::vector<Placement> placements;
+  int findGrasp(const std::string& name) const;
+};
+
+struct Obstacle {
+  std::string name;
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  std::vector<PlacedShape> shapes;
+};
+
+/// The initial or goal state of the task.
+struct TaskState {
+  SystemConfig config;
+  std::map<std::string, std::string> grasps;  ///< arm name -> grasp location holding the object
+  std::string resting_on;                     ///< obstacle the object rests on ("" if held or free)
+};
+
+struct Workcell {
+  std::string name;
+  std::string source;  ///< the scene file
+  Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);
+  std::vector<WorkcellArm> arms;
+  MovableObject object;
+  std::vector<Obstacle> obstacles;
+  TaskState initial;
+  TaskState goal;
+
+  int findArm(const std::string& name) const;
+  int findObstacle(const std::string& name) const;
+  /// Degrees of freedom of the composite C-space: every arm's plus the object's six.
+  int dof() const;
+  /// The collision world of the cell (arms, object, obstacles; adjacency and always-colliding
+  /// pairs allowed).
+  std::shared_ptr<CollisionWorld> buildCollisionWorld() const;
+  /// Contacts a state allows: the grasping arms' hands against the object, and the object on
+  /// its support.
+  ContactAllowance allowedContacts(const CollisionWorld& world, const TaskState& state) const;
+  /// X_BG: where arm `arm` must put its end effector, in its base frame, to hold the object at
+  /// X_WO with grasp location `grasp`.
+  Eigen::Isometry3d graspTarget(int arm, int grasp, const Eigen::Isometry3d& X_WO) const;
+};
+
+/// One finding about a scene file, with its place: "scene.yaml:12:7: arm 'left': ...".
+struct Diagnostic {
+  std::string file;
+  int line = 0;    ///< 1-based; 0 when the problem has no single place
+  int column = 0;  ///< 1-based
+  std::string message;
+  std::string toString() const;
+};
+
+struct SceneCheck {
+  std::vector<Diagnostic> problems;  ///< empty when the scene is sound
+  std::vector<std::string> notes;    ///< what was checked, for the report
+  std::shared_ptr<Workcell> workcell;  ///< null when the file could not be read into a workcell
+  bool ok() const { return problems.empty() && workcell != nullptr; }
+};
+
+/// Reads a scene and checks it: every problem found (unknown URDF, missing mesh, unknown frame,
+/// bad values, colliding initial or goal configuration, unreachable grasp), not just the first.
+SceneCheck checkScene(const std::string& path);
+
+/// Reads a scene; throws planner::Error listing every problem when it is not sound.
+std::shared_ptr<Workcell> loadScene(const std::string& path);
+
+}  // namespace planner

@@ -1,0 +1,73 @@
+// Runs the taskanim binary as a user would and checks exit codes and output.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+#include <sys/wait.h>
+
+#include "test_util.hpp"
+
+namespace {
+
+struct CliRun {
+  int status;
+  std::string out;  // stdout and stderr together
+};
+
+CliRun run(const std::string& arguments) {
+  const std::string command = std::string(TASKANIM_BINARY) + " " + arguments + " 2>&1";
+  CliRun r{-1, ""};
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buffer;
+  std::size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
+  const int raw = pclose(pipe);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+}  // namespace
+
+TEST(Cli, HelpListsEveryCommandAndEachHasHelp) {
+  const CliRun help = run("--help");
+  EXPECT_EQ(help.status, 0);
+  for (const char* command : {"check", "info"}) {
+    EXPECT_NE(help.out.find(std::string("  ") + command), std::string::npos) << command;
+    const CliRun sub = run(std::string(command) + " --help");
+    EXPECT_EQ(sub.status, 0) << command;
+    EXPECT_NE(sub.out.find(std::string("usage: taskanim ") + command), std::string::npos) << sub.out;
+  }
+  EXPECT_EQ(run("").status, 2);
+  const CliRun unknown = run("plan-everything");
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_NE(unknown.out.find("unknown command 'plan-everything'"), std::string::npos);
+}
+
+TEST(Cli, CheckPrintsTheSummaryOfASoundScene) {
+  const CliRun check = run("check " + testutil::sourcePath("assets/scenes/three_puma_box.yaml"));
+  EXPECT_EQ(check.status, 0) << check.out;
+  for (const char* line : {"scene 'three_puma_box'", "arms       3", "dof        24 (arms 18 + object 6)",
+                           "collision bodies", "triangles", "initial configuration: collision-free", "OK"})
+    EXPECT_NE(check.out.find(line), std::string::npos) << line << "\n" << check.out;
+}
+
+TEST(Cli, CheckFailsOnAMisspelledUrdf) {
+  const CliRun check = run("check " + testutil::sourcePath("tests/data/scenes/misspelled_urdf.yaml"));
+  EXPECT_EQ(check.status, 1);
+  EXPECT_NE(check.out.find("misspelled_urdf.yaml:14:11: error: arm 'right': URDF file '../../../assets/robots/pum560.urdf' not found"),
+            std::string::npos)
+      << check.out;
+  EXPECT_EQ(run("check").status, 2);
+}
+
+TEST(Cli, InfoDescribesARobot) {
+  const CliRun info = run("info " + testutil::sourcePath("assets/robots/puma560.urdf"));
+  EXPECT_EQ(info.status, 0);
+  EXPECT_NE(info.out.find("robot 'puma560'"), std::string::npos);
+  EXPECT_NE(info.out.find("IK for 'tool': spherical-wrist, 8 branches"), std::string::npos) << info.out;
+  const CliRun missing = run("info /nonexistent.urdf");
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_NE(missing.out.find("/nonexistent.urdf"), std::string::npos);
+}

@@ -1,0 +1,107 @@
+#include <gtest/gtest.h>
+
+#include "planner/model/kinematics.hpp"
+#include "planner/scene/workcell.hpp"
+#include "test_util.hpp"
+
+using namespace planner;
+
+namespace {
+
+std::string scene(const std::string& name) { return testutil::sourcePath("tests/data/scenes/" + name + ".yaml"); }
+
+// The one problem a broken scene has, as "file:line:col: error: message".
+std::string onlyProblem(const std::string& name) {
+  const SceneCheck check = checkScene(scene(name));
+  EXPECT_FALSE(check.ok());
+  EXPECT_EQ(check.problems.size(), 1u) << name;
+  if (check.problems.empty()) return "";
+  for (const auto& p : check.problems) std::cerr << p.toString() << "\n";
+  return check.problems[0].toString();
+}
+
+}  // namespace
+
+TEST(Scene, ShippedSceneIsSound) {
+  const SceneCheck check = checkScene(testutil::sourcePath("assets/scenes/three_puma_box.yaml"));
+  for (const auto& p : check.problems) ADD_FAILURE() << p.toString();
+  ASSERT_TRUE(check.ok());
+  const Workcell& cell = *check.workcell;
+  EXPECT_EQ(cell.name, "three_puma_box");
+  ASSERT_EQ(cell.arms.size(), 3u);
+  EXPECT_EQ(cell.dof(), 24);
+  EXPECT_EQ(cell.object.grasps.size(), 12u);
+  EXPECT_EQ(cell.arms[0].ik->method(), "spherical-wrist");
+  EXPECT_NEAR(cell.arms[0].home[1], -M_PI / 2, 1e-12);  // degrees in the file, radians inside
+  EXPECT_NEAR(cell.initial.config.object.translation().x(), 0.22, 1e-12);
+  EXPECT_EQ(cell.initial.resting_on, "table");
+  // Bounding-box inertia of a 4 kg 0.30 x 0.14 x 0.12 box.
+  EXPECT_TRUE(cell.object.inertia_from_bounds);
+  EXPECT_NEAR(cell.object.I_C(2, 2), 4.0 * (0.30 * 0.30 + 0.14 * 0.14) / 12, 1e-12);
+  // The goal is the box turned half a turn.
+  EXPECT_NEAR(cell.goal.config.object.linear()(0, 0), -1.0, 1e-12);
+}
+
+TEST(Scene, MisspelledUrdfNamesFileLineAndPath) {
+  const std::string p = onlyProblem("misspelled_urdf");
+  EXPECT_NE(p.find("misspelled_urdf.yaml:14:11: error: arm 'right': URDF file '../../../assets/robots/pum560.urdf' not found"),
+            std::string::npos)
+      << p;
+}
+
+TEST(Scene, UnknownFrameListsTheFrames) {
+  const std::string p = onlyProblem("unknown_frame");
+  EXPECT_NE(p.find("unknown_frame.yaml:22:19: error: arm 'far': no frame 'gripper'"), std::string::npos) << p;
+  EXPECT_NE(p.find("(it has: base_link, link_1"), std::string::npos) << p;
+}
+
+TEST(Scene, MissingMeshNamesTheMesh) {
+  const std::string p = onlyProblem("missing_mesh");
+  EXPECT_NE(p.find("missing_mesh.yaml:67:16: error: obstacle 'column' shape 1: mesh '"), std::string::npos) << p;
+  EXPECT_NE(p.find("meshes/column.stl': file not found"), std::string::npos) << p;
+}
+
+TEST(Scene, CollidingInitialConfigurationNamesThePair) {
+  const std::string p = onlyProblem("colliding_initial");
+  EXPECT_NE(p.find("colliding_initial.yaml:73:3: error: initial configuration collides: box hits divider"), std::string::npos) << p;
+}
+
+TEST(Scene, UnreachableGoalGraspIsReported) {
+  const std::string p = onlyProblem("unreachable_goal_grasp");
+  EXPECT_NE(p.find("unreachable_goal_grasp.yaml:80:17: error: goal: arm 'far' cannot reach grasp 'top_middle' (out of reach"),
+            std::string::npos)
+      << p;
+}
+
+TEST(Scene, BadValuesAreAllReported) {
+  const SceneCheck check = checkScene(scene("bad_values"));
+  ASSERT_EQ(check.problems.size(), 3u);
+  EXPECT_NE(check.problems[0].toString().find(":15:5: error: arm 2: unknown key 'bse'"), std::string::npos);
+  EXPECT_NE(check.problems[1].toString().find(":18:20: error: arm 'right' home: joint 3 (joint_3) 300 deg is outside its limits -45 .. 225 deg"),
+            std::string::npos)
+      << check.problems[1].toString();
+  EXPECT_NE(check.problems[2].toString().find(":28:9: error: object mass (kg): must be positive, got -4"), std::string::npos);
+}
+
+TEST(Scene, SyntaxErrorsCarryTheirPlace) {
+  const std::string p = onlyProblem("syntax_error");
+  EXPECT_NE(p.find("syntax_error.yaml:31:5: error: YAML syntax:"), std::string::npos) << p;
+  EXPECT_ERROR_CONTAINS(loadScene(scene("syntax_error")), "syntax_error.yaml:31:5");
+  EXPECT_ERROR_CONTAINS(loadScene(scene("no_such_scene")), "cannot open the scene file");
+}
+
+TEST(Scene, GraspTargetsRoundTripThroughIk) {
+  const auto cell = loadScene(testutil::sourcePath("assets/scenes/three_puma_box.yaml"));
+  const int left = cell->findArm("left");
+  const int grasp = cell->object.findGrasp("top_middle");
+  const Eigen::Isometry3d target = cell->graspTarget(left, grasp, cell->initial.config.object);
+  const auto& arm = cell->arms[static_cast<std::size_t>(left)];
+  const IkResult r = arm.ik->track(target, arm.home);
+  ASSERT_TRUE(r.ok()) << r.message;
+  // The tool then sits on the box's top face, pointing down.
+  KinematicData data(*arm.model);
+  forwardKinematics(*arm.model, data, r.q, arm.X_WB);
+  const Eigen::Isometry3d X_WT = data.X_WL[static_cast<std::size_t>(arm.end_effector_link)];
+  EXPECT_NEAR((X_WT.translation() - Eigen::Vector3d(0.22, 0, 0.57)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(X_WT.linear().col(2).z(), -1.0, 1e-9);
+}
