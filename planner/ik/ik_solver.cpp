@@ -95,8 +95,12 @@ IkResult IkSolver::track(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q
       if (best.status != IkStatus::Success && r.status == IkStatus::JointLimit) best = r;
       continue;
     }
-    r = finish(r.q, X_BT, &q_prev);
-    if (!r.ok()) continue;
+    // Closed forms already chose whole turns near `rest` (= q_prev); a solver that did not
+    // (numeric from another seed) may be a turn away: bring it next to q_prev.
+    if ((r.q - q_prev).cwiseAbs().maxCoeff() > M_PI) {
+      r = finish(r.q, X_BT, &q_prev);
+      if (!r.ok()) continue;
+    }
     const double distance = (r.q - q_prev).norm();
     if (distance < best_distance) {
       best_distance = distance;

@@ -1,0 +1,164 @@
+// TaskAnim benchmarks (Google Benchmark). Build and run: `make bench`.
+// Figures and the command that produced them are recorded in docs/benchmarks.md.
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "planner/collision/collision_world.hpp"
+#include "planner/core/random.hpp"
+#include "planner/dynamics/dynamics.hpp"
+#include "planner/ik/ik_solver.hpp"
+#include "planner/model/kinematics.hpp"
+#include "planner/scene/workcell.hpp"
+
+using namespace planner;
+
+namespace {
+
+std::string source(const std::string& relative) { return std::string(TASKANIM_SOURCE_DIR) + "/" + relative; }
+
+Eigen::VectorXd randomConfig(const KinematicModel& model, Rng& rng) {
+  Eigen::VectorXd q(model.nq());
+  for (int i = 0; i < model.nq(); ++i) {
+    const auto& lim = model.jointOfQ(i).limits;
+    q[i] = rng.uniform(std::isfinite(lim.lower) ? lim.lower : -M_PI, std::isfinite(lim.upper) ? lim.upper : M_PI);
+  }
+  return q;
+}
+
+// Reachable targets: FK of random configurations.
+std::vector<Eigen::Isometry3d> targets(const KinematicModel& model, int frame, int count) {
+  Rng rng(99);
+  KinematicData data(model);
+  std::vector<Eigen::Isometry3d> out;
+  for (int i = 0; i < count; ++i) out.push_back(linkPose(model, data, randomConfig(model, rng), frame));
+  return out;
+}
+
+void ikSolve(benchmark::State& state, const char* robot, const char* kind) {
+  const auto model = KinematicModel::fromUrdfFile(source(std::string("assets/robots/") + robot + ".urdf"));
+  const auto ik = makeIkSolver(kind, model, "tool");
+  const auto goals = targets(*model, ik->frame(), 256);
+  std::size_t i = 0, solved = 0;
+  for (auto _ : state) {
+    const IkResult r = ik->solve(goals[i++ % goals.size()], static_cast<int>(i % static_cast<std::size_t>(ik->numBranches())));
+    solved += r.ok();
+    benchmark::DoNotOptimize(r.q.data());
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+  state.counters["solved_fraction"] = static_cast<double>(solved) / static_cast<double>(state.iterations());
+}
+
+void ikTrack(benchmark::State& state, const char* robot, const char* kind) {
+  const auto model = KinematicModel::fromUrdfFile(source(std::string("assets/robots/") + robot + ".urdf"));
+  const auto ik = makeIkSolver(kind, model, "tool");
+  KinematicData data(*model);
+  Eigen::VectorXd q0(6);
+  q0 << 0.3, -0.5, 0.8, 0.2, -0.4, 0.6;
+  const Eigen::Isometry3d start = linkPose(*model, data, q0, ik->frame());
+  std::vector<Eigen::Isometry3d> path;
+  for (int k = 0; k < 200; ++k) {
+    Eigen::Isometry3d X = start;
+    const double s = 0.001 * (k % 100 < 50 ? k % 100 : 100 - k % 100);
+    X.translation() += Eigen::Vector3d(s, -0.5 * s, 0.3 * s);
+    path.push_back(X);
+  }
+  Eigen::VectorXd q = q0;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const IkResult r = ik->track(path[i++ % path.size()], q);
+    if (r.ok()) q = r.q;
+    benchmark::DoNotOptimize(q.data());
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+}
+
+BENCHMARK_CAPTURE(ikSolve, puma560_closed_form, "puma560", "puma560");
+BENCHMARK_CAPTURE(ikSolve, general6r_numeric, "general6r", "numeric");
+BENCHMARK_CAPTURE(ikSolve, planar3_closed_form, "planar3", "planar3");
+BENCHMARK_CAPTURE(ikSolve, scara_closed_form, "scara", "scara");
+BENCHMARK_CAPTURE(ikTrack, puma560_closed_form, "puma560", "puma560");
+BENCHMARK_CAPTURE(ikTrack, general6r_numeric, "general6r", "numeric");
+
+void forwardKinematicsAndJacobian(benchmark::State& state) {
+  const auto model = KinematicModel::fromUrdfFile(source("assets/robots/puma560.urdf"));
+  KinematicData data(*model);
+  Rng rng(1);
+  std::vector<Eigen::VectorXd> qs;
+  for (int i = 0; i < 256; ++i) qs.push_back(randomConfig(*model, rng));
+  Matrix6Xd J(6, model->nq());
+  const int tool = model->linkIndex("tool");
+  std::size_t i = 0;
+  for (auto _ : state) {
+    forwardKinematics(*model, data, qs[i++ % qs.size()]);
+    frameJacobian(*model, data, tool, Eigen::Vector3d::Zero(), J);
+    benchmark::DoNotOptimize(J.data());
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+}
+BENCHMARK(forwardKinematicsAndJacobian);
+
+// Collision checks of the three-PUMA workcell (three arms, the box, table, divider, column,
+// floor). Configurations: every arm uniformly random within its limits, or each arm near home
+// (mostly collision-free, so every pair goes through the broadphase and narrowphase).
+struct PumaCell {
+  std::shared_ptr<Workcell> cell = loadScene(source("assets/scenes/three_puma_box.yaml"));
+  std::shared_ptr<CollisionWorld> world = cell->buildCollisionWorld();
+  std::vector<SystemConfig> configs(bool near_home) const {
+    Rng rng(near_home ? 2 : 3);
+    std::vector<SystemConfig> out;
+    for (int i = 0; i < 512; ++i) {
+      SystemConfig q = cell->initial.config;
+      for (std::size_t a = 0; a < cell->arms.size(); ++a) {
+        const auto& model = *cell->arms[a].model;
+        if (near_home) {
+          for (int j = 0; j < model.nq(); ++j) q.arms[a][j] = cell->arms[a].home[j] + rng.uniform(-0.4, 0.4);
+        } else {
+          q.arms[a] = randomConfig(model, rng);
+        }
+      }
+      out.push_back(q);
+    }
+    return out;
+  }
+};
+
+void collisionCheck(benchmark::State& state, bool near_home) {
+  const PumaCell setup;
+  CollisionContext context(setup.world);
+  const auto configs = setup.configs(near_home);
+  const ContactAllowance allowed = setup.cell->allowedContacts(*setup.world, setup.cell->initial);
+  std::size_t i = 0, hits = 0;
+  for (auto _ : state) hits += context.check(configs[i++ % configs.size()], allowed).collision;
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+  state.counters["colliding_fraction"] = static_cast<double>(hits) / static_cast<double>(state.iterations());
+}
+BENCHMARK_CAPTURE(collisionCheck, three_puma_random, false);
+BENCHMARK_CAPTURE(collisionCheck, three_puma_near_home, true);
+
+void collisionDistance(benchmark::State& state) {
+  const PumaCell setup;
+  CollisionContext context(setup.world);
+  const auto configs = setup.configs(true);
+  const ContactAllowance allowed = setup.cell->allowedContacts(*setup.world, setup.cell->initial);
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(context.distance(configs[i++ % configs.size()], allowed).distance);
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+}
+BENCHMARK(collisionDistance);
+
+void inverseDynamics(benchmark::State& state) {
+  const auto model = KinematicModel::fromUrdfFile(source("assets/robots/puma560.urdf"));
+  Dynamics dyn(model);
+  Rng rng(4);
+  const Eigen::VectorXd q = randomConfig(*model, rng), qd = Eigen::VectorXd::Constant(6, 0.5),
+                        qdd = Eigen::VectorXd::Constant(6, 1.0);
+  for (auto _ : state) benchmark::DoNotOptimize(dyn.inverseDynamics(q, qd, qdd).data());
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+}
+BENCHMARK(inverseDynamics);
+
+}  // namespace
+
+BENCHMARK_MAIN();
