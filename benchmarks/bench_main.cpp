@@ -16,7 +16,9 @@ using namespace planner;
 
 namespace {
 
-std::string source(const std::string& relative) { return std::string(TASKANIM_SOURCE_DIR) + "/" + relative; }
+std::string source(const std::string& relative) {
+  return std::string(TASKANIM_SOURCE_DIR) + "/" + relative;
+}
 
 Eigen::VectorXd randomConfig(const KinematicModel& model, Rng& rng) {
   Eigen::VectorXd q(model.nq());
@@ -42,7 +44,8 @@ void ikSolve(benchmark::State& state, const char* robot, const char* kind) {
   const auto goals = targets(*model, ik->frame(), 256);
   std::size_t i = 0, solved = 0;
   for (auto _ : state) {
-    const IkResult r = ik->solve(goals[i++ % goals.size()], static_cast<int>(i % static_cast<std::size_t>(ik->numBranches())));
+    const IkResult r =
+        ik->solve(goals[i++ % goals.size()], static_cast<int>(i % static_cast<std::size_t>(ik->numBranches())));
     solved += r.ok();
     benchmark::DoNotOptimize(r.q.data());
   }

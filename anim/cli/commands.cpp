@@ -55,7 +55,8 @@ int runCheck(const Args& args) {
   const planner::SceneCheck check = planner::checkScene(path);
   if (!check.ok()) {
     for (const auto& p : check.problems) std::fprintf(stderr, "%s\n", p.toString().c_str());
-    std::fprintf(stderr, "%s: %zu problem%s\n", path.c_str(), check.problems.size(), check.problems.size() == 1 ? "" : "s");
+    std::fprintf(stderr, "%s: %zu problem%s\n", path.c_str(), check.problems.size(),
+                 check.problems.size() == 1 ? "" : "s");
     return 1;
   }
   const planner::Workcell& cell = *check.workcell;
@@ -73,11 +74,12 @@ int runCheck(const Args& args) {
   std::printf("  dof        %d (arms %d + object 6)\n", cell.dof(), arm_dof);
   const auto& o = cell.object;
   std::printf("  object     %s: %zu shape%s, %.3g kg, %zu grasp%s, %zu placement%s, inertia %s\n", o.name.c_str(),
-              o.shapes.size(), o.shapes.size() == 1 ? "" : "s", o.mass, o.grasps.size(), o.grasps.size() == 1 ? "" : "s",
-              o.placements.size(), o.placements.size() == 1 ? "" : "s",
+              o.shapes.size(), o.shapes.size() == 1 ? "" : "s", o.mass, o.grasps.size(),
+              o.grasps.size() == 1 ? "" : "s", o.placements.size(), o.placements.size() == 1 ? "" : "s",
               o.inertia_from_bounds ? "from its bounding box" : "given");
   std::printf("  obstacles  %zu\n", cell.obstacles.size());
-  for (const auto& ob : cell.obstacles) std::printf("    %s (%zu shape%s)\n", ob.name.c_str(), ob.shapes.size(), ob.shapes.size() == 1 ? "" : "s");
+  for (const auto& ob : cell.obstacles)
+    std::printf("    %s (%zu shape%s)\n", ob.name.c_str(), ob.shapes.size(), ob.shapes.size() == 1 ? "" : "s");
   std::printf("  bodies     %d collision bodies, %zu triangles, %zu allowed pairs\n", world->numBodies(),
               world->triangleCount(), world->allowedPairs().size());
   for (const auto& note : check.notes) std::printf("  check      %s\n", note.c_str());

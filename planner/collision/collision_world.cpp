@@ -44,7 +44,8 @@ std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(const Shape& shape, const 
       std::vector<fcl::Triangle> triangles;
       triangles.reserve(shape.mesh->triangles.size());
       for (const auto& t : shape.mesh->triangles)
-        triangles.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2]));
+        triangles.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]),
+                               static_cast<std::size_t>(t[2]));
       model->beginModel();
       model->addSubModel(shape.mesh->vertices, triangles);
       model->endModel();
@@ -55,7 +56,9 @@ std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(const Shape& shape, const 
   fail(where, ": unknown shape");
 }
 
-BodyPair ordered(int a, int b) { return a < b ? BodyPair{a, b} : BodyPair{b, a}; }
+BodyPair ordered(int a, int b) {
+  return a < b ? BodyPair{a, b} : BodyPair{b, a};
+}
 
 }  // namespace
 
@@ -134,7 +137,8 @@ int CollisionWorld::addArm(const std::string& name, KinematicModelPtr model, con
 }
 
 int CollisionWorld::addObject(const std::string& name, std::vector<PlacedShape> shapes) {
-  if (object_body_ >= 0) fail("collision world: only one movable object is supported, '", name, "' would be the second");
+  if (object_body_ >= 0)
+    fail("collision world: only one movable object is supported, '", name, "' would be the second");
   if (shapes.empty()) fail("collision world: object '", name, "' has no shapes");
   CollisionBody body;
   body.name = name;
@@ -144,7 +148,8 @@ int CollisionWorld::addObject(const std::string& name, std::vector<PlacedShape> 
   return object_body_;
 }
 
-int CollisionWorld::addObstacle(const std::string& name, std::vector<PlacedShape> shapes, const Eigen::Isometry3d& X_WO) {
+int CollisionWorld::addObstacle(const std::string& name, std::vector<PlacedShape> shapes,
+                                const Eigen::Isometry3d& X_WO) {
   if (shapes.empty()) fail("collision world: obstacle '", name, "' has no shapes");
   CollisionBody body;
   body.name = name;
@@ -156,13 +161,15 @@ int CollisionWorld::addObstacle(const std::string& name, std::vector<PlacedShape
 }
 
 void CollisionWorld::allow(int a, int b) {
-  if (a < 0 || b < 0 || a >= numBodies() || b >= numBodies()) fail("collision world: allow(", a, ", ", b, "): no such body");
+  if (a < 0 || b < 0 || a >= numBodies() || b >= numBodies())
+    fail("collision world: allow(", a, ", ", b, "): no such body");
   allowed_[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = true;
   allowed_[static_cast<std::size_t>(b)][static_cast<std::size_t>(a)] = true;
 }
 
 void CollisionWorld::forbid(int a, int b) {
-  if (a < 0 || b < 0 || a >= numBodies() || b >= numBodies()) fail("collision world: forbid(", a, ", ", b, "): no such body");
+  if (a < 0 || b < 0 || a >= numBodies() || b >= numBodies())
+    fail("collision world: forbid(", a, ", ", b, "): no such body");
   allowed_[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = false;
   allowed_[static_cast<std::size_t>(b)][static_cast<std::size_t>(a)] = false;
 }
@@ -243,8 +250,8 @@ std::string CollisionReport::describe(const CollisionWorld& world) const {
 // ---------------------------------------------------------------------------------------------
 struct CollisionContext::Impl {
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
-  std::vector<int> object_body;    ///< body of each FCL object
-  std::vector<int> object_shape;   ///< shape index within its body
+  std::vector<int> object_body;   ///< body of each FCL object
+  std::vector<int> object_shape;  ///< shape index within its body
   fcl::DynamicAABBTreeCollisionManagerd manager;
   std::vector<KinematicData> arm_data;
   bool registered = false;
@@ -277,7 +284,9 @@ bool skipPair(const QueryData& d, int a, int b) {
   return false;
 }
 
-int bodyOf(const fcl::CollisionObjectd* o) { return *static_cast<const int*>(o->getUserData()); }
+int bodyOf(const fcl::CollisionObjectd* o) {
+  return *static_cast<const int*>(o->getUserData());
+}
 
 bool collideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* raw) {
   auto& d = *static_cast<QueryData*>(raw);
@@ -319,7 +328,8 @@ bool distanceCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void
 
 }  // namespace
 
-CollisionContext::CollisionContext(CollisionWorldPtr world) : world_(std::move(world)), impl_(std::make_unique<Impl>()) {
+CollisionContext::CollisionContext(CollisionWorldPtr world)
+    : world_(std::move(world)), impl_(std::make_unique<Impl>()) {
   if (!world_) fail("CollisionContext: no world");
   const auto& geometry = world_->geometry();
   impl_->object_body.reserve(static_cast<std::size_t>(world_->numBodies()) * 2);
@@ -329,7 +339,9 @@ CollisionContext::CollisionContext(CollisionWorldPtr world) : world_(std::move(w
       impl_->object_shape.push_back(static_cast<int>(s));
     }
   for (std::size_t i = 0; i < impl_->object_body.size(); ++i) {
-    const auto& shape = geometry.bodies[static_cast<std::size_t>(impl_->object_body[i])][static_cast<std::size_t>(impl_->object_shape[i])];
+    const auto& shape =
+        geometry
+            .bodies[static_cast<std::size_t>(impl_->object_body[i])][static_cast<std::size_t>(impl_->object_shape[i])];
     auto object = std::make_unique<fcl::CollisionObjectd>(shape.geometry);
     object->setUserData(&impl_->object_body[i]);
     impl_->objects.push_back(std::move(object));

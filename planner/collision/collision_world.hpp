@@ -22,8 +22,8 @@ enum class BodyKind { ArmLink, Object, Obstacle };
 struct CollisionBody {
   std::string name;  ///< "arm/link", the object's name, or the obstacle's name
   BodyKind kind = BodyKind::Obstacle;
-  int arm = -1;      ///< for ArmLink: arm index
-  int link = -1;     ///< for ArmLink: link index in that arm's model
+  int arm = -1;   ///< for ArmLink: arm index
+  int link = -1;  ///< for ArmLink: link index in that arm's model
   std::vector<PlacedShape> shapes;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< obstacles only: fixed pose
   bool fixed = false;  ///< never moves (obstacles, arm root links): fixed-fixed pairs are skipped
@@ -99,9 +99,9 @@ struct CollisionReport {
 
 struct SegmentReport {
   bool collision = false;
-  double t = 1.0;         ///< a colliding sample (0..1); found coarse-to-fine, not always the first
-  int samples = 0;        ///< configurations checked
-  CollisionReport at;     ///< what collides there
+  double t = 1.0;      ///< a colliding sample (0..1); found coarse-to-fine, not always the first
+  int samples = 0;     ///< configurations checked
+  CollisionReport at;  ///< what collides there
 };
 
 struct DistanceReport {

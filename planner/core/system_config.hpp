@@ -8,8 +8,8 @@
 namespace planner {
 
 struct SystemConfig {
-  std::vector<Eigen::VectorXd> arms;                          ///< q of arm i (dim of that arm's model)
-  Eigen::Isometry3d object = Eigen::Isometry3d::Identity();   ///< X_WO, the object's pose in the world
+  std::vector<Eigen::VectorXd> arms;                         ///< q of arm i (dim of that arm's model)
+  Eigen::Isometry3d object = Eigen::Isometry3d::Identity();  ///< X_WO, the object's pose in the world
 };
 
 /// Linear interpolation of joints and of the object's position, slerp of its orientation.

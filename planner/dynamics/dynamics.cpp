@@ -15,7 +15,9 @@ SimTK::Transform toSimTK(const Eigen::Isometry3d& X) {
                           SimTK::Vec3(X.translation().x(), X.translation().y(), X.translation().z()));
 }
 
-SimTK::Vec3 toSimTK(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
+SimTK::Vec3 toSimTK(const Eigen::Vector3d& v) {
+  return SimTK::Vec3(v.x(), v.y(), v.z());
+}
 
 // Simbody keeps inertia per unit mass; a link that has rotational inertia but no mass (the
 // PUMA's link 1 in Armstrong et al.) gets this much mass at its stated centre of mass.
@@ -23,8 +25,8 @@ constexpr double kMinimumMass = 1e-6;
 
 struct MergedBody {
   double mass = 0.0;
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();   ///< in the group's root link frame
-  Eigen::Matrix3d I_com = Eigen::Matrix3d::Zero(); ///< about com, root link axes
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();    ///< in the group's root link frame
+  Eigen::Matrix3d I_com = Eigen::Matrix3d::Zero();  ///< about com, root link axes
 };
 
 // Merges the inertia of every link welded to `root` (through fixed joints) into its frame.
@@ -68,13 +70,14 @@ struct Dynamics::Impl {
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter{system};
   SimTK::GeneralForceSubsystem forces{system};
-  std::vector<SimTK::MobilizedBody> mobilizers;   ///< one per q, in q order
+  std::vector<SimTK::MobilizedBody> mobilizers;      ///< one per q, in q order
   std::vector<SimTK::MobilizedBodyIndex> link_body;  ///< Simbody body of every link
-  std::vector<Eigen::Isometry3d> X_BL;            ///< every link in its Simbody body frame
+  std::vector<Eigen::Isometry3d> X_BL;               ///< every link in its Simbody body frame
   SimTK::State state;
 
   void set(const KinematicModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd* qd) {
-    if (q.size() != model.nq()) fail("dynamics of '", model.name(), "': q has ", q.size(), " entries, expected ", model.nq());
+    if (q.size() != model.nq())
+      fail("dynamics of '", model.name(), "': q has ", q.size(), " entries, expected ", model.nq());
     if (qd && qd->size() != model.nq())
       fail("dynamics of '", model.name(), "': qd has ", qd->size(), " entries, expected ", model.nq());
     for (int i = 0; i < model.nq(); ++i) {
@@ -118,9 +121,10 @@ Dynamics::Dynamics(KinematicModelPtr model, const Eigen::Vector3d& gravity, cons
     group_root[static_cast<std::size_t>(child)] = child;
     const MergedBody merged = mergeGroup(m, child);
     const Eigen::Vector3d d = merged.I_com.diagonal();
-    if (d.x() + d.y() < d.z() - 1e-12 || d.x() + d.z() < d.y() - 1e-12 || d.y() + d.z() < d.x() - 1e-12 || (d.array() < 0).any())
-      fail("dynamics of '", m.name(), "': link '", m.link(child).name, "' has an inertia that no body can have (diagonal ",
-           d.transpose(), " breaks the triangle inequality)");
+    if (d.x() + d.y() < d.z() - 1e-12 || d.x() + d.z() < d.y() - 1e-12 || d.y() + d.z() < d.x() - 1e-12 ||
+        (d.array() < 0).any())
+      fail("dynamics of '", m.name(), "': link '", m.link(child).name,
+           "' has an inertia that no body can have (diagonal ", d.transpose(), " breaks the triangle inequality)");
     const SimTK::Inertia I_C(SimTK::Mat33(merged.I_com(0, 0), merged.I_com(0, 1), merged.I_com(0, 2),  //
                                           merged.I_com(1, 0), merged.I_com(1, 1), merged.I_com(1, 2),  //
                                           merged.I_com(2, 0), merged.I_com(2, 1), merged.I_com(2, 2)));
@@ -133,15 +137,17 @@ Dynamics::Dynamics(KinematicModelPtr model, const Eigen::Vector3d& gravity, cons
            merged.mass, ", inertia diagonal ", merged.I_com.diagonal().transpose(), "): ", e.what());
     }
     // Pin turns about z of its frames, Slider moves along x: align those with the joint axis.
-    const Eigen::Vector3d mobilizer_axis = joint.type == JointType::Prismatic ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d mobilizer_axis =
+        joint.type == JointType::Prismatic ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
     Eigen::Isometry3d R = Eigen::Isometry3d::Identity();
     R.linear() = Eigen::Quaterniond::FromTwoVectors(mobilizer_axis, joint.axis).toRotationMatrix();
     const SimTK::Transform X_PF = toSimTK(X_PbJ * R);
     const SimTK::Transform X_BM = toSimTK(R);
     SimTK::MobilizedBody& parent_body = body_of_group[static_cast<std::size_t>(proot)];
-    SimTK::MobilizedBody mobod = joint.type == JointType::Prismatic
-                                     ? static_cast<SimTK::MobilizedBody>(SimTK::MobilizedBody::Slider(parent_body, X_PF, body, X_BM))
-                                     : static_cast<SimTK::MobilizedBody>(SimTK::MobilizedBody::Pin(parent_body, X_PF, body, X_BM));
+    SimTK::MobilizedBody mobod =
+        joint.type == JointType::Prismatic
+            ? static_cast<SimTK::MobilizedBody>(SimTK::MobilizedBody::Slider(parent_body, X_PF, body, X_BM))
+            : static_cast<SimTK::MobilizedBody>(SimTK::MobilizedBody::Pin(parent_body, X_PF, body, X_BM));
     body_of_group[static_cast<std::size_t>(child)] = mobod;
     impl_->link_body[static_cast<std::size_t>(child)] = mobod.getMobilizedBodyIndex();
     impl_->X_BL[static_cast<std::size_t>(child)] = Eigen::Isometry3d::Identity();
@@ -152,20 +158,22 @@ Dynamics::Dynamics(KinematicModelPtr model, const Eigen::Vector3d& gravity, cons
 
 Dynamics::~Dynamics() = default;
 
-Eigen::VectorXd Dynamics::inverseDynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
+Eigen::VectorXd Dynamics::inverseDynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                          const Eigen::VectorXd& qdd) {
   if (qdd.size() != model_->nq()) fail("inverse dynamics: qdd has ", qdd.size(), " entries, expected ", model_->nq());
   impl_->set(*model_, q, &qd);
   impl_->system.realize(impl_->state, SimTK::Stage::Dynamics);
   SimTK::Vector udot(model_->nq());
   for (int i = 0; i < model_->nq(); ++i) udot[i] = qdd[i];
   SimTK::Vector residual;
-  impl_->matter.calcResidualForceIgnoringConstraints(impl_->state, impl_->system.getMobilityForces(impl_->state, SimTK::Stage::Dynamics),
-                                                     impl_->system.getRigidBodyForces(impl_->state, SimTK::Stage::Dynamics), udot,
-                                                     residual);
+  impl_->matter.calcResidualForceIgnoringConstraints(
+      impl_->state, impl_->system.getMobilityForces(impl_->state, SimTK::Stage::Dynamics),
+      impl_->system.getRigidBodyForces(impl_->state, SimTK::Stage::Dynamics), udot, residual);
   return impl_->toEigen(residual);
 }
 
-Eigen::VectorXd Dynamics::forwardDynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& tau) {
+Eigen::VectorXd Dynamics::forwardDynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                          const Eigen::VectorXd& tau) {
   if (tau.size() != model_->nq()) fail("forward dynamics: tau has ", tau.size(), " entries, expected ", model_->nq());
   impl_->set(*model_, q, &qd);
   impl_->system.realize(impl_->state, SimTK::Stage::Dynamics);
@@ -173,8 +181,8 @@ Eigen::VectorXd Dynamics::forwardDynamics(const Eigen::VectorXd& q, const Eigen:
   for (int i = 0; i < model_->nq(); ++i) mobility[i] += tau[i];
   SimTK::Vector udot;
   SimTK::Vector_<SimTK::SpatialVec> A_GB;
-  impl_->matter.calcAccelerationIgnoringConstraints(impl_->state, mobility,
-                                                    impl_->system.getRigidBodyForces(impl_->state, SimTK::Stage::Dynamics), udot, A_GB);
+  impl_->matter.calcAccelerationIgnoringConstraints(
+      impl_->state, mobility, impl_->system.getRigidBodyForces(impl_->state, SimTK::Stage::Dynamics), udot, A_GB);
   return impl_->toEigen(udot);
 }
 

@@ -16,7 +16,9 @@
 namespace planner {
 
 /// TaskAnim's gravity everywhere unless a scene says otherwise: 9.81 m/s² along -z.
-inline Eigen::Vector3d defaultGravity() { return Eigen::Vector3d(0, 0, -9.81); }
+inline Eigen::Vector3d defaultGravity() {
+  return Eigen::Vector3d(0, 0, -9.81);
+}
 
 struct OperationalSpace {
   Eigen::Matrix<double, 6, Eigen::Dynamic> J;  ///< [v; w] of the frame = J qdot (world axes)

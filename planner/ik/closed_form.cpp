@@ -22,13 +22,14 @@ Eigen::VectorXd startVector(const KinematicModel& model, const Eigen::VectorXd& 
 void requireRevolute(const KinematicModel& model, const ZChain& chain, int i, const char* solver) {
   const JointType t = chain.type[static_cast<std::size_t>(i)];
   if (t != JointType::Revolute && t != JointType::Continuous)
-    fail(solver, " IK: joint '", model.jointOfQ(chain.q_index[static_cast<std::size_t>(i)]).name,
-         "' of model '", model.name(), "' is ", toString(t), ", expected revolute");
+    fail(solver, " IK: joint '", model.jointOfQ(chain.q_index[static_cast<std::size_t>(i)]).name, "' of model '",
+         model.name(), "' is ", toString(t), ", expected revolute");
 }
 
 void requireParallel(const KinematicModel& model, const ZChain& chain, int i, const char* solver) {
   double angle;
-  if (!isZRotation(chain.S[static_cast<std::size_t>(i)].linear(), kStructureTol, &angle) || std::abs(angle) > kStructureTol)
+  if (!isZRotation(chain.S[static_cast<std::size_t>(i)].linear(), kStructureTol, &angle) ||
+      std::abs(angle) > kStructureTol)
     fail(solver, " IK: joint '", model.jointOfQ(chain.q_index[static_cast<std::size_t>(i)]).name, "' of model '",
          model.name(), "' is not parallel to the joint before it");
 }
@@ -65,16 +66,18 @@ IkResult Planar3Ik::solve(const Eigen::Isometry3d& X_BT, int branch, const Eigen
   const double plane_offset = Y.translation().z() - T.translation().z();
   const Eigen::Matrix3d R_rel = Y.linear() * chain_.S_T.linear().transpose();
   if (!isZRotation(R_rel, 1e-9, &phi) || std::abs(plane_offset) > 1e-9)
-    return failure(IkStatus::OutOfReach, "the target is not in the arm's plane (off by " +
-                                             std::to_string(plane_offset) + " m or tilted)");
+    return failure(IkStatus::OutOfReach,
+                   "the target is not in the arm's plane (off by " + std::to_string(plane_offset) + " m or tilted)");
   // With theta1+theta2+theta3 = phi the tool offset turns with phi: subtract it to get the wrist.
   const Eigen::Vector2d tT = chain_.S_T.translation().head<2>();
   const Eigen::Vector2d w = Y.translation().head<2>() - Eigen::Rotation2Dd(phi) * tT;
-  const auto ab = detail::solveTwoLink(chain_.S[1].translation().head<2>(), chain_.S[2].translation().head<2>(), w, branch);
+  const auto ab =
+      detail::solveTwoLink(chain_.S[1].translation().head<2>(), chain_.S[2].translation().head<2>(), w, branch);
   if (!ab) return failure(IkStatus::OutOfReach, "the wrist point is out of the arm's reach");
   const double t3 = phi - (*ab)[0] - (*ab)[1];
   const double theta[3] = {(*ab)[0], (*ab)[1], t3};
-  for (int i = 0; i < 3; ++i) q[chain_.q_index[static_cast<std::size_t>(i)]] = chain_.sign[static_cast<std::size_t>(i)] * theta[i];
+  for (int i = 0; i < 3; ++i)
+    q[chain_.q_index[static_cast<std::size_t>(i)]] = chain_.sign[static_cast<std::size_t>(i)] * theta[i];
   return finish(q, X_BT, rest.size() ? &rest : nullptr);
 }
 
@@ -82,7 +85,8 @@ IkResult Planar3Ik::solve(const Eigen::Isometry3d& X_BT, int branch, const Eigen
 ScaraIk::ScaraIk(KinematicModelPtr model, const std::string& frame) : IkSolver(std::move(model), frame) {
   chain_ = detail::extractZChain(*model_, frame_);
   if (chain_.size() != 4)
-    fail("scara IK: the chain to '", frame, "' of model '", model_->name(), "' has ", chain_.size(), " joints, expected 4");
+    fail("scara IK: the chain to '", frame, "' of model '", model_->name(), "' has ", chain_.size(),
+         " joints, expected 4");
   for (int i = 0; i < 3; ++i) requireRevolute(*model_, chain_, i, "scara");
   if (chain_.type[3] != JointType::Prismatic)
     fail("scara IK: the fourth joint of model '", model_->name(), "' must be prismatic");
@@ -102,10 +106,12 @@ IkResult ScaraIk::solve(const Eigen::Isometry3d& X_BT, int branch, const Eigen::
   const double d = Y.translation().z() - z0;
   const Eigen::Vector2d e = chain_.S[3].translation().head<2>() + chain_.S_T.translation().head<2>();
   const Eigen::Vector2d w = Y.translation().head<2>() - Eigen::Rotation2Dd(phi) * e;
-  const auto ab = detail::solveTwoLink(chain_.S[1].translation().head<2>(), chain_.S[2].translation().head<2>(), w, branch);
+  const auto ab =
+      detail::solveTwoLink(chain_.S[1].translation().head<2>(), chain_.S[2].translation().head<2>(), w, branch);
   if (!ab) return failure(IkStatus::OutOfReach, "the target is out of the arm's horizontal reach");
   const double theta[4] = {(*ab)[0], (*ab)[1], phi - (*ab)[0] - (*ab)[1], d};
-  for (int i = 0; i < 4; ++i) q[chain_.q_index[static_cast<std::size_t>(i)]] = chain_.sign[static_cast<std::size_t>(i)] * theta[i];
+  for (int i = 0; i < 4; ++i)
+    q[chain_.q_index[static_cast<std::size_t>(i)]] = chain_.sign[static_cast<std::size_t>(i)] * theta[i];
   return finish(q, X_BT, rest.size() ? &rest : nullptr);
 }
 
@@ -162,7 +168,8 @@ IkResult SphericalWristIk::solve(const Eigen::Isometry3d& X_BT, int branch, cons
   const double th[3] = {theta1, theta2, theta3};
   Eigen::Matrix3d R_B3 = Eigen::Matrix3d::Identity();
   for (int i = 0; i < 3; ++i)
-    R_B3 = R_B3 * S[static_cast<std::size_t>(i)].linear() * Eigen::AngleAxisd(th[i], Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    R_B3 = R_B3 * S[static_cast<std::size_t>(i)].linear() *
+           Eigen::AngleAxisd(th[i], Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Matrix3d R_B6 = X_BT.linear() * chain_.S_T.linear().transpose();
   const Eigen::Matrix3d M = S[3].linear().transpose() * R_B3.transpose() * R_B6;
   const double sb = std::hypot(M(0, 2), M(1, 2));
@@ -192,7 +199,8 @@ IkResult SphericalWristIk::solve(const Eigen::Isometry3d& X_BT, int branch, cons
     phi2 = std::atan2(M(2, 1) / s, -M(2, 0) / s);
   }
   const double theta[6] = {theta1, theta2, theta3, phi1 - wrist_twist_, beta, phi2 + wrist_twist_ - wrist_psi_};
-  for (int i = 0; i < 6; ++i) q[chain_.q_index[static_cast<std::size_t>(i)]] = chain_.sign[static_cast<std::size_t>(i)] * theta[i];
+  for (int i = 0; i < 6; ++i)
+    q[chain_.q_index[static_cast<std::size_t>(i)]] = chain_.sign[static_cast<std::size_t>(i)] * theta[i];
   return finish(q, X_BT, rest.size() ? &rest : nullptr);
 }
 

@@ -12,11 +12,16 @@ namespace planner {
 
 const char* toString(IkStatus status) {
   switch (status) {
-    case IkStatus::Success: return "success";
-    case IkStatus::OutOfReach: return "out of reach";
-    case IkStatus::JointLimit: return "joint limit";
-    case IkStatus::Singular: return "singular";
-    case IkStatus::NoConvergence: return "no convergence";
+    case IkStatus::Success:
+      return "success";
+    case IkStatus::OutOfReach:
+      return "out of reach";
+    case IkStatus::JointLimit:
+      return "joint limit";
+    case IkStatus::Singular:
+      return "singular";
+    case IkStatus::NoConvergence:
+      return "no convergence";
   }
   return "?";
 }

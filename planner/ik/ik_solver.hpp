@@ -23,9 +23,9 @@ const char* toString(IkStatus status);
 
 struct IkResult {
   IkStatus status = IkStatus::NoConvergence;
-  Eigen::VectorXd q;        ///< dim model.nq(); filled for Success and JointLimit
-  double residual = 0.0;    ///< |position error| + |orientation error| (m + rad) at q
-  std::string message;      ///< why not, in words, when status != Success
+  Eigen::VectorXd q;      ///< dim model.nq(); filled for Success and JointLimit
+  double residual = 0.0;  ///< |position error| + |orientation error| (m + rad) at q
+  std::string message;    ///< why not, in words, when status != Success
   bool ok() const { return status == IkStatus::Success; }
 };
 

@@ -20,7 +20,9 @@ Eigen::Matrix<double, 6, 1> poseResidual(const Eigen::Isometry3d& X, const Eigen
   return e;
 }
 
-double finiteOr(double value, double fallback) { return std::isfinite(value) ? value : fallback; }
+double finiteOr(double value, double fallback) {
+  return std::isfinite(value) ? value : fallback;
+}
 
 }  // namespace
 
@@ -116,7 +118,8 @@ IkResult NumericIk::solve(const Eigen::Isometry3d& X_BT, int branch, const Eigen
 }
 
 IkResult NumericIk::track(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q_prev) const {
-  if (q_prev.size() != model_->nq()) fail("numeric IK track: q_prev has ", q_prev.size(), " entries, expected ", model_->nq());
+  if (q_prev.size() != model_->nq())
+    fail("numeric IK track: q_prev has ", q_prev.size(), " entries, expected ", model_->nq());
   IkResult r = solveFrom(X_BT, q_prev);
   if (r.ok()) return r;
   return IkSolver::track(X_BT, q_prev);

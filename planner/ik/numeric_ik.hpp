@@ -8,10 +8,10 @@
 namespace planner {
 
 struct NumericIkOptions {
-  int branches = 8;            ///< seeds: branch 0 starts from `rest` (or mid-limits), others seeded
+  int branches = 8;  ///< seeds: branch 0 starts from `rest` (or mid-limits), others seeded
   int max_iterations = 300;
-  double tolerance = 1e-12;    ///< stop when |dp| + |dtheta| (m + rad) is below this
-  std::uint64_t seed = 1;      ///< seeds of branches >= 1 derive from this
+  double tolerance = 1e-12;  ///< stop when |dp| + |dtheta| (m + rad) is below this
+  std::uint64_t seed = 1;    ///< seeds of branches >= 1 derive from this
 };
 
 class NumericIk final : public IkSolver {

@@ -15,8 +15,8 @@ namespace {
 constexpr int kRoundSegments = 32;
 constexpr int kSphereRings = 16;
 
-void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent,
-                const Eigen::Vector3d& scale, TriangleMesh& out) {
+void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, const Eigen::Vector3d& scale,
+                TriangleMesh& out) {
   const aiMatrix4x4 X = parent * node->mTransformation;
   for (unsigned m = 0; m < node->mNumMeshes; ++m) {
     const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
@@ -28,8 +28,7 @@ void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines left by aiProcess_Triangulate
-      out.triangles.emplace_back(base + static_cast<int>(face.mIndices[0]),
-                                 base + static_cast<int>(face.mIndices[1]),
+      out.triangles.emplace_back(base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
                                  base + static_cast<int>(face.mIndices[2]));
     }
   }
@@ -80,10 +79,14 @@ Shape Shape::fromMesh(TriangleMeshPtr mesh, std::string path) {
 
 std::size_t Shape::triangleCount() const {
   switch (type) {
-    case ShapeType::Box: return 12;
-    case ShapeType::Sphere: return 2 * kRoundSegments * (kSphereRings - 1);
-    case ShapeType::Cylinder: return 4 * kRoundSegments;
-    case ShapeType::Mesh: return mesh ? mesh->triangles.size() : 0;
+    case ShapeType::Box:
+      return 12;
+    case ShapeType::Sphere:
+      return 2 * kRoundSegments * (kSphereRings - 1);
+    case ShapeType::Cylinder:
+      return 4 * kRoundSegments;
+    case ShapeType::Mesh:
+      return mesh ? mesh->triangles.size() : 0;
   }
   return 0;
 }
@@ -113,10 +116,14 @@ Eigen::AlignedBox3d Shape::localBounds() const {
 
 const char* toString(ShapeType type) {
   switch (type) {
-    case ShapeType::Box: return "box";
-    case ShapeType::Sphere: return "sphere";
-    case ShapeType::Cylinder: return "cylinder";
-    case ShapeType::Mesh: return "mesh";
+    case ShapeType::Box:
+      return "box";
+    case ShapeType::Sphere:
+      return "sphere";
+    case ShapeType::Cylinder:
+      return "cylinder";
+    case ShapeType::Mesh:
+      return "mesh";
   }
   return "?";
 }

@@ -43,7 +43,9 @@ Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
   return X;
 }
 
-bool fileExists(const std::string& path) { return std::ifstream(path).good(); }
+bool fileExists(const std::string& path) {
+  return std::ifstream(path).good();
+}
 
 std::string resolveMeshPath(const std::string& filename, const std::string& base_dir) {
   std::string name = filename;
@@ -62,8 +64,7 @@ std::string resolveMeshPath(const std::string& filename, const std::string& base
   return base_dir.empty() ? name : base_dir + "/" + name;
 }
 
-Shape convertGeometry(const urdf::GeometrySharedPtr& geometry, const std::string& base_dir,
-                      const std::string& where) {
+Shape convertGeometry(const urdf::GeometrySharedPtr& geometry, const std::string& base_dir, const std::string& where) {
   if (!geometry) fail(where, ": has no geometry");
   switch (geometry->type) {
     case urdf::Geometry::BOX: {
@@ -101,10 +102,14 @@ PlacedShape convertPlaced(const UrdfShape& element, const std::string& base_dir,
 
 const char* toString(JointType type) {
   switch (type) {
-    case JointType::Revolute: return "revolute";
-    case JointType::Continuous: return "continuous";
-    case JointType::Prismatic: return "prismatic";
-    case JointType::Fixed: return "fixed";
+    case JointType::Revolute:
+      return "revolute";
+    case JointType::Continuous:
+      return "continuous";
+    case JointType::Prismatic:
+      return "prismatic";
+    case JointType::Fixed:
+      return "fixed";
   }
   return "?";
 }
@@ -132,8 +137,7 @@ KinematicModelPtr KinematicModel::fromUrdfString(const std::string& xml, const s
     parser_messages = handler.messages;
   }
   if (!urdf_model)
-    fail("URDF '", source, "': could not be parsed",
-         parser_messages.empty() ? std::string() : ": " + parser_messages);
+    fail("URDF '", source, "': could not be parsed", parser_messages.empty() ? std::string() : ": " + parser_messages);
 
   const urdf::LinkConstSharedPtr root = urdf_model->getRoot();
   if (!root) fail("URDF '", source, "': no root link");
@@ -156,13 +160,24 @@ KinematicModelPtr KinematicModel::fromUrdfString(const std::string& xml, const s
           joint.X_PJ = toIsometry(ujoint->parent_to_joint_origin_transform);
           const std::string where = "URDF '" + source + "': joint '" + ujoint->name + "'";
           switch (ujoint->type) {
-            case urdf::Joint::REVOLUTE: joint.type = JointType::Revolute; break;
-            case urdf::Joint::CONTINUOUS: joint.type = JointType::Continuous; break;
-            case urdf::Joint::PRISMATIC: joint.type = JointType::Prismatic; break;
-            case urdf::Joint::FIXED: joint.type = JointType::Fixed; break;
-            case urdf::Joint::FLOATING: fail(where, ": joint type 'floating' is not supported (use a fixed base)");
-            case urdf::Joint::PLANAR: fail(where, ": joint type 'planar' is not supported");
-            default: fail(where, ": unknown joint type");
+            case urdf::Joint::REVOLUTE:
+              joint.type = JointType::Revolute;
+              break;
+            case urdf::Joint::CONTINUOUS:
+              joint.type = JointType::Continuous;
+              break;
+            case urdf::Joint::PRISMATIC:
+              joint.type = JointType::Prismatic;
+              break;
+            case urdf::Joint::FIXED:
+              joint.type = JointType::Fixed;
+              break;
+            case urdf::Joint::FLOATING:
+              fail(where, ": joint type 'floating' is not supported (use a fixed base)");
+            case urdf::Joint::PLANAR:
+              fail(where, ": joint type 'planar' is not supported");
+            default:
+              fail(where, ": unknown joint type");
           }
           if (ujoint->mimic) fail(where, ": mimic joints are not supported");
           if (joint.type != JointType::Fixed) {
@@ -194,7 +209,7 @@ KinematicModelPtr KinematicModel::fromUrdfString(const std::string& xml, const s
           link.inertial.p_LC = X_LI.translation();
           Eigen::Matrix3d I;
           I << ulink->inertial->ixx, ulink->inertial->ixy, ulink->inertial->ixz,  //
-              ulink->inertial->ixy, ulink->inertial->iyy, ulink->inertial->iyz,     //
+              ulink->inertial->ixy, ulink->inertial->iyy, ulink->inertial->iyz,   //
               ulink->inertial->ixz, ulink->inertial->iyz, ulink->inertial->izz;
           link.inertial.I_C = X_LI.linear() * I * X_LI.linear().transpose();
           if (link.inertial.mass < 0) fail(where, ": negative mass ", link.inertial.mass);
@@ -222,8 +237,7 @@ KinematicModelPtr KinematicModel::fromUrdfString(const std::string& xml, const s
   return std::make_shared<KinematicModel>(urdf_model->getName(), source, std::move(links), std::move(joints));
 }
 
-KinematicModel::KinematicModel(std::string name, std::string source, std::vector<Link> links,
-                               std::vector<Joint> joints)
+KinematicModel::KinematicModel(std::string name, std::string source, std::vector<Link> links, std::vector<Joint> joints)
     : name_(std::move(name)), source_(std::move(source)), links_(std::move(links)), joints_(std::move(joints)) {
   if (links_.empty()) fail("model '", name_, "': no links");
   if (links_[0].parent_joint != -1) fail("model '", name_, "': link 0 must be the root");

@@ -37,9 +37,9 @@ struct Joint {
 };
 
 struct Inertial {
-  double mass = 0.0;                                    ///< kg
-  Eigen::Vector3d p_LC = Eigen::Vector3d::Zero();       ///< centre of mass C in link L
-  Eigen::Matrix3d I_C = Eigen::Matrix3d::Zero();        ///< inertia about C, axes of L, kg·m²
+  double mass = 0.0;                               ///< kg
+  Eigen::Vector3d p_LC = Eigen::Vector3d::Zero();  ///< centre of mass C in link L
+  Eigen::Matrix3d I_C = Eigen::Matrix3d::Zero();   ///< inertia about C, axes of L, kg·m²
 };
 
 struct Link {

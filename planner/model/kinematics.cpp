@@ -14,9 +14,14 @@ Eigen::Isometry3d jointMotion(const Joint& joint, double q) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   switch (joint.type) {
     case JointType::Revolute:
-    case JointType::Continuous: X.linear() = Eigen::AngleAxisd(q, joint.axis).toRotationMatrix(); break;
-    case JointType::Prismatic: X.translation() = q * joint.axis; break;
-    case JointType::Fixed: break;
+    case JointType::Continuous:
+      X.linear() = Eigen::AngleAxisd(q, joint.axis).toRotationMatrix();
+      break;
+    case JointType::Prismatic:
+      X.translation() = q * joint.axis;
+      break;
+    case JointType::Fixed:
+      break;
   }
   return X;
 }

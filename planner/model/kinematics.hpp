@@ -16,10 +16,10 @@ using Matrix6Xd = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 struct KinematicData {
   explicit KinematicData(const KinematicModel& model);
 
-  std::vector<Eigen::Isometry3d> X_WL;   ///< pose of every link in the world (dim numLinks)
-  std::vector<Eigen::Vector3d> axis_W;   ///< every joint's axis in the world (dim numJoints)
-  std::vector<Eigen::Vector3d> origin_W; ///< every joint's frame origin in the world
-  Eigen::VectorXd q;                     ///< the configuration the results belong to
+  std::vector<Eigen::Isometry3d> X_WL;    ///< pose of every link in the world (dim numLinks)
+  std::vector<Eigen::Vector3d> axis_W;    ///< every joint's axis in the world (dim numJoints)
+  std::vector<Eigen::Vector3d> origin_W;  ///< every joint's frame origin in the world
+  Eigen::VectorXd q;                      ///< the configuration the results belong to
 };
 
 /// Computes every link pose for joint positions q (dim model.nq()), with the model's root

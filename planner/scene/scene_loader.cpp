@@ -83,7 +83,8 @@ class Reader {
       } catch (const YAML::Exception&) {
       }
     }
-    error(node, what + ": expected a number, got '" + (node.IsScalar() ? node.Scalar() : std::string("a structure")) + "'");
+    error(node,
+          what + ": expected a number, got '" + (node.IsScalar() ? node.Scalar() : std::string("a structure")) + "'");
     return std::nullopt;
   }
 
@@ -115,7 +116,10 @@ class Reader {
     bool ok = true;
     for (std::size_t i = 0; i < node.size(); ++i) {
       auto x = number(node[i], what + " entry " + std::to_string(i + 1));
-      if (x) v[static_cast<Eigen::Index>(i)] = *x; else ok = false;
+      if (x)
+        v[static_cast<Eigen::Index>(i)] = *x;
+      else
+        ok = false;
     }
     if (!ok) return std::nullopt;
     return v;
@@ -128,7 +132,10 @@ class Reader {
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
     bool ok = true;
     if (node["xyz"]) {
-      if (auto p = numbers(node["xyz"], what + " xyz", 3)) X.translation() = *p; else ok = false;
+      if (auto p = numbers(node["xyz"], what + " xyz", 3))
+        X.translation() = *p;
+      else
+        ok = false;
     }
     if (node["rpy"]) {
       if (auto r = numbers(node["rpy"], what + " rpy", 3)) {
@@ -170,11 +177,17 @@ class Reader {
           error(s["box"], w + " box: every edge must be positive");
           size.reset();
         }
-        if (size) placed.shape = Shape::box(*size); else shape_ok = false;
+        if (size)
+          placed.shape = Shape::box(*size);
+        else
+          shape_ok = false;
       }
       if (s["sphere"]) {
         ++kinds;
-        if (auto r = positive(s["sphere"], w + " sphere radius")) placed.shape = Shape::sphere(*r); else shape_ok = false;
+        if (auto r = positive(s["sphere"], w + " sphere radius"))
+          placed.shape = Shape::sphere(*r);
+        else
+          shape_ok = false;
       }
       if (s["cylinder"]) {
         ++kinds;
@@ -182,7 +195,10 @@ class Reader {
         if (map(c, w + " cylinder", {"radius", "length"}, {"radius", "length"})) {
           auto r = positive(c["radius"], w + " cylinder radius");
           auto l = positive(c["length"], w + " cylinder length");
-          if (r && l) placed.shape = Shape::cylinder(*r, *l); else shape_ok = false;
+          if (r && l)
+            placed.shape = Shape::cylinder(*r, *l);
+          else
+            shape_ok = false;
         } else {
           shape_ok = false;
         }
@@ -192,7 +208,10 @@ class Reader {
         auto file = text(s["mesh"], w + " mesh");
         Eigen::Vector3d scale = Eigen::Vector3d::Ones();
         if (s["scale"]) {
-          if (auto sc = numbers(s["scale"], w + " scale", 3)) scale = *sc; else shape_ok = false;
+          if (auto sc = numbers(s["scale"], w + " scale", 3))
+            scale = *sc;
+          else
+            shape_ok = false;
         }
         if (file) {
           const std::string path = resolve(*file);
@@ -217,7 +236,10 @@ class Reader {
       if (s["xyz"]) placement["xyz"] = s["xyz"];
       if (s["rpy"]) placement["rpy"] = s["rpy"];
       if (s["xyz"] || s["rpy"]) {
-        if (auto X = pose(placement, w)) placed.X_BS = *X; else shape_ok = false;
+        if (auto X = pose(placement, w))
+          placed.X_BS = *X;
+        else
+          shape_ok = false;
       }
       if (s["color"]) {
         auto c = numbers(s["color"], w + " color");
@@ -228,7 +250,10 @@ class Reader {
           shape_ok = false;
         }
       }
-      if (shape_ok) out.push_back(std::move(placed)); else ok = false;
+      if (shape_ok)
+        out.push_back(std::move(placed));
+      else
+        ok = false;
     }
     if (!ok) return std::nullopt;
     return out;
@@ -354,7 +379,8 @@ ContactAllowance Workcell::allowedContacts(const CollisionWorld& world, const Ta
 }
 
 Eigen::Isometry3d Workcell::graspTarget(int arm, int grasp, const Eigen::Isometry3d& X_WO) const {
-  return arms.at(static_cast<std::size_t>(arm)).X_WB.inverse() * X_WO * object.grasps.at(static_cast<std::size_t>(grasp)).X_OG;
+  return arms.at(static_cast<std::size_t>(arm)).X_WB.inverse() * X_WO *
+         object.grasps.at(static_cast<std::size_t>(grasp)).X_OG;
 }
 
 SceneCheck checkScene(const std::string& path) {
@@ -396,7 +422,8 @@ SceneCheck checkScene(const std::string& path) {
     for (std::size_t i = 0; i < arms.size(); ++i) {
       const YAML::Node a = arms[i];
       const std::string fallback = "arm " + std::to_string(i + 1);
-      if (!r.map(a, fallback, {"name", "urdf", "base", "end_effector", "ik", "home"}, {"name", "urdf", "end_effector", "home"}))
+      if (!r.map(a, fallback, {"name", "urdf", "base", "end_effector", "ik", "home"},
+                 {"name", "urdf", "end_effector", "home"}))
         continue;
       WorkcellArm arm;
       const auto name = r.text(a["name"], fallback + " name");
@@ -445,7 +472,10 @@ SceneCheck checkScene(const std::string& path) {
         r.error(a["ik"] ? a["ik"] : a, what + ": " + e.what());
         continue;
       }
-      if (auto home = r.joints(a["home"], *arm.model, what + " home")) arm.home = *home; else continue;
+      if (auto home = r.joints(a["home"], *arm.model, what + " home"))
+        arm.home = *home;
+      else
+        continue;
       cell->arms.push_back(std::move(arm));
     }
   }
@@ -579,7 +609,8 @@ SceneCheck checkScene(const std::string& path) {
           if (cell->object.findGrasp(*grasp) < 0) {
             std::vector<std::string> names;
             for (const auto& gl : cell->object.grasps) names.push_back(gl.name);
-            r.error(kv.second, what + ": arm '" + arm + "' holds unknown grasp '" + *grasp + "' (grasps: " + join(names) + ")");
+            r.error(kv.second,
+                    what + ": arm '" + arm + "' holds unknown grasp '" + *grasp + "' (grasps: " + join(names) + ")");
             continue;
           }
           state.grasps[arm] = *grasp;
@@ -607,8 +638,8 @@ SceneCheck checkScene(const std::string& path) {
         }
         const auto& model = *cell->arms[static_cast<std::size_t>(ai)].model;
         if (kv.second.IsScalar()) {
-          r.error(kv.second, what + " arm '" + arm_name + "': expected 'home', 'grasp' or " + std::to_string(model.nq()) +
-                                 " joint values, got '" + kv.second.Scalar() + "'");
+          r.error(kv.second, what + " arm '" + arm_name + "': expected 'home', 'grasp' or " +
+                                 std::to_string(model.nq()) + " joint values, got '" + kv.second.Scalar() + "'");
           continue;
         }
         if (auto q = r.joints(kv.second, model, what + " arm '" + arm_name + "'"))
@@ -636,15 +667,17 @@ SceneCheck checkScene(const std::string& path) {
           std::ostringstream p;
           p.precision(4);
           p << target.translation().transpose();
-          r.error(at, what + ": arm '" + arm_name + "' cannot reach grasp '" + grasp_name + "' (" + toString(ik.status) +
-                          ": " + ik.message + "; target in the arm's base frame at [" + p.str() + "] m)");
+          r.error(at, what + ": arm '" + arm_name + "' cannot reach grasp '" + grasp_name + "' (" +
+                          toString(ik.status) + ": " + ik.message + "; target in the arm's base frame at [" + p.str() +
+                          "] m)");
           continue;
         }
         if (places.from_grasp.count(arm_name)) {
           state.config.arms[static_cast<std::size_t>(ai)] = ik.q;
         } else if (places.configs.count(arm_name)) {
           KinematicData data(*arm.model);
-          const Eigen::Isometry3d X = linkPose(*arm.model, data, state.config.arms[static_cast<std::size_t>(ai)], arm.end_effector_link);
+          const Eigen::Isometry3d X =
+              linkPose(*arm.model, data, state.config.arms[static_cast<std::size_t>(ai)], arm.end_effector_link);
           const double dp = (X.translation() - target.translation()).norm();
           const double dr = Eigen::AngleAxisd(X.linear().transpose() * target.linear()).angle();
           if (dp > 1e-3 || dr > 1e-2)
@@ -692,7 +725,8 @@ SceneCheck checkScene(const std::string& path) {
           s.config.arms[a] = cell->arms[a].home;
           const CollisionReport report = armPairs(context.check(s.config, cell->allowedContacts(*world, s), true), a);
           if (report.collision) {
-            r.error(arm_places.at(cell->arms[a].name), "arm '" + cell->arms[a].name + "': home configuration collides (" +
+            r.error(arm_places.at(cell->arms[a].name), "arm '" + cell->arms[a].name +
+                                                           "': home configuration collides (" +
                                                            std::string(state == &cell->initial ? "initial" : "goal") +
                                                            " object pose): " + report.describe(*world));
             break;
@@ -710,7 +744,8 @@ SceneCheck checkScene(const std::string& path) {
           const auto& arm = cell->arms[a];
           int reachable = 0;
           for (std::size_t g = 0; g < cell->object.grasps.size(); ++g) {
-            const IkResult ik = arm.ik->track(cell->graspTarget(static_cast<int>(a), static_cast<int>(g), state->config.object), arm.home);
+            const IkResult ik = arm.ik->track(
+                cell->graspTarget(static_cast<int>(a), static_cast<int>(g), state->config.object), arm.home);
             if (!ik.ok()) continue;
             TaskState held;
             held.config = state->config;
@@ -718,7 +753,8 @@ SceneCheck checkScene(const std::string& path) {
             held.config.arms[a] = ik.q;
             held.resting_on = state->resting_on;
             held.grasps[arm.name] = cell->object.grasps[g].name;
-            if (!armPairs(context.check(held.config, cell->allowedContacts(*world, held), true), a).collision) ++reachable;
+            if (!armPairs(context.check(held.config, cell->allowedContacts(*world, held), true), a).collision)
+              ++reachable;
           }
           total += reachable;
           summary += (summary.empty() ? "" : ", ") + arm.name + " " + std::to_string(reachable) + "/" +

@@ -21,7 +21,7 @@ struct WorkcellArm {
   KinematicModelPtr model;
   std::string urdf_path;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< the arm's base in the world
-  std::string end_effector;                                 ///< frame that grasps
+  std::string end_effector;                                ///< frame that grasps
   int end_effector_link = -1;
   IkSolverPtr ik;
   Eigen::VectorXd home;  ///< the non-obstructive configuration q_home (thesis 4.1)
@@ -42,10 +42,10 @@ struct Placement {
 struct MovableObject {
   std::string name;
   std::vector<PlacedShape> shapes;
-  double mass = 0.0;                                    ///< kg
-  Eigen::Vector3d p_OC = Eigen::Vector3d::Zero();       ///< centre of mass in the object frame
-  Eigen::Matrix3d I_C = Eigen::Matrix3d::Zero();        ///< inertia about it, object axes
-  bool inertia_from_bounds = false;                     ///< I_C was computed, not given
+  double mass = 0.0;                               ///< kg
+  Eigen::Vector3d p_OC = Eigen::Vector3d::Zero();  ///< centre of mass in the object frame
+  Eigen::Matrix3d I_C = Eigen::Matrix3d::Zero();   ///< inertia about it, object axes
+  bool inertia_from_bounds = false;                ///< I_C was computed, not given
   std::vector<GraspLocation> grasps;
   std::vector<Placement> placements;
   int findGrasp(const std::string& name) const;
@@ -99,8 +99,8 @@ struct Diagnostic {
 };
 
 struct SceneCheck {
-  std::vector<Diagnostic> problems;  ///< empty when the scene is sound
-  std::vector<std::string> notes;    ///< what was checked, for the report
+  std::vector<Diagnostic> problems;    ///< empty when the scene is sound
+  std::vector<std::string> notes;      ///< what was checked, for the report
   std::shared_ptr<Workcell> workcell;  ///< null when the file could not be read into a workcell
   bool ok() const { return problems.empty() && workcell != nullptr; }
 };

@@ -1,10 +1,10 @@
 // Runs the taskanim binary as a user would and checks exit codes and output.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <string>
-#include <sys/wait.h>
 
 #include "test_util.hpp"
 
@@ -56,8 +56,10 @@ TEST(Cli, CheckPrintsTheSummaryOfASoundScene) {
 TEST(Cli, CheckFailsOnAMisspelledUrdf) {
   const CliRun check = run("check " + testutil::sourcePath("tests/data/scenes/misspelled_urdf.yaml"));
   EXPECT_EQ(check.status, 1);
-  EXPECT_NE(check.out.find("misspelled_urdf.yaml:14:11: error: arm 'right': URDF file '../../../assets/robots/pum560.urdf' not found"),
-            std::string::npos)
+  EXPECT_NE(
+      check.out.find(
+          "misspelled_urdf.yaml:14:11: error: arm 'right': URDF file '../../../assets/robots/pum560.urdf' not found"),
+      std::string::npos)
       << check.out;
   EXPECT_EQ(run("check").status, 2);
 }

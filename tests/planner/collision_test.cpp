@@ -153,7 +153,8 @@ TEST(Collision, ContextsOnOneWorldWorkInParallel) {
   std::vector<int> hits(2, 0);
   auto run = [&](int which) {
     CollisionContext ctx(world);
-    for (int k = 0; k < 400; ++k) hits[static_cast<std::size_t>(which)] += ctx.check(planar(-0.5 + k * 0.0025)).collision;
+    for (int k = 0; k < 400; ++k)
+      hits[static_cast<std::size_t>(which)] += ctx.check(planar(-0.5 + k * 0.0025)).collision;
   };
   std::thread t0(run, 0), t1(run, 1);
   t0.join();

@@ -1,9 +1,10 @@
+#include "planner/dynamics/dynamics.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "planner/core/random.hpp"
-#include "planner/dynamics/dynamics.hpp"
 #include "planner/model/kinematics.hpp"
 #include "test_util.hpp"
 
@@ -68,7 +69,8 @@ void kinematicMassAndGravity(const KinematicModel& model, const Eigen::VectorXd&
 }
 
 // Kinetic plus potential energy from our kinematics.
-double energy(const KinematicModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::Vector3d& gravity) {
+double energy(const KinematicModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+              const Eigen::Vector3d& gravity) {
   Eigen::MatrixXd M;
   Eigen::VectorXd g;
   kinematicMassAndGravity(model, q, gravity, M, g);
@@ -88,11 +90,13 @@ TEST(Dynamics, Planar3MatchesClosedFormLagrange) {
   Dynamics dyn(testutil::robot("planar3"));
   Rng rng(11);
   for (int trial = 0; trial < 200; ++trial) {
-    const Eigen::Vector3d q = randomVector(3, rng, M_PI), qd = randomVector(3, rng, 3.0), qdd = randomVector(3, rng, 10.0);
+    const Eigen::Vector3d q = randomVector(3, rng, M_PI), qd = randomVector(3, rng, 3.0),
+                          qdd = randomVector(3, rng, 10.0);
     const Eigen::VectorXd tau = dyn.inverseDynamics(q, qd, qdd);
     const Eigen::Vector3d expected = planar3Torques(q, qd, qdd);
-    EXPECT_LT((tau - expected).cwiseAbs().maxCoeff(), 1e-9) << "q " << q.transpose() << "\n" << tau.transpose() << "\n"
-                                                             << expected.transpose();
+    EXPECT_LT((tau - expected).cwiseAbs().maxCoeff(), 1e-9) << "q " << q.transpose() << "\n"
+                                                            << tau.transpose() << "\n"
+                                                            << expected.transpose();
   }
   // Held straight out along +x: the shoulder carries every mass's moment about it.
   const Eigen::VectorXd g = dyn.gravityTorques(Eigen::Vector3d::Zero());
@@ -117,7 +121,8 @@ TEST(Dynamics, MassMatrixAndGravityMatchOurKinematicsOnEveryRobot) {
       EXPECT_LT((M - M.transpose()).norm(), 1e-12);
       // M qdd is the part of inverse dynamics linear in qdd.
       const Eigen::VectorXd qd = randomVector(model->nq(), rng, 2.0), qdd = randomVector(model->nq(), rng, 5.0);
-      const Eigen::VectorXd lhs = dyn.inverseDynamics(q, qd, qdd) - dyn.inverseDynamics(q, qd, Eigen::VectorXd::Zero(model->nq()));
+      const Eigen::VectorXd lhs =
+          dyn.inverseDynamics(q, qd, qdd) - dyn.inverseDynamics(q, qd, Eigen::VectorXd::Zero(model->nq()));
       EXPECT_LT((lhs - M * qdd).cwiseAbs().maxCoeff(), 1e-9) << name;
       // Forward dynamics inverts inverse dynamics.
       const Eigen::VectorXd tau = dyn.inverseDynamics(q, qd, qdd);
@@ -193,6 +198,7 @@ TEST(Dynamics, OperationalSpaceQuantities) {
 TEST(Dynamics, WrongSizesAreReported) {
   Dynamics dyn(testutil::robot("puma560"));
   EXPECT_ERROR_CONTAINS(dyn.massMatrix(Eigen::VectorXd::Zero(3)), "q has 3 entries, expected 6");
-  EXPECT_ERROR_CONTAINS(dyn.inverseDynamics(Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(2)),
-                        "qdd has 2 entries");
+  EXPECT_ERROR_CONTAINS(
+      dyn.inverseDynamics(Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(2)),
+      "qdd has 2 entries");
 }

@@ -68,10 +68,18 @@ void roundTrip(const char* robot, const std::string& kind, int trials, bool expe
 
 }  // namespace
 
-TEST(Ik, Planar3ClosedFormRoundTrips) { roundTrip("planar3", "planar3", 200, true); }
-TEST(Ik, ScaraClosedFormRoundTrips) { roundTrip("scara", "scara", 200, true); }
-TEST(Ik, Puma560AllEightBranchesRoundTrip) { roundTrip("puma560", "puma560", 200, true); }
-TEST(Ik, General6rNumericRoundTrips) { roundTrip("general6r", "numeric", 25, false); }
+TEST(Ik, Planar3ClosedFormRoundTrips) {
+  roundTrip("planar3", "planar3", 200, true);
+}
+TEST(Ik, ScaraClosedFormRoundTrips) {
+  roundTrip("scara", "scara", 200, true);
+}
+TEST(Ik, Puma560AllEightBranchesRoundTrip) {
+  roundTrip("puma560", "puma560", 200, true);
+}
+TEST(Ik, General6rNumericRoundTrips) {
+  roundTrip("general6r", "numeric", 25, false);
+}
 
 TEST(Ik, Puma560BranchesAreDistinct) {
   const auto model = testutil::robot("puma560");
@@ -150,8 +158,10 @@ TEST(Ik, TrackingIsContinuousAlongAPath) {
       Eigen::Isometry3d target = start;
       const double s = 0.0015 * k * direction;
       target.translation() += Eigen::Vector3d(s, -0.5 * s, 0.3 * s);
-      if (kind != std::string("scara")) target.rotate(Eigen::AngleAxisd(2 * s, Eigen::Vector3d(0.3, 0.4, 0.5).normalized()));
-      else target.rotate(Eigen::AngleAxisd(2 * s, Eigen::Vector3d::UnitZ()));
+      if (kind != std::string("scara"))
+        target.rotate(Eigen::AngleAxisd(2 * s, Eigen::Vector3d(0.3, 0.4, 0.5).normalized()));
+      else
+        target.rotate(Eigen::AngleAxisd(2 * s, Eigen::Vector3d::UnitZ()));
       const IkResult r = solver->track(target, q_prev);
       ASSERT_TRUE(r.ok()) << robot << " step " << k << ": " << r.message;
       EXPECT_LT((r.q - q_prev).norm(), 0.1) << robot << " step " << k;

@@ -147,7 +147,8 @@ TEST(Model, MeshesLoadThroughAssimp) {
   const auto mesh = loadMesh(testutil::sourcePath("assets/robots/meshes/puma_upper_arm.obj"));
   EXPECT_EQ(mesh->triangles.size(), 12u);
   EXPECT_EQ(mesh->vertices.size(), 8u);
-  const auto scaled = loadMesh(testutil::sourcePath("assets/robots/meshes/puma_upper_arm.obj"), Eigen::Vector3d(2, 2, 2));
+  const auto scaled =
+      loadMesh(testutil::sourcePath("assets/robots/meshes/puma_upper_arm.obj"), Eigen::Vector3d(2, 2, 2));
   Shape a = Shape::fromMesh(mesh, "a"), b = Shape::fromMesh(scaled, "b");
   EXPECT_NEAR(b.localBounds().sizes().x(), 2 * a.localBounds().sizes().x(), 1e-12);
 }

@@ -8,7 +8,9 @@ using namespace planner;
 
 namespace {
 
-std::string scene(const std::string& name) { return testutil::sourcePath("tests/data/scenes/" + name + ".yaml"); }
+std::string scene(const std::string& name) {
+  return testutil::sourcePath("tests/data/scenes/" + name + ".yaml");
+}
 
 // The one problem a broken scene has, as "file:line:col: error: message".
 std::string onlyProblem(const std::string& name) {
@@ -44,8 +46,10 @@ TEST(Scene, ShippedSceneIsSound) {
 
 TEST(Scene, MisspelledUrdfNamesFileLineAndPath) {
   const std::string p = onlyProblem("misspelled_urdf");
-  EXPECT_NE(p.find("misspelled_urdf.yaml:14:11: error: arm 'right': URDF file '../../../assets/robots/pum560.urdf' not found"),
-            std::string::npos)
+  EXPECT_NE(
+      p.find(
+          "misspelled_urdf.yaml:14:11: error: arm 'right': URDF file '../../../assets/robots/pum560.urdf' not found"),
+      std::string::npos)
       << p;
 }
 
@@ -63,13 +67,16 @@ TEST(Scene, MissingMeshNamesTheMesh) {
 
 TEST(Scene, CollidingInitialConfigurationNamesThePair) {
   const std::string p = onlyProblem("colliding_initial");
-  EXPECT_NE(p.find("colliding_initial.yaml:73:3: error: initial configuration collides: box hits divider"), std::string::npos) << p;
+  EXPECT_NE(p.find("colliding_initial.yaml:73:3: error: initial configuration collides: box hits divider"),
+            std::string::npos)
+      << p;
 }
 
 TEST(Scene, UnreachableGoalGraspIsReported) {
   const std::string p = onlyProblem("unreachable_goal_grasp");
-  EXPECT_NE(p.find("unreachable_goal_grasp.yaml:80:17: error: goal: arm 'far' cannot reach grasp 'top_middle' (out of reach"),
-            std::string::npos)
+  EXPECT_NE(
+      p.find("unreachable_goal_grasp.yaml:80:17: error: goal: arm 'far' cannot reach grasp 'top_middle' (out of reach"),
+      std::string::npos)
       << p;
 }
 
@@ -77,10 +84,12 @@ TEST(Scene, BadValuesAreAllReported) {
   const SceneCheck check = checkScene(scene("bad_values"));
   ASSERT_EQ(check.problems.size(), 3u);
   EXPECT_NE(check.problems[0].toString().find(":15:5: error: arm 2: unknown key 'bse'"), std::string::npos);
-  EXPECT_NE(check.problems[1].toString().find(":18:20: error: arm 'right' home: joint 3 (joint_3) 300 deg is outside its limits -45 .. 225 deg"),
+  EXPECT_NE(check.problems[1].toString().find(
+                ":18:20: error: arm 'right' home: joint 3 (joint_3) 300 deg is outside its limits -45 .. 225 deg"),
             std::string::npos)
       << check.problems[1].toString();
-  EXPECT_NE(check.problems[2].toString().find(":28:9: error: object mass (kg): must be positive, got -4"), std::string::npos);
+  EXPECT_NE(check.problems[2].toString().find(":28:9: error: object mass (kg): must be positive, got -4"),
+            std::string::npos);
 }
 
 TEST(Scene, SyntaxErrorsCarryTheirPlace) {

@@ -14,10 +14,10 @@
 namespace planner::detail {
 
 struct ZChain {
-  std::vector<int> q_index;            ///< model q index of each chain joint, root first
+  std::vector<int> q_index;  ///< model q index of each chain joint, root first
   std::vector<JointType> type;
-  std::vector<double> sign;            ///< +1 or -1: joint axis along +z or -z of its frame
-  std::vector<Eigen::Isometry3d> S;    ///< S[i]: z frame i in z frame i-1 (S[0]: in the root)
+  std::vector<double> sign;                               ///< +1 or -1: joint axis along +z or -z of its frame
+  std::vector<Eigen::Isometry3d> S;                       ///< S[i]: z frame i in z frame i-1 (S[0]: in the root)
   Eigen::Isometry3d S_T = Eigen::Isometry3d::Identity();  ///< the end frame in the last z frame
 
   int size() const { return static_cast<int>(q_index.size()); }
