@@ -278,9 +278,6 @@ bool skipPair(const QueryData& d, int a, int b) {
   const BodyPair p = ordered(a, b);
   for (const auto& e : *d.extra)
     if (ordered(e.first, e.second) == p) return true;
-  if (!d.all_pairs)
-    for (const auto& r : d.report.pairs)
-      if (r == p) return true;
   return false;
 }
 

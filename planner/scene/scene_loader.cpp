@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "planner/core/error.hpp"
+#include "planner/core/format.hpp"
 #include "planner/model/kinematics.hpp"
 #include "planner/scene/workcell.hpp"
 
@@ -664,12 +665,16 @@ SceneCheck checkScene(const std::string& path) {
         const IkResult ik = arm.ik->track(target, arm.home);
         const Place at = places.grasps.at(arm_name);
         if (!ik.ok()) {
-          std::ostringstream p;
-          p.precision(4);
-          p << target.translation().transpose();
-          r.error(at, what + ": arm '" + arm_name + "' cannot reach grasp '" + grasp_name + "' (" +
-                          toString(ik.status) + ": " + ik.message + "; target in the arm's base frame at [" + p.str() +
-                          "] m)");
+          // Every branch's verdict, and the target as it would be written in a scene file.
+          std::map<std::string, int> verdicts;
+          for (int b = 0; b < arm.ik->numBranches(); ++b)
+            ++verdicts[toString(arm.ik->solve(target, b, arm.home).status)];
+          std::string tally;
+          for (const auto& [status, count] : verdicts)
+            tally += (tally.empty() ? "" : ", ") + std::to_string(count) + " " + status;
+          r.error(at, what + ": arm '" + arm_name + "' cannot reach grasp '" + grasp_name + "' (" + arm.ik->method() +
+                          " IK, " + std::to_string(arm.ik->numBranches()) + " branches: " + tally +
+                          "; target in the arm's base frame " + formatPose(target) + ")");
           continue;
         }
         if (places.from_grasp.count(arm_name)) {

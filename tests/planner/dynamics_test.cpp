@@ -195,6 +195,23 @@ TEST(Dynamics, OperationalSpaceQuantities) {
   EXPECT_NEAR(pos.Lambda.row(1).norm(), 0.0, 1e-9);  // y: out of the plane
 }
 
+TEST(Dynamics, BasePoseTurnsGravityIntoTheArmFrame) {
+  // An arm mounted on a wall (base turned 90 deg about x) under gravity g feels what the same
+  // arm on the floor feels under gravity turned back into its base frame.
+  const auto model = testutil::robot("puma560");
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  X_WB.translation() << 0.4, -0.2, 1.0;
+  Dynamics wall(model, defaultGravity(), X_WB);
+  Dynamics floor(model, X_WB.linear().transpose() * defaultGravity());
+  Rng rng(8);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::VectorXd q = randomVector(6, rng, 1.5), qd = randomVector(6, rng, 1.0),
+                          qdd = randomVector(6, rng, 2.0);
+    EXPECT_LT((wall.inverseDynamics(q, qd, qdd) - floor.inverseDynamics(q, qd, qdd)).cwiseAbs().maxCoeff(), 1e-9);
+  }
+}
+
 TEST(Dynamics, WrongSizesAreReported) {
   Dynamics dyn(testutil::robot("puma560"));
   EXPECT_ERROR_CONTAINS(dyn.massMatrix(Eigen::VectorXd::Zero(3)), "q has 3 entries, expected 6");

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "planner/core/format.hpp"
 #include "planner/model/kinematics.hpp"
 #include "planner/scene/workcell.hpp"
 #include "test_util.hpp"
@@ -74,9 +75,11 @@ TEST(Scene, CollidingInitialConfigurationNamesThePair) {
 
 TEST(Scene, UnreachableGoalGraspIsReported) {
   const std::string p = onlyProblem("unreachable_goal_grasp");
-  EXPECT_NE(
-      p.find("unreachable_goal_grasp.yaml:80:17: error: goal: arm 'far' cannot reach grasp 'top_middle' (out of reach"),
-      std::string::npos)
+  // Every branch's verdict, and the target in scene-file syntax (pastes into a scene or a test).
+  EXPECT_NE(p.find("unreachable_goal_grasp.yaml:80:17: error: goal: arm 'far' cannot reach grasp 'top_middle' "
+                   "(spherical-wrist IK, 8 branches: 8 out of reach; target in the arm's base frame "
+                   "{xyz: [1.45, 0, 0.57], rpy: [180, 0, 180]})"),
+            std::string::npos)
       << p;
 }
 
@@ -113,4 +116,14 @@ TEST(Scene, GraspTargetsRoundTripThroughIk) {
   const Eigen::Isometry3d X_WT = data.X_WL[static_cast<std::size_t>(arm.end_effector_link)];
   EXPECT_NEAR((X_WT.translation() - Eigen::Vector3d(0.22, 0, 0.57)).norm(), 0.0, 1e-9);
   EXPECT_NEAR(X_WT.linear().col(2).z(), -1.0, 1e-9);
+}
+
+TEST(Scene, PoseTextRoundTripsThroughTheSceneSyntax) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() << 0.25, -1.5, 0.125;
+  X.linear() = (Eigen::AngleAxisd(30 * M_PI / 180, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(-20 * M_PI / 180, Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(10 * M_PI / 180, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  EXPECT_EQ(formatPose(X), "{xyz: [0.25, -1.5, 0.125], rpy: [10, -20, 30]}");
 }
