@@ -20,21 +20,12 @@ std::string source(const std::string& relative) {
   return std::string(TASKANIM_SOURCE_DIR) + "/" + relative;
 }
 
-Eigen::VectorXd randomConfig(const KinematicModel& model, Rng& rng) {
-  Eigen::VectorXd q(model.nq());
-  for (int i = 0; i < model.nq(); ++i) {
-    const auto& lim = model.jointOfQ(i).limits;
-    q[i] = rng.uniform(std::isfinite(lim.lower) ? lim.lower : -M_PI, std::isfinite(lim.upper) ? lim.upper : M_PI);
-  }
-  return q;
-}
-
 // Reachable targets: FK of random configurations.
 std::vector<Eigen::Isometry3d> targets(const KinematicModel& model, int frame, int count) {
   Rng rng(99);
   KinematicData data(model);
   std::vector<Eigen::Isometry3d> out;
-  for (int i = 0; i < count; ++i) out.push_back(linkPose(model, data, randomConfig(model, rng), frame));
+  for (int i = 0; i < count; ++i) out.push_back(linkPose(model, data, sampleConfiguration(model, rng), frame));
   return out;
 }
 
@@ -89,7 +80,7 @@ void forwardKinematicsAndJacobian(benchmark::State& state) {
   KinematicData data(*model);
   Rng rng(1);
   std::vector<Eigen::VectorXd> qs;
-  for (int i = 0; i < 256; ++i) qs.push_back(randomConfig(*model, rng));
+  for (int i = 0; i < 256; ++i) qs.push_back(sampleConfiguration(*model, rng));
   Matrix6Xd J(6, model->nq());
   const int tool = model->linkIndex("tool");
   std::size_t i = 0;
@@ -118,7 +109,7 @@ struct PumaCell {
         if (near_home) {
           for (int j = 0; j < model.nq(); ++j) q.arms[a][j] = cell->arms[a].home[j] + rng.uniform(-0.4, 0.4);
         } else {
-          q.arms[a] = randomConfig(model, rng);
+          q.arms[a] = sampleConfiguration(model, rng);
         }
       }
       out.push_back(q);
@@ -155,7 +146,7 @@ void inverseDynamics(benchmark::State& state) {
   const auto model = KinematicModel::fromUrdfFile(source("assets/robots/puma560.urdf"));
   Dynamics dyn(model);
   Rng rng(4);
-  const Eigen::VectorXd q = randomConfig(*model, rng), qd = Eigen::VectorXd::Constant(6, 0.5),
+  const Eigen::VectorXd q = sampleConfiguration(*model, rng), qd = Eigen::VectorXd::Constant(6, 0.5),
                         qdd = Eigen::VectorXd::Constant(6, 1.0);
   for (auto _ : state) benchmark::DoNotOptimize(dyn.inverseDynamics(q, qd, qdd).data());
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));

@@ -211,15 +211,7 @@ std::vector<BodyPair> CollisionWorld::allowAlwaysColliding(int samples, std::uin
   // Move the object far away: only self pairs of arms are of interest here.
   q.object.translation() = Eigen::Vector3d::Constant(1e6);
   for (int s = 0; s < samples; ++s) {
-    for (std::size_t a = 0; a < arms_.size(); ++a) {
-      const auto& model = *arms_[a].model;
-      for (int i = 0; i < model.nq(); ++i) {
-        const JointLimits& lim = model.jointOfQ(i).limits;
-        const double lo = std::isfinite(lim.lower) ? lim.lower : -M_PI;
-        const double hi = std::isfinite(lim.upper) ? lim.upper : M_PI;
-        q.arms[a][static_cast<Eigen::Index>(i)] = rng.uniform(lo, hi);
-      }
-    }
+    for (std::size_t a = 0; a < arms_.size(); ++a) q.arms[a] = sampleConfiguration(*arms_[a].model, rng);
     const CollisionReport report = context.check(q, {}, true);
     for (const auto& [a, b] : report.pairs) ++count[static_cast<std::size_t>(a * n + b)];
   }

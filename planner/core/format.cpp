@@ -20,7 +20,8 @@ std::string formatVector(const Eigen::VectorXd& v) {
 std::string formatPose(const Eigen::Isometry3d& X) {
   // R = Rz(yaw) Ry(pitch) Rx(roll): Eigen's eulerAngles(2, 1, 0) returns (yaw, pitch, roll).
   const Eigen::Vector3d ypr = X.linear().eulerAngles(2, 1, 0) * (180.0 / M_PI);
-  return "{xyz: " + formatVector(X.translation()) + ", rpy: " + formatVector(Eigen::Vector3d(ypr[2], ypr[1], ypr[0])) + "}";
+  return "{xyz: " + formatVector(X.translation()) + ", rpy: " + formatVector(Eigen::Vector3d(ypr[2], ypr[1], ypr[0])) +
+         "}";
 }
 
 }  // namespace planner

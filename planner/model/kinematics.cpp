@@ -1,5 +1,7 @@
 #include "planner/model/kinematics.hpp"
 
+#include <cmath>
+
 #include "planner/core/error.hpp"
 
 namespace planner {
@@ -74,6 +76,18 @@ Eigen::Isometry3d linkPose(const KinematicModel& model, KinematicData& data, con
                            const Eigen::Isometry3d& X_WB) {
   forwardKinematics(model, data, q, X_WB);
   return data.X_WL.at(static_cast<std::size_t>(link));
+}
+
+Eigen::VectorXd sampleConfiguration(const KinematicModel& model, Rng& rng, double margin) {
+  Eigen::VectorXd q(model.nq());
+  for (int i = 0; i < model.nq(); ++i) {
+    const Joint& joint = model.jointOfQ(i);
+    const double m = joint.type == JointType::Prismatic ? 0.0 : margin;
+    const double lo = std::isfinite(joint.limits.lower) ? joint.limits.lower + m : -M_PI;
+    const double hi = std::isfinite(joint.limits.upper) ? joint.limits.upper - m : M_PI;
+    q[i] = rng.uniform(lo, std::max(lo, hi));
+  }
+  return q;
 }
 
 }  // namespace planner

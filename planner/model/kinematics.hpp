@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "planner/core/random.hpp"
 #include "planner/model/kinematic_model.hpp"
 
 namespace planner {
@@ -38,6 +39,10 @@ Matrix6Xd frameJacobian(const KinematicModel& model, const KinematicData& data, 
 /// Pose of one link for q: a convenience that runs forwardKinematics on `data`.
 Eigen::Isometry3d linkPose(const KinematicModel& model, KinematicData& data, const Eigen::VectorXd& q, int link,
                            const Eigen::Isometry3d& X_WB = Eigen::Isometry3d::Identity());
+
+/// A configuration drawn uniformly within the joint limits, `margin` (rad) inside them for
+/// revolute joints; unlimited (continuous) joints draw from (-pi, pi].
+Eigen::VectorXd sampleConfiguration(const KinematicModel& model, Rng& rng, double margin = 0.0);
 
 /// The motion of one joint: rotation about (or translation along) its unit axis by q.
 Eigen::Isometry3d jointMotion(const Joint& joint, double q);

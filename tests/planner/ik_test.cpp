@@ -12,18 +12,6 @@ using namespace planner;
 
 namespace {
 
-Eigen::VectorXd randomConfig(const KinematicModel& model, Rng& rng, double margin = 0.05) {
-  Eigen::VectorXd q(model.nq());
-  for (int i = 0; i < model.nq(); ++i) {
-    const auto& lim = model.jointOfQ(i).limits;
-    const double lo = std::isfinite(lim.lower) ? lim.lower : -M_PI;
-    const double hi = std::isfinite(lim.upper) ? lim.upper : M_PI;
-    const double m = model.jointOfQ(i).type == JointType::Prismatic ? 0.0 : margin;
-    q[i] = rng.uniform(lo + m, hi - m);
-  }
-  return q;
-}
-
 double poseDistance(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   return (a.translation() - b.translation()).norm() + Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
 }
@@ -37,7 +25,7 @@ void roundTrip(const char* robot, const std::string& kind, int trials, bool expe
   KinematicData data(*model);
   Rng rng(7);
   for (int t = 0; t < trials; ++t) {
-    const Eigen::VectorXd q_true = randomConfig(*model, rng);
+    const Eigen::VectorXd q_true = sampleConfiguration(*model, rng, 0.05);
     const Eigen::Isometry3d target = linkPose(*model, data, q_true, solver->frame());
     int answered = 0;
     bool found_original = false;

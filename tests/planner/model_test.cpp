@@ -8,20 +8,7 @@
 
 using namespace planner;
 
-namespace {
-
-Eigen::VectorXd randomConfig(const KinematicModel& model, Rng& rng) {
-  Eigen::VectorXd q(model.nq());
-  for (int i = 0; i < model.nq(); ++i) {
-    const auto& lim = model.jointOfQ(i).limits;
-    const double lo = std::isfinite(lim.lower) ? lim.lower : -M_PI;
-    const double hi = std::isfinite(lim.upper) ? lim.upper : M_PI;
-    q[i] = rng.uniform(lo, hi);
-  }
-  return q;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 TEST(Model, LoadsEveryShippedRobot) {
   struct Expect {
@@ -75,7 +62,7 @@ TEST(Model, JacobianMatchesFiniteDifferencesOnEveryRobot) {
     X_WB.translation() << 0.3, -0.2, 0.1;
     X_WB.rotate(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
     for (int trial = 0; trial < 20; ++trial) {
-      const Eigen::VectorXd q = randomConfig(*model, rng);
+      const Eigen::VectorXd q = sampleConfiguration(*model, rng);
       forwardKinematics(*model, data, q, X_WB);
       for (int link = 0; link < model->numLinks(); ++link) {
         const Eigen::Vector3d p_LF(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2));
