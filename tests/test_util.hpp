@@ -1,6 +1,9 @@
 #pragma once
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
 #include <string>
 
 #include "planner/core/error.hpp"
@@ -14,6 +17,18 @@ inline std::string sourcePath(const std::string& relative) {
 
 inline planner::KinematicModelPtr robot(const std::string& name) {
   return planner::KinematicModel::fromUrdfFile(sourcePath("assets/robots/" + name + ".urdf"));
+}
+
+/// Property tests take their case count and seed from the environment, so a failure found on
+/// a large run repeats exactly: TASKANIM_TEST_SCALE=20 runs twenty times the cases,
+/// TASKANIM_TEST_SEED=N changes every seed by N. ctest runs the defaults.
+inline int cases(int default_count) {
+  const char* scale = std::getenv("TASKANIM_TEST_SCALE");
+  return scale ? default_count * std::max(1, std::atoi(scale)) : default_count;
+}
+inline std::uint64_t seed(std::uint64_t default_seed) {
+  const char* shift = std::getenv("TASKANIM_TEST_SEED");
+  return shift ? default_seed + std::strtoull(shift, nullptr, 10) : default_seed;
 }
 
 inline const char* const kRobots[] = {"planar3", "scara", "puma560", "general6r"};

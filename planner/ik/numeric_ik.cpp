@@ -32,17 +32,18 @@ NumericIk::NumericIk(KinematicModelPtr model, const std::string& frame, NumericI
   if (options_.branches < 1) fail("numeric IK: branches must be at least 1, got ", options_.branches);
 }
 
-Eigen::VectorXd NumericIk::seed(int branch, const Eigen::VectorXd& rest) const {
+Eigen::VectorXd NumericIk::seed(int branch, const Eigen::VectorXd& rest, int attempt) const {
   if (branch < 0 || branch >= options_.branches)
     fail("numeric IK: branch ", branch, " out of range 0..", options_.branches - 1);
   Eigen::VectorXd q = rest.size() ? rest : Eigen::VectorXd::Zero(model_->nq());
   if (q.size() != model_->nq()) fail("numeric IK: 'rest' has ", q.size(), " entries, expected ", model_->nq());
-  Rng rng(options_.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(branch));
+  Rng rng(options_.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(branch) +
+          0x5851F42D4C957F2DULL * static_cast<std::uint64_t>(attempt));
   for (int i : chain_) {
     const JointLimits& lim = model_->jointOfQ(i).limits;
     const double lo = finiteOr(lim.lower, -M_PI);
     const double hi = finiteOr(lim.upper, M_PI);
-    if (branch == 0) {
+    if (branch == 0 && attempt == 0) {
       if (rest.size() == 0) q[i] = 0.5 * (lo + hi);
     } else {
       q[i] = lo + (hi - lo) * rng.uniform();
@@ -114,7 +115,14 @@ IkResult NumericIk::solveFrom(const Eigen::Isometry3d& X_BT, Eigen::VectorXd q) 
 }
 
 IkResult NumericIk::solve(const Eigen::Isometry3d& X_BT, int branch, const Eigen::VectorXd& rest) const {
-  return solveFrom(X_BT, seed(branch, rest));
+  // A descent that stalls in a local minimum restarts from other seeded points of the same
+  // branch; the answer is deterministic for a given target, branch and `rest`.
+  IkResult best = solveFrom(X_BT, seed(branch, rest));
+  for (int attempt = 1; attempt <= options_.restarts && best.status == IkStatus::NoConvergence; ++attempt) {
+    IkResult r = solveFrom(X_BT, seed(branch, rest, attempt));
+    if (r.status != IkStatus::NoConvergence || r.residual < best.residual) best = std::move(r);
+  }
+  return best;
 }
 
 IkResult NumericIk::track(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q_prev) const {

@@ -9,6 +9,7 @@ namespace planner {
 
 struct NumericIkOptions {
   int branches = 8;  ///< seeds: branch 0 starts from `rest` (or mid-limits), others seeded
+  int restarts = 3;  ///< extra seeded starts of a branch whose descent stalls
   int max_iterations = 300;
   double tolerance = 1e-12;  ///< stop when |dp| + |dtheta| (m + rad) is below this
   std::uint64_t seed = 1;    ///< seeds of branches >= 1 derive from this
@@ -24,8 +25,8 @@ class NumericIk final : public IkSolver {
 
   /// Runs the solver from q0 (dim nq).
   IkResult solveFrom(const Eigen::Isometry3d& X_BT, Eigen::VectorXd q0) const;
-  /// The starting configuration of a branch.
-  Eigen::VectorXd seed(int branch, const Eigen::VectorXd& rest) const;
+  /// The starting configuration of a branch (attempt 0) or of its restarts (attempt >= 1).
+  Eigen::VectorXd seed(int branch, const Eigen::VectorXd& rest, int attempt = 0) const;
 
  private:
   NumericIkOptions options_;

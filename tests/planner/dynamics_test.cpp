@@ -88,8 +88,8 @@ double energy(const KinematicModel& model, const Eigen::VectorXd& q, const Eigen
 
 TEST(Dynamics, Planar3MatchesClosedFormLagrange) {
   Dynamics dyn(testutil::robot("planar3"));
-  Rng rng(11);
-  for (int trial = 0; trial < 200; ++trial) {
+  Rng rng(testutil::seed(11));
+  for (int trial = 0; trial < testutil::cases(200); ++trial) {
     const Eigen::Vector3d q = randomVector(3, rng, M_PI), qd = randomVector(3, rng, 3.0),
                           qdd = randomVector(3, rng, 10.0);
     const Eigen::VectorXd tau = dyn.inverseDynamics(q, qd, qdd);
@@ -105,7 +105,7 @@ TEST(Dynamics, Planar3MatchesClosedFormLagrange) {
 }
 
 TEST(Dynamics, MassMatrixAndGravityMatchOurKinematicsOnEveryRobot) {
-  Rng rng(5);
+  Rng rng(testutil::seed(5));
   for (const char* name : testutil::kRobots) {
     const auto model = testutil::robot(name);
     Dynamics dyn(model);

@@ -23,7 +23,7 @@ void roundTrip(const char* robot, const std::string& kind, int trials, bool expe
   const auto solver = makeIkSolver(kind, model, "tool");
   ASSERT_EQ(solver->method(), kind == "puma560" ? "spherical-wrist" : kind);
   KinematicData data(*model);
-  Rng rng(7);
+  Rng rng(testutil::seed(7));
   for (int t = 0; t < trials; ++t) {
     const Eigen::VectorXd q_true = sampleConfiguration(*model, rng, 0.05);
     const Eigen::Isometry3d target = linkPose(*model, data, q_true, solver->frame());
@@ -57,16 +57,16 @@ void roundTrip(const char* robot, const std::string& kind, int trials, bool expe
 }  // namespace
 
 TEST(Ik, Planar3ClosedFormRoundTrips) {
-  roundTrip("planar3", "planar3", 200, true);
+  roundTrip("planar3", "planar3", testutil::cases(200), true);
 }
 TEST(Ik, ScaraClosedFormRoundTrips) {
-  roundTrip("scara", "scara", 200, true);
+  roundTrip("scara", "scara", testutil::cases(200), true);
 }
 TEST(Ik, Puma560AllEightBranchesRoundTrip) {
-  roundTrip("puma560", "puma560", 200, true);
+  roundTrip("puma560", "puma560", testutil::cases(200), true);
 }
 TEST(Ik, General6rNumericRoundTrips) {
-  roundTrip("general6r", "numeric", 25, false);
+  roundTrip("general6r", "numeric", testutil::cases(25), false);
 }
 
 TEST(Ik, Puma560BranchesAreDistinct) {

@@ -54,14 +54,14 @@ TEST(Model, PumaReadyPoseStandsVertical) {
 }
 
 TEST(Model, JacobianMatchesFiniteDifferencesOnEveryRobot) {
-  Rng rng(42);
+  Rng rng(testutil::seed(42));
   for (const char* name : testutil::kRobots) {
     const auto model = testutil::robot(name);
     KinematicData data(*model), probe(*model);
     Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
     X_WB.translation() << 0.3, -0.2, 0.1;
     X_WB.rotate(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
-    for (int trial = 0; trial < 20; ++trial) {
+    for (int trial = 0; trial < testutil::cases(20); ++trial) {
       const Eigen::VectorXd q = sampleConfiguration(*model, rng);
       forwardKinematics(*model, data, q, X_WB);
       for (int link = 0; link < model->numLinks(); ++link) {
