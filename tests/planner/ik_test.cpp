@@ -158,3 +158,32 @@ TEST(Ik, TrackingIsContinuousAlongAPath) {
     }
   }
 }
+
+// Two independent answers: whatever the numeric solver finds on the PUMA must be one of the
+// eight closed-form branches.
+TEST(Ik, NumericSolutionsOnThePumaAreClosedFormBranches) {
+  const auto model = testutil::robot("puma560");
+  SphericalWristIk closed(model, "tool");
+  NumericIk numeric(model, "tool");
+  KinematicData data(*model);
+  Rng rng(testutil::seed(17));
+  int compared = 0;
+  for (int t = 0; t < testutil::cases(30); ++t) {
+    const Eigen::Isometry3d target = linkPose(*model, data, sampleConfiguration(*model, rng, 0.1), closed.frame());
+    for (int b = 0; b < numeric.numBranches(); ++b) {
+      const IkResult n = numeric.solve(target, b);
+      if (!n.ok()) continue;
+      bool matched = false;
+      for (int c = 0; c < closed.numBranches() && !matched; ++c) {
+        const IkResult r = closed.solve(target, c);
+        if (r.status != IkStatus::Success && r.status != IkStatus::JointLimit) continue;
+        Eigen::VectorXd d = r.q - n.q;
+        for (int i = 0; i < 6; ++i) d[i] = wrapAngle(d[i]);
+        matched = d.norm() < 1e-6;
+      }
+      EXPECT_TRUE(matched) << "target " << t << " seed " << b << " q " << n.q.transpose();
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, testutil::cases(30));
+}
