@@ -60,7 +60,7 @@ int runCheck(const Args& args) {
     return 1;
   }
   const planner::Workcell& cell = *check.workcell;
-  const auto world = cell.buildCollisionWorld();
+  const auto& world = check.world;
   std::printf("%s: scene '%s'\n", path.c_str(), cell.name.c_str());
   int arm_dof = 0;
   for (const auto& arm : cell.arms) arm_dof += arm.model->nq();

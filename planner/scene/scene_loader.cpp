@@ -702,6 +702,7 @@ SceneCheck checkScene(const std::string& path) {
     checkState(cell->goal, goal_places, "goal");
     if (r.problems.empty()) {
       const auto world = cell->buildCollisionWorld();
+      result.world = world;
       CollisionContext context(world);
       auto collide = [&](const TaskState& state, const StatePlaces& places, const std::string& what) {
         const CollisionReport report = context.check(state.config, cell->allowedContacts(*world, state), true);

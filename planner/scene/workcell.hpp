@@ -99,9 +99,10 @@ struct Diagnostic {
 };
 
 struct SceneCheck {
-  std::vector<Diagnostic> problems;    ///< empty when the scene is sound
-  std::vector<std::string> notes;      ///< what was checked, for the report
-  std::shared_ptr<Workcell> workcell;  ///< null when the file could not be read into a workcell
+  std::vector<Diagnostic> problems;       ///< empty when the scene is sound
+  std::vector<std::string> notes;         ///< what was checked, for the report
+  std::shared_ptr<Workcell> workcell;     ///< null when the file could not be read into a workcell
+  std::shared_ptr<CollisionWorld> world;  ///< the cell's collision world, when it got that far
   bool ok() const { return problems.empty() && workcell != nullptr; }
 };
 

@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "planner/collision/collision_world.hpp"
+#include "planner/model/kinematics.hpp"
 #include "test_util.hpp"
 
 using namespace planner;
@@ -171,4 +172,36 @@ TEST(Collision, WrongSizesAreReported) {
   auto world = std::make_shared<CollisionWorld>();
   EXPECT_ERROR_CONTAINS(world->addObstacle("bad", {placed(Shape::box(Eigen::Vector3d(1, 0, 1)))}, at(0, 0, 0)),
                         "box size must be positive");
+}
+
+// Two answers from FCL that must agree: the collision check (broadphase + boolean narrowphase)
+// and the distance query (GJK/EPA over every checked pair), on random states of the PUMA cell.
+TEST(Collision, CheckAndDistanceAgreeOnTheThreePumaCell) {
+  auto world = std::make_shared<CollisionWorld>();
+  const auto puma = testutil::robot("puma560");
+  world->addArm("a", puma, at(0, -0.78, 0));
+  world->addArm("b", puma, at(0, 0.78, 0));
+  world->addArm("c", puma, at(-1.0, 0, 0));
+  world->addObject("box", {placed(Shape::box(Eigen::Vector3d(0.3, 0.14, 0.12)))});
+  world->addObstacle("table", {placed(Shape::box(Eigen::Vector3d(1.1, 0.62, 0.05)))}, at(0, 0, 0.425));
+  world->allowAlwaysColliding();
+  CollisionContext ctx(world);
+  Rng rng(testutil::seed(31));
+  int colliding = 0, total = testutil::cases(150), undecided = 0;
+  for (int k = 0; k < total; ++k) {
+    SystemConfig q;
+    for (int a = 0; a < 3; ++a) q.arms.push_back(sampleConfiguration(*puma, rng));
+    q.object = at(rng.uniform(-0.4, 0.4), rng.uniform(-0.3, 0.3), rng.uniform(0.5, 1.0));
+    const bool hit = ctx.check(q).collision;
+    const double d = ctx.distance(q).distance;
+    if (std::abs(d) < 1e-6) {
+      ++undecided;  // touching: either answer is right
+      continue;
+    }
+    EXPECT_EQ(hit, d < 0) << "state " << k << " distance " << d;
+    colliding += hit;
+  }
+  EXPECT_GT(colliding, 0);
+  EXPECT_LT(colliding, total);
+  EXPECT_LT(undecided, total / 10);
 }

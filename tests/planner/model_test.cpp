@@ -139,3 +139,12 @@ TEST(Model, MeshesLoadThroughAssimp) {
   Shape a = Shape::fromMesh(mesh, "a"), b = Shape::fromMesh(scaled, "b");
   EXPECT_NEAR(b.localBounds().sizes().x(), 2 * a.localBounds().sizes().x(), 1e-12);
 }
+
+TEST(Model, PackageUrisResolveBesideTheUrdf) {
+  const std::string xml = R"(<robot name="p"><link name="a"><collision><geometry>
+      <mesh filename="package://taskanim_robots/meshes/puma_upper_arm.obj" scale="0.5 0.5 0.5"/></geometry></collision></link></robot>)";
+  const auto model = KinematicModel::fromUrdfString(xml, testutil::sourcePath("assets/robots"), "p.urdf");
+  const Shape& shape = model->link(0).collisions.at(0).shape;
+  ASSERT_EQ(shape.type, ShapeType::Mesh);
+  EXPECT_NEAR(shape.localBounds().sizes().x(), 0.5 * 0.59, 1e-6);  // assimp reads floats
+}

@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 #include "planner/core/format.hpp"
 #include "planner/model/kinematics.hpp"
 #include "planner/scene/workcell.hpp"
@@ -126,4 +130,64 @@ TEST(Scene, PoseTextRoundTripsThroughTheSceneSyntax) {
                 Eigen::AngleAxisd(10 * M_PI / 180, Eigen::Vector3d::UnitX()))
                    .toRotationMatrix();
   EXPECT_EQ(formatPose(X), "{xyz: [0.25, -1.5, 0.125], rpy: [10, -20, 30]}");
+}
+
+namespace {
+
+// A variant of the sound scene written to a temporary folder, URDF paths made absolute.
+std::string variant(const std::string& name, const std::string& from, const std::string& to) {
+  std::ifstream in(testutil::sourcePath("tests/data/scenes/sound.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  for (std::size_t at; (at = s.find("../../../assets/")) != std::string::npos;)
+    s.replace(at, 16, testutil::sourcePath("assets/"));
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  const auto dir = std::filesystem::temp_directory_path() / "taskanim_scene_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / (name + ".yaml")).string();
+  std::ofstream(path) << s;
+  return path;
+}
+
+}  // namespace
+
+TEST(Scene, IkThatDoesNotFitTheArmSaysWhy) {
+  const SceneCheck check = checkScene(variant("wrong_ik", "ik: puma560", "ik: scara"));
+  ASSERT_EQ(check.problems.size(), 1u);
+  EXPECT_NE(check.problems[0].toString().find(
+                ":11:9: error: arm 'left': scara IK: the chain to 'tool' of model 'puma560' has 6 joints, expected 4"),
+            std::string::npos)
+      << check.problems[0].toString();
+}
+
+TEST(Scene, GraspedStatesSolveTheirArmsByIk) {
+  const std::string path =
+      variant("held", "  arms: {left: home, right: home, far: home}\n\ngoal:",
+              "  grasps: {left: top_middle}\n  arms: {left: grasp, right: home, far: home}\n\ngoal:");
+  const SceneCheck check = checkScene(path);
+  for (const auto& p : check.problems) ADD_FAILURE() << p.toString();
+  ASSERT_TRUE(check.ok());
+  const Workcell& cell = *check.workcell;
+  const auto& arm = cell.arms[0];
+  KinematicData data(*arm.model);
+  forwardKinematics(*arm.model, data, cell.initial.config.arms[0], arm.X_WB);
+  const Eigen::Isometry3d expected = cell.initial.config.object * cell.object.grasps[1].X_OG;
+  EXPECT_LT((data.X_WL[static_cast<std::size_t>(arm.end_effector_link)].translation() - expected.translation()).norm(),
+            1e-9);
+  // The gripper touches the box: allowed for the holding arm only.
+  EXPECT_FALSE(cell.allowedContacts(*check.world, cell.initial).empty());
+}
+
+TEST(Scene, ArmAtWrongJointsForItsGraspIsReported) {
+  const SceneCheck check =
+      checkScene(variant("wrong_hold", "  arms: {left: home, right: home, far: home}\n\ngoal:",
+                         "  grasps: {left: top_middle}\n  arms: {left: [0, -90, 90, 0, 0, 0]}\n\ngoal:"));
+  ASSERT_EQ(check.problems.size(), 1u);
+  EXPECT_NE(check.problems[0].toString().find(
+                "initial: arm 'left' holds grasp 'top_middle' but its joints put the end effector"),
+            std::string::npos)
+      << check.problems[0].toString();
 }

@@ -149,7 +149,8 @@ TEST(Tree, NumericIkMovesOneArmOnly) {
 
 TEST(Tree, FingersAreAdjacentToThePalmNotToEachOther) {
   auto world = std::make_shared<CollisionWorld>();
-  world->addArm("figure", KinematicModel::fromUrdfString(humanLikeUrdf(), ".", "figure.urdf"), Eigen::Isometry3d::Identity());
+  world->addArm("figure", KinematicModel::fromUrdfString(humanLikeUrdf(), ".", "figure.urdf"),
+                Eigen::Isometry3d::Identity());
   const int palm = *world->findBody("figure/l_palm");
   const int wrist = *world->findBody("figure/l_arm6");
   const int f0 = *world->findBody("figure/l_f0_0"), f1 = *world->findBody("figure/l_f1_0");
