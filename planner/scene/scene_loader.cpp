@@ -384,7 +384,9 @@ Eigen::Isometry3d Workcell::graspTarget(int arm, int grasp, const Eigen::Isometr
          object.grasps.at(static_cast<std::size_t>(grasp)).X_OG;
 }
 
-SceneCheck checkScene(const std::string& path) {
+namespace {
+
+SceneCheck readAndCheck(const std::string& path) {
   SceneCheck result;
   const auto slash = path.find_last_of('/');
   const std::string base_dir = slash == std::string::npos ? std::string(".") : path.substr(0, slash);
@@ -783,6 +785,25 @@ SceneCheck checkScene(const std::string& path) {
   result.problems = r.problems;
   if (result.problems.empty()) result.workcell = cell;
   return result;
+}
+
+}  // namespace
+
+SceneCheck checkScene(const std::string& path) {
+  // The reader validates as it goes; what still escapes it (a key that is itself a list, a
+  // value yaml-cpp cannot convert) becomes a located problem, never a crash.
+  try {
+    return readAndCheck(path);
+  } catch (const YAML::Exception& e) {
+    SceneCheck failed;
+    failed.problems.push_back({path, e.mark.is_null() ? 0 : e.mark.line + 1, e.mark.is_null() ? 0 : e.mark.column + 1,
+                               "cannot read this part of the scene: " + e.msg});
+    return failed;
+  } catch (const Error& e) {
+    SceneCheck failed;
+    failed.problems.push_back({path, 0, 0, e.what()});
+    return failed;
+  }
 }
 
 std::shared_ptr<Workcell> loadScene(const std::string& path) {

@@ -187,3 +187,20 @@ TEST(Ik, NumericSolutionsOnThePumaAreClosedFormBranches) {
   }
   EXPECT_GT(compared, testutil::cases(30));
 }
+
+// The thesis gives the planar arm's IK for its wrist frame; any frame along the chain works.
+TEST(Ik, Planar3SolvesForTheWristFrameToo) {
+  const auto model = testutil::robot("planar3");
+  Planar3Ik ik(model, "link_C");
+  KinematicData data(*model);
+  Rng rng(testutil::seed(3));
+  for (int t = 0; t < testutil::cases(50); ++t) {
+    const Eigen::VectorXd q = sampleConfiguration(*model, rng, 0.05);
+    const Eigen::Isometry3d target = linkPose(*model, data, q, ik.frame());
+    for (int b = 0; b < 2; ++b) {
+      const IkResult r = ik.solve(target, b);
+      ASSERT_TRUE(r.status == IkStatus::Success || r.status == IkStatus::JointLimit) << r.message;
+      EXPECT_LT(poseDistance(linkPose(*model, data, r.q, ik.frame()), target), 1e-9);
+    }
+  }
+}

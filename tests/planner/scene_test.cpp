@@ -1,10 +1,12 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "planner/core/format.hpp"
+#include "planner/core/random.hpp"
 #include "planner/model/kinematics.hpp"
 #include "planner/scene/workcell.hpp"
 #include "test_util.hpp"
@@ -145,7 +147,7 @@ std::string variant(const std::string& name, const std::string& from, const std:
   const auto at = s.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   if (at != std::string::npos) s.replace(at, from.size(), to);
-  const auto dir = std::filesystem::temp_directory_path() / "taskanim_scene_test";
+  const auto dir = std::filesystem::temp_directory_path() / ("taskanim_scene_test_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   const std::string path = (dir / (name + ".yaml")).string();
   std::ofstream(path) << s;
@@ -190,4 +192,47 @@ TEST(Scene, ArmAtWrongJointsForItsGraspIsReported) {
                 "initial: arm 'left' holds grasp 'top_middle' but its joints put the end effector"),
             std::string::npos)
       << check.problems[0].toString();
+}
+
+// Damaged scenes never crash the reader: every mutation of the sound scene (a line dropped, a
+// character changed, a line duplicated) is either still sound or gets located problems.
+TEST(Scene, DamagedScenesNeverCrashTheReader) {
+  const std::string path = variant("damaged", "name: three_puma_box", "name: three_puma_box");
+  std::vector<std::string> lines;
+  {
+    std::ifstream in(path);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+  }
+  Rng rng(testutil::seed(41));
+  const char junk[] = "{}[]:,-#'\" x9.";
+  int sound = 0, broken = 0;
+  for (int k = 0; k < testutil::cases(40); ++k) {
+    std::vector<std::string> copy = lines;
+    const std::size_t at = rng.below(copy.size());
+    switch (rng.below(3)) {
+      case 0:
+        copy.erase(copy.begin() + static_cast<std::ptrdiff_t>(at));
+        break;
+      case 1:
+        if (!copy[at].empty()) copy[at][rng.below(copy[at].size())] = junk[rng.below(sizeof(junk) - 1)];
+        break;
+      default:
+        copy.insert(copy.begin() + static_cast<std::ptrdiff_t>(at), copy[at]);
+        break;
+    }
+    {
+      std::ofstream out(path);
+      for (const auto& l : copy) out << l << "\n";
+    }
+    SceneCheck check;
+    ASSERT_NO_THROW(check = checkScene(path)) << "mutation " << k << " at line " << at + 1;
+    if (check.ok()) {
+      ++sound;
+    } else {
+      ++broken;
+      for (const auto& p : check.problems) EXPECT_FALSE(p.message.empty());
+    }
+  }
+  EXPECT_GT(broken, 0);
+  EXPECT_GT(sound, 0);
 }
