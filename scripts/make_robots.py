@@ -29,7 +29,7 @@ def inertial(mass, com, ixx, iyy, izz, ixy=0.0, ixz=0.0, iyz=0.0):
             f'    </inertial>\n')
 
 
-def geom(kind, xyz, rpy, spec, material=None, collision=True):
+def geom(kind, xyz, rpy, spec, material=None, collision=True, visual=True):
     if kind == "box":
         g = f'<box size="{v3(spec)}"/>'
     elif kind == "cylinder":
@@ -39,7 +39,7 @@ def geom(kind, xyz, rpy, spec, material=None, collision=True):
     else:
         g = f'<mesh filename="{spec}"/>'
     out = ""
-    for tag in ("visual", "collision") if collision else ("visual",):
+    for tag in [t for t, on in (("visual", visual), ("collision", collision)) if on]:
         out += f'    <{tag}>\n      <origin xyz="{v3(xyz)}" rpy="{v3(rpy)}"/>\n      <geometry>{g}</geometry>\n'
         if tag == "visual" and material:
             out += f'      <material name="{material}"/>\n'
@@ -190,6 +190,7 @@ def puma560():
     shoulder_height = 0.6718
     os.makedirs(os.path.join(OUT, "meshes"), exist_ok=True)
     obj_box_taper(os.path.join(OUT, "meshes", "puma_upper_arm.obj"), -0.09, 0.50, 0.20, 0.16, 0.12, 0.10)
+    obj_box_taper(os.path.join(OUT, "meshes", "puma_forearm.obj"), -0.02, 0.39, 0.11, 0.11, 0.075, 0.075)
     s = header("puma560", "Unimation PUMA 560, Armstrong, Khatib & Burdick 1986 (modified DH)")
     s += materials([("cream", (0.86, 0.84, 0.78, 1)), ("dark", (0.18, 0.18, 0.2, 1)), ("steel", (0.6, 0.62, 0.66, 1))])
     s += link("base_link", inertial(30.0, (0, 0, 0.3), 1.0, 1.0, 0.2) +
@@ -207,8 +208,15 @@ def puma560():
         name = f"link_{i + 1}"
         kind, xyz, rpy, spec, mat = shapes[i]
         ixx, iyy, izz = inert[i]
-        # Wrist 1 sits inside the wrist sphere: drawn, but not a collision body of its own.
-        s += link(name, inertial(mass[i], com[i], ixx, iyy, izz) + geom(kind, xyz, rpy, spec, mat, collision=(i != 3)))
+        # Wrist 1 sits inside the wrist sphere: drawn, but not a collision body of its own. The
+        # forearm is drawn as a tapered mesh (along -y3) and collides as its bounding box.
+        body = inertial(mass[i], com[i], ixx, iyy, izz)
+        if i == 2:
+            body += geom("mesh", (-0.0203, 0, 0), (0, 0, -math.pi / 2), "meshes/puma_forearm.obj", mat, collision=False)
+            body += geom(kind, xyz, rpy, spec, mat, visual=False)
+        else:
+            body += geom(kind, xyz, rpy, spec, mat, collision=(i != 3))
+        s += link(name, body)
         alpha, a, d = mdh[i]
         oxyz, orpy = mdh_origin(alpha, a, d)
         if i == 0:

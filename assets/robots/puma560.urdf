@@ -74,8 +74,8 @@
       <inertia ixx="0.066" ixy="0" ixz="0" iyy="0.0125" iyz="0" izz="0.066"/>
     </inertial>
     <visual>
-      <origin xyz="-0.0203 -0.185 0" rpy="0 0 0"/>
-      <geometry><box size="0.09 0.39 0.09"/></geometry>
+      <origin xyz="-0.0203 0 0" rpy="0 0 -1.5707963267948966"/>
+      <geometry><mesh filename="meshes/puma_forearm.obj"/></geometry>
       <material name="cream"/>
     </visual>
     <collision>

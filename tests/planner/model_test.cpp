@@ -20,6 +20,7 @@ TEST(Model, LoadsEveryShippedRobot) {
     EXPECT_EQ(model->nq(), c.nq) << c.name;
     EXPECT_TRUE(model->findLink("tool").has_value()) << c.name;
     EXPECT_GT(model->triangleCount(false), 0u) << c.name;
+    EXPECT_GT(model->triangleCount(true), 0u) << c.name;
     for (int l = 1; l < model->numLinks(); ++l) EXPECT_LT(model->link(l).parent_link, l);
   }
 }
@@ -128,6 +129,21 @@ TEST(Model, ErrorsNameTheFileAndTheFault) {
   EXPECT_ERROR_CONTAINS(model->linkIndex("hand"), "no link or frame named 'hand'");
   KinematicData data(*model);
   EXPECT_ERROR_CONTAINS(forwardKinematics(*model, data, Eigen::VectorXd::Zero(5)), "q has 5 entries");
+}
+
+TEST(Model, PumaDrawsItsArmsWithMeshes) {
+  const auto model = testutil::robot("puma560");
+  int meshes = 0;
+  for (int l = 0; l < model->numLinks(); ++l)
+    for (const auto& v : model->link(l).visuals) meshes += v.shape.type == ShapeType::Mesh;
+  EXPECT_EQ(meshes, 2);  // upper arm and forearm
+  // The forearm collides as a box, but is drawn as a mesh, coloured by its URDF material.
+  const Link& forearm = model->link(model->linkIndex("link_3"));
+  ASSERT_EQ(forearm.visuals.size(), 1u);
+  EXPECT_EQ(forearm.visuals[0].shape.type, ShapeType::Mesh);
+  EXPECT_EQ(forearm.collisions.at(0).shape.type, ShapeType::Box);
+  EXPECT_EQ(forearm.visuals[0].material, "cream");
+  EXPECT_NEAR(forearm.visuals[0].rgba[0], 0.86, 1e-12);
 }
 
 TEST(Model, MeshesLoadThroughAssimp) {
