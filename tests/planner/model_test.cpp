@@ -143,7 +143,7 @@ TEST(Model, PumaDrawsItsArmsWithMeshes) {
   EXPECT_EQ(forearm.visuals[0].shape.type, ShapeType::Mesh);
   EXPECT_EQ(forearm.collisions.at(0).shape.type, ShapeType::Box);
   EXPECT_EQ(forearm.visuals[0].material, "cream");
-  EXPECT_NEAR(forearm.visuals[0].rgba[0], 0.86, 1e-12);
+  EXPECT_NEAR(forearm.visuals[0].rgba[0], 0.86, 1e-6);  // urdfdom keeps colours as floats
 }
 
 TEST(Model, MeshesLoadThroughAssimp) {
