@@ -281,25 +281,22 @@ int KinematicModel::linkIndex(const std::string& name) const {
   fail("model '", name_, "': no link or frame named '", name, "' (it has: ", names, ")");
 }
 
-Eigen::VectorXd KinematicModel::lowerLimits() const {
+Eigen::VectorXd KinematicModel::limitVector(double JointLimits::*field) const {
   Eigen::VectorXd v(nq());
-  for (int i = 0; i < nq(); ++i) v[i] = jointOfQ(i).limits.lower;
+  for (int i = 0; i < nq(); ++i) v[i] = jointOfQ(i).limits.*field;
   return v;
+}
+Eigen::VectorXd KinematicModel::lowerLimits() const {
+  return limitVector(&JointLimits::lower);
 }
 Eigen::VectorXd KinematicModel::upperLimits() const {
-  Eigen::VectorXd v(nq());
-  for (int i = 0; i < nq(); ++i) v[i] = jointOfQ(i).limits.upper;
-  return v;
+  return limitVector(&JointLimits::upper);
 }
 Eigen::VectorXd KinematicModel::velocityLimits() const {
-  Eigen::VectorXd v(nq());
-  for (int i = 0; i < nq(); ++i) v[i] = jointOfQ(i).limits.velocity;
-  return v;
+  return limitVector(&JointLimits::velocity);
 }
 Eigen::VectorXd KinematicModel::effortLimits() const {
-  Eigen::VectorXd v(nq());
-  for (int i = 0; i < nq(); ++i) v[i] = jointOfQ(i).limits.effort;
-  return v;
+  return limitVector(&JointLimits::effort);
 }
 
 bool KinematicModel::withinLimits(const Eigen::VectorXd& q, double tolerance) const {

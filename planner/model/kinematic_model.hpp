@@ -103,6 +103,8 @@ class KinematicModel {
   KinematicModel(std::string name, std::string source, std::vector<Link> links, std::vector<Joint> joints);
 
  private:
+  Eigen::VectorXd limitVector(double JointLimits::*field) const;
+
   std::string name_;
   std::string source_;
   std::vector<Link> links_;

@@ -114,8 +114,9 @@ TEST(Collision, ObjectGraspAllowanceAndMeshes) {
   q.arms[0] << 0, 0, M_PI / 2, 0, 0, 0;
   const auto mesh_hit = ctx.check(q, {}, true);
   ASSERT_TRUE(mesh_hit.collision);
-  EXPECT_NE(mesh_hit.describe(*world).find("puma/link_2 hits wall"), std::string::npos) << mesh_hit.describe(*world);
-  (void)wall;
+  const BodyPair upper_arm_wall{*world->findBody("puma/link_2"), wall};
+  EXPECT_NE(std::find(mesh_hit.pairs.begin(), mesh_hit.pairs.end(), upper_arm_wall), mesh_hit.pairs.end())
+      << mesh_hit.describe(*world);
 }
 
 TEST(Collision, AlwaysCollidingPairsAreFound) {
