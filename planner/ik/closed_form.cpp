@@ -76,8 +76,7 @@ IkResult Planar3Ik::solve(const Eigen::Isometry3d& X_BT, int branch, const Eigen
   if (!ab) return failure(IkStatus::OutOfReach, "the wrist point is out of the arm's reach");
   const double t3 = phi - (*ab)[0] - (*ab)[1];
   const double theta[3] = {(*ab)[0], (*ab)[1], t3};
-  for (int i = 0; i < 3; ++i)
-    q[chain_.q_index[static_cast<std::size_t>(i)]] = chain_.sign[static_cast<std::size_t>(i)] * theta[i];
+  chain_.setJoints(theta, q);
   return finish(q, X_BT, rest.size() ? &rest : nullptr);
 }
 
@@ -110,8 +109,7 @@ IkResult ScaraIk::solve(const Eigen::Isometry3d& X_BT, int branch, const Eigen::
       detail::solveTwoLink(chain_.S[1].translation().head<2>(), chain_.S[2].translation().head<2>(), w, branch);
   if (!ab) return failure(IkStatus::OutOfReach, "the target is out of the arm's horizontal reach");
   const double theta[4] = {(*ab)[0], (*ab)[1], phi - (*ab)[0] - (*ab)[1], d};
-  for (int i = 0; i < 4; ++i)
-    q[chain_.q_index[static_cast<std::size_t>(i)]] = chain_.sign[static_cast<std::size_t>(i)] * theta[i];
+  chain_.setJoints(theta, q);
   return finish(q, X_BT, rest.size() ? &rest : nullptr);
 }
 
@@ -199,8 +197,7 @@ IkResult SphericalWristIk::solve(const Eigen::Isometry3d& X_BT, int branch, cons
     phi2 = std::atan2(M(2, 1) / s, -M(2, 0) / s);
   }
   const double theta[6] = {theta1, theta2, theta3, phi1 - wrist_twist_, beta, phi2 + wrist_twist_ - wrist_psi_};
-  for (int i = 0; i < 6; ++i)
-    q[chain_.q_index[static_cast<std::size_t>(i)]] = chain_.sign[static_cast<std::size_t>(i)] * theta[i];
+  chain_.setJoints(theta, q);
   return finish(q, X_BT, rest.size() ? &rest : nullptr);
 }
 

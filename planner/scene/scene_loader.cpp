@@ -130,6 +130,12 @@ class Reader {
   std::optional<Eigen::Isometry3d> pose(const YAML::Node& node, const std::string& what) {
     if (!node || node.IsNull()) return Eigen::Isometry3d::Identity();
     if (!map(node, what, {"xyz", "rpy"})) return std::nullopt;
+    return inlinePose(node, what);
+  }
+
+  /// The optional xyz and rpy keys of an entry that has other keys too (an obstacle, a grasp, a
+  /// shape); the entry's keys are checked by its caller.
+  std::optional<Eigen::Isometry3d> inlinePose(const YAML::Node& node, const std::string& what) {
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
     bool ok = true;
     if (node["xyz"]) {
@@ -233,15 +239,10 @@ class Reader {
         ok = false;
         continue;
       }
-      YAML::Node placement;
-      if (s["xyz"]) placement["xyz"] = s["xyz"];
-      if (s["rpy"]) placement["rpy"] = s["rpy"];
-      if (s["xyz"] || s["rpy"]) {
-        if (auto X = pose(placement, w))
-          placed.X_BS = *X;
-        else
-          shape_ok = false;
-      }
+      if (auto X = inlinePose(s, w))
+        placed.X_BS = *X;
+      else
+        shape_ok = false;
       if (s["color"]) {
         auto c = numbers(s["color"], w + " color");
         if (c && (c->size() == 3 || c->size() == 4) && (c->array() >= 0).all() && (c->array() <= 1).all()) {
@@ -524,10 +525,7 @@ SceneCheck readAndCheck(const std::string& path) {
         if (!r.map(g[i], w, {"name", "xyz", "rpy"}, {"name"})) continue;
         auto n = r.text(g[i]["name"], w + " name");
         if (!n) continue;
-        YAML::Node p;
-        if (g[i]["xyz"]) p["xyz"] = g[i]["xyz"];
-        if (g[i]["rpy"]) p["rpy"] = g[i]["rpy"];
-        auto X = r.pose(p, "grasp '" + *n + "'");
+        auto X = r.inlinePose(g[i], "grasp '" + *n + "'");
         if (!X) continue;
         if (o.findGrasp(*n) >= 0) {
           r.error(g[i]["name"], "grasp '" + *n + "': the name is used twice");
@@ -544,9 +542,7 @@ SceneCheck readAndCheck(const std::string& path) {
         const std::string w = "object placement " + std::to_string(i + 1);
         if (!r.map(p[i], w, {"name", "rpy"}, {"name", "rpy"})) continue;
         auto n = r.text(p[i]["name"], w + " name");
-        YAML::Node only;
-        only["rpy"] = p[i]["rpy"];
-        auto X = r.pose(only, w);
+        auto X = r.inlinePose(p[i], w);
         if (n && X) o.placements.push_back({*n, X->linear()});
       }
     }
@@ -567,10 +563,7 @@ SceneCheck readAndCheck(const std::string& path) {
         r.error(obs[i]["name"], "obstacle '" + o.name + "': the name is used twice");
         continue;
       }
-      YAML::Node p;
-      if (obs[i]["xyz"]) p["xyz"] = obs[i]["xyz"];
-      if (obs[i]["rpy"]) p["rpy"] = obs[i]["rpy"];
-      auto X = r.pose(p, "obstacle '" + o.name + "'");
+      auto X = r.inlinePose(obs[i], "obstacle '" + o.name + "'");
       auto s = r.shapes(obs[i]["shapes"], "obstacle '" + o.name + "'");
       if (!X || !s) continue;
       o.X_WO = *X;

@@ -19,14 +19,18 @@ std::string scene(const std::string& name) {
   return testutil::sourcePath("tests/data/scenes/" + name + ".yaml");
 }
 
-// The one problem a broken scene has, as "file:line:col: error: message".
-std::string onlyProblem(const std::string& name) {
-  const SceneCheck check = checkScene(scene(name));
+// The one problem a broken scene file has, as "file:line:col: error: message".
+std::string onlyProblemOf(const std::string& path) {
+  const SceneCheck check = checkScene(path);
   EXPECT_FALSE(check.ok());
-  EXPECT_EQ(check.problems.size(), 1u) << name;
+  EXPECT_EQ(check.problems.size(), 1u) << path;
   if (check.problems.empty()) return "";
   for (const auto& p : check.problems) std::cerr << p.toString() << "\n";
   return check.problems[0].toString();
+}
+
+std::string onlyProblem(const std::string& name) {
+  return onlyProblemOf(scene(name));
 }
 
 }  // namespace
@@ -157,12 +161,11 @@ std::string variant(const std::string& name, const std::string& from, const std:
 }  // namespace
 
 TEST(Scene, IkThatDoesNotFitTheArmSaysWhy) {
-  const SceneCheck check = checkScene(variant("wrong_ik", "ik: puma560", "ik: scara"));
-  ASSERT_EQ(check.problems.size(), 1u);
-  EXPECT_NE(check.problems[0].toString().find(
-                ":11:9: error: arm 'left': scara IK: the chain to 'tool' of model 'puma560' has 6 joints, expected 4"),
-            std::string::npos)
-      << check.problems[0].toString();
+  const std::string p = onlyProblemOf(variant("wrong_ik", "ik: puma560", "ik: scara"));
+  EXPECT_NE(
+      p.find(":11:9: error: arm 'left': scara IK: the chain to 'tool' of model 'puma560' has 6 joints, expected 4"),
+      std::string::npos)
+      << p;
 }
 
 TEST(Scene, GraspedStatesSolveTheirArmsByIk) {
@@ -184,14 +187,12 @@ TEST(Scene, GraspedStatesSolveTheirArmsByIk) {
 }
 
 TEST(Scene, ArmAtWrongJointsForItsGraspIsReported) {
-  const SceneCheck check =
-      checkScene(variant("wrong_hold", "  arms: {left: home, right: home, far: home}\n\ngoal:",
-                         "  grasps: {left: top_middle}\n  arms: {left: [0, -90, 90, 0, 0, 0]}\n\ngoal:"));
-  ASSERT_EQ(check.problems.size(), 1u);
-  EXPECT_NE(check.problems[0].toString().find(
-                "initial: arm 'left' holds grasp 'top_middle' but its joints put the end effector"),
+  const std::string p =
+      onlyProblemOf(variant("wrong_hold", "  arms: {left: home, right: home, far: home}\n\ngoal:",
+                            "  grasps: {left: top_middle}\n  arms: {left: [0, -90, 90, 0, 0, 0]}\n\ngoal:"));
+  EXPECT_NE(p.find("initial: arm 'left' holds grasp 'top_middle' but its joints put the end effector"),
             std::string::npos)
-      << check.problems[0].toString();
+      << p;
 }
 
 // Damaged scenes never crash the reader: every mutation of the sound scene (a line dropped, a

@@ -19,6 +19,11 @@ Eigen::Isometry3d ZChain::forward(const Eigen::VectorXd& theta) const {
   return X * S_T;
 }
 
+void ZChain::setJoints(const double* theta, Eigen::VectorXd& q) const {
+  for (int i = 0; i < size(); ++i)
+    q[q_index[static_cast<std::size_t>(i)]] = sign[static_cast<std::size_t>(i)] * theta[i];
+}
+
 bool isZRotation(const Eigen::Matrix3d& R, double tol, double* angle) {
   if (std::abs(R(2, 2) - 1.0) > tol || std::abs(R(0, 2)) > tol || std::abs(R(1, 2)) > tol) return false;
   if (angle) *angle = std::atan2(R(1, 0), R(0, 0));

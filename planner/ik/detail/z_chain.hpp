@@ -21,6 +21,8 @@ struct ZChain {
   Eigen::Isometry3d S_T = Eigen::Isometry3d::Identity();  ///< the end frame in the last z frame
 
   int size() const { return static_cast<int>(q_index.size()); }
+  /// Writes the chain's joint values theta (dim size()) into the model's q as q = sign * theta.
+  void setJoints(const double* theta, Eigen::VectorXd& q) const;
   /// The end frame for the chain's own joint values theta_i = sign_i * q_i (dim size()).
   Eigen::Isometry3d forward(const Eigen::VectorXd& theta) const;
 };
