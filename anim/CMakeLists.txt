@@ -1,6 +1,21 @@
-# The command-line front end. (taskanim_anim, the rendering library, arrives with the renderer.)
-add_executable(taskanim cli/main.cpp cli/commands.cpp)
+# taskanim_anim: rendering (OSMesa), video (FFmpeg) and, later, scripts and timelines.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil)
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+find_package(Threads REQUIRED)
+
+file(GLOB_RECURSE TASKANIM_ANIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/video/*.cpp)
+add_library(taskanim_anim ${TASKANIM_ANIM_SOURCES})
+add_library(TaskAnim::anim ALIAS taskanim_anim)
+target_include_directories(taskanim_anim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(taskanim_anim PUBLIC taskanim_planner PRIVATE PkgConfig::OSMESA PkgConfig::FFMPEG
+                      PkgConfig::FREETYPE PkgConfig::LIBPNG yaml-cpp Threads::Threads taskanim_warnings)
+
+# The command-line front end.
+add_executable(taskanim cli/main.cpp cli/commands.cpp cli/render_command.cpp)
 target_compile_definitions(taskanim PRIVATE TASKANIM_VERSION="${PROJECT_VERSION}")
 target_include_directories(taskanim PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(taskanim PRIVATE taskanim_planner taskanim_warnings)
+target_link_libraries(taskanim PRIVATE taskanim_anim taskanim_planner taskanim_warnings)
 set_target_properties(taskanim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -41,6 +41,7 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
       {"check", "check a workcell scene and print its summary", runCheck},
       {"info", "print a robot's kinematic tree from its URDF", runInfo},
+      {"render", "render a scene offscreen: PNG still, MP4 orbit or contact sheet", runRender},
   };
   return list;
 }

@@ -1,0 +1,93 @@
+#include "anim/render/workcell_view.hpp"
+
+#include "planner/core/error.hpp"
+
+namespace taskanim::render {
+namespace {
+
+Material materialOf(const planner::PlacedShape& s) { return Material::named(s.material, s.rgba.cast<float>()); }
+
+// Tessellation detail: enough segments for smooth silhouettes at 1280x720 without spending
+// triangles on small parts.
+int segmentsFor(const planner::Shape& shape) {
+  const double r = shape.radius;
+  return r > 0.08 ? 48 : r > 0.02 ? 32 : 16;
+}
+
+}  // namespace
+
+WorkcellView::WorkcellView(const planner::Workcell& cell, Renderer& renderer) : cell_(cell) {
+  auto add = [&](const planner::PlacedShape& s) {
+    const MeshData mesh = tessellate(s.shape, segmentsFor(s.shape));
+    triangles_ += mesh.triangleCount();
+    return Piece{renderer.addMesh(mesh), s.X_BS, materialOf(s)};
+  };
+  for (const auto& arm : cell.arms) {
+    const auto& model = *arm.model;
+    bool any_visual = false;
+    for (int l = 0; l < model.numLinks(); ++l) any_visual = any_visual || !model.link(l).visuals.empty();
+    auto& links = arm_links_.emplace_back(model.numLinks());
+    for (int l = 0; l < model.numLinks(); ++l) {
+      const auto& shapes = any_visual ? model.link(l).visuals : model.link(l).collisions;
+      for (const auto& s : shapes) links[l].push_back(add(s));
+    }
+    kinematics_.emplace_back(model);
+  }
+  for (const auto& s : cell.object.shapes) object_.push_back(add(s));
+  for (const auto& o : cell.obstacles)
+    for (const auto& s : o.shapes) {
+      const Piece p = add(s);
+      obstacles_.push_back(DrawItem{p.mesh, o.X_WO * p.X_BS, p.material, true, true});
+    }
+  // A floor slab (flat, wide, at the bottom of the cell) would make automatic framing show
+  // mostly floor: it is drawn and casts shadows but does not count for framing.
+  Eigen::AlignedBox3d all;
+  std::vector<Eigen::AlignedBox3d> boxes;
+  for (const auto& item : obstacles_) {
+    Eigen::AlignedBox3d b;
+    const Eigen::AlignedBox3d local = renderer.meshBounds(item.mesh);
+    for (int i = 0; i < 8; ++i) b.extend(item.X_WM * local.corner(Eigen::AlignedBox3d::CornerType(i)));
+    boxes.push_back(b);
+    all.extend(b);
+  }
+  for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+    const Eigen::Vector3d size = boxes[i].sizes();
+    const bool flat = size.z() < 0.05 * std::max(size.x(), size.y());
+    const bool at_bottom = boxes[i].max().z() <= all.min().z() + 0.05 * all.sizes().z() + 1e-6;
+    if (flat && at_bottom) {
+      obstacles_[i].framed = false;
+      // Only a slab lying flat covers its bounding box from above.
+      const Eigen::Matrix3d R = obstacles_[i].X_WM.linear();
+      if (std::abs(std::abs(R(2, 2)) - 1.0) < 1e-9 && std::abs(R(0, 1)) < 1e-9 && std::abs(R(1, 0)) < 1e-9) {
+        // Shrunk by a millimetre so that no crack opens at the slab's edge.
+        const Eigen::Vector2d lo = boxes[i].min().head<2>().array() + 1e-3;
+        const Eigen::Vector2d hi = boxes[i].max().head<2>().array() - 1e-3;
+        if ((hi.array() > lo.array()).all()) floor_.extend(Eigen::AlignedBox2d(lo, hi));
+      }
+    }
+  }
+}
+
+FrameContent WorkcellView::frame(const planner::SystemConfig& config) {
+  if (config.arms.size() != cell_.arms.size())
+    planner::fail("render: configuration has ", config.arms.size(), " arms, the workcell '", cell_.name, "' has ",
+                  cell_.arms.size());
+  FrameContent f;
+  f.items = obstacles_;
+  f.ground_hole = floor_;
+  for (std::size_t a = 0; a < cell_.arms.size(); ++a) {
+    const auto& arm = cell_.arms[a];
+    if (config.arms[a].size() != arm.model->nq())
+      planner::fail("render: arm '", arm.name, "' has ", arm.model->nq(), " joints, the configuration gives ",
+                    config.arms[a].size());
+    planner::forwardKinematics(*arm.model, kinematics_[a], config.arms[a], arm.X_WB);
+    for (std::size_t l = 0; l < arm_links_[a].size(); ++l)
+      for (const auto& p : arm_links_[a][l])
+        f.items.push_back(DrawItem{p.mesh, kinematics_[a].X_WL[l] * p.X_BS, p.material, true, true});
+  }
+  for (const auto& p : object_)
+    f.items.push_back(DrawItem{p.mesh, config.object * p.X_BS, p.material, true, true});
+  return f;
+}
+
+}  // namespace taskanim::render
