@@ -330,11 +330,16 @@ int runRender(const Args& args) {
   ProgressPrinter progress(quiet);
   const video::PipelineTimes times = video::renderVideo(
       frames,
-      [&](int i, render::Image& image) { renderer.render(frame, spec.orbit(bounds, aspect, double(i) / frames), image); },
+      [&](int i, render::Image& image) {
+        renderer.render(frame, spec.orbit(bounds, aspect, double(i) / frames), image);
+      },
       writer, [&](const video::FrameProgress& p) { progress(p); },
-      [&](int i, render::Image& image) { render::drawOverlay(image, {"", double(i) / fps, caption}, fonts); });
+      [&](int i, render::Image& image) {
+        render::drawOverlay(image, {"", double(i) / fps, caption}, fonts);
+      });
   if (!quiet)
-    std::fprintf(stderr, "wrote %s: %d frames, %dx%d, H.264 %s crf %d, in %.2f s (%.1f fps; render %.2f s, encode %.2f s)\n",
+    std::fprintf(stderr,
+                 "wrote %s: %d frames, %dx%d, H.264 %s crf %d, in %.2f s (%.1f fps; render %.2f s, encode %.2f s)\n",
                  output.c_str(), frames, *width, *height, preset.c_str(), crf, times.total, frames / times.total,
                  times.render, times.encode);
   return 0;

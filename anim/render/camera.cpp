@@ -10,7 +10,9 @@ namespace taskanim::render {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-double rad(double deg) { return deg * kPi / 180.0; }
+double rad(double deg) {
+  return deg * kPi / 180.0;
+}
 
 Eigen::Vector3d direction(double azimuth_deg, double elevation_deg) {
   const double az = rad(azimuth_deg), el = rad(elevation_deg);
@@ -19,7 +21,8 @@ Eigen::Vector3d direction(double azimuth_deg, double elevation_deg) {
 
 // Camera axes (right, up, back) for looking along `forward` with world up z (or y when looking
 // straight down or up).
-void basis(const Eigen::Vector3d& forward, const Eigen::Vector3d& up_hint, Eigen::Vector3d& right, Eigen::Vector3d& up) {
+void basis(const Eigen::Vector3d& forward, const Eigen::Vector3d& up_hint, Eigen::Vector3d& right,
+           Eigen::Vector3d& up) {
   Eigen::Vector3d hint = up_hint;
   if (forward.cross(hint).norm() < 1e-9) hint = Eigen::Vector3d::UnitY();
   right = forward.cross(hint).normalized();

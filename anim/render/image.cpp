@@ -31,7 +31,9 @@ Rgba8 Image::at(int x, int y) const {
   return {p[0], p[1], p[2], p[3]};
 }
 
-void Image::set(int x, int y, Rgba8 c) { std::memcpy(row(y) + x * 4, c.data(), 4); }
+void Image::set(int x, int y, Rgba8 c) {
+  std::memcpy(row(y) + x * 4, c.data(), 4);
+}
 
 void Image::fill(Rgba8 c) {
   for (std::size_t i = 0; i < pixels_.size(); i += 4) std::memcpy(&pixels_[i], c.data(), 4);
@@ -59,7 +61,9 @@ const SrgbTables& tables() {
 }
 }  // namespace
 
-float srgbToLinear(std::uint8_t v) { return tables().to_linear[v]; }
+float srgbToLinear(std::uint8_t v) {
+  return tables().to_linear[v];
+}
 std::uint8_t linearToSrgb(float v) {
   return tables().to_srgb[int(std::lround(std::clamp(v, 0.0f, 1.0f) * 4096.0f))];
 }

@@ -1,7 +1,7 @@
 #include "anim/render/mesh.hpp"
 
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <map>
 
 #include "planner/core/error.hpp"
@@ -160,11 +160,17 @@ MeshData cylinderMesh(double radius, double length, int segments) {
 
 MeshData smoothMesh(const planner::TriangleMesh& mesh, double crease_deg) {
   const std::size_t nt = mesh.triangles.size();
-  std::vector<Eigen::Vector3d> face_normal(nt);  // area-weighted (length = 2 * area)
+  std::vector<Eigen::Vector3d> face_normal(nt);   // unit (zero for a degenerate face)
+  std::vector<Eigen::Vector3d> corner_angle(nt);  // the triangle's angle at each corner
   for (std::size_t t = 0; t < nt; ++t) {
     const auto& tri = mesh.triangles[t];
-    const Eigen::Vector3d& a = mesh.vertices[tri[0]];
-    face_normal[t] = (mesh.vertices[tri[1]] - a).cross(mesh.vertices[tri[2]] - a);
+    const Eigen::Vector3d p[3] = {mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]};
+    const Eigen::Vector3d n = (p[1] - p[0]).cross(p[2] - p[0]);
+    face_normal[t] = n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d a = p[(k + 1) % 3] - p[k], b = p[(k + 2) % 3] - p[k];
+      corner_angle[t][k] = a.norm() > 0 && b.norm() > 0 ? std::atan2(a.cross(b).norm(), a.dot(b)) : 0.0;
+    }
   }
   // Faces around each vertex (positions welded by value so split OBJ vertices still smooth).
   std::map<std::array<double, 3>, std::vector<std::pair<std::size_t, int>>> around;
@@ -180,9 +186,8 @@ MeshData smoothMesh(const planner::TriangleMesh& mesh, double crease_deg) {
     // Group this vertex's corners: a corner joins a group whose first face is within the crease.
     std::vector<std::pair<Eigen::Vector3d, std::vector<std::size_t>>> groups;  // (reference unit normal, corners)
     for (std::size_t c = 0; c < corners.size(); ++c) {
-      const Eigen::Vector3d n = face_normal[corners[c].first];
-      if (n.squaredNorm() == 0.0) continue;  // degenerate face: gets the first group's normal
-      const Eigen::Vector3d u = n.normalized();
+      const Eigen::Vector3d u = face_normal[corners[c].first];
+      if (u.squaredNorm() == 0.0) continue;  // degenerate face: gets the first group's normal
       bool placed = false;
       for (auto& g : groups)
         if (g.first.dot(u) >= cos_crease) {
@@ -196,7 +201,8 @@ MeshData smoothMesh(const planner::TriangleMesh& mesh, double crease_deg) {
     std::vector<bool> done(corners.size(), false);
     for (auto& g : groups) {
       Eigen::Vector3d n = Eigen::Vector3d::Zero();
-      for (auto c : g.second) n += face_normal[corners[c].first];
+      // Angle-weighted (Thuermer and Wuethrich 1998): independent of how faces are split into triangles.
+      for (auto c : g.second) n += corner_angle[corners[c].first][corners[c].second] * face_normal[corners[c].first];
       if (n.squaredNorm() == 0.0) n = g.first;
       const auto index = std::uint32_t(out.positions.size());
       addVertex(out, Eigen::Vector3d(key[0], key[1], key[2]), n);

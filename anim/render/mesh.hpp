@@ -34,7 +34,7 @@ MeshData boxMesh(const Eigen::Vector3d& size);
 MeshData sphereMesh(double radius, int segments = 32);
 /// Along local z, centred on the origin, with flat caps.
 MeshData cylinderMesh(double radius, double length, int segments = 32);
-/// Smooth normals, area-weighted, shared only between faces whose normals differ by less than
+/// Smooth normals, angle-weighted, shared only between faces whose normals differ by less than
 /// `crease_deg`; sharper edges keep distinct vertices so boxes stay boxes.
 MeshData smoothMesh(const planner::TriangleMesh& mesh, double crease_deg = 40.0);
 /// Any planner shape as a drawable mesh, in the shape's own frame.

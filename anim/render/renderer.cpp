@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 
 #include "anim/render/gl.hpp"
 #include "anim/render/shaders.hpp"
@@ -107,7 +107,9 @@ void upload(GpuMesh& g, const MeshData& mesh, GLenum usage) {
   g.closed = usage == GL_STATIC_DRAW && mesh.isClosed() && mesh.signedVolume() > 0.0;
 }
 
-Eigen::Matrix4f toGl(const Eigen::Matrix4d& m) { return m.cast<float>(); }
+Eigen::Matrix4f toGl(const Eigen::Matrix4d& m) {
+  return m.cast<float>();
+}
 
 // A tube along a polyline: `sides` around, with a frame carried along the curve.
 MeshData tube(const Trace& trace, int sides = 8) {
@@ -205,8 +207,8 @@ struct Renderer::Impl {
 
   struct SceneProgram {
     GLuint id = 0;
-    GLint model = -1, normal_matrix = -1, view_projection = -1, light_matrix = -1, eye = -1, colour = -1,
-          material = -1, fill_direction = -1, ground = -1, shadow_map = -1, two_sided = -1;
+    GLint model = -1, normal_matrix = -1, view_projection = -1, light_matrix = -1, eye = -1, colour = -1, material = -1,
+          fill_direction = -1, ground = -1, shadow_map = -1, two_sided = -1;
   };
   SceneProgram scene, ground_pass;
   GLint depth_light_model = -1, resolve_scene = -1;
@@ -480,12 +482,13 @@ struct Renderer::Impl {
       glUniform3f(ground_pass.ground, float(centre.x()), float(centre.y()), float(radius));
       setMaterial(ground_pass, m);
       drawMesh(ground_pass, ground, X);
-      glDisable(GL_CULL_FACE);
     }
 
     // Resolve with the background into the output target, then read it back.
     glBindFramebuffer(GL_FRAMEBUFFER, output_fbo);
     glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glFrontFace(GL_CCW);
     glUseProgram(resolve_program);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(options.samples > 1 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D, scene_colour);
@@ -512,8 +515,17 @@ Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(
   if (options.shadows && (options.shadow_map_size < 64 || options.shadow_map_size > 8192))
     planner::fail("renderer: shadow map size ", options.shadow_map_size, " is not within 64 .. 8192");
   if (options.key_direction.norm() < 1e-9) planner::fail("renderer: the key light direction is zero");
-  const int attributes[] = {OSMESA_FORMAT,        OSMESA_RGBA,   OSMESA_DEPTH_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                            OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            0,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            3,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            3,
+                            0};
   r.context = OSMesaCreateContextAttribs(attributes, nullptr);
   if (!r.context) planner::fail("renderer: OSMesa could not create an OpenGL 3.3 core context");
   r.default_buffer.assign(8 * 8 * 4, 0);
@@ -536,8 +548,12 @@ Renderer::~Renderer() {
   }
 }
 
-const RenderOptions& Renderer::options() const { return impl_->options; }
-std::string Renderer::glInfo() const { return impl_->info; }
+const RenderOptions& Renderer::options() const {
+  return impl_->options;
+}
+std::string Renderer::glInfo() const {
+  return impl_->info;
+}
 
 int Renderer::addMesh(const MeshData& mesh) {
   if (mesh.positions.size() != mesh.normals.size())
@@ -552,9 +568,15 @@ int Renderer::addMesh(const MeshData& mesh) {
   return int(impl_->meshes.size() - 1);
 }
 
-Eigen::AlignedBox3d Renderer::meshBounds(int mesh) const { return impl_->meshes.at(mesh).bounds; }
-std::size_t Renderer::meshCount() const { return impl_->meshes.size(); }
-std::size_t Renderer::triangleCount(int mesh) const { return std::size_t(impl_->meshes.at(mesh).index_count) / 3; }
+Eigen::AlignedBox3d Renderer::meshBounds(int mesh) const {
+  return impl_->meshes.at(mesh).bounds;
+}
+std::size_t Renderer::meshCount() const {
+  return impl_->meshes.size();
+}
+std::size_t Renderer::triangleCount(int mesh) const {
+  return std::size_t(impl_->meshes.at(mesh).index_count) / 3;
+}
 Eigen::AlignedBox3d Renderer::bounds(const FrameContent& frame, bool framed_only) const {
   const Eigen::AlignedBox3d b = impl_->bounds(frame, framed_only);
   return b.isEmpty() && framed_only ? impl_->bounds(frame, false) : b;

@@ -20,10 +20,13 @@ double number(const std::string& path, const YAML::Node& node, const std::string
   try {
     v = node.as<double>();
   } catch (const YAML::Exception&) {
-    failAt(path, node, what + ": expected a number, got '" + (node.IsScalar() ? node.Scalar() : "a " + std::string(node.IsMap() ? "mapping" : "list")) + "'");
+    failAt(path, node,
+           what + ": expected a number, got '" +
+               (node.IsScalar() ? node.Scalar() : "a " + std::string(node.IsMap() ? "mapping" : "list")) + "'");
   }
   if (!std::isfinite(v) || v < lo || v > hi)
-    failAt(path, node, what + ": " + node.Scalar() + " is not within [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    failAt(path, node,
+           what + ": " + node.Scalar() + " is not within [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return v;
 }
 

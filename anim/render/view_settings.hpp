@@ -9,11 +9,11 @@
 namespace taskanim::render {
 
 struct ViewSettings {
-  bool top = false;                      ///< orthographic top view
-  std::optional<double> azimuth;         ///< degrees about +z from +x
-  std::optional<double> elevation;       ///< degrees above the horizontal
-  std::optional<double> fov;             ///< vertical field of view, degrees
-  std::optional<Eigen::Vector3d> eye;    ///< look-at camera (with target)
+  bool top = false;                    ///< orthographic top view
+  std::optional<double> azimuth;       ///< degrees about +z from +x
+  std::optional<double> elevation;     ///< degrees above the horizontal
+  std::optional<double> fov;           ///< vertical field of view, degrees
+  std::optional<Eigen::Vector3d> eye;  ///< look-at camera (with target)
   std::optional<Eigen::Vector3d> target;
   std::string caption;
 };

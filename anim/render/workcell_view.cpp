@@ -5,7 +5,9 @@
 namespace taskanim::render {
 namespace {
 
-Material materialOf(const planner::PlacedShape& s) { return Material::named(s.material, s.rgba.cast<float>()); }
+Material materialOf(const planner::PlacedShape& s) {
+  return Material::named(s.material, s.rgba.cast<float>());
+}
 
 // Tessellation detail: enough segments for smooth silhouettes at 1280x720 without spending
 // triangles on small parts.
@@ -85,8 +87,7 @@ FrameContent WorkcellView::frame(const planner::SystemConfig& config) {
       for (const auto& p : arm_links_[a][l])
         f.items.push_back(DrawItem{p.mesh, kinematics_[a].X_WL[l] * p.X_BS, p.material, true, true});
   }
-  for (const auto& p : object_)
-    f.items.push_back(DrawItem{p.mesh, config.object * p.X_BS, p.material, true, true});
+  for (const auto& p : object_) f.items.push_back(DrawItem{p.mesh, config.object * p.X_BS, p.material, true, true});
   return f;
 }
 

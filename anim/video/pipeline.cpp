@@ -14,7 +14,9 @@
 namespace taskanim::video {
 namespace {
 using Clock = std::chrono::steady_clock;
-double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+double seconds(Clock::duration d) {
+  return std::chrono::duration<double>(d).count();
+}
 }  // namespace
 
 PipelineTimes renderVideo(int total, const RenderFn& render, VideoWriter& writer, const ProgressFn& progress,

@@ -11,11 +11,11 @@
 namespace taskanim::video {
 
 struct FrameProgress {
-  int done = 0;         ///< frames encoded
+  int done = 0;  ///< frames encoded
   int total = 0;
-  double elapsed = 0;   ///< seconds since the start
-  double fps = 0;       ///< frames per second so far
-  double remaining = 0; ///< estimated seconds left
+  double elapsed = 0;    ///< seconds since the start
+  double fps = 0;        ///< frames per second so far
+  double remaining = 0;  ///< estimated seconds left
 };
 using ProgressFn = std::function<void(const FrameProgress&)>;
 /// Draws frame `index` into `image` (already the video's size or empty; resize as needed).

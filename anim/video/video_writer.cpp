@@ -51,7 +51,7 @@ void rgbaToYuv420(const render::Image& image, std::uint8_t* const planes[], cons
   }
 }
 
-const char* const kPresets[] = {"ultrafast", "superfast", "veryfast", "faster", "fast",
+const char* const kPresets[] = {"ultrafast", "superfast", "veryfast", "faster",   "fast",
                                 "medium",    "slow",      "slower",   "veryslow", "placebo"};
 
 }  // namespace
@@ -193,7 +193,11 @@ void VideoWriter::finish() {
   v.file->commit();
 }
 
-int VideoWriter::framesWritten() const { return impl_->frames; }
-const VideoOptions& VideoWriter::options() const { return impl_->options; }
+int VideoWriter::framesWritten() const {
+  return impl_->frames;
+}
+const VideoOptions& VideoWriter::options() const {
+  return impl_->options;
+}
 
 }  // namespace taskanim::video

@@ -10,11 +10,11 @@
 namespace taskanim::video {
 
 struct VideoOptions {
-  int width = 1280;   ///< even
-  int height = 720;   ///< even
+  int width = 1280;  ///< even
+  int height = 720;  ///< even
   int fps = 30;
-  int crf = 20;                        ///< x264 constant rate factor, 0 (lossless) .. 51
-  std::string preset = "ultrafast";    ///< x264 preset: ultrafast .. placebo
+  int crf = 20;                      ///< x264 constant rate factor, 0 (lossless) .. 51
+  std::string preset = "ultrafast";  ///< x264 preset: ultrafast .. placebo
   /// One encoder thread and bit-exact muxing: the same frames give the same bytes.
   bool deterministic = false;
   /// Encoder threads when not deterministic. 0: one for the ultrafast and superfast presets
