@@ -46,12 +46,17 @@ test-sanitize: deps
 	cd $(SAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --output-on-failure -j $(JOBS)
 
-# The main job that exists today: check the three-PUMA workcell and describe its robot.
+# The main job that exists today: check the three-PUMA workcell, then render it to renders/:
+# a still, a 10-second orbit video and a contact sheet of the orbit.
 # (The task-script issue replaces this with a script rendered to renders/.)
+DEMO_SCENE := assets/scenes/three_puma_box.yaml
 demo: build
 	@mkdir -p renders
-	$(BUILD)/taskanim check assets/scenes/three_puma_box.yaml
-	$(BUILD)/taskanim info assets/robots/puma560.urdf
+	$(BUILD)/taskanim check $(DEMO_SCENE)
+	$(BUILD)/taskanim render $(DEMO_SCENE) -o renders/three_puma_box.png --size 1280x720
+	$(BUILD)/taskanim render $(DEMO_SCENE) -o renders/three_puma_box_orbit.mp4 --orbit 10 --fps 30 --size 1280x720
+	$(BUILD)/taskanim render $(DEMO_SCENE) -o renders/three_puma_box_sheet.png --orbit 10 --sheet 8 --columns 4
+	@echo "demo: renders/three_puma_box.png, renders/three_puma_box_orbit.mp4, renders/three_puma_box_sheet.png"
 
 bench: deps
 	cmake -S . -B $(BENCH_BUILD) -DCMAKE_BUILD_TYPE=Release -DBUILD_BENCHMARKS=ON -DBUILD_TESTING=OFF $(CMAKE_ARGS)

@@ -2,9 +2,16 @@
 // Figures and the command that produced them are recorded in docs/benchmarks.md.
 
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 
+#include "anim/render/renderer.hpp"
+#include "anim/render/text.hpp"
+#include "anim/render/workcell_view.hpp"
+#include "anim/video/pipeline.hpp"
+#include "anim/video/video_writer.hpp"
 #include "planner/collision/collision_world.hpp"
 #include "planner/core/random.hpp"
 #include "planner/dynamics/dynamics.hpp"
@@ -35,8 +42,9 @@ void ikSolve(benchmark::State& state, const char* robot, const char* kind) {
   const auto goals = targets(*model, ik->frame(), 256);
   std::size_t i = 0, solved = 0;
   for (auto _ : state) {
+    const std::size_t k = i++;
     const IkResult r =
-        ik->solve(goals[i++ % goals.size()], static_cast<int>(i % static_cast<std::size_t>(ik->numBranches())));
+        ik->solve(goals[k % goals.size()], static_cast<int>(k % static_cast<std::size_t>(ik->numBranches())));
     solved += r.ok();
     benchmark::DoNotOptimize(r.q.data());
   }
@@ -152,6 +160,127 @@ void inverseDynamics(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
 }
 BENCHMARK(inverseDynamics);
+
+// Rendering and video on the three-PUMA cell: an orbit of the initial state, 4x MSAA, shadows,
+// ground, as `taskanim render ... --orbit` draws it. Frames per second = items per second.
+// Wall-clock time: llvmpipe rasterises on its own threads.
+struct OrbitScene {
+  std::shared_ptr<Workcell> cell = loadScene(source("assets/scenes/three_puma_box.yaml"));
+  taskanim::render::Renderer renderer;
+  taskanim::render::WorkcellView view;
+  taskanim::render::FrameContent frame;
+  Eigen::AlignedBox3d bounds;
+  taskanim::render::CameraSpec spec;
+  OrbitScene(int w, int h) : renderer(options(w, h)), view(*cell, renderer) {
+    frame = view.frame(cell->initial.config);
+    bounds = renderer.bounds(frame, true);
+  }
+  static taskanim::render::RenderOptions options(int w, int h) {
+    taskanim::render::RenderOptions o;
+    o.width = w;
+    o.height = h;
+    return o;
+  }
+  void draw(int i, int n, taskanim::render::Image& image) {
+    renderer.render(frame,
+                    spec.orbit(bounds, double(renderer.options().width) / renderer.options().height, double(i % n) / n),
+                    image);
+  }
+};
+
+std::string scratchVideo() {
+  return "/tmp/taskanim_bench_" + std::to_string(::getpid()) + ".mp4";
+}
+
+void renderOrbit(benchmark::State& state) {
+  OrbitScene scene(int(state.range(0)), int(state.range(1)));
+  taskanim::render::Image image;
+  int i = 0;
+  for (auto _ : state) scene.draw(i++, 300, image);
+  state.SetItemsProcessed(state.iterations());
+  state.counters["triangles"] = double(scene.view.triangleCount());
+}
+BENCHMARK(renderOrbit)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Encoding alone: 30 pre-rendered orbit frames, cycled, into one MP4 (the flush at the end is
+// included in the last iteration's time).
+void encodeOnly(benchmark::State& state, const char* preset, bool deterministic) {
+  const int w = int(state.range(0)), h = int(state.range(1));
+  std::vector<taskanim::render::Image> frames(30);
+  {
+    OrbitScene scene(w, h);
+    for (int i = 0; i < 30; ++i) scene.draw(i, 30, frames[i]);
+  }
+  taskanim::video::VideoOptions o;
+  o.width = w;
+  o.height = h;
+  o.preset = preset;
+  o.deterministic = deterministic;
+  const std::string path = scratchVideo();
+  {
+    taskanim::video::VideoWriter writer(path, o);
+    std::size_t i = 0;
+    for (auto _ : state) writer.write(frames[i++ % frames.size()]);
+    writer.finish();
+  }
+  std::remove(path.c_str());
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK_CAPTURE(encodeOnly, ultrafast, "ultrafast", false)
+    ->Args({640, 480})
+    ->Args({1280, 720})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(encodeOnly, ultrafast_deterministic, "ultrafast", true)
+    ->Args({640, 480})
+    ->Args({1280, 720})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(encodeOnly, veryfast, "veryfast", false)
+    ->Args({640, 480})
+    ->Args({1280, 720})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// End to end, as the CLI runs it: render on this thread, overlays and encoding on the other,
+// a 3-second orbit (90 frames at 30 fps) per iteration, written to disk.
+void renderAndEncode(benchmark::State& state, const char* preset, bool deterministic) {
+  const int w = int(state.range(0)), h = int(state.range(1));
+  OrbitScene scene(w, h);
+  const taskanim::render::OverlayFonts fonts;
+  taskanim::video::VideoOptions o;
+  o.width = w;
+  o.height = h;
+  o.preset = preset;
+  o.deterministic = deterministic;
+  const std::string path = scratchVideo();
+  const int n = 90;
+  for (auto _ : state) {
+    taskanim::video::VideoWriter writer(path, o);
+    taskanim::video::renderVideo(
+        n, [&](int i, taskanim::render::Image& image) { scene.draw(i, n, image); }, writer, {},
+        [&](int i, taskanim::render::Image& image) {
+          taskanim::render::drawOverlay(image, {"", i / 30.0, "three_puma_box"}, fonts);
+        });
+  }
+  std::remove(path.c_str());
+  state.SetItemsProcessed(state.iterations() * n);
+}
+BENCHMARK_CAPTURE(renderAndEncode, ultrafast, "ultrafast", false)
+    ->Args({640, 480})
+    ->Args({1280, 720})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(renderAndEncode, ultrafast_deterministic, "ultrafast", true)
+    ->Args({640, 480})
+    ->Args({1280, 720})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(renderAndEncode, veryfast, "veryfast", false)
+    ->Args({640, 480})
+    ->Args({1280, 720})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -1,8 +1,11 @@
 #pragma once
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -29,6 +32,24 @@ inline int cases(int default_count) {
 inline std::uint64_t seed(std::uint64_t default_seed) {
   const char* shift = std::getenv("TASKANIM_TEST_SEED");
   return shift ? default_seed + std::strtoull(shift, nullptr, 10) : default_seed;
+}
+
+/// The taskanim binary run as a user would: exit status and stdout + stderr together.
+struct CliRun {
+  int status;
+  std::string out;
+};
+inline CliRun run(const std::string& arguments) {
+  const std::string command = std::string(TASKANIM_BINARY) + " " + arguments + " 2>&1";
+  CliRun r{-1, ""};
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buffer;
+  std::size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
+  const int raw = pclose(pipe);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
 }
 
 inline const char* const kRobots[] = {"planar3", "scara", "puma560", "general6r"};

@@ -1,10 +1,14 @@
 #include "anim/render/renderer.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <mutex>
 
 #include "anim/render/gl.hpp"
 #include "anim/render/shaders.hpp"
@@ -149,7 +153,7 @@ MeshData tube(const Trace& trace, int sides = 8) {
 // The ground: a square of half-size `radius` around `centre`, with a rectangular hole where
 // the scene has a floor of its own. It is a grid of cells rather than two huge triangles:
 // llvmpipe rasterises large triangles on a slow path, and cells off screen cost nothing.
-MeshData groundMesh(const Eigen::Vector3d& centre, double radius, const Eigen::AlignedBox2d& hole, int cells = 24) {
+MeshData groundMesh(const Eigen::Vector3d& centre, double radius, const Eigen::AlignedBox2d& hole, int cells = 4) {
   MeshData m;
   const Eigen::Vector2d lo = centre.head<2>().array() - radius, hi = centre.head<2>().array() + radius;
   Eigen::AlignedBox2d inner = hole;
@@ -181,6 +185,18 @@ MeshData groundMesh(const Eigen::Vector3d& centre, double radius, const Eigen::A
       m.indices.insert(m.indices.end(), {a, b, d, a, d, c});
     }
   return m;
+}
+
+// llvmpipe reads LP_NUM_THREADS once, when OSMesa makes its screen (the first context of the
+// process). Set it then, unless the user has.
+void chooseRasterThreads(int requested) {
+  static std::once_flag once;
+  std::call_once(once, [requested] {
+    if (std::getenv("LP_NUM_THREADS")) return;
+    const long cores = std::max(1L, ::sysconf(_SC_NPROCESSORS_ONLN));
+    const long threads = requested > 0 ? requested : std::min(16L, 2 * cores);
+    ::setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 0);
+  });
 }
 
 }  // namespace
@@ -515,6 +531,9 @@ Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(
   if (options.shadows && (options.shadow_map_size < 64 || options.shadow_map_size > 8192))
     planner::fail("renderer: shadow map size ", options.shadow_map_size, " is not within 64 .. 8192");
   if (options.key_direction.norm() < 1e-9) planner::fail("renderer: the key light direction is zero");
+  if (options.raster_threads < 0 || options.raster_threads > 64)
+    planner::fail("renderer: raster threads ", options.raster_threads, " is not within 0 .. 64");
+  chooseRasterThreads(options.raster_threads);
   const int attributes[] = {OSMESA_FORMAT,
                             OSMESA_RGBA,
                             OSMESA_DEPTH_BITS,
@@ -530,8 +549,10 @@ Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(
   if (!r.context) planner::fail("renderer: OSMesa could not create an OpenGL 3.3 core context");
   r.default_buffer.assign(8 * 8 * 4, 0);
   r.makeCurrent();
+  const char* threads = std::getenv("LP_NUM_THREADS");
   r.info = std::string(reinterpret_cast<const char*>(glGetString(GL_VERSION))) + ", " +
-           reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+           reinterpret_cast<const char*>(glGetString(GL_RENDERER)) + ", " + (threads ? threads : "?") +
+           " raster threads";
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   if (options.samples > max_samples)

@@ -63,6 +63,10 @@ struct RenderOptions {
   Eigen::Vector3f background_top{0.78f, 0.81f, 0.85f};  ///< sRGB
   Eigen::Vector3f background_bottom{0.97f, 0.97f, 0.96f};
   Eigen::Vector3f ground_colour{0.88f, 0.87f, 0.85f};
+  /// llvmpipe rasteriser threads, for the whole process, taken when the first Renderer is made:
+  /// 0 = twice the CPU cores (measured faster than one per core when an encoder shares the
+  /// machine; docs/benchmarks.md). An LP_NUM_THREADS set by the user always wins.
+  int raster_threads = 0;
   /// Direction *towards* the key light in the world (z up); it casts the shadows.
   Eigen::Vector3d key_direction{-0.45, -0.55, 1.0};
 };

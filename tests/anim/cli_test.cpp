@@ -1,39 +1,17 @@
 // Runs the taskanim binary as a user would and checks exit codes and output.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <string>
 
 #include "test_util.hpp"
 
-namespace {
-
-struct CliRun {
-  int status;
-  std::string out;  // stdout and stderr together
-};
-
-CliRun run(const std::string& arguments) {
-  const std::string command = std::string(TASKANIM_BINARY) + " " + arguments + " 2>&1";
-  CliRun r{-1, ""};
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer;
-  std::size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
-
-}  // namespace
+using testutil::CliRun;
+using testutil::run;
 
 TEST(Cli, HelpListsEveryCommandAndEachHasHelp) {
   const CliRun help = run("--help");
   EXPECT_EQ(help.status, 0);
-  for (const char* command : {"check", "info"}) {
+  for (const char* command : {"check", "info", "render"}) {
     EXPECT_NE(help.out.find(std::string("  ") + command), std::string::npos) << command;
     const CliRun sub = run(std::string(command) + " --help");
     EXPECT_EQ(sub.status, 0) << command;

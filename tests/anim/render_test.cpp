@@ -39,7 +39,8 @@ Eigen::Vector2d pinhole(const Eigen::Vector3d& eye, const Eigen::Vector3d& targe
 
 // Area of the convex hull of points (monotone chain + shoelace).
 double hullArea(std::vector<Eigen::Vector2d> p) {
-  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  std::sort(p.begin(), p.end(),
+            [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
   auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
   };
@@ -82,7 +83,9 @@ render::DrawItem flat(int mesh, const Eigen::Vector3d& at, const Eigen::Vector3f
   return d;
 }
 
-int brightness(const render::Rgba8& c) { return c[0] + c[1] + c[2]; }
+int brightness(const render::Rgba8& c) {
+  return c[0] + c[1] + c[2];
+}
 
 }  // namespace
 
@@ -108,7 +111,8 @@ TEST(Render, UnitCubeCoversItsProjectedAreaWithinTwoPercent) {
     for (int x = 0; x < w; ++x) covered += std::clamp(1.0 - render::srgbToLinear(image.at(x, y)[1]) / bg, 0.0, 1.0);
   std::vector<Eigen::Vector2d> corners;
   for (int i = 0; i < 8; ++i)
-    corners.push_back(pinhole(eye, target, fov, w, h, Eigen::Vector3d(i & 1 ? 0.5 : -0.5, i & 2 ? 0.5 : -0.5, i & 4 ? 0.5 : -0.5)));
+    corners.push_back(
+        pinhole(eye, target, fov, w, h, Eigen::Vector3d(i & 1 ? 0.5 : -0.5, i & 2 ? 0.5 : -0.5, i & 4 ? 0.5 : -0.5)));
   const double expected = hullArea(corners);
   EXPECT_GT(expected, 0.05 * w * h);  // the test means something: a large part of the image
   EXPECT_NEAR(covered, expected, 0.02 * expected) << "covered " << covered << " px, projected " << expected << " px";
@@ -169,7 +173,8 @@ TEST(Render, LitObjectsKeepTheirHueAndFacesDiffer) {
   renderer.render(frame, camera, image);
   // The centres of the three visible faces: top (+z), front (-y) and side (+x).
   std::vector<render::Rgba8> faces;
-  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0, 0, 0.5), Eigen::Vector3d(0, -0.5, 0), Eigen::Vector3d(0.5, 0, 0)}) {
+  for (const Eigen::Vector3d& p :
+       {Eigen::Vector3d(0, 0, 0.5), Eigen::Vector3d(0, -0.5, 0), Eigen::Vector3d(0.5, 0, 0)}) {
     const auto px = camera.project(p, o.width, o.height);
     faces.push_back(image.at(int(px.x()), int(px.y())));
   }
@@ -234,8 +239,8 @@ TEST(Render, AShadowDarkensTheFloorUnderTheCasterOnly) {
   const int in_lit = brightness(lit.at(int(under.x()), int(under.y())));
   const int in_shadow = brightness(shadowed.at(int(under.x()), int(under.y())));
   EXPECT_LT(in_shadow, 0.7 * in_lit) << "under the cube: " << in_shadow << " with shadows, " << in_lit << " without";
-  EXPECT_NEAR(brightness(shadowed.at(int(away.x()), int(away.y()))),
-              brightness(lit.at(int(away.x()), int(away.y()))), 6);
+  EXPECT_NEAR(brightness(shadowed.at(int(away.x()), int(away.y()))), brightness(lit.at(int(away.x()), int(away.y()))),
+              6);
 }
 
 TEST(Render, TracesAreDrawnAlongTheirPoints) {
@@ -378,8 +383,7 @@ TEST(Mesh, SmoothNormalsStaySharpAtCreases) {
   // With a crease angle above 90 degrees the corners are shared and normals are diagonal.
   const auto smooth = render::smoothMesh(cube, 100.0);
   EXPECT_EQ(smooth.positions.size(), 8u);
-  for (std::size_t i = 0; i < 8; ++i)
-    EXPECT_NEAR(smooth.normals[i].dot(smooth.positions[i].normalized()), 1.0f, 1e-5f);
+  for (std::size_t i = 0; i < 8; ++i) EXPECT_NEAR(smooth.normals[i].dot(smooth.positions[i].normalized()), 1.0f, 1e-5f);
 }
 
 TEST(Image, PngRoundTripsAndFailedWritesLeaveNothing) {

@@ -13,6 +13,8 @@ extern "C" {
 #include <fstream>
 #include <iterator>
 
+#include "anim/render/camera.hpp"
+#include "anim/render/image.hpp"
 #include "anim/video/pipeline.hpp"
 #include "anim/video/video_writer.hpp"
 #include "test_util.hpp"
@@ -25,8 +27,8 @@ namespace {
 struct Decoded {
   std::string codec;
   int width = 0, height = 0, frames = 0;
-  double duration = 0;               // seconds, from the container
-  std::array<int, 3> centre_yuv{};   // Y, Cb, Cr at the centre of the first frame
+  double duration = 0;              // seconds, from the container
+  std::array<int, 3> centre_yuv{};  // Y, Cb, Cr at the centre of the first frame
 };
 
 Decoded decode(const std::string& path) {
@@ -54,7 +56,8 @@ Decoded decode(const std::string& path) {
     while (avcodec_receive_frame(ctx, frame) == 0) {
       if (d.frames == 0) {
         const int x = frame->width / 2, y = frame->height / 2;
-        d.centre_yuv = {frame->data[0][y * frame->linesize[0] + x], frame->data[1][(y / 2) * frame->linesize[1] + x / 2],
+        d.centre_yuv = {frame->data[0][y * frame->linesize[0] + x],
+                        frame->data[1][(y / 2) * frame->linesize[1] + x / 2],
                         frame->data[2][(y / 2) * frame->linesize[2] + x / 2]};
       }
       ++d.frames;
@@ -136,7 +139,8 @@ TEST_F(VideoTest, DeterministicModeGivesIdenticalBytes) {
   o.preset = "veryfast";
   for (const char* name : {"1.mp4", "2.mp4"}) {
     video::VideoWriter writer(path(name), o);
-    video::renderVideo(40, [](int i, render::Image& image) { testFrame(i, image, 160, 120); }, writer);
+    video::renderVideo(
+        40, [](int i, render::Image& image) { testFrame(i, image, 160, 120); }, writer);
   }
   const std::string a = bytesOf(path("1.mp4")), b = bytesOf(path("2.mp4"));
   EXPECT_GT(a.size(), 1000u);
@@ -186,8 +190,8 @@ TEST_F(VideoTest, ErrorsStopThePipelineAndLeaveNoFile) {
     video::VideoWriter writer(path("e.mp4"), o);
     // The encoder side fails: a frame of the wrong size.
     EXPECT_ERROR_CONTAINS(
-        video::renderVideo(30, [](int i, render::Image& image) { testFrame(i, image, i == 3 ? 100 : 160, 120); },
-                           writer),
+        video::renderVideo(
+            30, [](int i, render::Image& image) { testFrame(i, image, i == 3 ? 100 : 160, 120); }, writer),
         "frame 3 is 100x120, the video is 160x120");
   }
   EXPECT_FALSE(std::filesystem::exists(path("e.mp4")));
@@ -208,4 +212,63 @@ TEST_F(VideoTest, BadOptionsAreRejectedWithTheValue) {
   o.fps = 0;
   EXPECT_ERROR_CONTAINS(video::validate(o), "fps 0");
   EXPECT_ERROR_CONTAINS(video::VideoWriter(path("no/such/dir/x.mp4"), video::VideoOptions{}), "no/such/dir/x.mp4");
+}
+
+// The command line: stills, orbit videos (Done-when 1-3 of the renderer issue, at small sizes),
+// contact sheets, and its errors.
+TEST_F(VideoTest, RenderCommandWritesStillsOrbitsAndSheets) {
+  const std::string scene = testutil::sourcePath("assets/scenes/three_puma_box.yaml");
+  const auto still = testutil::run("render " + scene + " -o " + path("s.png") + " --size 320x200 --label '(a)'");
+  ASSERT_EQ(still.status, 0) << still.out;
+  EXPECT_NE(still.out.find("llvmpipe"), std::string::npos) << still.out;
+  const render::Image image = render::readPng(path("s.png"));
+  EXPECT_EQ(image.width(), 320);
+  EXPECT_EQ(image.height(), 200);
+
+  const std::string orbit = "render " + scene + " --orbit 1 --fps 30 --size 160x120 --deterministic -o ";
+  const auto a = testutil::run(orbit + path("a.mp4"));
+  ASSERT_EQ(a.status, 0) << a.out;
+  EXPECT_NE(a.out.find("frame 30/30"), std::string::npos) << "progress on stderr: " << a.out;
+  ASSERT_EQ(testutil::run(orbit + path("b.mp4")).status, 0);
+  const Decoded d = decode(path("a.mp4"));
+  EXPECT_EQ(d.codec, "h264");
+  EXPECT_EQ(d.width, 160);
+  EXPECT_EQ(d.height, 120);
+  EXPECT_EQ(d.frames, 30);
+  EXPECT_TRUE(bytesOf(path("a.mp4")) == bytesOf(path("b.mp4"))) << "deterministic mode: identical bytes";
+
+  const auto sheet =
+      testutil::run("render " + scene + " --orbit 4 --sheet 4 --columns 2 --size 200x120 -o " + path("sheet.png"));
+  ASSERT_EQ(sheet.status, 0) << sheet.out;
+  EXPECT_EQ(render::readPng(path("sheet.png")).width(), 10 + 2 * (200 + 10));
+}
+
+TEST_F(VideoTest, RenderCommandRejectsBadUsageAndBadScenes) {
+  const std::string scene = testutil::sourcePath("assets/scenes/three_puma_box.yaml");
+  const struct {
+    std::string args, message;
+  } usage[] = {
+      {"-o " + path("x.png") + " --size 12x", "--size '12x': expected WIDTHxHEIGHT"},
+      {"-o " + path("x.gif"), "must end in .png or .mp4"},
+      {"-o " + path("x.mp4"), "an .mp4 needs a motion: give --orbit SECONDS"},
+      {"-o " + path("x.png") + " --frobnicate", "unknown option '--frobnicate'"},
+      {"-o " + path("x.png") + " --samples 3", "--samples '3': expected 1, 2 or 4"},
+      {"-o " + path("x.mp4") + " --orbit 1 --size 161x120", "needs an even width and height"},
+      {"-o " + path("x.png") + " --eye 1,2,3", "--eye and --target go together"},
+  };
+  for (const auto& u : usage) {
+    const auto r = testutil::run("render " + scene + " " + u.args);
+    EXPECT_EQ(r.status, 2) << u.args << "\n" << r.out;
+    EXPECT_NE(r.out.find(u.message), std::string::npos) << u.args << "\n" << r.out;
+  }
+  const auto bad_preset = testutil::run("render " + scene + " --orbit 1 --preset warp -o " + path("x.mp4"));
+  EXPECT_EQ(bad_preset.status, 1);
+  EXPECT_NE(bad_preset.out.find("unknown x264 preset 'warp'"), std::string::npos) << bad_preset.out;
+  const auto broken = testutil::run("render " + testutil::sourcePath("tests/data/scenes/misspelled_urdf.yaml") +
+                                    " -o " + path("x.png"));
+  EXPECT_EQ(broken.status, 1);
+  EXPECT_NE(broken.out.find("misspelled_urdf.yaml:14:11: error:"), std::string::npos) << broken.out;
+  EXPECT_NE(broken.out.find("nothing rendered"), std::string::npos) << broken.out;
+  EXPECT_ERROR_CONTAINS(render::CameraSpec::parse("1,2,3"), "camera '1,2,3'");
+  for (const auto& e : std::filesystem::directory_iterator(dir_)) ADD_FAILURE() << "left behind: " << e.path();
 }
