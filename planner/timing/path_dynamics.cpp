@@ -1,0 +1,336 @@
+#include "planner/timing/path_dynamics.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <limits>
+
+#include "planner/core/error.hpp"
+
+namespace planner::timing {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+const double kHalfSqrt2 = std::sqrt(0.5);  // the thesis's 0.707: splits the shear bound between x and y
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
+
+void appendArm(const ArmPath& arm, bool prefix, std::vector<std::string>& names, std::vector<double>& lo,
+               std::vector<double>& hi, std::vector<double>& vel) {
+  if (!arm.model) fail("time-optimal parameterization: arm '", arm.name, "' has no model");
+  const KinematicModel& m = *arm.model;
+  if (arm.path.dim() != m.nq())
+    fail("time-optimal parameterization: arm '", arm.name.empty() ? m.name() : arm.name, "' has ", m.nq(),
+         " joints but its path has ", arm.path.dim(), " columns");
+  for (int i = 0; i < m.nq(); ++i) {
+    const Joint& j = m.jointOfQ(i);
+    names.push_back(prefix ? arm.name + "." + j.name : j.name);
+    const double e = j.limits.effort > 0.0 ? j.limits.effort : kInf;
+    lo.push_back(-e);
+    hi.push_back(e);
+    vel.push_back(j.limits.velocity);
+  }
+}
+
+Eigen::VectorXd toVector(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+OpenChainPath::OpenChainPath(ArmPath arm, std::optional<HeldPayload> payload, const Eigen::Vector3d& gravity)
+    : arm_(std::move(arm)),
+      rnea_(arm_.model, gravity, arm_.X_WB,
+            payload ? std::vector<AttachedBody>{AttachedBody{payload->link, payload->X_LG, payload->mass, payload->p_GC,
+                                                             payload->I_C}}
+                    : std::vector<AttachedBody>{}) {
+  std::vector<std::string> names;
+  std::vector<double> lo, hi, vel;
+  appendArm(arm_, false, names, lo, hi, vel);
+  joint_names_ = names;
+  tau_lo_ = toVector(lo);
+  tau_hi_ = toVector(hi);
+  vel_ = toVector(vel);
+  if (payload) contacts_.push_back(payload->contact);
+  begin_ = arm_.path.begin();
+  end_ = arm_.path.end();
+  const int n = arm_.model->nq();
+  zero_ = Eigen::VectorXd::Zero(n);
+  t0_.resize(n);
+  t1_.resize(n);
+  t2_.resize(n);
+}
+
+void OpenChainPath::evaluate(double s, PathPoint& out) {
+  const int n = arm_.model->nq();
+  out.s = s;
+  out.q.resize(n);
+  out.dq.resize(n);
+  out.ddq.resize(n);
+  arm_.path.evaluate(s, out.q, out.dq, out.ddq);
+  // c: gravity at rest; a: M q' (qd = 0, qdd = q'); b: M q'' + C(q, q') q' (qd = q', qdd = q'').
+  const bool held = !contacts_.empty();
+  rnea_.compute(out.q, zero_, zero_, true, t0_, held ? &w0_ : nullptr);
+  rnea_.compute(out.q, zero_, out.dq, false, t1_, held ? &w1_ : nullptr);
+  rnea_.compute(out.q, out.dq, out.ddq, false, t2_, held ? &w2_ : nullptr);
+  out.tau.resize(n, 3);
+  out.tau.col(0) = t1_;
+  out.tau.col(1) = t2_;
+  out.tau.col(2) = t0_;
+  out.wrench.resize(6 * numContacts(), 3);
+  if (held) {
+    out.wrench.col(0) = w1_[0];
+    out.wrench.col(1) = w2_[0];
+    out.wrench.col(2) = w0_[0];
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+Eigen::MatrixXd virtualLinkagePartition(const std::vector<Eigen::Vector3d>& p) {
+  const int r = static_cast<int>(p.size());
+  if (r < 1) fail("virtual linkage: no grasps");
+  if (r > 4)
+    fail("virtual linkage: ", r, " grasps; the built-in linkage covers up to 4 (give a grasp description matrix)");
+  std::vector<std::pair<int, int>> pairs;
+  for (int i = 0; i < r; ++i)
+    for (int j = i + 1; j < r; ++j) pairs.emplace_back(i, j);
+  const int rows = 6 + static_cast<int>(pairs.size());
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(rows, 6 * r);
+  for (int i = 0; i < r; ++i) {
+    A.block<3, 3>(0, 6 * i).setIdentity();
+    A.block<3, 3>(3, 6 * i) = skew(p[static_cast<std::size_t>(i)]);
+    A.block<3, 3>(3, 6 * i + 3).setIdentity();
+  }
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const auto [i, j] = pairs[k];
+    const Eigen::Vector3d d = p[static_cast<std::size_t>(j)] - p[static_cast<std::size_t>(i)];
+    if (d.norm() < 1e-9) fail("virtual linkage: grasps ", i, " and ", j, " are at the same point");
+    const Eigen::Vector3d e = d.normalized();
+    A.block<1, 3>(6 + static_cast<int>(k), 6 * i) = e.transpose();
+    A.block<1, 3>(6 + static_cast<int>(k), 6 * j) = -e.transpose();
+  }
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(rows, 6);
+  B.topRows<6>().setIdentity();
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(A);
+  if (cod.rank() < rows) fail("virtual linkage: the grasps cannot balance every wrench on the object (rank ", cod.rank(), " < ", rows, ")");
+  const Eigen::MatrixXd Z0 = cod.solve(B);  // a particular solution for each unit wrench
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(A);
+  const Eigen::MatrixXd N = lu.kernel();
+  // Among all solutions Z0 + N Y pick the one with the smallest grasp moments.
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(3 * r, 6 * r);
+  for (int i = 0; i < r; ++i) S.block<3, 3>(3 * i, 6 * i + 3).setIdentity();
+  if (N.cols() == 0 || (N.cols() == 1 && N.isZero(0.0))) return Z0;
+  const Eigen::MatrixXd SN = S * N;
+  const Eigen::MatrixXd Y = -SN.completeOrthogonalDecomposition().solve(S * Z0);
+  return Z0 + N * Y;
+}
+
+Eigen::MatrixXd partitionFromGraspMatrix(const Eigen::MatrixXd& G) {
+  if (G.rows() != G.cols() || G.rows() % 6 != 0 || G.rows() == 0)
+    fail("grasp description matrix: must be 6r x 6r, got ", G.rows(), " x ", G.cols());
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(G);
+  if (!lu.isInvertible()) fail("grasp description matrix: singular (rank ", lu.rank(), " of ", G.rows(), ")");
+  return lu.inverse().leftCols(6);
+}
+
+ClosedChainPath::ClosedChainPath(std::vector<ArmPath> arms, HeldObject object, std::vector<ObjectGrasp> grasps,
+                                 Eigen::MatrixXd partition, const Eigen::Vector3d& gravity)
+    : arms_(std::move(arms)), object_(object), grasps_(std::move(grasps)), partition_(std::move(partition)) {
+  const int r = static_cast<int>(arms_.size());
+  if (r < 2) fail("closed chain: needs at least 2 arms, got ", r);
+  if (static_cast<int>(grasps_.size()) != r) fail("closed chain: ", r, " arms but ", grasps_.size(), " grasps");
+  if (partition_.rows() != 6 * r || partition_.cols() != 6)
+    fail("closed chain: the partition must be ", 6 * r, " x 6, got ", partition_.rows(), " x ", partition_.cols());
+  std::vector<std::string> names;
+  std::vector<double> lo, hi, vel;
+  for (int i = 0; i < r; ++i) {
+    offset_.push_back(static_cast<int>(names.size()));
+    appendArm(arms_[static_cast<std::size_t>(i)], true, names, lo, hi, vel);
+    const auto& g = grasps_[static_cast<std::size_t>(i)];
+    if (g.link < 0 || g.link >= arms_[static_cast<std::size_t>(i)].model->numLinks())
+      fail("closed chain: grasp ", i, " names link index ", g.link);
+    rnea_.emplace_back(arms_[static_cast<std::size_t>(i)].model, gravity, arms_[static_cast<std::size_t>(i)].X_WB);
+    kin_.emplace_back(*arms_[static_cast<std::size_t>(i)].model);
+    contacts_.push_back(g.contact);
+  }
+  offset_.push_back(static_cast<int>(names.size()));
+  joint_names_ = names;
+  tau_lo_ = toVector(lo);
+  tau_hi_ = toVector(hi);
+  vel_ = toVector(vel);
+  begin_ = arms_[0].path.begin();
+  end_ = arms_[0].path.end();
+  for (int i = 1; i < r; ++i)
+    if (arms_[static_cast<std::size_t>(i)].path.begin() != begin_ || arms_[static_cast<std::size_t>(i)].path.end() != end_)
+      fail("closed chain: arm '", arms_[static_cast<std::size_t>(i)].name, "' path spans s in [",
+           arms_[static_cast<std::size_t>(i)].path.begin(), ", ", arms_[static_cast<std::size_t>(i)].path.end(),
+           "] but arm '", arms_[0].name, "' spans [", begin_, ", ", end_, "]");
+  // Arm 0 carrying the object at O: its attached-body wrench is the object's Newton-Euler wrench.
+  const ObjectGrasp& g0 = grasps_[0];
+  object_probe_ = std::make_unique<Rnea>(
+      arms_[0].model, gravity, arms_[0].X_WB,
+      std::vector<AttachedBody>{AttachedBody{g0.link, g0.X_LG * g0.X_OG.inverse(), object_.mass, Eigen::Vector3d::Zero(),
+                                             object_.I_C}});
+}
+
+void ClosedChainPath::evaluate(double s, PathPoint& out) {
+  const int r = static_cast<int>(arms_.size());
+  const int nj = numJoints();
+  out.s = s;
+  out.q.resize(nj);
+  out.dq.resize(nj);
+  out.ddq.resize(nj);
+  out.tau.resize(nj, 3);
+  out.wrench.resize(6 * r, 3);
+  for (int i = 0; i < r; ++i) {
+    const int o = offset_[static_cast<std::size_t>(i)], n = offset_[static_cast<std::size_t>(i) + 1] - o;
+    Eigen::VectorXd q(n), dq(n), ddq(n);
+    arms_[static_cast<std::size_t>(i)].path.evaluate(s, q, dq, ddq);
+    out.q.segment(o, n) = q;
+    out.dq.segment(o, n) = dq;
+    out.ddq.segment(o, n) = ddq;
+  }
+  // The object's wrench eta (object axes, about O) in the three channels, from arm 0's motion.
+  const int n0 = offset_[1];
+  const Eigen::VectorXd q0 = out.q.head(n0), dq0 = out.dq.head(n0), ddq0 = out.ddq.head(n0);
+  const Eigen::VectorXd z0 = Eigen::VectorXd::Zero(n0);
+  Eigen::VectorXd scratch(n0);
+  std::vector<Wrench> w;
+  Eigen::Matrix<double, 6, 3> eta;
+  object_probe_->compute(q0, z0, dq0, false, scratch, &w);
+  eta.col(0) = w[0];
+  object_probe_->compute(q0, dq0, ddq0, false, scratch, &w);
+  eta.col(1) = w[0];
+  object_probe_->compute(q0, z0, z0, true, scratch, &w);
+  eta.col(2) = w[0];
+  // Object pose from arm 0.
+  forwardKinematics(*arms_[0].model, kin_[0], q0, arms_[0].X_WB);
+  const Eigen::Isometry3d X_WO =
+      kin_[0].X_WL[static_cast<std::size_t>(grasps_[0].link)] * grasps_[0].X_LG * grasps_[0].X_OG.inverse();
+  const Eigen::Matrix3d R_WO = X_WO.linear();
+  const Eigen::MatrixXd shares = partition_ * eta;  // 6r x 3: [f_i; m_i] in object axes, about grasp i
+  for (int i = 0; i < r; ++i) {
+    const auto I = static_cast<std::size_t>(i);
+    const int o = offset_[I], n = offset_[I + 1] - o;
+    const Eigen::VectorXd q = out.q.segment(o, n), dq = out.dq.segment(o, n), ddq = out.ddq.segment(o, n);
+    const Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
+    Eigen::VectorXd ta(n), tb(n), tc(n);
+    rnea_[I].compute(q, z, dq, false, ta);
+    rnea_[I].compute(q, dq, ddq, false, tb);
+    rnea_[I].compute(q, z, z, true, tc);
+    forwardKinematics(*arms_[I].model, kin_[I], q, arms_[I].X_WB);
+    const ObjectGrasp& g = grasps_[I];
+    const Eigen::Isometry3d X_WG = kin_[I].X_WL[static_cast<std::size_t>(g.link)] * g.X_LG;
+    const Matrix6Xd J = frameJacobian(*arms_[I].model, kin_[I], g.link, g.X_LG.translation());
+    Eigen::Matrix<double, 6, 3> wW;  // arm i's wrench on the object, world axes, about its grasp point
+    wW.topRows<3>() = R_WO * shares.block(6 * i, 0, 3, 3);
+    wW.bottomRows<3>() = R_WO * shares.block(6 * i + 3, 0, 3, 3);
+    const Eigen::MatrixXd tauW = J.transpose() * wW;  // n x 3
+    out.tau.block(o, 0, n, 1) = ta + tauW.col(0);
+    out.tau.block(o, 1, n, 1) = tb + tauW.col(1);
+    out.tau.block(o, 2, n, 1) = tc + tauW.col(2);
+    const Eigen::Matrix3d R_GW = X_WG.linear().transpose();
+    out.wrench.block(6 * i, 0, 3, 3) = R_GW * wW.topRows<3>();
+    out.wrench.block(6 * i + 3, 0, 3, 3) = R_GW * wW.bottomRows<3>();
+  }
+}
+
+std::pair<double, double> ClosedChainPath::closureError(int samples) {
+  double dp = 0.0, dr = 0.0;
+  const int r = static_cast<int>(arms_.size());
+  for (int k = 0; k <= samples; ++k) {
+    const double s = begin_ + (end_ - begin_) * k / std::max(1, samples);
+    std::vector<Eigen::Isometry3d> X_WO(static_cast<std::size_t>(r));
+    for (int i = 0; i < r; ++i) {
+      const auto I = static_cast<std::size_t>(i);
+      const Eigen::VectorXd q = arms_[I].path.value(s);
+      forwardKinematics(*arms_[I].model, kin_[I], q, arms_[I].X_WB);
+      X_WO[I] = kin_[I].X_WL[static_cast<std::size_t>(grasps_[I].link)] * grasps_[I].X_LG * grasps_[I].X_OG.inverse();
+    }
+    for (int i = 1; i < r; ++i) {
+      const auto I = static_cast<std::size_t>(i);
+      dp = std::max(dp, (X_WO[I].translation() - X_WO[0].translation()).norm());
+      dr = std::max(dr, Eigen::AngleAxisd(X_WO[0].linear().transpose() * X_WO[I].linear()).angle());
+    }
+  }
+  return {dp, dr};
+}
+
+// ---------------------------------------------------------------------------------------------
+std::string rowName(const PathDynamics& d, int id) {
+  const int nj = d.numJoints();
+  if (id < 0) return "the speeds reachable from the next grid point";
+  if (id < nj) return "joint '" + d.jointNames()[static_cast<std::size_t>(id)] + "' torque bound";
+  if (id < 2 * nj) return "joint '" + d.jointNames()[static_cast<std::size_t>(id - nj)] + "' velocity limit";
+  if (id < 3 * nj) return "joint '" + d.jointNames()[static_cast<std::size_t>(id - 2 * nj)] + "' acceleration limit";
+  const int c = (id - 3 * nj) / 3, k = (id - 3 * nj) % 3;
+  if (c < d.numContacts()) {
+    const char* what[] = {"shear x friction bound", "shear y friction bound", "torsion friction bound"};
+    return "contact '" + d.contacts()[static_cast<std::size_t>(c)].name + "' " + what[k];
+  }
+  return "constraint " + std::to_string(id);
+}
+
+std::pair<double, double> frictionLimits(const FrictionModel& f, const Wrench& w) {
+  const double normal = f.grip_force + std::abs(w[2]);
+  const double shear = kHalfSqrt2 * (f.mu * normal - f.alpha * std::abs(w[5]));
+  const double torsion = f.alpha > 0.0 ? f.mu * normal / f.alpha : kInf;
+  return {shear, torsion};
+}
+
+void buildConstraints(const PathDynamics& d, const PathPoint& p, const TimingLimits& limits, GridConstraints& out) {
+  const int nj = d.numJoints();
+  out.common.clear();
+  out.alternatives.clear();
+  if (limits.torque)
+    for (int j = 0; j < nj; ++j)
+      if (std::isfinite(d.torqueLower()[j]) || std::isfinite(d.torqueUpper()[j]))
+        out.common.add(p.tau(j, 0), p.tau(j, 1), p.tau(j, 2), d.torqueLower()[j], d.torqueUpper()[j], j);
+  if (limits.velocity.size() == nj)
+    for (int j = 0; j < nj; ++j)
+      if (limits.velocity[j] > 0.0 && p.dq[j] != 0.0)
+        out.common.add(0.0, p.dq[j] * p.dq[j], 0.0, -kInf, limits.velocity[j] * limits.velocity[j], nj + j);
+  if (limits.acceleration.size() == nj)
+    for (int j = 0; j < nj; ++j)
+      if (limits.acceleration[j] > 0.0)
+        out.common.add(p.dq[j], p.ddq[j], 0.0, -limits.acceleration[j], limits.acceleration[j], 2 * nj + j);
+  // Friction: the union over the sign of f_z (|f_z| = max(f_z, -f_z)) of convex pieces; the
+  // signs of f_x, f_y and m_z only add rows.
+  bool split = false;
+  for (int c = 0; c < d.numContacts(); ++c)
+    if (d.contacts()[static_cast<std::size_t>(c)].no_slip && !p.wrench.row(6 * c + 2).isZero(0.0)) split = true;
+  const int pieces = split ? 2 : 1;
+  if (split) out.alternatives.resize(2);
+  for (int piece = 0; piece < pieces; ++piece) {
+    Rows& rows = split ? out.alternatives[static_cast<std::size_t>(piece)] : out.common;
+    const double phi = piece == 0 ? 1.0 : -1.0;
+    for (int c = 0; c < d.numContacts(); ++c) {
+      const Contact& contact = d.contacts()[static_cast<std::size_t>(c)];
+      if (!contact.no_slip) continue;
+      const FrictionModel& f = contact.friction;
+      const Eigen::RowVector3d fx = p.wrench.row(6 * c), fy = p.wrench.row(6 * c + 1), fz = p.wrench.row(6 * c + 2),
+                               mz = p.wrench.row(6 * c + 5);
+      const int base = 3 * nj + 3 * c;
+      const double k = kHalfSqrt2;
+      const double psis[2] = {1.0, -1.0};
+      const int npsi = f.alpha > 0.0 ? 2 : 1;
+      for (int ip = 0; ip < npsi; ++ip) {
+        const double psi = f.alpha > 0.0 ? psis[ip] : 0.0;
+        for (double sigma : {1.0, -1.0}) {
+          const Eigen::RowVector3d rx = sigma * fx - k * f.mu * phi * fz + k * f.alpha * psi * mz;
+          rows.add(rx[0], rx[1], rx[2], -kInf, k * f.mu * f.grip_force, base);
+          const Eigen::RowVector3d ry = sigma * fy - k * f.mu * phi * fz + k * f.alpha * psi * mz;
+          rows.add(ry[0], ry[1], ry[2], -kInf, k * f.mu * f.grip_force, base + 1);
+        }
+        if (f.alpha > 0.0) {
+          const Eigen::RowVector3d rt = psi * mz - (f.mu / f.alpha) * phi * fz;
+          rows.add(rt[0], rt[1], rt[2], -kInf, f.mu * f.grip_force / f.alpha, base + 2);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace planner::timing

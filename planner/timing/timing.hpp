@@ -1,0 +1,44 @@
+#pragma once
+// Time-optimal parameterization of a path (thesis ch. 5): grid, solve, and the trajectory
+// (t, s, sd, sdd, q, qd, qdd, tau and grasp wrenches) at the grid points or at a rate.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "planner/timing/path_dynamics.hpp"
+#include "planner/timing/reachability.hpp"
+
+namespace planner::timing {
+
+/// N intervals, N + 1 points, uniform in s.
+std::vector<double> uniformGrid(double begin, double end, int intervals);
+
+struct TimingSolution {
+  Profile profile;
+  std::vector<PathPoint> points;  ///< the quantities at every grid point
+  std::vector<GridConstraints> constraints;
+};
+
+/// Builds the rows at every grid point and solves. Throws planner::Error if no profile exists,
+/// naming the grid point, s and the bound that cannot be met.
+TimingSolution solveTiming(PathDynamics& dynamics, const std::vector<double>& grid, const TimingLimits& limits,
+                           double sd_start = 0.0, double sd_end = 0.0);
+
+struct TrajectorySample {
+  double t = 0.0, s = 0.0, sd = 0.0, sdd = 0.0;
+  Eigen::VectorXd q, qd, qdd, tau;
+  Eigen::VectorXd wrench;         ///< 6 per contact, contact frame, on the payload
+  Eigen::VectorXd shear_limit;    ///< per contact: bound on |f_x| and |f_y|
+  Eigen::VectorXd torsion_limit;  ///< per contact: bound on |m_z|
+};
+
+/// One sample per grid point.
+std::vector<TrajectorySample> gridTrajectory(PathDynamics& dynamics, const TimingSolution& solution);
+/// Samples every 1/rate seconds from t = 0 (and one at the end): within a grid interval the path
+/// acceleration is constant, so s(t) is exact; the quantities are evaluated at the sample.
+std::vector<TrajectorySample> resampleTrajectory(PathDynamics& dynamics, const TimingSolution& solution, double rate);
+
+/// Times of the grid points.
+std::vector<double> gridTimes(const Profile& profile);
+
+}  // namespace planner::timing
