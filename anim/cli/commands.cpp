@@ -42,6 +42,7 @@ const std::vector<Command>& commands() {
       {"check", "check a workcell scene and print its summary", runCheck},
       {"info", "print a robot's kinematic tree from its URDF", runInfo},
       {"render", "render a scene offscreen: PNG still, MP4 orbit or contact sheet", runRender},
+      {"topp", "time-optimal motion along a path: torque, no-slip and closed-chain bounds", runTopp},
   };
   return list;
 }

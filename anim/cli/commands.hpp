@@ -20,5 +20,6 @@ const std::vector<Command>& commands();
 int runCheck(const Args& args);
 int runInfo(const Args& args);
 int runRender(const Args& args);
+int runTopp(const Args& args);
 
 }  // namespace taskanim::cli

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "anim/cli/cli_util.hpp"
 #include "anim/cli/commands.hpp"
 #include "anim/render/contact_sheet.hpp"
 #include "anim/render/renderer.hpp"
@@ -56,38 +57,6 @@ const char* kRenderHelp =
 int usage(const std::string& message) {
   std::fprintf(stderr, "taskanim render: %s (see 'taskanim render --help')\n", message.c_str());
   return 2;
-}
-
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-std::optional<int> toInt(const std::string& s) {
-  char* end = nullptr;
-  const long v = std::strtol(s.c_str(), &end, 10);
-  if (s.empty() || *end != '\0' || v < -1000000 || v > 1000000) return std::nullopt;
-  return int(v);
-}
-
-std::optional<double> toDouble(const std::string& s) {
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || *end != '\0' || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
-std::optional<Eigen::Vector3d> toVector(const std::string& s) {
-  Eigen::Vector3d v;
-  std::size_t start = 0;
-  for (int k = 0; k < 3; ++k) {
-    const std::size_t comma = s.find(',', start);
-    if ((k < 2) != (comma != std::string::npos)) return std::nullopt;
-    const auto x = toDouble(s.substr(start, k < 2 ? comma - start : std::string::npos));
-    if (!x) return std::nullopt;
-    v[k] = *x;
-    start = comma + 1;
-  }
-  return v;
 }
 
 // Progress on stderr: rewritten in place on a terminal, a line every two seconds otherwise.

@@ -41,8 +41,8 @@ void Rnea::compute(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Ei
   const KinematicModel& m = *model_;
   const int nq = m.nq();
   if (q.size() != nq || qd.size() != nq || qdd.size() != nq || tau.size() != nq)
-    fail("Rnea: model '", m.name(), "' has ", nq, " joints but q, qd, qdd, tau have ", q.size(), ", ", qd.size(),
-         ", ", qdd.size(), ", ", tau.size(), " entries");
+    fail("Rnea: model '", m.name(), "' has ", nq, " joints but q, qd, qdd, tau have ", q.size(), ", ", qd.size(), ", ",
+         qdd.size(), ", ", tau.size(), " entries");
   if (wrenches) wrenches->resize(bodies_.size());
   // Forward: kinematics. Gravity enters as an upward acceleration of the base.
   X_[0] = X_WB_;

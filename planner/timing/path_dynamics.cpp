@@ -114,7 +114,8 @@ Eigen::MatrixXd virtualLinkagePartition(const std::vector<Eigen::Vector3d>& p) {
   Eigen::MatrixXd B = Eigen::MatrixXd::Zero(rows, 6);
   B.topRows<6>().setIdentity();
   Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(A);
-  if (cod.rank() < rows) fail("virtual linkage: the grasps cannot balance every wrench on the object (rank ", cod.rank(), " < ", rows, ")");
+  if (cod.rank() < rows)
+    fail("virtual linkage: the grasps cannot balance every wrench on the object (rank ", cod.rank(), " < ", rows, ")");
   const Eigen::MatrixXd Z0 = cod.solve(B);  // a particular solution for each unit wrench
   Eigen::FullPivLU<Eigen::MatrixXd> lu(A);
   const Eigen::MatrixXd N = lu.kernel();
@@ -163,16 +164,17 @@ ClosedChainPath::ClosedChainPath(std::vector<ArmPath> arms, HeldObject object, s
   begin_ = arms_[0].path.begin();
   end_ = arms_[0].path.end();
   for (int i = 1; i < r; ++i)
-    if (arms_[static_cast<std::size_t>(i)].path.begin() != begin_ || arms_[static_cast<std::size_t>(i)].path.end() != end_)
+    if (arms_[static_cast<std::size_t>(i)].path.begin() != begin_ ||
+        arms_[static_cast<std::size_t>(i)].path.end() != end_)
       fail("closed chain: arm '", arms_[static_cast<std::size_t>(i)].name, "' path spans s in [",
            arms_[static_cast<std::size_t>(i)].path.begin(), ", ", arms_[static_cast<std::size_t>(i)].path.end(),
            "] but arm '", arms_[0].name, "' spans [", begin_, ", ", end_, "]");
   // Arm 0 carrying the object at O: its attached-body wrench is the object's Newton-Euler wrench.
   const ObjectGrasp& g0 = grasps_[0];
-  object_probe_ = std::make_unique<Rnea>(
-      arms_[0].model, gravity, arms_[0].X_WB,
-      std::vector<AttachedBody>{AttachedBody{g0.link, g0.X_LG * g0.X_OG.inverse(), object_.mass, Eigen::Vector3d::Zero(),
-                                             object_.I_C}});
+  object_probe_ =
+      std::make_unique<Rnea>(arms_[0].model, gravity, arms_[0].X_WB,
+                             std::vector<AttachedBody>{AttachedBody{g0.link, g0.X_LG * g0.X_OG.inverse(), object_.mass,
+                                                                    Eigen::Vector3d::Zero(), object_.I_C}});
 }
 
 void ClosedChainPath::evaluate(double s, PathPoint& out) {
@@ -299,8 +301,13 @@ void buildConstraints(const PathDynamics& d, const PathPoint& p, const TimingLim
   // Friction: the union over the sign of f_z (|f_z| = max(f_z, -f_z)) of convex pieces; the
   // signs of f_x, f_y and m_z only add rows.
   bool split = false;
-  for (int c = 0; c < d.numContacts(); ++c)
-    if (d.contacts()[static_cast<std::size_t>(c)].no_slip && !p.wrench.row(6 * c + 2).isZero(0.0)) split = true;
+  for (int c = 0; c < d.numContacts(); ++c) {
+    if (!d.contacts()[static_cast<std::size_t>(c)].no_slip) continue;
+    // f_z that is rounding noise (a planar grasp, normal out of the plane) does not split.
+    const double scale = p.wrench.block(6 * c, 0, 6, 3).cwiseAbs().maxCoeff() +
+                         d.contacts()[static_cast<std::size_t>(c)].friction.grip_force;
+    if (p.wrench.row(6 * c + 2).cwiseAbs().maxCoeff() > 1e-12 * scale) split = true;
+  }
   const int pieces = split ? 2 : 1;
   if (split) out.alternatives.resize(2);
   for (int piece = 0; piece < pieces; ++piece) {

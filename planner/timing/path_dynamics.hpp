@@ -134,7 +134,7 @@ class ClosedChainPath : public PathDynamics {
   void evaluate(double s, PathPoint& out) override;
   /// The largest distance between where arm i's grasp is and where the object (carried by arm 0)
   /// says it is, over samples of the path: metres and radians.
-  std::pair<double, double> closureError(int samples) ;
+  std::pair<double, double> closureError(int samples);
 
  private:
   std::vector<ArmPath> arms_;

@@ -11,6 +11,7 @@ namespace planner::timing {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kRelTol = 1e-12;
+constexpr double kCollapseTol = 1e-10;
 
 // Union of intervals, kept sorted and disjoint.
 void addInterval(std::vector<Interval>& set, Interval in) {
@@ -33,9 +34,10 @@ Interval uRange(const Rows& rows, double x, double u_cap, int* blocking) {
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const double base = rows.b[k] * x + rows.c[k];
     const double a = rows.a[k];
-    const double tol = kRelTol * (std::abs(base) + std::max(std::abs(rows.lo[k]), std::abs(rows.hi[k])) *
-                                                       (std::isfinite(rows.lo[k]) && std::isfinite(rows.hi[k])) +
-                                  1e-300);
+    double bound = 0.0;
+    if (std::isfinite(rows.lo[k])) bound = std::abs(rows.lo[k]);
+    if (std::isfinite(rows.hi[k])) bound = std::max(bound, std::abs(rows.hi[k]));
+    const double tol = kRelTol * (std::abs(base) + bound) + 1e-300;
     if (a == 0.0) {
       if (base < rows.lo[k] - tol || base > rows.hi[k] + tol) {
         if (blocking) *blocking = rows.id[k];
@@ -49,7 +51,9 @@ Interval uRange(const Rows& rows, double x, double u_cap, int* blocking) {
     r.lo = std::max(r.lo, l);
     r.hi = std::min(r.hi, h);
     if (r.lo > r.hi && before_lo <= before_hi) {
-      const double slack = kRelTol * (std::abs(r.lo) + std::abs(r.hi)) + 1e-12 * tol / std::abs(a);
+      // On the limit curve the interval is a single point; rounding may leave it inverted by a
+      // few ulps of the terms involved.
+      const double slack = kCollapseTol * (std::abs(r.lo) + std::abs(r.hi) + (tol + std::abs(base)) / std::abs(a));
       if (r.lo - r.hi <= slack) {
         const double mid = 0.5 * (r.lo + r.hi);
         r.lo = r.hi = mid;
@@ -61,7 +65,9 @@ Interval uRange(const Rows& rows, double x, double u_cap, int* blocking) {
   return r;
 }
 
-Interval intersect(Interval p, Interval q) { return Interval{std::max(p.lo, q.lo), std::min(p.hi, q.hi)}; }
+Interval intersect(Interval p, Interval q) {
+  return Interval{std::max(p.lo, q.lo), std::min(p.hi, q.hi)};
+}
 
 }  // namespace
 
@@ -194,7 +200,9 @@ Profile solveReachability(const std::vector<double>& s, const std::vector<GridCo
   };
   // The pieces of point i: common rows, each alternative appended.
   HalfPlanes hp;
-  auto pieceCount = [&](int i) { return std::max<std::size_t>(1, grid[static_cast<std::size_t>(i)].alternatives.size()); };
+  auto pieceCount = [&](int i) {
+    return std::max<std::size_t>(1, grid[static_cast<std::size_t>(i)].alternatives.size());
+  };
   auto loadPiece = [&](int i, std::size_t piece) {
     hp.clear();
     const GridConstraints& g = grid[static_cast<std::size_t>(i)];
@@ -260,7 +268,7 @@ Profile solveReachability(const std::vector<double>& s, const std::vector<GridCo
           continue;
         }
         const Lp2Result lo = maximize2(hp, 0.0, -1.0, u_cap, x_cap);
-        addInterval(K, Interval{lo.feasible ? std::min(lo.x, hi.x) : hi.x, hi.x});
+        addInterval(K, Interval{std::max(0.0, lo.feasible ? std::min(lo.x, hi.x) : hi.x), std::max(0.0, hi.x)});
       }
     }
     if (K.empty()) {
@@ -392,7 +400,8 @@ Profile solveReachability(const std::vector<double>& s, const std::vector<GridCo
     p.saturated[static_cast<std::size_t>(N)] = false;
   }
   for (int i = 1; i < N; ++i)
-    if (p.saturated[static_cast<std::size_t>(i) - 1] != p.saturated[static_cast<std::size_t>(i)]) p.switching.push_back(i);
+    if (p.saturated[static_cast<std::size_t>(i) - 1] != p.saturated[static_cast<std::size_t>(i)])
+      p.switching.push_back(i);
   double t = 0.0;
   for (int i = 0; i < N; ++i) {
     const auto I = static_cast<std::size_t>(i);

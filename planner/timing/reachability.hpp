@@ -46,21 +46,21 @@ struct ReachabilityOptions {
 struct Infeasibility {
   int index = -1;
   double s = 0.0;
-  int row_id = -1;        ///< the constraint that made the set empty (-1 if none in particular)
-  std::string what;       ///< full sentence, without the row's name
+  int row_id = -1;   ///< the constraint that made the set empty (-1 if none in particular)
+  std::string what;  ///< full sentence, without the row's name
 };
 
 struct Profile {
   bool ok = false;
   Infeasibility failure;
-  std::vector<double> s;     ///< grid, N + 1 points
-  std::vector<double> x;     ///< sd^2 at every grid point
-  std::vector<double> u;     ///< sdd at every grid point (u_N is a feasible value at the end)
-  std::vector<double> mvc;   ///< largest feasible x at each point, ignoring the end speed (limit curve)
+  std::vector<double> s;    ///< grid, N + 1 points
+  std::vector<double> x;    ///< sd^2 at every grid point
+  std::vector<double> u;    ///< sdd at every grid point (u_N is a feasible value at the end)
+  std::vector<double> mvc;  ///< largest feasible x at each point, ignoring the end speed (limit curve)
   std::vector<std::vector<Interval>> controllable;  ///< K_i
-  std::vector<int> switching;    ///< grid points where the profile leaves maximum acceleration
-  std::vector<bool> saturated;   ///< u_i is the largest acceleration the rows allow at x_i
-  double time = 0.0;             ///< traversal time
+  std::vector<int> switching;                       ///< grid points where the profile leaves maximum acceleration
+  std::vector<bool> saturated;                      ///< u_i is the largest acceleration the rows allow at x_i
+  double time = 0.0;                                ///< traversal time
 };
 
 /// Solves the discretised problem. grid.size() == s.size().

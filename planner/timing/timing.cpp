@@ -109,7 +109,8 @@ std::vector<TrajectorySample> resampleTrajectory(PathDynamics& d, const TimingSo
     d.evaluate(s, pt);
     out.push_back(sampleAt(d, pt, tk, sd, u));
   }
-  if (T - static_cast<double>(n) / rate > 1e-9) out.push_back(sampleAt(d, sol.points.back(), T, std::sqrt(p.x.back()), p.u.back()));
+  if (T - static_cast<double>(n) / rate > 1e-9)
+    out.push_back(sampleAt(d, sol.points.back(), T, std::sqrt(p.x.back()), p.u.back()));
   return out;
 }
 

@@ -1,6 +1,8 @@
 // Time-optimal parameterization: splines, our Newton-Euler dynamics against Simbody, the exact
 // two-variable LP against brute force, the reachability solver against GLPK on the whole
 // discretised problem, and trajectories whose torques Simbody recomputes.
+#include "planner/timing/timing.hpp"
+
 #include <glpk.h>
 #include <gtest/gtest.h>
 
@@ -13,7 +15,6 @@
 #include "planner/dynamics/dynamics.hpp"
 #include "planner/dynamics/rnea.hpp"
 #include "planner/model/kinematics.hpp"
-#include "planner/timing/timing.hpp"
 #include "test_util.hpp"
 
 using namespace planner;
@@ -21,7 +22,9 @@ using namespace planner::timing;
 
 namespace {
 
-double relErr(double a, double b) { return std::abs(a - b) / std::max(1.0, std::max(std::abs(a), std::abs(b))); }
+double relErr(double a, double b) {
+  return std::abs(a - b) / std::max(1.0, std::max(std::abs(a), std::abs(b)));
+}
 
 // A planar3 path: a cubic spline through joint waypoints, s in [0, 1].
 CubicSpline planarPath(double scale = 1.0) {
@@ -126,8 +129,9 @@ TEST(Rnea, MatchesSimbodyOnEveryRobot) {
       }
       const Eigen::VectorXd expected = simbody.inverseDynamics(q, qd, qdd);
       const Eigen::VectorXd got = ours.inverseDynamics(q, qd, qdd);
-      EXPECT_LT((got - expected).norm(), 1e-9 * (1.0 + expected.norm())) << name << "\n" << got.transpose() << "\n"
-                                                                            << expected.transpose();
+      EXPECT_LT((got - expected).norm(), 1e-9 * (1.0 + expected.norm())) << name << "\n"
+                                                                         << got.transpose() << "\n"
+                                                                         << expected.transpose();
     }
   }
 }
@@ -242,7 +246,10 @@ std::vector<double> glpkProfile(const std::vector<double>& s, const std::vector<
     }
   };
   for (int i = 0; i + 1 < N1; ++i)
-    addRow({{2 + i, 1.0}, {1 + i, -1.0}, {1 + N1 + i, -2.0 * (s[static_cast<std::size_t>(i) + 1] - s[static_cast<std::size_t>(i)])}}, 0.0, 0.0);
+    addRow({{2 + i, 1.0},
+            {1 + i, -1.0},
+            {1 + N1 + i, -2.0 * (s[static_cast<std::size_t>(i) + 1] - s[static_cast<std::size_t>(i)])}},
+           0.0, 0.0);
   for (int i = 0; i < N1; ++i) {
     const Rows& r = g[static_cast<std::size_t>(i)].common;
     for (std::size_t k = 0; k < r.size(); ++k)

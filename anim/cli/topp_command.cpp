@@ -1,0 +1,244 @@
+// taskanim topp: time-optimal parameterization of a joint path (thesis chapter 5).
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <optional>
+#include <string>
+
+#include "anim/cli/cli_util.hpp"
+#include "anim/cli/commands.hpp"
+#include "anim/plot/timing_plots.hpp"
+#include "anim/render/atomic_file.hpp"
+#include "planner/core/error.hpp"
+#include "planner/timing/problem_file.hpp"
+#include "planner/timing/timing.hpp"
+
+namespace taskanim::cli {
+namespace {
+using namespace planner::timing;
+
+const char* kToppHelp =
+    "usage: taskanim topp --robot ROBOT.urdf --path PATH.csv -o TRAJ.csv [options]\n"
+    "       taskanim topp PROBLEM.yaml -o TRAJ.csv [options]\n\n"
+    "Finds the fastest motion along a joint path that the actuators can produce (torque bounds\n"
+    "from the URDF's effort limits), by reachability analysis on a grid in s with every\n"
+    "two-variable LP solved exactly. PROBLEM.yaml adds a held payload (rigid, or with the no-slip\n"
+    "friction bounds of a soft-finger grasp) or a closed chain of arms holding one object with\n"
+    "control-consistent torques (docs/formats.md, 'Timing problems').\n\n"
+    "PATH.csv: a header 's,<joint>,...' (URDF joint names in URDF order), then one row per sample:\n"
+    "s strictly increasing, joint values in rad (m for prismatic joints). A not-a-knot cubic\n"
+    "spline goes through the samples.\n\n"
+    "options:\n"
+    "  -o, --output FILE     trajectory CSV: t,s,sd,sdd, then q_, qd_, qdd_, tau_ per joint\n"
+    "                        (and f_x_, ..., m_z_, shear_limit_, torsion_limit_ per grasp)\n"
+    "  --grid N              grid intervals (default 1000, or the problem file's grid)\n"
+    "  --start-speed V       path speed ds/dt at the start (default 0)\n"
+    "  --end-speed V         path speed at the end (default 0)\n"
+    "  --rate HZ             one row every 1/HZ s instead of one per grid point\n"
+    "  --velocity-limits     also impose the URDF's joint velocity limits\n"
+    "  --accel-limit A       also bound every joint's acceleration by A (rad/s^2)\n"
+    "  --plot DIR            PNG plots: phase.png (s-sd plane), torques.png, friction.png\n"
+    "  --quiet               no summary on stdout\n\n"
+    "exit status: 0 written, 1 bad input or no feasible motion (nothing written), 2 usage error\n"
+    "docs: docs/timing.md, docs/formats.md\n";
+
+int usage(const std::string& message) {
+  std::fprintf(stderr, "taskanim topp: %s (see 'taskanim topp --help')\n", message.c_str());
+  return 2;
+}
+
+void writeCsv(const std::string& path, const PathDynamics& d, const std::vector<TrajectorySample>& rows) {
+  render::AtomicFile file(path);
+  {
+    std::ofstream out(file.tempPath());
+    if (!out) planner::fail(path, ": cannot write the trajectory");
+    out << "t,s,sd,sdd";
+    for (const char* prefix : {"q_", "qd_", "qdd_", "tau_"})
+      for (const auto& j : d.jointNames()) out << ',' << prefix << j;
+    for (const auto& c : d.contacts())
+      for (const char* q : {"f_x_", "f_y_", "f_z_", "m_x_", "m_y_", "m_z_", "shear_limit_", "torsion_limit_"})
+        out << ',' << q << c.name;
+    out << '\n';
+    char buf[40];
+    auto put = [&](double v) {
+      std::snprintf(buf, sizeof buf, ",%.17g", v);
+      out << buf;
+    };
+    for (const auto& r : rows) {
+      std::snprintf(buf, sizeof buf, "%.17g", r.t);
+      out << buf;
+      put(r.s);
+      put(r.sd);
+      put(r.sdd);
+      for (const Eigen::VectorXd* v : {&r.q, &r.qd, &r.qdd, &r.tau})
+        for (int j = 0; j < v->size(); ++j) put((*v)[j]);
+      for (int c = 0; c < d.numContacts(); ++c) {
+        for (int k = 0; k < 6; ++k) put(r.wrench[6 * c + k]);
+        put(r.shear_limit[c]);
+        put(r.torsion_limit[c]);
+      }
+      out << '\n';
+    }
+    out.flush();
+    if (!out) planner::fail(path, ": writing the trajectory failed");
+  }
+  file.commit();
+}
+
+}  // namespace
+
+int runTopp(const Args& args) {
+  for (const auto& a : args)
+    if (a == "--help" || a == "-h") {
+      std::fputs(kToppHelp, stdout);
+      return 0;
+    }
+  std::string problem_path, robot, path_csv, output, plot_dir;
+  std::optional<int> grid;
+  std::optional<double> start_speed, end_speed, rate, accel;
+  bool velocity_limits = false, quiet = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> std::optional<std::string> {
+      if (i + 1 >= args.size()) return std::nullopt;
+      return args[++i];
+    };
+    auto number = [&](std::optional<double>& into, double min) -> int {
+      auto v = value();
+      if (!v) return usage(a + " needs a value");
+      auto x = toDouble(*v);
+      if (!x || *x < min) return usage(a + " expects a number >= " + std::to_string(min).substr(0, 3) + ", got '" + *v + "'");
+      into = *x;
+      return 0;
+    };
+    if (a == "-o" || a == "--output") {
+      auto v = value();
+      if (!v) return usage(a + " needs a value");
+      output = *v;
+    } else if (a == "--robot") {
+      auto v = value();
+      if (!v) return usage(a + " needs a value");
+      robot = *v;
+    } else if (a == "--path") {
+      auto v = value();
+      if (!v) return usage(a + " needs a value");
+      path_csv = *v;
+    } else if (a == "--plot") {
+      auto v = value();
+      if (!v) return usage(a + " needs a value");
+      plot_dir = *v;
+    } else if (a == "--grid") {
+      auto v = value();
+      if (!v) return usage(a + " needs a value");
+      auto n = toInt(*v);
+      if (!n || *n < 1) return usage("--grid expects a whole number of intervals >= 1, got '" + *v + "'");
+      grid = *n;
+    } else if (a == "--start-speed") {
+      if (int rc = number(start_speed, 0.0)) return rc;
+    } else if (a == "--end-speed") {
+      if (int rc = number(end_speed, 0.0)) return rc;
+    } else if (a == "--rate") {
+      if (int rc = number(rate, 0.0)) return rc;
+      if (*rate <= 0.0) return usage("--rate expects a rate > 0 Hz");
+    } else if (a == "--accel-limit") {
+      if (int rc = number(accel, 0.0)) return rc;
+      if (*accel <= 0.0) return usage("--accel-limit expects a bound > 0");
+    } else if (a == "--velocity-limits") {
+      velocity_limits = true;
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else if (!a.empty() && a[0] == '-') {
+      return usage("unknown option '" + a + "'");
+    } else if (problem_path.empty()) {
+      problem_path = a;
+    } else {
+      return usage("unexpected argument '" + a + "'");
+    }
+  }
+  if (output.empty()) return usage("no output: give -o TRAJ.csv");
+  if (!problem_path.empty() && (!robot.empty() || !path_csv.empty()))
+    return usage("give either PROBLEM.yaml or --robot and --path, not both");
+  if (problem_path.empty() && (robot.empty() || path_csv.empty()))
+    return usage("give PROBLEM.yaml, or --robot ROBOT.urdf and --path PATH.csv");
+
+  try {
+    const auto t0 = std::chrono::steady_clock::now();
+    TimingProblem problem;
+    std::string name;
+    if (!problem_path.empty()) {
+      problem = loadTimingProblem(problem_path);
+      name = problem_path;
+    } else {
+      auto model = planner::KinematicModel::fromUrdfFile(robot);
+      ArmPath arm{"", model, Eigen::Isometry3d::Identity(), readPathCsv(path_csv, *model)};
+      problem.dynamics = std::make_unique<OpenChainPath>(std::move(arm));
+      problem.kind = "one arm (open chain)";
+      name = path_csv;
+    }
+    PathDynamics& d = *problem.dynamics;
+    TimingLimits limits = problem.limits;
+    if (velocity_limits) limits.velocity = d.velocityLimits();
+    if (accel) limits.acceleration = Eigen::VectorXd::Constant(d.numJoints(), *accel);
+    const int N = grid ? *grid : (problem.grid > 0 ? problem.grid : 1000);
+    const double sd0 = start_speed ? *start_speed : problem.start_speed;
+    const double sd1 = end_speed ? *end_speed : problem.end_speed;
+    const TimingSolution sol = solveTiming(d, uniformGrid(d.begin(), d.end(), N), limits, sd0, sd1);
+    const auto t1 = std::chrono::steady_clock::now();
+    const std::vector<TrajectorySample> rows = rate ? resampleTrajectory(d, sol, *rate) : gridTrajectory(d, sol);
+    writeCsv(output, d, rows);
+    std::vector<std::string> plots;
+    if (!plot_dir.empty()) {
+      const std::vector<TrajectorySample> dense = gridTrajectory(d, sol);
+      std::string title = name;
+      const auto slash = title.find_last_of('/');
+      if (slash != std::string::npos) title = title.substr(slash + 1);
+      plots = plot::writeTimingPlots(plot_dir, d, sol, dense, title);
+    }
+    if (!quiet) {
+      const Profile& p = sol.profile;
+      std::printf("topp: %s: %s, %d joints, grid %d intervals over s in [%g, %g]\n", name.c_str(), problem.kind.c_str(),
+                  d.numJoints(), N, d.begin(), d.end());
+      std::printf("time-optimal traversal: %.6f s (solved in %.1f ms); %zu switching point%s", p.time,
+                  std::chrono::duration<double, std::milli>(t1 - t0).count(), p.switching.size(),
+                  p.switching.size() == 1 ? "" : "s");
+      for (std::size_t k = 0; k < p.switching.size() && k < 6; ++k)
+        std::printf("%s s = %.4f", k == 0 ? " at" : ",", p.s[static_cast<std::size_t>(p.switching[k])]);
+      std::printf("%s\n", p.switching.size() > 6 ? ", ..." : "");
+      const std::vector<TrajectorySample> g = gridTrajectory(d, sol);
+      for (int c = 0; c < d.numContacts(); ++c) {
+        double worst = 0.0, at = 0.0;
+        for (const auto& r : g) {
+          const double use = std::max({std::abs(r.wrench[6 * c]), std::abs(r.wrench[6 * c + 1])}) /
+                             std::max(1e-12, r.shear_limit[c]);
+          const double tuse = std::isfinite(r.torsion_limit[c])
+                                  ? std::abs(r.wrench[6 * c + 5]) / std::max(1e-12, r.torsion_limit[c])
+                                  : 0.0;
+          const double u = r.shear_limit[c] <= 0.0 ? 1e9 : std::max(use, tuse);
+          if (u > worst) {
+            worst = u;
+            at = r.t;
+          }
+        }
+        const auto& contact = d.contacts()[static_cast<std::size_t>(c)];
+        std::printf("grasp '%s': friction bounds %s (largest use %.1f%% at t = %.3f s)%s\n", contact.name.c_str(),
+                    worst <= 1.0 + 1e-9 ? "held" : "VIOLATED", 100.0 * worst, at,
+                    contact.no_slip ? "" : " [rigid grasp: bounds not imposed]");
+      }
+      std::printf("wrote %s (%zu rows)\n", output.c_str(), rows.size());
+      if (!plots.empty()) {
+        std::printf("plots:");
+        for (const auto& f : plots) std::printf(" %s", f.c_str());
+        std::printf("\n");
+      }
+    }
+    return 0;
+  } catch (const planner::Error& e) {
+    std::fprintf(stderr, "taskanim topp: %s\n", e.what());
+    std::fprintf(stderr, "taskanim topp: nothing written\n");
+    return 1;
+  }
+}
+
+}  // namespace taskanim::cli
