@@ -10,6 +10,7 @@
 #include <string>
 
 #include "planner/core/error.hpp"
+#include "planner/dynamics/rnea.hpp"
 #include "planner/model/kinematic_model.hpp"
 
 namespace testutil {
@@ -50,6 +51,28 @@ inline CliRun run(const std::string& arguments) {
   const int raw = pclose(pipe);
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return r;
+}
+
+// A model whose `link` carries the payload's mass merged into its own (parallel-axis theorem):
+// Simbody's view of "the payload is part of the link".
+inline planner::KinematicModelPtr withMergedPayload(const planner::KinematicModel& m, const planner::AttachedBody& b) {
+  using namespace planner;
+  std::vector<Link> links;
+  std::vector<Joint> joints;
+  for (int i = 0; i < m.numLinks(); ++i) links.push_back(m.link(i));
+  for (int j = 0; j < m.numJoints(); ++j) joints.push_back(m.joint(j));
+  Inertial& in = links[static_cast<std::size_t>(b.link)].inertial;
+  const Eigen::Vector3d cb = b.X_LB * b.p_BC;  // payload centre in the link
+  const Eigen::Matrix3d Ib = b.X_LB.linear() * b.I_C * b.X_LB.linear().transpose();
+  const double M = in.mass + b.mass;
+  const Eigen::Vector3d c = (in.mass * in.p_LC + b.mass * cb) / M;
+  auto shift = [](double mass, const Eigen::Vector3d& d) {
+    return Eigen::Matrix3d(mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
+  };
+  in.I_C = in.I_C + shift(in.mass, in.p_LC - c) + Ib + shift(b.mass, cb - c);
+  in.p_LC = c;
+  in.mass = M;
+  return std::make_shared<KinematicModel>(m.name() + "+payload", m.source(), links, joints);
 }
 
 inline const char* const kRobots[] = {"planar3", "scara", "puma560", "general6r"};

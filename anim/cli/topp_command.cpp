@@ -109,7 +109,8 @@ int runTopp(const Args& args) {
       auto v = value();
       if (!v) return usage(a + " needs a value");
       auto x = toDouble(*v);
-      if (!x || *x < min) return usage(a + " expects a number >= " + std::to_string(min).substr(0, 3) + ", got '" + *v + "'");
+      if (!x || *x < min)
+        return usage(a + " expects a number >= " + std::to_string(min).substr(0, 3) + ", got '" + *v + "'");
       into = *x;
       return 0;
     };
@@ -206,12 +207,16 @@ int runTopp(const Args& args) {
       for (std::size_t k = 0; k < p.switching.size() && k < 6; ++k)
         std::printf("%s s = %.4f", k == 0 ? " at" : ",", p.s[static_cast<std::size_t>(p.switching[k])]);
       std::printf("%s\n", p.switching.size() > 6 ? ", ..." : "");
+      if (auto* chain = dynamic_cast<ClosedChainPath*>(problem.dynamics.get())) {
+        const auto [dp, dr] = chain->closureError(N);
+        std::printf("closed chain: the arms' paths agree on the object's pose to %.2g m and %.2g rad\n", dp, dr);
+      }
       const std::vector<TrajectorySample> g = gridTrajectory(d, sol);
       for (int c = 0; c < d.numContacts(); ++c) {
         double worst = 0.0, at = 0.0;
         for (const auto& r : g) {
-          const double use = std::max({std::abs(r.wrench[6 * c]), std::abs(r.wrench[6 * c + 1])}) /
-                             std::max(1e-12, r.shear_limit[c]);
+          const double use =
+              std::max({std::abs(r.wrench[6 * c]), std::abs(r.wrench[6 * c + 1])}) / std::max(1e-12, r.shear_limit[c]);
           const double tuse = std::isfinite(r.torsion_limit[c])
                                   ? std::abs(r.wrench[6 * c + 5]) / std::max(1e-12, r.torsion_limit[c])
                                   : 0.0;

@@ -73,7 +73,8 @@ std::vector<std::string> writeTimingPlots(const std::string& dir, const PathDyna
   fs::create_directories(dir, ec);
   if (ec) fail("plots: cannot create the directory '", dir, "': ", ec.message());
   std::string work_template = (fs::path(dir) / ".taskanim-plot-XXXXXX").string();
-  if (!mkdtemp(work_template.data())) fail("plots: cannot create a work directory in '", dir, "': ", std::strerror(errno));
+  if (!mkdtemp(work_template.data()))
+    fail("plots: cannot create a work directory in '", dir, "': ", std::strerror(errno));
   const fs::path work(work_template);
   struct Cleanup {
     fs::path p;
@@ -94,7 +95,8 @@ std::vector<std::string> writeTimingPlots(const std::string& dir, const PathDyna
       f << p.s[i] << ' ' << std::sqrt(p.x[i]) << ' ' << std::sqrt(p.mvc[i]) << '\n';
     std::ofstream sw(work / "switch.dat");
     sw.precision(12);
-    for (int i : p.switching) sw << p.s[static_cast<std::size_t>(i)] << ' ' << std::sqrt(p.x[static_cast<std::size_t>(i)]) << '\n';
+    for (int i : p.switching)
+      sw << p.s[static_cast<std::size_t>(i)] << ' ' << std::sqrt(p.x[static_cast<std::size_t>(i)]) << '\n';
     if (p.switching.empty()) sw << "NaN NaN\n";
   }
   {
@@ -122,13 +124,13 @@ std::vector<std::string> writeTimingPlots(const std::string& dir, const PathDyna
     << "set yrange [0:" << (sd_max > 0 ? 1.5 * sd_max : 1.0) << "]\nset key top right\n"
     << "plot " << quoted((work / "phase.dat").string())
     << " using 1:3 with lines lw 2 dt 2 lc rgb '#888888' title 'limit curve (largest feasible ṡ)', "
-    << "'' using 1:2 with lines lw 3 lc rgb '#1f4e9c' title 'time-optimal profile, T = "
-    << [&] {
-         std::ostringstream t;
-         t.precision(4);
-         t << std::fixed << p.time;
-         return t.str();
-       }()
+    << "'' using 1:2 with lines lw 3 lc rgb '#1f4e9c' title 'time-optimal profile, T = " <<
+      [&] {
+        std::ostringstream t;
+        t.precision(4);
+        t << std::fixed << p.time;
+        return t.str();
+      }()
     << " s', " << quoted((work / "switch.dat").string())
     << " using 1:2 with points pt 7 ps 1.6 lc rgb '#d62728' title 'switching points'\n"
     << "set autoscale y\nunset output\n";
@@ -139,7 +141,8 @@ std::vector<std::string> writeTimingPlots(const std::string& dir, const PathDyna
   g << "set terminal pngcairo size " << (cols == 1 ? 1200 : 1600) << "," << std::max(500, 260 * rows)
     << " enhanced font 'DejaVu Sans,11' linewidth 1.5\n"
     << "set output " << quoted((work / "torques.png").string()) << "\n"
-    << "set multiplot layout " << rows << "," << cols << " title " << quoted(plain(title) + ": joint torques and their bounds") << "\n"
+    << "set multiplot layout " << rows << "," << cols << " title "
+    << quoted(plain(title) + ": joint torques and their bounds") << "\n"
     << "set xlabel 't (s)'\nset ylabel 'τ (N·m)'\nset key outside right\n";
   for (int j = 0; j < nj; ++j) {
     const double lo = d.torqueLower()[j], hi = d.torqueUpper()[j];
@@ -150,7 +153,9 @@ std::vector<std::string> writeTimingPlots(const std::string& dir, const PathDyna
       g << "set autoscale y\n";
     g << "plot " << quoted((work / "traj.dat").string()) << " using 1:" << 2 + j
       << " with lines lw 2.5 lc rgb '#1f4e9c' title 'τ'";
-    if (std::isfinite(hi)) g << ", " << hi << " with lines dt 2 lw 1.5 lc rgb '#d62728' title 'bounds', " << lo << " with lines dt 2 lw 1.5 lc rgb '#d62728' notitle";
+    if (std::isfinite(hi))
+      g << ", " << hi << " with lines dt 2 lw 1.5 lc rgb '#d62728' title 'bounds', " << lo
+        << " with lines dt 2 lw 1.5 lc rgb '#d62728' notitle";
     g << "\n";
   }
   g << "unset multiplot\nunset output\nset autoscale y\n";
@@ -160,9 +165,11 @@ std::vector<std::string> writeTimingPlots(const std::string& dir, const PathDyna
     bool torsion = false;
     for (const auto& c : d.contacts()) torsion = torsion || c.friction.alpha > 0.0;
     const int panels = torsion ? 2 : 1;
-    g << "set terminal pngcairo size 1200," << std::max(500, 300 * nc * panels) << " enhanced font 'DejaVu Sans,11' linewidth 1.5\n"
+    g << "set terminal pngcairo size 1200," << std::max(500, 300 * nc * panels)
+      << " enhanced font 'DejaVu Sans,11' linewidth 1.5\n"
       << "set output " << quoted((work / "friction.png").string()) << "\n"
-      << "set multiplot layout " << nc * panels << ",1 title " << quoted(plain(title) + ": grasp wrench against the friction bounds (eq. 5.9)") << "\n"
+      << "set multiplot layout " << nc * panels << ",1 title "
+      << quoted(plain(title) + ": grasp wrench against the friction bounds (eq. 5.9)") << "\n"
       << "set xlabel 't (s)'\nset key outside right\n";
     for (int c = 0; c < nc; ++c) {
       const int base = 2 + nj + 8 * c;  // columns: fx fy fz mx my mz shear torsion
@@ -170,14 +177,16 @@ std::vector<std::string> writeTimingPlots(const std::string& dir, const PathDyna
       const std::string state = contact.no_slip ? "no-slip bounds imposed" : "rigid grasp: bounds not imposed";
       g << "set title " << quoted(plain("contact '" + contact.name + "': shear (" + state + ")")) << "\n"
         << "set ylabel 'force (N)'\nset autoscale y\n"
-        << "plot " << quoted((work / "traj.dat").string()) << " using 1:" << base << " with lines lw 2.5 lc rgb '#1f4e9c' title 'f_x', "
+        << "plot " << quoted((work / "traj.dat").string()) << " using 1:" << base
+        << " with lines lw 2.5 lc rgb '#1f4e9c' title 'f_x', "
         << "'' using 1:" << base + 1 << " with lines lw 2.5 lc rgb '#2ca02c' title 'f_y', "
         << "'' using 1:" << base + 6 << " with lines dt 2 lw 1.5 lc rgb '#d62728' title 'friction bound', "
         << "'' using 1:(-$" << base + 6 << ") with lines dt 2 lw 1.5 lc rgb '#d62728' notitle\n";
       if (torsion) {
         g << "set title " << quoted(plain("contact '" + contact.name + "': torsion")) << "\n"
           << "set ylabel 'moment (N·m)'\n"
-          << "plot " << quoted((work / "traj.dat").string()) << " using 1:" << base + 5 << " with lines lw 2.5 lc rgb '#9467bd' title 'm_z', "
+          << "plot " << quoted((work / "traj.dat").string()) << " using 1:" << base + 5
+          << " with lines lw 2.5 lc rgb '#9467bd' title 'm_z', "
           << "'' using 1:" << base + 7 << " with lines dt 2 lw 1.5 lc rgb '#d62728' title 'friction bound', "
           << "'' using 1:(-$" << base + 7 << ") with lines dt 2 lw 1.5 lc rgb '#d62728' notitle\n";
       }

@@ -208,7 +208,8 @@ TimingProblem loadTimingProblem(const std::string& path) {
   if (root["grid"]) {
     auto g = r.number(root["grid"], "grid");
     if (g && (*g < 1 || *g > 1e7 || std::floor(*g) != *g))
-      r.error(root["grid"], "grid: expected a whole number of intervals in 1 .. 10000000, got " + yaml::formatNumber(*g));
+      r.error(root["grid"],
+              "grid: expected a whole number of intervals in 1 .. 10000000, got " + yaml::formatNumber(*g));
     else if (g)
       out.grid = static_cast<int>(*g);
   }
@@ -261,11 +262,14 @@ TimingProblem loadTimingProblem(const std::string& path) {
   if (closed && root["payload"])
     r.error(root["payload"], "payload: only for one arm; " + std::to_string(arms_node.size()) +
                                  " arms hold an 'object' (a closed chain)");
-  if (closed && !root["object"]) r.error(root, "problem: " + std::to_string(arms_node.size()) + " arms need an 'object' they hold together");
-  if (!closed && root["object"]) r.error(root["object"], "object: needs two or more arms (one arm carries a 'payload')");
+  if (closed && !root["object"])
+    r.error(root, "problem: " + std::to_string(arms_node.size()) + " arms need an 'object' they hold together");
+  if (!closed && root["object"])
+    r.error(root["object"], "object: needs two or more arms (one arm carries a 'payload')");
   finish();
 
-  auto linkOf = [&](const YAML::Node& node, const KinematicModel& model, const std::string& what) -> std::optional<int> {
+  auto linkOf = [&](const YAML::Node& node, const KinematicModel& model,
+                    const std::string& what) -> std::optional<int> {
     auto name = r.text(node, what);
     if (!name) return std::nullopt;
     if (auto l = model.findLink(*name)) return *l;
@@ -290,8 +294,10 @@ TimingProblem loadTimingProblem(const std::string& path) {
         if (p["no_slip"])
           if (auto f = r.flag(p["no_slip"], "payload no_slip")) no_slip = *f;
         std::optional<Contact> contact = Contact{"grasp", {}, false};
-        if (p["friction"]) contact = r.contact(p["friction"], "payload friction", "grasp", no_slip);
-        else if (no_slip) r.error(p, "payload: no_slip needs 'friction' (mu, alpha, finger_force)");
+        if (p["friction"])
+          contact = r.contact(p["friction"], "payload friction", "grasp", no_slip);
+        else if (no_slip)
+          r.error(p, "payload: no_slip needs 'friction' (mu, alpha, finger_force)");
         if (link && X && mass && I && center && contact) {
           h.link = *link;
           h.X_LG = *X;
@@ -330,7 +336,8 @@ TimingProblem loadTimingProblem(const std::string& path) {
         for (std::size_t k = 0; k < gs.size(); ++k) {
           const YAML::Node g = gs[k];
           const std::string what = "object grasp " + std::to_string(k + 1);
-          if (!r.map(g, what, {"arm", "link", "in_link", "in_object", "friction"}, {"arm", "link", "in_object"})) continue;
+          if (!r.map(g, what, {"arm", "link", "in_link", "in_object", "friction"}, {"arm", "link", "in_object"}))
+            continue;
           auto arm = r.text(g["arm"], what + " arm");
           if (!arm) continue;
           const auto it = std::find(arm_names.begin(), arm_names.end(), *arm);
@@ -347,8 +354,10 @@ TimingProblem loadTimingProblem(const std::string& path) {
           auto in_link = r.pose(g["in_link"], what + " in_link");
           auto in_object = r.pose(g["in_object"], what + " in_object");
           std::optional<Contact> contact = Contact{*arm, {}, false};
-          if (g["friction"]) contact = r.contact(g["friction"], what + " friction", *arm, no_slip);
-          else if (no_slip) r.error(g, what + ": the object's no_slip needs 'friction' at every grasp");
+          if (g["friction"])
+            contact = r.contact(g["friction"], what + " friction", *arm, no_slip);
+          else if (no_slip)
+            r.error(g, what + ": the object's no_slip needs 'friction' at every grasp");
           if (!link || !in_link || !in_object || !contact) continue;
           grasps[a] = ObjectGrasp{*link, *in_link, *in_object, *contact};
           p_OG[a] = in_object->translation();
@@ -365,7 +374,8 @@ TimingProblem loadTimingProblem(const std::string& path) {
           Eigen::MatrixXd G(size, size);
           bool ok = true;
           for (int i = 0; i < size; ++i) {
-            auto row = r.numbers(gm[static_cast<std::size_t>(i)], "object grasp_matrix row " + std::to_string(i + 1), size);
+            auto row =
+                r.numbers(gm[static_cast<std::size_t>(i)], "object grasp_matrix row " + std::to_string(i + 1), size);
             if (row)
               G.row(i) = row->transpose();
             else

@@ -39,27 +39,6 @@ CubicSpline planarPath(double scale = 1.0) {
   return CubicSpline(s, q * scale);
 }
 
-// A model whose `link` carries the payload's mass merged into its own (parallel-axis theorem):
-// Simbody's view of "the payload is part of the link".
-KinematicModelPtr withMergedPayload(const KinematicModel& m, const AttachedBody& b) {
-  std::vector<Link> links;
-  std::vector<Joint> joints;
-  for (int i = 0; i < m.numLinks(); ++i) links.push_back(m.link(i));
-  for (int j = 0; j < m.numJoints(); ++j) joints.push_back(m.joint(j));
-  Inertial& in = links[static_cast<std::size_t>(b.link)].inertial;
-  const Eigen::Vector3d cb = b.X_LB * b.p_BC;  // payload centre in the link
-  const Eigen::Matrix3d Ib = b.X_LB.linear() * b.I_C * b.X_LB.linear().transpose();
-  const double M = in.mass + b.mass;
-  const Eigen::Vector3d c = (in.mass * in.p_LC + b.mass * cb) / M;
-  auto shift = [](double mass, const Eigen::Vector3d& d) {
-    return Eigen::Matrix3d(mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
-  };
-  in.I_C = in.I_C + shift(in.mass, in.p_LC - c) + Ib + shift(b.mass, cb - c);
-  in.p_LC = c;
-  in.mass = M;
-  return std::make_shared<KinematicModel>(m.name() + "+payload", m.source(), links, joints);
-}
-
 }  // namespace
 
 TEST(Spline, ReproducesCubicsAndIsC2) {
@@ -149,7 +128,7 @@ TEST(Rnea, PayloadWrenchAndTorquesMatchSimbodyWithThePayloadMerged) {
     b.I_C << 0.02, 0.001, 0.0, 0.001, 0.03, 0.002, 0.0, 0.002, 0.025;
     Rnea ours(model, defaultGravity(), Eigen::Isometry3d::Identity(), {b});
     Rnea bare(model);
-    Dynamics merged(withMergedPayload(*model, b));
+    Dynamics merged(testutil::withMergedPayload(*model, b));
     KinematicData kin(*model);
     for (int k = 0; k < testutil::cases(30); ++k) {
       const Eigen::VectorXd q = sampleConfiguration(*model, rng);
