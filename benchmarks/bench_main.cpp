@@ -12,12 +12,14 @@
 #include "anim/render/workcell_view.hpp"
 #include "anim/video/pipeline.hpp"
 #include "anim/video/video_writer.hpp"
+#include "benchmarks/timing_paths.hpp"
 #include "planner/collision/collision_world.hpp"
 #include "planner/core/random.hpp"
 #include "planner/dynamics/dynamics.hpp"
 #include "planner/ik/ik_solver.hpp"
 #include "planner/model/kinematics.hpp"
 #include "planner/scene/workcell.hpp"
+#include "planner/timing/timing.hpp"
 
 using namespace planner;
 
@@ -160,6 +162,30 @@ void inverseDynamics(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
 }
 BENCHMARK(inverseDynamics);
+
+// Time-optimal parameterization of random planar3 spline paths (torque bounds of eq. 5.37):
+// building the constraint rows (three Newton-Euler passes per grid point) and solving.
+void toppPlanar3(benchmark::State& state) {
+  using namespace planner::timing;
+  auto model = KinematicModel::fromUrdfFile(source("assets/robots/planar3.urdf"));
+  const int N = static_cast<int>(state.range(0));
+  std::vector<std::unique_ptr<OpenChainPath>> paths;
+  for (unsigned seed = 1; seed <= 16; ++seed) {
+    paths.push_back(std::make_unique<OpenChainPath>(ArmPath{
+        "", model, Eigen::Isometry3d::Identity(), bench::spline(bench::waypoints(bench::PathFamily::Random, seed))}));
+  }
+  const std::vector<double> grid = uniformGrid(0.0, 1.0, N);
+  std::size_t i = 0;
+  double T = 0.0;
+  for (auto _ : state) {
+    T += solveTiming(*paths[i % paths.size()], grid, {}).profile.time;
+    ++i;
+  }
+  benchmark::DoNotOptimize(T);
+  state.counters["grid_points_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * (N + 1), benchmark::Counter::kIsRate);
+}
+BENCHMARK(toppPlanar3)->Arg(100)->Arg(1000)->Arg(5000)->Unit(benchmark::kMicrosecond);
 
 // Rendering and video on the three-PUMA cell: an orbit of the initial state, 4x MSAA, shadows,
 // ground, as `taskanim render ... --orbit` draws it. Frames per second = items per second.

@@ -45,7 +45,9 @@ Interval uRange(const Rows& rows, double x, double u_cap, int* blocking) {
       }
       continue;
     }
-    double l = (rows.lo[k] - base) / a, h = (rows.hi[k] - base) / a;
+    // Bounds widened by the rounding tolerance of the row's value: where a is tiny (a
+    // zero-inertia point), x's last bits would otherwise swing u's interval wildly.
+    double l = (rows.lo[k] - tol - base) / a, h = (rows.hi[k] + tol - base) / a;
     if (a < 0) std::swap(l, h);
     const double before_lo = r.lo, before_hi = r.hi;
     r.lo = std::max(r.lo, l);

@@ -81,8 +81,9 @@ AttachedBody thesisPayload(const KinematicModel& m) {
 TEST(Topp, ThesisOpenChainExampleWritesTrajectoryAndPlotsWithinTheTorqueBounds) {
   const std::string out = tmp("fig5_6.csv"), plots = tmp("fig5_6_plots");
   fs::remove_all(plots);
-  const auto r = testutil::run("topp --robot " + testutil::sourcePath("assets/robots/planar3.urdf") + " --path " +
-                               testutil::sourcePath("assets/timing/fig5_6_path.csv") + " -o " + out + " --plot " + plots);
+  const auto r =
+      testutil::run("topp --robot " + testutil::sourcePath("assets/robots/planar3.urdf") + " --path " +
+                    testutil::sourcePath("assets/timing/fig5_6_path.csv") + " -o " + out + " --plot " + plots);
   ASSERT_EQ(r.status, 0) << r.out;
   for (const char* f : {"phase.png", "torques.png"}) EXPECT_GT(fs::file_size(fs::path(plots) / f), 10000u) << f;
   const double T = traversalTime(r.out);
@@ -95,8 +96,8 @@ TEST(Topp, ThesisOpenChainExampleWritesTrajectoryAndPlotsWithinTheTorqueBounds) 
   const Eigen::VectorXd effort = model->effortLimits();
   int saturated = 0;
   for (std::size_t i = 0; i < c.rows.size(); ++i) {
-    const Eigen::VectorXd tau = simbody.inverseDynamics(vec(c, i, "q_", kJoints), vec(c, i, "qd_", kJoints),
-                                                        vec(c, i, "qdd_", kJoints));
+    const Eigen::VectorXd tau =
+        simbody.inverseDynamics(vec(c, i, "q_", kJoints), vec(c, i, "qd_", kJoints), vec(c, i, "qdd_", kJoints));
     EXPECT_LT((tau - vec(c, i, "tau_", kJoints)).norm(), 1e-9 * (1.0 + tau.norm())) << i;
     bool sat = false;
     for (int j = 0; j < 3; ++j) {
@@ -109,9 +110,9 @@ TEST(Topp, ThesisOpenChainExampleWritesTrajectoryAndPlotsWithinTheTorqueBounds) 
   EXPECT_GE(saturated, static_cast<int>(c.rows.size()) - 2);
   EXPECT_NEAR(c.at(c.rows.size() - 1, "t"), T, 1e-6);
   // The default grid is accurate: a 20x finer one changes T by less than 0.1%.
-  const auto fine = testutil::run("topp --robot " + testutil::sourcePath("assets/robots/planar3.urdf") + " --path " +
-                                  testutil::sourcePath("assets/timing/fig5_6_path.csv") + " --grid 20000 -o " +
-                                  tmp("fine.csv"));
+  const auto fine =
+      testutil::run("topp --robot " + testutil::sourcePath("assets/robots/planar3.urdf") + " --path " +
+                    testutil::sourcePath("assets/timing/fig5_6_path.csv") + " --grid 20000 -o " + tmp("fine.csv"));
   ASSERT_EQ(fine.status, 0) << fine.out;
   EXPECT_LT(std::abs(traversalTime(fine.out) - T) / T, 1e-3);
 }
@@ -143,8 +144,7 @@ TEST(Topp, PayloadRigidIsSlowerAndSlipsNoSlipIsSlowerStillAndHolds) {
       for (int j = 0; j < 3; ++j) EXPECT_LE(std::abs(tau[j]), effort[j] * (1.0 + 1e-9)) << name << " row " << i;
       // The written grasp wrench accounts for the payload's share of the torques.
       Eigen::Matrix<double, 6, 1> w;
-      for (int a = 0; a < 6; ++a)
-        w[a] = c.at(i, std::string(a < 3 ? "f_" : "m_") + "xyz"[a % 3] + "_grasp");
+      for (int a = 0; a < 6; ++a) w[a] = c.at(i, std::string(a < 3 ? "f_" : "m_") + "xyz"[a % 3] + "_grasp");
       forwardKinematics(*model, kin, q);
       const Eigen::Matrix3d R = (kin.X_WL[static_cast<std::size_t>(payload.link)] * payload.X_LB).linear();
       Eigen::Matrix<double, 6, 1> wW;
@@ -172,8 +172,8 @@ TEST(Topp, PayloadRigidIsSlowerAndSlipsNoSlipIsSlowerStillAndHolds) {
 
 TEST(Topp, ClosedChainTorquesAreControlConsistentAndTheGraspsHold) {
   const std::string out = tmp("closed.csv");
-  const auto r =
-      testutil::run("topp " + testutil::sourcePath("assets/timing/closed_chain.yaml") + " -o " + out + " --plot " + tmp("cc"));
+  const auto r = testutil::run("topp " + testutil::sourcePath("assets/timing/closed_chain.yaml") + " -o " + out +
+                               " --plot " + tmp("cc"));
   ASSERT_EQ(r.status, 0) << r.out;
   const Csv c = readCsv(out);
   auto model = testutil::robot("planar3");
@@ -239,7 +239,8 @@ TEST(Topp, ClosedChainTorquesAreControlConsistentAndTheGraspsHold) {
     forwardKinematics(*model, kin, q0);
     const Matrix6Xd J_O = frameJacobian(*model, kin, tool, Eigen::Vector3d(0.2, 0, 0));
     Dynamics arm0(model);
-    const Eigen::VectorXd bar_torque = left_with_bar.inverseDynamics(q0, qd0, qdd0) - arm0.inverseDynamics(q0, qd0, qdd0);
+    const Eigen::VectorXd bar_torque =
+        left_with_bar.inverseDynamics(q0, qd0, qdd0) - arm0.inverseDynamics(q0, qd0, qdd0);
     EXPECT_LT((J_O.transpose() * total - bar_torque).norm(), 1e-9 * (1.0 + bar_torque.norm())) << "row " << i;
   }
 }
@@ -252,37 +253,44 @@ TEST(Topp, BadInputIsReportedWithFileLineAndNothingIsWritten) {
   }
   const std::string out = tmp("never.csv");
   fs::remove(out);
-  auto r = testutil::run("topp --robot " + testutil::sourcePath("assets/robots/planar3.urdf") + " --path " + bad + " -o " + out);
+  auto r = testutil::run("topp --robot " + testutil::sourcePath("assets/robots/planar3.urdf") + " --path " + bad +
+                         " -o " + out);
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.out.find("bad_path.csv:3: column 3 ('joint_2'): 'zero' is not a finite number"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("bad_path.csv:3: column 3 ('joint_2'): 'zero' is not a finite number"), std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("nothing written"), std::string::npos);
   EXPECT_FALSE(fs::exists(out));
   {
     std::ofstream f(bad);
     f << "s,joint_1,joint_3,joint_2\n0,0,0,0\n1,0.2,0,0\n";
   }
-  r = testutil::run("topp --robot " + testutil::sourcePath("assets/robots/planar3.urdf") + " --path " + bad + " -o " + out);
-  EXPECT_NE(r.out.find("bad_path.csv:1: column 3 is 'joint_3' but joint 2 of robot 'planar3' in URDF order is 'joint_2'"),
-            std::string::npos)
+  r = testutil::run("topp --robot " + testutil::sourcePath("assets/robots/planar3.urdf") + " --path " + bad + " -o " +
+                    out);
+  EXPECT_NE(
+      r.out.find("bad_path.csv:1: column 3 is 'joint_3' but joint 2 of robot 'planar3' in URDF order is 'joint_2'"),
+      std::string::npos)
       << r.out;
   {
     std::ofstream f(bad);
     f << "s,joint_1,joint_2,joint_3\n0,0,0,0\n0,0.2,0,0\n";
   }
-  r = testutil::run("topp --robot " + testutil::sourcePath("assets/robots/planar3.urdf") + " --path " + bad + " -o " + out);
+  r = testutil::run("topp --robot " + testutil::sourcePath("assets/robots/planar3.urdf") + " --path " + bad + " -o " +
+                    out);
   EXPECT_NE(r.out.find("bad_path.csv:3: s = 0 does not increase"), std::string::npos) << r.out;
   // A problem file with a misspelt key and a bad friction coefficient.
   const std::string yaml = tmp("bad_problem.yaml");
   {
     std::ofstream f(yaml);
-    f << "arms:\n  - name: arm\n    urdf: " << testutil::sourcePath("assets/robots/planar3.urdf") << "\n    path: "
-      << testutil::sourcePath("assets/timing/fig5_6_path.csv") << "\npayload:\n  link: tool\n  mass: 1\n"
+    f << "arms:\n  - name: arm\n    urdf: " << testutil::sourcePath("assets/robots/planar3.urdf")
+      << "\n    path: " << testutil::sourcePath("assets/timing/fig5_6_path.csv")
+      << "\npayload:\n  link: tool\n  mass: 1\n"
       << "  inertia: [0.01, 0.01, 0.02]\n  no_slip: true\n  friction: {mu: -0.9, finger_force: 20}\n  colour: red\n";
   }
   r = testutil::run("topp " + yaml + " -o " + out);
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("bad_problem.yaml:11:3: error: payload: unknown key 'colour'"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("bad_problem.yaml:10:18: error: payload friction mu: must be positive, got -0.9"), std::string::npos)
+  EXPECT_NE(r.out.find("bad_problem.yaml:10:18: error: payload friction mu: must be positive, got -0.9"),
+            std::string::npos)
       << r.out;
   EXPECT_FALSE(fs::exists(out));
   // Usage errors.

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <random>
 
+#include "benchmarks/timing_paths.hpp"
 #include "planner/core/error.hpp"
 #include "planner/dynamics/dynamics.hpp"
 #include "planner/dynamics/rnea.hpp"
@@ -353,5 +354,40 @@ TEST(Timing, InfeasibleProblemNamesTheGridPointAndTheJoint) {
     const std::string m = e.what();
     EXPECT_NE(m.find("no time parameterization exists: at grid point "), std::string::npos) << m;
     EXPECT_NE(m.find("joint 'joint_3' torque bound cannot be met"), std::string::npos) << m;
+  }
+}
+
+TEST(Timing, HardPathsMatchGlpk) {
+  // Paths that stop (every joint's q' = 0: a zero-inertia point), barely move over a stretch, or
+  // keep a joint still; the robustness study of docs/benchmarks.md runs hundreds of them.
+  auto model = testutil::robot("planar3");
+  for (auto family : {bench::PathFamily::Random, bench::PathFamily::StopsInTheMiddle, bench::PathFamily::BarelyMoves,
+                      bench::PathFamily::OneJointStill}) {
+    for (unsigned seed = 1; seed <= static_cast<unsigned>(testutil::cases(3)); ++seed) {
+      OpenChainPath dyn(
+          ArmPath{"", model, Eigen::Isometry3d::Identity(), bench::spline(bench::waypoints(family, seed))});
+      const auto grid = uniformGrid(0.0, 1.0, 1000);
+      const TimingSolution sol = solveTiming(dyn, grid, {}, 0.0, 0.0);
+      const std::vector<double> x = glpkProfile(grid, sol.constraints, 0.0, 0.0);
+      ASSERT_EQ(x.size(), grid.size()) << bench::familyName(family) << " " << seed;
+      // Where the profile meets a zero-inertia point the discretised problem has no pointwise
+      // largest profile (a row whose u coefficient is below 2 delta times its x coefficient breaks
+      // the lattice property), so the reachability profile and GLPK's largest-sum profile may
+      // differ there; measured at N = 1000 up to 0.22% in time either way, 0.04% at N = 5000
+      // (docs/timing.md). Elsewhere they agree to rounding.
+      Profile q = sol.profile;
+      q.x = x;
+      EXPECT_NEAR(gridTimes(q).back(), sol.profile.time, 3e-3 * sol.profile.time)
+          << bench::familyName(family) << " " << seed;
+      // Every row holds at the solution, to 1e-9 of its bound.
+      for (std::size_t i = 0; i < grid.size(); ++i) {
+        const Rows& r = sol.constraints[i].common;
+        for (std::size_t k = 0; k < r.size(); ++k) {
+          const double v = r.a[k] * sol.profile.u[i] + r.b[k] * sol.profile.x[i] + r.c[k];
+          EXPECT_LE(v, r.hi[k] + 1e-9 * std::abs(r.hi[k]));
+          EXPECT_GE(v, r.lo[k] - 1e-9 * std::abs(r.lo[k]));
+        }
+      }
+    }
   }
 }
