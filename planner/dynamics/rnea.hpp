@@ -40,6 +40,13 @@ class Rnea {
                Eigen::Ref<Eigen::VectorXd> tau, std::vector<Wrench>* wrenches = nullptr);
   Eigen::VectorXd inverseDynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd);
 
+  /// The path coefficients of thesis eq. 5.2 at one point of a path q(s) with q' = dq,
+  /// q'' = ddq: tau = a sdd + b sd^2 + c, columns (a, b, c) of tau_abc (nq x 3); likewise the
+  /// attached bodies' wrenches (6 x 3 each). One kinematics pass serves all three.
+  void pathCoefficients(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq,
+                        Eigen::Ref<Eigen::MatrixXd> tau_abc,
+                        std::vector<Eigen::Matrix<double, 6, 3>>* wrench_abc = nullptr);
+
   const KinematicModel& model() const { return *model_; }
   const std::vector<AttachedBody>& bodies() const { return bodies_; }
   const Eigen::Vector3d& gravity() const { return gravity_; }
@@ -51,10 +58,24 @@ class Rnea {
   Eigen::Isometry3d X_WB_;
   std::vector<AttachedBody> bodies_;
   std::vector<std::vector<int>> bodies_of_link_;
-  // Scratch, one entry per link (world axes): pose, angular velocity and acceleration, linear
-  // acceleration of the link origin, force and moment (about the origin) from the parent.
+  std::vector<bool> massive_;  ///< links with mass or inertia (the others carry only their children)
+  void kinematics(const Eigen::VectorXd& q);
+  void dynamics(const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, bool with_gravity, bool at_rest,
+                Eigen::Ref<Eigen::VectorXd> tau, std::vector<Wrench>* wrenches);
+
+  // Scratch (world axes). Per link: pose, world inertia about and offset to the centre of mass,
+  // angular velocity and acceleration, acceleration of the origin, force and moment (about the
+  // origin) from the parent. Per joint: axis, offset of its origin from the parent's origin,
+  // prismatic displacement. Per attached body: rotation, offset from the link origin, inertia
+  // and centre offset.
   std::vector<Eigen::Isometry3d> X_;
-  std::vector<Eigen::Vector3d> w_, dw_, a_, f_, n_;
+  std::vector<Eigen::Matrix3d> I_;
+  std::vector<Eigen::Vector3d> c_, w_, dw_, a_, f_, n_;
+  std::vector<Eigen::Vector3d> axis_, r_, d_;
+  std::vector<Eigen::Matrix3d> body_R_, body_I_;
+  std::vector<Eigen::Vector3d> body_o_, body_c_;
+  std::vector<Wrench> channel_;
+  Eigen::VectorXd zero_;
 };
 
 }  // namespace planner

@@ -56,11 +56,6 @@ OpenChainPath::OpenChainPath(ArmPath arm, std::optional<HeldPayload> payload, co
   if (payload) contacts_.push_back(payload->contact);
   begin_ = arm_.path.begin();
   end_ = arm_.path.end();
-  const int n = arm_.model->nq();
-  zero_ = Eigen::VectorXd::Zero(n);
-  t0_.resize(n);
-  t1_.resize(n);
-  t2_.resize(n);
 }
 
 void OpenChainPath::evaluate(double s, PathPoint& out) {
@@ -70,21 +65,11 @@ void OpenChainPath::evaluate(double s, PathPoint& out) {
   out.dq.resize(n);
   out.ddq.resize(n);
   arm_.path.evaluate(s, out.q, out.dq, out.ddq);
-  // c: gravity at rest; a: M q' (qd = 0, qdd = q'); b: M q'' + C(q, q') q' (qd = q', qdd = q'').
   const bool held = !contacts_.empty();
-  rnea_.compute(out.q, zero_, zero_, true, t0_, held ? &w0_ : nullptr);
-  rnea_.compute(out.q, zero_, out.dq, false, t1_, held ? &w1_ : nullptr);
-  rnea_.compute(out.q, out.dq, out.ddq, false, t2_, held ? &w2_ : nullptr);
   out.tau.resize(n, 3);
-  out.tau.col(0) = t1_;
-  out.tau.col(1) = t2_;
-  out.tau.col(2) = t0_;
+  rnea_.pathCoefficients(out.q, out.dq, out.ddq, out.tau, held ? &w_ : nullptr);
   out.wrench.resize(6 * numContacts(), 3);
-  if (held) {
-    out.wrench.col(0) = w1_[0];
-    out.wrench.col(1) = w2_[0];
-    out.wrench.col(2) = w0_[0];
-  }
+  if (held) out.wrench = w_[0];
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -197,16 +182,10 @@ void ClosedChainPath::evaluate(double s, PathPoint& out) {
   // The object's wrench eta (object axes, about O) in the three channels, from arm 0's motion.
   const int n0 = offset_[1];
   const Eigen::VectorXd q0 = out.q.head(n0), dq0 = out.dq.head(n0), ddq0 = out.ddq.head(n0);
-  const Eigen::VectorXd z0 = Eigen::VectorXd::Zero(n0);
-  Eigen::VectorXd scratch(n0);
-  std::vector<Wrench> w;
-  Eigen::Matrix<double, 6, 3> eta;
-  object_probe_->compute(q0, z0, dq0, false, scratch, &w);
-  eta.col(0) = w[0];
-  object_probe_->compute(q0, dq0, ddq0, false, scratch, &w);
-  eta.col(1) = w[0];
-  object_probe_->compute(q0, z0, z0, true, scratch, &w);
-  eta.col(2) = w[0];
+  Eigen::MatrixXd scratch(n0, 3);
+  std::vector<Eigen::Matrix<double, 6, 3>> w;
+  object_probe_->pathCoefficients(q0, dq0, ddq0, scratch, &w);
+  const Eigen::Matrix<double, 6, 3>& eta = w[0];
   // Object pose from arm 0.
   forwardKinematics(*arms_[0].model, kin_[0], q0, arms_[0].X_WB);
   const Eigen::Isometry3d X_WO =
@@ -217,11 +196,8 @@ void ClosedChainPath::evaluate(double s, PathPoint& out) {
     const auto I = static_cast<std::size_t>(i);
     const int o = offset_[I], n = offset_[I + 1] - o;
     const Eigen::VectorXd q = out.q.segment(o, n), dq = out.dq.segment(o, n), ddq = out.ddq.segment(o, n);
-    const Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
-    Eigen::VectorXd ta(n), tb(n), tc(n);
-    rnea_[I].compute(q, z, dq, false, ta);
-    rnea_[I].compute(q, dq, ddq, false, tb);
-    rnea_[I].compute(q, z, z, true, tc);
+    Eigen::MatrixXd own(n, 3);
+    rnea_[I].pathCoefficients(q, dq, ddq, own);
     forwardKinematics(*arms_[I].model, kin_[I], q, arms_[I].X_WB);
     const ObjectGrasp& g = grasps_[I];
     const Eigen::Isometry3d X_WG = kin_[I].X_WL[static_cast<std::size_t>(g.link)] * g.X_LG;
@@ -230,9 +206,7 @@ void ClosedChainPath::evaluate(double s, PathPoint& out) {
     wW.topRows<3>() = R_WO * shares.block(6 * i, 0, 3, 3);
     wW.bottomRows<3>() = R_WO * shares.block(6 * i + 3, 0, 3, 3);
     const Eigen::MatrixXd tauW = J.transpose() * wW;  // n x 3
-    out.tau.block(o, 0, n, 1) = ta + tauW.col(0);
-    out.tau.block(o, 1, n, 1) = tb + tauW.col(1);
-    out.tau.block(o, 2, n, 1) = tc + tauW.col(2);
+    out.tau.block(o, 0, n, 3) = own + tauW;
     const Eigen::Matrix3d R_GW = X_WG.linear().transpose();
     out.wrench.block(6 * i, 0, 3, 3) = R_GW * wW.topRows<3>();
     out.wrench.block(6 * i + 3, 0, 3, 3) = R_GW * wW.bottomRows<3>();
@@ -286,6 +260,7 @@ void buildConstraints(const PathDynamics& d, const PathPoint& p, const TimingLim
   const int nj = d.numJoints();
   out.common.clear();
   out.alternatives.clear();
+  out.common.reserve(static_cast<std::size_t>(3 * nj + 10 * d.numContacts()));
   if (limits.torque)
     for (int j = 0; j < nj; ++j)
       if (std::isfinite(d.torqueLower()[j]) || std::isfinite(d.torqueUpper()[j]))

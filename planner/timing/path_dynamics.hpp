@@ -99,8 +99,7 @@ class OpenChainPath : public PathDynamics {
  private:
   ArmPath arm_;
   Rnea rnea_;
-  Eigen::VectorXd zero_, t0_, t1_, t2_;
-  std::vector<Wrench> w0_, w1_, w2_;
+  std::vector<Eigen::Matrix<double, 6, 3>> w_;
 };
 
 /// The object of a closed chain: operational point O at its centre of mass.

@@ -15,6 +15,10 @@ constexpr double kCollapseTol = 1e-10;
 
 // Union of intervals, kept sorted and disjoint.
 void addInterval(std::vector<Interval>& set, Interval in) {
+  if (set.empty()) {
+    set.push_back(in);
+    return;
+  }
   set.push_back(in);
   std::sort(set.begin(), set.end(), [](const Interval& p, const Interval& q) { return p.lo < q.lo; });
   std::vector<Interval> merged;
@@ -80,6 +84,11 @@ void Rows::clear() {
   lo.clear();
   hi.clear();
   id.clear();
+}
+
+void Rows::reserve(std::size_t n) {
+  for (auto* v : {&a, &b, &c, &lo, &hi}) v->reserve(n);
+  id.reserve(n);
 }
 
 void Rows::add(double a_, double b_, double c_, double lo_, double hi_, int id_) {

@@ -19,6 +19,7 @@ struct Rows {
   std::vector<double> a, b, c, lo, hi;
   std::vector<int> id;
   void clear();
+  void reserve(std::size_t n);
   void add(double a, double b, double c, double lo, double hi, int id);
   std::size_t size() const { return a.size(); }
 };

@@ -151,6 +151,38 @@ TEST(Rnea, PayloadWrenchAndTorquesMatchSimbodyWithThePayloadMerged) {
   }
 }
 
+TEST(Rnea, PathCoefficientsAreThreeInverseDynamicsCalls) {
+  Rng rng(testutil::seed(14));
+  for (const char* name : testutil::kRobots) {
+    auto model = testutil::robot(name);
+    AttachedBody b;
+    b.link = model->numLinks() - 1;
+    b.mass = 0.8;
+    b.p_BC = Eigen::Vector3d(0.01, 0.02, 0.05);
+    b.I_C = Eigen::Vector3d(0.01, 0.012, 0.008).asDiagonal();
+    Rnea rnea(model, defaultGravity(), Eigen::Isometry3d::Identity(), {b});
+    for (int k = 0; k < testutil::cases(20); ++k) {
+      const int n = model->nq();
+      const Eigen::VectorXd q = sampleConfiguration(*model, rng), dq = Eigen::VectorXd::Random(n),
+                            ddq = Eigen::VectorXd::Random(n), z = Eigen::VectorXd::Zero(n);
+      Eigen::MatrixXd abc(n, 3);
+      std::vector<Eigen::Matrix<double, 6, 3>> w;
+      rnea.pathCoefficients(q, dq, ddq, abc, &w);
+      Eigen::VectorXd t(n);
+      std::vector<Wrench> wr;
+      rnea.compute(q, z, dq, false, t, &wr);
+      EXPECT_LT((abc.col(0) - t).norm(), 1e-12 * (1 + t.norm())) << name;
+      EXPECT_LT((w[0].col(0) - wr[0]).norm(), 1e-12 * (1 + wr[0].norm())) << name;
+      rnea.compute(q, dq, ddq, false, t, &wr);
+      EXPECT_LT((abc.col(1) - t).norm(), 1e-12 * (1 + t.norm())) << name;
+      EXPECT_LT((w[0].col(1) - wr[0]).norm(), 1e-12 * (1 + wr[0].norm())) << name;
+      rnea.compute(q, z, z, true, t, &wr);
+      EXPECT_LT((abc.col(2) - t).norm(), 1e-12 * (1 + t.norm())) << name;
+      EXPECT_LT((w[0].col(2) - wr[0]).norm(), 1e-12 * (1 + wr[0].norm())) << name;
+    }
+  }
+}
+
 TEST(Lp2, MatchesVertexEnumeration) {
   std::mt19937 rng(testutil::seed(13));
   std::uniform_real_distribution<double> U(-1, 1);
