@@ -57,11 +57,12 @@ demo: build
 	$(BUILD)/taskanim render $(DEMO_SCENE) -o renders/three_puma_box.png --size 1280x720
 	$(BUILD)/taskanim render $(DEMO_SCENE) -o renders/three_puma_box_orbit.mp4 --orbit 10 --fps 30 --size 1280x720
 	$(BUILD)/taskanim render $(DEMO_SCENE) -o renders/three_puma_box_sheet.png --orbit 10 --sheet 8 --columns 4
-	@echo "demo: renders/three_puma_box.png, renders/three_puma_box_orbit.mp4, renders/three_puma_box_sheet.png"
+	$(BUILD)/taskanim topp assets/timing/closed_chain.yaml -o renders/closed_chain_timing.csv --plot renders/closed_chain_timing
+	@echo "demo: renders/three_puma_box.png, renders/three_puma_box_orbit.mp4, renders/three_puma_box_sheet.png, renders/closed_chain_timing/"
 
 bench: deps
 	cmake -S . -B $(BENCH_BUILD) -DCMAKE_BUILD_TYPE=Release -DBUILD_BENCHMARKS=ON -DBUILD_TESTING=OFF $(CMAKE_ARGS)
-	cmake --build $(BENCH_BUILD) -j $(JOBS) --target taskanim_bench
+	cmake --build $(BENCH_BUILD) -j $(JOBS) --target taskanim_bench taskanim_topp_study
 	$(BENCH_BUILD)/benchmarks/taskanim_bench
 
 format:
