@@ -13,6 +13,7 @@
 #include "anim/render/atomic_file.hpp"
 #include "planner/core/error.hpp"
 #include "planner/timing/problem_file.hpp"
+#include "planner/timing/switching.hpp"
 #include "planner/timing/timing.hpp"
 
 namespace taskanim::cli {
@@ -40,6 +41,10 @@ const char* kToppHelp =
     "  --velocity-limits     also impose the URDF's joint velocity limits\n"
     "  --accel-limit A       also bound every joint's acceleration by A (rad/s^2)\n"
     "  --plot DIR            PNG plots: phase.png (s-sd plane), torques.png, friction.png\n"
+    "  --profile FILE        the phase plane as CSV: s, sd, sd_limit (the limit curve), sdd,\n"
+    "                        max_accel (1 where sdd is the largest feasible), switching (1 at a switch)\n"
+    "  --cross-check         also solve by the thesis's switching-point integration (20 steps per\n"
+    "                        grid interval) and print both times\n"
     "  --quiet               no summary on stdout\n\n"
     "exit status: 0 written, 1 bad input or no feasible motion (nothing written), 2 usage error\n"
     "docs: docs/timing.md, docs/formats.md\n";
@@ -87,6 +92,27 @@ void writeCsv(const std::string& path, const PathDynamics& d, const std::vector<
   file.commit();
 }
 
+void writeProfileCsv(const std::string& path, const Profile& p) {
+  render::AtomicFile file(path);
+  {
+    std::ofstream out(file.tempPath());
+    if (!out) planner::fail(path, ": cannot write the profile");
+    out << "s,sd,sd_limit,sdd,max_accel,switching\n";
+    std::size_t next_switch = 0;
+    char buf[160];
+    for (std::size_t i = 0; i < p.s.size(); ++i) {
+      const bool sw = next_switch < p.switching.size() && static_cast<std::size_t>(p.switching[next_switch]) == i;
+      if (sw) ++next_switch;
+      std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,%d,%d\n", p.s[i], std::sqrt(p.x[i]), std::sqrt(p.mvc[i]),
+                    p.u[i], p.saturated[i] ? 1 : 0, sw ? 1 : 0);
+      out << buf;
+    }
+    out.flush();
+    if (!out) planner::fail(path, ": writing the profile failed");
+  }
+  file.commit();
+}
+
 }  // namespace
 
 int runTopp(const Args& args) {
@@ -95,10 +121,10 @@ int runTopp(const Args& args) {
       std::fputs(kToppHelp, stdout);
       return 0;
     }
-  std::string problem_path, robot, path_csv, output, plot_dir;
+  std::string problem_path, robot, path_csv, output, plot_dir, profile_csv;
   std::optional<int> grid;
   std::optional<double> start_speed, end_speed, rate, accel;
-  bool velocity_limits = false, quiet = false;
+  bool velocity_limits = false, quiet = false, cross_check = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> std::optional<std::string> {
@@ -126,6 +152,10 @@ int runTopp(const Args& args) {
       auto v = value();
       if (!v) return usage(a + " needs a value");
       path_csv = *v;
+    } else if (a == "--profile") {
+      auto v = value();
+      if (!v) return usage(a + " needs a value");
+      profile_csv = *v;
     } else if (a == "--plot") {
       auto v = value();
       if (!v) return usage(a + " needs a value");
@@ -148,6 +178,8 @@ int runTopp(const Args& args) {
       if (*accel <= 0.0) return usage("--accel-limit expects a bound > 0");
     } else if (a == "--velocity-limits") {
       velocity_limits = true;
+    } else if (a == "--cross-check") {
+      cross_check = true;
     } else if (a == "--quiet") {
       quiet = true;
     } else if (!a.empty() && a[0] == '-') {
@@ -189,6 +221,7 @@ int runTopp(const Args& args) {
     const auto t1 = std::chrono::steady_clock::now();
     const std::vector<TrajectorySample> rows = rate ? resampleTrajectory(d, sol, *rate) : gridTrajectory(d, sol);
     writeCsv(output, d, rows);
+    if (!profile_csv.empty()) writeProfileCsv(profile_csv, sol.profile);
     std::vector<std::string> plots;
     if (!plot_dir.empty()) {
       const std::vector<TrajectorySample> dense = gridTrajectory(d, sol);
@@ -207,6 +240,19 @@ int runTopp(const Args& args) {
       for (std::size_t k = 0; k < p.switching.size() && k < 6; ++k)
         std::printf("%s s = %.4f", k == 0 ? " at" : ",", p.s[static_cast<std::size_t>(p.switching[k])]);
       std::printf("%s\n", p.switching.size() > 6 ? ", ..." : "");
+      if (cross_check) {
+        SwitchingOptions so;
+        so.steps = std::min(20 * N, 2000000);
+        so.sd_start = sd0;
+        so.sd_end = sd1;
+        try {
+          const SwitchingProfile sp = solveSwitchingPoints(d, limits, so);
+          std::printf("cross-check: switching-point integration (%d steps) %.6f s, %.2g relative to reachability\n",
+                      so.steps, sp.time, (sp.time - p.time) / p.time);
+        } catch (const planner::Error& e) {
+          std::printf("cross-check: switching-point integration failed: %s\n", e.what());
+        }
+      }
       if (auto* chain = dynamic_cast<ClosedChainPath*>(problem.dynamics.get())) {
         const auto [dp, dr] = chain->closureError(N);
         std::printf("closed chain: the arms' paths agree on the object's pose to %.2g m and %.2g rad\n", dp, dr);

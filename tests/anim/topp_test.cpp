@@ -302,6 +302,23 @@ TEST(Topp, BadInputIsReportedWithFileLineAndNothingIsWritten) {
   EXPECT_NE(r.out.find("--grid expects a whole number of intervals >= 1, got '-3'"), std::string::npos) << r.out;
 }
 
+TEST(Topp, ProfileAndCrossCheck) {
+  const std::string out = tmp("p.csv"), prof = tmp("profile.csv");
+  const auto r = testutil::run("topp --robot " + testutil::sourcePath("assets/robots/planar3.urdf") + " --path " +
+                               testutil::sourcePath("assets/timing/fig5_6_path.csv") + " -o " + out + " --profile " +
+                               prof + " --cross-check");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("cross-check: switching-point integration (20000 steps) 0.447"), std::string::npos) << r.out;
+  const Csv c = readCsv(prof);
+  ASSERT_EQ(c.rows.size(), 1001u);
+  int switches = 0;
+  for (std::size_t i = 0; i < c.rows.size(); ++i) {
+    EXPECT_LE(c.at(i, "sd"), c.at(i, "sd_limit") * (1 + 1e-12));
+    switches += static_cast<int>(c.at(i, "switching"));
+  }
+  EXPECT_GE(switches, 1);
+}
+
 TEST(Topp, RateResamplesAndSpeedsAreHonoured) {
   const std::string out = tmp("rate.csv");
   const auto r = testutil::run("topp --robot " + testutil::sourcePath("assets/robots/planar3.urdf") + " --path " +

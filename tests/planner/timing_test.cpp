@@ -16,6 +16,8 @@
 #include "planner/dynamics/dynamics.hpp"
 #include "planner/dynamics/rnea.hpp"
 #include "planner/model/kinematics.hpp"
+#include "planner/timing/problem_file.hpp"
+#include "planner/timing/switching.hpp"
 #include "test_util.hpp"
 
 using namespace planner;
@@ -421,5 +423,36 @@ TEST(Timing, HardPathsMatchGlpk) {
         }
       }
     }
+  }
+}
+
+TEST(Timing, SwitchingPointIntegrationAgreesWithReachability) {
+  // The thesis's solver (section 5.1: integrate at the largest and smallest acceleration, join
+  // at switching points on the limit curve) against reachability analysis, on the same rows,
+  // for paths without singular arcs (the thesis's assumption): the test path, the fig. 5.6
+  // path bare and with the no-slip payload, whose limit curve the profile touches.
+  auto model = testutil::robot("planar3");
+  struct Case {
+    std::string name;
+    std::unique_ptr<PathDynamics> dyn;
+  };
+  std::vector<Case> cases;
+  cases.push_back(
+      {"test path", std::make_unique<OpenChainPath>(ArmPath{"", model, Eigen::Isometry3d::Identity(), planarPath()})});
+  cases.push_back({"fig. 5.6 path", std::make_unique<OpenChainPath>(ArmPath{
+                                        "", model, Eigen::Isometry3d::Identity(),
+                                        readPathCsv(testutil::sourcePath("assets/timing/fig5_6_path.csv"), *model)})});
+  TimingProblem noslip = loadTimingProblem(testutil::sourcePath("assets/timing/payload_noslip.yaml"));
+  cases.push_back({"no-slip payload", std::move(noslip.dynamics)});
+  TimingProblem closed = loadTimingProblem(testutil::sourcePath("assets/timing/closed_chain.yaml"));
+  cases.push_back({"closed chain", std::move(closed.dynamics)});
+  for (Case& c : cases) {
+    const double T_reach = solveTiming(*c.dyn, uniformGrid(c.dyn->begin(), c.dyn->end(), 20000), {}).profile.time;
+    SwitchingOptions o;
+    o.steps = 20000;
+    const SwitchingProfile sp = solveSwitchingPoints(*c.dyn, {}, o);
+    EXPECT_LT(relErr(sp.time, T_reach), 2e-4) << c.name << ": switching " << sp.time << " reachability " << T_reach;
+    // The switching profile never leaves the limit curve.
+    for (std::size_t k = 0; k < sp.x.size(); ++k) EXPECT_LE(sp.x[k], sp.mvc[k] * (1 + 1e-6)) << c.name;
   }
 }
