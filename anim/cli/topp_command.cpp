@@ -217,18 +217,29 @@ int runTopp(const Args& args) {
     const int N = grid ? *grid : (problem.grid > 0 ? problem.grid : 1000);
     const double sd0 = start_speed ? *start_speed : problem.start_speed;
     const double sd1 = end_speed ? *end_speed : problem.end_speed;
-    const TimingSolution sol = solveTiming(d, uniformGrid(d.begin(), d.end(), N), limits, sd0, sd1);
+    // Progress on stderr once the work has taken more than a second.
+    double last_print = 0.0;
+    auto progress = [&](double fraction) {
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (quiet || elapsed < 1.0 || (elapsed - last_print < 1.0 && fraction < 1.0)) return;
+      last_print = elapsed;
+      std::fprintf(stderr, "topp: constraint rows %.0f%% (%.1f s, about %.1f s left)%s\n", 100.0 * fraction, elapsed,
+                   fraction > 0 ? elapsed * (1.0 - fraction) / fraction : 0.0, fraction >= 1.0 ? ", solving" : "");
+    };
+    const TimingSolution sol = solveTiming(d, uniformGrid(d.begin(), d.end(), N), limits, sd0, sd1, progress);
     const auto t1 = std::chrono::steady_clock::now();
-    const std::vector<TrajectorySample> rows = rate ? resampleTrajectory(d, sol, *rate) : gridTrajectory(d, sol);
+    const std::vector<TrajectorySample> at_grid = gridTrajectory(d, sol);
+    const std::vector<TrajectorySample> resampled =
+        rate ? resampleTrajectory(d, sol, *rate) : std::vector<TrajectorySample>{};
+    const std::vector<TrajectorySample>& rows = rate ? resampled : at_grid;
     writeCsv(output, d, rows);
     if (!profile_csv.empty()) writeProfileCsv(profile_csv, sol.profile);
     std::vector<std::string> plots;
     if (!plot_dir.empty()) {
-      const std::vector<TrajectorySample> dense = gridTrajectory(d, sol);
       std::string title = name;
       const auto slash = title.find_last_of('/');
       if (slash != std::string::npos) title = title.substr(slash + 1);
-      plots = plot::writeTimingPlots(plot_dir, d, sol, dense, title);
+      plots = plot::writeTimingPlots(plot_dir, d, sol, at_grid, title);
     }
     if (!quiet) {
       const Profile& p = sol.profile;
@@ -257,7 +268,7 @@ int runTopp(const Args& args) {
         const auto [dp, dr] = chain->closureError(N);
         std::printf("closed chain: the arms' paths agree on the object's pose to %.2g m and %.2g rad\n", dp, dr);
       }
-      const std::vector<TrajectorySample> g = gridTrajectory(d, sol);
+      const std::vector<TrajectorySample>& g = at_grid;
       for (int c = 0; c < d.numContacts(); ++c) {
         double worst = 0.0, at = 0.0;
         for (const auto& r : g) {

@@ -156,12 +156,14 @@ SwitchingProfile solveSwitchingPoints(PathDynamics& d, const TimingLimits& limit
       bool ok = true;
       double x = xs, n;
       for (int j = 0; j < look && sw >= static_cast<std::size_t>(j + 1) && ok; ++j) {
-        ok = step(sw - static_cast<std::size_t>(j), x, -1, n) && n <= out.mvc[sw - static_cast<std::size_t>(j) - 1] * (1.0 + 1e-7);
+        ok = step(sw - static_cast<std::size_t>(j), x, -1, n) &&
+             n <= out.mvc[sw - static_cast<std::size_t>(j) - 1] * (1.0 + 1e-7);
         x = n;
       }
       x = xs;
       for (int j = 0; j < look && sw + static_cast<std::size_t>(j) < last && ok; ++j) {
-        ok = step(sw + static_cast<std::size_t>(j), x, +1, n) && n <= out.mvc[sw + static_cast<std::size_t>(j) + 1] * (1.0 + 1e-7);
+        ok = step(sw + static_cast<std::size_t>(j), x, +1, n) &&
+             n <= out.mvc[sw + static_cast<std::size_t>(j) + 1] * (1.0 + 1e-7);
         x = n;
       }
       if (ok) break;
@@ -184,7 +186,8 @@ SwitchingProfile solveSwitchingPoints(PathDynamics& d, const TimingLimits& limit
       back[b - 1] = std::min(n, out.mvc[b - 1]);
       --b;
     }
-    if (fwd[b] == kInf) fail("switching-point integration: the curve back from s = ", s[sw], " does not meet the forward curve");
+    if (fwd[b] == kInf)
+      fail("switching-point integration: the curve back from s = ", s[sw], " does not meet the forward curve");
     for (std::size_t j = b; j <= sw; ++j) fwd[j] = std::min(fwd[j] == kInf ? back[j] : fwd[j], back[j]);
     i = sw;
     fwd[i] = back[sw];

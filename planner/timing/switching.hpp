@@ -17,9 +17,9 @@ struct SwitchingOptions {
 };
 
 struct SwitchingProfile {
-  std::vector<double> s, x;      ///< the profile on the integration grid (x = sd^2)
-  std::vector<double> mvc;       ///< the limit curve there
-  std::vector<int> switches;     ///< indices of the switching points used on the limit curve
+  std::vector<double> s, x;   ///< the profile on the integration grid (x = sd^2)
+  std::vector<double> mvc;    ///< the limit curve there
+  std::vector<int> switches;  ///< indices of the switching points used on the limit curve
   double time = 0.0;
 };
 

@@ -17,7 +17,7 @@ std::vector<double> uniformGrid(double begin, double end, int intervals) {
 }
 
 TimingSolution solveTiming(PathDynamics& d, const std::vector<double>& grid, const TimingLimits& limits,
-                           double sd_start, double sd_end) {
+                           double sd_start, double sd_end, const std::function<void(double)>& progress) {
   TimingSolution sol;
   sol.points.resize(grid.size());
   sol.constraints.resize(grid.size());
@@ -26,7 +26,9 @@ TimingSolution solveTiming(PathDynamics& d, const std::vector<double>& grid, con
     if (!sol.points[i].tau.allFinite() || !sol.points[i].wrench.allFinite())
       fail("time-optimal parameterization: the dynamics are not finite at grid point ", i, " (s = ", grid[i], ")");
     buildConstraints(d, sol.points[i], limits, sol.constraints[i]);
+    if (progress && (i & 4095) == 4095) progress(static_cast<double>(i + 1) / static_cast<double>(grid.size()));
   }
+  if (progress) progress(1.0);
   ReachabilityOptions options;
   options.sd_start = sd_start;
   options.sd_end = sd_end;

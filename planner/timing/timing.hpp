@@ -3,6 +3,7 @@
 // (t, s, sd, sdd, q, qd, qdd, tau and grasp wrenches) at the grid points or at a rate.
 
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "planner/timing/path_dynamics.hpp"
@@ -21,8 +22,11 @@ struct TimingSolution {
 
 /// Builds the rows at every grid point and solves. Throws planner::Error if no profile exists,
 /// naming the grid point, s and the bound that cannot be met.
+/// progress (optional) is called with the fraction of grid points whose rows are built, then
+/// with 1 before the (much faster) solve.
 TimingSolution solveTiming(PathDynamics& dynamics, const std::vector<double>& grid, const TimingLimits& limits,
-                           double sd_start = 0.0, double sd_end = 0.0);
+                           double sd_start = 0.0, double sd_end = 0.0,
+                           const std::function<void(double)>& progress = nullptr);
 
 struct TrajectorySample {
   double t = 0.0, s = 0.0, sd = 0.0, sdd = 0.0;
