@@ -274,7 +274,16 @@ std::vector<double> glpkProfile(const std::vector<double>& s, const std::vector<
   glp_init_smcp(&parm);
   parm.msg_lev = GLP_MSG_OFF;
   parm.presolve = GLP_ON;
-  const int rc = glp_simplex(lp, &parm);
+  glp_scale_prob(lp, GLP_SF_AUTO);
+  int rc = glp_simplex(lp, &parm);
+  if (rc != 0 || glp_get_status(lp) != GLP_OPT) {
+    // GLPK's floating-point simplex occasionally gives up on these badly scaled problems: fall
+    // back to its exact (rational) simplex from a fresh basis.
+    glp_std_basis(lp);
+    parm.presolve = GLP_OFF;
+    glp_simplex(lp, &parm);
+    rc = glp_exact(lp, &parm);
+  }
   std::vector<double> x;
   if (rc != 0 || glp_get_status(lp) != GLP_OPT) ADD_FAILURE() << "GLPK: rc " << rc << " status " << glp_get_status(lp);
   if (rc == 0 && glp_get_status(lp) == GLP_OPT)
@@ -404,14 +413,15 @@ TEST(Timing, HardPathsMatchGlpk) {
       const TimingSolution sol = solveTiming(dyn, grid, {}, 0.0, 0.0);
       const std::vector<double> x = glpkProfile(grid, sol.constraints, 0.0, 0.0);
       ASSERT_EQ(x.size(), grid.size()) << bench::familyName(family) << " " << seed;
-      // Where the profile meets a zero-inertia point the discretised problem has no pointwise
-      // largest profile (a row whose u coefficient is below 2 delta times its x coefficient breaks
-      // the lattice property), so the reachability profile and GLPK's largest-sum profile may
-      // differ there; measured at N = 1000 up to 0.22% in time either way, 0.04% at N = 5000
-      // (docs/timing.md). Elsewhere they agree to rounding.
+      // Near zero-inertia points (a joint's u coefficient crossing zero) a row whose u
+      // coefficient is below 2 delta times its x coefficient breaks the lattice property of the
+      // discretised problem: there may be no pointwise-largest profile, and the greedy forward
+      // pass (TaskAnim's and toppra's) and GLPK's largest-sum profile differ there. Measured on
+      // 51 paths per family at N = 1000: up to 0.51% in time (GLPK faster; up to 0.09% the other
+      // way), 0.025% at N = 5000 (docs/timing.md). Elsewhere they agree to rounding.
       Profile q = sol.profile;
       q.x = x;
-      EXPECT_NEAR(gridTimes(q).back(), sol.profile.time, 3e-3 * sol.profile.time)
+      EXPECT_NEAR(gridTimes(q).back(), sol.profile.time, 1e-2 * sol.profile.time)
           << bench::familyName(family) << " " << seed;
       // Every row holds at the solution, to 1e-9 of its bound.
       for (std::size_t i = 0; i < grid.size(); ++i) {
