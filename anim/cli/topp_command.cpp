@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -54,11 +55,22 @@ int usage(const std::string& message) {
   return 2;
 }
 
-void writeCsv(const std::string& path, const PathDynamics& d, const std::vector<TrajectorySample>& rows) {
+// Writes a text file under a temporary name and renames it once complete: a failure leaves
+// nothing behind.
+void writeAtomically(const std::string& path, const char* what, const std::function<void(std::ostream&)>& write) {
   render::AtomicFile file(path);
   {
     std::ofstream out(file.tempPath());
-    if (!out) planner::fail(path, ": cannot write the trajectory");
+    if (!out) planner::fail(path, ": cannot write the ", what);
+    write(out);
+    out.flush();
+    if (!out) planner::fail(path, ": writing the ", what, " failed");
+  }
+  file.commit();
+}
+
+void writeCsv(const std::string& path, const PathDynamics& d, const std::vector<TrajectorySample>& rows) {
+  writeAtomically(path, "trajectory", [&](std::ostream& out) {
     out << "t,s,sd,sdd";
     for (const char* prefix : {"q_", "qd_", "qdd_", "tau_"})
       for (const auto& j : d.jointNames()) out << ',' << prefix << j;
@@ -86,17 +98,11 @@ void writeCsv(const std::string& path, const PathDynamics& d, const std::vector<
       }
       out << '\n';
     }
-    out.flush();
-    if (!out) planner::fail(path, ": writing the trajectory failed");
-  }
-  file.commit();
+  });
 }
 
 void writeProfileCsv(const std::string& path, const Profile& p) {
-  render::AtomicFile file(path);
-  {
-    std::ofstream out(file.tempPath());
-    if (!out) planner::fail(path, ": cannot write the profile");
+  writeAtomically(path, "profile", [&](std::ostream& out) {
     out << "s,sd,sd_limit,sdd,max_accel,switching\n";
     std::size_t next_switch = 0;
     char buf[160];
@@ -107,10 +113,7 @@ void writeProfileCsv(const std::string& path, const Profile& p) {
                     p.u[i], p.saturated[i] ? 1 : 0, sw ? 1 : 0);
       out << buf;
     }
-    out.flush();
-    if (!out) planner::fail(path, ": writing the profile failed");
-  }
-  file.commit();
+  });
 }
 
 }  // namespace
@@ -131,51 +134,40 @@ int runTopp(const Args& args) {
       if (i + 1 >= args.size()) return std::nullopt;
       return args[++i];
     };
-    auto number = [&](std::optional<double>& into, double min) -> int {
-      auto v = value();
-      if (!v) return usage(a + " needs a value");
-      auto x = toDouble(*v);
-      if (!x || *x < min)
-        return usage(a + " expects a number >= " + std::to_string(min).substr(0, 3) + ", got '" + *v + "'");
-      into = *x;
-      return 0;
+    // Options with a value: text, or a number >= 0 (> 0 where zero makes no sense).
+    const std::pair<const char*, std::string*> text_options[] = {
+        {"-o", &output},       {"--output", &output},       {"--robot", &robot},
+        {"--path", &path_csv}, {"--profile", &profile_csv}, {"--plot", &plot_dir}};
+    struct NumberOption {
+      const char* name;
+      std::optional<double>* into;
+      bool positive;
     };
-    if (a == "-o" || a == "--output") {
+    const NumberOption number_options[] = {{"--start-speed", &start_speed, false},
+                                           {"--end-speed", &end_speed, false},
+                                           {"--rate", &rate, true},
+                                           {"--accel-limit", &accel, true}};
+    std::string* text_target = nullptr;
+    for (const auto& [name, target] : text_options)
+      if (a == name) text_target = target;
+    const NumberOption* number_target = nullptr;
+    for (const auto& option : number_options)
+      if (a == option.name) number_target = &option;
+    if (text_target || number_target || a == "--grid") {
       auto v = value();
       if (!v) return usage(a + " needs a value");
-      output = *v;
-    } else if (a == "--robot") {
-      auto v = value();
-      if (!v) return usage(a + " needs a value");
-      robot = *v;
-    } else if (a == "--path") {
-      auto v = value();
-      if (!v) return usage(a + " needs a value");
-      path_csv = *v;
-    } else if (a == "--profile") {
-      auto v = value();
-      if (!v) return usage(a + " needs a value");
-      profile_csv = *v;
-    } else if (a == "--plot") {
-      auto v = value();
-      if (!v) return usage(a + " needs a value");
-      plot_dir = *v;
-    } else if (a == "--grid") {
-      auto v = value();
-      if (!v) return usage(a + " needs a value");
-      auto n = toInt(*v);
-      if (!n || *n < 1) return usage("--grid expects a whole number of intervals >= 1, got '" + *v + "'");
-      grid = *n;
-    } else if (a == "--start-speed") {
-      if (int rc = number(start_speed, 0.0)) return rc;
-    } else if (a == "--end-speed") {
-      if (int rc = number(end_speed, 0.0)) return rc;
-    } else if (a == "--rate") {
-      if (int rc = number(rate, 0.0)) return rc;
-      if (*rate <= 0.0) return usage("--rate expects a rate > 0 Hz");
-    } else if (a == "--accel-limit") {
-      if (int rc = number(accel, 0.0)) return rc;
-      if (*accel <= 0.0) return usage("--accel-limit expects a bound > 0");
+      if (text_target) {
+        *text_target = *v;
+      } else if (number_target) {
+        const auto x = toDouble(*v);
+        if (!x || *x < 0.0 || (number_target->positive && *x == 0.0))
+          return usage(a + " expects a number " + (number_target->positive ? "> 0" : ">= 0") + ", got '" + *v + "'");
+        *number_target->into = *x;
+      } else {
+        const auto n = toInt(*v);
+        if (!n || *n < 1) return usage("--grid expects a whole number of intervals >= 1, got '" + *v + "'");
+        grid = *n;
+      }
     } else if (a == "--velocity-limits") {
       velocity_limits = true;
     } else if (a == "--cross-check") {
