@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "planner/core/error.hpp"
+#include "planner/scene/yaml_reader.hpp"
 
 namespace taskanim::render {
 namespace {
@@ -40,14 +41,7 @@ Eigen::Vector3d vector3(const std::string& path, const YAML::Node& node, const s
 }  // namespace
 
 ViewSettings readViewSettings(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    planner::fail(path, ": cannot read the scene file");
-  } catch (const YAML::ParserException& e) {
-    planner::fail(path, ":", e.mark.line + 1, ":", e.mark.column + 1, ": error: YAML syntax: ", e.msg);
-  }
+  const YAML::Node root = planner::yaml::loadFile(path, "scene");
   ViewSettings v;
   if (!root.IsMap() || !root["view"]) return v;
   const YAML::Node view = root["view"];

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "planner/core/error.hpp"
+#include "planner/core/paths.hpp"
 
 namespace planner {
 namespace {
@@ -119,9 +120,7 @@ KinematicModelPtr KinematicModel::fromUrdfFile(const std::string& path) {
   if (!in) fail("URDF '", path, "': file not found or not readable");
   std::stringstream text;
   text << in.rdbuf();
-  const auto slash = path.find_last_of('/');
-  const std::string base_dir = slash == std::string::npos ? std::string(".") : path.substr(0, slash);
-  return fromUrdfString(text.str(), base_dir, path);
+  return fromUrdfString(text.str(), directoryOf(path), path);
 }
 
 KinematicModelPtr KinematicModel::fromUrdfString(const std::string& xml, const std::string& base_dir,

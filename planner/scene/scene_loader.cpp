@@ -11,6 +11,7 @@
 
 #include "planner/core/error.hpp"
 #include "planner/core/format.hpp"
+#include "planner/core/paths.hpp"
 #include "planner/model/kinematics.hpp"
 #include "planner/scene/workcell.hpp"
 #include "planner/scene/yaml_reader.hpp"
@@ -123,9 +124,7 @@ namespace {
 
 SceneCheck readAndCheck(const std::string& path) {
   SceneCheck result;
-  const auto slash = path.find_last_of('/');
-  const std::string base_dir = slash == std::string::npos ? std::string(".") : path.substr(0, slash);
-  Reader r(path, base_dir);
+  Reader r(path, directoryOf(path));
   YAML::Node root;
   {
     std::ifstream in(path);

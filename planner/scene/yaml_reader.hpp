@@ -12,12 +12,25 @@
 #include <string>
 #include <vector>
 
+#include "planner/core/error.hpp"
 #include "planner/model/kinematic_model.hpp"
 #include "planner/scene/workcell.hpp"
 
 namespace planner::yaml {
 
 inline constexpr double kDeg = M_PI / 180.0;
+
+/// Parses a whole YAML file; throws planner::Error "PATH: cannot read the KIND file" or
+/// "PATH:LINE:COL: error: YAML syntax: ...".
+inline YAML::Node loadFile(const std::string& path, const char* kind) {
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    fail(path, ": cannot read the ", kind, " file");
+  } catch (const YAML::ParserException& e) {
+    fail(path, ":", e.mark.line + 1, ":", e.mark.column + 1, ": error: YAML syntax: ", e.msg);
+  }
+}
 
 inline std::string join(const std::vector<std::string>& items) {
   std::string out;

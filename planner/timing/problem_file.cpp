@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "planner/core/error.hpp"
+#include "planner/core/paths.hpp"
 #include "planner/scene/yaml_reader.hpp"
 
 namespace planner::timing {
@@ -24,11 +25,6 @@ std::vector<std::string> splitCsv(const std::string& line) {
   while (std::getline(in, cell, ',')) out.push_back(trim(cell));
   if (!line.empty() && line.back() == ',') out.push_back("");
   return out;
-}
-
-std::string directoryOf(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? "." : path.substr(0, slash);
 }
 
 }  // namespace
@@ -179,14 +175,7 @@ class ProblemReader : public yaml::Reader {
 }  // namespace
 
 TimingProblem loadTimingProblem(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    fail(path, ": cannot open the problem file");
-  } catch (const YAML::Exception& e) {
-    fail(path, ":", e.mark.line + 1, ":", e.mark.column + 1, ": error: not valid YAML: ", e.msg);
-  }
+  const YAML::Node root = yaml::loadFile(path, "problem");
   ProblemReader r(path, directoryOf(path));
   auto finish = [&]() {
     if (r.problems.empty()) return;
