@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 
 #include "planner/core/error.hpp"
@@ -124,14 +125,9 @@ std::vector<std::string> writeTimingPlots(const std::string& dir, const PathDyna
     << "set yrange [0:" << (sd_max > 0 ? 1.5 * sd_max : 1.0) << "]\nset key top right\n"
     << "plot " << quoted((work / "phase.dat").string())
     << " using 1:3 with lines lw 2 dt 2 lc rgb '#888888' title 'limit curve (largest feasible ṡ)', "
-    << "'' using 1:2 with lines lw 3 lc rgb '#1f4e9c' title 'time-optimal profile, T = " <<
-      [&] {
-        std::ostringstream t;
-        t.precision(4);
-        t << std::fixed << p.time;
-        return t.str();
-      }()
-    << " s', " << quoted((work / "switch.dat").string())
+    << "'' using 1:2 with lines lw 3 lc rgb '#1f4e9c' title 'time-optimal profile, T = " << std::fixed
+    << std::setprecision(4) << p.time << std::defaultfloat << std::setprecision(6) << " s', "
+    << quoted((work / "switch.dat").string())
     << " using 1:2 with points pt 7 ps 1.6 lc rgb '#d62728' title 'switching points'\n"
     << "set autoscale y\nunset output\n";
   written.push_back("phase.png");

@@ -35,6 +35,7 @@ Rnea::Rnea(KinematicModelPtr model, const Eigen::Vector3d& gravity, const Eigen:
   body_o_.assign(bodies_.size(), Eigen::Vector3d::Zero());
   body_c_ = body_o_;
   channel_.resize(bodies_.size());
+  zero_ = Eigen::VectorXd::Zero(model_->nq());
 }
 
 void Rnea::kinematics(const Eigen::VectorXd& q) {
@@ -207,14 +208,12 @@ void Rnea::pathCoefficients(const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
   std::vector<Wrench>* w = wrench_abc ? &channel_ : nullptr;
   if (wrench_abc) wrench_abc->resize(bodies_.size());
   // a = M q' (at rest, qdd = q'); b = M q'' + C(q, q') q'; c = g(q) (at rest, qdd = 0).
-  const Eigen::VectorXd& unused = dq;
-  dynamics(unused, dq, false, true, tau_abc.col(0), w);
+  dynamics(zero_, dq, false, true, tau_abc.col(0), w);
   if (w)
     for (std::size_t b = 0; b < bodies_.size(); ++b) (*wrench_abc)[b].col(0) = channel_[b];
   dynamics(dq, ddq, false, false, tau_abc.col(1), w);
   if (w)
     for (std::size_t b = 0; b < bodies_.size(); ++b) (*wrench_abc)[b].col(1) = channel_[b];
-  zero_.setZero(nq);
   dynamics(zero_, zero_, true, true, tau_abc.col(2), w);
   if (w)
     for (std::size_t b = 0; b < bodies_.size(); ++b) (*wrench_abc)[b].col(2) = channel_[b];

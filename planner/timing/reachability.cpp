@@ -114,6 +114,13 @@ void HalfPlanes::add(double a, double b, double g, int i) {
   id.push_back(i);
 }
 
+void HalfPlanes::truncate(std::size_t n) {
+  alpha.resize(n);
+  beta.resize(n);
+  gamma.resize(n);
+  id.resize(n);
+}
+
 void HalfPlanes::addRows(const Rows& rows) {
   for (std::size_t k = 0; k < rows.size(); ++k) {
     if (std::isfinite(rows.hi[k])) add(rows.a[k], rows.b[k], rows.hi[k] - rows.c[k], rows.id[k]);
@@ -269,8 +276,10 @@ Profile solveReachability(const std::vector<double>& s, const std::vector<GridCo
     std::vector<Interval>& K = p.controllable[static_cast<std::size_t>(i)];
     int blocking = -1;
     for (std::size_t piece = 0; piece < pieceCount(i); ++piece) {
+      loadPiece(i, piece);
+      const std::size_t rows = hp.size();
       for (const Interval& next : p.controllable[static_cast<std::size_t>(i) + 1]) {
-        loadPiece(i, piece);
+        hp.truncate(rows);  // this point's rows, then the reach of this interval of K_{i+1}
         hp.add(two_delta, 1.0, next.hi, -1);
         hp.add(-two_delta, -1.0, -next.lo, -1);
         const Lp2Result hi = maximize2(hp, 0.0, 1.0, u_cap, x_cap);
@@ -413,21 +422,27 @@ Profile solveReachability(const std::vector<double>& s, const std::vector<GridCo
   for (int i = 1; i < N; ++i)
     if (p.saturated[static_cast<std::size_t>(i) - 1] != p.saturated[static_cast<std::size_t>(i)])
       p.switching.push_back(i);
-  double t = 0.0;
+  const std::vector<double> t = gridTimes(s, p.x);
   for (int i = 0; i < N; ++i) {
     const auto I = static_cast<std::size_t>(i);
-    const double v = std::sqrt(p.x[I]) + std::sqrt(p.x[I + 1]);
-    if (!(v > 0.0)) {
-      std::ostringstream what;
-      what << "the profile stops between s = " << s[I] << " and s = " << s[I + 1]
-           << " (zero speed at both points): the path cannot be traversed";
-      return failAt(i, -1, what.str());
-    }
-    t += 2.0 * (s[I + 1] - s[I]) / v;
+    if (std::isfinite(t[I + 1])) continue;
+    std::ostringstream what;
+    what << "the profile stops between s = " << s[I] << " and s = " << s[I + 1]
+         << " (zero speed at both points): the path cannot be traversed";
+    return failAt(i, -1, what.str());
   }
-  p.time = t;
+  p.time = t.back();
   p.ok = true;
   return p;
+}
+
+std::vector<double> gridTimes(const std::vector<double>& s, const std::vector<double>& x) {
+  std::vector<double> t(s.size(), 0.0);
+  for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+    const double v = std::sqrt(x[i]) + std::sqrt(x[i + 1]);
+    t[i + 1] = v > 0.0 ? t[i] + 2.0 * (s[i + 1] - s[i]) / v : kInf;
+  }
+  return t;
 }
 
 }  // namespace planner::timing

@@ -64,6 +64,14 @@ struct Profile {
   double time = 0.0;                                ///< traversal time
 };
 
+/// Times of the grid points of a profile x = sd^2 whose path acceleration is constant on each
+/// interval: t_0 = 0, t_{i+1} = t_i + 2 (s_{i+1} - s_i) / (sd_i + sd_{i+1}); +inf from the first
+/// interval with zero speed at both ends (a profile that stops cannot be traversed).
+std::vector<double> gridTimes(const std::vector<double>& s, const std::vector<double>& x);
+inline std::vector<double> gridTimes(const Profile& p) {
+  return gridTimes(p.s, p.x);
+}
+
 /// Solves the discretised problem. grid.size() == s.size().
 Profile solveReachability(const std::vector<double>& s, const std::vector<GridConstraints>& grid,
                           const ReachabilityOptions& options = {});
@@ -76,6 +84,8 @@ struct HalfPlanes {
   void add(double alpha, double beta, double gamma, int id);
   /// Both sides of every finite bound of rows.
   void addRows(const Rows& rows);
+  /// Drops the half-planes after the first n.
+  void truncate(std::size_t n);
   std::size_t size() const { return alpha.size(); }
 };
 

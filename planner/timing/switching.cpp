@@ -71,8 +71,8 @@ SwitchingProfile solveSwitchingPoints(PathDynamics& d, const TimingLimits& limit
     d.evaluate(s[k], p);
     buildConstraints(d, p, limits, g[k]);
   }
-  // The limit curve: the largest x with some feasible u, by the exact LP of the other solver's
-  // kind would share code; here by bisection on the feasibility of the u interval.
+  // The limit curve: the largest x with some feasible u, by bisection on the feasibility of the
+  // u interval (not by the other solver's LP, so that the two stay independent).
   const Phase ph{g};
   SwitchingProfile out;
   out.s = s;
@@ -197,13 +197,10 @@ SwitchingProfile solveSwitchingPoints(PathDynamics& d, const TimingLimits& limit
     if (v == kInf) fail("switching-point integration: the profile is not defined at s = ", s[j]);
     out.x.push_back(std::max(0.0, v));
   }
-  double T = 0.0;
-  for (std::size_t j = 0; j < last; ++j) {
-    const double v = std::sqrt(out.x[j]) + std::sqrt(out.x[j + 1]);
-    if (!(v > 0.0)) fail("switching-point integration: the profile stops at s = ", s[j]);
-    T += 2.0 * h / v;
-  }
-  out.time = T;
+  const std::vector<double> t = gridTimes(s, out.x);
+  for (std::size_t j = 0; j < last; ++j)
+    if (!std::isfinite(t[j + 1])) fail("switching-point integration: the profile stops at s = ", s[j]);
+  out.time = t.back();
   return out;
 }
 

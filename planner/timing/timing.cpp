@@ -45,13 +45,6 @@ TimingSolution solveTiming(PathDynamics& d, const std::vector<double>& grid, con
   return sol;
 }
 
-std::vector<double> gridTimes(const Profile& p) {
-  std::vector<double> t(p.s.size(), 0.0);
-  for (std::size_t i = 0; i + 1 < p.s.size(); ++i)
-    t[i + 1] = t[i] + 2.0 * (p.s[i + 1] - p.s[i]) / (std::sqrt(p.x[i]) + std::sqrt(p.x[i + 1]));
-  return t;
-}
-
 namespace {
 TrajectorySample sampleAt(PathDynamics& d, const PathPoint& pt, double t, double sd, double sdd) {
   TrajectorySample r;

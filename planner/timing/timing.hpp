@@ -42,7 +42,4 @@ std::vector<TrajectorySample> gridTrajectory(PathDynamics& dynamics, const Timin
 /// acceleration is constant, so s(t) is exact; the quantities are evaluated at the sample.
 std::vector<TrajectorySample> resampleTrajectory(PathDynamics& dynamics, const TimingSolution& solution, double rate);
 
-/// Times of the grid points.
-std::vector<double> gridTimes(const Profile& profile);
-
 }  // namespace planner::timing
