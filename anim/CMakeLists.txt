@@ -7,7 +7,8 @@ find_package(Threads REQUIRED)
 
 file(GLOB_RECURSE TASKANIM_ANIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/video/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/plot/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/plot/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/timeline/*.cpp)
 add_library(taskanim_anim ${TASKANIM_ANIM_SOURCES})
 add_library(TaskAnim::anim ALIAS taskanim_anim)
 target_include_directories(taskanim_anim PUBLIC ${PROJECT_SOURCE_DIR})
@@ -15,7 +16,8 @@ target_link_libraries(taskanim_anim PUBLIC taskanim_planner PRIVATE PkgConfig::O
                       PkgConfig::FREETYPE PkgConfig::LIBPNG yaml-cpp Threads::Threads taskanim_warnings)
 
 # The command-line front end.
-add_executable(taskanim cli/main.cpp cli/commands.cpp cli/render_command.cpp cli/topp_command.cpp)
+add_executable(taskanim cli/main.cpp cli/commands.cpp cli/render_command.cpp cli/topp_command.cpp
+               cli/plan2d_command.cpp cli/validate_command.cpp cli/path_render.cpp)
 target_compile_definitions(taskanim PRIVATE TASKANIM_VERSION="${PROJECT_VERSION}")
 target_include_directories(taskanim PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(taskanim PRIVATE taskanim_anim taskanim_planner taskanim_warnings)

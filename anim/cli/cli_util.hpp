@@ -1,11 +1,17 @@
 #pragma once
-// Small parsers shared by the taskanim commands' argument handling.
+// Small helpers shared by the taskanim commands: argument parsers, atomic file writing.
 
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <functional>
 #include <optional>
+#include <ostream>
 #include <string>
+
+#include "anim/render/atomic_file.hpp"
+#include "planner/core/error.hpp"
 
 namespace taskanim::cli {
 
@@ -39,6 +45,21 @@ inline std::optional<Eigen::Vector3d> toVector(const std::string& s) {
     start = comma + 1;
   }
   return v;
+}
+
+/// Writes a file through a temporary beside it, renamed when complete: readers never see half a
+/// file, and a failure leaves no file behind. `what` names it in errors ("trajectory").
+inline void writeAtomically(const std::string& path, const char* what,
+                            const std::function<void(std::ostream&)>& write) {
+  render::AtomicFile file(path);
+  {
+    std::ofstream out(file.tempPath());
+    if (!out) planner::fail(path, ": cannot write the ", what);
+    write(out);
+    out.flush();
+    if (!out) planner::fail(path, ": writing the ", what, " failed");
+  }
+  file.commit();
 }
 
 }  // namespace taskanim::cli

@@ -21,5 +21,7 @@ int runCheck(const Args& args);
 int runInfo(const Args& args);
 int runRender(const Args& args);
 int runTopp(const Args& args);
+int runPlan2d(const Args& args);
+int runValidate(const Args& args);
 
 }  // namespace taskanim::cli

@@ -57,18 +57,6 @@ int usage(const std::string& message) {
 
 // Writes a text file under a temporary name and renames it once complete: a failure leaves
 // nothing behind.
-void writeAtomically(const std::string& path, const char* what, const std::function<void(std::ostream&)>& write) {
-  render::AtomicFile file(path);
-  {
-    std::ofstream out(file.tempPath());
-    if (!out) planner::fail(path, ": cannot write the ", what);
-    write(out);
-    out.flush();
-    if (!out) planner::fail(path, ": writing the ", what, " failed");
-  }
-  file.commit();
-}
-
 void writeCsv(const std::string& path, const PathDynamics& d, const std::vector<TrajectorySample>& rows) {
   writeAtomically(path, "trajectory", [&](std::ostream& out) {
     out << "t,s,sd,sdd";

@@ -141,7 +141,7 @@ SceneCheck readAndCheck(const std::string& path) {
   }
   auto cell = std::make_shared<Workcell>();
   cell->source = path;
-  if (!r.map(root, "scene", {"name", "gravity", "arms", "object", "obstacles", "initial", "goal", "view"},
+  if (!r.map(root, "scene", {"name", "gravity", "arms", "object", "obstacles", "initial", "goal", "view", "plan2d"},
              {"name", "arms", "object", "initial", "goal"})) {
     result.problems = r.problems;
     return result;

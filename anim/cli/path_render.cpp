@@ -1,0 +1,156 @@
+#include "anim/cli/path_render.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "anim/render/contact_sheet.hpp"
+#include "anim/render/renderer.hpp"
+#include "anim/render/text.hpp"
+#include "anim/render/view_settings.hpp"
+#include "anim/render/workcell_view.hpp"
+#include "anim/timeline/path_timeline.hpp"
+#include "anim/video/pipeline.hpp"
+
+namespace taskanim::cli {
+
+namespace {
+
+render::CameraSpec cameraFor(const std::string& scene_path) {
+  const render::ViewSettings view = render::readViewSettings(scene_path);
+  render::CameraSpec spec;
+  spec.top = view.top;
+  if (view.azimuth) spec.azimuth = *view.azimuth;
+  if (view.elevation) spec.elevation = *view.elevation;
+  if (view.fov) spec.fov = *view.fov;
+  if (view.eye) {
+    spec.eye = view.eye;
+    spec.target = view.target;
+  }
+  return spec;
+}
+
+// The frame at time t with the object's path so far traced a little above the floor.
+render::FrameContent frameAt(render::WorkcellView& view, const timeline::PathTimeline& tl, double t) {
+  render::FrameContent frame = view.frame(tl.at(t));
+  render::Trace trace;
+  for (Eigen::Vector3d p : tl.objectTrace(t)) {
+    p.z() = 0.004;
+    trace.points.push_back(p);
+  }
+  trace.rgba = Eigen::Vector4f(0.85f, 0.25f, 0.15f, 1.0f);
+  trace.radius = 0.006;
+  if (trace.points.size() >= 2) frame.traces.push_back(trace);
+  return frame;
+}
+
+// Bounds of the whole motion: the frames where segments start and the end.
+Eigen::AlignedBox3d motionBounds(render::Renderer& renderer, render::WorkcellView& view,
+                                 const timeline::PathTimeline& tl, std::size_t segments) {
+  Eigen::AlignedBox3d box;
+  for (std::size_t i = 0; i < segments; ++i) box.extend(renderer.bounds(view.frame(tl.at(tl.segmentStart(static_cast<int>(i)))), true));
+  box.extend(renderer.bounds(view.frame(tl.at(tl.duration())), true));
+  return box;
+}
+
+std::string describe(const planner::PathSegment& s) {
+  if (s.kind == planner::PathSegment::Kind::Transit) return "transit";
+  std::string out;
+  for (const auto& g : s.grasps) out += (out.empty() ? "" : ", ") + g.arm + " " + g.grasp;
+  return out;
+}
+
+}  // namespace
+
+void renderPathVideo(const planner::Workcell& cell, const std::string& scene_path,
+                     const planner::ManipulationPath& path, const std::string& output,
+                     const PathRenderOptions& options) {
+  const timeline::PathTimeline tl(path);
+  render::RenderOptions ro;
+  ro.width = options.width;
+  ro.height = options.height;
+  render::Renderer renderer(ro);
+  render::WorkcellView view(cell, renderer);
+  const render::CameraSpec spec = cameraFor(scene_path);
+  const double aspect = double(options.width) / options.height;
+  const render::Camera camera = spec.resolve(motionBounds(renderer, view, tl, path.segments.size()), aspect);
+  const render::OverlayFonts fonts;
+  video::VideoOptions vo;
+  vo.width = options.width;
+  vo.height = options.height;
+  vo.fps = options.fps;
+  vo.crf = options.crf;
+  vo.preset = options.preset;
+  vo.deterministic = options.deterministic;
+  video::validate(vo);
+  const int frames = std::max(1, static_cast<int>(std::lround(tl.duration() * options.fps)) + 1);
+  video::VideoWriter writer(output, vo);
+  const bool tty = ::isatty(2) == 1;
+  double last = -10;
+  const video::PipelineTimes times = video::renderVideo(
+      frames, [&](int i, render::Image& image) { renderer.render(frameAt(view, tl, double(i) / options.fps), camera, image); },
+      writer,
+      [&](const video::FrameProgress& p) {
+        if (options.quiet || (!tty && p.done != p.total && p.elapsed - last < 2.0)) return;
+        last = p.elapsed;
+        std::fprintf(stderr, "%svideo: frame %d/%d  %.1f fps  %.1f s left%s", tty ? "\r" : "", p.done, p.total, p.fps,
+                     p.remaining, tty && p.done != p.total ? "   " : "\n");
+        std::fflush(stderr);
+      },
+      [&](int i, render::Image& image) {
+        const double t = double(i) / options.fps;
+        const auto& seg = path.segments[static_cast<std::size_t>(tl.segmentAt(t))];
+        render::drawOverlay(image, {describe(seg), t, options.caption}, fonts);
+      });
+  if (!options.quiet)
+    std::fprintf(stderr, "wrote %s: %d frames (%.1f s of motion), %dx%d, in %.1f s\n", output.c_str(), frames,
+                 tl.duration(), options.width, options.height, times.total);
+}
+
+void renderPathSheet(const planner::Workcell& cell, const std::string& scene_path,
+                     const planner::ManipulationPath& path, const std::string& output,
+                     const PathRenderOptions& options) {
+  const timeline::PathTimeline tl(path);
+  // Panels: the start, then where every transfer path starts (grasp or regrasp) and ends, and
+  // the goal; at most 24 (evenly thinned beyond that).
+  std::vector<std::pair<double, std::string>> moments{{0.0, "start"}};
+  int regrasp = 0;
+  for (std::size_t i = 0; i < path.segments.size(); ++i) {
+    if (path.segments[i].kind != planner::PathSegment::Kind::Transfer) continue;
+    const std::string what = regrasp == 0 ? "grasp" : "regrasp " + std::to_string(regrasp);
+    moments.push_back({tl.segmentStart(static_cast<int>(i)), what + ": " + describe(path.segments[i])});
+    ++regrasp;
+  }
+  moments.push_back({tl.duration(), "goal"});
+  if (moments.size() > 24) {
+    std::vector<std::pair<double, std::string>> thin;
+    for (int k = 0; k < 24; ++k) thin.push_back(moments[static_cast<std::size_t>(k * (moments.size() - 1) / 23)]);
+    moments = thin;
+  }
+  render::RenderOptions ro;
+  ro.width = std::max(160, options.width / 3);
+  ro.height = std::max(120, options.height / 3);
+  render::Renderer renderer(ro);
+  render::WorkcellView view(cell, renderer);
+  const render::Camera camera =
+      cameraFor(scene_path).resolve(motionBounds(renderer, view, tl, path.segments.size()), double(ro.width) / ro.height);
+  const render::OverlayFonts fonts;
+  std::vector<render::Image> panels(moments.size());
+  std::vector<std::string> captions;
+  for (std::size_t i = 0; i < moments.size(); ++i) {
+    renderer.render(frameAt(view, tl, moments[i].first), camera, panels[i]);
+    render::drawOverlay(panels[i], {render::panelLabel(static_cast<int>(i)), moments[i].first, ""}, fonts);
+    captions.push_back(moments[i].second);
+    if (!options.quiet) std::fprintf(stderr, "%ssheet: panel %zu/%zu", ::isatty(2) ? "\r" : "", i + 1, moments.size());
+  }
+  if (!options.quiet) std::fprintf(stderr, "\n");
+  render::SheetOptions so;
+  so.columns = moments.size() <= 8 ? 4 : 6;
+  so.title = options.caption.empty() ? cell.name : options.caption;
+  render::writePng(render::composeSheet(panels, captions, so, fonts), output);
+  if (!options.quiet) std::fprintf(stderr, "wrote %s (%zu panels)\n", output.c_str(), moments.size());
+}
+
+}  // namespace taskanim::cli

@@ -1,0 +1,189 @@
+// taskanim plan2d: the 2D manipulation planner of thesis chapter 3.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "anim/cli/cli_util.hpp"
+#include "anim/cli/commands.hpp"
+#include "anim/cli/path_render.hpp"
+#include "planner/core/error.hpp"
+#include "planner/plan2d/plan2d.hpp"
+
+namespace taskanim::cli {
+namespace {
+
+const char* kPlan2dHelp =
+    "usage: taskanim plan2d SCENE.yaml -o RESULT.json [--min-regrasps] [--video OUT.mp4] [--sheet OUT.png]\n\n"
+    "Plans a manipulation path for two SCARA-type arms and an object in the plane (thesis chapter 3):\n"
+    "labels every cell of the arms' 4D configuration grid and finds its connected components, then\n"
+    "searches the object's (x, y, theta) grid best-first (BFP*) for a path on which both arms can always\n"
+    "hold the object, and extracts the fewest transfer paths from it, linked by transit paths. The\n"
+    "planner is resolution-complete: when no path exists on the grids it says why.\n\n"
+    "options:\n"
+    "  -o, --output FILE   the manipulation path (JSON, docs/formats.md \"Manipulation paths\")\n"
+    "  --min-regrasps      search for the path with the fewest regrasps (section 3.7)\n"
+    "  --video FILE.mp4    the path played in the scene's view (top view for 2D scenes)\n"
+    "  --sheet FILE.png    a contact sheet of the start, every grasp and regrasp, and the goal\n"
+    "  --size WxH          video size (default 1280x720; sheet panels a third of it)\n"
+    "  --fps N             video frames per second (default 30)\n"
+    "  --deterministic     bit-exact video: same input, same bytes\n"
+    "  --threads N         threads for the arm grid (default: all cores)\n"
+    "  --quiet             no progress on stderr\n\n"
+    "exit status: 0 planned and written, 1 no path (with the reason) or bad input (nothing written),\n"
+    "2 usage error\n";
+
+int usage(const std::string& message) {
+  std::fprintf(stderr, "taskanim plan2d: %s (see 'taskanim plan2d --help')\n", message.c_str());
+  return 2;
+}
+
+std::string mib(std::size_t bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.0f MiB", bytes / 1048576.0);
+  return text;
+}
+
+std::string relativeTo(const std::string& file, const std::string& from_file) {
+  // The scene as the result file should name it: absolute, so the result can be moved.
+  static_cast<void>(from_file);
+  char* real = ::realpath(file.c_str(), nullptr);
+  if (!real) return file;
+  std::string out(real);
+  std::free(real);
+  return out;
+}
+
+}  // namespace
+
+int runPlan2d(const Args& args) {
+  for (const auto& a : args)
+    if (a == "--help" || a == "-h") {
+      std::fputs(kPlan2dHelp, stdout);
+      return 0;
+    }
+  std::string scene_path, output, video, sheet;
+  bool min_regrasps = false, quiet = false;
+  int threads = 0;
+  PathRenderOptions ro;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string* { return i + 1 < args.size() ? &args[++i] : nullptr; };
+    if (a == "-o" || a == "--output" || a == "--video" || a == "--sheet" || a == "--size" || a == "--fps" ||
+        a == "--threads") {
+      const std::string* v = value();
+      if (!v) return usage(a + " needs a value");
+      if (a == "-o" || a == "--output") {
+        output = *v;
+      } else if (a == "--video") {
+        if (!endsWith(*v, ".mp4")) return usage("--video '" + *v + "': the file name must end in .mp4");
+        video = *v;
+      } else if (a == "--sheet") {
+        if (!endsWith(*v, ".png")) return usage("--sheet '" + *v + "': the file name must end in .png");
+        sheet = *v;
+      } else if (a == "--size") {
+        const auto x = v->find('x');
+        const auto w = x == std::string::npos ? std::nullopt : toInt(v->substr(0, x));
+        const auto h = x == std::string::npos ? std::nullopt : toInt(v->substr(x + 1));
+        if (!w || !h || *w < 64 || *h < 64 || *w > 8192 || *h > 8192 || *w % 2 || *h % 2)
+          return usage("--size '" + *v + "': expected WIDTHxHEIGHT, even, each within 64 .. 8192");
+        ro.width = *w;
+        ro.height = *h;
+      } else if (a == "--fps") {
+        const auto n = toInt(*v);
+        if (!n || *n < 1 || *n > 240) return usage("--fps '" + *v + "': expected 1 .. 240");
+        ro.fps = *n;
+      } else {
+        const auto n = toInt(*v);
+        if (!n || *n < 1 || *n > 256) return usage("--threads '" + *v + "': expected 1 .. 256");
+        threads = *n;
+      }
+    } else if (a == "--min-regrasps") {
+      min_regrasps = true;
+    } else if (a == "--deterministic") {
+      ro.deterministic = true;
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else if (!a.empty() && a[0] == '-') {
+      return usage("unknown option '" + a + "'");
+    } else if (scene_path.empty()) {
+      scene_path = a;
+    } else {
+      return usage("unexpected argument '" + a + "' (one scene file)");
+    }
+  }
+  if (scene_path.empty()) return usage("expected a scene file");
+  if (output.empty()) return usage("expected -o RESULT.json");
+  ro.quiet = quiet;
+
+  const auto started = std::chrono::steady_clock::now();
+  planner::plan2d::PlanarScene scene;
+  try {
+    scene = planner::plan2d::loadPlanarScene(scene_path);
+  } catch (const planner::Error& e) {
+    std::fprintf(stderr, "%s\n%s: not planned\n", e.what(), scene_path.c_str());
+    return 1;
+  }
+  const int n = scene.arm_steps;
+  if (!quiet)
+    std::fprintf(stderr,
+                 "plan2d: %s: arms '%s' and '%s', %zu obstacles, %zu grasp assignments; object grid %dx%dx%d, arm "
+                 "grid %d^4 (%.4f rad), clearance %.1f mm\n",
+                 scene_path.c_str(), scene.arms[0].name.c_str(), scene.arms[1].name.c_str(), scene.obstacles.size(),
+                 scene.grasps.size(), scene.nx, scene.ny, scene.rotations, n, 2 * M_PI / n, scene.margin * 1000);
+  const bool tty = ::isatty(2) == 1;
+  double last = -1;
+  planner::plan2d::Plan2dOptions options;
+  options.min_regrasps = min_regrasps;
+  options.threads = threads;
+  if (!quiet)
+    options.progress = [&](double f, const char* stage) {
+      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      if (!tty && f < 1.0 && t - last < 2.0) return;
+      last = t;
+      std::fprintf(stderr, "%s  %-26s %3.0f%%%s", tty ? "\r" : "", stage, 100 * f, tty && f < 1.0 ? "" : "\n");
+      std::fflush(stderr);
+    };
+  const planner::plan2d::ArmGrid grid(scene, options.progress, threads);
+  const auto& g = grid.stats();
+  if (!quiet)
+    std::fprintf(stderr,
+                 "arm grid: %lld cells, %.1f%% free, %d components (largest %.1f%% of the free cells), %zu runs; "
+                 "labels %.2f s + components %.2f s = %.2f s, %s\n",
+                 g.cells, 100.0 * g.free_cells / g.cells, g.components,
+                 g.free_cells ? 100.0 * g.largest_component / g.free_cells : 0.0, g.runs, g.label_seconds,
+                 g.component_seconds, g.label_seconds + g.component_seconds, mib(g.bytes).c_str());
+  const planner::plan2d::Plan2dResult res = planner::plan2d::plan(scene, grid, options);
+  if (res.status != planner::plan2d::Plan2dStatus::Success) {
+    if (!quiet && res.expanded > 0)
+      std::fprintf(stderr, "search: %zu configurations expanded, %zu in the tree, %.3f s\n", res.expanded, res.tree,
+                   res.search_seconds);
+    std::fprintf(stderr, "taskanim plan2d: no manipulation path (%s): %s\n", planner::plan2d::toString(res.status),
+                 res.reason.c_str());
+    return 1;
+  }
+  if (!quiet) {
+    std::fprintf(stderr, "potential (NF1): %.3f s\n", res.potential_seconds);
+    std::fprintf(stderr, "search (BFP*%s): %zu configurations expanded, %zu in the tree, object path %zu, %.3f s\n",
+                 min_regrasps ? ", minimising regrasps" : "", res.expanded, res.tree, res.object_path,
+                 res.search_seconds);
+    std::fprintf(stderr, "extraction: transfer and transit paths, smoothing: %.3f s\n", res.extract_seconds);
+  }
+  planner::ManipulationPath path = res.path;
+  path.scene = relativeTo(scene_path, output);
+  writeAtomically(output, "manipulation path", [&](std::ostream& out) { out << planner::toJson(path); });
+  std::printf("%s: %d transfer path%s, %d regrasp%s, %zu configurations -> %s\n", scene_path.c_str(), res.transfers,
+              res.transfers == 1 ? "" : "s", res.regrasps, res.regrasps == 1 ? "" : "s", path.configCount(),
+              output.c_str());
+  std::printf("times: arm grid %.2f s, potential %.3f s, search %.3f s, extraction %.3f s\n", res.grid_seconds,
+              res.potential_seconds, res.search_seconds, res.extract_seconds);
+  ro.caption = std::to_string(res.regrasps) + " regrasp" + (res.regrasps == 1 ? "" : "s") +
+               (min_regrasps ? " (minimised)" : "");
+  if (!video.empty()) renderPathVideo(*scene.cell, scene_path, path, video, ro);
+  if (!sheet.empty()) renderPathSheet(*scene.cell, scene_path, path, sheet, ro);
+  return 0;
+}
+
+}  // namespace taskanim::cli

@@ -1,0 +1,97 @@
+// taskanim validate: an independent check of a manipulation path.
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <string>
+
+#include "anim/cli/cli_util.hpp"
+#include "anim/cli/commands.hpp"
+#include "planner/core/error.hpp"
+#include "planner/core/paths.hpp"
+#include "planner/validate/validator.hpp"
+
+namespace taskanim::cli {
+namespace {
+
+const char* kValidateHelp =
+    "usage: taskanim validate RESULT.json [--scene SCENE.yaml] [--resolution STEP]\n\n"
+    "Checks a manipulation path against its scene with the URDF kinematics and the 3D collision\n"
+    "geometry, independently of the planner that made it: it starts at the scene's initial state and\n"
+    "ends at its goal; transit and transfer paths alternate and meet; joints stay within their\n"
+    "limits; the object moves only in transfer paths, where every working arm's end effector is at\n"
+    "its grasp (forward kinematics against the object pose, to 1e-6); every configuration and every\n"
+    "straight motion between consecutive ones (sampled at STEP) is collision-free.\n\n"
+    "options:\n"
+    "  --scene FILE        the scene (default: the one the path names)\n"
+    "  --resolution STEP   largest joint step (rad, m) between checked samples (default 0.005)\n"
+    "  --quiet             no progress on stderr\n\n"
+    "exit status: 0 valid, 1 invalid (every problem listed) or unreadable, 2 usage error\n";
+
+int usage(const std::string& message) {
+  std::fprintf(stderr, "taskanim validate: %s (see 'taskanim validate --help')\n", message.c_str());
+  return 2;
+}
+
+}  // namespace
+
+int runValidate(const Args& args) {
+  for (const auto& a : args)
+    if (a == "--help" || a == "-h") {
+      std::fputs(kValidateHelp, stdout);
+      return 0;
+    }
+  std::string file, scene_path;
+  planner::ValidationOptions options;
+  bool quiet = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--scene" || a == "--resolution") {
+      if (i + 1 >= args.size()) return usage(a + " needs a value");
+      const std::string& v = args[++i];
+      if (a == "--scene") {
+        scene_path = v;
+      } else {
+        const auto r = toDouble(v);
+        if (!r || *r <= 0 || *r > 0.5) return usage("--resolution '" + v + "': expected a step in (0, 0.5]");
+        options.resolution = *r;
+      }
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else if (!a.empty() && a[0] == '-') {
+      return usage("unknown option '" + a + "'");
+    } else if (file.empty()) {
+      file = a;
+    } else {
+      return usage("unexpected argument '" + a + "' (one path file)");
+    }
+  }
+  if (file.empty()) return usage("expected a manipulation path file");
+  const planner::ManipulationPath path = planner::readManipulationPath(file);
+  if (scene_path.empty()) {
+    scene_path = path.scene;
+    if (!scene_path.empty() && scene_path[0] != '/') scene_path = planner::directoryOf(file) + "/" + scene_path;
+  }
+  const auto cell = planner::loadScene(scene_path);
+  const bool tty = ::isatty(2) == 1;
+  const planner::ValidationReport report = planner::validatePath(
+      *cell, path, options, [&](std::size_t done, std::size_t total) {
+        if (quiet || !tty) return;
+        std::fprintf(stderr, "\rvalidate: configuration %zu/%zu", done, total);
+        if (done == total) std::fprintf(stderr, "\n");
+      });
+  if (!report.ok()) {
+    for (const auto& p : report.problems) std::fprintf(stderr, "%s: %s\n", file.c_str(), p.c_str());
+    std::fprintf(stderr, "%s: INVALID: %zu problem%s found (listing at most %zu)\n", file.c_str(),
+                 report.problems.size(), report.problems.size() == 1 ? "" : "s", options.max_problems);
+    return 1;
+  }
+  std::printf(
+      "%s: valid: %zu segments (%d transfer paths), %zu configurations, %zu motions checked with %zu samples "
+      "(step %g); grasps held to %.1e\n",
+      file.c_str(), path.segments.size(), path.transferCount(), report.configurations, report.segments,
+      report.samples, options.resolution, report.worst_grasp_error);
+  return 0;
+}
+
+}  // namespace taskanim::cli

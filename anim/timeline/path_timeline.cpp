@@ -1,0 +1,66 @@
+#include "anim/timeline/path_timeline.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planner/core/error.hpp"
+
+namespace taskanim::timeline {
+
+PathTimeline::PathTimeline(const planner::ManipulationPath& path, const PlaybackSpeeds& speeds) : path_(path) {
+  if (path.segments.empty()) planner::fail("a manipulation path without segments cannot be played");
+  double t = 0;
+  for (std::size_t si = 0; si < path.segments.size(); ++si) {
+    const auto& seg = path.segments[si];
+    if (si > 0) t += speeds.hold;
+    starts_.push_back(t);
+    for (std::size_t ci = 0; ci < seg.configs.size(); ++ci) {
+      if (!keys_.empty()) {
+        const planner::SystemConfig& a = path.segments[static_cast<std::size_t>(keys_.back().segment)]
+                                             .configs[static_cast<std::size_t>(keys_.back().config)];
+        const planner::SystemConfig& b = seg.configs[ci];
+        double dt = 0;
+        for (std::size_t k = 0; k < a.arms.size(); ++k)
+          dt = std::max(dt, (b.arms[k] - a.arms[k]).cwiseAbs().maxCoeff() / speeds.joint);
+        dt = std::max(dt, (b.object.translation() - a.object.translation()).norm() / speeds.translate);
+        dt = std::max(dt, Eigen::AngleAxisd(a.object.linear().transpose() * b.object.linear()).angle() / speeds.rotate);
+        t += dt;
+      }
+      keys_.push_back({static_cast<int>(si), static_cast<int>(ci)});
+      times_.push_back(t);
+    }
+  }
+}
+
+planner::SystemConfig PathTimeline::at(double t) const {
+  auto config = [&](std::size_t k) -> const planner::SystemConfig& {
+    return path_.segments[static_cast<std::size_t>(keys_[k].segment)].configs[static_cast<std::size_t>(keys_[k].config)];
+  };
+  if (t <= times_.front()) return config(0);
+  if (t >= times_.back()) return config(keys_.size() - 1);
+  const std::size_t k = static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin());
+  const double span = times_[k] - times_[k - 1];
+  const double u = span > 0 ? (t - times_[k - 1]) / span : 1.0;
+  return planner::interpolate(config(k - 1), config(k), u);
+}
+
+int PathTimeline::segmentAt(double t) const {
+  int s = 0;
+  for (std::size_t i = 0; i < starts_.size(); ++i)
+    if (t >= starts_[i]) s = static_cast<int>(i);
+  return s;
+}
+
+std::vector<Eigen::Vector3d> PathTimeline::objectTrace(double t) const {
+  std::vector<Eigen::Vector3d> out;
+  for (std::size_t k = 0; k < keys_.size() && times_[k] <= t; ++k) {
+    const Eigen::Vector3d p = path_.segments[static_cast<std::size_t>(keys_[k].segment)]
+                                  .configs[static_cast<std::size_t>(keys_[k].config)]
+                                  .object.translation();
+    if (out.empty() || (out.back() - p).norm() > 1e-9) out.push_back(p);
+  }
+  if (t > 0 && t < duration()) out.push_back(at(t).object.translation());
+  return out;
+}
+
+}  // namespace taskanim::timeline

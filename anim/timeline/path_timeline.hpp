@@ -1,0 +1,46 @@
+#pragma once
+// A manipulation path played in time for display: every straight step between consecutive
+// configurations takes as long as its largest joint or object motion needs at the playback
+// speeds, with a short hold wherever a transit and a transfer path meet (grasp and ungrasp).
+// This is a display timing, not the time-optimal one of planner::timing.
+
+#include <string>
+#include <vector>
+
+#include "planner/core/manipulation_path.hpp"
+
+namespace taskanim::timeline {
+
+struct PlaybackSpeeds {
+  double joint = 1.2;      ///< rad/s (m/s for prismatic joints)
+  double translate = 0.2;  ///< m/s of the object
+  double rotate = 0.8;     ///< rad/s of the object
+  double hold = 0.4;       ///< s at every grasp and ungrasp
+};
+
+class PathTimeline {
+ public:
+  explicit PathTimeline(const planner::ManipulationPath& path, const PlaybackSpeeds& speeds = {});
+
+  double duration() const { return times_.empty() ? 0.0 : times_.back(); }
+  /// The configuration at time t (clamped to [0, duration]).
+  planner::SystemConfig at(double t) const;
+  /// Index of the segment playing at time t.
+  int segmentAt(double t) const;
+  /// When segment i starts.
+  double segmentStart(int i) const { return starts_.at(static_cast<std::size_t>(i)); }
+  /// Object positions from the start up to time t, one per configuration passed (for traces).
+  std::vector<Eigen::Vector3d> objectTrace(double t) const;
+
+ private:
+  const planner::ManipulationPath& path_;
+  struct Key {
+    int segment;
+    int config;
+  };
+  std::vector<Key> keys_;       ///< every configuration in order, with holds as repeated keys
+  std::vector<double> times_;   ///< time of each key
+  std::vector<double> starts_;  ///< per segment
+};
+
+}  // namespace taskanim::timeline

@@ -1,0 +1,205 @@
+#include "planner/core/manipulation_path.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "planner/core/error.hpp"
+
+namespace planner {
+
+using nlohmann::json;
+
+int ManipulationPath::transferCount() const {
+  int n = 0;
+  for (const auto& s : segments) n += s.kind == PathSegment::Kind::Transfer;
+  return n;
+}
+
+std::size_t ManipulationPath::configCount() const {
+  std::size_t n = 0;
+  for (const auto& s : segments) n += s.configs.size();
+  return n;
+}
+
+const char* toString(PathSegment::Kind kind) { return kind == PathSegment::Kind::Transit ? "transit" : "transfer"; }
+
+namespace {
+
+// Numbers written with 17 significant digits, so that reading them back gives the same doubles.
+void number(std::string& out, double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  out += text;
+}
+
+void numbers(std::string& out, const double* v, long n) {
+  out += '[';
+  for (long i = 0; i < n; ++i) {
+    if (i) out += ", ";
+    number(out, v[i]);
+  }
+  out += ']';
+}
+
+std::string quoted(const std::string& s) { return json(s).dump(); }
+
+}  // namespace
+
+std::string toJson(const ManipulationPath& path) {
+  // Written by hand (not through json::dump) to keep one configuration per line: the files are
+  // large and people read them.
+  std::string out = "{\n  \"format\": \"taskanim-manipulation-path\",\n  \"version\": 1,\n";
+  out += "  \"planner\": " + quoted(path.planner) + ",\n";
+  out += "  \"scene\": " + quoted(path.scene) + ",\n";
+  out += "  \"resting_on\": " + quoted(path.resting_on) + ",\n";
+  out += "  \"arms\": [";
+  for (std::size_t i = 0; i < path.arms.size(); ++i) out += (i ? ", " : "") + quoted(path.arms[i]);
+  out += "],\n  \"stats\": {";
+  bool first = true;
+  for (const auto& [k, v] : path.stats) {
+    out += (first ? "" : ", ") + quoted(k) + ": ";
+    number(out, v);
+    first = false;
+  }
+  out += "},\n  \"segments\": [";
+  for (std::size_t si = 0; si < path.segments.size(); ++si) {
+    const PathSegment& s = path.segments[si];
+    out += si ? ",\n    {" : "\n    {";
+    out += "\"kind\": " + quoted(toString(s.kind)) + ", \"grasps\": [";
+    for (std::size_t g = 0; g < s.grasps.size(); ++g)
+      out += std::string(g ? ", " : "") + "{\"arm\": " + quoted(s.grasps[g].arm) +
+             ", \"grasp\": " + quoted(s.grasps[g].grasp) + ", \"ik\": " + quoted(s.grasps[g].ik) + "}";
+    out += "],\n     \"configurations\": [";
+    for (std::size_t c = 0; c < s.configs.size(); ++c) {
+      const SystemConfig& q = s.configs[c];
+      out += c ? ",\n       {\"q\": [" : "\n       {\"q\": [";
+      for (std::size_t a = 0; a < q.arms.size(); ++a) {
+        if (a) out += ", ";
+        numbers(out, q.arms[a].data(), q.arms[a].size());
+      }
+      const Eigen::Quaterniond r(q.object.linear());
+      const double pose[7] = {q.object.translation().x(), q.object.translation().y(), q.object.translation().z(),
+                              r.w(), r.x(), r.y(), r.z()};
+      out += "], \"object\": ";
+      numbers(out, pose, 7);
+      out += '}';
+    }
+    out += "]}";
+  }
+  out += "\n  ]\n}\n";
+  return out;
+}
+
+namespace {
+
+struct Reading {
+  std::string file;
+  [[noreturn]] void bad(const std::string& where, const std::string& what) const {
+    fail(file, ": ", where, ": ", what);
+  }
+  const json& key(const json& j, const std::string& where, const char* name) const {
+    if (!j.is_object()) bad(where, "expected an object");
+    const auto it = j.find(name);
+    if (it == j.end()) bad(where, std::string("missing key '") + name + "'");
+    return *it;
+  }
+  std::string text(const json& j, const std::string& where) const {
+    if (!j.is_string()) bad(where, "expected a string, got " + j.dump());
+    return j.get<std::string>();
+  }
+  double num(const json& j, const std::string& where) const {
+    if (!j.is_number()) bad(where, "expected a number, got " + j.dump());
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) bad(where, "not a finite number");
+    return v;
+  }
+  const json& array(const json& j, const std::string& where) const {
+    if (!j.is_array()) bad(where, "expected a list, got " + j.dump().substr(0, 40));
+    return j;
+  }
+};
+
+}  // namespace
+
+ManipulationPath readManipulationPath(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) fail(file, ": cannot read the manipulation path file");
+  json root;
+  try {
+    root = json::parse(in);
+  } catch (const json::parse_error& e) {
+    fail(file, ": JSON syntax at byte ", e.byte, ": ", e.what());
+  }
+  Reading r{file};
+  ManipulationPath path;
+  const std::string format = r.text(r.key(root, "top level", "format"), "format");
+  if (format != "taskanim-manipulation-path")
+    r.bad("format", "expected \"taskanim-manipulation-path\", got \"" + format + "\"");
+  const double version = r.num(r.key(root, "top level", "version"), "version");
+  if (version != 1) r.bad("version", "this TaskAnim reads version 1, the file is version " + std::to_string(version));
+  path.planner = r.text(r.key(root, "top level", "planner"), "planner");
+  path.scene = r.text(r.key(root, "top level", "scene"), "scene");
+  if (root.contains("resting_on")) path.resting_on = r.text(root["resting_on"], "resting_on");
+  for (const auto& a : r.array(r.key(root, "top level", "arms"), "arms")) path.arms.push_back(r.text(a, "arms"));
+  if (root.contains("stats")) {
+    if (!root["stats"].is_object()) r.bad("stats", "expected an object");
+    for (const auto& [k, v] : root["stats"].items()) path.stats[k] = r.num(v, "stats." + k);
+  }
+  const json& segs = r.array(r.key(root, "top level", "segments"), "segments");
+  for (std::size_t si = 0; si < segs.size(); ++si) {
+    const std::string w = "segments[" + std::to_string(si) + "]";
+    PathSegment s;
+    const std::string kind = r.text(r.key(segs[si], w, "kind"), w + ".kind");
+    if (kind == "transit")
+      s.kind = PathSegment::Kind::Transit;
+    else if (kind == "transfer")
+      s.kind = PathSegment::Kind::Transfer;
+    else
+      r.bad(w + ".kind", "expected \"transit\" or \"transfer\", got \"" + kind + "\"");
+    const json& grasps = r.array(r.key(segs[si], w, "grasps"), w + ".grasps");
+    for (std::size_t g = 0; g < grasps.size(); ++g) {
+      const std::string wg = w + ".grasps[" + std::to_string(g) + "]";
+      ArmGrasp ag;
+      ag.arm = r.text(r.key(grasps[g], wg, "arm"), wg + ".arm");
+      ag.grasp = r.text(r.key(grasps[g], wg, "grasp"), wg + ".grasp");
+      if (grasps[g].contains("ik")) ag.ik = r.text(grasps[g]["ik"], wg + ".ik");
+      s.grasps.push_back(ag);
+    }
+    const json& configs = r.array(r.key(segs[si], w, "configurations"), w + ".configurations");
+    for (std::size_t c = 0; c < configs.size(); ++c) {
+      const std::string wc = w + ".configurations[" + std::to_string(c) + "]";
+      SystemConfig q;
+      const json& arms = r.array(r.key(configs[c], wc, "q"), wc + ".q");
+      if (arms.size() != path.arms.size())
+        r.bad(wc + ".q", "expected " + std::to_string(path.arms.size()) + " joint vectors (one per arm), got " +
+                             std::to_string(arms.size()));
+      for (std::size_t a = 0; a < arms.size(); ++a) {
+        const std::string wa = wc + ".q[" + std::to_string(a) + "]";
+        const json& v = r.array(arms[a], wa);
+        Eigen::VectorXd x(static_cast<Eigen::Index>(v.size()));
+        for (std::size_t k = 0; k < v.size(); ++k)
+          x[static_cast<Eigen::Index>(k)] = r.num(v[k], wa + "[" + std::to_string(k) + "]");
+        q.arms.push_back(x);
+      }
+      const json& pose = r.array(r.key(configs[c], wc, "object"), wc + ".object");
+      if (pose.size() != 7) r.bad(wc + ".object", "expected [x, y, z, qw, qx, qy, qz]");
+      double p[7];
+      for (int k = 0; k < 7; ++k) p[k] = r.num(pose[static_cast<std::size_t>(k)], wc + ".object");
+      Eigen::Quaterniond rot(p[3], p[4], p[5], p[6]);
+      if (std::abs(rot.norm() - 1.0) > 1e-6)
+        r.bad(wc + ".object", "the orientation quaternion is not of unit length (" + std::to_string(rot.norm()) + ")");
+      q.object = Eigen::Isometry3d::Identity();
+      q.object.linear() = rot.normalized().toRotationMatrix();
+      q.object.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+      s.configs.push_back(std::move(q));
+    }
+    if (s.configs.empty()) r.bad(w + ".configurations", "a segment needs at least one configuration");
+    path.segments.push_back(std::move(s));
+  }
+  return path;
+}
+
+}  // namespace planner

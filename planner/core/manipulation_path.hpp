@@ -1,0 +1,49 @@
+#pragma once
+// A manipulation path (thesis definition 2.6): alternating transit paths (the object rests, the
+// arms move) and transfer paths (working arms hold the object at fixed grasps and carry it). The
+// planners produce it, `taskanim validate` checks it, the renderer plays it. Stored as JSON
+// (docs/formats.md, "Manipulation paths").
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "planner/core/system_config.hpp"
+
+namespace planner {
+
+/// How one working arm holds the object during a transfer path.
+struct ArmGrasp {
+  std::string arm;    ///< arm name
+  std::string grasp;  ///< grasp location of the object
+  std::string ik;     ///< IK branch, e.g. "elbow+" (informative)
+};
+
+struct PathSegment {
+  enum class Kind { Transit, Transfer };
+  Kind kind = Kind::Transit;
+  std::vector<ArmGrasp> grasps;          ///< transfer: the working arms; transit: empty
+  std::vector<SystemConfig> configs;     ///< consecutive configurations, straight segments between
+};
+
+struct ManipulationPath {
+  std::string scene;    ///< the scene file, relative to the path file's directory or absolute
+  std::string planner;  ///< "plan2d", "plan3d"
+  std::string resting_on;                ///< the support the object rests on between transfers
+  std::vector<std::string> arms;         ///< arm names, in the order of SystemConfig::arms
+  std::vector<PathSegment> segments;
+  std::map<std::string, double> stats;   ///< what the planner measured (times, counts)
+
+  int transferCount() const;
+  std::size_t configCount() const;
+};
+
+const char* toString(PathSegment::Kind kind);
+
+/// JSON text of the path (numbers with 17 significant digits: a reread path is bit-identical).
+std::string toJson(const ManipulationPath& path);
+/// Reads a path file. Throws planner::Error "FILE: ..." naming the byte offset of a syntax error
+/// or the JSON location of a bad value (e.g. "segments[2].configurations[5].q[1]").
+ManipulationPath readManipulationPath(const std::string& file);
+
+}  // namespace planner

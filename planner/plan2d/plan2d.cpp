@@ -1,0 +1,632 @@
+#include "planner/plan2d/plan2d.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <sstream>
+
+#include "planner/core/error.hpp"
+
+namespace planner::plan2d {
+
+std::vector<int> nf1(const std::vector<std::uint8_t>& blocked, int nx, int ny, int gx, int gy, int unreached) {
+  std::vector<int> V(std::size_t(nx) * ny, unreached);
+  auto at = [&](int x, int y) { return std::size_t(x) * ny + y; };
+  if (gx < 0 || gy < 0 || gx >= nx || gy >= ny || blocked[at(gx, gy)]) return V;
+  std::vector<std::pair<int, int>> wave{{gx, gy}}, next;
+  V[at(gx, gy)] = 0;
+  for (int i = 0; !wave.empty(); ++i) {
+    next.clear();
+    for (const auto& [x, y] : wave) {
+      const int nb[4][2] = {{x - 1, y}, {x + 1, y}, {x, y - 1}, {x, y + 1}};
+      for (const auto& p : nb) {
+        if (p[0] < 0 || p[1] < 0 || p[0] >= nx || p[1] >= ny) continue;
+        const std::size_t k = at(p[0], p[1]);
+        if (blocked[k] || V[k] != unreached) continue;
+        V[k] = i + 1;
+        next.emplace_back(p[0], p[1]);
+      }
+    }
+    wave.swap(next);
+  }
+  return V;
+}
+
+const char* toString(Plan2dStatus status) {
+  switch (status) {
+    case Plan2dStatus::Success: return "success";
+    case Plan2dStatus::StartArmsBlocked: return "start arms blocked";
+    case Plan2dStatus::GoalArmsBlocked: return "goal arms blocked";
+    case Plan2dStatus::DifferentComponents: return "different components";
+    case Plan2dStatus::NoGraspAtStart: return "no grasp at start";
+    case Plan2dStatus::NoGraspAtGoal: return "no grasp at goal";
+    case Plan2dStatus::GoalUnreachable: return "goal unreachable";
+  }
+  return "?";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+constexpr std::uint32_t kUnknown = 0xffffffffu;
+constexpr int kMaxPoints = 5;
+
+std::string angles(const Eigen::Vector4d& q) {
+  char text[120];
+  std::snprintf(text, sizeof text, "(%.1f, %.1f, %.1f, %.1f deg)", q[0] * 180 / M_PI, q[1] * 180 / M_PI,
+                q[2] * 180 / M_PI, q[3] * 180 / M_PI);
+  return text;
+}
+
+double wrapPi(double a) {
+  a = std::fmod(a + M_PI, 2 * M_PI);
+  if (a < 0) a += 2 * M_PI;
+  return a - M_PI;
+}
+
+// The IK solutions of both arms for every grasp point and elbow branch at one object
+// configuration, with each one's feasibility (limits, obstacles).
+struct ArmSolutions {
+  double q1[2][kMaxPoints][2], q2[2][kMaxPoints][2];
+  bool ok[2][kMaxPoints][2];
+};
+
+struct Node {
+  std::uint32_t cfg;
+  std::int32_t parent;
+  std::uint32_t fs;      ///< feasible grasp set (after the closeness test against the parent)
+  std::uint32_t fsstar;  ///< FS* of section 3.7
+  int regrasps;
+};
+
+struct Sample {
+  Eigen::Vector3d object;  ///< x, y, theta (unwrapped)
+  Eigen::Vector4d q;
+};
+
+class Planner {
+ public:
+  Planner(const PlanarScene& s, const ArmGrid& grid, const Plan2dOptions& options)
+      : s_(s), grid_(grid), opt_(options), nx_(s.nx), ny_(s.ny), nr_(s.rotations) {
+    ncfg_ = std::size_t(nx_) * ny_ * nr_;
+    if (s.grasps.size() > 32) fail("plan2d: ", s.grasps.size(), " grasp assignments; at most 32 are supported");
+    if (s.points.size() > kMaxPoints) fail("plan2d: at most ", kMaxPoints, " grasp points");
+  }
+
+  Plan2dResult run() {
+    Plan2dResult res;
+    res.grid_cells = ncfg_;
+    res.arm_grid = grid_.stats();
+    res.grid_seconds = res.arm_grid.label_seconds + res.arm_grid.component_seconds;
+    const auto t0 = Clock::now();
+    buildPotential();
+    res.potential_seconds = since(t0);
+    if (!preflight(res)) return res;
+    const auto t1 = Clock::now();
+    const bool found = search(res);
+    res.search_seconds = since(t1);
+    if (!found) {
+      res.status = Plan2dStatus::GoalUnreachable;
+      std::ostringstream m;
+      m << "the object cannot reach its goal on the grid: BFP* explored all " << res.reachable_cells
+        << " object configurations it can reach from the start (of " << ncfg_
+        << " on the grid) with a feasible grasp in the arms' component, and the goal "
+        << s_.describe(s_.goal_object) << " is not among them";
+      res.reason = m.str();
+      return res;
+    }
+    const auto t2 = Clock::now();
+    extract(res);
+    res.extract_seconds = since(t2);
+    return res;
+  }
+
+ private:
+  // --- grids ---------------------------------------------------------------------------------
+  std::uint32_t index(const ObjectCell& c) const {
+    return static_cast<std::uint32_t>((std::size_t(c.ix) * ny_ + c.iy) * nr_ + c.ir);
+  }
+  ObjectCell cellOf(std::uint32_t i) const {
+    return {static_cast<int>(i / (std::size_t(ny_) * nr_)), static_cast<int>((i / nr_) % ny_),
+            static_cast<int>(i % nr_)};
+  }
+  Eigen::Vector3d pose(const ObjectCell& c) const {
+    const Eigen::Vector2d p = s_.positionOf(c.ix, c.iy);
+    return Eigen::Vector3d(p.x(), p.y(), s_.angleOf(c.ir));
+  }
+
+  // NF1 of the control point on the workspace bitmap (appendix A.2): blocked where the point
+  // is inside an obstacle or on the border of the bitmap.
+  void buildPotential() {
+    std::vector<std::uint8_t> blocked(std::size_t(nx_) * ny_, 0);
+    for (int x = 0; x < nx_; ++x)
+      for (int y = 0; y < ny_; ++y) {
+        bool b = x == 0 || y == 0 || x == nx_ - 1 || y == ny_ - 1;
+        const Eigen::Vector2d p = s_.positionOf(x, y);
+        for (const auto& o : s_.obstacles) b = b || (p - o.centre).norm() < o.radius;
+        blocked[std::size_t(x) * ny_ + y] = b;
+      }
+    const Eigen::Vector3d g = pose(s_.goal_object);
+    int gx, gy;
+    controlNode(g, gx, gy);
+    M_ = std::numeric_limits<int>::max() / 4;
+    V_ = nf1(blocked, nx_, ny_, gx, gy, M_);
+    int vmax = 0;
+    for (int v : V_)
+      if (v < M_) vmax = std::max(vmax, v);
+    // Proposition 3.2's N: above every potential value on the grid.
+    penalty_ = vmax + s_.rotation_weight * (nr_ / 2) + 1.0;
+  }
+  bool controlNode(const Eigen::Vector3d& c, int& x, int& y) const {
+    const Eigen::Vector2d a = c.head<2>() + Eigen::Rotation2Dd(c.z()) * s_.control_point;
+    const Eigen::Vector2d g = (a - s_.origin) / s_.spacing;
+    x = static_cast<int>(std::lround(g.x()));
+    y = static_cast<int>(std::lround(g.y()));
+    return x >= 0 && y >= 0 && x < nx_ && y < ny_;
+  }
+  // U of eq. A.1; false when U >= M (the control point blocked or cut off from the goal).
+  bool potential(const ObjectCell& c, double& U) const {
+    int x, y;
+    if (!controlNode(pose(c), x, y)) return false;
+    const int v = V_[std::size_t(x) * ny_ + y];
+    if (v >= M_) return false;
+    int d = std::abs(c.ir - s_.goal_object.ir);
+    d = std::min(d, nr_ - d);
+    U = v + s_.rotation_weight * d;
+    return true;
+  }
+
+  // --- grasps ----------------------------------------------------------------------------------
+  void solve(const Eigen::Vector3d& c, ArmSolutions& out) const {
+    for (int a = 0; a < 2; ++a)
+      for (std::size_t p = 0; p < s_.points.size(); ++p) {
+        const Eigen::Vector2d target = s_.graspPosition(static_cast<int>(p), c);
+        for (int e = 0; e < 2; ++e) {
+          double q1 = 0, q2 = 0;
+          const bool reach = s_.arms[a].inverse(target, e == 0 ? 1 : -1, q1, q2);
+          out.q1[a][p][e] = q1;
+          out.q2[a][p][e] = q2;
+          out.ok[a][p][e] = reach && s_.armFree(a, q1, q2, s_.margin);
+        }
+      }
+  }
+  static int branch(int elbow) { return elbow > 0 ? 0 : 1; }
+  bool assignment(const ArmSolutions& sol, const GraspAssignment& g, Eigen::Vector4d& q) const {
+    const int pa = g.point[0], pb = g.point[1], ea = branch(g.elbow[0]), eb = branch(g.elbow[1]);
+    if (!sol.ok[0][pa][ea] || !sol.ok[1][pb][eb]) return false;
+    q = Eigen::Vector4d(sol.q1[0][pa][ea], sol.q2[0][pa][ea], sol.q1[1][pb][eb], sol.q2[1][pb][eb]);
+    return true;
+  }
+  // FILTER(GRASP(q)) of appendix A.1: the grasp assignments whose system configuration is free
+  // and whose arm configuration lies in CC_arms.
+  std::uint32_t feasible(std::uint32_t cfg, const ArmSolutions& sol) {
+    if (fs_cache_[cfg] != kUnknown) return fs_cache_[cfg];
+    std::uint32_t fs = 0;
+    const Eigen::Vector3d c = pose(cellOf(cfg));
+    if (s_.objectFree(c, s_.object_margin))
+      for (std::size_t gi = 0; gi < s_.grasps.size(); ++gi) {
+        Eigen::Vector4d q;
+        if (!assignment(sol, s_.grasps[gi], q) || !s_.armsApart(q, s_.margin)) continue;
+        if (grid_.componentOf(q) == cc_) fs |= 1u << gi;
+      }
+    fs_cache_[cfg] = fs;
+    return fs;
+  }
+  bool armsAt(const Eigen::Vector3d& c, const GraspAssignment& g, Eigen::Vector4d& q) const {
+    const Eigen::Vector2d ta = s_.graspPosition(g.point[0], c), tb = s_.graspPosition(g.point[1], c);
+    if (!s_.arms[0].inverse(ta, g.elbow[0], q[0], q[1]) || !s_.arms[1].inverse(tb, g.elbow[1], q[2], q[3]))
+      return false;
+    return s_.systemFree(q, s_.margin);
+  }
+  double displacement(const Eigen::Vector4d& a, const Eigen::Vector4d& b) const {
+    return s_.arms[0].displacement(b[0] - a[0], b[1] - a[1]) + s_.arms[1].displacement(b[2] - a[2], b[3] - a[3]);
+  }
+  // The closeness test of section 3.6 for one grasp between two object configurations: close
+  // when no point of the links moves by more than twice the margin; otherwise the object motion
+  // is bisected and every intermediate closed-chain configuration checked. `out` receives the
+  // samples after c0 (through c1).
+  bool transferStep(const Eigen::Vector3d& c0, const Eigen::Vector4d& q0, const Eigen::Vector3d& c1,
+                    const Eigen::Vector4d& q1, const GraspAssignment& g, int depth,
+                    std::vector<Sample>* out) const {
+    if (displacement(q0, q1) <= 2 * s_.margin) {
+      if (out) out->push_back({c1, q1});
+      return true;
+    }
+    if (depth >= 10) return false;
+    const Eigen::Vector3d cm = 0.5 * (c0 + c1);
+    Eigen::Vector4d qm;
+    if (!armsAt(cm, g, qm)) return false;
+    return transferStep(c0, q0, cm, qm, g, depth + 1, out) && transferStep(cm, qm, c1, q1, g, depth + 1, out);
+  }
+
+  // --- the search --------------------------------------------------------------------------
+  bool preflight(Plan2dResult& res) {
+    const Eigen::Vector4d qi = s_.planarAngles(s_.initial_arms), qg = s_.planarAngles(s_.goal_arms);
+    const int ci = grid_.componentOf(qi), cg = grid_.componentOf(qg);
+    if (ci < 0) {
+      res.status = Plan2dStatus::StartArmsBlocked;
+      res.reason = "the arms' initial configuration " + angles(qi) +
+                   " is not on a free cell of the arm grid (out of the joint limits, or within the clearance of an "
+                   "obstacle or of the other arm)";
+      return false;
+    }
+    if (cg < 0) {
+      res.status = Plan2dStatus::GoalArmsBlocked;
+      res.reason = "the arms' goal configuration " + angles(qg) + " is not on a free cell of the arm grid";
+      return false;
+    }
+    if (ci != cg) {
+      res.status = Plan2dStatus::DifferentComponents;
+      res.reason = "the arms' initial configuration " + angles(qi) + " and goal configuration " + angles(qg) +
+                   " lie in different connected components of the arms' free space (" + std::to_string(ci) +
+                   " and " + std::to_string(cg) + " of " + std::to_string(grid_.stats().components) +
+                   "); the object cannot influence that, so no manipulation path exists";
+      return false;
+    }
+    cc_ = ci;
+    fs_cache_.assign(ncfg_, kUnknown);
+    ArmSolutions sol;
+    solve(pose(s_.initial_object), sol);
+    fs_start_ = feasible(index(s_.initial_object), sol);
+    auto none = [&](const ObjectCell& c, const char* which) {
+      return std::string("no grasp assignment of the ") + std::to_string(s_.grasps.size()) +
+             " holds the object at its " + which + " configuration " + s_.describe(c) +
+             " without collision and with the arms in the component of their " + which + " configuration";
+    };
+    if (fs_start_ == 0) {
+      res.status = Plan2dStatus::NoGraspAtStart;
+      res.reason = none(s_.initial_object, "initial");
+      return false;
+    }
+    solve(pose(s_.goal_object), sol);
+    if (feasible(index(s_.goal_object), sol) == 0) {
+      res.status = Plan2dStatus::NoGraspAtGoal;
+      res.reason = none(s_.goal_object, "goal");
+      return false;
+    }
+    return true;
+  }
+
+  bool search(Plan2dResult& res) {
+    const bool minimise = opt_.min_regrasps;
+    const std::uint32_t start = index(s_.initial_object), goal = index(s_.goal_object);
+    std::vector<std::uint8_t> visited(ncfg_, 0);  // plain: 1; minimising: a bit per parent direction
+    std::vector<std::uint8_t> reached(minimise ? ncfg_ : 0, 0);
+    nodes_.clear();
+    struct Entry {
+      double key;
+      std::uint64_t seq;
+      std::int32_t node;
+      bool operator>(const Entry& o) const { return key != o.key ? key > o.key : seq > o.seq; }
+    };
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+    std::uint64_t seq = 0;
+    double U0 = 0;
+    if (!potential(s_.initial_object, U0)) {
+      res.reachable_cells = 1;
+      return false;
+    }
+    nodes_.push_back({start, -1, fs_start_, fs_start_, 0});
+    visited[start] = minimise ? 0x3f : 1;
+    if (minimise) reached[start] = 1;
+    std::size_t reach_count = 1;
+    open.push({U0, seq++, 0});
+    goal_node_ = -1;
+    if (start == goal) {
+      goal_node_ = 0;
+      res.reachable_cells = 1;
+      return true;
+    }
+    ArmSolutions here, there;
+    while (!open.empty() && goal_node_ < 0) {
+      const Entry top = open.top();
+      open.pop();
+      ++res.expanded;
+      const Node n = nodes_[static_cast<std::size_t>(top.node)];
+      if (minimise && n.cfg == goal) {
+        goal_node_ = top.node;
+        break;
+      }
+      const ObjectCell c = cellOf(n.cfg);
+      const Eigen::Vector3d pc = pose(c);
+      solve(pc, here);
+      for (int dir = 0; dir < 6; ++dir) {
+        ObjectCell d = c;
+        Eigen::Vector3d pd = pc;
+        const int sign = (dir & 1) ? 1 : -1;
+        if (dir < 2) {
+          d.ix += sign;
+          pd.x() += sign * s_.spacing;
+        } else if (dir < 4) {
+          d.iy += sign;
+          pd.y() += sign * s_.spacing;
+        } else {
+          d.ir = (d.ir + sign + nr_) % nr_;
+          pd.z() += sign * 2 * M_PI / nr_;
+        }
+        if (d.ix < 0 || d.iy < 0 || d.ix >= nx_ || d.iy >= ny_) continue;
+        const std::uint32_t dc = index(d);
+        const std::uint8_t from = static_cast<std::uint8_t>(1u << (dir ^ 1));  // the parent, seen from d
+        if (minimise ? (visited[dc] & from) != 0 : visited[dc] != 0) continue;
+        double U;
+        if (!potential(d, U)) continue;
+        solve(pd, there);
+        std::uint32_t fs = feasible(dc, there);
+        const std::uint32_t common = fs & n.fs;
+        if (common == 0) continue;
+        for (std::uint32_t bits = common; bits; bits &= bits - 1) {
+          const int gi = __builtin_ctz(bits);
+          const GraspAssignment& g = s_.grasps[static_cast<std::size_t>(gi)];
+          Eigen::Vector4d q0 = Eigen::Vector4d::Zero(), q1 = Eigen::Vector4d::Zero();
+          if (!assignment(here, g, q0) || !assignment(there, g, q1) || !transferStep(pc, q0, pd, q1, g, 0, nullptr))
+            fs &= ~(1u << gi);
+        }
+        if ((fs & n.fs) == 0) continue;
+        Node child{dc, top.node, fs, fs, n.regrasps};
+        if (minimise) {
+          child.fsstar = fs & n.fsstar;
+          if (child.fsstar == 0) {
+            ++child.regrasps;
+            child.fsstar = fs & n.fs;
+          }
+          visited[dc] |= from;
+          if (!reached[dc]) {
+            reached[dc] = 1;
+            ++reach_count;
+          }
+        } else {
+          visited[dc] = 1;
+          ++reach_count;
+        }
+        nodes_.push_back(child);
+        const std::int32_t id = static_cast<std::int32_t>(nodes_.size() - 1);
+        open.push({U + (minimise ? penalty_ * child.regrasps : 0.0), seq++, id});
+        if (!minimise && dc == goal) {
+          goal_node_ = id;
+          break;
+        }
+      }
+    }
+    res.tree = nodes_.size();
+    res.reachable_cells = reach_count;
+    if (goal_node_ >= 0 && minimise) res.search_regrasps = nodes_[static_cast<std::size_t>(goal_node_)].regrasps;
+    return goal_node_ >= 0;
+  }
+
+  // --- the manipulation path ------------------------------------------------------------------
+  // Whether the straight joint-space segment a -> b is free: samples close enough that no point
+  // of the links moves by more than twice the margin between them, each checked with it.
+  bool segmentFree(const Eigen::Vector4d& a, const Eigen::Vector4d& b) const {
+    const int k = std::max(1, static_cast<int>(std::ceil(displacement(a, b) / (2 * s_.margin))));
+    for (int i = 1; i < k; ++i)
+      if (!s_.systemFree(a + (b - a) * (double(i) / k), s_.margin)) return false;
+    return s_.systemFree(b, s_.margin) && s_.systemFree(a, s_.margin);
+  }
+  // Connects a configuration to a free cell of CC_arms nearby: the nearest one, else another
+  // corner of the grid box around it.
+  ArmCell connect(const Eigen::Vector4d& q) const {
+    ArmCell base;
+    if (!grid_.nearest(q, base)) fail("plan2d: arm configuration ", angles(q), " is off the arm grid");
+    const Eigen::Vector4d centre = grid_.angles(base);
+    const double h = grid_.step();
+    ArmCell best{};
+    double best_d = 1e300;
+    bool found = false;
+    for (int corner = 0; corner < 16; ++corner) {
+      Eigen::Vector4d shifted = centre;
+      for (int i = 0; i < 4; ++i)
+        if ((corner >> i) & 1) shifted[i] += q[i] >= centre[i] ? h : -h;
+      ArmCell c;
+      if (!grid_.nearest(shifted, c) || grid_.component(c) != cc_) continue;
+      const Eigen::Vector4d at = grid_.angles(c);
+      const double d = displacement(q, at);
+      if (d < best_d && segmentFree(q, at)) {
+        best = c;
+        best_d = d;
+        found = true;
+      }
+    }
+    if (!found)
+      fail("plan2d: no free straight way from arm configuration ", angles(q),
+           " to a cell of the arms' component; use a finer arm grid or smaller link radii");
+    return best;
+  }
+  // The planar part of a transit path (appendix B.3): to the grid, through the parent pointers
+  // of the arm grid's component, back off it; then shortcut: subpaths of decreasing length are
+  // replaced by straight segments where those are free.
+  std::vector<Eigen::Vector4d> transitWaypoints(const Eigen::Vector4d& a, const Eigen::Vector4d& b) const {
+    if ((a - b).cwiseAbs().maxCoeff() < 1e-12) return {a};
+    if (segmentFree(a, b)) return {a, b};
+    const ArmCell ca = connect(a), cb = connect(b);
+    std::vector<Eigen::Vector4d> w{a};
+    for (const ArmCell& c : grid_.cellPath(ca, cb)) w.push_back(grid_.angles(c));
+    w.push_back(b);
+    for (std::size_t span = w.size() / 2; span >= 1; span /= 2) {
+      for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+        const std::size_t j = std::min(i + span, w.size() - 1);
+        if (j > i + 1 && segmentFree(w[i], w[j])) w.erase(w.begin() + static_cast<long>(i) + 1, w.begin() + static_cast<long>(j));
+      }
+      if (span == 1) break;
+    }
+    return w;
+  }
+
+  SystemConfig systemConfig(const std::array<Eigen::VectorXd, 2>& q, const Eigen::Vector3d& object) const {
+    SystemConfig c;
+    c.arms = s_.cell->initial.config.arms;
+    for (int a = 0; a < 2; ++a) c.arms[static_cast<std::size_t>(s_.arms[a].arm)] = q[a];
+    c.object = s_.objectPose(object);
+    return c;
+  }
+  std::array<Eigen::VectorXd, 2> armsOf(const SystemConfig& c) const {
+    return {c.arms[static_cast<std::size_t>(s_.arms[0].arm)], c.arms[static_cast<std::size_t>(s_.arms[1].arm)]};
+  }
+
+  PathSegment transit(const SystemConfig& from, const std::array<Eigen::VectorXd, 2>& to,
+                      const Eigen::Vector3d& object) const {
+    PathSegment seg;
+    seg.kind = PathSegment::Kind::Transit;
+    seg.configs.push_back(from);
+    std::array<Eigen::VectorXd, 2> q = armsOf(from);
+    // Lift the tools clear of the object.
+    bool lift = false;
+    for (int a = 0; a < 2; ++a)
+      if (s_.arms[a].q_quill >= 0 && q[a][s_.arms[a].q_quill] != s_.arms[a].quill_raised) {
+        q[a][s_.arms[a].q_quill] = s_.arms[a].quill_raised;
+        lift = true;
+      }
+    if (lift) seg.configs.push_back(systemConfig(q, object));
+    const std::vector<Eigen::Vector4d> w = transitWaypoints(s_.planarAngles(q), s_.planarAngles(to));
+    // Wrists turn evenly along the way.
+    std::vector<double> length{0.0};
+    for (std::size_t i = 1; i < w.size(); ++i) length.push_back(length.back() + (w[i] - w[i - 1]).norm());
+    const std::array<double, 2> w0{s_.arms[0].q_wrist >= 0 ? q[0][s_.arms[0].q_wrist] : 0.0,
+                                   s_.arms[1].q_wrist >= 0 ? q[1][s_.arms[1].q_wrist] : 0.0};
+    const std::array<double, 2> w1{s_.arms[0].q_wrist >= 0 ? to[0][s_.arms[0].q_wrist] : 0.0,
+                                   s_.arms[1].q_wrist >= 0 ? to[1][s_.arms[1].q_wrist] : 0.0};
+    const std::array<double, 2> raised{s_.arms[0].quill_raised, s_.arms[1].quill_raised};
+    for (std::size_t i = 1; i < w.size(); ++i) {
+      const double t = length.back() > 0 ? length[i] / length.back() : 1.0;
+      seg.configs.push_back(
+          systemConfig(s_.jointVectors(w[i], {w0[0] + t * (w1[0] - w0[0]), w0[1] + t * (w1[1] - w0[1])}, raised),
+                       object));
+    }
+    if (w.size() == 1 && (w0[0] != w1[0] || w0[1] != w1[1]))
+      seg.configs.push_back(systemConfig(s_.jointVectors(w[0], w1, raised), object));
+    // Lower the tools onto the grasp (or to the goal's quill).
+    const SystemConfig last = systemConfig(to, object);
+    if (seg.configs.back().arms != last.arms) seg.configs.push_back(last);
+    return seg;
+  }
+
+  void extract(Plan2dResult& res) {
+    // tau_obj, root first, with theta unwrapped along it.
+    std::vector<std::int32_t> chain;
+    for (std::int32_t n = goal_node_; n >= 0; n = nodes_[static_cast<std::size_t>(n)].parent) chain.push_back(n);
+    std::reverse(chain.begin(), chain.end());
+    std::vector<Eigen::Vector3d> poses;
+    std::vector<std::uint32_t> fs;
+    for (std::size_t k = 0; k < chain.size(); ++k) {
+      const Node& n = nodes_[static_cast<std::size_t>(chain[k])];
+      Eigen::Vector3d p = pose(cellOf(n.cfg));
+      if (k > 0) p.z() = poses.back().z() + wrapPi(p.z() - poses.back().z());
+      poses.push_back(p);
+      fs.push_back(n.fs);
+    }
+    res.object_path = chain.size();
+
+    // Section 3.5: the longest run of one grasp from where the last one ended, and so on.
+    struct Transfer {
+      int grasp;
+      std::size_t from, to;
+    };
+    std::vector<Transfer> transfers;
+    for (std::size_t i = 0; i + 1 < chain.size();) {
+      int best = -1;
+      std::size_t best_to = i;
+      for (std::uint32_t bits = fs[i]; bits; bits &= bits - 1) {
+        const int gi = __builtin_ctz(bits);
+        std::size_t j = i;
+        while (j + 1 < chain.size() && (fs[j + 1] >> gi) & 1u) ++j;
+        if (j > best_to) {
+          best = gi;
+          best_to = j;
+        }
+      }
+      if (best < 0) fail("plan2d: internal error: the object path breaks at configuration ", i);
+      transfers.push_back({best, i, best_to});
+      i = best_to;
+    }
+    res.transfers = static_cast<int>(transfers.size());
+    res.regrasps = std::max(0, res.transfers - 1);
+
+    ManipulationPath& path = res.path;
+    path.planner = "plan2d";
+    path.resting_on = s_.cell->initial.resting_on;
+    for (const auto& arm : s_.cell->arms) path.arms.push_back(arm.name);
+    SystemConfig current = systemConfig(s_.initial_arms, poses.front());
+    for (const Transfer& t : transfers) {
+      const GraspAssignment& g = s_.grasps[static_cast<std::size_t>(t.grasp)];
+      std::vector<Sample> samples;
+      Eigen::Vector4d q0 = Eigen::Vector4d::Zero();
+      if (!armsAt(poses[t.from], g, q0)) fail("plan2d: internal error: grasp lost at the start of a transfer");
+      samples.push_back({poses[t.from], q0});
+      for (std::size_t k = t.from; k < t.to; ++k) {
+        Eigen::Vector4d qk = Eigen::Vector4d::Zero(), qn = Eigen::Vector4d::Zero();
+        if (!armsAt(poses[k], g, qk) || !armsAt(poses[k + 1], g, qn) || !transferStep(poses[k], qk, poses[k + 1], qn, g, 0, &samples))
+          fail("plan2d: internal error: a transfer step failed its closeness test on extraction");
+      }
+      // Joint vectors: the quills at the grasp height; the wrists keep the tools' yaw to the
+      // object, turning continuously.
+      PathSegment seg;
+      seg.kind = PathSegment::Kind::Transfer;
+      std::array<double, 2> quill{0, 0}, wrist{0, 0};
+      for (int a = 0; a < 2; ++a) {
+        const PlanarArm& A = s_.arms[a];
+        const GraspPoint& gp = s_.points[static_cast<std::size_t>(g.point[a])];
+        if (A.q_quill >= 0) quill[a] = (s_.object_z + gp.z - A.tool_z0) / A.quill_rate;
+        seg.grasps.push_back({A.name, gp.name, g.elbow[a] > 0 ? "elbow+" : "elbow-"});
+      }
+      for (std::size_t k = 0; k < samples.size(); ++k) {
+        for (int a = 0; a < 2; ++a) {
+          const PlanarArm& A = s_.arms[a];
+          const double want = samples[k].object.z() + s_.points[static_cast<std::size_t>(g.point[a])].yaw -
+                              A.tool_yaw0 - samples[k].q[2 * a] - samples[k].q[2 * a + 1];
+          wrist[a] = k == 0 ? wrapPi(want) : wrist[a] + wrapPi(want - wrist[a]);
+        }
+        seg.configs.push_back(systemConfig(s_.jointVectors(samples[k].q, wrist, quill), samples[k].object));
+      }
+      path.segments.push_back(transit(current, armsOf(seg.configs.front()), poses[t.from]));
+      current = seg.configs.back();
+      path.segments.push_back(std::move(seg));
+    }
+    path.segments.push_back(transit(current, s_.goal_arms, poses.back()));
+  }
+
+  const PlanarScene& s_;
+  const ArmGrid& grid_;
+  Plan2dOptions opt_;
+  int nx_, ny_, nr_;
+  std::size_t ncfg_ = 0;
+  int cc_ = -1;
+  std::vector<int> V_;
+  int M_ = 0;
+  double penalty_ = 0;
+  std::vector<std::uint32_t> fs_cache_;
+  std::uint32_t fs_start_ = 0;
+  std::vector<Node> nodes_;
+  std::int32_t goal_node_ = -1;
+};
+
+}  // namespace
+
+Plan2dResult plan(const PlanarScene& scene, const ArmGrid& grid, const Plan2dOptions& options) {
+  Planner planner(scene, grid, options);
+  Plan2dResult res = planner.run();
+  if (res.status == Plan2dStatus::Success) {
+    auto& st = res.path.stats;
+    st["arm_grid_seconds"] = res.grid_seconds;
+    st["potential_seconds"] = res.potential_seconds;
+    st["search_seconds"] = res.search_seconds;
+    st["extract_seconds"] = res.extract_seconds;
+    st["transfer_paths"] = res.transfers;
+    st["regrasps"] = res.regrasps;
+    st["object_path_configurations"] = static_cast<double>(res.object_path);
+    st["search_expanded"] = static_cast<double>(res.expanded);
+    st["search_tree"] = static_cast<double>(res.tree);
+    st["arm_grid_components"] = res.arm_grid.components;
+    st["min_regrasps"] = options.min_regrasps ? 1 : 0;
+  }
+  return res;
+}
+
+Plan2dResult plan(const PlanarScene& scene, const Plan2dOptions& options) {
+  const ArmGrid grid(scene, options.progress, options.threads);
+  return plan(scene, grid, options);
+}
+
+}  // namespace planner::plan2d

@@ -1,0 +1,63 @@
+#pragma once
+// The 2D manipulation planner of thesis chapter 3: find an object path on the (x, y, theta) grid
+// with BFP* (appendix A) such that every configuration has a feasible grasp with the arms in the
+// connected component of their start and goal, extract the fewest connectable transfer paths
+// from it (section 3.5), and link them with transit paths through the arm grid (appendix B).
+// With regrasp minimisation (section 3.7) the search itself counts regrasps and returns a path
+// with the fewest of them for the grid.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "planner/core/manipulation_path.hpp"
+#include "planner/plan2d/arm_grid.hpp"
+#include "planner/plan2d/planar_scene.hpp"
+
+namespace planner::plan2d {
+
+/// The numerical navigation function NF1 on a 2D bitmap (appendix A.2): the wave distance
+/// (4-neighbours, h = 1) of every free cell from the goal; `unreached` for blocked cells and for
+/// free cells the wave cannot reach.
+std::vector<int> nf1(const std::vector<std::uint8_t>& blocked, int nx, int ny, int goal_x, int goal_y,
+                     int unreached);
+
+struct Plan2dOptions {
+  bool min_regrasps = false;
+  std::function<void(double fraction, const char* stage)> progress;  ///< the arm grid's precomputation
+  int threads = 0;                                                    ///< 0: all cores
+};
+
+enum class Plan2dStatus {
+  Success,
+  StartArmsBlocked,        ///< the arms' initial configuration is not free on the arm grid
+  GoalArmsBlocked,         ///< nor the goal's
+  DifferentComponents,     ///< initial and goal arm configurations in different components
+  NoGraspAtStart,          ///< no feasible grasp in that component at the object's start
+  NoGraspAtGoal,           ///< nor at its goal
+  GoalUnreachable,         ///< BFP* explored every object configuration it could reach
+};
+const char* toString(Plan2dStatus status);
+
+struct Plan2dResult {
+  Plan2dStatus status = Plan2dStatus::Success;
+  std::string reason;     ///< one sentence; empty on success
+  ManipulationPath path;  ///< transit, transfer, transit, ... (success only)
+  int transfers = 0, regrasps = 0;
+  int search_regrasps = -1;  ///< regrasps the minimising search counted (-1 without minimisation)
+  std::size_t object_path = 0;       ///< configurations of tau_obj
+  std::size_t expanded = 0, tree = 0;  ///< BFP* nodes taken from OPEN, and installed in the tree
+  std::size_t reachable_cells = 0;     ///< object configurations the search reached
+  std::size_t grid_cells = 0;          ///< object configurations of the grid
+  ArmGridStats arm_grid;
+  double grid_seconds = 0, potential_seconds = 0, search_seconds = 0, extract_seconds = 0;
+};
+
+/// Plans on a precomputed arm grid (it depends on the arms and obstacles only, so several
+/// tasks can share it).
+Plan2dResult plan(const PlanarScene& scene, const ArmGrid& grid, const Plan2dOptions& options = {});
+/// Builds the arm grid, then plans.
+Plan2dResult plan(const PlanarScene& scene, const Plan2dOptions& options = {});
+
+}  // namespace planner::plan2d

@@ -1,0 +1,149 @@
+#pragma once
+// The planar model of the 2D manipulation planner (thesis section 3.1): two SCARA-type arms seen
+// from above, each reduced to its shoulder and elbow (the wrist turns the gripper with the
+// object and the quill lifts it; neither changes the footprint), obstacles that are vertical
+// cylinders of unbounded height, and an object that slides on its support in (x, y, theta) while
+// the arms pass above it. Built from a workcell scene and its `plan2d:` section
+// (docs/formats.md), so the same file renders and validates in 3D.
+
+#include <Eigen/Geometry>
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planner/scene/workcell.hpp"
+
+namespace planner::plan2d {
+
+/// A segment with a radius: a link's footprint.
+struct Capsule {
+  Eigen::Vector2d a = Eigen::Vector2d::Zero(), b = Eigen::Vector2d::Zero();
+  double radius = 0.0;
+};
+
+struct Circle {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double radius = 0.0;
+};
+
+/// Squared distance between segments [a0, a1] and [b0, b1].
+double segmentDistance2(const Eigen::Vector2d& a0, const Eigen::Vector2d& a1, const Eigen::Vector2d& b0,
+                        const Eigen::Vector2d& b1);
+/// Squared distance from point p to segment [a, b].
+double pointSegmentDistance2(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+
+/// One arm in the plane. World angle of link 1 = base_angle + q_shoulder; of link 2 = that +
+/// elbow_angle + q_elbow.
+struct PlanarArm {
+  std::string name;
+  int arm = -1;  ///< index in the workcell
+  Eigen::Vector2d shoulder = Eigen::Vector2d::Zero();
+  double base_angle = 0.0, elbow_angle = 0.0;
+  double l1 = 0.0, l2 = 0.0;  ///< shoulder-elbow and elbow-wrist lengths (m)
+  double r1 = 0.0, r2 = 0.0;  ///< footprint radii of the two links (m)
+  std::array<double, 2> lower{}, upper{};  ///< shoulder and elbow limits (rad)
+  int q_shoulder = -1, q_elbow = -1, q_wrist = -1, q_quill = -1;  ///< indices in the arm's q (-1: none)
+  double tool_yaw0 = 0.0;     ///< tool yaw in the world at q = 0, less the shoulder+elbow angles' share
+  double tool_z0 = 0.0;       ///< tool height at q = 0
+  double quill_rate = 0.0;    ///< d(tool z)/d(q_quill)
+  double quill_raised = 0.0;  ///< quill value with the tool highest (transit)
+  int nq = 0;
+
+  Eigen::Vector2d elbow(double q1) const;
+  Eigen::Vector2d wrist(double q1, double q2) const;
+  /// Link footprints for (q1, q2), radii grown by `grow`.
+  void links(double q1, double q2, double grow, Capsule& link1, Capsule& link2) const;
+  /// Shoulder and elbow angles that put the wrist at p, elbow sign +1 or -1 (the two IK
+  /// branches: sin(q2) > 0 or < 0). False when p is out of reach.
+  bool inverse(const Eigen::Vector2d& p, int elbow_sign, double& q1, double& q2) const;
+  bool withinLimits(double q1, double q2) const;
+  /// The largest displacement of any point of the two links' centre lines for a joint change.
+  double displacement(double dq1, double dq2) const;
+};
+
+/// A footprint piece of the object in its own frame: a rectangle (half extents) or a disc.
+struct ObjectPiece {
+  bool disc = false;
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double angle = 0.0;
+  Eigen::Vector2d half = Eigen::Vector2d::Zero();
+  double radius = 0.0;
+};
+
+/// A place on the object where an arm can hold it (a scene grasp location).
+struct GraspPoint {
+  std::string name;
+  int location = -1;  ///< index in the object's grasp locations
+  Eigen::Vector2d p = Eigen::Vector2d::Zero();  ///< in the object frame
+  double yaw = 0.0;                             ///< the gripper's yaw relative to the object
+  double z = 0.0;                               ///< height of the tool frame in the object frame
+};
+
+/// Definition 3.2: which grasp point each arm holds and with which IK branch.
+struct GraspAssignment {
+  std::array<int, 2> point{};  ///< index into PlanarScene::points
+  std::array<int, 2> elbow{};  ///< +1 or -1
+};
+
+/// An object configuration on the grid: workspace node (ix, iy) and rotation step ir.
+struct ObjectCell {
+  int ix = 0, iy = 0, ir = 0;
+  bool operator==(const ObjectCell& o) const { return ix == o.ix && iy == o.iy && ir == o.ir; }
+};
+
+struct PlanarScene {
+  std::shared_ptr<const Workcell> cell;
+  std::array<PlanarArm, 2> arms;
+  std::vector<Circle> obstacles;       ///< cylinders of unbounded height: arms and object
+  std::vector<Circle> object_only;     ///< the arms' base columns: the object, not the links
+  std::vector<std::string> obstacle_names;
+  std::vector<ObjectPiece> object;
+  double object_radius = 0.0;  ///< largest distance of the footprint from the object origin
+  double object_z = 0.0;       ///< height of the object frame (it stays on its support)
+  std::vector<GraspPoint> points;
+  std::vector<GraspAssignment> grasps;  ///< the grasp set G (definition 3.3)
+
+  // Grids.
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< workspace node (0, 0)
+  double spacing = 0.01;                             ///< between workspace nodes (m)
+  int nx = 200, ny = 200, rotations = 128;
+  int arm_steps = 128;
+  Eigen::Vector2d control_point = Eigen::Vector2d::Zero();  ///< a, in the object frame
+  double rotation_weight = 1.0;                             ///< rho of eq. A.1, per rotation step
+  double margin = 0.0;         ///< clearance added to every arm check (m), from the arm grid step
+  double object_margin = 0.0;  ///< clearance of object checks (m), from the object grid steps
+
+  ObjectCell initial_object, goal_object;
+  std::array<Eigen::VectorXd, 2> initial_arms, goal_arms;  ///< full joint vectors
+
+  double angleOf(int ir) const;
+  Eigen::Vector2d positionOf(int ix, int iy) const;
+  Eigen::Isometry3d objectPose(const ObjectCell& c) const;
+  Eigen::Isometry3d objectPose(const Eigen::Vector3d& xytheta) const;
+  /// Where arm `arm` holds grasp point `point` for an object at (x, y, theta).
+  Eigen::Vector2d graspPosition(int point, const Eigen::Vector3d& xytheta) const;
+  std::string describe(const GraspAssignment& g) const;
+  std::string describe(const ObjectCell& c) const;
+
+  /// The object's footprint at (x, y, theta) is clear of every obstacle by `grow`.
+  bool objectFree(const Eigen::Vector3d& xytheta, double grow) const;
+  /// Arm `arm` at (q1, q2) is within its limits and clear of the obstacles by `grow`.
+  bool armFree(int arm, double q1, double q2, double grow) const;
+  /// The two arms are clear of each other by `grow`.
+  bool armsApart(const Eigen::Vector4d& q, double grow) const;
+  /// armFree for both arms and armsApart.
+  bool systemFree(const Eigen::Vector4d& q, double grow) const;
+
+  /// Full joint vectors of both arms for planar angles q = (qA1, qA2, qB1, qB2): the wrists turn
+  /// the tools to `tool_yaw` (world) and the quills are at `quill`.
+  std::array<Eigen::VectorXd, 2> jointVectors(const Eigen::Vector4d& q, const std::array<double, 2>& wrist,
+                                              const std::array<double, 2>& quill) const;
+  Eigen::Vector4d planarAngles(const std::array<Eigen::VectorXd, 2>& arms) const;
+};
+
+/// Builds the planar model of a scene with a `plan2d:` section. Throws planner::Error listing
+/// every problem as FILE:LINE:COL: error: ... (not planar, unknown grasp, off-grid start, ...).
+PlanarScene loadPlanarScene(const std::string& path);
+
+}  // namespace planner::plan2d

@@ -1,0 +1,42 @@
+#pragma once
+// An independent check of a manipulation path against its workcell, with none of the planner's
+// code: the URDF kinematics and the 3D collision geometry of the scene (FCL), not the planner's
+// planar footprints or grids.
+//
+// Checked: the path starts at the scene's initial state and ends at its goal; segments alternate
+// transit / transfer and meet; every joint value is within its limits; the object moves only in
+// transfer paths, and there every working arm's end effector is at its grasp on the object
+// (forward kinematics against the object pose); every configuration, and every straight segment
+// between consecutive ones sampled at a fine resolution, is collision-free (arms against the
+// obstacles, each other and the object; the holding hands may touch the object, the object its
+// support).
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "planner/core/manipulation_path.hpp"
+#include "planner/scene/workcell.hpp"
+
+namespace planner {
+
+struct ValidationOptions {
+  double resolution = 0.005;    ///< largest joint (rad, m) or object step between checked samples
+  double fk_tolerance = 1e-6;   ///< end effector against the grasp: metres and radians
+  double meet_tolerance = 1e-9; ///< consecutive segments, and start and goal states
+  std::size_t max_problems = 20;
+};
+
+struct ValidationReport {
+  std::vector<std::string> problems;  ///< each names the segment and configuration
+  std::size_t configurations = 0, segments = 0, samples = 0;  ///< what was checked
+  double worst_grasp_error = 0.0;     ///< largest end-effector error in transfers (m or rad)
+  bool ok() const { return problems.empty(); }
+};
+
+using ValidationProgress = std::function<void(std::size_t done, std::size_t total)>;
+
+ValidationReport validatePath(const Workcell& cell, const ManipulationPath& path,
+                              const ValidationOptions& options = {}, const ValidationProgress& progress = {});
+
+}  // namespace planner
