@@ -61,6 +61,9 @@ plan2d:
   joints: [shoulder, elbow]
   # Footprints of the links: capsules around the joint axes that cover the URDF's link boxes.
   link_radius: [0.093, 0.079]
+  # The wrist and quill pass at the upper arm's height: they must keep off the arm's own upper
+  # arm when the elbow folds.
+  wrist_radius: 0.035
   obstacles: [post_a, post_b, post_c]
   grasps: [end, middle, front]
   # 200 x 200 workspace nodes 1 cm apart, 128 rotations, 128 steps per arm joint (0.0491 rad).

@@ -20,7 +20,11 @@ double seconds(std::chrono::steady_clock::time_point since) {
 // Marks in `row` (n bits) the steps j of arm B's elbow at which its forearm, turning about the
 // elbow point E with world angle phi0 + j h, comes within R of segment [p0, p1]. Only the steps
 // inside the angular window that the segment's R-neighbourhood subtends from E are tested.
-void markForearmHits(const Eigen::Vector2d& E, double l2, double phi0, double h, int n,
+struct Directions {
+  std::vector<double> c, s;  ///< cos and sin of j h
+};
+
+void markForearmHits(const Eigen::Vector2d& E, double l2, double phi0, double h, int n, const Directions& dirs,
                      const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, double R, std::uint64_t* row) {
   const double d = std::sqrt(pointSegmentDistance2(E, p0, p1));
   if (d >= l2 + R) return;
@@ -39,12 +43,13 @@ void markForearmHits(const Eigen::Vector2d& E, double l2, double phi0, double h,
   lo -= widen;
   hi += widen;
   const double R2 = R * R;
+  const double c0 = std::cos(phi0), s0 = std::sin(phi0);
   const long j_lo = static_cast<long>(std::floor((lo - phi0) / h));
   const long j_hi = static_cast<long>(std::ceil((hi - phi0) / h));
   for (long k = j_lo; k <= j_hi; ++k) {
     const long j = ((k % n) + n) % n;  // n steps make a full turn: the same direction
-    const double phi = phi0 + static_cast<double>(j) * h;
-    const Eigen::Vector2d tip = E + l2 * Eigen::Vector2d(std::cos(phi), std::sin(phi));
+    const double cj = dirs.c[static_cast<std::size_t>(j)], sj = dirs.s[static_cast<std::size_t>(j)];
+    const Eigen::Vector2d tip = E + l2 * Eigen::Vector2d(c0 * cj - s0 * sj, s0 * cj + c0 * sj);
     if (segmentDistance2(E, tip, p0, p1) < R2) set(static_cast<int>(j));
   }
 }
@@ -111,6 +116,11 @@ void ArmGrid::label(const PlanarScene& scene, const Progress& progress, int thre
   const double grow = scene.margin;
   auto qA = [&](int j, int k) { return origin_[static_cast<std::size_t>(j)] + k * h_; };
 
+  Directions dirs;
+  for (int j = 0; j < n; ++j) {
+    dirs.c.push_back(std::cos(j * h_));
+    dirs.s.push_back(std::sin(j * h_));
+  }
   // Per-arm tables: arm A free of obstacles and limits at (a1, a2); arm B's row over b2 at b1.
   std::vector<std::uint8_t> freeA(std::size_t(n) * n);
   std::vector<std::uint64_t> rowB(std::size_t(n) * words_, 0);
@@ -130,7 +140,7 @@ void ArmGrid::label(const PlanarScene& scene, const Progress& progress, int thre
     for (int b1 = 0; b1 < n; ++b1) {
       const Eigen::Vector2d Eb = B.elbow(qA(2, b1));
       upperHitsUpper[std::size_t(a1) * n + b1] = segmentDistance2(S, Ea, B.shoulder, Eb) < Ruu * Ruu ? 1 : 0;
-      markForearmHits(Eb, B.l2, forearmPhi0(b1), h_, n, S, Ea, Ruf,
+      markForearmHits(Eb, B.l2, forearmPhi0(b1), h_, n, dirs, S, Ea, Ruf,
                       &upperHitsFore[(std::size_t(a1) * n + b1) * words_]);
     }
   }
@@ -153,7 +163,7 @@ void ArmGrid::label(const PlanarScene& scene, const Progress& progress, int thre
           const Eigen::Vector2d Eb = B.elbow(qA(2, b1));
           if (segmentDistance2(Ea, Wa, B.shoulder, Eb) < Rfu * Rfu) continue;
           std::fill(hits.begin(), hits.end(), 0);
-          markForearmHits(Eb, B.l2, forearmPhi0(b1), h_, n, Ea, Wa, Rff, hits.data());
+          markForearmHits(Eb, B.l2, forearmPhi0(b1), h_, n, dirs, Ea, Wa, Rff, hits.data());
           const std::uint64_t* uf = &upperHitsFore[(std::size_t(a1) * n + b1) * words_];
           std::uint64_t* out = &bits_[rowOf(a1, a2, b1) * words_];
           for (int w = 0; w < words_; ++w) out[w] = rb[w] & ~hits[w] & ~uf[w];

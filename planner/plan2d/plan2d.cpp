@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <deque>
 #include <queue>
 #include <sstream>
 
@@ -72,7 +74,32 @@ double wrapPi(double a) {
 // configuration, with each one's feasibility (limits, obstacles).
 struct ArmSolutions {
   double q1[2][kMaxPoints][2], q2[2][kMaxPoints][2];
+  Eigen::Vector2d elbow[2][kMaxPoints][2], wrist[2][kMaxPoints];
   bool ok[2][kMaxPoints][2];
+};
+
+// What the search keeps per object configuration, in pages allocated when first touched (the
+// search reaches a small part of the grid; zeroing all of it would cost more than the search).
+struct CellState {
+  std::uint32_t fs = kUnknown;  ///< FILTER(GRASP(q)), once computed
+  std::int32_t step = -1;       ///< index of its closeness-test memo
+  std::int32_t first = -1;      ///< newest tree node of this configuration (minimising)
+  std::uint8_t visited = 0;     ///< plain: 1; minimising: a bit per parent direction
+  std::uint8_t reached = 0;
+};
+
+class CellStates {
+ public:
+  explicit CellStates(std::size_t size = 0) : pages_((size + kPage - 1) / kPage) {}
+  CellState& operator[](std::uint32_t i) {
+    auto& page = pages_[i / kPage];
+    if (!page) page = std::make_unique<CellState[]>(kPage);
+    return page[i % kPage];
+  }
+
+ private:
+  static constexpr std::size_t kPage = 2048;
+  std::vector<std::unique_ptr<CellState[]>> pages_;
 };
 
 struct Node {
@@ -153,6 +180,7 @@ class Planner {
     const Eigen::Vector3d g = pose(s_.goal_object);
     int gx, gy;
     controlNode(g, gx, gy);
+    for (int r = 0; r < nr_; ++r) control_offset_.push_back(Eigen::Rotation2Dd(s_.angleOf(r)) * s_.control_point);
     M_ = std::numeric_limits<int>::max() / 4;
     V_ = nf1(blocked, nx_, ny_, gx, gy, M_);
     int vmax = 0;
@@ -170,8 +198,10 @@ class Planner {
   }
   // U of eq. A.1; false when U >= M (the control point blocked or cut off from the goal).
   bool potential(const ObjectCell& c, double& U) const {
-    int x, y;
-    if (!controlNode(pose(c), x, y)) return false;
+    const Eigen::Vector2d a = s_.positionOf(c.ix, c.iy) + control_offset_[static_cast<std::size_t>(c.ir)];
+    const Eigen::Vector2d gpos = (a - s_.origin) / s_.spacing;
+    const int x = static_cast<int>(std::lround(gpos.x())), y = static_cast<int>(std::lround(gpos.y()));
+    if (x < 0 || y < 0 || x >= nx_ || y >= ny_) return false;
     const int v = V_[std::size_t(x) * ny_ + y];
     if (v >= M_) return false;
     int d = std::abs(c.ir - s_.goal_object.ir);
@@ -182,15 +212,19 @@ class Planner {
 
   // --- grasps ----------------------------------------------------------------------------------
   void solve(const Eigen::Vector3d& c, ArmSolutions& out) const {
+    const Eigen::Matrix2d R = Eigen::Rotation2Dd(c.z()).toRotationMatrix();
     for (int a = 0; a < 2; ++a)
       for (std::size_t p = 0; p < s_.points.size(); ++p) {
-        const Eigen::Vector2d target = s_.graspPosition(static_cast<int>(p), c);
+        const Eigen::Vector2d target = c.head<2>() + R * s_.points[p].p;
+        out.wrist[a][p] = target;
         for (int e = 0; e < 2; ++e) {
           double q1 = 0, q2 = 0;
-          const bool reach = s_.arms[a].inverse(target, e == 0 ? 1 : -1, q1, q2);
+          Eigen::Vector2d E = Eigen::Vector2d::Zero();
+          const bool reach = s_.arms[a].inverse(target, e == 0 ? 1 : -1, q1, q2, &E);
           out.q1[a][p][e] = q1;
           out.q2[a][p][e] = q2;
-          out.ok[a][p][e] = reach && s_.armFree(a, q1, q2, s_.margin);
+          out.elbow[a][p][e] = E;
+          out.ok[a][p][e] = reach && s_.arms[a].withinLimits(q1, q2) && s_.linksFree(a, E, target, s_.margin);
         }
       }
   }
@@ -201,20 +235,69 @@ class Planner {
     q = Eigen::Vector4d(sol.q1[0][pa][ea], sol.q2[0][pa][ea], sol.q1[1][pb][eb], sol.q2[1][pb][eb]);
     return true;
   }
+  // IK of the grasps at one object configuration (known to be feasible there), each arm's
+  // (point, branch) solved once.
+  struct IkCache {
+    Eigen::Vector3d c;
+    Eigen::Matrix2d R;
+    std::uint32_t known = 0;
+    double q[2][kMaxPoints][2][2];
+    void reset(const Eigen::Vector3d& at) {
+      c = at;
+      R = Eigen::Rotation2Dd(at.z()).toRotationMatrix();
+      known = 0;
+    }
+  };
   // FILTER(GRASP(q)) of appendix A.1: the grasp assignments whose system configuration is free
   // and whose arm configuration lies in CC_arms.
-  std::uint32_t feasible(std::uint32_t cfg, const ArmSolutions& sol) {
-    if (fs_cache_[cfg] != kUnknown) return fs_cache_[cfg];
+  std::uint32_t feasible(std::uint32_t cfg, IkCache* ik = nullptr) {
+    if (state_[cfg].fs != kUnknown) return state_[cfg].fs;
     std::uint32_t fs = 0;
     const Eigen::Vector3d c = pose(cellOf(cfg));
-    if (s_.objectFree(c, s_.object_margin))
+    if (s_.objectFree(c, s_.object_margin)) {
+      ArmSolutions sol;
+      solve(c, sol);
+      if (ik) {
+        // The same solutions serve the closeness tests (theta may differ by a full turn: the
+        // same pose).
+        for (int a = 0; a < 2; ++a)
+          for (std::size_t p = 0; p < s_.points.size(); ++p)
+            for (int e = 0; e < 2; ++e) {
+              ik->q[a][p][e][0] = sol.q1[a][p][e];
+              ik->q[a][p][e][1] = sol.q2[a][p][e];
+              ik->known |= 1u << ((a * kMaxPoints + static_cast<int>(p)) * 2 + e);
+            }
+      }
       for (std::size_t gi = 0; gi < s_.grasps.size(); ++gi) {
+        const GraspAssignment& g = s_.grasps[gi];
         Eigen::Vector4d q;
-        if (!assignment(sol, s_.grasps[gi], q) || !s_.armsApart(q, s_.margin)) continue;
+        if (!assignment(sol, g, q)) continue;
+        const int pa = g.point[0], pb = g.point[1], ea = branch(g.elbow[0]), eb = branch(g.elbow[1]);
+        if (!s_.linksApart(sol.elbow[0][pa][ea], sol.wrist[0][pa], sol.elbow[1][pb][eb], sol.wrist[1][pb], s_.margin))
+          continue;
         if (grid_.componentOf(q) == cc_) fs |= 1u << gi;
       }
-    fs_cache_[cfg] = fs;
+    }
+    state_[cfg].fs = fs;
     return fs;
+  }
+  // The arm angles of grasps at one object configuration by IK alone (for grasps already known
+  // to be feasible there), each arm's (point, branch) solved once.
+  void solveInto(IkCache& k, int arm, int point, int elbow, double& q1, double& q2) const {
+    const int e = branch(elbow), bit = (arm * kMaxPoints + point) * 2 + e;
+    if (!((k.known >> bit) & 1u)) {
+      s_.arms[arm].inverse(k.c.head<2>() + k.R * s_.points[static_cast<std::size_t>(point)].p, elbow,
+                           k.q[arm][point][e][0], k.q[arm][point][e][1]);
+      k.known |= 1u << bit;
+    }
+    q1 = k.q[arm][point][e][0];
+    q2 = k.q[arm][point][e][1];
+  }
+  Eigen::Vector4d inverse(IkCache& k, const GraspAssignment& g) const {
+    Eigen::Vector4d q;
+    solveInto(k, 0, g.point[0], g.elbow[0], q[0], q[1]);
+    solveInto(k, 1, g.point[1], g.elbow[1], q[2], q[3]);
+    return q;
   }
   bool armsAt(const Eigen::Vector3d& c, const GraspAssignment& g, Eigen::Vector4d& q) const {
     const Eigen::Vector2d ta = s_.graspPosition(g.point[0], c), tb = s_.graspPosition(g.point[1], c);
@@ -232,7 +315,17 @@ class Planner {
   bool transferStep(const Eigen::Vector3d& c0, const Eigen::Vector4d& q0, const Eigen::Vector3d& c1,
                     const Eigen::Vector4d& q1, const GraspAssignment& g, int depth,
                     std::vector<Sample>* out) const {
-    if (displacement(q0, q1) <= 2 * s_.margin) {
+    const double d = displacement(q0, q1);
+    if (d <= 2 * s_.margin) {
+      if (out) out->push_back({c1, q1});
+      return true;
+    }
+    if ((q1 - q0).cwiseAbs().maxCoeff() <= 2 * grid_.step()) {
+      // Close (section 3.6): the arms may move straight in joint space between the two; its
+      // samples are checked with the clearance.
+      const int k = static_cast<int>(std::ceil(d / (2 * s_.margin)));
+      for (int i = 1; i < k; ++i)
+        if (!s_.systemFree(q0 + (q1 - q0) * (double(i) / k), s_.margin)) return false;
       if (out) out->push_back({c1, q1});
       return true;
     }
@@ -268,10 +361,8 @@ class Planner {
       return false;
     }
     cc_ = ci;
-    fs_cache_.assign(ncfg_, kUnknown);
-    ArmSolutions sol;
-    solve(pose(s_.initial_object), sol);
-    fs_start_ = feasible(index(s_.initial_object), sol);
+    state_ = CellStates(ncfg_);
+    fs_start_ = feasible(index(s_.initial_object));
     auto none = [&](const ObjectCell& c, const char* which) {
       return std::string("no grasp assignment of the ") + std::to_string(s_.grasps.size()) +
              " holds the object at its " + which + " configuration " + s_.describe(c) +
@@ -282,8 +373,7 @@ class Planner {
       res.reason = none(s_.initial_object, "initial");
       return false;
     }
-    solve(pose(s_.goal_object), sol);
-    if (feasible(index(s_.goal_object), sol) == 0) {
+    if (feasible(index(s_.goal_object)) == 0) {
       res.status = Plan2dStatus::NoGraspAtGoal;
       res.reason = none(s_.goal_object, "goal");
       return false;
@@ -294,9 +384,10 @@ class Planner {
   bool search(Plan2dResult& res) {
     const bool minimise = opt_.min_regrasps;
     const std::uint32_t start = index(s_.initial_object), goal = index(s_.goal_object);
-    std::vector<std::uint8_t> visited(ncfg_, 0);  // plain: 1; minimising: a bit per parent direction
-    std::vector<std::uint8_t> reached(minimise ? ncfg_ : 0, 0);
     nodes_.clear();
+    // Minimising: a node is not installed when one of the same configuration has no more
+    // regrasps and supersets of its FS and FS* (it could not do better).
+    std::vector<std::int32_t> next_same;
     struct Entry {
       double key;
       std::uint64_t seq;
@@ -311,8 +402,12 @@ class Planner {
       return false;
     }
     nodes_.push_back({start, -1, fs_start_, fs_start_, 0});
-    visited[start] = minimise ? 0x3f : 1;
-    if (minimise) reached[start] = 1;
+    if (minimise) {
+      state_[start].first = 0;
+      next_same.push_back(-1);
+    }
+    state_[start].visited = minimise ? 0x3f : 1;
+    state_[start].reached = 1;
     std::size_t reach_count = 1;
     open.push({U0, seq++, 0});
     goal_node_ = -1;
@@ -321,7 +416,8 @@ class Planner {
       res.reachable_cells = 1;
       return true;
     }
-    ArmSolutions here, there;
+    IkCache here, there;
+    steps_.clear();
     while (!open.empty() && goal_node_ < 0) {
       const Entry top = open.top();
       open.pop();
@@ -333,7 +429,7 @@ class Planner {
       }
       const ObjectCell c = cellOf(n.cfg);
       const Eigen::Vector3d pc = pose(c);
-      solve(pc, here);
+      here.reset(pc);
       for (int dir = 0; dir < 6; ++dir) {
         ObjectCell d = c;
         Eigen::Vector3d pd = pc;
@@ -351,20 +447,29 @@ class Planner {
         if (d.ix < 0 || d.iy < 0 || d.ix >= nx_ || d.iy >= ny_) continue;
         const std::uint32_t dc = index(d);
         const std::uint8_t from = static_cast<std::uint8_t>(1u << (dir ^ 1));  // the parent, seen from d
-        if (minimise ? (visited[dc] & from) != 0 : visited[dc] != 0) continue;
+        if (minimise ? (state_[dc].visited & from) != 0 : state_[dc].visited != 0) continue;
         double U;
         if (!potential(d, U)) continue;
-        solve(pd, there);
-        std::uint32_t fs = feasible(dc, there);
+        there.reset(pd);
+        std::uint32_t fs = feasible(dc, &there);
         const std::uint32_t common = fs & n.fs;
         if (common == 0) continue;
-        for (std::uint32_t bits = common; bits; bits &= bits - 1) {
+        // Closeness tests, remembered per pair of neighbours (the test is symmetric).
+        const std::uint32_t low = dir & 1 ? n.cfg : dc;  // the pair is stored at its lower end
+        std::int32_t& slot = state_[low].step;
+        if (slot < 0) {
+          slot = static_cast<std::int32_t>(steps_.size());
+          steps_.push_back({});
+        }
+        StepMemo& memo = steps_[static_cast<std::size_t>(slot)];
+        const int axis = dir / 2;
+        for (std::uint32_t bits = common & ~memo.tested[axis]; bits; bits &= bits - 1) {
           const int gi = __builtin_ctz(bits);
           const GraspAssignment& g = s_.grasps[static_cast<std::size_t>(gi)];
-          Eigen::Vector4d q0 = Eigen::Vector4d::Zero(), q1 = Eigen::Vector4d::Zero();
-          if (!assignment(here, g, q0) || !assignment(there, g, q1) || !transferStep(pc, q0, pd, q1, g, 0, nullptr))
-            fs &= ~(1u << gi);
+          if (transferStep(pc, inverse(here, g), pd, inverse(there, g), g, 0, nullptr)) memo.passed[axis] |= 1u << gi;
+          memo.tested[axis] |= 1u << gi;
         }
+        fs &= ~(common & ~memo.passed[axis]);
         if ((fs & n.fs) == 0) continue;
         Node child{dc, top.node, fs, fs, n.regrasps};
         if (minimise) {
@@ -373,13 +478,23 @@ class Planner {
             ++child.regrasps;
             child.fsstar = fs & n.fs;
           }
-          visited[dc] |= from;
-          if (!reached[dc]) {
-            reached[dc] = 1;
+          state_[dc].visited |= from;
+          bool dominated = false;
+          for (std::int32_t k = state_[dc].first; k >= 0 && !dominated; k = next_same[static_cast<std::size_t>(k)]) {
+            const Node& o = nodes_[static_cast<std::size_t>(k)];
+            dominated = o.regrasps <= child.regrasps && (o.fs & child.fs) == child.fs &&
+                        (o.fsstar & child.fsstar) == child.fsstar;
+          }
+          if (dominated) continue;
+          next_same.resize(nodes_.size() + 1, -1);
+          next_same[nodes_.size()] = state_[dc].first;
+          state_[dc].first = static_cast<std::int32_t>(nodes_.size());
+          if (!state_[dc].reached) {
+            state_[dc].reached = 1;
             ++reach_count;
           }
         } else {
-          visited[dc] = 1;
+          state_[dc].visited = 1;
           ++reach_count;
         }
         nodes_.push_back(child);
@@ -594,12 +709,19 @@ class Planner {
   std::size_t ncfg_ = 0;
   int cc_ = -1;
   std::vector<int> V_;
+  std::vector<Eigen::Vector2d> control_offset_;  ///< the control point's offset per rotation step
   int M_ = 0;
   double penalty_ = 0;
-  std::vector<std::uint32_t> fs_cache_;
+  CellStates state_;
+
   std::uint32_t fs_start_ = 0;
   std::vector<Node> nodes_;
   std::int32_t goal_node_ = -1;
+  // Closeness tests done, per object configuration and axis towards its upper neighbour.
+  struct StepMemo {
+    std::uint32_t tested[3] = {0, 0, 0}, passed[3] = {0, 0, 0};
+  };
+  std::vector<StepMemo> steps_;
 };
 
 }  // namespace

@@ -72,9 +72,21 @@ void PlanarArm::links(double q1, double q2, double grow, Capsule& link1, Capsule
   link2.radius = r2 + grow;
 }
 
-bool PlanarArm::inverse(const Eigen::Vector2d& p, int elbow_sign, double& q1, double& q2) const {
+bool PlanarArm::inverse(const Eigen::Vector2d& p, int elbow_sign, double& q1, double& q2,
+                        Eigen::Vector2d* elbow_point) const {
   const Eigen::Vector2d d = p - shoulder;
   const double r2 = d.squaredNorm();
+  if (elbow_point) {
+    // The elbow where the circles about the shoulder (l1) and the wrist (l2) meet; a bend of
+    // sin > 0 puts it to the right of the shoulder-wrist line.
+    const double dist = std::sqrt(r2);
+    if (dist > 0) {
+      const Eigen::Vector2d u = d / dist;
+      const double a = (l1 * l1 - l2 * l2 + r2) / (2 * dist);
+      const double h = std::sqrt(std::max(0.0, l1 * l1 - a * a));
+      *elbow_point = shoulder + a * u - elbow_sign * h * Eigen::Vector2d(-u.y(), u.x());
+    }
+  }
   const double c = (r2 - l1 * l1 - l2 * l2) / (2 * l1 * l2);
   if (c > 1.0 || c < -1.0) return false;
   const double s = elbow_sign * std::sqrt(std::max(0.0, 1.0 - c * c));
@@ -93,6 +105,12 @@ bool PlanarArm::inverse(const Eigen::Vector2d& p, int elbow_sign, double& q1, do
 
 bool PlanarArm::withinLimits(double q1, double q2) const {
   return q1 >= lower[0] && q1 <= upper[0] && q2 >= lower[1] && q2 <= upper[1];
+}
+
+bool PlanarArm::wristClear(const Eigen::Vector2d& e, const Eigen::Vector2d& w, double grow) const {
+  if (wrist_radius <= 0) return true;
+  const double r = r1 + wrist_radius + grow;
+  return pointSegmentDistance2(w, shoulder, e) >= r * r;
 }
 
 double PlanarArm::displacement(double dq1, double dq2) const {
@@ -162,11 +180,38 @@ bool PlanarScene::armFree(int arm, double q1, double q2, double grow) const {
   if (!A.withinLimits(q1, q2)) return false;
   Capsule c1, c2;
   A.links(q1, q2, grow, c1, c2);
+  if (!A.wristClear(c1.b, c2.b, grow)) return false;
   for (const auto& o : obstacles) {
     const double r1 = c1.radius + o.radius, r2 = c2.radius + o.radius;
     if (pointSegmentDistance2(o.centre, c1.a, c1.b) < r1 * r1) return false;
     if (pointSegmentDistance2(o.centre, c2.a, c2.b) < r2 * r2) return false;
   }
+  return true;
+}
+
+bool PlanarScene::linksFree(int arm, const Eigen::Vector2d& E, const Eigen::Vector2d& W, double grow) const {
+  const PlanarArm& A = arms[static_cast<std::size_t>(arm)];
+  if (!A.wristClear(E, W, grow)) return false;
+  for (const auto& o : obstacles) {
+    const double r1 = A.r1 + grow + o.radius, r2 = A.r2 + grow + o.radius;
+    if (pointSegmentDistance2(o.centre, A.shoulder, E) < r1 * r1) return false;
+    if (pointSegmentDistance2(o.centre, E, W) < r2 * r2) return false;
+  }
+  return true;
+}
+
+bool PlanarScene::linksApart(const Eigen::Vector2d& Ea, const Eigen::Vector2d& Wa, const Eigen::Vector2d& Eb,
+                             const Eigen::Vector2d& Wb, double grow) const {
+  const PlanarArm& A = arms[0];
+  const PlanarArm& B = arms[1];
+  const Eigen::Vector2d* a[2][2] = {{&A.shoulder, &Ea}, {&Ea, &Wa}};
+  const Eigen::Vector2d* b[2][2] = {{&B.shoulder, &Eb}, {&Eb, &Wb}};
+  const double ra[2] = {A.r1, A.r2}, rb[2] = {B.r1, B.r2};
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) {
+      const double r = ra[i] + rb[j] + grow;
+      if (segmentDistance2(*a[i][0], *a[i][1], *b[j][0], *b[j][1]) < r * r) return false;
+    }
   return true;
 }
 
@@ -183,7 +228,10 @@ bool PlanarScene::armsApart(const Eigen::Vector4d& q, double grow) const {
 }
 
 bool PlanarScene::systemFree(const Eigen::Vector4d& q, double grow) const {
-  return armFree(0, q[0], q[1], grow) && armFree(1, q[2], q[3], grow) && armsApart(q, grow);
+  if (!arms[0].withinLimits(q[0], q[1]) || !arms[1].withinLimits(q[2], q[3])) return false;
+  const Eigen::Vector2d Ea = arms[0].elbow(q[0]), Wa = arms[0].wrist(q[0], q[1]);
+  const Eigen::Vector2d Eb = arms[1].elbow(q[2]), Wb = arms[1].wrist(q[2], q[3]);
+  return linksFree(0, Ea, Wa, grow) && linksFree(1, Eb, Wb, grow) && linksApart(Ea, Wa, Eb, Wb, grow);
 }
 
 std::array<Eigen::VectorXd, 2> PlanarScene::jointVectors(const Eigen::Vector4d& q, const std::array<double, 2>& wrist,
@@ -232,7 +280,7 @@ PlanarScene loadPlanarScene(const std::string& path) {
     finish();
   }
   if (!r.map(p, "plan2d",
-             {"arms", "joints", "link_radius", "obstacles", "grasps", "workspace", "rotations", "arm_steps",
+             {"arms", "joints", "link_radius", "wrist_radius", "obstacles", "grasps", "workspace", "rotations", "arm_steps",
               "control_point", "rotation_weight"},
              {"link_radius", "obstacles", "grasps", "workspace"})) {
     finish();
@@ -267,6 +315,14 @@ PlanarScene loadPlanarScene(const std::string& path) {
     else
       radius = {(*v)[0], (*v)[1]};
   }
+  double wrist_radius = 0.0;
+  if (p["wrist_radius"])
+    if (auto v = r.number(p["wrist_radius"], "plan2d wrist_radius")) {
+      if (*v < 0)
+        r.error(p["wrist_radius"], "plan2d wrist_radius: must be >= 0, got " + yaml::formatNumber(*v));
+      else
+        wrist_radius = *v;
+    }
   finish();
 
   for (int a = 0; a < 2; ++a) {
@@ -283,6 +339,7 @@ PlanarScene loadPlanarScene(const std::string& path) {
     A.nq = m.nq();
     A.r1 = radius[0];
     A.r2 = radius[1];
+    A.wrist_radius = wrist_radius;
     const std::string what = "plan2d: arm '" + A.name + "' (" + wa.urdf_path + ")";
     // Classify the movable joints: shoulder and elbow (revolute about z), a wrist (revolute about
     // z) and a quill (prismatic along z); anything else is not a SCARA-type arm.

@@ -42,6 +42,7 @@ struct PlanarArm {
   double base_angle = 0.0, elbow_angle = 0.0;
   double l1 = 0.0, l2 = 0.0;  ///< shoulder-elbow and elbow-wrist lengths (m)
   double r1 = 0.0, r2 = 0.0;  ///< footprint radii of the two links (m)
+  double wrist_radius = 0.0;  ///< footprint of the wrist and quill, at the upper arm's height (0: none)
   std::array<double, 2> lower{}, upper{};  ///< shoulder and elbow limits (rad)
   int q_shoulder = -1, q_elbow = -1, q_wrist = -1, q_quill = -1;  ///< indices in the arm's q (-1: none)
   double tool_yaw0 = 0.0;     ///< tool yaw in the world at q = 0, less the shoulder+elbow angles' share
@@ -56,8 +57,11 @@ struct PlanarArm {
   void links(double q1, double q2, double grow, Capsule& link1, Capsule& link2) const;
   /// Shoulder and elbow angles that put the wrist at p, elbow sign +1 or -1 (the two IK
   /// branches: sin(q2) > 0 or < 0). False when p is out of reach.
-  bool inverse(const Eigen::Vector2d& p, int elbow_sign, double& q1, double& q2) const;
+  bool inverse(const Eigen::Vector2d& p, int elbow_sign, double& q1, double& q2,
+               Eigen::Vector2d* elbow_point = nullptr) const;
   bool withinLimits(double q1, double q2) const;
+  /// The wrist (at w) clear of the arm's own upper arm (shoulder to elbow e) by `grow`.
+  bool wristClear(const Eigen::Vector2d& e, const Eigen::Vector2d& w, double grow) const;
   /// The largest displacement of any point of the two links' centre lines for a joint change.
   double displacement(double dq1, double dq2) const;
 };
@@ -130,6 +134,11 @@ struct PlanarScene {
   bool objectFree(const Eigen::Vector3d& xytheta, double grow) const;
   /// Arm `arm` at (q1, q2) is within its limits and clear of the obstacles by `grow`.
   bool armFree(int arm, double q1, double q2, double grow) const;
+  /// armFree for an arm given by its elbow and wrist points (angles within the limits).
+  bool linksFree(int arm, const Eigen::Vector2d& elbow, const Eigen::Vector2d& wrist, double grow) const;
+  /// armsApart for arms given by their elbow and wrist points.
+  bool linksApart(const Eigen::Vector2d& elbow_a, const Eigen::Vector2d& wrist_a, const Eigen::Vector2d& elbow_b,
+                  const Eigen::Vector2d& wrist_b, double grow) const;
   /// The two arms are clear of each other by `grow`.
   bool armsApart(const Eigen::Vector4d& q, double grow) const;
   /// armFree for both arms and armsApart.
