@@ -130,13 +130,19 @@ def scara():
     h, l1, l2, stroke = 0.60, 0.425, 0.375, 0.20
     s += link("base_link", inertial(20.0, (0, 0, 0.3), 0.7, 0.7, 0.1) +
               geom("cylinder", (0, 0, 0.28), (0, 0, 0), (0.09, 0.56), "dark"))
+    # Links with rounded ends (a box between the joint axes and a cylinder on each): seen from
+    # above each is a capsule, the footprint the 2D planner uses (plan2d link_radius).
     s += link("upper_arm", inertial(8.0, (l1 / 2, 0, 0), 0.02, 0.15, 0.15) +
-              geom("box", (l1 / 2, 0, 0.03), (0, 0, 0), (l1 + 0.14, 0.12, 0.06), "orange"))
+              geom("box", (l1 / 2, 0, 0.03), (0, 0, 0), (l1, 0.12, 0.06), "orange") +
+              geom("cylinder", (0, 0, 0.03), (0, 0, 0), (0.06, 0.06), "orange") +
+              geom("cylinder", (l1, 0, 0.03), (0, 0, 0), (0.06, 0.06), "orange"))
     s += joint("shoulder", "revolute", "base_link", "upper_arm", (0, 0, h), (0, 0, 0), (0, 0, 1),
                (0.0, math.pi, 3.5, 200.0))
     # The forearm rides above the upper arm; from above it hides the quill and the gripper.
     s += link("forearm", inertial(5.0, (l2 / 2, 0, 0.08), 0.01, 0.07, 0.07) +
-              geom("box", (l2 / 2, 0, 0.09), (0, 0, 0), (l2 + 0.12, 0.10, 0.05), "grey"))
+              geom("box", (l2 / 2, 0, 0.09), (0, 0, 0), (l2, 0.10, 0.05), "grey") +
+              geom("cylinder", (0, 0, 0.09), (0, 0, 0), (0.05, 0.05), "grey") +
+              geom("cylinder", (l2, 0, 0.09), (0, 0, 0), (0.05, 0.05), "grey"))
     s += joint("elbow", "revolute", "upper_arm", "forearm", (l1, 0, 0), (0, 0, 0), (0, 0, 1),
                (-math.pi + 0.15, math.pi - 0.15, 4.0, 100.0))
     s += link("wrist", inertial(0.5, (0, 0, 0), 1e-3, 1e-3, 1e-3) +

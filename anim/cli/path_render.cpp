@@ -50,7 +50,8 @@ render::FrameContent frameAt(render::WorkcellView& view, const timeline::PathTim
 Eigen::AlignedBox3d motionBounds(render::Renderer& renderer, render::WorkcellView& view,
                                  const timeline::PathTimeline& tl, std::size_t segments) {
   Eigen::AlignedBox3d box;
-  for (std::size_t i = 0; i < segments; ++i) box.extend(renderer.bounds(view.frame(tl.at(tl.segmentStart(static_cast<int>(i)))), true));
+  for (std::size_t i = 0; i < segments; ++i)
+    box.extend(renderer.bounds(view.frame(tl.at(tl.segmentStart(static_cast<int>(i)))), true));
   box.extend(renderer.bounds(view.frame(tl.at(tl.duration())), true));
   return box;
 }
@@ -68,12 +69,13 @@ void renderPathVideo(const planner::Workcell& cell, const std::string& scene_pat
                      const planner::ManipulationPath& path, const std::string& output,
                      const PathRenderOptions& options) {
   const timeline::PathTimeline tl(path);
+  const render::CameraSpec spec = cameraFor(scene_path);
   render::RenderOptions ro;
   ro.width = options.width;
   ro.height = options.height;
+  ro.shadows = !spec.top;  // seen from straight above, shadows of tall posts only confuse
   render::Renderer renderer(ro);
   render::WorkcellView view(cell, renderer);
-  const render::CameraSpec spec = cameraFor(scene_path);
   const double aspect = double(options.width) / options.height;
   const render::Camera camera = spec.resolve(motionBounds(renderer, view, tl, path.segments.size()), aspect);
   const render::OverlayFonts fonts;
@@ -90,7 +92,8 @@ void renderPathVideo(const planner::Workcell& cell, const std::string& scene_pat
   const bool tty = ::isatty(2) == 1;
   double last = -10;
   const video::PipelineTimes times = video::renderVideo(
-      frames, [&](int i, render::Image& image) { renderer.render(frameAt(view, tl, double(i) / options.fps), camera, image); },
+      frames,
+      [&](int i, render::Image& image) { renderer.render(frameAt(view, tl, double(i) / options.fps), camera, image); },
       writer,
       [&](const video::FrameProgress& p) {
         if (options.quiet || (!tty && p.done != p.total && p.elapsed - last < 2.0)) return;
@@ -129,13 +132,15 @@ void renderPathSheet(const planner::Workcell& cell, const std::string& scene_pat
     for (int k = 0; k < 24; ++k) thin.push_back(moments[static_cast<std::size_t>(k * (moments.size() - 1) / 23)]);
     moments = thin;
   }
+  const render::CameraSpec spec = cameraFor(scene_path);
   render::RenderOptions ro;
   ro.width = std::max(160, options.width / 3);
   ro.height = std::max(120, options.height / 3);
+  ro.shadows = !spec.top;
   render::Renderer renderer(ro);
   render::WorkcellView view(cell, renderer);
   const render::Camera camera =
-      cameraFor(scene_path).resolve(motionBounds(renderer, view, tl, path.segments.size()), double(ro.width) / ro.height);
+      spec.resolve(motionBounds(renderer, view, tl, path.segments.size()), double(ro.width) / ro.height);
   const render::OverlayFonts fonts;
   std::vector<render::Image> panels(moments.size());
   std::vector<std::string> captions;

@@ -179,8 +179,8 @@ int runPlan2d(const Args& args) {
               output.c_str());
   std::printf("times: arm grid %.2f s, potential %.3f s, search %.3f s, extraction %.3f s\n", res.grid_seconds,
               res.potential_seconds, res.search_seconds, res.extract_seconds);
-  ro.caption = std::to_string(res.regrasps) + " regrasp" + (res.regrasps == 1 ? "" : "s") +
-               (min_regrasps ? " (minimised)" : "");
+  ro.caption =
+      std::to_string(res.regrasps) + " regrasp" + (res.regrasps == 1 ? "" : "s") + (min_regrasps ? " (minimised)" : "");
   if (!video.empty()) renderPathVideo(*scene.cell, scene_path, path, video, ro);
   if (!sheet.empty()) renderPathSheet(*scene.cell, scene_path, path, sheet, ro);
   return 0;

@@ -74,8 +74,8 @@ int runValidate(const Args& args) {
   }
   const auto cell = planner::loadScene(scene_path);
   const bool tty = ::isatty(2) == 1;
-  const planner::ValidationReport report = planner::validatePath(
-      *cell, path, options, [&](std::size_t done, std::size_t total) {
+  const planner::ValidationReport report =
+      planner::validatePath(*cell, path, options, [&](std::size_t done, std::size_t total) {
         if (quiet || !tty) return;
         std::fprintf(stderr, "\rvalidate: configuration %zu/%zu", done, total);
         if (done == total) std::fprintf(stderr, "\n");
@@ -89,8 +89,8 @@ int runValidate(const Args& args) {
   std::printf(
       "%s: valid: %zu segments (%d transfer paths), %zu configurations, %zu motions checked with %zu samples "
       "(step %g); grasps held to %.1e\n",
-      file.c_str(), path.segments.size(), path.transferCount(), report.configurations, report.segments,
-      report.samples, options.resolution, report.worst_grasp_error);
+      file.c_str(), path.segments.size(), path.transferCount(), report.configurations, report.segments, report.samples,
+      options.resolution, report.worst_grasp_error);
   return 0;
 }
 

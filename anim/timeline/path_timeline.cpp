@@ -34,7 +34,8 @@ PathTimeline::PathTimeline(const planner::ManipulationPath& path, const Playback
 
 planner::SystemConfig PathTimeline::at(double t) const {
   auto config = [&](std::size_t k) -> const planner::SystemConfig& {
-    return path_.segments[static_cast<std::size_t>(keys_[k].segment)].configs[static_cast<std::size_t>(keys_[k].config)];
+    return path_.segments[static_cast<std::size_t>(keys_[k].segment)]
+        .configs[static_cast<std::size_t>(keys_[k].config)];
   };
   if (t <= times_.front()) return config(0);
   if (t >= times_.back()) return config(keys_.size() - 1);

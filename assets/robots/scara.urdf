@@ -29,12 +29,30 @@
     </inertial>
     <visual>
       <origin xyz="0.2125 0 0.03" rpy="0 0 0"/>
-      <geometry><box size="0.565 0.12 0.06"/></geometry>
+      <geometry><box size="0.425 0.12 0.06"/></geometry>
       <material name="orange"/>
     </visual>
     <collision>
       <origin xyz="0.2125 0 0.03" rpy="0 0 0"/>
-      <geometry><box size="0.565 0.12 0.06"/></geometry>
+      <geometry><box size="0.425 0.12 0.06"/></geometry>
+    </collision>
+    <visual>
+      <origin xyz="0 0 0.03" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.06"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0.03" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.06"/></geometry>
+    </collision>
+    <visual>
+      <origin xyz="0.425 0 0.03" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.06"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <collision>
+      <origin xyz="0.425 0 0.03" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.06"/></geometry>
     </collision>
   </link>
   <joint name="shoulder" type="revolute">
@@ -52,12 +70,30 @@
     </inertial>
     <visual>
       <origin xyz="0.1875 0 0.09" rpy="0 0 0"/>
-      <geometry><box size="0.495 0.1 0.05"/></geometry>
+      <geometry><box size="0.375 0.1 0.05"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
       <origin xyz="0.1875 0 0.09" rpy="0 0 0"/>
-      <geometry><box size="0.495 0.1 0.05"/></geometry>
+      <geometry><box size="0.375 0.1 0.05"/></geometry>
+    </collision>
+    <visual>
+      <origin xyz="0 0 0.09" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.05" length="0.05"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0.09" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.05" length="0.05"/></geometry>
+    </collision>
+    <visual>
+      <origin xyz="0.375 0 0.09" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.05" length="0.05"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <collision>
+      <origin xyz="0.375 0 0.09" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.05" length="0.05"/></geometry>
     </collision>
   </link>
   <joint name="elbow" type="revolute">

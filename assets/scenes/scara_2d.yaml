@@ -1,6 +1,6 @@
 # Two SCARA arms above a floor with cylindrical posts (thesis section 3.9, figures 3.4-3.6): the
-# arms carry a bar from the left of the workspace to the right, both holding it, regrasping where
-# the posts are in the way. The links pass above the bar; the posts are taller than the arms.
+# arms carry a bar from the left of the workspace to the right and turn it a quarter turn, both
+# holding it, regrasping where the posts are in the way. The links pass above the bar; the posts are taller than the arms.
 # Format: docs/formats.md (the plan2d: section configures the 2D planner). Angles in degrees.
 name: scara_2d
 
@@ -34,33 +34,33 @@ object:
 
 obstacles:
   - name: post_a
-    xyz: [0.0, 0.66, 0.5]
+    xyz: [-0.19, 0.69, 0.5]
     shapes: [{cylinder: {radius: 0.05, length: 1.0}, color: [0.6, 0.6, 0.62]}]
   - name: post_b
-    xyz: [0.42, 0.66, 0.5]
-    shapes: [{cylinder: {radius: 0.05, length: 1.0}, color: [0.6, 0.6, 0.62]}]
-  - name: post_c
-    xyz: [-0.05, 0.26, 0.5]
+    xyz: [0.17, 0.70, 0.5]
     shapes: [{cylinder: {radius: 0.04, length: 1.0}, color: [0.6, 0.6, 0.62]}]
+  - name: post_c
+    xyz: [0.11, 0.55, 0.5]
+    shapes: [{cylinder: {radius: 0.05, length: 1.0}, color: [0.6, 0.6, 0.62]}]
   - name: floor
     shapes:
       - {box: [3, 3, 0.02], xyz: [0, 0, -0.011], color: [0.8, 0.8, 0.8]}
 
 initial:
-  object: {xyz: [-0.30, 0.45, 0.08]}
+  object: {xyz: [-0.25, 0.45, 0.08]}
   resting_on: floor
   arms: {left: home, right: home}
 
 goal:
-  object: {xyz: [0.30, 0.45, 0.08]}
+  object: {xyz: [0.25, 0.45, 0.08], rpy: [0, 0, 90]}
   resting_on: floor
   arms: {left: home, right: home}
 
 plan2d:
   arms: [left, right]
   joints: [shoulder, elbow]
-  # Footprints of the links: capsules around the joint axes that cover the URDF's link boxes.
-  link_radius: [0.093, 0.079]
+  # Footprints of the links: capsules around the joint axes (the URDF links have rounded ends).
+  link_radius: [0.06, 0.05]
   # The wrist and quill pass at the upper arm's height: they must keep off the arm's own upper
   # arm when the elbow folds.
   wrist_radius: 0.035

@@ -24,7 +24,9 @@ std::size_t ManipulationPath::configCount() const {
   return n;
 }
 
-const char* toString(PathSegment::Kind kind) { return kind == PathSegment::Kind::Transit ? "transit" : "transfer"; }
+const char* toString(PathSegment::Kind kind) {
+  return kind == PathSegment::Kind::Transit ? "transit" : "transfer";
+}
 
 namespace {
 
@@ -44,7 +46,9 @@ void numbers(std::string& out, const double* v, long n) {
   out += ']';
 }
 
-std::string quoted(const std::string& s) { return json(s).dump(); }
+std::string quoted(const std::string& s) {
+  return json(s).dump();
+}
 
 }  // namespace
 
@@ -81,8 +85,13 @@ std::string toJson(const ManipulationPath& path) {
         numbers(out, q.arms[a].data(), q.arms[a].size());
       }
       const Eigen::Quaterniond r(q.object.linear());
-      const double pose[7] = {q.object.translation().x(), q.object.translation().y(), q.object.translation().z(),
-                              r.w(), r.x(), r.y(), r.z()};
+      const double pose[7] = {q.object.translation().x(),
+                              q.object.translation().y(),
+                              q.object.translation().z(),
+                              r.w(),
+                              r.x(),
+                              r.y(),
+                              r.z()};
       out += "], \"object\": ";
       numbers(out, pose, 7);
       out += '}';

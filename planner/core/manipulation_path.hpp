@@ -22,17 +22,17 @@ struct ArmGrasp {
 struct PathSegment {
   enum class Kind { Transit, Transfer };
   Kind kind = Kind::Transit;
-  std::vector<ArmGrasp> grasps;          ///< transfer: the working arms; transit: empty
-  std::vector<SystemConfig> configs;     ///< consecutive configurations, straight segments between
+  std::vector<ArmGrasp> grasps;       ///< transfer: the working arms; transit: empty
+  std::vector<SystemConfig> configs;  ///< consecutive configurations, straight segments between
 };
 
 struct ManipulationPath {
-  std::string scene;    ///< the scene file, relative to the path file's directory or absolute
-  std::string planner;  ///< "plan2d", "plan3d"
-  std::string resting_on;                ///< the support the object rests on between transfers
-  std::vector<std::string> arms;         ///< arm names, in the order of SystemConfig::arms
+  std::string scene;              ///< the scene file, relative to the path file's directory or absolute
+  std::string planner;            ///< "plan2d", "plan3d"
+  std::string resting_on;         ///< the support the object rests on between transfers
+  std::vector<std::string> arms;  ///< arm names, in the order of SystemConfig::arms
   std::vector<PathSegment> segments;
-  std::map<std::string, double> stats;   ///< what the planner measured (times, counts)
+  std::map<std::string, double> stats;  ///< what the planner measured (times, counts)
 
   int transferCount() const;
   std::size_t configCount() const;

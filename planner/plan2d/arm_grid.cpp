@@ -89,7 +89,9 @@ bool ArmGrid::nearest(const Eigen::Vector4d& q, ArmCell& c) const {
   return true;
 }
 
-bool ArmGrid::isFree(const ArmCell& c) const { return bit(rowOf(c[0], c[1], c[2]), c[3]); }
+bool ArmGrid::isFree(const ArmCell& c) const {
+  return bit(rowOf(c[0], c[1], c[2]), c[3]);
+}
 
 int ArmGrid::runOf(std::size_t row, int j) const {
   for (std::uint32_t r = row_begin_[row]; r < row_begin_[row + 1]; ++r)
@@ -127,7 +129,8 @@ void ArmGrid::label(const PlanarScene& scene, const Progress& progress, int thre
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
       freeA[std::size_t(i) * n + j] = scene.armFree(0, qA(0, i), qA(1, j), grow) ? 1 : 0;
-      if (scene.armFree(1, qA(2, i), qA(3, j), grow)) rowB[std::size_t(i) * words_ + j / 64] |= std::uint64_t(1) << (j % 64);
+      if (scene.armFree(1, qA(2, i), qA(3, j), grow))
+        rowB[std::size_t(i) * words_ + j / 64] |= std::uint64_t(1) << (j % 64);
     }
   // Arm A's upper arm depends on a1 only: its hits on B's upper arm and forearm are tabled per
   // (a1, b1).
@@ -285,7 +288,7 @@ void ArmGrid::components(const Progress& progress) {
       }
     }
     labelled += queue.size();
-    if (progress && (label % 64) == 0) progress(0.85 + 0.15 * double(labelled) / double(runs), "connected components");
+    if (progress && (label % 64) == 0) progress(0.85 + 0.149 * double(labelled) / double(runs), "connected components");
   }
   stats_.component_seconds = seconds(started);
   stats_.free_cells = free_cells;
@@ -325,8 +328,7 @@ std::vector<ArmCell> ArmGrid::pathToSeed(const ArmCell& c) const {
 }
 
 std::vector<ArmCell> ArmGrid::cellPath(const ArmCell& a, const ArmCell& b) const {
-  if (component(a) < 0 || component(a) != component(b))
-    fail("arm grid: no path between cells in different components");
+  if (component(a) < 0 || component(a) != component(b)) fail("arm grid: no path between cells in different components");
   const std::vector<ArmCell> pa = pathToSeed(a), pb = pathToSeed(b);
   auto key = [&](const ArmCell& c) {
     return ((std::uint64_t(c[0]) * n_ + c[1]) * n_ + c[2]) * n_ + static_cast<std::uint64_t>(c[3]);

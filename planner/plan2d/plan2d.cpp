@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <memory>
-#include <deque>
 #include <queue>
 #include <sstream>
 
@@ -38,13 +38,20 @@ std::vector<int> nf1(const std::vector<std::uint8_t>& blocked, int nx, int ny, i
 
 const char* toString(Plan2dStatus status) {
   switch (status) {
-    case Plan2dStatus::Success: return "success";
-    case Plan2dStatus::StartArmsBlocked: return "start arms blocked";
-    case Plan2dStatus::GoalArmsBlocked: return "goal arms blocked";
-    case Plan2dStatus::DifferentComponents: return "different components";
-    case Plan2dStatus::NoGraspAtStart: return "no grasp at start";
-    case Plan2dStatus::NoGraspAtGoal: return "no grasp at goal";
-    case Plan2dStatus::GoalUnreachable: return "goal unreachable";
+    case Plan2dStatus::Success:
+      return "success";
+    case Plan2dStatus::StartArmsBlocked:
+      return "start arms blocked";
+    case Plan2dStatus::GoalArmsBlocked:
+      return "goal arms blocked";
+    case Plan2dStatus::DifferentComponents:
+      return "different components";
+    case Plan2dStatus::NoGraspAtStart:
+      return "no grasp at start";
+    case Plan2dStatus::NoGraspAtGoal:
+      return "no grasp at goal";
+    case Plan2dStatus::GoalUnreachable:
+      return "goal unreachable";
   }
   return "?";
 }
@@ -52,7 +59,9 @@ const char* toString(Plan2dStatus status) {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 constexpr std::uint32_t kUnknown = 0xffffffffu;
 constexpr int kMaxPoints = 5;
@@ -141,8 +150,8 @@ class Planner {
       std::ostringstream m;
       m << "the object cannot reach its goal on the grid: BFP* explored all " << res.reachable_cells
         << " object configurations it can reach from the start (of " << ncfg_
-        << " on the grid) with a feasible grasp in the arms' component, and the goal "
-        << s_.describe(s_.goal_object) << " is not among them";
+        << " on the grid) with a feasible grasp in the arms' component, and the goal " << s_.describe(s_.goal_object)
+        << " is not among them";
       res.reason = m.str();
       return res;
     }
@@ -272,10 +281,11 @@ class Planner {
         const GraspAssignment& g = s_.grasps[gi];
         Eigen::Vector4d q;
         if (!assignment(sol, g, q)) continue;
+        // The grid lookup first: it is cheaper than the exact arm-arm test and rules out most.
+        if (grid_.componentOf(q) != cc_) continue;
         const int pa = g.point[0], pb = g.point[1], ea = branch(g.elbow[0]), eb = branch(g.elbow[1]);
-        if (!s_.linksApart(sol.elbow[0][pa][ea], sol.wrist[0][pa], sol.elbow[1][pb][eb], sol.wrist[1][pb], s_.margin))
-          continue;
-        if (grid_.componentOf(q) == cc_) fs |= 1u << gi;
+        if (s_.linksApart(sol.elbow[0][pa][ea], sol.wrist[0][pa], sol.elbow[1][pb][eb], sol.wrist[1][pb], s_.margin))
+          fs |= 1u << gi;
       }
     }
     state_[cfg].fs = fs;
@@ -313,8 +323,7 @@ class Planner {
   // is bisected and every intermediate closed-chain configuration checked. `out` receives the
   // samples after c0 (through c1).
   bool transferStep(const Eigen::Vector3d& c0, const Eigen::Vector4d& q0, const Eigen::Vector3d& c1,
-                    const Eigen::Vector4d& q1, const GraspAssignment& g, int depth,
-                    std::vector<Sample>* out) const {
+                    const Eigen::Vector4d& q1, const GraspAssignment& g, int depth, std::vector<Sample>* out) const {
     const double d = displacement(q0, q1);
     if (d <= 2 * s_.margin) {
       if (out) out->push_back({c1, q1});
@@ -355,8 +364,8 @@ class Planner {
     if (ci != cg) {
       res.status = Plan2dStatus::DifferentComponents;
       res.reason = "the arms' initial configuration " + angles(qi) + " and goal configuration " + angles(qg) +
-                   " lie in different connected components of the arms' free space (" + std::to_string(ci) +
-                   " and " + std::to_string(cg) + " of " + std::to_string(grid_.stats().components) +
+                   " lie in different connected components of the arms' free space (" + std::to_string(ci) + " and " +
+                   std::to_string(cg) + " of " + std::to_string(grid_.stats().components) +
                    "); the object cannot influence that, so no manipulation path exists";
       return false;
     }
@@ -563,7 +572,8 @@ class Planner {
     for (std::size_t span = w.size() / 2; span >= 1; span /= 2) {
       for (std::size_t i = 0; i + 1 < w.size(); ++i) {
         const std::size_t j = std::min(i + span, w.size() - 1);
-        if (j > i + 1 && segmentFree(w[i], w[j])) w.erase(w.begin() + static_cast<long>(i) + 1, w.begin() + static_cast<long>(j));
+        if (j > i + 1 && segmentFree(w[i], w[j]))
+          w.erase(w.begin() + static_cast<long>(i) + 1, w.begin() + static_cast<long>(j));
       }
       if (span == 1) break;
     }
@@ -606,9 +616,8 @@ class Planner {
     const std::array<double, 2> raised{s_.arms[0].quill_raised, s_.arms[1].quill_raised};
     for (std::size_t i = 1; i < w.size(); ++i) {
       const double t = length.back() > 0 ? length[i] / length.back() : 1.0;
-      seg.configs.push_back(
-          systemConfig(s_.jointVectors(w[i], {w0[0] + t * (w1[0] - w0[0]), w0[1] + t * (w1[1] - w0[1])}, raised),
-                       object));
+      seg.configs.push_back(systemConfig(
+          s_.jointVectors(w[i], {w0[0] + t * (w1[0] - w0[0]), w0[1] + t * (w1[1] - w0[1])}, raised), object));
     }
     if (w.size() == 1 && (w0[0] != w1[0] || w0[1] != w1[1]))
       seg.configs.push_back(systemConfig(s_.jointVectors(w[0], w1, raised), object));
@@ -672,7 +681,8 @@ class Planner {
       samples.push_back({poses[t.from], q0});
       for (std::size_t k = t.from; k < t.to; ++k) {
         Eigen::Vector4d qk = Eigen::Vector4d::Zero(), qn = Eigen::Vector4d::Zero();
-        if (!armsAt(poses[k], g, qk) || !armsAt(poses[k + 1], g, qn) || !transferStep(poses[k], qk, poses[k + 1], qn, g, 0, &samples))
+        if (!armsAt(poses[k], g, qk) || !armsAt(poses[k + 1], g, qn) ||
+            !transferStep(poses[k], qk, poses[k + 1], qn, g, 0, &samples))
           fail("plan2d: internal error: a transfer step failed its closeness test on extraction");
       }
       // Joint vectors: the quills at the grasp height; the wrists keep the tools' yaw to the

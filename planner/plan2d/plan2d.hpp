@@ -20,23 +20,22 @@ namespace planner::plan2d {
 /// The numerical navigation function NF1 on a 2D bitmap (appendix A.2): the wave distance
 /// (4-neighbours, h = 1) of every free cell from the goal; `unreached` for blocked cells and for
 /// free cells the wave cannot reach.
-std::vector<int> nf1(const std::vector<std::uint8_t>& blocked, int nx, int ny, int goal_x, int goal_y,
-                     int unreached);
+std::vector<int> nf1(const std::vector<std::uint8_t>& blocked, int nx, int ny, int goal_x, int goal_y, int unreached);
 
 struct Plan2dOptions {
   bool min_regrasps = false;
   std::function<void(double fraction, const char* stage)> progress;  ///< the arm grid's precomputation
-  int threads = 0;                                                    ///< 0: all cores
+  int threads = 0;                                                   ///< 0: all cores
 };
 
 enum class Plan2dStatus {
   Success,
-  StartArmsBlocked,        ///< the arms' initial configuration is not free on the arm grid
-  GoalArmsBlocked,         ///< nor the goal's
-  DifferentComponents,     ///< initial and goal arm configurations in different components
-  NoGraspAtStart,          ///< no feasible grasp in that component at the object's start
-  NoGraspAtGoal,           ///< nor at its goal
-  GoalUnreachable,         ///< BFP* explored every object configuration it could reach
+  StartArmsBlocked,     ///< the arms' initial configuration is not free on the arm grid
+  GoalArmsBlocked,      ///< nor the goal's
+  DifferentComponents,  ///< initial and goal arm configurations in different components
+  NoGraspAtStart,       ///< no feasible grasp in that component at the object's start
+  NoGraspAtGoal,        ///< nor at its goal
+  GoalUnreachable,      ///< BFP* explored every object configuration it could reach
 };
 const char* toString(Plan2dStatus status);
 
@@ -45,8 +44,8 @@ struct Plan2dResult {
   std::string reason;     ///< one sentence; empty on success
   ManipulationPath path;  ///< transit, transfer, transit, ... (success only)
   int transfers = 0, regrasps = 0;
-  int search_regrasps = -1;  ///< regrasps the minimising search counted (-1 without minimisation)
-  std::size_t object_path = 0;       ///< configurations of tau_obj
+  int search_regrasps = -1;            ///< regrasps the minimising search counted (-1 without minimisation)
+  std::size_t object_path = 0;         ///< configurations of tau_obj
   std::size_t expanded = 0, tree = 0;  ///< BFP* nodes taken from OPEN, and installed in the tree
   std::size_t reachable_cells = 0;     ///< object configurations the search reached
   std::size_t grid_cells = 0;          ///< object configurations of the grid

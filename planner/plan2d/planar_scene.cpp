@@ -12,14 +12,12 @@ namespace planner::plan2d {
 
 namespace {
 
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
-double yawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
-
-double wrapPi(double a) {
-  a = std::fmod(a + M_PI, 2 * M_PI);
-  if (a < 0) a += 2 * M_PI;
-  return a - M_PI;
+double yawOf(const Eigen::Matrix3d& R) {
+  return std::atan2(R(1, 0), R(0, 0));
 }
 
 // Distance from a point to a rectangle (centre c, rotation angle, half extents h); 0 inside.
@@ -74,31 +72,28 @@ void PlanarArm::links(double q1, double q2, double grow, Capsule& link1, Capsule
 
 bool PlanarArm::inverse(const Eigen::Vector2d& p, int elbow_sign, double& q1, double& q2,
                         Eigen::Vector2d* elbow_point) const {
+  // The elbow is where the circles about the shoulder (radius l1) and the wrist (l2) meet; a
+  // bend with sin > 0 puts it to the right of the shoulder-wrist line. The angles follow from
+  // the two link directions.
   const Eigen::Vector2d d = p - shoulder;
   const double r2 = d.squaredNorm();
-  if (elbow_point) {
-    // The elbow where the circles about the shoulder (l1) and the wrist (l2) meet; a bend of
-    // sin > 0 puts it to the right of the shoulder-wrist line.
-    const double dist = std::sqrt(r2);
-    if (dist > 0) {
-      const Eigen::Vector2d u = d / dist;
-      const double a = (l1 * l1 - l2 * l2 + r2) / (2 * dist);
-      const double h = std::sqrt(std::max(0.0, l1 * l1 - a * a));
-      *elbow_point = shoulder + a * u - elbow_sign * h * Eigen::Vector2d(-u.y(), u.x());
-    }
-  }
   const double c = (r2 - l1 * l1 - l2 * l2) / (2 * l1 * l2);
-  if (c > 1.0 || c < -1.0) return false;
-  const double s = elbow_sign * std::sqrt(std::max(0.0, 1.0 - c * c));
-  const double phi = std::atan2(s, c);  // angle of link 2 relative to link 1
-  const double psi = std::atan2(d.y(), d.x()) - std::atan2(l2 * s, l1 + l2 * c);
-  q1 = wrapPi(psi - base_angle);
-  q2 = wrapPi(phi - elbow_angle);
-  // Prefer the 2-pi equivalent inside the limits.
-  for (double* q : {&q1, &q2}) {
-    const int j = q == &q1 ? 0 : 1;
-    if (*q < lower[j]) *q += 2 * M_PI;
-    if (*q > upper[j]) *q -= 2 * M_PI;
+  if (c > 1.0 || c < -1.0 || r2 <= 0) return false;
+  const double dist = std::sqrt(r2);
+  const Eigen::Vector2d u = d / dist;
+  const double a = (l1 * l1 - l2 * l2 + r2) / (2 * dist);
+  const double h = std::sqrt(std::max(0.0, l1 * l1 - a * a));
+  const Eigen::Vector2d E = shoulder + a * u - elbow_sign * h * Eigen::Vector2d(-u.y(), u.x());
+  if (elbow_point) *elbow_point = E;
+  const Eigen::Vector2d e1 = E - shoulder, e2 = p - E;
+  q1 = std::atan2(e1.y(), e1.x()) - base_angle;
+  q2 = std::atan2(cross(e1, e2), e1.dot(e2)) - elbow_angle;
+  // The 2-pi equivalents inside the limits, where there are any.
+  for (int j = 0; j < 2; ++j) {
+    double& q = j == 0 ? q1 : q2;
+    while (q > upper[j] && q - 2 * M_PI >= lower[j] - 1e-12) q -= 2 * M_PI;
+    while (q < lower[j] && q + 2 * M_PI <= upper[j] + 1e-12) q += 2 * M_PI;
+    while (q > M_PI && q - 2 * M_PI >= lower[j]) q -= 2 * M_PI;
   }
   return true;
 }
@@ -120,9 +115,13 @@ double PlanarArm::displacement(double dq1, double dq2) const {
 // ---------------------------------------------------------------------------------------------
 // PlanarScene
 
-double PlanarScene::angleOf(int ir) const { return 2 * M_PI * ir / rotations; }
+double PlanarScene::angleOf(int ir) const {
+  return 2 * M_PI * ir / rotations;
+}
 
-Eigen::Vector2d PlanarScene::positionOf(int ix, int iy) const { return origin + spacing * Eigen::Vector2d(ix, iy); }
+Eigen::Vector2d PlanarScene::positionOf(int ix, int iy) const {
+  return origin + spacing * Eigen::Vector2d(ix, iy);
+}
 
 Eigen::Isometry3d PlanarScene::objectPose(const Eigen::Vector3d& c) const {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -172,6 +171,8 @@ bool PlanarScene::objectFree(const Eigen::Vector3d& c, double grow) const {
     if (!clear(o)) return false;
   for (const auto& o : object_only)
     if (!clear(o)) return false;
+  for (const auto& o : low)
+    if (!clear(o)) return false;
   return true;
 }
 
@@ -180,7 +181,7 @@ bool PlanarScene::armFree(int arm, double q1, double q2, double grow) const {
   if (!A.withinLimits(q1, q2)) return false;
   Capsule c1, c2;
   A.links(q1, q2, grow, c1, c2);
-  if (!A.wristClear(c1.b, c2.b, grow)) return false;
+  if (!A.wristClear(c1.b, c2.b, grow) || !toolClear(A, c2.b, grow)) return false;
   for (const auto& o : obstacles) {
     const double r1 = c1.radius + o.radius, r2 = c2.radius + o.radius;
     if (pointSegmentDistance2(o.centre, c1.a, c1.b) < r1 * r1) return false;
@@ -189,9 +190,19 @@ bool PlanarScene::armFree(int arm, double q1, double q2, double grow) const {
   return true;
 }
 
+bool PlanarScene::toolClear(const PlanarArm& A, const Eigen::Vector2d& W, double grow) const {
+  if (A.wrist_radius <= 0) return true;
+  for (const auto& b : object_only) {
+    const double r = b.radius + A.wrist_radius + grow;
+    if ((W - b.centre).squaredNorm() < r * r) return false;
+  }
+  return true;
+}
+
 bool PlanarScene::linksFree(int arm, const Eigen::Vector2d& E, const Eigen::Vector2d& W, double grow) const {
   const PlanarArm& A = arms[static_cast<std::size_t>(arm)];
   if (!A.wristClear(E, W, grow)) return false;
+  if (!toolClear(A, W, grow)) return false;
   for (const auto& o : obstacles) {
     const double r1 = A.r1 + grow + o.radius, r2 = A.r2 + grow + o.radius;
     if (pointSegmentDistance2(o.centre, A.shoulder, E) < r1 * r1) return false;
@@ -258,7 +269,9 @@ Eigen::Vector4d PlanarScene::planarAngles(const std::array<Eigen::VectorXd, 2>& 
 
 namespace {
 
-bool vertical(const Eigen::Vector3d& axis) { return std::abs(axis.z()) > 1.0 - 1e-9; }
+bool vertical(const Eigen::Vector3d& axis) {
+  return std::abs(axis.z()) > 1.0 - 1e-9;
+}
 
 }  // namespace
 
@@ -276,12 +289,13 @@ PlanarScene loadPlanarScene(const std::string& path) {
     throw Error(text);
   };
   if (!p) {
-    r.error(root, "scene '" + cell.name + "': no plan2d: section (the 2D planner's grids and planar model; docs/formats.md)");
+    r.error(root,
+            "scene '" + cell.name + "': no plan2d: section (the 2D planner's grids and planar model; docs/formats.md)");
     finish();
   }
   if (!r.map(p, "plan2d",
-             {"arms", "joints", "link_radius", "wrist_radius", "obstacles", "grasps", "workspace", "rotations", "arm_steps",
-              "control_point", "rotation_weight"},
+             {"arms", "joints", "link_radius", "wrist_radius", "obstacles", "low_obstacles", "grasps", "workspace",
+              "rotations", "arm_steps", "control_point", "rotation_weight"},
              {"link_radius", "obstacles", "grasps", "workspace"})) {
     finish();
   }
@@ -490,6 +504,37 @@ PlanarScene loadPlanarScene(const std::string& path) {
       s.obstacle_names.push_back(*name);
     }
   }
+  // Low obstacles: vertical cylinders below the tools, in the object's way only.
+  double lowest_top = -1e300;
+  std::string lowest_name;
+  if (p["low_obstacles"]) {
+    const YAML::Node low = p["low_obstacles"];
+    if (!low.IsSequence()) r.error(low, "plan2d low_obstacles: expected a list of obstacle names");
+    for (std::size_t i = 0; low.IsSequence() && i < low.size(); ++i) {
+      auto name = r.text(low[i], "plan2d low_obstacles");
+      if (!name) continue;
+      const int oi = cell.findObstacle(*name);
+      if (oi < 0) {
+        r.error(low[i], "plan2d low_obstacles: no obstacle '" + *name + "' in the scene");
+        continue;
+      }
+      const Obstacle& o = cell.obstacles[static_cast<std::size_t>(oi)];
+      for (const auto& shape : o.shapes) {
+        const Eigen::Isometry3d X = o.X_WO * shape.X_BS;
+        if (shape.shape.type != ShapeType::Cylinder || !vertical(X.linear().col(2))) {
+          r.error(low[i], "plan2d low_obstacles: obstacle '" + *name + "' has a " + toString(shape.shape.type) +
+                              " that is not a vertical cylinder");
+          continue;
+        }
+        s.low.push_back({X.translation().head<2>(), shape.shape.radius});
+        const double top = X.translation().z() + shape.shape.length / 2;
+        if (top > lowest_top) {
+          lowest_top = top;
+          lowest_name = *name;
+        }
+      }
+    }
+  }
   // The arms' base columns are in the object's way (the links pass above them).
   for (const auto& A : s.arms) {
     const WorkcellArm& wa = cell.arms[static_cast<std::size_t>(A.arm)];
@@ -579,8 +624,8 @@ PlanarScene loadPlanarScene(const std::string& path) {
       std::snprintf(text, sizeof text,
                     "%s: (%.6g, %.6g, %.6g deg) is not on the planning grid; the nearest grid configuration is "
                     "(%.6g, %.6g, %.6g deg)",
-                    w.c_str(), X.translation().x(), X.translation().y(), yawOf(X.linear()) * 180 / M_PI, n.x(),
-                    n.y(), 360.0 * ir / s.rotations);
+                    w.c_str(), X.translation().x(), X.translation().y(), yawOf(X.linear()) * 180 / M_PI, n.x(), n.y(),
+                    360.0 * ir / s.rotations);
       r.error(root[which]["object"], text);
       return;
     }
@@ -588,7 +633,8 @@ PlanarScene loadPlanarScene(const std::string& path) {
       r.error(root[which]["object"], w + ": outside the workspace grid");
       return;
     }
-    out = {static_cast<int>(ix), static_cast<int>(iy), static_cast<int>(((ir % s.rotations) + s.rotations) % s.rotations)};
+    out = {static_cast<int>(ix), static_cast<int>(iy),
+           static_cast<int>(((ir % s.rotations) + s.rotations) % s.rotations)};
     if (!st.grasps.empty())
       r.error(root[which], std::string(which) + ": the 2D planner starts and ends with the arms free (no grasps:)");
   };
@@ -601,6 +647,13 @@ PlanarScene loadPlanarScene(const std::string& path) {
     s.initial_arms[a] = cell.initial.config.arms[static_cast<std::size_t>(s.arms[a].arm)];
     s.goal_arms[a] = cell.goal.config.arms[static_cast<std::size_t>(s.arms[a].arm)];
   }
+  // Low obstacles must stay below the tools where they hold the object (the quills' lowest).
+  for (const auto& gp : s.points)
+    if (lowest_top > s.object_z + gp.z)
+      r.error(p["low_obstacles"], "plan2d low_obstacles: '" + lowest_name + "' reaches " +
+                                      yaml::formatNumber(lowest_top) + " m, above the tool at grasp '" + gp.name +
+                                      "' (" + yaml::formatNumber(s.object_z + gp.z) +
+                                      " m): the arms would not pass above it");
   // Every grasp point must be within the quill's stroke.
   for (const auto& gp : s.points)
     for (const auto& A : s.arms) {

@@ -40,9 +40,9 @@ struct PlanarArm {
   int arm = -1;  ///< index in the workcell
   Eigen::Vector2d shoulder = Eigen::Vector2d::Zero();
   double base_angle = 0.0, elbow_angle = 0.0;
-  double l1 = 0.0, l2 = 0.0;  ///< shoulder-elbow and elbow-wrist lengths (m)
-  double r1 = 0.0, r2 = 0.0;  ///< footprint radii of the two links (m)
-  double wrist_radius = 0.0;  ///< footprint of the wrist and quill, at the upper arm's height (0: none)
+  double l1 = 0.0, l2 = 0.0;               ///< shoulder-elbow and elbow-wrist lengths (m)
+  double r1 = 0.0, r2 = 0.0;               ///< footprint radii of the two links (m)
+  double wrist_radius = 0.0;               ///< footprint of the wrist and quill, at the upper arm's height (0: none)
   std::array<double, 2> lower{}, upper{};  ///< shoulder and elbow limits (rad)
   int q_shoulder = -1, q_elbow = -1, q_wrist = -1, q_quill = -1;  ///< indices in the arm's q (-1: none)
   double tool_yaw0 = 0.0;     ///< tool yaw in the world at q = 0, less the shoulder+elbow angles' share
@@ -78,7 +78,7 @@ struct ObjectPiece {
 /// A place on the object where an arm can hold it (a scene grasp location).
 struct GraspPoint {
   std::string name;
-  int location = -1;  ///< index in the object's grasp locations
+  int location = -1;                            ///< index in the object's grasp locations
   Eigen::Vector2d p = Eigen::Vector2d::Zero();  ///< in the object frame
   double yaw = 0.0;                             ///< the gripper's yaw relative to the object
   double z = 0.0;                               ///< height of the tool frame in the object frame
@@ -99,8 +99,10 @@ struct ObjectCell {
 struct PlanarScene {
   std::shared_ptr<const Workcell> cell;
   std::array<PlanarArm, 2> arms;
-  std::vector<Circle> obstacles;       ///< cylinders of unbounded height: arms and object
-  std::vector<Circle> object_only;     ///< the arms' base columns: the object, not the links
+  std::vector<Circle> obstacles;    ///< cylinders of unbounded height: arms and object
+  std::vector<Circle> object_only;  ///< the arms' base columns: below the links, in the way of
+                                    ///< the object and of the tools (wrist and quill)
+  std::vector<Circle> low;          ///< low obstacles: the object's way only (all else passes above)
   std::vector<std::string> obstacle_names;
   std::vector<ObjectPiece> object;
   double object_radius = 0.0;  ///< largest distance of the footprint from the object origin
@@ -134,6 +136,8 @@ struct PlanarScene {
   bool objectFree(const Eigen::Vector3d& xytheta, double grow) const;
   /// Arm `arm` at (q1, q2) is within its limits and clear of the obstacles by `grow`.
   bool armFree(int arm, double q1, double q2, double grow) const;
+  /// The tool of arm A (wrist and quill at W, reaching below the links) clear of the base columns.
+  bool toolClear(const PlanarArm& A, const Eigen::Vector2d& W, double grow) const;
   /// armFree for an arm given by its elbow and wrist points (angles within the limits).
   bool linksFree(int arm, const Eigen::Vector2d& elbow, const Eigen::Vector2d& wrist, double grow) const;
   /// armsApart for arms given by their elbow and wrist points.

@@ -41,7 +41,8 @@ ValidationReport validatePath(const Workcell& cell, const ManipulationPath& path
   };
   // Shape: the arms of the scene, in its order, with its joint counts.
   if (path.arms.size() != cell.arms.size()) {
-    problem("the path has " + std::to_string(path.arms.size()) + " arms, the scene " + std::to_string(cell.arms.size()));
+    problem("the path has " + std::to_string(path.arms.size()) + " arms, the scene " +
+            std::to_string(cell.arms.size()));
     return report;
   }
   for (std::size_t a = 0; a < cell.arms.size(); ++a)
@@ -120,13 +121,13 @@ ValidationReport validatePath(const Workcell& cell, const ManipulationPath& path
       if (seg.kind == PathSegment::Kind::Transit) {
         const double moved = difference(SystemConfig{q.arms, seg.configs.front().object}, q);
         if (moved > options.meet_tolerance)
-          problem(at(si, ci) + ": the object moves (by " + number(moved) + ") in a transit path, where no arm holds it");
+          problem(at(si, ci) + ": the object moves (by " + number(moved) +
+                  ") in a transit path, where no arm holds it");
       }
       for (const auto& [a, gi] : holders) {
         const WorkcellArm& arm = cell.arms[static_cast<std::size_t>(a)];
-        const Eigen::Isometry3d X_WE =
-            linkPose(*arm.model, kin[static_cast<std::size_t>(a)], q.arms[static_cast<std::size_t>(a)],
-                     arm.end_effector_link, arm.X_WB);
+        const Eigen::Isometry3d X_WE = linkPose(*arm.model, kin[static_cast<std::size_t>(a)],
+                                                q.arms[static_cast<std::size_t>(a)], arm.end_effector_link, arm.X_WB);
         const Eigen::Isometry3d X_WG = q.object * cell.object.grasps[static_cast<std::size_t>(gi)].X_OG;
         const double dp = (X_WE.translation() - X_WG.translation()).norm();
         const double dr = Eigen::AngleAxisd(X_WE.linear().transpose() * X_WG.linear()).angle();

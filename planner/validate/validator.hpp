@@ -21,22 +21,22 @@
 namespace planner {
 
 struct ValidationOptions {
-  double resolution = 0.005;    ///< largest joint (rad, m) or object step between checked samples
-  double fk_tolerance = 1e-6;   ///< end effector against the grasp: metres and radians
-  double meet_tolerance = 1e-9; ///< consecutive segments, and start and goal states
+  double resolution = 0.005;     ///< largest joint (rad, m) or object step between checked samples
+  double fk_tolerance = 1e-6;    ///< end effector against the grasp: metres and radians
+  double meet_tolerance = 1e-9;  ///< consecutive segments, and start and goal states
   std::size_t max_problems = 20;
 };
 
 struct ValidationReport {
-  std::vector<std::string> problems;  ///< each names the segment and configuration
+  std::vector<std::string> problems;                          ///< each names the segment and configuration
   std::size_t configurations = 0, segments = 0, samples = 0;  ///< what was checked
-  double worst_grasp_error = 0.0;     ///< largest end-effector error in transfers (m or rad)
+  double worst_grasp_error = 0.0;                             ///< largest end-effector error in transfers (m or rad)
   bool ok() const { return problems.empty(); }
 };
 
 using ValidationProgress = std::function<void(std::size_t done, std::size_t total)>;
 
-ValidationReport validatePath(const Workcell& cell, const ManipulationPath& path,
-                              const ValidationOptions& options = {}, const ValidationProgress& progress = {});
+ValidationReport validatePath(const Workcell& cell, const ManipulationPath& path, const ValidationOptions& options = {},
+                              const ValidationProgress& progress = {});
 
 }  // namespace planner
