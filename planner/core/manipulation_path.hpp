@@ -40,7 +40,8 @@ struct ManipulationPath {
 
 const char* toString(PathSegment::Kind kind);
 
-/// JSON text of the path (numbers with 17 significant digits: a reread path is bit-identical).
+/// JSON text of the path (numbers with 17 significant digits: joint values read back bit for bit;
+/// the object's orientation goes through a unit quaternion, to 1e-15).
 std::string toJson(const ManipulationPath& path);
 /// Reads a path file. Throws planner::Error "FILE: ..." naming the byte offset of a syntax error
 /// or the JSON location of a bad value (e.g. "segments[2].configurations[5].q[1]").

@@ -741,10 +741,7 @@ Plan2dResult plan(const PlanarScene& scene, const ArmGrid& grid, const Plan2dOpt
   Plan2dResult res = planner.run();
   if (res.status == Plan2dStatus::Success) {
     auto& st = res.path.stats;
-    st["arm_grid_seconds"] = res.grid_seconds;
-    st["potential_seconds"] = res.potential_seconds;
-    st["search_seconds"] = res.search_seconds;
-    st["extract_seconds"] = res.extract_seconds;
+    // Counts only: times vary from run to run, and the file is the same for the same input.
     st["transfer_paths"] = res.transfers;
     st["regrasps"] = res.regrasps;
     st["object_path_configurations"] = static_cast<double>(res.object_path);

@@ -11,7 +11,7 @@ using testutil::run;
 TEST(Cli, HelpListsEveryCommandAndEachHasHelp) {
   const CliRun help = run("--help");
   EXPECT_EQ(help.status, 0);
-  for (const char* command : {"check", "info", "render"}) {
+  for (const char* command : {"check", "info", "render", "topp", "plan2d", "validate"}) {
     EXPECT_NE(help.out.find(std::string("  ") + command), std::string::npos) << command;
     const CliRun sub = run(std::string(command) + " --help");
     EXPECT_EQ(sub.status, 0) << command;
