@@ -18,6 +18,7 @@
 #include "planner/dynamics/dynamics.hpp"
 #include "planner/ik/ik_solver.hpp"
 #include "planner/model/kinematics.hpp"
+#include "planner/plan2d/plan2d.hpp"
 #include "planner/scene/workcell.hpp"
 #include "planner/timing/timing.hpp"
 
@@ -309,5 +310,53 @@ BENCHMARK_CAPTURE(renderAndEncode, veryfast, "veryfast", false)
     ->UseRealTime();
 
 }  // namespace
+
+// --- 2D manipulation planner (thesis chapter 3) -------------------------------------------------
+// The arm grid of the two-SCARA example at several resolutions (labels + components), and the
+// object-path search on the 128^4 grid with and without regrasp minimisation.
+const planner::plan2d::PlanarScene& scaraScene() {
+  static const planner::plan2d::PlanarScene s =
+      planner::plan2d::loadPlanarScene(std::string(TASKANIM_SOURCE_DIR) + "/assets/scenes/scara_2d.yaml");
+  return s;
+}
+
+void plan2dArmGrid(benchmark::State& state) {
+  planner::plan2d::PlanarScene s = scaraScene();
+  s.setArmSteps(static_cast<int>(state.range(0)));
+  planner::plan2d::ArmGridStats st;
+  for (auto _ : state) {
+    const planner::plan2d::ArmGrid grid(s, {}, static_cast<int>(state.range(1)));
+    st = grid.stats();
+    benchmark::DoNotOptimize(st.components);
+  }
+  state.counters["cells"] = static_cast<double>(st.cells);
+  state.counters["components"] = st.components;
+  state.counters["MiB"] = st.bytes / 1048576.0;
+  state.counters["ns_per_cell"] = benchmark::Counter(
+      static_cast<double>(st.cells), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(plan2dArmGrid)
+    ->Args({64, 0})
+    ->Args({96, 0})
+    ->Args({128, 0})
+    ->Args({160, 0})
+    ->Args({128, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
+
+void plan2dSearch(benchmark::State& state) {
+  static const planner::plan2d::ArmGrid grid(scaraScene());
+  planner::plan2d::Plan2dOptions o;
+  o.min_regrasps = state.range(0) != 0;
+  int regrasps = -1;
+  for (auto _ : state) {
+    const planner::plan2d::Plan2dResult r = planner::plan2d::plan(scaraScene(), grid, o);
+    regrasps = r.regrasps;
+    benchmark::DoNotOptimize(r.expanded);
+  }
+  state.counters["regrasps"] = regrasps;
+}
+BENCHMARK(plan2dSearch)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

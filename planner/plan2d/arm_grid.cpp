@@ -89,6 +89,22 @@ bool ArmGrid::nearest(const Eigen::Vector4d& q, ArmCell& c) const {
   return true;
 }
 
+bool ArmGrid::nearestOfArm(int arm, double q1, double q2, int& k1, int& k2) const {
+  const double q[2] = {q1, q2};
+  int* k[2] = {&k1, &k2};
+  for (int j = 0; j < 2; ++j) {
+    const std::size_t i = static_cast<std::size_t>(2 * arm + j);
+    long s = static_cast<long>(std::floor((q[j] - origin_[i]) / h_ + 0.5));
+    if (wraps_[i]) {
+      s = ((s % n_) + n_) % n_;
+    } else if (s < 0 || s >= n_) {
+      return false;
+    }
+    *k[j] = static_cast<int>(s);
+  }
+  return true;
+}
+
 bool ArmGrid::isFree(const ArmCell& c) const {
   return bit(rowOf(c[0], c[1], c[2]), c[3]);
 }

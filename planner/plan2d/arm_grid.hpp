@@ -46,6 +46,8 @@ class ArmGrid {
   Eigen::Vector4d angles(const ArmCell& c) const;
   /// The cell nearest to q; false when q lies outside the grid on an axis that does not wrap.
   bool nearest(const Eigen::Vector4d& q, ArmCell& c) const;
+  /// The steps of one arm's two axes nearest to (q1, q2) (arm 0 or 1); false when off the grid.
+  bool nearestOfArm(int arm, double q1, double q2, int& k1, int& k2) const;
   bool isFree(const ArmCell& c) const;
   /// Component label of a free cell, -1 for a blocked one.
   int component(const ArmCell& c) const;

@@ -1,13 +1,16 @@
 #include "planner/plan2d/plan2d.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <deque>
 #include <limits>
 #include <memory>
 #include <queue>
 #include <sstream>
+#include <thread>
 
 #include "planner/core/error.hpp"
 
@@ -63,7 +66,7 @@ double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-constexpr std::uint32_t kUnknown = 0xffffffffu;
+constexpr std::uint32_t kKnown = 0x80000000u;  // flag of a computed FILTER(GRASP(q)) (bit 31)
 constexpr int kMaxPoints = 5;
 
 std::string angles(const Eigen::Vector4d& q) {
@@ -83,6 +86,7 @@ double wrapPi(double a) {
 // configuration, with each one's feasibility (limits, obstacles).
 struct ArmSolutions {
   double q1[2][kMaxPoints][2], q2[2][kMaxPoints][2];
+  int cell[2][kMaxPoints][2][2];  ///< the arm's two steps on the arm grid
   Eigen::Vector2d elbow[2][kMaxPoints][2], wrist[2][kMaxPoints];
   bool ok[2][kMaxPoints][2];
 };
@@ -90,10 +94,9 @@ struct ArmSolutions {
 // What the search keeps per object configuration, in pages allocated when first touched (the
 // search reaches a small part of the grid; zeroing all of it would cost more than the search).
 struct CellState {
-  std::uint32_t fs = kUnknown;  ///< FILTER(GRASP(q)), once computed
-  std::int32_t step = -1;       ///< index of its closeness-test memo
-  std::int32_t first = -1;      ///< newest tree node of this configuration (minimising)
-  std::uint8_t visited = 0;     ///< plain: 1; minimising: a bit per parent direction
+  std::int32_t step = -1;    ///< index of its closeness-test memo
+  std::int32_t first = -1;   ///< newest tree node of this configuration (minimising)
+  std::uint8_t visited = 0;  ///< plain: 1; minimising: a bit per parent direction
   std::uint8_t reached = 0;
 };
 
@@ -129,7 +132,7 @@ class Planner {
   Planner(const PlanarScene& s, const ArmGrid& grid, const Plan2dOptions& options)
       : s_(s), grid_(grid), opt_(options), nx_(s.nx), ny_(s.ny), nr_(s.rotations) {
     ncfg_ = std::size_t(nx_) * ny_ * nr_;
-    if (s.grasps.size() > 32) fail("plan2d: ", s.grasps.size(), " grasp assignments; at most 32 are supported");
+    if (s.grasps.size() > 31) fail("plan2d: ", s.grasps.size(), " grasp assignments; at most 31 are supported");
     if (s.points.size() > kMaxPoints) fail("plan2d: at most ", kMaxPoints, " grasp points");
   }
 
@@ -227,13 +230,19 @@ class Planner {
         const Eigen::Vector2d target = c.head<2>() + R * s_.points[p].p;
         out.wrist[a][p] = target;
         for (int e = 0; e < 2; ++e) {
+          // Geometry first (cheap), angles only for the arms that are clear.
           double q1 = 0, q2 = 0;
           Eigen::Vector2d E = Eigen::Vector2d::Zero();
-          const bool reach = s_.arms[a].inverse(target, e == 0 ? 1 : -1, q1, q2, &E);
+          bool ok = s_.arms[a].elbowFor(target, e == 0 ? 1 : -1, E) && s_.linksFree(a, E, target, s_.margin);
+          if (ok) {
+            s_.arms[a].anglesFor(E, target, q1, q2);
+            ok = s_.arms[a].withinLimits(q1, q2) &&
+                 grid_.nearestOfArm(a, q1, q2, out.cell[a][p][e][0], out.cell[a][p][e][1]);
+          }
           out.q1[a][p][e] = q1;
           out.q2[a][p][e] = q2;
           out.elbow[a][p][e] = E;
-          out.ok[a][p][e] = reach && s_.arms[a].withinLimits(q1, q2) && s_.linksFree(a, E, target, s_.margin);
+          out.ok[a][p][e] = ok;
         }
       }
   }
@@ -260,7 +269,8 @@ class Planner {
   // FILTER(GRASP(q)) of appendix A.1: the grasp assignments whose system configuration is free
   // and whose arm configuration lies in CC_arms.
   std::uint32_t feasible(std::uint32_t cfg, IkCache* ik = nullptr) {
-    if (state_[cfg].fs != kUnknown) return state_[cfg].fs;
+    const std::uint32_t known = fs_[cfg].load(std::memory_order_relaxed);
+    if (known & kKnown) return known & ~kKnown;
     std::uint32_t fs = 0;
     const Eigen::Vector3d c = pose(cellOf(cfg));
     if (s_.objectFree(c, s_.object_margin)) {
@@ -272,6 +282,7 @@ class Planner {
         for (int a = 0; a < 2; ++a)
           for (std::size_t p = 0; p < s_.points.size(); ++p)
             for (int e = 0; e < 2; ++e) {
+              if (!sol.ok[a][p][e]) continue;
               ik->q[a][p][e][0] = sol.q1[a][p][e];
               ik->q[a][p][e][1] = sol.q2[a][p][e];
               ik->known |= 1u << ((a * kMaxPoints + static_cast<int>(p)) * 2 + e);
@@ -279,16 +290,17 @@ class Planner {
       }
       for (std::size_t gi = 0; gi < s_.grasps.size(); ++gi) {
         const GraspAssignment& g = s_.grasps[gi];
-        Eigen::Vector4d q;
-        if (!assignment(sol, g, q)) continue;
-        // The grid lookup first: it is cheaper than the exact arm-arm test and rules out most.
-        if (grid_.componentOf(q) != cc_) continue;
         const int pa = g.point[0], pb = g.point[1], ea = branch(g.elbow[0]), eb = branch(g.elbow[1]);
+        if (!sol.ok[0][pa][ea] || !sol.ok[1][pb][eb]) continue;
+        // The grid lookup first: it is cheaper than the exact arm-arm test and rules out most.
+        const ArmCell cell{sol.cell[0][pa][ea][0], sol.cell[0][pa][ea][1], sol.cell[1][pb][eb][0],
+                           sol.cell[1][pb][eb][1]};
+        if (grid_.component(cell) != cc_) continue;
         if (s_.linksApart(sol.elbow[0][pa][ea], sol.wrist[0][pa], sol.elbow[1][pb][eb], sol.wrist[1][pb], s_.margin))
           fs |= 1u << gi;
       }
     }
-    state_[cfg].fs = fs;
+    fs_[cfg].store(fs | kKnown, std::memory_order_relaxed);
     return fs;
   }
   // The arm angles of grasps at one object configuration by IK alone (for grasps already known
@@ -318,13 +330,32 @@ class Planner {
   double displacement(const Eigen::Vector4d& a, const Eigen::Vector4d& b) const {
     return s_.arms[0].displacement(b[0] - a[0], b[1] - a[1]) + s_.arms[1].displacement(b[2] - a[2], b[3] - a[3]);
   }
+  // A tighter bound for motions that keep each elbow bent to one side (transfer steps: one IK
+  // branch): the wrist's distance from the shoulder then changes monotonically, so the largest
+  // is at an end, not l1 + l2.
+  double bentDisplacement(const Eigen::Vector4d& a, const Eigen::Vector4d& b) const {
+    double d = 0;
+    for (int i = 0; i < 2; ++i) {
+      const PlanarArm& A = s_.arms[i];
+      const double pa = a[2 * i + 1] + A.elbow_angle, pb = b[2 * i + 1] + A.elbow_angle;
+      const double dq1 = std::abs(b[2 * i] - a[2 * i]), dq2 = std::abs(b[2 * i + 1] - a[2 * i + 1]);
+      if (std::sin(pa) * std::sin(pb) <= 0 || std::abs(pb - pa) >= M_PI) {
+        d += A.displacement(dq1, dq2);
+        continue;
+      }
+      const double k = 2 * A.l1 * A.l2, r0 = A.l1 * A.l1 + A.l2 * A.l2;
+      const double reach = std::sqrt(std::max(r0 + k * std::cos(pa), r0 + k * std::cos(pb)));
+      d += dq1 * reach + dq2 * A.l2;
+    }
+    return d;
+  }
   // The closeness test of section 3.6 for one grasp between two object configurations: close
   // when no point of the links moves by more than twice the margin; otherwise the object motion
   // is bisected and every intermediate closed-chain configuration checked. `out` receives the
   // samples after c0 (through c1).
   bool transferStep(const Eigen::Vector3d& c0, const Eigen::Vector4d& q0, const Eigen::Vector3d& c1,
                     const Eigen::Vector4d& q1, const GraspAssignment& g, int depth, std::vector<Sample>* out) const {
-    const double d = displacement(q0, q1);
+    const double d = bentDisplacement(q0, q1);
     if (d <= 2 * s_.margin) {
       if (out) out->push_back({c1, q1});
       return true;
@@ -371,6 +402,9 @@ class Planner {
     }
     cc_ = ci;
     state_ = CellStates(ncfg_);
+    // Zeroed by the system page by page as they are touched (calloc), not all up front.
+    fs_.reset(static_cast<std::atomic<std::uint32_t>*>(std::calloc(ncfg_, sizeof(std::atomic<std::uint32_t>))));
+    if (!fs_) fail("plan2d: out of memory for the object grid (", ncfg_, " configurations)");
     fs_start_ = feasible(index(s_.initial_object));
     auto none = [&](const ObjectCell& c, const char* which) {
       return std::string("no grasp assignment of the ") + std::to_string(s_.grasps.size()) +
@@ -390,7 +424,53 @@ class Planner {
     return true;
   }
 
+  // Neighbour `dir` of c (0/1: -x/+x, 2/3: -y/+y, 4/5: -theta/+theta); false off the grid.
+  bool neighbour(const ObjectCell& c, int dir, ObjectCell& d) const {
+    d = c;
+    const int sign = (dir & 1) ? 1 : -1;
+    if (dir < 2)
+      d.ix += sign;
+    else if (dir < 4)
+      d.iy += sign;
+    else
+      d.ir = (d.ir + sign + nr_) % nr_;
+    return d.ix >= 0 && d.iy >= 0 && d.ix < nx_ && d.iy < ny_;
+  }
+
+  // A second core fills in FILTER(GRASP(q)) ahead of the search: a breadth-first sweep from the
+  // start over configurations that have a grasp (a superset of what the search reaches). The
+  // values are the same whichever thread computes them, so the plan does not depend on timing.
+  void prefetch(std::uint32_t start, const std::atomic<bool>& stop) {
+    std::vector<std::uint64_t> seen(ncfg_ / 64 + 1, 0);
+    std::vector<std::uint32_t> queue{start};
+    seen[start / 64] |= std::uint64_t(1) << (start % 64);
+    for (std::size_t head = 0; head < queue.size() && !stop.load(std::memory_order_relaxed); ++head) {
+      if (feasible(queue[head]) == 0) continue;
+      const ObjectCell c = cellOf(queue[head]);
+      for (int dir = 0; dir < 6; ++dir) {
+        ObjectCell d;
+        double U;
+        if (!neighbour(c, dir, d)) continue;
+        const std::uint32_t dc = index(d);
+        if ((seen[dc / 64] >> (dc % 64)) & 1u) continue;
+        seen[dc / 64] |= std::uint64_t(1) << (dc % 64);
+        if (potential(d, U)) queue.push_back(dc);
+      }
+    }
+  }
+
   bool search(Plan2dResult& res) {
+    std::atomic<bool> stop{false};
+    std::thread helper;
+    const int threads = opt_.threads > 0 ? opt_.threads : static_cast<int>(std::thread::hardware_concurrency());
+    if (threads >= 2) helper = std::thread([&] { prefetch(index(s_.initial_object), stop); });
+    const bool found = bestFirst(res);
+    stop.store(true);
+    if (helper.joinable()) helper.join();
+    return found;
+  }
+
+  bool bestFirst(Plan2dResult& res) {
     const bool minimise = opt_.min_regrasps;
     const std::uint32_t start = index(s_.initial_object), goal = index(s_.goal_object);
     nodes_.clear();
@@ -440,20 +520,12 @@ class Planner {
       const Eigen::Vector3d pc = pose(c);
       here.reset(pc);
       for (int dir = 0; dir < 6; ++dir) {
-        ObjectCell d = c;
+        ObjectCell d;
+        if (!neighbour(c, dir, d)) continue;
+        // The neighbour's pose continues this one's theta (across the wrap too).
         Eigen::Vector3d pd = pc;
         const int sign = (dir & 1) ? 1 : -1;
-        if (dir < 2) {
-          d.ix += sign;
-          pd.x() += sign * s_.spacing;
-        } else if (dir < 4) {
-          d.iy += sign;
-          pd.y() += sign * s_.spacing;
-        } else {
-          d.ir = (d.ir + sign + nr_) % nr_;
-          pd.z() += sign * 2 * M_PI / nr_;
-        }
-        if (d.ix < 0 || d.iy < 0 || d.ix >= nx_ || d.iy >= ny_) continue;
+        pd[dir / 2] += sign * (dir < 4 ? s_.spacing : 2 * M_PI / nr_);
         const std::uint32_t dc = index(d);
         const std::uint8_t from = static_cast<std::uint8_t>(1u << (dir ^ 1));  // the parent, seen from d
         if (minimise ? (state_[dc].visited & from) != 0 : state_[dc].visited != 0) continue;
@@ -723,6 +795,10 @@ class Planner {
   int M_ = 0;
   double penalty_ = 0;
   CellStates state_;
+  struct Free {
+    void operator()(void* p) const { std::free(p); }
+  };
+  std::unique_ptr<std::atomic<std::uint32_t>[], Free> fs_;  ///< FILTER(GRASP(q)) | kKnown, or 0
 
   std::uint32_t fs_start_ = 0;
   std::vector<Node> nodes_;

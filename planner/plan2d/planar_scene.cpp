@@ -70,11 +70,9 @@ void PlanarArm::links(double q1, double q2, double grow, Capsule& link1, Capsule
   link2.radius = r2 + grow;
 }
 
-bool PlanarArm::inverse(const Eigen::Vector2d& p, int elbow_sign, double& q1, double& q2,
-                        Eigen::Vector2d* elbow_point) const {
+bool PlanarArm::elbowFor(const Eigen::Vector2d& p, int elbow_sign, Eigen::Vector2d& e) const {
   // The elbow is where the circles about the shoulder (radius l1) and the wrist (l2) meet; a
-  // bend with sin > 0 puts it to the right of the shoulder-wrist line. The angles follow from
-  // the two link directions.
+  // bend with sin > 0 puts it to the right of the shoulder-wrist line.
   const Eigen::Vector2d d = p - shoulder;
   const double r2 = d.squaredNorm();
   const double c = (r2 - l1 * l1 - l2 * l2) / (2 * l1 * l2);
@@ -83,9 +81,12 @@ bool PlanarArm::inverse(const Eigen::Vector2d& p, int elbow_sign, double& q1, do
   const Eigen::Vector2d u = d / dist;
   const double a = (l1 * l1 - l2 * l2 + r2) / (2 * dist);
   const double h = std::sqrt(std::max(0.0, l1 * l1 - a * a));
-  const Eigen::Vector2d E = shoulder + a * u - elbow_sign * h * Eigen::Vector2d(-u.y(), u.x());
-  if (elbow_point) *elbow_point = E;
-  const Eigen::Vector2d e1 = E - shoulder, e2 = p - E;
+  e = shoulder + a * u - elbow_sign * h * Eigen::Vector2d(-u.y(), u.x());
+  return true;
+}
+
+void PlanarArm::anglesFor(const Eigen::Vector2d& e, const Eigen::Vector2d& p, double& q1, double& q2) const {
+  const Eigen::Vector2d e1 = e - shoulder, e2 = p - e;
   q1 = std::atan2(e1.y(), e1.x()) - base_angle;
   q2 = std::atan2(cross(e1, e2), e1.dot(e2)) - elbow_angle;
   // The 2-pi equivalents inside the limits, where there are any.
@@ -95,6 +96,14 @@ bool PlanarArm::inverse(const Eigen::Vector2d& p, int elbow_sign, double& q1, do
     while (q < lower[j] && q + 2 * M_PI <= upper[j] + 1e-12) q += 2 * M_PI;
     while (q > M_PI && q - 2 * M_PI >= lower[j]) q -= 2 * M_PI;
   }
+}
+
+bool PlanarArm::inverse(const Eigen::Vector2d& p, int elbow_sign, double& q1, double& q2,
+                        Eigen::Vector2d* elbow_point) const {
+  Eigen::Vector2d e;
+  if (!elbowFor(p, elbow_sign, e)) return false;
+  if (elbow_point) *elbow_point = e;
+  anglesFor(e, p, q1, q2);
   return true;
 }
 
@@ -114,6 +123,11 @@ double PlanarArm::displacement(double dq1, double dq2) const {
 
 // ---------------------------------------------------------------------------------------------
 // PlanarScene
+
+void PlanarScene::setArmSteps(int steps) {
+  arm_steps = steps;
+  margin = 0.5 * (2 * M_PI / steps) * std::max(arms[0].l1 + arms[0].l2, arms[1].l1 + arms[1].l2);
+}
 
 double PlanarScene::angleOf(int ir) const {
   return 2 * M_PI * ir / rotations;
@@ -603,8 +617,7 @@ PlanarScene loadPlanarScene(const std::string& path) {
   // Clearances that make the grids sound: between neighbouring arm cells no point of a link
   // moves by more than twice `margin`; between neighbouring object cells no point of the object
   // by more than twice `object_margin`.
-  const double h = 2 * M_PI / s.arm_steps;
-  s.margin = 0.5 * h * std::max(s.arms[0].l1 + s.arms[0].l2, s.arms[1].l1 + s.arms[1].l2);
+  s.setArmSteps(s.arm_steps);
   s.object_margin = 0.5 * std::max(s.spacing, 2 * M_PI / s.rotations * s.object_radius);
 
   // Initial and goal states: object on a grid node, upright; arms free (not holding it).

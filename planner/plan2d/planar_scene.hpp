@@ -59,6 +59,10 @@ struct PlanarArm {
   /// branches: sin(q2) > 0 or < 0). False when p is out of reach.
   bool inverse(const Eigen::Vector2d& p, int elbow_sign, double& q1, double& q2,
                Eigen::Vector2d* elbow_point = nullptr) const;
+  /// The two halves of inverse(): the elbow point for wrist p (false: out of reach), and the
+  /// angles of the arm with its elbow at e and wrist at p.
+  bool elbowFor(const Eigen::Vector2d& p, int elbow_sign, Eigen::Vector2d& e) const;
+  void anglesFor(const Eigen::Vector2d& e, const Eigen::Vector2d& p, double& q1, double& q2) const;
   bool withinLimits(double q1, double q2) const;
   /// The wrist (at w) clear of the arm's own upper arm (shoulder to elbow e) by `grow`.
   bool wristClear(const Eigen::Vector2d& e, const Eigen::Vector2d& w, double grow) const;
@@ -122,6 +126,9 @@ struct PlanarScene {
 
   ObjectCell initial_object, goal_object;
   std::array<Eigen::VectorXd, 2> initial_arms, goal_arms;  ///< full joint vectors
+
+  /// Sets the arm grid's steps per joint and the clearance that goes with them.
+  void setArmSteps(int steps);
 
   double angleOf(int ir) const;
   Eigen::Vector2d positionOf(int ix, int iy) const;

@@ -2,6 +2,8 @@
 // independent answer: the arm grid against a cell-by-cell brute force, its components against a
 // flood fill over cells, NF1 against the thesis's figure A.2, planned paths against the
 // validator (URDF kinematics and FCL, none of the planner's geometry).
+#include "planner/plan2d/plan2d.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -14,7 +16,6 @@
 #include "planner/core/error.hpp"
 #include "planner/core/manipulation_path.hpp"
 #include "planner/model/kinematics.hpp"
-#include "planner/plan2d/plan2d.hpp"
 #include "planner/validate/validator.hpp"
 #include "test_util.hpp"
 
@@ -65,9 +66,7 @@ const PlanarScene& shippedScene() {
 // The same scene on a coarser arm grid (brute force over every cell stays quick).
 PlanarScene coarse(int steps) {
   PlanarScene s = shippedScene();
-  s.arm_steps = steps;
-  const double h = 2 * M_PI / steps;
-  s.margin = 0.5 * h * std::max(s.arms[0].l1 + s.arms[0].l2, s.arms[1].l1 + s.arms[1].l2);
+  s.setArmSteps(steps);
   return s;
 }
 
@@ -277,8 +276,9 @@ TEST(Plan2d, EachKindOfFailureHasItsOwnReason) {
   };
   const std::vector<Case> cases = {
       {"components",
-       {{"  - name: floor\n", "  - name: divider\n    xyz: [-0.2, 0.3, 0.5]\n    shapes: [{cylinder: {radius: 0.04, "
-                              "length: 1.0}}]\n  - name: floor\n"},
+       {{"  - name: floor\n",
+         "  - name: divider\n    xyz: [-0.2, 0.3, 0.5]\n    shapes: [{cylinder: {radius: 0.04, "
+         "length: 1.0}}]\n  - name: floor\n"},
         {"obstacles: [post_a, post_b, post_c]", "obstacles: [post_a, post_b, post_c, divider]"},
         {"  object: {xyz: [0.25, 0.45, 0.08], rpy: [0, 0, 90]}\n  resting_on: floor\n  arms: {left: home, right: home}",
          "  object: {xyz: [0.25, 0.45, 0.08], rpy: [0, 0, 90]}\n  resting_on: floor\n  arms: {left: [30, 20, 0, 0], "
@@ -290,7 +290,8 @@ TEST(Plan2d, EachKindOfFailureHasItsOwnReason) {
        Plan2dStatus::NoGraspAtStart,
        "no grasp assignment of the 24 holds the object at its initial configuration (x -0.700 m, y 0.450 m"},
       {"goal_out_of_reach",
-       {{"  object: {xyz: [0.25, 0.45, 0.08], rpy: [0, 0, 90]}", "  object: {xyz: [0.70, 0.45, 0.08], rpy: [0, 0, 90]}"}},
+       {{"  object: {xyz: [0.25, 0.45, 0.08], rpy: [0, 0, 90]}",
+         "  object: {xyz: [0.70, 0.45, 0.08], rpy: [0, 0, 90]}"}},
        Plan2dStatus::NoGraspAtGoal,
        "holds the object at its goal configuration (x 0.700 m, y 0.450 m, theta 90.00 deg)"},
   };
@@ -318,16 +319,19 @@ TEST(Plan2d, NoPathAfterExploringTheGridInTheShippedBlockedScene) {
 }
 
 TEST(Plan2dScene, ProblemsAreLocatedAndNamed) {
-  const std::string off = errorOf(variant("off_grid", {{"  object: {xyz: [-0.25, 0.45, 0.08]}", "  object: {xyz: [-0.253, 0.45, 0.08]}"}}));
+  const std::string off =
+      errorOf(variant("off_grid", {{"  object: {xyz: [-0.25, 0.45, 0.08]}", "  object: {xyz: [-0.253, 0.45, 0.08]}"}}));
   EXPECT_NE(off.find("off_grid.yaml:50:11: error: initial object: (-0.253, 0.45, 0 deg) is not on the planning grid; "
                      "the nearest grid configuration is (-0.25, 0.45, 0 deg)"),
             std::string::npos)
       << off;
-  const std::string grasp = errorOf(variant("bad_grasp", {{"grasps: [end, middle, front]", "grasps: [end, middle, frnt]"}}));
+  const std::string grasp =
+      errorOf(variant("bad_grasp", {{"grasps: [end, middle, front]", "grasps: [end, middle, frnt]"}}));
   EXPECT_NE(grasp.find("error: plan2d grasps: object 'bar' has no grasp location 'frnt' (it has: end, middle, front)"),
             std::string::npos)
       << grasp;
-  const std::string box = errorOf(variant("box_obstacle", {{"obstacles: [post_a, post_b, post_c]", "obstacles: [post_a, floor]"}}));
+  const std::string box =
+      errorOf(variant("box_obstacle", {{"obstacles: [post_a, post_b, post_c]", "obstacles: [post_a, floor]"}}));
   EXPECT_NE(box.find("plan2d obstacles: obstacle 'floor' has a box that is not a vertical cylinder"), std::string::npos)
       << box;
   const std::string radius = errorOf(variant("radius", {{"link_radius: [0.06, 0.05]", "link_radius: [0.06, -1]"}}));
@@ -368,7 +372,8 @@ TEST(Validator, FindsEveryKindOfBrokenPath) {
     ManipulationPath p = r.path;
     p.segments[0].configs.front().arms[0][0] = -0.5;
     const std::string text = problemsOf(p);
-    EXPECT_NE(text.find("segment 0, configuration 0: arm 'left' is outside its joint limits"), std::string::npos) << text;
+    EXPECT_NE(text.find("segment 0, configuration 0: arm 'left' is outside its joint limits"), std::string::npos)
+        << text;
     EXPECT_NE(text.find("the path does not start at the scene's initial state"), std::string::npos) << text;
     ManipulationPath q = r.path;
     q.segments[1].kind = PathSegment::Kind::Transit;
@@ -389,8 +394,9 @@ TEST(ManipulationPathFile, BadFilesAreNamedWithTheirPlace) {
     return std::string();
   };
   EXPECT_NE(errorOfFile("syntax.json", "{\"format\": ").find("syntax.json: JSON syntax at byte 12"), std::string::npos);
-  EXPECT_NE(errorOfFile("format.json", "{\"format\": \"other\"}").find("format: expected \"taskanim-manipulation-path\""),
-            std::string::npos);
+  EXPECT_NE(
+      errorOfFile("format.json", "{\"format\": \"other\"}").find("format: expected \"taskanim-manipulation-path\""),
+      std::string::npos);
   const std::string head =
       "{\"format\": \"taskanim-manipulation-path\", \"version\": 1, \"planner\": \"plan2d\", \"scene\": \"x.yaml\", "
       "\"arms\": [\"a\"], \"segments\": [{\"kind\": \"transit\", \"grasps\": [], \"configurations\": [";
