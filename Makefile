@@ -47,18 +47,21 @@ test-sanitize: deps
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --output-on-failure -j $(JOBS)
 
-# The main job that exists today: check the three-PUMA workcell, then render it to renders/:
-# a still, a 10-second orbit video and a contact sheet of the orbit.
+# The main job that exists today: plan the two-SCARA manipulation of thesis section 3.9 with
+# regrasp minimisation, validate it and render it (top-view video and contact sheet); check the
+# three-PUMA workcell and render it (still, orbit video, contact sheet); time the closed chain.
 # (The task-script issue replaces this with a script rendered to renders/.)
 DEMO_SCENE := assets/scenes/three_puma_box.yaml
 demo: build
 	@mkdir -p renders
+	$(BUILD)/taskanim plan2d assets/scenes/scara_2d.yaml --min-regrasps -o renders/scara_2d.json --video renders/scara_2d.mp4 --sheet renders/scara_2d_sheet.png
+	$(BUILD)/taskanim validate renders/scara_2d.json
 	$(BUILD)/taskanim check $(DEMO_SCENE)
 	$(BUILD)/taskanim render $(DEMO_SCENE) -o renders/three_puma_box.png --size 1280x720
 	$(BUILD)/taskanim render $(DEMO_SCENE) -o renders/three_puma_box_orbit.mp4 --orbit 10 --fps 30 --size 1280x720
 	$(BUILD)/taskanim render $(DEMO_SCENE) -o renders/three_puma_box_sheet.png --orbit 10 --sheet 8 --columns 4
 	$(BUILD)/taskanim topp assets/timing/closed_chain.yaml -o renders/closed_chain_timing.csv --plot renders/closed_chain_timing
-	@echo "demo: renders/three_puma_box.png, renders/three_puma_box_orbit.mp4, renders/three_puma_box_sheet.png, renders/closed_chain_timing/"
+	@echo "demo: renders/scara_2d.mp4, renders/scara_2d_sheet.png, renders/three_puma_box.png, renders/three_puma_box_orbit.mp4, renders/three_puma_box_sheet.png, renders/closed_chain_timing/"
 
 bench: deps
 	cmake -S . -B $(BENCH_BUILD) -DCMAKE_BUILD_TYPE=Release -DBUILD_BENCHMARKS=ON -DBUILD_TESTING=OFF $(CMAKE_ARGS)

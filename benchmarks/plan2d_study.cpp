@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
       scene.setArmSteps(n);
       std::vector<double> label, comp, plain_t, min_t;
       ArmGridStats st;
-      int plain_r = -1, min_r = -1;
+      std::string plain_r, min_r;
       for (int k = 0; k < repeat; ++k) {
         const ArmGrid grid(scene, {}, threads);
         st = grid.stats();
@@ -82,15 +82,14 @@ int main(int argc, char** argv) {
         const Plan2dResult b = plan(scene, grid, o);
         plain_t.push_back(a.search_seconds + a.extract_seconds);
         min_t.push_back(b.search_seconds + b.extract_seconds);
-        plain_r = a.status == Plan2dStatus::Success ? a.regrasps : -1;
-        min_r = b.status == Plan2dStatus::Success ? b.regrasps : -1;
+        plain_r = a.status == Plan2dStatus::Success ? std::to_string(a.regrasps) : toString(a.status);
+        min_r = b.status == Plan2dStatus::Success ? std::to_string(b.regrasps) : toString(b.status);
       }
       const double total = median(label) + median(comp);
       std::printf("| %d^4 | %.0f M | %.1f%% | %d | %.2f | %.2f | %.2f | %.2f | %.0f | %.0f | %.3f | %s | %.3f | %s |\n", n,
                   st.cells / 1e6, 100.0 * st.free_cells / st.cells, st.components, median(label), median(comp), total,
-                  1e9 * total / st.cells, st.bytes / 1048576.0, peakMiB(), median(plain_t),
-                  plain_r < 0 ? "fails" : std::to_string(plain_r).c_str(), median(min_t),
-                  min_r < 0 ? "fails" : std::to_string(min_r).c_str());
+                  1e9 * total / st.cells, st.bytes / 1048576.0, peakMiB(), median(plain_t), plain_r.c_str(),
+                  median(min_t), min_r.c_str());
       std::fflush(stdout);
     }
   } catch (const planner::Error& e) {

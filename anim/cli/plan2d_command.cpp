@@ -1,9 +1,11 @@
 // taskanim plan2d: the 2D manipulation planner of thesis chapter 3.
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "anim/cli/cli_util.hpp"
@@ -46,9 +48,8 @@ std::string mib(std::size_t bytes) {
   return text;
 }
 
-std::string relativeTo(const std::string& file, const std::string& from_file) {
-  // The scene as the result file should name it: absolute, so the result can be moved.
-  static_cast<void>(from_file);
+// The scene as the result file names it: absolute, so that the result can be moved.
+std::string absolutePath(const std::string& file) {
   char* real = ::realpath(file.c_str(), nullptr);
   if (!real) return file;
   std::string out(real);
@@ -172,15 +173,20 @@ int runPlan2d(const Args& args) {
     std::fprintf(stderr, "extraction: transfer and transit paths, smoothing: %.3f s\n", res.extract_seconds);
   }
   planner::ManipulationPath path = res.path;
-  path.scene = relativeTo(scene_path, output);
+  path.scene = absolutePath(scene_path);
   writeAtomically(output, "manipulation path", [&](std::ostream& out) { out << planner::toJson(path); });
   std::printf("%s: %d transfer path%s, %d regrasp%s, %zu configurations -> %s\n", scene_path.c_str(), res.transfers,
               res.transfers == 1 ? "" : "s", res.regrasps, res.regrasps == 1 ? "" : "s", path.configCount(),
               output.c_str());
-  std::printf("times: arm grid %.2f s, potential %.3f s, search %.3f s, extraction %.3f s\n", res.grid_seconds,
-              res.potential_seconds, res.search_seconds, res.extract_seconds);
-  ro.caption =
-      std::to_string(res.regrasps) + " regrasp" + (res.regrasps == 1 ? "" : "s") + (min_regrasps ? " (minimised)" : "");
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::printf("times: arm grid %.2f s, potential %.3f s, search %.3f s, extraction %.3f s; memory: arm grid %s, "
+              "peak %.0f MiB\n",
+              res.grid_seconds, res.potential_seconds, res.search_seconds, res.extract_seconds,
+              mib(res.arm_grid.bytes).c_str(), usage.ru_maxrss / 1024.0);
+  std::fflush(stdout);
+  ro.caption = scene.cell->name + ": " + std::to_string(res.regrasps) + " regrasp" + (res.regrasps == 1 ? "" : "s") +
+               (min_regrasps ? " (minimised)" : "");
   if (!video.empty()) renderPathVideo(*scene.cell, scene_path, path, video, ro);
   if (!sheet.empty()) renderPathSheet(*scene.cell, scene_path, path, sheet, ro);
   return 0;
