@@ -57,14 +57,16 @@ int main(int argc, char** argv) {
     } else if (!a.empty() && a[0] != '-') {
       scene_path = a;
     } else {
-      std::fprintf(stderr, "usage: taskanim_plan2d_study [SCENE.yaml] [--steps 64,96,128,160] [--repeat N] [--threads N]\n");
+      std::fprintf(stderr,
+                   "usage: taskanim_plan2d_study [SCENE.yaml] [--steps 64,96,128,160] [--repeat N] [--threads N]\n");
       return 2;
     }
   }
   try {
     PlanarScene scene = loadPlanarScene(scene_path);
-    std::printf("| arm grid | cells | free | components | label (s) | components (s) | total (s) | ns/cell | grid MiB | "
-                "peak RSS MiB | search (s) | regrasps | search, minimised (s) | regrasps |\n");
+    std::printf(
+        "| arm grid | cells | free | components | label (s) | components (s) | total (s) | ns/cell | grid MiB | "
+        "peak RSS MiB | search (s) | regrasps | search, minimised (s) | regrasps |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (int n : steps) {
       scene.setArmSteps(n);
@@ -86,9 +88,9 @@ int main(int argc, char** argv) {
         min_r = b.status == Plan2dStatus::Success ? std::to_string(b.regrasps) : toString(b.status);
       }
       const double total = median(label) + median(comp);
-      std::printf("| %d^4 | %.0f M | %.1f%% | %d | %.2f | %.2f | %.2f | %.2f | %.0f | %.0f | %.3f | %s | %.3f | %s |\n", n,
-                  st.cells / 1e6, 100.0 * st.free_cells / st.cells, st.components, median(label), median(comp), total,
-                  1e9 * total / st.cells, st.bytes / 1048576.0, peakMiB(), median(plain_t), plain_r.c_str(),
+      std::printf("| %d^4 | %.0f M | %.1f%% | %d | %.2f | %.2f | %.2f | %.2f | %.0f | %.0f | %.3f | %s | %.3f | %s |\n",
+                  n, st.cells / 1e6, 100.0 * st.free_cells / st.cells, st.components, median(label), median(comp),
+                  total, 1e9 * total / st.cells, st.bytes / 1048576.0, peakMiB(), median(plain_t), plain_r.c_str(),
                   median(min_t), min_r.c_str());
       std::fflush(stdout);
     }

@@ -9,6 +9,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <utility>
 
 #include "anim/render/atomic_file.hpp"
 #include "planner/core/error.hpp"
@@ -45,6 +46,15 @@ inline std::optional<Eigen::Vector3d> toVector(const std::string& s) {
     start = comma + 1;
   }
   return v;
+}
+
+/// "WIDTHxHEIGHT" in pixels, each within [low, high].
+inline std::optional<std::pair<int, int>> toSize(const std::string& s, int low, int high) {
+  const auto x = s.find('x');
+  if (x == std::string::npos) return std::nullopt;
+  const auto w = toInt(s.substr(0, x)), h = toInt(s.substr(x + 1));
+  if (!w || !h || *w < low || *h < low || *w > high || *h > high) return std::nullopt;
+  return std::pair<int, int>{*w, *h};
 }
 
 /// Writes a file through a temporary beside it, renamed when complete: readers never see half a

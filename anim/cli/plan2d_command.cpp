@@ -85,13 +85,11 @@ int runPlan2d(const Args& args) {
         if (!endsWith(*v, ".png")) return usage("--sheet '" + *v + "': the file name must end in .png");
         sheet = *v;
       } else if (a == "--size") {
-        const auto x = v->find('x');
-        const auto w = x == std::string::npos ? std::nullopt : toInt(v->substr(0, x));
-        const auto h = x == std::string::npos ? std::nullopt : toInt(v->substr(x + 1));
-        if (!w || !h || *w < 64 || *h < 64 || *w > 8192 || *h > 8192 || *w % 2 || *h % 2)
+        const auto size = toSize(*v, 64, 8192);
+        if (!size || size->first % 2 || size->second % 2)
           return usage("--size '" + *v + "': expected WIDTHxHEIGHT, even, each within 64 .. 8192");
-        ro.width = *w;
-        ro.height = *h;
+        ro.width = size->first;
+        ro.height = size->second;
       } else if (a == "--fps") {
         const auto n = toInt(*v);
         if (!n || *n < 1 || *n > 240) return usage("--fps '" + *v + "': expected 1 .. 240");
@@ -180,10 +178,11 @@ int runPlan2d(const Args& args) {
               output.c_str());
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  std::printf("times: arm grid %.2f s, potential %.3f s, search %.3f s, extraction %.3f s; memory: arm grid %s, "
-              "peak %.0f MiB\n",
-              res.grid_seconds, res.potential_seconds, res.search_seconds, res.extract_seconds,
-              mib(res.arm_grid.bytes).c_str(), usage.ru_maxrss / 1024.0);
+  std::printf(
+      "times: arm grid %.2f s, potential %.3f s, search %.3f s, extraction %.3f s; memory: arm grid %s, "
+      "peak %.0f MiB\n",
+      res.grid_seconds, res.potential_seconds, res.search_seconds, res.extract_seconds, mib(res.arm_grid.bytes).c_str(),
+      usage.ru_maxrss / 1024.0);
   std::fflush(stdout);
   ro.caption = scene.cell->name + ": " + std::to_string(res.regrasps) + " regrasp" + (res.regrasps == 1 ? "" : "s") +
                (min_regrasps ? " (minimised)" : "");

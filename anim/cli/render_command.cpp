@@ -11,6 +11,7 @@
 
 #include "anim/cli/cli_util.hpp"
 #include "anim/cli/commands.hpp"
+#include "anim/cli/path_render.hpp"
 #include "anim/render/contact_sheet.hpp"
 #include "anim/render/renderer.hpp"
 #include "anim/render/text.hpp"
@@ -18,13 +19,16 @@
 #include "anim/render/workcell_view.hpp"
 #include "anim/video/pipeline.hpp"
 #include "planner/core/error.hpp"
+#include "planner/core/manipulation_path.hpp"
+#include "planner/core/paths.hpp"
 #include "planner/scene/workcell.hpp"
 
 namespace taskanim::cli {
 namespace {
 
 const char* kRenderHelp =
-    "usage: taskanim render SCENE.yaml -o OUT.png|OUT.mp4 [options]\n\n"
+    "usage: taskanim render SCENE.yaml -o OUT.png|OUT.mp4 [options]\n"
+    "       taskanim render --path RESULT.json -o OUT.mp4|OUT.png [options]\n\n"
     "Renders a workcell scene offscreen (OSMesa; no display needed): a PNG still of the initial\n"
     "(or goal) state, an MP4 (H.264) of the camera orbiting it, or a contact sheet of snapshots\n"
     "along the orbit. Progress goes to stderr.\n\n"
@@ -42,6 +46,9 @@ const char* kRenderHelp =
     "  --no-ground          no ground plane\n"
     "  --caption TEXT       caption at the bottom (default: the scene's view caption, or none)\n"
     "  --label TEXT         panel label at the top left of a still, e.g. \"(a)\"\n"
+    "manipulation paths (from taskanim plan2d):\n"
+    "  --path FILE          play the path: an MP4 of it, or a .png contact sheet of its grasps\n"
+    "                       and regrasps (the scene is the one the path names unless given)\n"
     "orbit, video and sheets:\n"
     "  --orbit SECONDS      one full turn of the camera in this time\n"
     "  --fps N              frames per second (default 30)\n"
@@ -86,7 +93,7 @@ int runRender(const Args& args) {
       std::fputs(kRenderHelp, stdout);
       return 0;
     }
-  std::string scene_path, output, state = "initial", caption, label;
+  std::string scene_path, output, state = "initial", caption, label, path_file;
   std::optional<std::string> camera_text;
   std::optional<Eigen::Vector3d> eye, target;
   std::optional<double> fov, orbit;
@@ -109,13 +116,10 @@ int runRender(const Args& args) {
     } else if (a == "--size") {
       auto v = value("--size");
       if (!v) return need(a);
-      const auto x = v->find('x');
-      const auto w = x == std::string::npos ? std::nullopt : toInt(v->substr(0, x));
-      const auto h = x == std::string::npos ? std::nullopt : toInt(v->substr(x + 1));
-      if (!w || !h || *w < 16 || *h < 16 || *w > 8192 || *h > 8192)
-        return usage("--size '" + *v + "': expected WIDTHxHEIGHT, each within 16 .. 8192");
-      width = *w;
-      height = *h;
+      const auto size = toSize(*v, 16, 8192);
+      if (!size) return usage("--size '" + *v + "': expected WIDTHxHEIGHT, each within 16 .. 8192");
+      width = size->first;
+      height = size->second;
     } else if (a == "--state") {
       auto v = value("--state");
       if (!v) return need(a);
@@ -177,6 +181,10 @@ int runRender(const Args& args) {
         if (!n || *n < 1 || *n > 16) return usage("--columns '" + *v + "': expected 1 .. 16");
         columns = *n;
       }
+    } else if (a == "--path") {
+      auto v = value("--path");
+      if (!v) return need(a);
+      path_file = *v;
     } else if (a == "--preset") {
       auto v = value("--preset");
       if (!v) return need(a);
@@ -192,6 +200,35 @@ int runRender(const Args& args) {
     } else {
       return usage("unexpected argument '" + a + "' (one scene file)");
     }
+  }
+  if (!path_file.empty()) {
+    if (output.empty()) return usage("expected -o OUT.mp4 or -o OUT.png");
+    if (!endsWith(output, ".mp4") && !endsWith(output, ".png"))
+      return usage("-o '" + output + "': the file name must end in .png or .mp4");
+    const planner::ManipulationPath path = planner::readManipulationPath(path_file);
+    if (scene_path.empty()) {
+      scene_path = path.scene;
+      if (!scene_path.empty() && scene_path[0] != '/') scene_path = planner::directoryOf(path_file) + "/" + scene_path;
+    }
+    const auto cell = planner::loadScene(scene_path);
+    PathRenderOptions ro;
+    if (width) {
+      ro.width = *width;
+      ro.height = *height;
+    }
+    if (endsWith(output, ".mp4") && (ro.width % 2 || ro.height % 2))
+      return usage("--size: an H.264 video needs an even width and height");
+    ro.fps = fps;
+    ro.crf = crf;
+    ro.preset = preset;
+    ro.deterministic = deterministic;
+    ro.quiet = quiet;
+    ro.caption = caption_given ? caption : cell->name;
+    if (endsWith(output, ".mp4"))
+      renderPathVideo(*cell, scene_path, path, output, ro);
+    else
+      renderPathSheet(*cell, scene_path, path, output, ro);
+    return 0;
   }
   if (scene_path.empty()) return usage("expected a scene file");
   if (output.empty()) return usage("expected -o OUT.png or -o OUT.mp4");

@@ -88,9 +88,9 @@ int runValidate(const Args& args) {
   }
   std::printf(
       "%s: valid: %zu segments (%d transfer paths), %zu configurations, %zu motions checked with %zu samples "
-      "(step %g); grasps held to %.1e\n",
+      "(step %g); grasps held to %.1e (halfway between configurations: %.1f mm)\n",
       file.c_str(), path.segments.size(), path.transferCount(), report.configurations, report.segments, report.samples,
-      options.resolution, report.worst_grasp_error);
+      options.resolution, report.worst_grasp_error, 1000 * report.worst_midstep_error);
   return 0;
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -140,7 +141,19 @@ ManipulationPath readManipulationPath(const std::string& file) {
   try {
     root = json::parse(in);
   } catch (const json::parse_error& e) {
-    fail(file, ": JSON syntax at byte ", e.byte, ": ", e.what());
+    // Line and column of the byte where parsing stopped.
+    std::ifstream again(file);
+    std::string text((std::istreambuf_iterator<char>(again)), std::istreambuf_iterator<char>());
+    int line = 1, column = 1;
+    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+      if (text[i] == '\n') {
+        ++line;
+        column = 1;
+      } else {
+        ++column;
+      }
+    }
+    fail(file, ":", line, ":", column, ": error: JSON syntax (byte ", e.byte, "): ", e.what());
   }
   Reading r{file};
   ManipulationPath path;

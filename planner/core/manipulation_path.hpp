@@ -43,8 +43,9 @@ const char* toString(PathSegment::Kind kind);
 /// JSON text of the path (numbers with 17 significant digits: joint values read back bit for bit;
 /// the object's orientation goes through a unit quaternion, to 1e-15).
 std::string toJson(const ManipulationPath& path);
-/// Reads a path file. Throws planner::Error "FILE: ..." naming the byte offset of a syntax error
-/// or the JSON location of a bad value (e.g. "segments[2].configurations[5].q[1]").
+/// Reads a path file. Throws planner::Error naming the line and column of a syntax error
+/// ("FILE:LINE:COL: error: JSON syntax ...") or the JSON location of a bad value
+/// ("FILE: segments[2].configurations[5].q[1]: expected a number, got ...").
 ManipulationPath readManipulationPath(const std::string& file);
 
 }  // namespace planner

@@ -124,6 +124,20 @@ ValidationReport validatePath(const Workcell& cell, const ManipulationPath& path
           problem(at(si, ci) + ": the object moves (by " + number(moved) +
                   ") in a transit path, where no arm holds it");
       }
+      // Halfway to this configuration the arms and the object are interpolated separately: how
+      // far apart do they drift (a measure of the path's density, not a failure)?
+      if (ci > 0 && !holders.empty()) {
+        const SystemConfig mid = interpolate(seg.configs[ci - 1], q, 0.5);
+        for (const auto& [a, gi] : holders) {
+          const WorkcellArm& arm = cell.arms[static_cast<std::size_t>(a)];
+          const Eigen::Isometry3d X_WE =
+              linkPose(*arm.model, kin[static_cast<std::size_t>(a)], mid.arms[static_cast<std::size_t>(a)],
+                       arm.end_effector_link, arm.X_WB);
+          const Eigen::Isometry3d X_WG = mid.object * cell.object.grasps[static_cast<std::size_t>(gi)].X_OG;
+          report.worst_midstep_error =
+              std::max(report.worst_midstep_error, (X_WE.translation() - X_WG.translation()).norm());
+        }
+      }
       for (const auto& [a, gi] : holders) {
         const WorkcellArm& arm = cell.arms[static_cast<std::size_t>(a)];
         const Eigen::Isometry3d X_WE = linkPose(*arm.model, kin[static_cast<std::size_t>(a)],

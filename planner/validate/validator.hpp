@@ -31,6 +31,9 @@ struct ValidationReport {
   std::vector<std::string> problems;                          ///< each names the segment and configuration
   std::size_t configurations = 0, segments = 0, samples = 0;  ///< what was checked
   double worst_grasp_error = 0.0;                             ///< largest end-effector error in transfers (m or rad)
+  /// The same (m) halfway between consecutive configurations, where joints and object are
+  /// interpolated separately: how dense the path is, not a failure.
+  double worst_midstep_error = 0.0;
   bool ok() const { return problems.empty(); }
 };
 

@@ -31,6 +31,12 @@ TEST(Plan2dCli, PlansTheExampleAndItsPathValidates) {
   EXPECT_EQ(v.status, 0) << v.out;
   EXPECT_NE(v.out.find(": valid: 17 segments (8 transfer paths)"), std::string::npos) << v.out;
 
+  // The renderer plays a saved path (the scene from the path file).
+  const std::string replay = temp("replay.png");
+  const CliRun rr = run("render --path " + out + " -o " + replay + " --quiet");
+  EXPECT_EQ(rr.status, 0) << rr.out;
+  EXPECT_TRUE(std::filesystem::exists(replay));
+
   // A path that no longer holds: validate lists the problem and fails.
   std::ifstream in(out);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

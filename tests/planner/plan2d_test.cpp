@@ -393,7 +393,9 @@ TEST(ManipulationPathFile, BadFilesAreNamedWithTheirPlace) {
     }
     return std::string();
   };
-  EXPECT_NE(errorOfFile("syntax.json", "{\"format\": ").find("syntax.json: JSON syntax at byte 12"), std::string::npos);
+  EXPECT_NE(errorOfFile("syntax.json", "{\n  \"format\": ,").find("syntax.json:2:13: error: JSON syntax (byte 15)"),
+            std::string::npos)
+      << errorOfFile("syntax.json", "{\n  \"format\": ,");
   EXPECT_NE(
       errorOfFile("format.json", "{\"format\": \"other\"}").find("format: expected \"taskanim-manipulation-path\""),
       std::string::npos);
@@ -406,5 +408,5 @@ TEST(ManipulationPathFile, BadFilesAreNamedWithTheirPlace) {
   EXPECT_NE(errorOfFile("quat.json", head + "{\"q\": [[0]], \"object\": [0,0,0,2,0,0,0]}]}]}")
                 .find("segments[0].configurations[0].object: the orientation quaternion is not of unit length"),
             std::string::npos);
-  EXPECT_NE(errorOfFile("missing.json", "").find("missing.json: JSON syntax"), std::string::npos);
+  EXPECT_NE(errorOfFile("empty.json", "").find("empty.json:1:1: error: JSON syntax"), std::string::npos);
 }
