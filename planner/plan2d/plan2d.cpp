@@ -117,9 +117,10 @@ class CellStates {
 struct Node {
   std::uint32_t cfg;
   std::int32_t parent;
-  std::uint32_t fs;      ///< feasible grasp set (after the closeness test against the parent)
+  std::uint32_t fs;      ///< feasible grasp set FILTER(GRASP(q)): what can hold it here
   std::uint32_t fsstar;  ///< FS* of section 3.7
   int regrasps;
+  std::uint32_t carried;  ///< the grasps of fs that can carry it here from the parent (closeness)
 };
 
 struct Sample {
@@ -132,6 +133,9 @@ class Planner {
   Planner(const PlanarScene& s, const ArmGrid& grid, const Plan2dOptions& options)
       : s_(s), grid_(grid), opt_(options), nx_(s.nx), ny_(s.ny), nr_(s.rotations) {
     ncfg_ = std::size_t(nx_) * ny_ * nr_;
+    if (ncfg_ >= (std::size_t(1) << 31))
+      fail("plan2d: the object grid has ", ncfg_, " configurations (", nx_, " x ", ny_, " x ", nr_,
+           "); at most 2^31 are supported");
     if (s.grasps.size() > 31) fail("plan2d: ", s.grasps.size(), " grasp assignments; at most 31 are supported");
     if (s.points.size() > kMaxPoints) fail("plan2d: at most ", kMaxPoints, " grasp points");
   }
@@ -377,6 +381,41 @@ class Planner {
   }
 
   // --- the search --------------------------------------------------------------------------
+  // --- the predicates on their own (GraspFeasibility) ---------------------------------------
+ public:
+  // The planner's predicates without a search (GraspFeasibility): the potential, CC_arms from
+  // the arms' initial configuration, empty caches.
+  void prepare() {
+    buildPotential();
+    cc_ = grid_.componentOf(s_.planarAngles(s_.initial_arms));
+    allocate();
+  }
+  void allocate() {
+    state_ = CellStates(ncfg_);
+    // Zeroed by the system page by page as they are touched (calloc), not all up front.
+    fs_.reset(static_cast<std::atomic<std::uint32_t>*>(std::calloc(ncfg_, sizeof(std::atomic<std::uint32_t>))));
+    if (!fs_) fail("plan2d: out of memory for the object grid (", ncfg_, " configurations)");
+    steps_.clear();
+  }
+  int component() const { return cc_; }
+  bool admissible(const ObjectCell& c) const {
+    double U;
+    return potential(c, U);
+  }
+  std::uint32_t feasibleAt(const ObjectCell& c) { return feasible(index(c)); }
+  std::uint32_t closenessAt(const ObjectCell& c, int dir, std::uint32_t candidates) {
+    ObjectCell d;
+    if (!neighbour(c, dir, d)) return 0;
+    const Eigen::Vector3d pc = pose(c);
+    Eigen::Vector3d pd = pc;
+    pd[dir / 2] += ((dir & 1) ? 1 : -1) * (dir < 4 ? s_.spacing : 2 * M_PI / nr_);
+    IkCache here, there;
+    here.reset(pc);
+    there.reset(pd);
+    return closeness(index(c), pc, here, index(d), pd, there, dir, candidates);
+  }
+
+ private:
   bool preflight(Plan2dResult& res) {
     const Eigen::Vector4d qi = s_.planarAngles(s_.initial_arms), qg = s_.planarAngles(s_.goal_arms);
     const int ci = grid_.componentOf(qi), cg = grid_.componentOf(qg);
@@ -401,10 +440,7 @@ class Planner {
       return false;
     }
     cc_ = ci;
-    state_ = CellStates(ncfg_);
-    // Zeroed by the system page by page as they are touched (calloc), not all up front.
-    fs_.reset(static_cast<std::atomic<std::uint32_t>*>(std::calloc(ncfg_, sizeof(std::atomic<std::uint32_t>))));
-    if (!fs_) fail("plan2d: out of memory for the object grid (", ncfg_, " configurations)");
+    allocate();
     fs_start_ = feasible(index(s_.initial_object));
     auto none = [&](const ObjectCell& c, const char* which) {
       return std::string("no grasp assignment of the ") + std::to_string(s_.grasps.size()) +
@@ -422,6 +458,27 @@ class Planner {
       return false;
     }
     return true;
+  }
+
+  // Section 3.6 for the grasps `candidates` between configuration c (pose pc) and its neighbour
+  // d in direction dir (pose pd): the ones that pass. Remembered per pair of neighbours (the
+  // test is symmetric), stored at the pair's lower end.
+  std::uint32_t closeness(std::uint32_t c, const Eigen::Vector3d& pc, IkCache& here, std::uint32_t d,
+                          const Eigen::Vector3d& pd, IkCache& there, int dir, std::uint32_t candidates) {
+    std::int32_t& slot = state_[dir & 1 ? c : d].step;
+    if (slot < 0) {
+      slot = static_cast<std::int32_t>(steps_.size());
+      steps_.push_back({});
+    }
+    StepMemo& memo = steps_[static_cast<std::size_t>(slot)];
+    const int axis = dir / 2;
+    for (std::uint32_t bits = candidates & ~memo.tested[axis]; bits; bits &= bits - 1) {
+      const int gi = __builtin_ctz(bits);
+      const GraspAssignment& g = s_.grasps[static_cast<std::size_t>(gi)];
+      if (transferStep(pc, inverse(here, g), pd, inverse(there, g), g, 0, nullptr)) memo.passed[axis] |= 1u << gi;
+      memo.tested[axis] |= 1u << gi;
+    }
+    return candidates & memo.passed[axis];
   }
 
   // Neighbour `dir` of c (0/1: -x/+x, 2/3: -y/+y, 4/5: -theta/+theta); false off the grid.
@@ -475,7 +532,7 @@ class Planner {
     const std::uint32_t start = index(s_.initial_object), goal = index(s_.goal_object);
     nodes_.clear();
     // Minimising: a node is not installed when one of the same configuration has no more
-    // regrasps and supersets of its FS and FS* (it could not do better).
+    // regrasps and a superset of its FS* (it could not do better: FS is the configuration's).
     std::vector<std::int32_t> next_same;
     struct Entry {
       double key;
@@ -490,7 +547,7 @@ class Planner {
       res.reachable_cells = 1;
       return false;
     }
-    nodes_.push_back({start, -1, fs_start_, fs_start_, 0});
+    nodes_.push_back({start, -1, fs_start_, fs_start_, 0, fs_start_});
     if (minimise) {
       state_[start].first = 0;
       next_same.push_back(-1);
@@ -506,7 +563,6 @@ class Planner {
       return true;
     }
     IkCache here, there;
-    steps_.clear();
     while (!open.empty() && goal_node_ < 0) {
       const Entry top = open.top();
       open.pop();
@@ -532,39 +588,30 @@ class Planner {
         double U;
         if (!potential(d, U)) continue;
         there.reset(pd);
-        std::uint32_t fs = feasible(dc, &there);
+        // INTERSECT with the closeness test: the grasps that can carry the object from here to
+        // there. (The thesis deletes a grasp that fails the test from the child's feasible set;
+        // we keep it there, since after a regrasp at the child it can still hold it, and record
+        // separately what was carried in. Otherwise a configuration reachable only by regrasping
+        // to such a grasp would be lost: BFP* visits a configuration once.)
+        const std::uint32_t fs = feasible(dc, &there);
         const std::uint32_t common = fs & n.fs;
         if (common == 0) continue;
-        // Closeness tests, remembered per pair of neighbours (the test is symmetric).
-        const std::uint32_t low = dir & 1 ? n.cfg : dc;  // the pair is stored at its lower end
-        std::int32_t& slot = state_[low].step;
-        if (slot < 0) {
-          slot = static_cast<std::int32_t>(steps_.size());
-          steps_.push_back({});
-        }
-        StepMemo& memo = steps_[static_cast<std::size_t>(slot)];
-        const int axis = dir / 2;
-        for (std::uint32_t bits = common & ~memo.tested[axis]; bits; bits &= bits - 1) {
-          const int gi = __builtin_ctz(bits);
-          const GraspAssignment& g = s_.grasps[static_cast<std::size_t>(gi)];
-          if (transferStep(pc, inverse(here, g), pd, inverse(there, g), g, 0, nullptr)) memo.passed[axis] |= 1u << gi;
-          memo.tested[axis] |= 1u << gi;
-        }
-        fs &= ~(common & ~memo.passed[axis]);
-        if ((fs & n.fs) == 0) continue;
-        Node child{dc, top.node, fs, fs, n.regrasps};
+        const std::uint32_t carried = closeness(n.cfg, pc, here, dc, pd, there, dir, common);
+        if (carried == 0) continue;
+        Node child{dc, top.node, fs, carried, n.regrasps, carried};
         if (minimise) {
-          child.fsstar = fs & n.fsstar;
+          // FS*: the grasps held since the last regrasp; empty: a regrasp at the parent, and FS*
+          // restarts with the grasps that carry it from there.
+          child.fsstar = carried & n.fsstar;
           if (child.fsstar == 0) {
             ++child.regrasps;
-            child.fsstar = fs & n.fs;
+            child.fsstar = carried;
           }
           state_[dc].visited |= from;
           bool dominated = false;
           for (std::int32_t k = state_[dc].first; k >= 0 && !dominated; k = next_same[static_cast<std::size_t>(k)]) {
             const Node& o = nodes_[static_cast<std::size_t>(k)];
-            dominated = o.regrasps <= child.regrasps && (o.fs & child.fs) == child.fs &&
-                        (o.fsstar & child.fsstar) == child.fsstar;
+            dominated = o.regrasps <= child.regrasps && (o.fsstar & child.fsstar) == child.fsstar;
           }
           if (dominated) continue;
           next_same.resize(nodes_.size() + 1, -1);
@@ -705,9 +752,10 @@ class Planner {
     for (std::int32_t n = goal_node_; n >= 0; n = nodes_[static_cast<std::size_t>(n)].parent) chain.push_back(n);
     std::reverse(chain.begin(), chain.end());
     std::vector<Eigen::Vector3d> poses;
-    std::vector<std::uint32_t> fs;
+    std::vector<std::uint32_t> fs, carried;
     for (std::size_t k = 0; k < chain.size(); ++k) {
       const Node& n = nodes_[static_cast<std::size_t>(chain[k])];
+      carried.push_back(n.carried);
       Eigen::Vector3d p = pose(cellOf(n.cfg));
       if (k > 0) p.z() = poses.back().z() + wrapPi(p.z() - poses.back().z());
       poses.push_back(p);
@@ -727,7 +775,7 @@ class Planner {
       for (std::uint32_t bits = fs[i]; bits; bits &= bits - 1) {
         const int gi = __builtin_ctz(bits);
         std::size_t j = i;
-        while (j + 1 < chain.size() && (fs[j + 1] >> gi) & 1u) ++j;
+        while (j + 1 < chain.size() && (carried[j + 1] >> gi) & 1u) ++j;
         if (j > best_to) {
           best = gi;
           best_to = j;
@@ -811,6 +859,27 @@ class Planner {
 };
 
 }  // namespace
+
+struct GraspFeasibility::Impl {
+  Impl(const PlanarScene& s, const ArmGrid& g) : planner(s, g, {}) { planner.prepare(); }
+  Planner planner;
+};
+
+GraspFeasibility::GraspFeasibility(const PlanarScene& scene, const ArmGrid& grid)
+    : impl_(std::make_unique<Impl>(scene, grid)) {}
+GraspFeasibility::~GraspFeasibility() = default;
+int GraspFeasibility::component() const {
+  return impl_->planner.component();
+}
+bool GraspFeasibility::admissible(const ObjectCell& c) const {
+  return impl_->planner.admissible(c);
+}
+std::uint32_t GraspFeasibility::feasible(const ObjectCell& c) {
+  return impl_->planner.feasibleAt(c);
+}
+std::uint32_t GraspFeasibility::closeness(const ObjectCell& c, int dir, std::uint32_t candidates) {
+  return impl_->planner.closenessAt(c, dir, candidates);
+}
 
 Plan2dResult plan(const PlanarScene& scene, const ArmGrid& grid, const Plan2dOptions& options) {
   Planner planner(scene, grid, options);

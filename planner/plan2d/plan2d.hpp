@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,25 @@ struct Plan2dResult {
   std::size_t grid_cells = 0;          ///< object configurations of the grid
   ArmGridStats arm_grid;
   double grid_seconds = 0, potential_seconds = 0, search_seconds = 0, extract_seconds = 0;
+};
+
+/// The search's predicates on their own, for checks and tools: whether an object configuration
+/// is admissible (U < M: its control point is free and the wave reached it), its feasible grasp
+/// set FILTER(GRASP(q)) with CC_arms the component of the arms' initial configuration (bit i:
+/// scene.grasps[i]), and which grasps pass the closeness test of section 3.6 on the way to its
+/// neighbour in direction dir (0/1: -x/+x, 2/3: -y/+y, 4/5: -theta/+theta). Results are cached.
+class GraspFeasibility {
+ public:
+  GraspFeasibility(const PlanarScene& scene, const ArmGrid& grid);
+  ~GraspFeasibility();
+  int component() const;
+  bool admissible(const ObjectCell& c) const;
+  std::uint32_t feasible(const ObjectCell& c);
+  std::uint32_t closeness(const ObjectCell& c, int dir, std::uint32_t candidates);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 /// Plans on a precomputed arm grid (it depends on the arms and obstacles only, so several

@@ -12,6 +12,7 @@
 #include <map>
 #include <random>
 #include <sstream>
+#include <unordered_map>
 
 #include "planner/core/error.hpp"
 #include "planner/core/manipulation_path.hpp"
@@ -68,6 +69,73 @@ PlanarScene coarse(int steps) {
   PlanarScene s = shippedScene();
   s.setArmSteps(steps);
   return s;
+}
+
+// Independent of the search: the fewest regrasps with which the object can reach each
+// configuration, found level by level over (configuration, grasp) states: level 0 floods from
+// the start with the grasps feasible there, carrying a grasp from a configuration to a
+// neighbour where it is feasible and passes the closeness test; level k + 1 regrasps wherever
+// level k reached (any feasible grasp there) and floods again. Uses only the search's
+// predicates (GraspFeasibility), not its tree, its FS* bookkeeping or its order.
+struct ExactFlood {
+  int regrasps_to_goal = -1;  ///< -1: the goal is not reachable
+  std::size_t reached = 0;    ///< configurations reached with any number of regrasps
+};
+
+ExactFlood exactFlood(const PlanarScene& s, const ArmGrid& grid, int max_levels) {
+  GraspFeasibility f(s, grid);
+  const int ny = s.ny, nr = s.rotations;
+  auto index = [&](const ObjectCell& c) { return (std::size_t(c.ix) * ny + c.iy) * nr + c.ir; };
+  auto cellOf = [&](std::size_t i) {
+    return ObjectCell{int(i / (std::size_t(ny) * nr)), int(i / nr % ny), int(i % nr)};
+  };
+  std::unordered_map<std::size_t, std::uint32_t> held;  // grasps that can hold it there so far
+  auto flood = [&](std::vector<ObjectCell> queue) {
+    while (!queue.empty()) {
+      const ObjectCell c = queue.back();
+      queue.pop_back();
+      const std::uint32_t m = held[index(c)];
+      for (int dir = 0; dir < 6; ++dir) {
+        ObjectCell d = c;
+        const int sign = dir & 1 ? 1 : -1;
+        if (dir < 2)
+          d.ix += sign;
+        else if (dir < 4)
+          d.iy += sign;
+        else
+          d.ir = (d.ir + sign + nr) % nr;
+        if (d.ix < 0 || d.iy < 0 || d.ix >= s.nx || d.iy >= s.ny || !f.admissible(d)) continue;
+        const std::uint32_t candidates = m & f.feasible(d);
+        if (candidates == 0) continue;
+        std::uint32_t& hd = held[index(d)];
+        const std::uint32_t fresh = f.closeness(c, dir, candidates) & ~hd;
+        if (fresh == 0) continue;
+        hd |= fresh;
+        queue.push_back(d);
+      }
+    }
+  };
+  ExactFlood out;
+  held[index(s.initial_object)] = f.feasible(s.initial_object);
+  flood({s.initial_object});
+  for (int level = 0;; ++level) {
+    const auto g = held.find(index(s.goal_object));
+    if (g != held.end() && g->second != 0 && out.regrasps_to_goal < 0) out.regrasps_to_goal = level;
+    if (level >= max_levels) break;
+    std::vector<ObjectCell> regrasped;
+    for (auto& [i, m] : held) {
+      if (m == 0) continue;
+      const std::uint32_t fs = f.feasible(cellOf(i));
+      if (fs & ~m) {
+        m = fs;
+        regrasped.push_back(cellOf(i));
+      }
+    }
+    if (regrasped.empty()) break;
+    flood(regrasped);
+  }
+  for (const auto& [i, m] : held) out.reached += m != 0;
+  return out;
 }
 
 }  // namespace
@@ -267,6 +335,18 @@ TEST(Plan2d, ShippedExampleSucceedsBothWaysAndEveryPathValidates) {
   }
 }
 
+TEST(Plan2d, MinimisedRegraspsEqualAnExactSearchOverGraspStates) {
+  const PlanarScene& s = shippedScene();
+  const ArmGrid grid(s);
+  Plan2dOptions min;
+  min.min_regrasps = true;
+  const Plan2dResult a = plan(s, grid, {}), b = plan(s, grid, min);
+  ASSERT_EQ(b.status, Plan2dStatus::Success);
+  const ExactFlood exact = exactFlood(s, grid, a.regrasps);
+  EXPECT_EQ(exact.regrasps_to_goal, b.regrasps);
+  EXPECT_LE(exact.regrasps_to_goal, a.regrasps);
+}
+
 TEST(Plan2d, EachKindOfFailureHasItsOwnReason) {
   struct Case {
     std::string name;
@@ -316,6 +396,13 @@ TEST(Plan2d, NoPathAfterExploringTheGridInTheShippedBlockedScene) {
     EXPECT_GT(r.reachable_cells, 10000u);
     EXPECT_EQ(r.grid_cells, 200u * 200u * 128u);
   }
+  // Resolution completeness (section 3.8): BFP* reached exactly the configurations an
+  // exhaustive flood over (configuration, grasp) states with any number of regrasps reaches.
+  const ArmGrid grid(s);
+  const Plan2dResult r = plan(s, grid, {});
+  const ExactFlood exact = exactFlood(s, grid, 1000);
+  EXPECT_EQ(exact.regrasps_to_goal, -1);
+  EXPECT_EQ(exact.reached, r.reachable_cells);
 }
 
 TEST(Plan2dScene, ProblemsAreLocatedAndNamed) {
