@@ -51,6 +51,19 @@ TEST(Plan2dCli, PlansTheExampleAndItsPathValidates) {
   EXPECT_NE(b.out.find("are both transit paths"), std::string::npos) << b.out;
 }
 
+TEST(Plan2dCli, SamePathBytesWithOneThreadOrTwo) {
+  const std::string scene = testutil::sourcePath("assets/scenes/scara_2d.yaml");
+  const std::string one = temp("one.json"), two = temp("two.json");
+  ASSERT_EQ(run("plan2d " + scene + " --min-regrasps --threads 1 --quiet -o " + one).status, 0);
+  ASSERT_EQ(run("plan2d " + scene + " --min-regrasps --threads 2 --quiet -o " + two).status, 0);
+  auto read = [](const std::string& f) {
+    std::ifstream in(f);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_EQ(read(one), read(two));
+  EXPECT_GT(read(one).size(), 10000u);
+}
+
 TEST(Plan2dCli, NoSolutionGivesTheReasonAndWritesNothing) {
   const std::string out = temp("blocked.json");
   const CliRun r = run("plan2d " + testutil::sourcePath("assets/scenes/scara_2d_blocked.yaml") + " -o " + out);

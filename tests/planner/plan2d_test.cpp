@@ -365,6 +365,13 @@ TEST(Plan2d, EachKindOfFailureHasItsOwnReason) {
          "right: home}"}},
        Plan2dStatus::DifferentComponents,
        "lie in different connected components of the arms' free space"},
+      {"start_arms_blocked",
+       {{"  - name: floor\n",
+         "  - name: close_post\n    xyz: [-0.366, 0.167, 0.5]\n    shapes: [{cylinder: {radius: "
+         "0.03, length: 1.0}}]\n  - name: floor\n"},
+        {"obstacles: [post_a, post_b, post_c]", "obstacles: [post_a, post_b, post_c, close_post]"}},
+       Plan2dStatus::StartArmsBlocked,
+       "the arms' initial configuration (160.0, 15.0, 20.0, -15.0 deg) is not on a free cell of the arm grid"},
       {"start_out_of_reach",
        {{"  object: {xyz: [-0.25, 0.45, 0.08]}", "  object: {xyz: [-0.70, 0.45, 0.08]}"}},
        Plan2dStatus::NoGraspAtStart,
