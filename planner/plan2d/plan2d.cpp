@@ -251,12 +251,6 @@ class Planner {
       }
   }
   static int branch(int elbow) { return elbow > 0 ? 0 : 1; }
-  bool assignment(const ArmSolutions& sol, const GraspAssignment& g, Eigen::Vector4d& q) const {
-    const int pa = g.point[0], pb = g.point[1], ea = branch(g.elbow[0]), eb = branch(g.elbow[1]);
-    if (!sol.ok[0][pa][ea] || !sol.ok[1][pb][eb]) return false;
-    q = Eigen::Vector4d(sol.q1[0][pa][ea], sol.q2[0][pa][ea], sol.q1[1][pb][eb], sol.q2[1][pb][eb]);
-    return true;
-  }
   // IK of the grasps at one object configuration (known to be feasible there), each arm's
   // (point, branch) solved once.
   struct IkCache {

@@ -240,18 +240,6 @@ bool PlanarScene::linksApart(const Eigen::Vector2d& Ea, const Eigen::Vector2d& W
   return true;
 }
 
-bool PlanarScene::armsApart(const Eigen::Vector4d& q, double grow) const {
-  Capsule a[2], b[2];
-  arms[0].links(q[0], q[1], 0.0, a[0], a[1]);
-  arms[1].links(q[2], q[3], 0.0, b[0], b[1]);
-  for (const auto& x : a)
-    for (const auto& y : b) {
-      const double r = x.radius + y.radius + grow;
-      if (segmentDistance2(x.a, x.b, y.a, y.b) < r * r) return false;
-    }
-  return true;
-}
-
 bool PlanarScene::systemFree(const Eigen::Vector4d& q, double grow) const {
   if (!arms[0].withinLimits(q[0], q[1]) || !arms[1].withinLimits(q[2], q[3])) return false;
   const Eigen::Vector2d Ea = arms[0].elbow(q[0]), Wa = arms[0].wrist(q[0], q[1]);

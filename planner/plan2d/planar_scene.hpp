@@ -150,9 +150,7 @@ struct PlanarScene {
   /// armsApart for arms given by their elbow and wrist points.
   bool linksApart(const Eigen::Vector2d& elbow_a, const Eigen::Vector2d& wrist_a, const Eigen::Vector2d& elbow_b,
                   const Eigen::Vector2d& wrist_b, double grow) const;
-  /// The two arms are clear of each other by `grow`.
-  bool armsApart(const Eigen::Vector4d& q, double grow) const;
-  /// armFree for both arms and armsApart.
+  /// Both arms within their limits, clear of the obstacles and of each other by `grow`.
   bool systemFree(const Eigen::Vector4d& q, double grow) const;
 
   /// Full joint vectors of both arms for planar angles q = (qA1, qA2, qB1, qB2): the wrists turn
