@@ -146,6 +146,14 @@ int runPlan2d(const Args& args) {
       std::fflush(stderr);
     };
   const planner::plan2d::ArmGrid grid(scene, options.progress, threads);
+  if (!quiet)
+    options.search_progress = [&](std::size_t expanded) {
+      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      if (!tty && t - last < 2.0) return;
+      last = t;
+      std::fprintf(stderr, "%s  search: %zu configurations expanded%s", tty ? "\r" : "", expanded, tty ? "" : "\n");
+      std::fflush(stderr);
+    };
   const auto& g = grid.stats();
   if (!quiet)
     std::fprintf(stderr,
@@ -155,6 +163,7 @@ int runPlan2d(const Args& args) {
                  g.free_cells ? 100.0 * g.largest_component / g.free_cells : 0.0, g.runs, g.label_seconds,
                  g.component_seconds, g.label_seconds + g.component_seconds, mib(g.bytes).c_str());
   const planner::plan2d::Plan2dResult res = planner::plan2d::plan(scene, grid, options);
+  if (!quiet && tty && res.expanded >= 8192) std::fprintf(stderr, "\r%60s\r", "");
   if (res.status != planner::plan2d::Plan2dStatus::Success) {
     if (!quiet && res.expanded > 0)
       std::fprintf(stderr, "search: %zu configurations expanded, %zu in the tree, %.3f s\n", res.expanded, res.tree,

@@ -561,6 +561,7 @@ class Planner {
       const Entry top = open.top();
       open.pop();
       ++res.expanded;
+      if (opt_.search_progress && (res.expanded & 8191) == 0) opt_.search_progress(res.expanded);
       const Node n = nodes_[static_cast<std::size_t>(top.node)];
       if (minimise && n.cfg == goal) {
         goal_node_ = top.node;

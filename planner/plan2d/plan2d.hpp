@@ -26,7 +26,10 @@ std::vector<int> nf1(const std::vector<std::uint8_t>& blocked, int nx, int ny, i
 struct Plan2dOptions {
   bool min_regrasps = false;
   std::function<void(double fraction, const char* stage)> progress;  ///< the arm grid's precomputation
-  int threads = 0;                                                   ///< 0: all cores
+  /// The search's progress: configurations expanded so far (every few thousand), on the
+  /// calling thread.
+  std::function<void(std::size_t expanded)> search_progress;
+  int threads = 0;  ///< 0: all cores
 };
 
 enum class Plan2dStatus {
