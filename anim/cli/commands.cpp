@@ -41,7 +41,7 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
       {"check", "check a workcell scene and print its summary", runCheck},
       {"info", "print a robot's kinematic tree from its URDF", runInfo},
-      {"render", "render a scene offscreen: PNG still, MP4 orbit or contact sheet", runRender},
+      {"render", "render a scene offscreen (still, orbit video, contact sheet) or replay a planned path", runRender},
       {"topp", "time-optimal motion along a path: torque, no-slip and closed-chain bounds", runTopp},
       {"plan2d", "plan a two-arm manipulation path in the plane (resolution-complete)", runPlan2d},
       {"validate", "check a manipulation path against its scene, independently of the planner", runValidate},
