@@ -190,8 +190,8 @@ int runPlan2d(const Args& args) {
   std::printf(
       "times: arm grid %.2f s, potential %.3f s, search %.3f s, extraction %.3f s; memory: arm grid %s, "
       "peak %.0f MiB\n",
-      res.grid_seconds, res.potential_seconds, res.search_seconds, res.extract_seconds, mib(res.arm_grid.bytes).c_str(),
-      usage.ru_maxrss / 1024.0);
+      res.arm_grid.seconds(), res.potential_seconds, res.search_seconds, res.extract_seconds,
+      mib(res.arm_grid.bytes).c_str(), usage.ru_maxrss / 1024.0);
   std::fflush(stdout);
   ro.caption = scene.cell->name + ": " + std::to_string(res.regrasps) + " regrasp" + (res.regrasps == 1 ? "" : "s") +
                (min_regrasps ? " (minimised)" : "");

@@ -77,16 +77,7 @@ Eigen::Vector4d ArmGrid::angles(const ArmCell& c) const {
 }
 
 bool ArmGrid::nearest(const Eigen::Vector4d& q, ArmCell& c) const {
-  for (int i = 0; i < 4; ++i) {
-    long k = std::lround((q[i] - origin_[i]) / h_);
-    if (wraps_[i]) {
-      k = ((k % n_) + n_) % n_;
-    } else if (k < 0 || k >= n_) {
-      return false;
-    }
-    c[static_cast<std::size_t>(i)] = static_cast<int>(k);
-  }
-  return true;
+  return nearestOfArm(0, q[0], q[1], c[0], c[1]) && nearestOfArm(1, q[2], q[3], c[2], c[3]);
 }
 
 bool ArmGrid::nearestOfArm(int arm, double q1, double q2, int& k1, int& k2) const {
@@ -132,7 +123,7 @@ void ArmGrid::label(const PlanarScene& scene, const Progress& progress, int thre
   const PlanarArm& A = scene.arms[0];
   const PlanarArm& B = scene.arms[1];
   const double grow = scene.margin;
-  auto qA = [&](int j, int k) { return origin_[static_cast<std::size_t>(j)] + k * h_; };
+  auto angleAt = [&](int j, int k) { return origin_[static_cast<std::size_t>(j)] + k * h_; };
 
   Directions dirs;
   for (int j = 0; j < n; ++j) {
@@ -144,8 +135,8 @@ void ArmGrid::label(const PlanarScene& scene, const Progress& progress, int thre
   std::vector<std::uint64_t> rowB(std::size_t(n) * words_, 0);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
-      freeA[std::size_t(i) * n + j] = scene.armFree(0, qA(0, i), qA(1, j), grow) ? 1 : 0;
-      if (scene.armFree(1, qA(2, i), qA(3, j), grow))
+      freeA[std::size_t(i) * n + j] = scene.armFree(0, angleAt(0, i), angleAt(1, j), grow) ? 1 : 0;
+      if (scene.armFree(1, angleAt(2, i), angleAt(3, j), grow))
         rowB[std::size_t(i) * words_ + j / 64] |= std::uint64_t(1) << (j % 64);
     }
   // Arm A's upper arm depends on a1 only: its hits on B's upper arm and forearm are tabled per
@@ -153,11 +144,11 @@ void ArmGrid::label(const PlanarScene& scene, const Progress& progress, int thre
   std::vector<std::uint8_t> upperHitsUpper(std::size_t(n) * n);
   std::vector<std::uint64_t> upperHitsFore(std::size_t(n) * n * words_, 0);
   const double Ruu = A.r1 + B.r1 + grow, Ruf = A.r1 + B.r2 + grow, Rfu = A.r2 + B.r1 + grow, Rff = A.r2 + B.r2 + grow;
-  auto forearmPhi0 = [&](int b1) { return B.base_angle + qA(2, b1) + B.elbow_angle + origin_[3]; };
+  auto forearmPhi0 = [&](int b1) { return B.base_angle + angleAt(2, b1) + B.elbow_angle + origin_[3]; };
   for (int a1 = 0; a1 < n; ++a1) {
-    const Eigen::Vector2d S = A.shoulder, Ea = A.elbow(qA(0, a1));
+    const Eigen::Vector2d S = A.shoulder, Ea = A.elbow(angleAt(0, a1));
     for (int b1 = 0; b1 < n; ++b1) {
-      const Eigen::Vector2d Eb = B.elbow(qA(2, b1));
+      const Eigen::Vector2d Eb = B.elbow(angleAt(2, b1));
       upperHitsUpper[std::size_t(a1) * n + b1] = segmentDistance2(S, Ea, B.shoulder, Eb) < Ruu * Ruu ? 1 : 0;
       markForearmHits(Eb, B.l2, forearmPhi0(b1), h_, n, dirs, S, Ea, Ruf,
                       &upperHitsFore[(std::size_t(a1) * n + b1) * words_]);
@@ -173,13 +164,13 @@ void ArmGrid::label(const PlanarScene& scene, const Progress& progress, int thre
     for (int a1; (a1 = next.fetch_add(1)) < n;) {
       for (int a2 = 0; a2 < n; ++a2) {
         if (!freeA[std::size_t(a1) * n + a2]) continue;
-        const Eigen::Vector2d Ea = A.elbow(qA(0, a1)), Wa = A.wrist(qA(0, a1), qA(1, a2));
+        const Eigen::Vector2d Ea = A.elbow(angleAt(0, a1)), Wa = A.wrist(Ea, angleAt(0, a1), angleAt(1, a2));
         for (int b1 = 0; b1 < n; ++b1) {
           const std::uint64_t* rb = &rowB[std::size_t(b1) * words_];
           bool any = false;
           for (int w = 0; w < words_; ++w) any |= rb[w] != 0;
           if (!any || upperHitsUpper[std::size_t(a1) * n + b1]) continue;
-          const Eigen::Vector2d Eb = B.elbow(qA(2, b1));
+          const Eigen::Vector2d Eb = B.elbow(angleAt(2, b1));
           if (segmentDistance2(Ea, Wa, B.shoulder, Eb) < Rfu * Rfu) continue;
           std::fill(hits.begin(), hits.end(), 0);
           markForearmHits(Eb, B.l2, forearmPhi0(b1), h_, n, dirs, Ea, Wa, Rff, hits.data());

@@ -30,6 +30,7 @@ struct ArmGridStats {
   std::size_t runs = 0;
   std::size_t bytes = 0;  ///< memory of the grid, runs, labels and parent pointers
   double label_seconds = 0, component_seconds = 0;
+  double seconds() const { return label_seconds + component_seconds; }
 };
 
 class ArmGrid {

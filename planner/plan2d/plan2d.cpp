@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <deque>
 #include <limits>
 #include <memory>
 #include <queue>
@@ -13,6 +12,7 @@
 #include <thread>
 
 #include "planner/core/error.hpp"
+#include "planner/ik/ik_solver.hpp"
 
 namespace planner::plan2d {
 
@@ -74,12 +74,6 @@ std::string angles(const Eigen::Vector4d& q) {
   std::snprintf(text, sizeof text, "(%.1f, %.1f, %.1f, %.1f deg)", q[0] * 180 / M_PI, q[1] * 180 / M_PI,
                 q[2] * 180 / M_PI, q[3] * 180 / M_PI);
   return text;
-}
-
-double wrapPi(double a) {
-  a = std::fmod(a + M_PI, 2 * M_PI);
-  if (a < 0) a += 2 * M_PI;
-  return a - M_PI;
 }
 
 // The IK solutions of both arms for every grasp point and elbow branch at one object
@@ -144,7 +138,6 @@ class Planner {
     Plan2dResult res;
     res.grid_cells = ncfg_;
     res.arm_grid = grid_.stats();
-    res.grid_seconds = res.arm_grid.label_seconds + res.arm_grid.component_seconds;
     const auto t0 = Clock::now();
     buildPotential();
     res.potential_seconds = since(t0);
@@ -752,7 +745,7 @@ class Planner {
       const Node& n = nodes_[static_cast<std::size_t>(chain[k])];
       carried.push_back(n.carried);
       Eigen::Vector3d p = pose(cellOf(n.cfg));
-      if (k > 0) p.z() = poses.back().z() + wrapPi(p.z() - poses.back().z());
+      if (k > 0) p.z() = poses.back().z() + wrapAngle(p.z() - poses.back().z());
       poses.push_back(p);
       fs.push_back(n.fs);
     }
@@ -794,11 +787,12 @@ class Planner {
       Eigen::Vector4d q0 = Eigen::Vector4d::Zero();
       if (!armsAt(poses[t.from], g, q0)) fail("plan2d: internal error: grasp lost at the start of a transfer");
       samples.push_back({poses[t.from], q0});
+      Eigen::Vector4d qk = q0;
       for (std::size_t k = t.from; k < t.to; ++k) {
-        Eigen::Vector4d qk = Eigen::Vector4d::Zero(), qn = Eigen::Vector4d::Zero();
-        if (!armsAt(poses[k], g, qk) || !armsAt(poses[k + 1], g, qn) ||
-            !transferStep(poses[k], qk, poses[k + 1], qn, g, 0, &samples))
+        Eigen::Vector4d qn = Eigen::Vector4d::Zero();
+        if (!armsAt(poses[k + 1], g, qn) || !transferStep(poses[k], qk, poses[k + 1], qn, g, 0, &samples))
           fail("plan2d: internal error: a transfer step failed its closeness test on extraction");
+        qk = qn;
       }
       // Joint vectors: the quills at the grasp height; the wrists keep the tools' yaw to the
       // object, turning continuously.
@@ -816,7 +810,7 @@ class Planner {
           const PlanarArm& A = s_.arms[a];
           const double want = samples[k].object.z() + s_.points[static_cast<std::size_t>(g.point[a])].yaw -
                               A.tool_yaw0 - samples[k].q[2 * a] - samples[k].q[2 * a + 1];
-          wrist[a] = k == 0 ? wrapPi(want) : wrist[a] + wrapPi(want - wrist[a]);
+          wrist[a] = k == 0 ? wrapAngle(want) : wrist[a] + wrapAngle(want - wrist[a]);
         }
         seg.configs.push_back(systemConfig(s_.jointVectors(samples[k].q, wrist, quill), samples[k].object));
       }

@@ -54,7 +54,7 @@ struct Plan2dResult {
   std::size_t reachable_cells = 0;     ///< object configurations the search reached
   std::size_t grid_cells = 0;          ///< object configurations of the grid
   ArmGridStats arm_grid;
-  double grid_seconds = 0, potential_seconds = 0, search_seconds = 0, extract_seconds = 0;
+  double potential_seconds = 0, search_seconds = 0, extract_seconds = 0;  ///< the grid's are in arm_grid
 };
 
 /// The search's predicates on their own, for checks and tools: whether an object configuration

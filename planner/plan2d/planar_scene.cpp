@@ -57,17 +57,12 @@ Eigen::Vector2d PlanarArm::elbow(double q1) const {
 }
 
 Eigen::Vector2d PlanarArm::wrist(double q1, double q2) const {
-  const double a = base_angle + q1 + elbow_angle + q2;
-  return elbow(q1) + l2 * Eigen::Vector2d(std::cos(a), std::sin(a));
+  return wrist(elbow(q1), q1, q2);
 }
 
-void PlanarArm::links(double q1, double q2, double grow, Capsule& link1, Capsule& link2) const {
-  link1.a = shoulder;
-  link1.b = elbow(q1);
-  link1.radius = r1 + grow;
-  link2.a = link1.b;
-  link2.b = wrist(q1, q2);
-  link2.radius = r2 + grow;
+Eigen::Vector2d PlanarArm::wrist(const Eigen::Vector2d& e, double q1, double q2) const {
+  const double a = base_angle + q1 + elbow_angle + q2;
+  return e + l2 * Eigen::Vector2d(std::cos(a), std::sin(a));
 }
 
 bool PlanarArm::elbowFor(const Eigen::Vector2d& p, int elbow_sign, Eigen::Vector2d& e) const {
@@ -193,15 +188,8 @@ bool PlanarScene::objectFree(const Eigen::Vector3d& c, double grow) const {
 bool PlanarScene::armFree(int arm, double q1, double q2, double grow) const {
   const PlanarArm& A = arms[static_cast<std::size_t>(arm)];
   if (!A.withinLimits(q1, q2)) return false;
-  Capsule c1, c2;
-  A.links(q1, q2, grow, c1, c2);
-  if (!A.wristClear(c1.b, c2.b, grow) || !toolClear(A, c2.b, grow)) return false;
-  for (const auto& o : obstacles) {
-    const double r1 = c1.radius + o.radius, r2 = c2.radius + o.radius;
-    if (pointSegmentDistance2(o.centre, c1.a, c1.b) < r1 * r1) return false;
-    if (pointSegmentDistance2(o.centre, c2.a, c2.b) < r2 * r2) return false;
-  }
-  return true;
+  const Eigen::Vector2d E = A.elbow(q1);
+  return linksFree(arm, E, A.wrist(E, q1, q2), grow);
 }
 
 bool PlanarScene::toolClear(const PlanarArm& A, const Eigen::Vector2d& W, double grow) const {
@@ -242,8 +230,8 @@ bool PlanarScene::linksApart(const Eigen::Vector2d& Ea, const Eigen::Vector2d& W
 
 bool PlanarScene::systemFree(const Eigen::Vector4d& q, double grow) const {
   if (!arms[0].withinLimits(q[0], q[1]) || !arms[1].withinLimits(q[2], q[3])) return false;
-  const Eigen::Vector2d Ea = arms[0].elbow(q[0]), Wa = arms[0].wrist(q[0], q[1]);
-  const Eigen::Vector2d Eb = arms[1].elbow(q[2]), Wb = arms[1].wrist(q[2], q[3]);
+  const Eigen::Vector2d Ea = arms[0].elbow(q[0]), Wa = arms[0].wrist(Ea, q[0], q[1]);
+  const Eigen::Vector2d Eb = arms[1].elbow(q[2]), Wb = arms[1].wrist(Eb, q[2], q[3]);
   return linksFree(0, Ea, Wa, grow) && linksFree(1, Eb, Wb, grow) && linksApart(Ea, Wa, Eb, Wb, grow);
 }
 

@@ -16,12 +16,6 @@
 
 namespace planner::plan2d {
 
-/// A segment with a radius: a link's footprint.
-struct Capsule {
-  Eigen::Vector2d a = Eigen::Vector2d::Zero(), b = Eigen::Vector2d::Zero();
-  double radius = 0.0;
-};
-
 struct Circle {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   double radius = 0.0;
@@ -53,8 +47,8 @@ struct PlanarArm {
 
   Eigen::Vector2d elbow(double q1) const;
   Eigen::Vector2d wrist(double q1, double q2) const;
-  /// Link footprints for (q1, q2), radii grown by `grow`.
-  void links(double q1, double q2, double grow, Capsule& link1, Capsule& link2) const;
+  /// The wrist when the elbow (at elbow(q1)) is already known.
+  Eigen::Vector2d wrist(const Eigen::Vector2d& elbow, double q1, double q2) const;
   /// Shoulder and elbow angles that put the wrist at p, elbow sign +1 or -1 (the two IK
   /// branches: sin(q2) > 0 or < 0). False when p is out of reach.
   bool inverse(const Eigen::Vector2d& p, int elbow_sign, double& q1, double& q2,
