@@ -1,8 +1,11 @@
 #pragma once
 // Small helpers shared by the taskanim commands: argument parsers, atomic file writing.
 
+#include <unistd.h>
+
 #include <Eigen/Core>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
@@ -10,11 +13,49 @@
 #include <ostream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "anim/render/atomic_file.hpp"
+#include "anim/video/pipeline.hpp"
 #include "planner/core/error.hpp"
 
 namespace taskanim::cli {
+
+/// Whether the arguments ask for the command's help.
+inline bool wantsHelp(const std::vector<std::string>& args) {
+  for (const auto& a : args)
+    if (a == "--help" || a == "-h") return true;
+  return false;
+}
+
+/// Prints "taskanim COMMAND: MESSAGE (see 'taskanim COMMAND --help')" and returns the usage
+/// exit status, 2.
+inline int usageError(const char* command, const std::string& message) {
+  std::fprintf(stderr, "taskanim %s: %s (see 'taskanim %s --help')\n", command, message.c_str(), command);
+  return 2;
+}
+
+/// Video progress on stderr: rewritten in place on a terminal, a line every two seconds
+/// otherwise: "PREFIXframe 120/300  37.5 fps  4.8 s left".
+class ProgressPrinter {
+ public:
+  explicit ProgressPrinter(bool quiet, std::string prefix = "")
+      : quiet_(quiet), tty_(::isatty(2) == 1), prefix_(std::move(prefix)) {}
+  void operator()(const video::FrameProgress& p) {
+    if (quiet_) return;
+    const bool last = p.done == p.total;
+    if (!tty_ && !last && p.elapsed - last_line_ < 2.0) return;
+    last_line_ = p.elapsed;
+    std::fprintf(stderr, "%s%sframe %d/%d  %.1f fps  %.1f s left%s", tty_ ? "\r" : "", prefix_.c_str(), p.done, p.total,
+                 p.fps, p.remaining, tty_ && !last ? "   " : "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  bool quiet_, tty_;
+  std::string prefix_;
+  double last_line_ = -10.0;
+};
 
 inline bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;

@@ -3,22 +3,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "anim/cli/cli_util.hpp"
 #include "planner/core/error.hpp"
 #include "planner/scene/workcell.hpp"
 
 namespace taskanim::cli {
 namespace {
-
-bool wantsHelp(const Args& args) {
-  for (const auto& a : args)
-    if (a == "--help" || a == "-h") return true;
-  return false;
-}
-
-int usageError(const char* command, const std::string& message) {
-  std::fprintf(stderr, "taskanim %s: %s (see 'taskanim %s --help')\n", command, message.c_str(), command);
-  return 2;
-}
 
 const char* kCheckHelp =
     "usage: taskanim check SCENE.yaml\n\n"

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "anim/cli/cli_util.hpp"
 #include "anim/render/contact_sheet.hpp"
 #include "anim/render/renderer.hpp"
 #include "anim/render/text.hpp"
@@ -19,17 +20,7 @@ namespace taskanim::cli {
 namespace {
 
 render::CameraSpec cameraFor(const std::string& scene_path) {
-  const render::ViewSettings view = render::readViewSettings(scene_path);
-  render::CameraSpec spec;
-  spec.top = view.top;
-  if (view.azimuth) spec.azimuth = *view.azimuth;
-  if (view.elevation) spec.elevation = *view.elevation;
-  if (view.fov) spec.fov = *view.fov;
-  if (view.eye) {
-    spec.eye = view.eye;
-    spec.target = view.target;
-  }
-  return spec;
+  return render::cameraOf(render::readViewSettings(scene_path));
 }
 
 // The frame at time t with the object's path so far traced a little above the floor.
@@ -89,19 +80,11 @@ void renderPathVideo(const planner::Workcell& cell, const std::string& scene_pat
   video::validate(vo);
   const int frames = std::max(1, static_cast<int>(std::lround(tl.duration() * options.fps)) + 1);
   video::VideoWriter writer(output, vo);
-  const bool tty = ::isatty(2) == 1;
-  double last = -10;
+  ProgressPrinter progress(options.quiet, "video: ");
   const video::PipelineTimes times = video::renderVideo(
       frames,
       [&](int i, render::Image& image) { renderer.render(frameAt(view, tl, double(i) / options.fps), camera, image); },
-      writer,
-      [&](const video::FrameProgress& p) {
-        if (options.quiet || (!tty && p.done != p.total && p.elapsed - last < 2.0)) return;
-        last = p.elapsed;
-        std::fprintf(stderr, "%svideo: frame %d/%d  %.1f fps  %.1f s left%s", tty ? "\r" : "", p.done, p.total, p.fps,
-                     p.remaining, tty && p.done != p.total ? "   " : "\n");
-        std::fflush(stderr);
-      },
+      writer, [&](const video::FrameProgress& p) { progress(p); },
       [&](int i, render::Image& image) {
         const double t = double(i) / options.fps;
         const auto& seg = path.segments[static_cast<std::size_t>(tl.segmentAt(t))];

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include "anim/cli/cli_util.hpp"
@@ -38,8 +39,7 @@ const char* kPlan2dHelp =
     "2 usage error\n";
 
 int usage(const std::string& message) {
-  std::fprintf(stderr, "taskanim plan2d: %s (see 'taskanim plan2d --help')\n", message.c_str());
-  return 2;
+  return usageError("plan2d", message);
 }
 
 std::string mib(std::size_t bytes) {
@@ -50,21 +50,18 @@ std::string mib(std::size_t bytes) {
 
 // The scene as the result file names it: absolute, so that the result can be moved.
 std::string absolutePath(const std::string& file) {
-  char* real = ::realpath(file.c_str(), nullptr);
-  if (!real) return file;
-  std::string out(real);
-  std::free(real);
-  return out;
+  std::error_code error;
+  const std::filesystem::path p = std::filesystem::canonical(file, error);
+  return error ? file : p.string();
 }
 
 }  // namespace
 
 int runPlan2d(const Args& args) {
-  for (const auto& a : args)
-    if (a == "--help" || a == "-h") {
-      std::fputs(kPlan2dHelp, stdout);
-      return 0;
-    }
+  if (wantsHelp(args)) {
+    std::fputs(kPlan2dHelp, stdout);
+    return 0;
+  }
   std::string scene_path, output, video, sheet;
   bool min_regrasps = false, quiet = false;
   int threads = 0;

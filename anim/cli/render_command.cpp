@@ -1,7 +1,5 @@
 // taskanim render: stills, orbit videos and contact sheets of a workcell scene.
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -20,7 +18,6 @@
 #include "anim/video/pipeline.hpp"
 #include "planner/core/error.hpp"
 #include "planner/core/manipulation_path.hpp"
-#include "planner/core/paths.hpp"
 #include "planner/scene/workcell.hpp"
 
 namespace taskanim::cli {
@@ -62,37 +59,16 @@ const char* kRenderHelp =
     "formats: docs/formats.md (the view: section), docs/rendering.md\n";
 
 int usage(const std::string& message) {
-  std::fprintf(stderr, "taskanim render: %s (see 'taskanim render --help')\n", message.c_str());
-  return 2;
+  return usageError("render", message);
 }
-
-// Progress on stderr: rewritten in place on a terminal, a line every two seconds otherwise.
-class ProgressPrinter {
- public:
-  explicit ProgressPrinter(bool quiet) : quiet_(quiet), tty_(::isatty(2) == 1) {}
-  void operator()(const video::FrameProgress& p) {
-    if (quiet_) return;
-    const bool last = p.done == p.total;
-    if (!tty_ && !last && p.elapsed - last_line_ < 2.0) return;
-    last_line_ = p.elapsed;
-    std::fprintf(stderr, "%sframe %d/%d  %.1f fps  %.1f s left%s", tty_ ? "\r" : "", p.done, p.total, p.fps,
-                 p.remaining, tty_ && !last ? "   " : "\n");
-    std::fflush(stderr);
-  }
-
- private:
-  bool quiet_, tty_;
-  double last_line_ = -10.0;
-};
 
 }  // namespace
 
 int runRender(const Args& args) {
-  for (const auto& a : args)
-    if (a == "--help" || a == "-h") {
-      std::fputs(kRenderHelp, stdout);
-      return 0;
-    }
+  if (wantsHelp(args)) {
+    std::fputs(kRenderHelp, stdout);
+    return 0;
+  }
   std::string scene_path, output, state = "initial", caption, label, path_file;
   std::optional<std::string> camera_text;
   std::optional<Eigen::Vector3d> eye, target;
@@ -206,10 +182,7 @@ int runRender(const Args& args) {
     if (!endsWith(output, ".mp4") && !endsWith(output, ".png"))
       return usage("-o '" + output + "': the file name must end in .png or .mp4");
     const planner::ManipulationPath path = planner::readManipulationPath(path_file);
-    if (scene_path.empty()) {
-      scene_path = path.scene;
-      if (!scene_path.empty() && scene_path[0] != '/') scene_path = planner::directoryOf(path_file) + "/" + scene_path;
-    }
+    if (scene_path.empty()) scene_path = planner::sceneFileOf(path, path_file);
     const auto cell = planner::loadScene(scene_path);
     PathRenderOptions ro;
     if (width) {
@@ -257,16 +230,7 @@ int runRender(const Args& args) {
   const render::ViewSettings view = render::readViewSettings(scene_path);
 
   // Camera: the command line over the scene's view: section over the defaults.
-  render::CameraSpec spec = camera_text ? render::CameraSpec::parse(*camera_text) : render::CameraSpec();
-  if (!camera_text) {
-    spec.top = view.top;
-    if (view.azimuth) spec.azimuth = *view.azimuth;
-    if (view.elevation) spec.elevation = *view.elevation;
-    if (view.eye) {
-      spec.eye = view.eye;
-      spec.target = view.target;
-    }
-  }
+  render::CameraSpec spec = camera_text ? render::CameraSpec::parse(*camera_text) : render::cameraOf(view);
   if (view.fov) spec.fov = *view.fov;
   if (fov) spec.fov = *fov;
   if (eye) {

@@ -51,8 +51,7 @@ const char* kToppHelp =
     "docs: docs/timing.md, docs/formats.md\n";
 
 int usage(const std::string& message) {
-  std::fprintf(stderr, "taskanim topp: %s (see 'taskanim topp --help')\n", message.c_str());
-  return 2;
+  return usageError("topp", message);
 }
 
 // Writes a text file under a temporary name and renames it once complete: a failure leaves
@@ -107,11 +106,10 @@ void writeProfileCsv(const std::string& path, const Profile& p) {
 }  // namespace
 
 int runTopp(const Args& args) {
-  for (const auto& a : args)
-    if (a == "--help" || a == "-h") {
-      std::fputs(kToppHelp, stdout);
-      return 0;
-    }
+  if (wantsHelp(args)) {
+    std::fputs(kToppHelp, stdout);
+    return 0;
+  }
   std::string problem_path, robot, path_csv, output, plot_dir, profile_csv;
   std::optional<int> grid;
   std::optional<double> start_speed, end_speed, rate, accel;

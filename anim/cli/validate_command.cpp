@@ -8,7 +8,6 @@
 #include "anim/cli/cli_util.hpp"
 #include "anim/cli/commands.hpp"
 #include "planner/core/error.hpp"
-#include "planner/core/paths.hpp"
 #include "planner/validate/validator.hpp"
 
 namespace taskanim::cli {
@@ -29,18 +28,16 @@ const char* kValidateHelp =
     "exit status: 0 valid, 1 invalid (every problem listed) or unreadable, 2 usage error\n";
 
 int usage(const std::string& message) {
-  std::fprintf(stderr, "taskanim validate: %s (see 'taskanim validate --help')\n", message.c_str());
-  return 2;
+  return usageError("validate", message);
 }
 
 }  // namespace
 
 int runValidate(const Args& args) {
-  for (const auto& a : args)
-    if (a == "--help" || a == "-h") {
-      std::fputs(kValidateHelp, stdout);
-      return 0;
-    }
+  if (wantsHelp(args)) {
+    std::fputs(kValidateHelp, stdout);
+    return 0;
+  }
   std::string file, scene_path;
   planner::ValidationOptions options;
   bool quiet = false;
@@ -68,10 +65,7 @@ int runValidate(const Args& args) {
   }
   if (file.empty()) return usage("expected a manipulation path file");
   const planner::ManipulationPath path = planner::readManipulationPath(file);
-  if (scene_path.empty()) {
-    scene_path = path.scene;
-    if (!scene_path.empty() && scene_path[0] != '/') scene_path = planner::directoryOf(file) + "/" + scene_path;
-  }
+  if (scene_path.empty()) scene_path = planner::sceneFileOf(path, file);
   const auto cell = planner::loadScene(scene_path);
   const bool tty = ::isatty(2) == 1;
   const planner::ValidationReport report =

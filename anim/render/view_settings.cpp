@@ -78,4 +78,17 @@ ViewSettings readViewSettings(const std::string& path) {
   return v;
 }
 
+CameraSpec cameraOf(const ViewSettings& view) {
+  CameraSpec spec;
+  spec.top = view.top;
+  if (view.azimuth) spec.azimuth = *view.azimuth;
+  if (view.elevation) spec.elevation = *view.elevation;
+  if (view.fov) spec.fov = *view.fov;
+  if (view.eye) {
+    spec.eye = view.eye;
+    spec.target = view.target;
+  }
+  return spec;
+}
+
 }  // namespace taskanim::render

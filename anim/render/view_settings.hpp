@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "anim/render/camera.hpp"
+
 namespace taskanim::render {
 
 struct ViewSettings {
@@ -21,5 +23,9 @@ struct ViewSettings {
 /// Reads the `view:` section of a scene file (all fields optional; none when it is absent).
 /// Throws planner::Error as FILE:LINE:COL: message for a bad value or unknown key.
 ViewSettings readViewSettings(const std::string& scene_path);
+
+/// The camera a view section asks for (projection, azimuth, elevation, field of view, eye and
+/// target), the defaults for what it leaves out.
+CameraSpec cameraOf(const ViewSettings& view);
 
 }  // namespace taskanim::render

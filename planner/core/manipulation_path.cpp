@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "planner/core/error.hpp"
+#include "planner/core/paths.hpp"
 
 namespace planner {
 
@@ -23,6 +24,11 @@ std::size_t ManipulationPath::configCount() const {
   std::size_t n = 0;
   for (const auto& s : segments) n += s.configs.size();
   return n;
+}
+
+std::string sceneFileOf(const ManipulationPath& path, const std::string& path_file) {
+  if (path.scene.empty() || path.scene[0] == '/') return path.scene;
+  return directoryOf(path_file) + "/" + path.scene;
 }
 
 const char* toString(PathSegment::Kind kind) {

@@ -40,6 +40,9 @@ struct ManipulationPath {
 
 const char* toString(PathSegment::Kind kind);
 
+/// The scene file a path read from `path_file` names: absolute, or relative to its folder.
+std::string sceneFileOf(const ManipulationPath& path, const std::string& path_file);
+
 /// JSON text of the path (numbers with 17 significant digits: joint values read back bit for bit;
 /// the object's orientation goes through a unit quaternion, to 1e-15).
 std::string toJson(const ManipulationPath& path);
