@@ -20,14 +20,17 @@ std::string number(double v) {
   return text;
 }
 
-// The largest difference between two system configurations: joints and object translation
-// (m) and rotation (rad).
+// How far apart two object poses are: translation (m) or rotation (rad), the larger.
+double objectDifference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return std::max((a.translation() - b.translation()).norm(),
+                  Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle());
+}
+
+// The largest difference between two system configurations: joints and the object's pose.
 double difference(const SystemConfig& a, const SystemConfig& b) {
-  double d = 0;
+  double d = objectDifference(a.object, b.object);
   for (std::size_t i = 0; i < a.arms.size() && i < b.arms.size(); ++i)
     if (a.arms[i].size() == b.arms[i].size()) d = std::max(d, (a.arms[i] - b.arms[i]).cwiseAbs().maxCoeff());
-  d = std::max(d, (a.object.translation() - b.object.translation()).norm());
-  d = std::max(d, Eigen::AngleAxisd(a.object.linear().transpose() * b.object.linear()).angle());
   return d;
 }
 
@@ -119,7 +122,7 @@ ValidationReport validatePath(const Workcell& cell, const ManipulationPath& path
         if (!cell.arms[a].model->withinLimits(q.arms[a], 1e-9))
           problem(at(si, ci) + ": arm '" + cell.arms[a].name + "' is outside its joint limits");
       if (seg.kind == PathSegment::Kind::Transit) {
-        const double moved = difference(SystemConfig{q.arms, seg.configs.front().object}, q);
+        const double moved = objectDifference(seg.configs.front().object, q.object);
         if (moved > options.meet_tolerance)
           problem(at(si, ci) + ": the object moves (by " + number(moved) +
                   ") in a transit path, where no arm holds it");
