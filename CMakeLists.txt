@@ -34,6 +34,7 @@ if(TASKANIM_SANITIZE)
 endif()
 
 add_subdirectory(planner)
+add_subdirectory(humanik)
 if(EXISTS ${PROJECT_SOURCE_DIR}/anim/cli/main.cpp)
   add_subdirectory(anim)
 endif()

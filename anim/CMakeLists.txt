@@ -20,5 +20,5 @@ add_executable(taskanim cli/main.cpp cli/commands.cpp cli/render_command.cpp cli
                cli/plan2d_command.cpp cli/validate_command.cpp cli/path_render.cpp)
 target_compile_definitions(taskanim PRIVATE TASKANIM_VERSION="${PROJECT_VERSION}")
 target_include_directories(taskanim PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(taskanim PRIVATE taskanim_anim taskanim_planner taskanim_warnings)
+target_link_libraries(taskanim PRIVATE taskanim_anim taskanim_humanik taskanim_planner taskanim_warnings)
 set_target_properties(taskanim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -4,7 +4,7 @@ find_library(GLPK_LIBRARY glpk REQUIRED)
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
 file(GLOB_RECURSE TASKANIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(taskanim_tests ${TASKANIM_TEST_SOURCES})
-target_link_libraries(taskanim_tests PRIVATE taskanim_planner taskanim_anim taskanim_warnings GTest::gtest GTest::gtest_main
+target_link_libraries(taskanim_tests PRIVATE taskanim_planner taskanim_humanik taskanim_anim taskanim_warnings GTest::gtest GTest::gtest_main
                                              PkgConfig::FFMPEG ${GLPK_LIBRARY})
 target_include_directories(taskanim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${GLPK_INCLUDE_DIR})
 target_compile_definitions(taskanim_tests PRIVATE TASKANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "anim/cli/cli_util.hpp"
+#include "humanik/figure.hpp"
 #include "planner/core/error.hpp"
 #include "planner/scene/workcell.hpp"
 
@@ -46,7 +47,7 @@ int runCheck(const Args& args) {
   }
   if (args.size() != 1) return usageError("check", "expected one scene file");
   const std::string& path = args[0];
-  const planner::SceneCheck check = planner::checkScene(path);
+  const planner::SceneCheck check = planner::checkScene(path, humanik::makeIkSolver);
   if (!check.ok()) {
     for (const auto& p : check.problems) std::fprintf(stderr, "%s\n", p.toString().c_str());
     std::fprintf(stderr, "%s: %zu problem%s\n", path.c_str(), check.problems.size(),

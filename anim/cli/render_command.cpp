@@ -16,6 +16,7 @@
 #include "anim/render/view_settings.hpp"
 #include "anim/render/workcell_view.hpp"
 #include "anim/video/pipeline.hpp"
+#include "humanik/figure.hpp"
 #include "planner/core/error.hpp"
 #include "planner/core/manipulation_path.hpp"
 #include "planner/scene/workcell.hpp"
@@ -183,7 +184,7 @@ int runRender(const Args& args) {
       return usage("-o '" + output + "': the file name must end in .png or .mp4");
     const planner::ManipulationPath path = planner::readManipulationPath(path_file);
     if (scene_path.empty()) scene_path = planner::sceneFileOf(path, path_file);
-    const auto cell = planner::loadScene(scene_path);
+    const auto cell = planner::loadScene(scene_path, humanik::makeIkSolver);
     PathRenderOptions ro;
     if (width) {
       ro.width = *width;
@@ -219,7 +220,7 @@ int runRender(const Args& args) {
   if (mp4 && (*width % 2 || *height % 2)) return usage("--size: an H.264 video needs an even width and height");
 
   const auto started = std::chrono::steady_clock::now();
-  const planner::SceneCheck check = planner::checkScene(scene_path);
+  const planner::SceneCheck check = planner::checkScene(scene_path, humanik::makeIkSolver);
   if (!check.ok()) {
     for (const auto& p : check.problems) std::fprintf(stderr, "%s\n", p.toString().c_str());
     std::fprintf(stderr, "%s: %zu problem%s; nothing rendered\n", scene_path.c_str(), check.problems.size(),

@@ -7,6 +7,7 @@
 
 #include "anim/cli/cli_util.hpp"
 #include "anim/cli/commands.hpp"
+#include "humanik/figure.hpp"
 #include "planner/core/error.hpp"
 #include "planner/validate/validator.hpp"
 
@@ -66,7 +67,7 @@ int runValidate(const Args& args) {
   if (file.empty()) return usage("expected a manipulation path file");
   const planner::ManipulationPath path = planner::readManipulationPath(file);
   if (scene_path.empty()) scene_path = planner::sceneFileOf(path, file);
-  const auto cell = planner::loadScene(scene_path);
+  const auto cell = planner::loadScene(scene_path, humanik::makeIkSolver);
   const bool tty = ::isatty(2) == 1;
   const planner::ValidationReport report =
       planner::validatePath(*cell, path, options, [&](std::size_t done, std::size_t total) {

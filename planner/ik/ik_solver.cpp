@@ -18,6 +18,8 @@ const char* toString(IkStatus status) {
       return "out of reach";
     case IkStatus::JointLimit:
       return "joint limit";
+    case IkStatus::Orientation:
+      return "orientation";
     case IkStatus::Singular:
       return "singular";
     case IkStatus::NoConvergence:

@@ -5,6 +5,7 @@
 // from several threads at once.
 
 #include <Eigen/Geometry>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -16,6 +17,7 @@ enum class IkStatus {
   Success,        ///< q reaches the target
   OutOfReach,     ///< no configuration of this branch reaches the target
   JointLimit,     ///< the branch's solution exists but violates a joint limit (q is still filled)
+  Orientation,    ///< the position is reachable within the limits, the orientation is not
   Singular,       ///< the target sits on a singularity where this branch is undefined
   NoConvergence,  ///< the numeric solver stopped short of the tolerance
 };
@@ -74,6 +76,11 @@ using IkSolverPtr = std::shared_ptr<const IkSolver>;
 /// whose structure the chain matches, else numeric. Throws planner::Error for unknown names or a
 /// chain that does not fit the asked closed form.
 IkSolverPtr makeIkSolver(const std::string& kind, KinematicModelPtr model, const std::string& frame);
+
+/// Makes an IK solver from a scene file's `ik:` name. Libraries that add solvers (humanik)
+/// provide one that knows their names and defers to makeIkSolver for the rest.
+using IkFactory =
+    std::function<IkSolverPtr(const std::string& kind, KinematicModelPtr model, const std::string& frame)>;
 
 /// Wraps an angle into (-pi, pi].
 double wrapAngle(double angle);

@@ -122,7 +122,7 @@ Eigen::Isometry3d Workcell::graspTarget(int arm, int grasp, const Eigen::Isometr
 
 namespace {
 
-SceneCheck readAndCheck(const std::string& path) {
+SceneCheck readAndCheck(const std::string& path, const IkFactory& ik_factory) {
   SceneCheck result;
   Reader r(path, directoryOf(path));
   YAML::Node root;
@@ -204,7 +204,8 @@ SceneCheck readAndCheck(const std::string& path) {
       if (a["ik"])
         if (auto k = r.text(a["ik"], what + " ik")) ik_kind = *k;
       try {
-        arm.ik = makeIkSolver(ik_kind, arm.model, arm.end_effector);
+        arm.ik = ik_factory ? ik_factory(ik_kind, arm.model, arm.end_effector)
+                            : makeIkSolver(ik_kind, arm.model, arm.end_effector);
       } catch (const Error& e) {
         r.error(a["ik"] ? a["ik"] : a, what + ": " + e.what());
         continue;
@@ -515,11 +516,11 @@ SceneCheck readAndCheck(const std::string& path) {
 
 }  // namespace
 
-SceneCheck checkScene(const std::string& path) {
+SceneCheck checkScene(const std::string& path, const IkFactory& ik) {
   // The reader validates as it goes; what still escapes it (a key that is itself a list, a
   // value yaml-cpp cannot convert) becomes a located problem, never a crash.
   try {
-    return readAndCheck(path);
+    return readAndCheck(path, ik);
   } catch (const YAML::Exception& e) {
     SceneCheck failed;
     failed.problems.push_back({path, e.mark.is_null() ? 0 : e.mark.line + 1, e.mark.is_null() ? 0 : e.mark.column + 1,
@@ -532,8 +533,8 @@ SceneCheck checkScene(const std::string& path) {
   }
 }
 
-std::shared_ptr<Workcell> loadScene(const std::string& path) {
-  SceneCheck check = checkScene(path);
+std::shared_ptr<Workcell> loadScene(const std::string& path, const IkFactory& ik) {
+  SceneCheck check = checkScene(path, ik);
   if (!check.ok()) {
     std::string text;
     for (const auto& p : check.problems) text += (text.empty() ? "" : "\n") + p.toString();

@@ -108,9 +108,10 @@ struct SceneCheck {
 
 /// Reads a scene and checks it: every problem found (unknown URDF, missing mesh, unknown frame,
 /// bad values, colliding initial or goal configuration, unreachable grasp), not just the first.
-SceneCheck checkScene(const std::string& path);
+/// `ik` makes the arms' IK solvers from their `ik:` names (empty: makeIkSolver).
+SceneCheck checkScene(const std::string& path, const IkFactory& ik = {});
 
 /// Reads a scene; throws planner::Error listing every problem when it is not sound.
-std::shared_ptr<Workcell> loadScene(const std::string& path);
+std::shared_ptr<Workcell> loadScene(const std::string& path, const IkFactory& ik = {});
 
 }  // namespace planner

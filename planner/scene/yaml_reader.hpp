@@ -275,9 +275,43 @@ class Reader {
   }
 
   /// Joint values: revolute and continuous joints in degrees, prismatic joints in metres.
+  /// Joint values in degrees (metres for prismatic joints): a list of all nq values in joint
+  /// order, or a map from joint names to values where unnamed joints are at zero (handy for
+  /// figures with dozens of joints).
   std::optional<Eigen::VectorXd> joints(const YAML::Node& node, const KinematicModel& model, const std::string& what) {
-    auto v = numbers(node, what, model.nq());
-    if (!v) return std::nullopt;
+    std::optional<Eigen::VectorXd> v;
+    std::vector<YAML::Node> places(static_cast<std::size_t>(model.nq()), node);
+    if (node.IsMap()) {
+      v = Eigen::VectorXd::Zero(model.nq());
+      bool named_ok = true;
+      for (const auto& kv : node) {
+        const std::string name = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
+        const auto j = model.findJoint(name);
+        if (!j || model.joint(*j).q_index < 0) {
+          std::vector<std::string> names;
+          for (int i = 0; i < model.nq(); ++i) names.push_back(model.jointOfQ(i).name);
+          std::string list;
+          for (std::size_t i = 0; i < names.size() && i < 12; ++i) list += (i ? ", " : "") + names[i];
+          if (names.size() > 12) list += ", ... (" + std::to_string(names.size()) + " in all)";
+          error(kv.first, what + ": no movable joint '" + name + "' in " + model.name() + " (joints: " + list + ")");
+          named_ok = false;
+          continue;
+        }
+        auto x = number(kv.second, what + " " + name);
+        if (!x) {
+          named_ok = false;
+          continue;
+        }
+        const int qi = model.joint(*j).q_index;
+        (*v)[qi] = *x;
+        places[static_cast<std::size_t>(qi)] = kv.second;
+      }
+      if (!named_ok) return std::nullopt;
+    } else {
+      v = numbers(node, what, model.nq());
+      if (!v) return std::nullopt;
+      for (int i = 0; i < model.nq(); ++i) places[static_cast<std::size_t>(i)] = node[static_cast<std::size_t>(i)];
+    }
     bool ok = true;
     for (int i = 0; i < model.nq(); ++i) {
       const Joint& joint = model.jointOfQ(i);
@@ -287,9 +321,9 @@ class Reader {
       const double shown_hi = angular ? joint.limits.upper / kDeg : joint.limits.upper;
       const char* unit = angular ? " deg" : " m";
       if (value < joint.limits.lower - 1e-9 || value > joint.limits.upper + 1e-9) {
-        error(node[static_cast<std::size_t>(i)], what + ": joint " + std::to_string(i + 1) + " (" + joint.name + ") " +
-                                                     formatNumber((*v)[i]) + unit + " is outside its limits " +
-                                                     formatNumber(shown_lo) + " .. " + formatNumber(shown_hi) + unit);
+        error(places[static_cast<std::size_t>(i)], what + ": joint " + std::to_string(i + 1) + " (" + joint.name +
+                                                       ") " + formatNumber((*v)[i]) + unit + " is outside its limits " +
+                                                       formatNumber(shown_lo) + " .. " + formatNumber(shown_hi) + unit);
         ok = false;
       }
       (*v)[i] = value;

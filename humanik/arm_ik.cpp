@@ -1,0 +1,564 @@
+#include "humanik/arm_ik.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "planner/core/error.hpp"
+#include "planner/model/kinematics.hpp"
+
+namespace humanik {
+
+using planner::IkResult;
+using planner::IkStatus;
+
+const char* toString(Side side) { return side == Side::Right ? "right" : "left"; }
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+const char* const kJointSuffix[7] = {"shoulder_flexion", "shoulder_abduction", "shoulder_rotation", "elbow",
+                                     "forearm_rotation", "wrist_flexion",      "wrist_deviation"};
+const char* const kJointWords[7] = {"shoulder flexion", "shoulder abduction", "humeral rotation", "elbow flexion",
+                                    "forearm rotation", "wrist flexion",      "wrist deviation"};
+// Joint axes of the right arm in the shoulder frame at zero (module comment of arm_ik.hpp).
+const Eigen::Vector3d kRightAxis[7] = {-Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ(),
+                                       -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(),  Eigen::Vector3d::UnitX(),
+                                       Eigen::Vector3d::UnitY()};
+
+// The mirror through the sagittal plane (y -> -y) and what it does to poses and joint axes.
+const Eigen::Matrix3d kMirror = Eigen::Vector3d(1, -1, 1).asDiagonal();
+Eigen::Isometry3d mirrored(const Eigen::Isometry3d& X) {
+  Eigen::Isometry3d Y = Eigen::Isometry3d::Identity();
+  Y.linear() = kMirror * X.linear() * kMirror;
+  Y.translation() = kMirror * X.translation();
+  return Y;
+}
+Eigen::Vector3d mirroredAxis(const Eigen::Vector3d& a) { return Eigen::Vector3d(-a.x(), a.y(), -a.z()); }
+
+inline Eigen::Matrix3d rotX(double a) {
+  const double c = std::cos(a), s = std::sin(a);
+  Eigen::Matrix3d R;
+  R << 1, 0, 0, 0, c, -s, 0, s, c;
+  return R;
+}
+inline Eigen::Matrix3d rotY(double a) {
+  const double c = std::cos(a), s = std::sin(a);
+  Eigen::Matrix3d R;
+  R << c, 0, s, 0, 1, 0, -s, 0, c;
+  return R;
+}
+inline Eigen::Matrix3d rotZ(double a) {
+  const double c = std::cos(a), s = std::sin(a);
+  Eigen::Matrix3d R;
+  R << c, -s, 0, s, c, 0, 0, 0, 1;
+  return R;
+}
+
+double wrap(double a) { return planner::wrapAngle(a); }
+
+std::string num(double v) {
+  std::ostringstream out;
+  out.precision(4);
+  out << v;
+  return out.str();
+}
+std::string deg(double rad) { return num(std::round(rad / kDeg * 10.0) / 10.0); }
+
+// The canonical (right-arm) kinematics in S.
+struct Canonical {
+  double L1, L2;
+  Eigen::Matrix3d R0;  // hand link orientation in S at zero
+
+  Eigen::Matrix3d shoulder(const ArmAngles& q) const { return rotY(-q[0]) * rotX(-q[1]) * rotZ(q[2]); }
+  Eigen::Isometry3d hand(const ArmAngles& q) const {
+    const Eigen::Matrix3d Rs = shoulder(q);
+    const Eigen::Matrix3d Re = Rs * rotY(-q[3]);
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = Re * rotZ(q[4]) * rotX(q[5]) * rotY(q[6]) * R0;
+    X.translation() = Rs * Eigen::Vector3d(0, 0, -L1) + Re * Eigen::Vector3d(0, 0, -L2);
+    return X;
+  }
+};
+
+// The elbow's circle for one wrist centre.
+struct Circle {
+  Eigen::Vector3d W, n, c, u, v;
+  double r = 0.0;
+  double elbow = 0.0;  // q4
+  Eigen::Vector3d at(double phi) const { return c + r * (std::cos(phi) * u + std::sin(phi) * v); }
+  double angleOf(const Eigen::Vector3d& E) const {
+    const Eigen::Vector3d p = E - c;
+    const double x = p.dot(u), y = p.dot(v);
+    return (std::abs(x) + std::abs(y) < 1e-15) ? 0.0 : std::atan2(y, x);
+  }
+};
+
+// One swivel angle evaluated: the joint values (shoulder branch chosen) and how far outside the
+// limits they are.
+struct Eval {
+  ArmAngles q = ArmAngles::Zero();
+  double violation = 0.0;           // sum over joints of the distance outside the limits, rad
+  double shoulder_violation = 0.0;  // the same for the three shoulder joints
+  int worst = -1;                   // the joint most outside its limits
+  bool feasible() const { return violation <= 0.0; }
+};
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+ArmChain::ArmChain(const planner::KinematicModel& model, Side side_) : side(side_) {
+  const std::string prefix = std::string(toString(side)) + "_";
+  std::array<int, 7> joint_index{};
+  for (int k = 0; k < 7; ++k) {
+    const std::string name = prefix + kJointSuffix[k];
+    const auto j = model.findJoint(name);
+    if (!j) planner::fail("humanik: ", model.source(), " has no joint '", name, "' (the ", toString(side), " arm)");
+    const planner::Joint& joint = model.joint(*j);
+    if (joint.type != planner::JointType::Revolute)
+      planner::fail("humanik: joint '", name, "' of ", model.source(), " is ", planner::toString(joint.type),
+                    ", expected revolute");
+    joint_index[static_cast<std::size_t>(k)] = *j;
+    q_index[static_cast<std::size_t>(k)] = joint.q_index;
+    lower[k] = joint.limits.lower;
+    upper[k] = joint.limits.upper;
+  }
+  hand_link = model.joint(joint_index[6]).child_link;
+  const std::vector<int> chain = model.chainTo(hand_link);
+  if (chain.size() < 7 || chain.size() > 8)
+    planner::fail("humanik: the ", toString(side), " hand of ", model.source(), " is moved by ", chain.size(),
+                  " joints; expected the 7 arm joints and at most one chair joint before them");
+  const std::size_t off = chain.size() - 7;
+  for (int k = 0; k < 7; ++k)
+    if (chain[off + static_cast<std::size_t>(k)] != q_index[static_cast<std::size_t>(k)])
+      planner::fail("humanik: the joints from the root to the ", toString(side), " hand of ", model.source(),
+                    " are not in the order shoulder flexion, abduction, rotation, elbow, forearm rotation, wrist "
+                    "flexion, wrist deviation");
+
+  planner::KinematicData data(model);
+  planner::forwardKinematics(model, data, Eigen::VectorXd::Zero(model.nq()));
+  const int shoulder_link = model.joint(joint_index[0]).child_link;
+  const Eigen::Isometry3d X_BS = data.X_WL[static_cast<std::size_t>(shoulder_link)];
+  if (off == 1) {
+    chair_q = chain[0];
+    const planner::Joint& chair = model.jointOfQ(chair_q);
+    if (chair.type == planner::JointType::Prismatic)
+      planner::fail("humanik: joint '", chair.name, "' before the ", toString(side), " arm must be revolute (the chair)");
+    X_BJ = data.X_WL[static_cast<std::size_t>(chair.child_link)];
+    chair_axis = chair.axis;
+  } else {
+    X_BJ = Eigen::Isometry3d::Identity();
+  }
+  X_JS = X_BJ.inverse() * X_BS;
+
+  // Structure: axes and joint centres in S at zero.
+  const Eigen::Matrix3d R_SB = X_BS.linear().transpose();
+  Eigen::Vector3d origin[7];
+  for (int k = 0; k < 7; ++k) {
+    const int j = joint_index[static_cast<std::size_t>(k)];
+    const Eigen::Vector3d axis = R_SB * data.axis_W[static_cast<std::size_t>(j)];
+    origin[k] = X_BS.inverse() * data.origin_W[static_cast<std::size_t>(j)];
+    const Eigen::Vector3d expect = side == Side::Right ? kRightAxis[k] : mirroredAxis(kRightAxis[k]);
+    if ((axis - expect).norm() > 1e-6) {
+      std::ostringstream out;
+      out << "humanik: joint '" << prefix << kJointSuffix[k] << "' of " << model.source() << " turns about ("
+          << axis.transpose() << ") in the shoulder frame; expected (" << expect.transpose() << ")";
+      throw planner::Error(out.str());
+    }
+  }
+  for (int k = 1; k < 3; ++k)
+    if (origin[k].norm() > 1e-6)
+      planner::fail("humanik: the ", toString(side), " shoulder's three axes do not meet (joint '", prefix,
+                    kJointSuffix[k], "' is ", origin[k].norm(), " m from the first)");
+  upper_arm = -origin[3].z();
+  forearm = -(origin[5].z() - origin[3].z());
+  if (origin[3].head<2>().norm() > 1e-6 || upper_arm <= 0 || origin[4].head<2>().norm() > 1e-6 ||
+      origin[5].head<2>().norm() > 1e-6 || forearm <= 0 || (origin[6] - origin[5]).norm() > 1e-6)
+    planner::fail("humanik: the ", toString(side), " arm of ", model.source(),
+                  " does not hang straight down at zero with the elbow, forearm axis and wrist centre on one line");
+}
+
+Eigen::Isometry3d ArmChain::shoulderPose(double chair_angle) const {
+  if (chair_q < 0) return X_BJ * X_JS;
+  Eigen::Isometry3d R = Eigen::Isometry3d::Identity();
+  R.linear() = Eigen::AngleAxisd(chair_angle, chair_axis).toRotationMatrix();
+  return X_BJ * R * X_JS;
+}
+
+ArmAngles ArmChain::anglesOf(const Eigen::VectorXd& q) const {
+  ArmAngles a;
+  for (int k = 0; k < 7; ++k) a[k] = q[q_index[static_cast<std::size_t>(k)]];
+  return a;
+}
+
+bool ArmChain::withinLimits(const ArmAngles& q, double tolerance) const {
+  for (int k = 0; k < 7; ++k)
+    if (q[k] < lower[k] - tolerance || q[k] > upper[k] + tolerance) return false;
+  return true;
+}
+
+// The hand link's rotation at zero is read from the model by ArmIk; ArmChain's own forward
+// kinematics assume the generator's identity (checked in ArmIk's constructor).
+Eigen::Isometry3d ArmChain::handPose(const ArmAngles& q) const {
+  const Canonical k{upper_arm, forearm, Eigen::Matrix3d::Identity()};
+  const Eigen::Isometry3d X = k.hand(q);
+  return side == Side::Right ? X : mirrored(X);
+}
+
+Eigen::Vector3d ArmChain::elbow(const ArmAngles& q) const {
+  const Canonical k{upper_arm, forearm, Eigen::Matrix3d::Identity()};
+  const Eigen::Vector3d E = k.shoulder(q) * Eigen::Vector3d(0, 0, -upper_arm);
+  return side == Side::Right ? E : Eigen::Vector3d(kMirror * E);
+}
+
+Eigen::Vector3d ArmChain::wrist(const ArmAngles& q) const { return handPose(q).translation(); }
+
+// ---------------------------------------------------------------------------------------------
+SensorimotorAngles sensorimotorAngles(const Eigen::Vector3d& p) {
+  // S frame (x forward, y left, z up) to the model's (x lateral right, y forward, z up), cm.
+  const double x = -p.y() * 100.0, y = p.x() * 100.0, z = p.z() * 100.0;
+  const double R = std::sqrt(x * x + y * y + z * z);
+  const double chi = std::atan2(x, y) / kDeg;
+  const double psi = std::atan2(z, std::sqrt(x * x + y * y)) / kDeg;
+  SensorimotorAngles a;
+  a.upper_elevation = -4.0 + 1.10 * R + 0.90 * psi;
+  a.forearm_elevation = 39.4 + 0.54 * R - 1.06 * psi;
+  a.upper_yaw = 13.2 + 0.86 * chi + 0.11 * psi;
+  a.forearm_yaw = -10.0 + 1.08 * chi - 0.35 * psi;
+  return a;
+}
+
+Eigen::Vector3d sensorimotorElbow(const Eigen::Vector3d& target, double upper_arm) {
+  const SensorimotorAngles a = sensorimotorAngles(target);
+  const double th = a.upper_elevation * kDeg, eta = a.upper_yaw * kDeg;
+  // Rz(-eta) Rx(theta) (0, 0, -1) in the model's axes, then back to S.
+  const double xm = std::sin(th) * std::sin(eta), ym = std::sin(th) * std::cos(eta), zm = -std::cos(th);
+  return upper_arm * Eigen::Vector3d(ym, -xm, zm);
+}
+
+// ---------------------------------------------------------------------------------------------
+namespace {
+
+struct Problem {
+  const ArmChain& chain;
+  Canonical kin;
+  Circle circle;
+  Eigen::Matrix3d R_H;  // canonical hand rotation with R0 taken off
+  const ArmAngles* prev = nullptr;
+  bool lock_branch = false;  // keep the shoulder's Euler branch nearest prev even if infeasible
+
+  double violationOf(int k, double value) const {
+    if (value < chain.lower[k]) return chain.lower[k] - value;
+    if (value > chain.upper[k]) return value - chain.upper[k];
+    return 0.0;
+  }
+
+  Eval evaluate(double phi) const {
+    const double L1 = kin.L1, L2 = kin.L2;
+    const Eigen::Vector3d E = circle.at(phi);
+    const Eigen::Vector3d a = E / L1;
+    const Eigen::Vector3d f = (circle.W - E) / L2;
+    Eigen::Vector3d x = f - f.dot(a) * a;
+    if (x.norm() < 1e-9) {
+      // Straight arm: bend towards the line from the elbow's side (the swivel still decides).
+      const Eigen::Vector3d e = (E - circle.c).norm() > 1e-12 ? Eigen::Vector3d((E - circle.c).normalized())
+                                                              : Eigen::Vector3d(std::cos(phi) * circle.u +
+                                                                                std::sin(phi) * circle.v);
+      x = -(e - e.dot(a) * a);
+    }
+    x.normalize();
+    const Eigen::Vector3d z = -a;
+    const Eigen::Vector3d y = z.cross(x);
+    Eigen::Matrix3d Rs;
+    Rs.col(0) = x;
+    Rs.col(1) = y;
+    Rs.col(2) = z;
+    // Rs = Ry(-q1) Rx(-q2) Rz(q3): two Euler branches.
+    const double sb = std::clamp(-Rs(1, 2), -1.0, 1.0);
+    const double beta = std::asin(sb);
+    double alpha = std::atan2(Rs(0, 2), Rs(2, 2));
+    double gamma = std::atan2(Rs(1, 0), Rs(1, 1));
+    if (std::abs(std::cos(beta)) < 1e-9) {  // gimbal lock: keep the rotation on alpha
+      gamma = 0.0;
+      alpha = std::atan2(-Rs(2, 0), Rs(0, 0));
+    }
+    ArmAngles branch[2];
+    branch[0] << -alpha, -beta, gamma, circle.elbow, 0, 0, 0;
+    branch[1] << -wrap(alpha + M_PI), -wrap(M_PI - beta), wrap(gamma + M_PI), circle.elbow, 0, 0, 0;
+    // Wrist: (Rs Ry(-q4))^T R_H = Rz(q5) Rx(q6) Ry(q7).
+    const Eigen::Matrix3d Rw = (Rs * rotY(-circle.elbow)).transpose() * R_H;
+    const double q6 = std::asin(std::clamp(Rw(2, 1), -1.0, 1.0));
+    const double q7 = std::atan2(-Rw(2, 0), Rw(2, 2));
+    const double q5 = std::atan2(-Rw(0, 1), Rw(1, 1));
+    Eval best;
+    double best_score = std::numeric_limits<double>::infinity();
+    for (int b = 0; b < 2; ++b) {
+      Eval e;
+      e.q = branch[b];
+      e.q[4] = q5;
+      e.q[5] = q6;
+      e.q[6] = q7;
+      double worst = 0.0;
+      for (int k = 0; k < 7; ++k) {
+        const double v = violationOf(k, e.q[k]);
+        e.violation += v;
+        if (k < 3) e.shoulder_violation += v;
+        if (v > worst) worst = v, e.worst = k;
+      }
+      // Feasible first (unless the branch is locked to the previous posture's); then the one
+      // nearest the previous posture, else the smaller violation.
+      double score = lock_branch ? 0.0 : e.violation * 1e3;
+      if (prev)
+        for (int k = 0; k < 3; ++k) score += std::abs(wrap(e.q[k] - (*prev)[k]));
+      else
+        score += 1e-3 * b;
+      if (score < best_score) best_score = score, best = e;
+    }
+    return best;
+  }
+
+  // Between a feasible and an infeasible swivel angle: the feasible one nearest the boundary.
+  double boundary(double feasible, double infeasible) const {
+    for (int i = 0; i < 16; ++i) {
+      const double mid = 0.5 * (feasible + infeasible);
+      (evaluate(mid).feasible() ? feasible : infeasible) = mid;
+    }
+    return feasible;
+  }
+
+  // The feasible swivel angle nearest phi0 (in angle), NaN if there is none. Coarse to fine:
+  // near the shoulder's gimbal lock (abduction 90 degrees) the feasible range of the swivel can
+  // be a small fraction of a degree, so the last pass steps 0.1 degree.
+  double nearestFeasible(double phi0) const {
+    for (const double step : {10.0 * kDeg, 1.0 * kDeg, 0.1 * kDeg}) {
+      const int n = static_cast<int>(std::ceil(M_PI / step));
+      for (int k = 1; k <= n; ++k) {
+        double found = std::numeric_limits<double>::quiet_NaN(), dist = std::numeric_limits<double>::infinity();
+        for (const int s : {1, -1}) {
+          const double phi = phi0 + s * k * step;
+          if (!evaluate(phi).feasible()) continue;
+          const double b = boundary(phi, phi0 + s * (k - 1) * step);
+          if (std::abs(b - phi0) < dist) dist = std::abs(b - phi0), found = b;
+        }
+        if (!std::isnan(found)) return found;
+      }
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+};
+
+}  // namespace
+
+ArmIk::ArmIk(planner::KinematicModelPtr model, const std::string& frame)
+    : IkSolver(model, frame), chain_(*model, [&] {
+        // The side whose hand carries the frame.
+        for (const Side side : {Side::Right, Side::Left}) {
+          const auto j = model->findJoint(std::string(toString(side)) + "_wrist_deviation");
+          if (j && model->isAncestorOrSelf(model->joint(*j).child_link, model->linkIndex(frame))) return side;
+        }
+        planner::fail("humanik: frame '", frame, "' of ", model->source(),
+                      " is not on a hand (expected a frame fixed to right_hand or left_hand, such as right_palm)");
+      }()) {
+  // The frame must be fixed to the hand link: finger joints would move it.
+  for (int l = frame_; l != chain_.hand_link; l = model_->link(l).parent_link)
+    if (model_->joint(model_->link(l).parent_joint).type != planner::JointType::Fixed)
+      planner::fail("humanik: frame '", frame, "' moves with joint '", model_->joint(model_->link(l).parent_joint).name,
+                    "'; the arm IK places frames fixed to the hand (such as ", toString(chain_.side), "_palm)");
+  planner::KinematicData data(*model_);
+  planner::forwardKinematics(*model_, data, Eigen::VectorXd::Zero(model_->nq()));
+  const Eigen::Isometry3d X_BH = data.X_WL[static_cast<std::size_t>(chain_.hand_link)];
+  X_HT_ = X_BH.inverse() * data.X_WL[static_cast<std::size_t>(frame_)];
+  const Eigen::Isometry3d X_SH = chain_.shoulderPose(0.0).inverse() * X_BH;
+  if (!X_SH.linear().isIdentity(1e-9))
+    planner::fail("humanik: the ", toString(chain_.side), " hand link of ", model_->source(),
+                  " must have the shoulder frame's axes at zero");
+}
+
+double ArmIk::swivelOf(const ArmAngles& q) const {
+  const Canonical kin{chain_.upper_arm, chain_.forearm, Eigen::Matrix3d::Identity()};
+  const Eigen::Isometry3d X = kin.hand(q);
+  const Eigen::Vector3d W = X.translation();
+  const Eigen::Vector3d n = W.normalized();
+  Eigen::Vector3d u = Eigen::Vector3d(0, 0, -1) - Eigen::Vector3d(0, 0, -1).dot(n) * n;
+  if (u.norm() < 1e-6) u = Eigen::Vector3d::UnitX() - n.x() * n;
+  u.normalize();
+  const Eigen::Vector3d v = n.cross(u);
+  const Eigen::Vector3d E = kin.shoulder(q) * Eigen::Vector3d(0, 0, -chain_.upper_arm);
+  const Eigen::Vector3d p = E - E.dot(n) * n;
+  return std::atan2(p.dot(v), p.dot(u));
+}
+
+namespace {
+// The circle of the elbow for a hand pose (canonical frame); false with the reason when the
+// wrist centre cannot be reached at any swivel angle.
+bool setUp(const ArmChain& chain, Problem& p, ArmSolution& out) {
+  const double L1 = chain.upper_arm, L2 = chain.forearm;
+  Circle& c = p.circle;
+  const double d = c.W.norm();
+  if (d > L1 + L2) {
+    out.status = IkStatus::OutOfReach;
+    out.message = "too far: the wrist centre is " + num(d) + " m from the shoulder, the arm reaches " + num(L1 + L2) +
+                  " m";
+    return false;
+  }
+  if (d < std::abs(L1 - L2) + 1e-9) {
+    out.status = IkStatus::OutOfReach;
+    out.message = "too close: the wrist centre is " + num(d) + " m from the shoulder";
+    return false;
+  }
+  c.elbow = std::acos(std::clamp((d * d - L1 * L1 - L2 * L2) / (2 * L1 * L2), -1.0, 1.0));
+  if (c.elbow > chain.upper[3] || c.elbow < chain.lower[3]) {
+    out.status = IkStatus::JointLimit;
+    out.message = "too close to the shoulder: the wrist needs elbow flexion " + deg(c.elbow) + " deg (limits " +
+                  deg(chain.lower[3]) + " .. " + deg(chain.upper[3]) + ")";
+    return false;
+  }
+  c.n = c.W / d;
+  const double cos_a = std::clamp((L1 * L1 + d * d - L2 * L2) / (2 * L1 * d), -1.0, 1.0);
+  c.c = c.n * (L1 * cos_a);
+  c.r = L1 * std::sqrt(std::max(0.0, 1 - cos_a * cos_a));
+  c.u = Eigen::Vector3d(0, 0, -1) - Eigen::Vector3d(0, 0, -1).dot(c.n) * c.n;
+  if (c.u.norm() < 1e-6) c.u = Eigen::Vector3d::UnitX() - c.n.x() * c.n;
+  c.u.normalize();
+  c.v = c.n.cross(c.u);
+  return true;
+}
+}  // namespace
+
+ArmSolution ArmIk::solveAtSwivel(const Eigen::Isometry3d& X_SH_in, double swivel) const {
+  ArmSolution out;
+  const Eigen::Isometry3d X_SH = chain_.side == Side::Right ? X_SH_in : mirrored(X_SH_in);
+  Problem p{chain_, {chain_.upper_arm, chain_.forearm, Eigen::Matrix3d::Identity()}, {}, X_SH.linear(), nullptr};
+  p.circle.W = X_SH.translation();
+  if (!setUp(chain_, p, out)) return out;
+  const Eval e = p.evaluate(swivel);
+  out.q = e.q;
+  out.swivel = wrap(swivel);
+  out.model_swivel = out.swivel;
+  out.status = e.feasible() ? IkStatus::Success : IkStatus::JointLimit;
+  if (!e.feasible())
+    out.message = std::string(kJointWords[e.worst]) + " would be " + deg(e.q[e.worst]) + " deg (limits " +
+                  deg(chain_.lower[e.worst]) + " .. " + deg(chain_.upper[e.worst]) + ")";
+  return out;
+}
+
+ArmSolution ArmIk::solveArm(const Eigen::Isometry3d& X_SH_in, const ArmAngles* previous) const {
+  ArmSolution out;
+  const Eigen::Isometry3d X_SH = chain_.side == Side::Right ? X_SH_in : mirrored(X_SH_in);
+  Problem p{chain_, {chain_.upper_arm, chain_.forearm, Eigen::Matrix3d::Identity()}, {}, X_SH.linear(), previous};
+  const double L1 = chain_.upper_arm;
+  Circle& c = p.circle;
+  c.W = X_SH.translation();
+  if (!setUp(chain_, p, out)) return out;
+
+  // The model's swivel: its predicted elbow seen on the circle.
+  const Eigen::Vector3d E_model = sensorimotorElbow(c.W, L1);
+  out.model_swivel = c.angleOf(E_model - c.n.dot(E_model - c.c) * c.n);
+
+  double phi = out.model_swivel;
+  bool moved = false;
+  bool tracked = false;
+  if (previous) {
+    // Continue the previous posture: its shoulder branch, and the elbow from where it was,
+    // walked towards the model's swivel until a limit stops it.
+    p.lock_branch = true;
+    const double phi_prev = c.angleOf(p.kin.shoulder(*previous) * Eigen::Vector3d(0, 0, -L1));
+    double start = phi_prev;
+    if (!p.evaluate(start).feasible()) start = p.nearestFeasible(phi_prev);
+    if (!std::isnan(start)) {
+      tracked = true;
+      const double delta = wrap(out.model_swivel - start);
+      const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(delta) / (2.0 * kDeg))));
+      double last = start;
+      phi = out.model_swivel;
+      for (int k = 1; k <= steps; ++k) {
+        const double next = start + delta * k / steps;
+        if (!p.evaluate(next).feasible()) {
+          phi = p.boundary(last, next);
+          moved = true;
+          break;
+        }
+        last = next;
+      }
+    } else {
+      p.lock_branch = false;  // the previous branch is infeasible everywhere: allow the other
+    }
+  }
+  if (!tracked && !p.evaluate(phi).feasible()) {
+    phi = p.nearestFeasible(out.model_swivel);
+    moved = true;
+  }
+
+  if (std::isnan(phi)) {
+    // No swivel angle works: find the least bad one to say why. If the shoulder alone cannot
+    // place the elbow anywhere, name its worst joint; else the forearm's or wrist's.
+    Eval best, best_shoulder;
+    double best_v = std::numeric_limits<double>::infinity(), best_sv = best_v, best_phi = 0, best_sphi = 0;
+    for (int k = 0; k < 360; ++k) {
+      const double at = k * kDeg - M_PI;
+      const Eval e = p.evaluate(at);
+      if (e.violation < best_v) best_v = e.violation, best = e, best_phi = at;
+      if (e.shoulder_violation < best_sv) best_sv = e.shoulder_violation, best_shoulder = e, best_sphi = at;
+    }
+    const bool shoulder_ok_somewhere = best_sv <= 0;
+    const Eval& shown = shoulder_ok_somewhere ? best : best_shoulder;
+    int k = 0;
+    double worst = -1;
+    for (int j = 0; j < (shoulder_ok_somewhere ? 7 : 3); ++j)
+      if (p.violationOf(j, shown.q[j]) > worst) worst = p.violationOf(j, shown.q[j]), k = j;
+    out.q = shown.q;
+    out.swivel = shoulder_ok_somewhere ? best_phi : best_sphi;
+    out.status = shoulder_ok_somewhere ? IkStatus::Orientation : IkStatus::JointLimit;
+    out.message = std::string(shoulder_ok_somewhere ? "orientation: the hand cannot take this orientation"
+                                                    : "joint limit: the shoulder cannot put the elbow anywhere on "
+                                                      "its circle") +
+                  " within the joint limits; at the best elbow posture (swivel " + deg(out.swivel) + " deg) " +
+                  kJointWords[k] + " would be " + deg(shown.q[k]) + " deg (limits " + deg(chain_.lower[k]) + " .. " +
+                  deg(chain_.upper[k]) + ")";
+    return out;
+  }
+  const Eval e = p.evaluate(phi);
+  out.q = e.q;
+  out.swivel = wrap(phi);
+  out.limit_active = moved;
+  out.status = IkStatus::Success;
+  return out;
+}
+
+IkResult ArmIk::toResult(const ArmSolution& s, const Eigen::VectorXd& base, const Eigen::Isometry3d& X_ST) const {
+  IkResult r;
+  r.status = s.status;
+  r.message = s.message;
+  if (s.status != IkStatus::Success && s.status != IkStatus::JointLimit && s.status != IkStatus::Orientation) return r;
+  r.q = base;
+  for (int k = 0; k < 7; ++k) r.q[chain_.q_index[static_cast<std::size_t>(k)]] = s.q[k];
+  const Eigen::Isometry3d X = chain_.handPose(s.q) * X_HT_;
+  r.residual = (X.translation() - X_ST.translation()).norm() +
+               Eigen::AngleAxisd(X.linear().transpose() * X_ST.linear()).angle();
+  return r;
+}
+
+IkResult ArmIk::run(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& base, const Eigen::VectorXd* prev) const {
+  const double chair = chain_.chair_q >= 0 ? base[chain_.chair_q] : 0.0;
+  const Eigen::Isometry3d X_ST = chain_.shoulderPose(chair).inverse() * X_BT;
+  ArmAngles previous;
+  if (prev) previous = chain_.anglesOf(*prev);
+  const ArmSolution s = solveArm(X_ST * X_HT_.inverse(), prev ? &previous : nullptr);
+  return toResult(s, base, X_ST);
+}
+
+IkResult ArmIk::solve(const Eigen::Isometry3d& X_BT, int branch, const Eigen::VectorXd& rest) const {
+  if (branch != 0) planner::fail("humanik: branch ", branch, " does not exist (the arm IK has one)");
+  if (rest.size() != 0 && rest.size() != model_->nq())
+    planner::fail("humanik: rest has ", rest.size(), " values, the model ", model_->nq());
+  const Eigen::VectorXd base = rest.size() ? rest : Eigen::VectorXd(Eigen::VectorXd::Zero(model_->nq()));
+  return run(X_BT, base, nullptr);
+}
+
+IkResult ArmIk::track(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q_prev) const {
+  if (q_prev.size() != model_->nq())
+    planner::fail("humanik: q_prev has ", q_prev.size(), " values, the model ", model_->nq());
+  return run(X_BT, q_prev, &q_prev);
+}
+
+}  // namespace humanik

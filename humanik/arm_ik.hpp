@@ -1,0 +1,124 @@
+#pragma once
+// Inverse kinematics of a human arm (Kondo 1994): seven joints, the redundant one resolved by
+// the Soechting & Flanders sensorimotor transformation.
+//
+// The arm is a spherical shoulder (flexion, abduction, humeral rotation), an elbow, and a
+// spherical wrist (forearm rotation, wrist flexion, wrist deviation) whose three axes meet at
+// the wrist centre. For a hand pose the wrist centre is fixed, so the elbow lies on a circle
+// about the shoulder-wrist line; its angle on that circle is the swivel angle. The solver takes
+// the swivel the sensorimotor model predicts, places the wrist exactly, and solves the shoulder
+// and wrist joints in closed form. When a joint limit would be violated it moves the elbow along
+// the circle to the nearest swivel angle at which every joint is inside its limits.
+//
+// Conventions (docs/humanik.md): the shoulder frame S has x forward, y to the person's left and
+// z up; at zero the arm hangs along -z, palm facing the body, thumb forward. The left arm is the
+// mirror image of the right: the same joint values give the mirrored posture.
+//
+// Thread safety: all queries are const and keep no state.
+
+#include <Eigen/Geometry>
+#include <array>
+#include <string>
+
+#include "planner/ik/ik_solver.hpp"
+
+namespace humanik {
+
+enum class Side { Right, Left };
+const char* toString(Side side);
+
+/// The seven arm angles, in joint order: shoulder flexion, abduction, rotation, elbow flexion,
+/// forearm rotation (pronation +), wrist flexion, wrist deviation (ulnar +). Radians.
+using ArmAngles = Eigen::Matrix<double, 7, 1>;
+
+/// One arm of a figure, read from its URDF model by joint names (`right_shoulder_flexion`,
+/// ...; see docs/humanik.md). Throws planner::Error when the chain does not have the structure
+/// above (axes, joint order, intersecting shoulder and wrist axes).
+struct ArmChain {
+  ArmChain(const planner::KinematicModel& model, Side side);
+
+  Side side;
+  std::array<int, 7> q_index{};         ///< indices of the seven joints in the model's q
+  int chair_q = -1;                     ///< q index of the chair swivel (-1: no chair)
+  Eigen::Vector3d chair_axis = Eigen::Vector3d::UnitZ();
+  Eigen::Isometry3d X_BJ = Eigen::Isometry3d::Identity();  ///< chair joint frame in the root
+  Eigen::Isometry3d X_JS = Eigen::Isometry3d::Identity();  ///< shoulder frame in the chair frame
+  double upper_arm = 0.0;               ///< shoulder to elbow, m
+  double forearm = 0.0;                 ///< elbow to wrist centre, m
+  int hand_link = -1;                   ///< the link after wrist deviation
+  ArmAngles lower, upper;               ///< joint limits
+
+  /// The shoulder frame S in the model's root frame for a chair angle.
+  Eigen::Isometry3d shoulderPose(double chair_angle) const;
+  /// Pose of the hand link in S (exact forward kinematics of the seven joints).
+  Eigen::Isometry3d handPose(const ArmAngles& q) const;
+  /// Elbow and wrist-centre positions in S.
+  Eigen::Vector3d elbow(const ArmAngles& q) const;
+  Eigen::Vector3d wrist(const ArmAngles& q) const;
+  bool withinLimits(const ArmAngles& q, double tolerance = 1e-9) const;
+  /// The seven arm angles of a full model configuration.
+  ArmAngles anglesOf(const Eigen::VectorXd& q) const;
+};
+
+/// The Soechting & Flanders (1989) linear model, "pointing in the dark": for a target relative
+/// to the shoulder (S frame, metres) the upper arm's and forearm's elevation and yaw (degrees).
+struct SensorimotorAngles {
+  double upper_elevation = 0.0;  ///< theta
+  double forearm_elevation = 0.0;  ///< beta
+  double upper_yaw = 0.0;        ///< eta
+  double forearm_yaw = 0.0;      ///< alpha
+};
+/// For the right arm; the left arm's target is mirrored first (the solver does that).
+SensorimotorAngles sensorimotorAngles(const Eigen::Vector3d& target_S);
+/// The elbow position the model predicts for a right-arm target, S frame.
+Eigen::Vector3d sensorimotorElbow(const Eigen::Vector3d& target_S, double upper_arm);
+
+/// What the solver did, beyond the joint values.
+struct ArmSolution {
+  planner::IkStatus status = planner::IkStatus::NoConvergence;
+  ArmAngles q = ArmAngles::Zero();
+  double swivel = 0.0;          ///< the elbow's angle on its circle (0 = lowest), rad
+  double model_swivel = 0.0;    ///< the angle the sensorimotor model asked for
+  bool limit_active = false;    ///< the swivel was moved off the model's to respect a limit
+  std::string message;          ///< why not, when status != Success
+  bool ok() const { return status == planner::IkStatus::Success; }
+};
+
+class ArmIk : public planner::IkSolver {
+ public:
+  /// `frame` must be rigidly attached to the arm's hand (the palm frame `right_palm`, say); the
+  /// side is the one whose hand carries it.
+  ArmIk(planner::KinematicModelPtr model, const std::string& frame);
+
+  int numBranches() const override { return 1; }
+  /// The chair angle is taken from `rest` (zero when empty); every joint but the seven arm
+  /// joints keeps its `rest` value.
+  planner::IkResult solve(const Eigen::Isometry3d& X_BT, int branch, const Eigen::VectorXd& rest = {}) const override;
+  /// Keeps the elbow on the side of the swivel circle it was on in `q_prev` and the shoulder
+  /// on the same Euler branch, so the arm moves continuously along a path.
+  planner::IkResult track(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q_prev) const override;
+  std::string method() const override { return "humanik"; }
+
+  /// The arm problem in the shoulder frame: pose of the hand link H in S. `previous` (may be
+  /// null) asks for the solution continuing that posture.
+  ArmSolution solveArm(const Eigen::Isometry3d& X_SH, const ArmAngles* previous = nullptr) const;
+  /// The posture with the elbow at a given swivel angle (no search): Success when every joint
+  /// is inside its limits, JointLimit (q filled) when not.
+  ArmSolution solveAtSwivel(const Eigen::Isometry3d& X_SH, double swivel) const;
+  /// The swivel angle of a posture (elbow on the circle about its own shoulder-wrist line).
+  double swivelOf(const ArmAngles& q) const;
+
+  const ArmChain& chain() const { return chain_; }
+  Side side() const { return chain_.side; }
+  /// Pose of the target frame in the hand link (fixed).
+  const Eigen::Isometry3d& X_HT() const { return X_HT_; }
+
+ private:
+  planner::IkResult toResult(const ArmSolution& s, const Eigen::VectorXd& base, const Eigen::Isometry3d& X_ST) const;
+  planner::IkResult run(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& base, const Eigen::VectorXd* prev) const;
+
+  ArmChain chain_;
+  Eigen::Isometry3d X_HT_ = Eigen::Isometry3d::Identity();
+};
+
+}  // namespace humanik

@@ -1,0 +1,386 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "humanik/arm_ik.hpp"
+#include "humanik/chair.hpp"
+#include "humanik/figure.hpp"
+#include "humanik/hand.hpp"
+#include "planner/collision/collision_world.hpp"
+#include "planner/core/random.hpp"
+#include "planner/model/kinematics.hpp"
+#include "test_util.hpp"
+
+using namespace humanik;
+using planner::IkStatus;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+planner::KinematicModelPtr figure(const std::string& name = "seated_human") {
+  static std::map<std::string, planner::KinematicModelPtr> cache;
+  auto& m = cache[name];
+  if (!m) m = planner::KinematicModel::fromUrdfFile(testutil::sourcePath("assets/figures/" + name + ".urdf"));
+  return m;
+}
+
+double poseDistance(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return (a.translation() - b.translation()).norm() + Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
+}
+
+// A random configuration of the whole figure: arm joints inside their limits (a margin off
+// them), the chair anywhere, fingers at rest.
+Eigen::VectorXd randomPosture(const planner::KinematicModel& model, const ArmChain& arm, planner::Rng& rng,
+                              double margin = 0.02) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq());
+  for (int k = 0; k < 7; ++k) q[arm.q_index[k]] = rng.uniform(arm.lower[k] + margin, arm.upper[k] - margin);
+  if (arm.chair_q >= 0) q[arm.chair_q] = rng.uniform(-M_PI, M_PI);
+  return q;
+}
+
+// Within a degree of the shoulder's gimbal lock (abduction 90 degrees) the swivel angles that
+// keep every joint inside its limits can form a window narrower than the solver's finest search
+// step (0.1 degree); such targets may be reported unreachable. docs/humanik.md, "Limits".
+bool nearGimbalLock(const ArmAngles& q) { return std::abs(q[1] - M_PI / 2) < 1.0 * kDeg; }
+
+}  // namespace
+
+TEST(Figure, StructureMassesAndFrames) {
+  for (const char* name : {"seated_human", "seated_human_female"}) {
+    const auto model = figure(name);
+    EXPECT_EQ(model->nq(), 1 + 2 * (7 + 19)) << name;
+    for (const Side side : {Side::Right, Side::Left}) {
+      const HandChain hand(*model, side);
+      EXPECT_EQ(hand.dof(), 19) << name;
+      const ArmChain arm(*model, side);
+      EXPECT_GE(arm.chair_q, 0);
+    }
+    for (const char* frame : {"eyes", "left_eye", "right_eye", "nose_bridge", "left_ear", "right_ear", "right_palm",
+                              "left_palm", "right_index_tip", "left_thumb_tip", "right_little_tip", "lap", "chest"})
+      EXPECT_TRUE(model->findLink(frame).has_value()) << name << " " << frame;
+    // The body's segments add up to the stated body mass (de Leva's percentages sum to 100).
+    double body = 0;
+    for (int l = 0; l < model->numLinks(); ++l)
+      if (model->link(l).name.rfind("chair", 0) != 0) body += model->link(l).inertial.mass;
+    // (The female percentages sum to 99.99.)
+    EXPECT_NEAR(body, std::string(name) == "seated_human" ? 73.0 : 60.0, 0.01) << name;
+  }
+}
+
+TEST(ArmIk, AnalyticForwardKinematicsMatchesTheUrdf) {
+  const auto model = figure();
+  planner::KinematicData data(*model);
+  planner::Rng rng(testutil::seed(3));
+  for (const Side side : {Side::Right, Side::Left}) {
+    const ArmChain arm(*model, side);
+    for (int t = 0; t < testutil::cases(200); ++t) {
+      const Eigen::VectorXd q = randomPosture(*model, arm, rng, 0.0);
+      planner::forwardKinematics(*model, data, q);
+      const Eigen::Isometry3d X_BH = data.X_WL[static_cast<std::size_t>(arm.hand_link)];
+      const Eigen::Isometry3d X_SH = arm.shoulderPose(arm.chair_q >= 0 ? q[arm.chair_q] : 0.0).inverse() * X_BH;
+      EXPECT_LT(poseDistance(arm.handPose(arm.anglesOf(q)), X_SH), 1e-12) << toString(side) << " trial " << t;
+    }
+  }
+}
+
+TEST(ArmIk, RoundTripWithinLimitsForBothArmsAndFigures) {
+  planner::Rng rng(testutil::seed(11));
+  for (const char* name : {"seated_human", "seated_human_female"}) {
+    const auto model = figure(name);
+    planner::KinematicData data(*model);
+    for (const Side side : {Side::Right, Side::Left}) {
+      const std::string frame = std::string(toString(side)) + "_palm";
+      const ArmIk ik(model, frame);
+      int solved = 0, trials = testutil::cases(2000);
+      for (int t = 0; t < trials; ++t) {
+        const Eigen::VectorXd q_true = randomPosture(*model, ik.chain(), rng);
+        const Eigen::Isometry3d target = planner::linkPose(*model, data, q_true, ik.frame());
+        const planner::IkResult r = ik.solve(target, 0, q_true);
+        // Every target made from a posture inside the limits is reachable within them (but
+        // see nearGimbalLock).
+        if (r.status != IkStatus::Success) {
+          EXPECT_TRUE(nearGimbalLock(ik.chain().anglesOf(q_true)))
+              << name << " " << frame << " trial " << t << ": " << r.message;
+          continue;
+        }
+        ++solved;
+        EXPECT_TRUE(model->withinLimits(r.q, 1e-12)) << name << " " << frame << " trial " << t;
+        const Eigen::Isometry3d X = planner::linkPose(*model, data, r.q, ik.frame());
+        EXPECT_LT(poseDistance(X, target), 1e-9) << name << " " << frame << " trial " << t;
+        EXPECT_LT(r.residual, 1e-9);
+        // Only the arm's seven joints changed.
+        for (int i = 0; i < model->nq(); ++i) {
+          bool arm_joint = false;
+          for (const int k : ik.chain().q_index) arm_joint |= (k == i);
+          if (!arm_joint) {
+            EXPECT_EQ(r.q[i], q_true[i]);
+          }
+        }
+      }
+      EXPECT_GE(solved, trials - trials / 500) << name << " " << frame;
+    }
+  }
+}
+
+TEST(ArmIk, SwivelIsTheSensorimotorModelsUnlessALimitIsActive) {
+  const auto model = figure();
+  planner::KinematicData data(*model);
+  planner::Rng rng(testutil::seed(5));
+  for (const Side side : {Side::Right, Side::Left}) {
+    const ArmIk ik(model, std::string(toString(side)) + "_palm");
+    int free = 0, limited = 0;
+    for (int t = 0; t < testutil::cases(2000); ++t) {
+      const Eigen::VectorXd q = randomPosture(*model, ik.chain(), rng);
+      const Eigen::Isometry3d X_SH = ik.chain().handPose(ik.chain().anglesOf(q));
+      const ArmSolution s = ik.solveArm(X_SH);
+      if (!s.ok() && nearGimbalLock(ik.chain().anglesOf(q))) continue;
+      ASSERT_TRUE(s.ok()) << s.message;
+      if (!s.limit_active) {
+        ++free;
+        EXPECT_NEAR(planner::wrapAngle(s.swivel - s.model_swivel), 0.0, 1e-9);
+        EXPECT_NEAR(planner::wrapAngle(ik.swivelOf(s.q) - s.model_swivel), 0.0, 1e-6);
+      } else {
+        ++limited;
+        // Moved off the model's swivel only because the model's violates a limit, and to a
+        // posture on the boundary: a little further towards the model's angle is infeasible.
+        EXPECT_NE(ik.solveAtSwivel(X_SH, s.model_swivel).status, IkStatus::Success);
+        const double toward = s.swivel + 2e-3 * (planner::wrapAngle(s.model_swivel - s.swivel) > 0 ? 1 : -1);
+        EXPECT_NE(ik.solveAtSwivel(X_SH, toward).status, IkStatus::Success) << "trial " << t;
+        EXPECT_EQ(ik.solveAtSwivel(X_SH, s.swivel).status, IkStatus::Success);
+      }
+      EXPECT_TRUE(ik.chain().withinLimits(s.q));
+    }
+    EXPECT_GT(free, 100) << toString(side);
+    EXPECT_GT(limited, 10) << toString(side);
+  }
+}
+
+TEST(ArmIk, MirrorImageTargetsGiveTheSameJointValues) {
+  const auto model = figure();
+  planner::KinematicData data(*model);
+  const ArmIk right(model, "right_palm"), left(model, "left_palm");
+  planner::Rng rng(testutil::seed(8));
+  const Eigen::Matrix3d M = Eigen::Vector3d(1, -1, 1).asDiagonal();
+  for (int t = 0; t < testutil::cases(300); ++t) {
+    const Eigen::VectorXd q = randomPosture(*model, right.chain(), rng);
+    Eigen::Isometry3d X = right.chain().handPose(right.chain().anglesOf(q));
+    Eigen::Isometry3d Y = Eigen::Isometry3d::Identity();
+    Y.linear() = M * X.linear() * M;
+    Y.translation() = M * X.translation();
+    const ArmSolution a = right.solveArm(X), b = left.solveArm(Y);
+    ASSERT_EQ(a.ok(), b.ok());
+    if (!a.ok()) continue;
+    EXPECT_LT((a.q - b.q).cwiseAbs().maxCoeff(), 1e-9) << "trial " << t;
+  }
+}
+
+TEST(ArmIk, ElbowMovesContinuouslyWhereNoLimitIsActive) {
+  // Random smooth joint-space paths give smooth, reachable hand paths. Wherever the model's
+  // swivel is used at both neighbours (no limit active) the elbow follows the sensorimotor
+  // model, a continuous function of the wrist: it moves in proportion to the wrist.
+  const auto model = figure();
+  planner::Rng rng(testutil::seed(21));
+  for (const Side side : {Side::Right, Side::Left}) {
+    const ArmIk ik(model, std::string(toString(side)) + "_palm");
+    const ArmChain& arm = ik.chain();
+    int free_steps = 0;
+    double worst_ratio = 0;
+    for (int p = 0; p < testutil::cases(40); ++p) {
+      ArmAngles qa, qb;
+      for (int k = 0; k < 7; ++k) {
+        qa[k] = rng.uniform(arm.lower[k] + 0.1, arm.upper[k] - 0.1);
+        qb[k] = rng.uniform(arm.lower[k] + 0.1, arm.upper[k] - 0.1);
+      }
+      const int steps = 1000;
+      ArmSolution prev = ik.solveArm(arm.handPose(qa));
+      if (!prev.ok()) continue;
+      for (int s = 1; s <= steps; ++s) {
+        const ArmAngles q = qa + (0.5 - 0.5 * std::cos(M_PI * s / steps)) * (qb - qa);
+        const ArmSolution r = ik.solveArm(arm.handPose(q), &prev.q);
+        if (!r.ok()) break;
+        const bool singular = nearGimbalLock(r.q) || nearGimbalLock(prev.q);
+        if (!r.limit_active && !prev.limit_active && !singular) {
+          ++free_steps;
+          const double wrist = (arm.wrist(r.q) - arm.wrist(prev.q)).norm();
+          const double elbow = (arm.elbow(r.q) - arm.elbow(prev.q)).norm();
+          worst_ratio = std::max(worst_ratio, elbow / std::max(wrist, 1e-4));
+          EXPECT_LT(elbow, 0.03) << toString(side) << " path " << p << " step " << s;
+        }
+        prev = r;
+      }
+    }
+    EXPECT_GT(free_steps, 1000) << toString(side);
+    EXPECT_LT(worst_ratio, 30.0) << toString(side);
+  }
+}
+
+TEST(ArmIk, NoFlipsAlongTaskPaths) {
+  // Hand paths of the kind the planner asks for, between natural postures: from the table to
+  // the face, from the lap out to the side, from high in front to low in front; the palm turns
+  // on the way (slerp), the wrist moves in 2 mm steps. Every joint moves smoothly.
+  const auto model = figure();
+  auto posture = [](std::initializer_list<double> d) {
+    ArmAngles q;
+    int k = 0;
+    for (const double v : d) q[k++] = v * kDeg;
+    return q;
+  };
+  const std::vector<std::pair<ArmAngles, ArmAngles>> paths = {
+      {posture({40, 10, 20, 60, 60, 0, 0}), posture({60, 20, 40, 130, 20, -20, 0})},
+      {posture({10, 5, 10, 80, 70, 0, 0}), posture({50, 40, -10, 30, 0, 10, 0})},
+      {posture({90, 0, 0, 20, 0, 0, 0}), posture({20, 0, 30, 90, 40, 20, 10})},
+  };
+  for (const Side side : {Side::Right, Side::Left}) {
+    const ArmIk ik(model, std::string(toString(side)) + "_hand");
+    for (std::size_t w = 0; w < paths.size(); ++w) {
+      const Eigen::Isometry3d A = ik.chain().handPose(paths[w].first), B = ik.chain().handPose(paths[w].second);
+      const Eigen::Quaterniond qa(A.linear()), qb(B.linear());
+      auto pose = [&](double u) {
+        Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+        X.translation() = A.translation() + u * (B.translation() - A.translation());
+        X.linear() = qa.slerp(u, qb).toRotationMatrix();
+        return X;
+      };
+      const int steps = static_cast<int>(std::ceil((B.translation() - A.translation()).norm() / 0.002));
+      ArmSolution prev = ik.solveArm(pose(0));
+      ASSERT_TRUE(prev.ok()) << toString(side) << " path " << w << ": " << prev.message;
+      double worst = 0;
+      for (int k = 1; k <= steps; ++k) {
+        const ArmSolution r = ik.solveArm(pose(static_cast<double>(k) / steps), &prev.q);
+        ASSERT_TRUE(r.ok()) << toString(side) << " path " << w << " step " << k << ": " << r.message;
+        worst = std::max(worst, (r.q - prev.q).cwiseAbs().maxCoeff());
+        prev = r;
+      }
+      EXPECT_LT(worst, 3.0 * kDeg) << toString(side) << " path " << w;
+    }
+  }
+}
+
+TEST(ArmIk, UnreachableTargetsSayWhy) {
+  const auto model = figure();
+  const ArmIk ik(model, "right_palm");
+  const ArmChain& arm = ik.chain();
+  // Too far: a metre in front of the shoulder.
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(1.0, 0, 0);
+  ArmSolution s = ik.solveArm(X);
+  EXPECT_EQ(s.status, IkStatus::OutOfReach);
+  EXPECT_NE(s.message.find("too far"), std::string::npos) << s.message;
+  // Orientation: a comfortable wrist position, the hand bent back 170 degrees.
+  ArmAngles q;
+  q << 40 * kDeg, 10 * kDeg, 20 * kDeg, 80 * kDeg, 0, 0, 0;
+  X = arm.handPose(q);
+  X.linear() = X.linear() * Eigen::AngleAxisd(170 * kDeg, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  s = ik.solveArm(X);
+  EXPECT_EQ(s.status, IkStatus::Orientation) << s.message;
+  EXPECT_NE(s.message.find("wrist"), std::string::npos) << s.message;
+  // Joint limit: the hand far behind the back, where no elbow posture is inside the shoulder's limits.
+  X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(-0.3, 0.3, 0.0);
+  s = ik.solveArm(X);
+  EXPECT_EQ(s.status, IkStatus::JointLimit) << s.message;
+  EXPECT_NE(s.message.find("shoulder flexion would be"), std::string::npos) << s.message;
+  // A wrist closer to the shoulder than the elbow can fold.
+  X.translation() = Eigen::Vector3d(0.05, 0, -0.05);
+  s = ik.solveArm(X);
+  EXPECT_TRUE(s.status == IkStatus::JointLimit || s.status == IkStatus::OutOfReach) << s.message;
+  EXPECT_NE(s.message.find("too close"), std::string::npos) << s.message;
+}
+
+TEST(ArmIk, FrameMustBeOnAHand) {
+  const auto model = figure();
+  EXPECT_THROW(ArmIk(model, "head"), planner::Error);
+  try {
+    ArmIk bad(model, "right_index_tip");
+    FAIL() << "a fingertip moves with the finger joints";
+  } catch (const planner::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("moves with joint"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ArmChain(*testutil::robot("puma560"), Side::Right), planner::Error);
+  EXPECT_EQ(humanik::makeIkSolver("humanik", model, "left_palm")->method(), "humanik");
+  try {
+    humanik::makeIkSolver("kondo", model, "left_palm");
+    FAIL();
+  } catch (const planner::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("humanik"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Sensorimotor, Coefficients) {
+  // Straight ahead at shoulder height, 50 cm: R = 50, chi = 0, psi = 0.
+  const SensorimotorAngles a = sensorimotorAngles(Eigen::Vector3d(0.5, 0, 0));
+  EXPECT_NEAR(a.upper_elevation, -4.0 + 55.0, 1e-12);
+  EXPECT_NEAR(a.forearm_elevation, 39.4 + 27.0, 1e-12);
+  EXPECT_NEAR(a.upper_yaw, 13.2, 1e-12);
+  EXPECT_NEAR(a.forearm_yaw, -10.0, 1e-12);
+  // 30 degrees to the right (the model's chi), 20 below: 1.10 R + 0.90 psi etc.
+  const double R = 0.4, chi = 30 * kDeg, psi = -20 * kDeg;
+  const Eigen::Vector3d p(R * std::cos(psi) * std::cos(chi), -R * std::cos(psi) * std::sin(chi), R * std::sin(psi));
+  const SensorimotorAngles b = sensorimotorAngles(p);
+  EXPECT_NEAR(b.upper_elevation, -4.0 + 1.10 * 40 + 0.90 * -20, 1e-9);
+  EXPECT_NEAR(b.upper_yaw, 13.2 + 0.86 * 30 + 0.11 * -20, 1e-9);
+  EXPECT_NEAR(b.forearm_yaw, -10.0 + 1.08 * 30 - 0.35 * -20, 1e-9);
+  // The predicted elbow lies an upper arm's length from the shoulder.
+  EXPECT_NEAR(sensorimotorElbow(p, 0.3).norm(), 0.3, 1e-12);
+}
+
+TEST(SwivelChair, FacesTheObject) {
+  const auto model = figure();
+  const SwivelChair chair(model);
+  EXPECT_NEAR(chair.angleFor(Eigen::Vector3d(1, 0, 0.7)), 0.0, 1e-12);
+  EXPECT_NEAR(chair.angleFor(Eigen::Vector3d(0, 1, 0.7)), M_PI / 2, 1e-12);
+  EXPECT_NEAR(chair.angleFor(Eigen::Vector3d(-1, -1e-9, 0.7), 3.0), M_PI, 1e-6);  // nearest the previous turn
+  EXPECT_NEAR(chair.angleFor(Eigen::Vector3d(0, 0, 0.7), 0.3), 0.3, 1e-12);     // on the axis: keep
+  const SwivelChair offset(model, "chair_swivel", 20 * kDeg);
+  EXPECT_NEAR(offset.angleFor(Eigen::Vector3d(1, 0, 0.7)), -20 * kDeg, 1e-12);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model->nq());
+  chair.apply(q, Eigen::Vector3d(1, 1, 0.7));
+  EXPECT_NEAR(q[chair.qIndex()], M_PI / 4, 1e-12);
+  EXPECT_THROW(SwivelChair(model, "neck"), planner::Error);
+}
+
+TEST(Hand, ClosingStopsEachFingerAtTheObject) {
+  const auto model = figure();
+  planner::KinematicData data(*model);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model->nq());
+  const int palm = model->linkIndex("right_palm");
+  const Eigen::Isometry3d X_BP = planner::linkPose(*model, data, q, palm);
+  // A 30 mm bar across the palm, 2 cm out from it (palm frame: z out of the palm, x to the fingers).
+  planner::PlacedShape bar;
+  bar.shape = planner::Shape::cylinder(0.015, 0.14);
+  bar.X_BS.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  Eigen::Isometry3d X_BO = X_BP * Eigen::Translation3d(0.035, 0, 0.022);
+  const HandClosure c = closeHand(model, q, Side::Right, GraspClass::Power, {bar}, X_BO);
+  EXPECT_GE(c.touchingCount(), 4);
+  // Where a finger stopped it does not penetrate, and closing it 2 % further would.
+  auto world = std::make_shared<planner::CollisionWorld>();
+  world->addArm("f", model, Eigen::Isometry3d::Identity());
+  const int object = world->addObject("bar", {bar});
+  planner::CollisionContext context(world);
+  const HandChain hand(*model, Side::Right);
+  auto fingerHits = [&](const Eigen::VectorXd& qq, int f) {
+    planner::SystemConfig config;
+    config.arms = {qq};
+    config.object = X_BO;
+    for (const auto& [a, b] : context.check(config, {}, true).pairs) {
+      const int other = a == object ? b : (b == object ? a : -1);
+      if (other < 0) continue;
+      for (const int l : hand.links[f])
+        if (world->arm(0).link_body[l] == other) return true;
+    }
+    return false;
+  };
+  for (int f = 0; f < kFingers; ++f) {
+    EXPECT_FALSE(fingerHits(c.q, f)) << toString(static_cast<Finger>(f));
+    if (!c.touching[f]) continue;
+    Eigen::VectorXd further = c.q;
+    setFingerPosture(hand, GraspClass::Power, static_cast<Finger>(f), std::min(1.0, c.closure[f] + 0.02), further);
+    EXPECT_TRUE(fingerHits(further, f)) << toString(static_cast<Finger>(f));
+  }
+  // Flat palm: nothing closes.
+  const HandClosure flat = closeHand(model, q, Side::Right, GraspClass::FlatPalm, {bar}, X_BO);
+  EXPECT_EQ(flat.touchingCount(), 0);
+  EXPECT_EQ(graspClassFromString("pinch"), GraspClass::Pinch);
+  EXPECT_THROW(graspClassFromString("fist"), planner::Error);
+}
