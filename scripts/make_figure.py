@@ -534,17 +534,17 @@ def figure(variant, stature, body_mass, shirt, trousers, hair, note):
     # Lower trunk: hips to the navel (OMPH), a soft rounded block; buttocks on the seat.
     lt = L["lower_trunk"]
     pelvis_body = Mesh()
-    hw, hd = 0.105 * H / 1.0, 0.060 * H
+    hw, hd = 0.097 * H, 0.060 * H
     pelvis_body.extend(loft([-0.01, 0, -0.075], [-0.01, 0, lt + 0.02],
                             [(0.0, hw * 0.95, hd * 1.05), (0.35, hw, hd * 1.0), (0.8, hw * 0.88, hd * 0.9),
                              (1.0, hw * 0.84, hd * 0.86)], [0, 1, 0], 28, 2.6, (True, False), 3))
     pelvis_parts = [(M["lower_trunk"], [0, 0, lt * (1 - d["com"]["lower_trunk"] / 100)], inertia_of("lower_trunk"))]
     for p in leg_parts:
         pelvis_parts += [p[6], p[7], p[8]]
+    pelvis_geom = mesh(pelvis_body, "pelvis")
     u.link("pelvis", lump(pelvis_parts),
-           [(mesh(pelvis_body, "pelvis"), "trousers"), (mesh(pelvis_vis, "legs"), "trousers"),
-            (mesh(shoes, "shoes"), "shoe")],
-           [(box_geom([2 * hd * 0.9, 2 * hw * 0.9, lt + 0.05]), [-0.01, 0, (lt - 0.03) / 2], [0, 0, 0])] +
+           [(pelvis_geom, "trousers"), (mesh(pelvis_vis, "legs"), "trousers"), (mesh(shoes, "shoes"), "shoe")],
+           [(pelvis_geom, [0, 0, 0], [0, 0, 0])] +
            sum([capsule_collisions(add(p[3], [0.06, 0, 0]), p[4], 0.055) +
                 capsule_collisions(p[4], p[5], 0.042) +
                 [(box_geom([L["foot"], 0.09, 0.08]), [p[5][0] + 0.07, p[5][1], floor_z + 0.005 + 0.045], [0, 0, 0])]
@@ -557,24 +557,25 @@ def figure(variant, stature, body_mass, shirt, trousers, hair, note):
     # centres 0.05 m below CERV's height, 0.0995 H apart... Torso frame at OMPH.
     torso_len = L["mid_trunk"] + L["upper_trunk"]
     cerv = [-0.055, 0, torso_len]
-    sjc_y = 0.0985 * H
+    sjc_y = 0.104 * H
     sjc = [-0.02, sjc_y, torso_len - 0.045]
     torso = Mesh()
-    tw = 0.090 * H
+    tw = 0.086 * H
     torso.extend(loft([-0.01, 0, -0.02], [-0.015, 0, torso_len + 0.0],
                       [(0.0, hw * 0.84, hd * 0.86), (0.2, tw * 0.86, hd * 0.82), (0.45, tw * 0.95, hd * 0.9),
-                       (0.7, tw * 1.02, hd * 0.95), (0.86, tw * 1.06, hd * 0.90), (0.95, tw * 0.98, hd * 0.80),
+                       (0.7, tw * 1.0, hd * 0.95), (0.86, tw * 1.02, hd * 0.90), (0.95, tw * 0.98, hd * 0.80),
                        (1.0, tw * 0.80, hd * 0.62)], [0, 1, 0], 32, 2.8, (False, True), 4))
     # Shoulder caps (deltoids) over the joint centres.
     for side in (1, -1):
-        torso.extend(ellipsoid([sjc[0] + 0.005, side * (sjc_y + 0.012), sjc[2] + 0.005], [0.055, 0.060, 0.058], 16, 10))
+        torso.extend(ellipsoid([sjc[0] + 0.002, side * (sjc_y - 0.004), sjc[2] - 0.004], [0.050, 0.052, 0.050], 16, 10))
     neck = loft([-0.02, 0, torso_len - 0.05], [-0.005, 0, torso_len + 0.085], [(0, 0.056, 0.058), (1, 0.050, 0.055)],
                 [0, 1, 0], 16, 2.0, (False, False))
     ut, mt = L["upper_trunk"], L["mid_trunk"]
     torso_mass = lump([(M["mid_trunk"], [0, 0, mt * (1 - d["com"]["mid_trunk"] / 100)], inertia_of("mid_trunk")),
                        (M["upper_trunk"], [0, 0, mt + ut * (1 - d["com"]["upper_trunk"] / 100)], inertia_of("upper_trunk"))])
-    u.link("torso", torso_mass, [(mesh(torso, "torso"), "shirt"), (mesh(neck, "neck"), "skin")],
-           [(box_geom([2 * hd * 0.85, 2 * tw * 0.92, torso_len - 0.04]), [-0.012, 0, (torso_len - 0.04) / 2], [0, 0, 0])])
+    torso_geom = mesh(torso, "torso")
+    u.link("torso", torso_mass, [(torso_geom, "shirt"), (mesh(neck, "neck"), "skin")],
+           [(torso_geom, [0, 0, 0], [0, 0, 0])])
     u.joint("lumbar", "fixed", "pelvis", "torso", [0, 0, lt])
     u.link("chest", None)
     u.joint("chest_frame", "fixed", "torso", "chest", [hd * 0.95, 0, mt + 0.5 * ut])
@@ -588,9 +589,9 @@ def figure(variant, stature, body_mass, shirt, trousers, hair, note):
         # Narrow the lower face and push the face forward a little.
         q = list(p)
         if q[2] < 0:
-            k = 1.0 + 0.45 * q[2] / 0.12
-            q[1] *= max(0.6, k)
-            q[0] = q[0] * max(0.75, k) + (0.01 if q[0] > 0 else 0.0)
+            k = 1.0 + 0.28 * q[2] / 0.12
+            q[1] *= max(0.74, k)
+            q[0] = q[0] * max(0.84, k) + (0.008 if q[0] > 0 else 0.0)
         return q
     head.extend(ellipsoid(hc, [0.098, 0.077, 0.118], 32, 22, deform=jaw))
     nose_R = rot_axis([0, 1, 0], math.radians(-20))
@@ -607,11 +608,11 @@ def figure(variant, stature, body_mass, shirt, trousers, hair, note):
     def cap(p):
         q = list(p)
         # Hair over the top and the back: points below a slanted plane are pressed onto it.
-        limit = 0.02 - 0.5 * q[0] / 0.1 * 0.05
+        limit = 0.012 + 0.40 * q[0]    # hairline high over the forehead, low at the nape
         if q[2] < limit:
             q[2] = limit + (q[2] - limit) * 0.08
         return q
-    hair_m = ellipsoid(add(hc, [-0.006, 0, 0.006]), [0.101, 0.081, 0.121], 32, 18, deform=cap)
+    hair_m = ellipsoid(add(hc, [-0.006, 0, 0.006]), [0.101, 0.081, 0.121], 40, 28, deform=cap)
     u.link("head", (M["head"], [0.01, 0, hl * (1 - d["com"]["head"] / 100)], inertia_of("head")),
            [(mesh(head, "head"), "skin"), (mesh(hair_m, "hair"), "hair"), (mesh(eyes, "eyes"), "eye")],
            [(sphere_geom(0.095), hc, [0, 0, 0])])

@@ -85,8 +85,8 @@
       <material name="shoe"/>
     </visual>
     <collision>
-      <origin xyz="-0.01 0 0.058227" rpy="0 0 0"/>
-      <geometry><box size="0.189 0.33075 0.196453"/></geometry>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/m_pelvis.obj"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.06 0.084875 0" rpy="0 0 0"/>
@@ -173,8 +173,8 @@
       <material name="skin"/>
     </visual>
     <collision>
-      <origin xyz="-0.012 0 0.209983" rpy="0 0 0"/>
-      <geometry><box size="0.1785 0.2898 0.419966"/></geometry>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/m_torso.obj"/></geometry>
     </collision>
   </link>
   <joint name="lumbar" type="fixed">
@@ -259,7 +259,7 @@
   <joint name="right_shoulder_flexion" type="revolute">
     <parent link="torso"/>
     <child link="right_shoulder_flexion_link"/>
-    <origin xyz="-0.02 -0.172375 0.414966" rpy="0 0 0"/>
+    <origin xyz="-0.02 -0.182 0.414966" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-1.047198" upper="3.141593" effort="60" velocity="6"/>
   </joint>
@@ -897,7 +897,7 @@
   <joint name="left_shoulder_flexion" type="revolute">
     <parent link="torso"/>
     <child link="left_shoulder_flexion_link"/>
-    <origin xyz="-0.02 0.172375 0.414966" rpy="0 0 0"/>
+    <origin xyz="-0.02 0.182 0.414966" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-1.047198" upper="3.141593" effort="60" velocity="6"/>
   </joint>

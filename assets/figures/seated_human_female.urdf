@@ -85,8 +85,8 @@
       <material name="shoe"/>
     </visual>
     <collision>
-      <origin xyz="-0.01 0 0.069735" rpy="0 0 0"/>
-      <geometry><box size="0.17496 0.30618 0.21947"/></geometry>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/f_pelvis.obj"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.06 0.07857 0" rpy="0 0 0"/>
@@ -173,8 +173,8 @@
       <material name="skin"/>
     </visual>
     <collision>
-      <origin xyz="-0.012 0 0.18229" rpy="0 0 0"/>
-      <geometry><box size="0.16524 0.268272 0.36458"/></geometry>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/f_torso.obj"/></geometry>
     </collision>
   </link>
   <joint name="lumbar" type="fixed">
@@ -259,7 +259,7 @@
   <joint name="right_shoulder_flexion" type="revolute">
     <parent link="torso"/>
     <child link="right_shoulder_flexion_link"/>
-    <origin xyz="-0.02 -0.15957 0.35958" rpy="0 0 0"/>
+    <origin xyz="-0.02 -0.16848 0.35958" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-1.047198" upper="3.141593" effort="60" velocity="6"/>
   </joint>
@@ -897,7 +897,7 @@
   <joint name="left_shoulder_flexion" type="revolute">
     <parent link="torso"/>
     <child link="left_shoulder_flexion_link"/>
-    <origin xyz="-0.02 0.15957 0.35958" rpy="0 0 0"/>
+    <origin xyz="-0.02 0.16848 0.35958" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-1.047198" upper="3.141593" effort="60" velocity="6"/>
   </joint>

@@ -25,9 +25,12 @@ object:
   shapes:
     - {mesh: ../props/glasses.obj, color: [0.12, 0.12, 0.14]}
   grasps:
-    # Where the palm frame (z out of the palm, x along the fingers) goes to hold a temple.
-    - {name: right_temple, xyz: [-0.075, -0.105, 0.03], rpy: [-90, 0, 0]}
-    - {name: left_temple, xyz: [-0.075, 0.105, 0.03], rpy: [90, 0, 0]}
+    # Where the palm frame (z out of the palm, x along the fingers) goes to hold a temple between
+    # thumb and fingers: from above (on the table) or from the side, fingers up (at the face).
+    - {name: right_temple, xyz: [-0.08, -0.07, 0.05], rpy: [180, 15, 30]}
+    - {name: right_temple_up, xyz: [-0.075, -0.105, 0.03], rpy: [-90, -75, 30]}
+    - {name: left_temple, xyz: [-0.08, 0.07, 0.05], rpy: [180, 15, -30]}
+    - {name: left_temple_up, xyz: [-0.075, 0.105, 0.03], rpy: [90, -75, -30]}
   placements:
     - {name: unfolded, rpy: [0, 0, 0]}
 
@@ -46,19 +49,47 @@ obstacles:
 initial:
   object: {xyz: [0.40, 0.0, 0.7475]}
   resting_on: table
+  # Hands above the table's edge, fingers relaxed (joints not named are at zero).
   arms:
     person:
-      right_shoulder_flexion: 30
-      right_shoulder_abduction: 12
-      right_shoulder_rotation: 0
-      right_elbow: 95
-      right_forearm_rotation: 60
-      left_shoulder_flexion: 30
-      left_shoulder_abduction: 12
-      left_shoulder_rotation: 0
-      left_elbow: 95
-      left_forearm_rotation: 60
+      right_shoulder_flexion: 18
+      right_shoulder_abduction: 10
+      right_shoulder_rotation: 5
+      right_elbow: 68
+      right_forearm_rotation: 70
+      right_wrist_flexion: 10
+      right_index_mcp: 12
+      right_index_pip: 20
+      right_middle_mcp: 16
+      right_middle_pip: 25
+      right_ring_mcp: 20
+      right_ring_pip: 30
+      right_little_mcp: 24
+      right_little_pip: 35
+      right_thumb_cmc_abduction: 30
+      left_shoulder_flexion: 18
+      left_shoulder_abduction: 10
+      left_shoulder_rotation: 5
+      left_elbow: 68
+      left_forearm_rotation: 70
+      left_wrist_flexion: 10
+      left_index_mcp: 12
+      left_index_pip: 20
+      left_middle_mcp: 16
+      left_middle_pip: 25
+      left_ring_mcp: 20
+      left_ring_pip: 30
+      left_little_mcp: 24
+      left_little_pip: 35
+      left_thumb_cmc_abduction: 30
 
+# Held up in front of the face by the right hand's temple grasp; the arm solved by humanik.
 goal:
-  object: {xyz: [0.40, 0.0, 0.7475]}
-  resting_on: table
+  object: {xyz: [0.30, 0.0, 1.29]}
+  grasps: {person: right_temple_up}
+  arms: {person: grasp}
+
+view:
+  eye: [1.75, -1.20, 1.55]
+  target: [0.25, 0.0, 0.85]
+  caption: "Seated figure at a table, the glasses in front of it"

@@ -1,0 +1,64 @@
+# The seated person at a table with a pair of glasses in front of them (thesis section 4.6.3,
+# figure 4.8). The figure sits on a swivel chair; its right hand is the end effector here, solved
+# by humanik (the Soechting & Flanders elbow posture, docs/humanik.md).
+# Format: docs/formats.md. Lengths in metres, angles in degrees.
+name: human_glasses
+
+arms:
+  - name: person
+    urdf: ../figures/seated_human.urdf
+    base: {xyz: [0, 0, 0]}
+    end_effector: right_palm
+    ik: humanik
+    # Non-obstructive posture (thesis 4.6.3): both arms held out to the side.
+    home:
+      right_shoulder_abduction: 80
+      right_elbow: 20
+      right_shoulder_rotation: -20
+      left_shoulder_abduction: 80
+      left_elbow: 20
+      left_shoulder_rotation: -20
+
+object:
+  name: glasses
+  mass: 0.03
+  shapes:
+    - {mesh: ../props/glasses.obj, color: [0.12, 0.12, 0.14]}
+  grasps:
+    # Where the palm frame (z out of the palm, x along the fingers) goes to hold a temple between
+    # thumb and fingers: from above (on the table) or from the side, fingers up (at the face).
+    - {name: right_temple, xyz: [-0.08, -0.07, 0.05], rpy: [180, 15, 30]}
+    - {name: right_temple_up, xyz: [-0.075, -0.105, 0.03], rpy: [-90, -75, 30]}
+    - {name: left_temple, xyz: [-0.08, 0.07, 0.05], rpy: [180, 15, -30]}
+    - {name: left_temple_up, xyz: [-0.075, 0.105, 0.03], rpy: [90, -75, -30]}
+  placements:
+    - {name: unfolded, rpy: [0, 0, 0]}
+
+obstacles:
+  - name: table
+    shapes:
+      - {box: [0.80, 1.20, 0.04], xyz: [0.70, 0, 0.70], color: [0.55, 0.40, 0.27]}
+      - {box: [0.05, 0.05, 0.68], xyz: [0.35, 0.55, 0.34], color: [0.35, 0.27, 0.20]}
+      - {box: [0.05, 0.05, 0.68], xyz: [0.35, -0.55, 0.34], color: [0.35, 0.27, 0.20]}
+      - {box: [0.05, 0.05, 0.68], xyz: [1.05, 0.55, 0.34], color: [0.35, 0.27, 0.20]}
+      - {box: [0.05, 0.05, 0.68], xyz: [1.05, -0.55, 0.34], color: [0.35, 0.27, 0.20]}
+  - name: floor
+    shapes:
+      - {box: [4, 4, 0.02], xyz: [0.4, 0, -0.011], color: [0.78, 0.76, 0.72]}
+
+initial:
+  object: {xyz: [0.40, 0.0, 0.7475]}
+  resting_on: table
+  grasps: {person: right_temple}
+  arms: {person: grasp}
+
+# Held up in front of the face by the right hand's temple grasp; the arm solved by humanik.
+goal:
+  object: {xyz: [0.30, 0.0, 1.29]}
+  grasps: {person: right_temple_up}
+  arms: {person: grasp}
+
+view:
+  eye: [1.55, -1.05, 1.45]
+  target: [0.22, 0.0, 0.88]
+  caption: "Seated figure at a table, the glasses in front of it"
