@@ -12,7 +12,9 @@ namespace humanik {
 using planner::IkResult;
 using planner::IkStatus;
 
-const char* toString(Side side) { return side == Side::Right ? "right" : "left"; }
+const char* toString(Side side) {
+  return side == Side::Right ? "right" : "left";
+}
 
 namespace {
 
@@ -34,7 +36,9 @@ Eigen::Isometry3d mirrored(const Eigen::Isometry3d& X) {
   Y.translation() = kMirror * X.translation();
   return Y;
 }
-Eigen::Vector3d mirroredAxis(const Eigen::Vector3d& a) { return Eigen::Vector3d(-a.x(), a.y(), -a.z()); }
+Eigen::Vector3d mirroredAxis(const Eigen::Vector3d& a) {
+  return Eigen::Vector3d(-a.x(), a.y(), -a.z());
+}
 
 inline Eigen::Matrix3d rotX(double a) {
   const double c = std::cos(a), s = std::sin(a);
@@ -55,7 +59,9 @@ inline Eigen::Matrix3d rotZ(double a) {
   return R;
 }
 
-double wrap(double a) { return planner::wrapAngle(a); }
+double wrap(double a) {
+  return planner::wrapAngle(a);
+}
 
 std::string num(double v) {
   std::ostringstream out;
@@ -63,7 +69,9 @@ std::string num(double v) {
   out << v;
   return out.str();
 }
-std::string deg(double rad) { return num(std::round(rad / kDeg * 10.0) / 10.0); }
+std::string deg(double rad) {
+  return num(std::round(rad / kDeg * 10.0) / 10.0);
+}
 
 // The canonical (right-arm) kinematics in S.
 struct Canonical {
@@ -143,7 +151,8 @@ ArmChain::ArmChain(const planner::KinematicModel& model, Side side_) : side(side
     chair_q = chain[0];
     const planner::Joint& chair = model.jointOfQ(chair_q);
     if (chair.type == planner::JointType::Prismatic)
-      planner::fail("humanik: joint '", chair.name, "' before the ", toString(side), " arm must be revolute (the chair)");
+      planner::fail("humanik: joint '", chair.name, "' before the ", toString(side),
+                    " arm must be revolute (the chair)");
     X_BJ = data.X_WL[static_cast<std::size_t>(chair.child_link)];
     chair_axis = chair.axis;
   } else {
@@ -211,7 +220,9 @@ Eigen::Vector3d ArmChain::elbow(const ArmAngles& q) const {
   return side == Side::Right ? E : Eigen::Vector3d(kMirror * E);
 }
 
-Eigen::Vector3d ArmChain::wrist(const ArmAngles& q) const { return handPose(q).translation(); }
+Eigen::Vector3d ArmChain::wrist(const ArmAngles& q) const {
+  return handPose(q).translation();
+}
 
 // ---------------------------------------------------------------------------------------------
 SensorimotorAngles sensorimotorAngles(const Eigen::Vector3d& p) {
@@ -261,9 +272,9 @@ struct Problem {
     Eigen::Vector3d x = f - f.dot(a) * a;
     if (x.norm() < 1e-9) {
       // Straight arm: bend towards the line from the elbow's side (the swivel still decides).
-      const Eigen::Vector3d e = (E - circle.c).norm() > 1e-12 ? Eigen::Vector3d((E - circle.c).normalized())
-                                                              : Eigen::Vector3d(std::cos(phi) * circle.u +
-                                                                                std::sin(phi) * circle.v);
+      const Eigen::Vector3d e = (E - circle.c).norm() > 1e-12
+                                    ? Eigen::Vector3d((E - circle.c).normalized())
+                                    : Eigen::Vector3d(std::cos(phi) * circle.u + std::sin(phi) * circle.v);
       x = -(e - e.dot(a) * a);
     }
     x.normalize();
@@ -397,8 +408,8 @@ bool setUp(const ArmChain& chain, Problem& p, ArmSolution& out) {
   const double d = c.W.norm();
   if (d > L1 + L2) {
     out.status = IkStatus::OutOfReach;
-    out.message = "too far: the wrist centre is " + num(d) + " m from the shoulder, the arm reaches " + num(L1 + L2) +
-                  " m";
+    out.message =
+        "too far: the wrist centre is " + num(d) + " m from the shoulder, the arm reaches " + num(L1 + L2) + " m";
     return false;
   }
   if (d < std::abs(L1 - L2) + 1e-9) {
@@ -533,8 +544,8 @@ IkResult ArmIk::toResult(const ArmSolution& s, const Eigen::VectorXd& base, cons
   r.q = base;
   for (int k = 0; k < 7; ++k) r.q[chain_.q_index[static_cast<std::size_t>(k)]] = s.q[k];
   const Eigen::Isometry3d X = chain_.handPose(s.q) * X_HT_;
-  r.residual = (X.translation() - X_ST.translation()).norm() +
-               Eigen::AngleAxisd(X.linear().transpose() * X_ST.linear()).angle();
+  r.residual =
+      (X.translation() - X_ST.translation()).norm() + Eigen::AngleAxisd(X.linear().transpose() * X_ST.linear()).angle();
   return r;
 }
 

@@ -38,15 +38,15 @@ struct ArmChain {
   ArmChain(const planner::KinematicModel& model, Side side);
 
   Side side;
-  std::array<int, 7> q_index{};         ///< indices of the seven joints in the model's q
-  int chair_q = -1;                     ///< q index of the chair swivel (-1: no chair)
+  std::array<int, 7> q_index{};  ///< indices of the seven joints in the model's q
+  int chair_q = -1;              ///< q index of the chair swivel (-1: no chair)
   Eigen::Vector3d chair_axis = Eigen::Vector3d::UnitZ();
   Eigen::Isometry3d X_BJ = Eigen::Isometry3d::Identity();  ///< chair joint frame in the root
   Eigen::Isometry3d X_JS = Eigen::Isometry3d::Identity();  ///< shoulder frame in the chair frame
-  double upper_arm = 0.0;               ///< shoulder to elbow, m
-  double forearm = 0.0;                 ///< elbow to wrist centre, m
-  int hand_link = -1;                   ///< the link after wrist deviation
-  ArmAngles lower, upper;               ///< joint limits
+  double upper_arm = 0.0;                                  ///< shoulder to elbow, m
+  double forearm = 0.0;                                    ///< elbow to wrist centre, m
+  int hand_link = -1;                                      ///< the link after wrist deviation
+  ArmAngles lower, upper;                                  ///< joint limits
 
   /// The shoulder frame S in the model's root frame for a chair angle.
   Eigen::Isometry3d shoulderPose(double chair_angle) const;
@@ -63,10 +63,10 @@ struct ArmChain {
 /// The Soechting & Flanders (1989) linear model, "pointing in the dark": for a target relative
 /// to the shoulder (S frame, metres) the upper arm's and forearm's elevation and yaw (degrees).
 struct SensorimotorAngles {
-  double upper_elevation = 0.0;  ///< theta
+  double upper_elevation = 0.0;    ///< theta
   double forearm_elevation = 0.0;  ///< beta
-  double upper_yaw = 0.0;        ///< eta
-  double forearm_yaw = 0.0;      ///< alpha
+  double upper_yaw = 0.0;          ///< eta
+  double forearm_yaw = 0.0;        ///< alpha
 };
 /// For the right arm; the left arm's target is mirrored first (the solver does that).
 SensorimotorAngles sensorimotorAngles(const Eigen::Vector3d& target_S);
@@ -77,10 +77,10 @@ Eigen::Vector3d sensorimotorElbow(const Eigen::Vector3d& target_S, double upper_
 struct ArmSolution {
   planner::IkStatus status = planner::IkStatus::NoConvergence;
   ArmAngles q = ArmAngles::Zero();
-  double swivel = 0.0;          ///< the elbow's angle on its circle (0 = lowest), rad
-  double model_swivel = 0.0;    ///< the angle the sensorimotor model asked for
-  bool limit_active = false;    ///< the swivel was moved off the model's to respect a limit
-  std::string message;          ///< why not, when status != Success
+  double swivel = 0.0;        ///< the elbow's angle on its circle (0 = lowest), rad
+  double model_swivel = 0.0;  ///< the angle the sensorimotor model asked for
+  bool limit_active = false;  ///< the swivel was moved off the model's to respect a limit
+  std::string message;        ///< why not, when status != Success
   bool ok() const { return status == planner::IkStatus::Success; }
 };
 

@@ -60,7 +60,9 @@ ClassShape shapeOf(GraspClass grasp) {
   return s;
 }
 
-bool closes(GraspClass grasp) { return grasp != GraspClass::FlatPalm; }
+bool closes(GraspClass grasp) {
+  return grasp != GraspClass::FlatPalm;
+}
 
 }  // namespace
 
@@ -84,7 +86,9 @@ GraspClass graspClassFromString(const std::string& name) {
   planner::fail("unknown grasp class '", name, "' (expected two-finger, pinch, power or flat-palm)");
 }
 
-const char* toString(Finger finger) { return kFingerNames[static_cast<int>(finger)]; }
+const char* toString(Finger finger) {
+  return kFingerNames[static_cast<int>(finger)];
+}
 
 int HandClosure::touchingCount() const {
   int n = 0;

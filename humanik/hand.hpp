@@ -39,7 +39,7 @@ struct HandChain {
   /// index/ring/little (abduction, MCP, PIP, DIP), middle (MCP, PIP, DIP).
   std::array<std::vector<int>, kFingers> joints;
   std::array<std::vector<int>, kFingers> links;  ///< the links each finger's joints move
-  int dof() const;  ///< 19 for the generated figures
+  int dof() const;                               ///< 19 for the generated figures
 };
 
 /// The posture of one grasp class at closure t (0 = open, 1 = closed), written into q.
@@ -48,9 +48,9 @@ void setHandPosture(const HandChain& hand, GraspClass grasp, double t, Eigen::Ve
 void setFingerPosture(const HandChain& hand, GraspClass grasp, Finger finger, double t, Eigen::VectorXd& q);
 
 struct HandClosure {
-  Eigen::VectorXd q;                             ///< the whole model's configuration, fingers closed
-  std::array<bool, kFingers> touching{};         ///< the finger stopped on the object
-  std::array<double, kFingers> closure{};        ///< where each finger stopped (0..1)
+  Eigen::VectorXd q;                       ///< the whole model's configuration, fingers closed
+  std::array<bool, kFingers> touching{};   ///< the finger stopped on the object
+  std::array<double, kFingers> closure{};  ///< where each finger stopped (0..1)
   int touchingCount() const;
 };
 

@@ -36,6 +36,7 @@ const std::vector<Command>& commands() {
       {"topp", "time-optimal motion along a path: torque, no-slip and closed-chain bounds", runTopp},
       {"plan2d", "plan a two-arm manipulation path in the plane (resolution-complete)", runPlan2d},
       {"validate", "check a manipulation path against its scene, independently of the planner", runValidate},
+      {"reach", "the reach envelope of a seated figure's hand, drawn around the figure", runReach},
   };
   return list;
 }

@@ -23,5 +23,6 @@ int runRender(const Args& args);
 int runTopp(const Args& args);
 int runPlan2d(const Args& args);
 int runValidate(const Args& args);
+int runReach(const Args& args);
 
 }  // namespace taskanim::cli

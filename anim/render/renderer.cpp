@@ -472,17 +472,21 @@ struct Renderer::Impl {
       setMaterial(scene, item.material);
       drawMesh(scene, meshes[item.mesh], item.X_WM);
     }
-    if (!frame.traces.empty()) {
+    // Traces: one batch (one upload, one draw) per colour, in the order the colours appear.
+    std::vector<Eigen::Vector4f> colours;
+    for (const auto& t : frame.traces)
+      if (std::find(colours.begin(), colours.end(), t.rgba) == colours.end()) colours.push_back(t.rgba);
+    for (const auto& rgba : colours) {
       MeshData all;
-      for (const auto& t : frame.traces) all.append(tube(t));
-      if (!all.indices.empty()) {
-        upload(traces, all, GL_STREAM_DRAW);
-        Material m;
-        m.rgba = frame.traces.front().rgba;
-        m.emissive = 0.85f;
-        setMaterial(scene, m);
-        drawMesh(scene, traces, Eigen::Isometry3d::Identity());
-      }
+      for (const auto& t : frame.traces)
+        if (t.rgba == rgba) all.append(tube(t));
+      if (all.indices.empty()) continue;
+      upload(traces, all, GL_STREAM_DRAW);
+      Material m;
+      m.rgba = rgba;
+      m.emissive = 0.85f;
+      setMaterial(scene, m);
+      drawMesh(scene, traces, Eigen::Isometry3d::Identity());
     }
     // The ground last: where the scene covers it the depth test rejects it early.
     if (options.ground && have_scene) {

@@ -42,7 +42,9 @@ Eigen::VectorXd randomPosture(const planner::KinematicModel& model, const ArmCha
 // Within a degree of the shoulder's gimbal lock (abduction 90 degrees) the swivel angles that
 // keep every joint inside its limits can form a window narrower than the solver's finest search
 // step (0.1 degree); such targets may be reported unreachable. docs/humanik.md, "Limits".
-bool nearGimbalLock(const ArmAngles& q) { return std::abs(q[1] - M_PI / 2) < 1.0 * kDeg; }
+bool nearGimbalLock(const ArmAngles& q) {
+  return std::abs(q[1] - M_PI / 2) < 1.0 * kDeg;
+}
 
 }  // namespace
 
@@ -331,7 +333,7 @@ TEST(SwivelChair, FacesTheObject) {
   EXPECT_NEAR(chair.angleFor(Eigen::Vector3d(1, 0, 0.7)), 0.0, 1e-12);
   EXPECT_NEAR(chair.angleFor(Eigen::Vector3d(0, 1, 0.7)), M_PI / 2, 1e-12);
   EXPECT_NEAR(chair.angleFor(Eigen::Vector3d(-1, -1e-9, 0.7), 3.0), M_PI, 1e-6);  // nearest the previous turn
-  EXPECT_NEAR(chair.angleFor(Eigen::Vector3d(0, 0, 0.7), 0.3), 0.3, 1e-12);     // on the axis: keep
+  EXPECT_NEAR(chair.angleFor(Eigen::Vector3d(0, 0, 0.7), 0.3), 0.3, 1e-12);       // on the axis: keep
   const SwivelChair offset(model, "chair_swivel", 20 * kDeg);
   EXPECT_NEAR(offset.angleFor(Eigen::Vector3d(1, 0, 0.7)), -20 * kDeg, 1e-12);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model->nq());

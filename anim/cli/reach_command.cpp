@@ -1,0 +1,229 @@
+// taskanim reach: the reach envelope of a seated figure's hand, drawn as contour lines around the
+// figure (a view from the front and side, and one from above).
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <unistd.h>
+#include <optional>
+#include <string>
+
+#include "anim/cli/cli_util.hpp"
+#include "anim/cli/commands.hpp"
+#include "anim/render/contact_sheet.hpp"
+#include "anim/render/renderer.hpp"
+#include "anim/render/text.hpp"
+#include "anim/render/workcell_view.hpp"
+#include "humanik/reach.hpp"
+#include "planner/core/error.hpp"
+#include "planner/scene/workcell.hpp"
+
+namespace taskanim::cli {
+namespace {
+
+const char* kReachHelp =
+    "usage: taskanim reach --figure FIGURE.urdf --arm right|left -o REACH.png [options]\n\n"
+    "Computes the reach envelope of a seated figure's hand: the places the palm can be put with\n"
+    "the arm's seven joints inside their limits and the arm clear of the body and the chair\n"
+    "(postures drawn uniformly within the limits, seeded), and draws it as contour lines of its\n"
+    "horizontal sections around the figure: a view from the front and side, and one from above.\n"
+    "Prints the envelope's volume, its height range and the largest reach; progress on stderr.\n\n"
+    "options:\n"
+    "  --figure FILE        the figure's URDF (assets/figures/seated_human.urdf, for instance)\n"
+    "  --arm right|left     which hand\n"
+    "  -o, --output FILE    the picture, .png\n"
+    "  --samples N          arm postures drawn (default 150000)\n"
+    "  --seed N             their random seed (default 1): same seed, same envelope\n"
+    "  --voxel M            edge of the envelope's cells in metres (default 0.02)\n"
+    "  --slice M            height between contour lines in metres (default 0.08)\n"
+    "  --chair DEG          the swivel chair's angle (default 0)\n"
+    "  --no-collisions      keep postures in which the arm passes through the body\n"
+    "  --csv FILE           also write the filled cells' centres (x,y,z in metres, figure frame)\n"
+    "  --size WxH           size of each of the two views (default 800x600)\n"
+    "  --threads N          collision-checking threads (default 2)\n"
+    "  --quiet              no progress on stderr\n\n"
+    "exit status: 0 written, 1 the figure or computation failed (nothing written), 2 usage error\n"
+    "method and figures: docs/humanik.md\n";
+
+Eigen::Vector4f heightColour(double t) {
+  // Blue (low) through green to orange-red (high).
+  const Eigen::Vector3f low(0.15f, 0.35f, 0.85f), mid(0.20f, 0.70f, 0.35f), high(0.92f, 0.35f, 0.12f);
+  const float u = static_cast<float>(std::clamp(t, 0.0, 1.0));
+  const Eigen::Vector3f c = u < 0.5f ? Eigen::Vector3f(low + (mid - low) * (2 * u))
+                                     : Eigen::Vector3f(mid + (high - mid) * (2 * u - 1));
+  return Eigen::Vector4f(c.x(), c.y(), c.z(), 1.0f);
+}
+
+}  // namespace
+
+int runReach(const Args& args) {
+  if (wantsHelp(args)) {
+    std::fputs(kReachHelp, stdout);
+    return 0;
+  }
+  auto usage = [](const std::string& m) { return usageError("reach", m); };
+  std::string figure, arm, output, csv;
+  humanik::ReachOptions options;
+  options.samples = 150000;
+  double slice = 0.08;
+  int width = 800, height = 600;
+  bool quiet = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> std::optional<std::string> {
+      if (i + 1 >= args.size()) return std::nullopt;
+      return args[++i];
+    };
+    if (a == "--figure" || a == "--arm" || a == "-o" || a == "--output" || a == "--samples" || a == "--seed" ||
+        a == "--voxel" || a == "--slice" || a == "--chair" || a == "--csv" || a == "--size" || a == "--threads") {
+      const auto v = value();
+      if (!v) return usage(a + " needs a value");
+      if (a == "--figure") {
+        figure = *v;
+      } else if (a == "--arm") {
+        arm = *v;
+      } else if (a == "-o" || a == "--output") {
+        output = *v;
+      } else if (a == "--csv") {
+        csv = *v;
+      } else if (a == "--samples" || a == "--threads") {
+        const auto n = toInt(*v);
+        if (!n || *n < 1) return usage(a + " '" + *v + "': expected a positive whole number");
+        (a == "--samples" ? options.samples : options.threads) = *n;
+      } else if (a == "--seed") {
+        const auto n = toInt(*v);
+        if (!n || *n < 0) return usage("--seed '" + *v + "': expected a whole number >= 0");
+        options.seed = static_cast<std::uint64_t>(*n);
+      } else if (a == "--voxel" || a == "--slice" || a == "--chair") {
+        const auto x = toDouble(*v);
+        if (!x) return usage(a + " '" + *v + "': expected a number");
+        if (a == "--voxel") {
+          if (*x < 0.005 || *x > 0.2) return usage("--voxel " + *v + ": expected 0.005 .. 0.2 m");
+          options.voxel = *x;
+        } else if (a == "--slice") {
+          if (*x < 0.01 || *x > 0.5) return usage("--slice " + *v + ": expected 0.01 .. 0.5 m");
+          slice = *x;
+        } else {
+          options.chair = *x * M_PI / 180.0;
+        }
+      } else {
+        const auto size = toSize(*v, 64, 4096);
+        if (!size) return usage("--size '" + *v + "': expected WIDTHxHEIGHT within 64 .. 4096, e.g. 800x600");
+        width = size->first;
+        height = size->second;
+      }
+    } else if (a == "--no-collisions") {
+      options.collisions = false;
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else {
+      return usage("unknown argument '" + a + "'");
+    }
+  }
+  if (figure.empty()) return usage("expected --figure FIGURE.urdf");
+  if (arm != "right" && arm != "left") return usage(arm.empty() ? "expected --arm right or --arm left"
+                                                                : "--arm '" + arm + "': expected right or left");
+  if (output.empty()) return usage("expected -o REACH.png");
+  if (!endsWith(output, ".png")) return usage("-o '" + output + "': the file name must end in .png");
+  const humanik::Side side = arm == "right" ? humanik::Side::Right : humanik::Side::Left;
+
+  const auto started = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
+  const auto model = planner::KinematicModel::fromUrdfFile(figure);
+  const bool tty = ::isatty(2) == 1;
+  double last_line = -10;
+  if (!quiet)
+    options.progress = [&](int done, int total) {
+      const double t = elapsed();
+      if (!tty && done < total && t - last_line < 2.0) return;
+      last_line = t;
+      std::fprintf(stderr, "%sreach: %d/%d postures  %.1f s%s", tty ? "\r" : "", done, total, t,
+                   tty && done < total ? "   " : "\n");
+      std::fflush(stderr);
+    };
+  const humanik::ReachEnvelope env = humanik::computeReach(model, side, options);
+  const auto [z_lo, z_hi] = env.heightRange();
+  if (env.count() == 0) planner::fail("reach: no collision-free posture among ", env.samples, " samples");
+
+  // The figure as a one-arm workcell, in the posture the envelope was computed for.
+  planner::Workcell cell;
+  cell.name = model->name();
+  planner::WorkcellArm figure_arm;
+  figure_arm.name = "figure";
+  figure_arm.model = model;
+  figure_arm.urdf_path = figure;
+  figure_arm.end_effector = arm + "_palm";
+  figure_arm.end_effector_link = model->linkIndex(figure_arm.end_effector);
+  figure_arm.home = env.posture;
+  cell.arms.push_back(figure_arm);
+  planner::SystemConfig config;
+  config.arms = {env.posture};
+
+  render::RenderOptions ro;
+  ro.width = width;
+  ro.height = height;
+  render::Renderer renderer(ro);
+  render::WorkcellView view(cell, renderer);
+  render::FrameContent frame = view.frame(config);
+  int lines = 0;
+  const int first = static_cast<int>(std::ceil((z_lo - env.shoulder.z()) / slice));
+  const int last = static_cast<int>(std::floor((z_hi - env.shoulder.z()) / slice));
+  for (int s = first; s <= last; ++s) {
+    const double z = env.shoulder.z() + s * slice;
+    for (auto& line : env.contours(z)) {
+      render::Trace trace;
+      trace.points = std::move(line);
+      trace.rgba = heightColour(z_hi > z_lo ? (z - z_lo) / (z_hi - z_lo) : 0.5);
+      trace.radius = 0.0035;
+      frame.traces.push_back(std::move(trace));
+      ++lines;
+    }
+  }
+  // Frame the contours and the figure.
+  Eigen::AlignedBox3d tight;
+  for (const auto& t : frame.traces)
+    for (const auto& p : t.points) tight.extend(p);
+  tight.extend(renderer.bounds(frame, true));
+  const double aspect = double(width) / height;
+  const render::OverlayFonts fonts;
+  std::vector<render::Image> panels(2);
+  const double az = side == humanik::Side::Right ? -35.0 : 35.0;
+  renderer.render(frame, render::Camera::framing(tight, az, 22.0, aspect, 35.0, 1.04), panels[0]);
+  renderer.render(frame, render::Camera::topView(tight, aspect, 1.04), panels[1]);
+  char title[160], ca[200], cb[200];
+  std::snprintf(title, sizeof title, "Reach of the %s hand: %s", arm.c_str(), model->name().c_str());
+  std::snprintf(ca, sizeof ca, "%.3f m3, palm heights %.2f .. %.2f m, reach %.2f m from the shoulder", env.volume(),
+                z_lo, z_hi, env.max_reach);
+  std::snprintf(cb, sizeof cb, "from above: contours every %.0f cm, blue low to red high; %d postures", slice * 100,
+                env.samples - env.rejected);
+  render::drawOverlay(panels[0], {"(a)", std::nullopt, ca}, fonts);
+  render::drawOverlay(panels[1], {"(b)", std::nullopt, cb}, fonts);
+  render::SheetOptions sheet;
+  sheet.columns = 2;
+  sheet.title = title;
+  const render::Image image = render::composeSheet(panels, {"", ""}, sheet, fonts);
+
+  if (!csv.empty())
+    writeAtomically(csv, "reach cells", [&](std::ostream& out) {
+      out << "x,y,z\n";
+      char row[96];
+      for (int k = 0; k < env.dims.z(); ++k)
+        for (int j = 0; j < env.dims.y(); ++j)
+          for (int i = 0; i < env.dims.x(); ++i)
+            if (env.at(i, j, k)) {
+              const Eigen::Vector3d c = env.centre(i, j, k);
+              std::snprintf(row, sizeof row, "%.4f,%.4f,%.4f\n", c.x(), c.y(), c.z());
+              out << row;
+            }
+    });
+  render::writePng(image, output);
+  std::printf("%s hand of %s: %d of %d postures clear of the body; envelope %.3f m3 (%d cells of %.0f mm), "
+              "heights %.3f .. %.3f m, largest reach %.3f m from the shoulder; %d contour lines\n",
+              arm.c_str(), model->name().c_str(), env.samples - env.rejected, env.samples, env.volume(), env.count(),
+              env.voxel * 1000, z_lo, z_hi, env.max_reach, lines);
+  if (!quiet) std::fprintf(stderr, "wrote %s%s%s in %.1f s\n", output.c_str(), csv.empty() ? "" : " and ",
+                           csv.c_str(), elapsed());
+  return 0;
+}
+
+}  // namespace taskanim::cli
