@@ -13,6 +13,7 @@
 #include "anim/video/pipeline.hpp"
 #include "anim/video/video_writer.hpp"
 #include "benchmarks/timing_paths.hpp"
+#include "humanik/arm_ik.hpp"
 #include "planner/collision/collision_world.hpp"
 #include "planner/core/random.hpp"
 #include "planner/dynamics/dynamics.hpp"
@@ -360,3 +361,90 @@ void plan2dSearch(benchmark::State& state) {
 BENCHMARK(plan2dSearch)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();
+
+// ---------------------------------------------------------------------------------------------
+// humanik: the seated figure's arm IK (docs/humanik.md). Targets are the right palm's poses for
+// arm postures drawn uniformly within the joint limits (the chair turned anywhere), so every
+// target is reachable; a planner calls the solver for every grasp at every object configuration.
+namespace {
+
+struct FigureTargets {
+  KinematicModelPtr model;
+  std::vector<Eigen::Isometry3d> X;
+  std::vector<Eigen::VectorXd> rest;
+};
+
+const FigureTargets& figureTargets() {
+  static const FigureTargets t = [] {
+    FigureTargets f;
+    f.model = KinematicModel::fromUrdfFile(source("assets/figures/seated_human.urdf"));
+    const humanik::ArmChain arm(*f.model, humanik::Side::Right);
+    KinematicData data(*f.model);
+    Rng rng(2024);
+    const int palm = f.model->linkIndex("right_palm");
+    for (int i = 0; i < 4096; ++i) {
+      Eigen::VectorXd q = Eigen::VectorXd::Zero(f.model->nq());
+      for (int k = 0; k < 7; ++k) q[arm.q_index[k]] = rng.uniform(arm.lower[k], arm.upper[k]);
+      q[arm.chair_q] = rng.uniform(-M_PI, M_PI);
+      f.X.push_back(linkPose(*f.model, data, q, palm));
+      for (int k = 0; k < 7; ++k) q[arm.q_index[k]] = 0;
+      f.rest.push_back(q);
+    }
+    return f;
+  }();
+  return t;
+}
+
+void humanikArmIk(benchmark::State& state) {
+  const FigureTargets& t = figureTargets();
+  const humanik::ArmIk ik(t.model, "right_palm");
+  std::size_t i = 0, solved = 0, n = 0;
+  for (auto _ : state) {
+    const IkResult r = ik.solve(t.X[i], 0, t.rest[i]);
+    benchmark::DoNotOptimize(r.q.data());
+    solved += r.ok();
+    ++n;
+    i = (i + 1) % t.X.size();
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(n));
+  state.counters["solved_%"] = 100.0 * solved / std::max<std::size_t>(1, n);
+}
+BENCHMARK(humanikArmIk);
+
+// The same problem in the shoulder frame only (no chair, no copy of the 53 joint values).
+void humanikArmOnly(benchmark::State& state) {
+  const FigureTargets& t = figureTargets();
+  const humanik::ArmIk ik(t.model, "right_palm");
+  std::vector<Eigen::Isometry3d> X_SH;
+  for (std::size_t i = 0; i < t.X.size(); ++i)
+    X_SH.push_back(ik.chain().shoulderPose(t.rest[i][ik.chain().chair_q]).inverse() * t.X[i] * ik.X_HT().inverse());
+  std::size_t i = 0, n = 0;
+  for (auto _ : state) {
+    const humanik::ArmSolution s = ik.solveArm(X_SH[i]);
+    benchmark::DoNotOptimize(s.q.data());
+    ++n;
+    i = (i + 1) % X_SH.size();
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(n));
+}
+BENCHMARK(humanikArmOnly);
+
+// The foundation's damped least-squares solver on the same targets: the independent second
+// solver, for scale (it does not prefer the sensorimotor elbow posture).
+void humanikNumericPeer(benchmark::State& state) {
+  const FigureTargets& t = figureTargets();
+  const auto ik = makeIkSolver("numeric", t.model, "right_palm");
+  std::size_t i = 0, solved = 0, n = 0;
+  for (auto _ : state) {
+    const IkResult r = ik->solve(t.X[i], 0, t.rest[i]);
+    benchmark::DoNotOptimize(r.q.data());
+    solved += r.ok();
+    ++n;
+    i = (i + 1) % 256;
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(n));
+  state.counters["solved_%"] = 100.0 * solved / std::max<std::size_t>(1, n);
+}
+BENCHMARK(humanikNumericPeer)->Unit(benchmark::kMicrosecond);
+
+}  // namespace

@@ -59,8 +59,12 @@ inline Eigen::Matrix3d rotZ(double a) {
   return R;
 }
 
-double wrap(double a) {
-  return planner::wrapAngle(a);
+double wrap(double a) { return planner::wrapAngle(a); }
+// For angles within a few turns of (-pi, pi]: cheaper than std::remainder in the inner loop.
+inline double wrapNear(double a) {
+  while (a > M_PI) a -= 2 * M_PI;
+  while (a <= -M_PI) a += 2 * M_PI;
+  return a;
 }
 
 std::string num(double v) {
@@ -264,7 +268,8 @@ struct Problem {
     return 0.0;
   }
 
-  Eval evaluate(double phi) const {
+  // The shoulder rotation for an elbow at swivel phi, and the two Euler branches of it.
+  void shoulderAt(double phi, Eigen::Matrix3d& Rs, ArmAngles branch[2]) const {
     const double L1 = kin.L1, L2 = kin.L2;
     const Eigen::Vector3d E = circle.at(phi);
     const Eigen::Vector3d a = E / L1;
@@ -272,43 +277,81 @@ struct Problem {
     Eigen::Vector3d x = f - f.dot(a) * a;
     if (x.norm() < 1e-9) {
       // Straight arm: bend towards the line from the elbow's side (the swivel still decides).
-      const Eigen::Vector3d e = (E - circle.c).norm() > 1e-12
-                                    ? Eigen::Vector3d((E - circle.c).normalized())
-                                    : Eigen::Vector3d(std::cos(phi) * circle.u + std::sin(phi) * circle.v);
+      const Eigen::Vector3d e = (E - circle.c).norm() > 1e-12 ? Eigen::Vector3d((E - circle.c).normalized())
+                                                              : Eigen::Vector3d(std::cos(phi) * circle.u +
+                                                                                std::sin(phi) * circle.v);
       x = -(e - e.dot(a) * a);
     }
     x.normalize();
     const Eigen::Vector3d z = -a;
-    const Eigen::Vector3d y = z.cross(x);
-    Eigen::Matrix3d Rs;
     Rs.col(0) = x;
-    Rs.col(1) = y;
+    Rs.col(1) = z.cross(x);
     Rs.col(2) = z;
     // Rs = Ry(-q1) Rx(-q2) Rz(q3): two Euler branches.
-    const double sb = std::clamp(-Rs(1, 2), -1.0, 1.0);
-    const double beta = std::asin(sb);
+    const double beta = std::asin(std::clamp(-Rs(1, 2), -1.0, 1.0));
     double alpha = std::atan2(Rs(0, 2), Rs(2, 2));
     double gamma = std::atan2(Rs(1, 0), Rs(1, 1));
     if (std::abs(std::cos(beta)) < 1e-9) {  // gimbal lock: keep the rotation on alpha
       gamma = 0.0;
       alpha = std::atan2(-Rs(2, 0), Rs(0, 0));
     }
-    ArmAngles branch[2];
     branch[0] << -alpha, -beta, gamma, circle.elbow, 0, 0, 0;
-    branch[1] << -wrap(alpha + M_PI), -wrap(M_PI - beta), wrap(gamma + M_PI), circle.elbow, 0, 0, 0;
-    // Wrist: (Rs Ry(-q4))^T R_H = Rz(q5) Rx(q6) Ry(q7).
+    branch[1] << -wrapNear(alpha + M_PI), -wrapNear(M_PI - beta), wrapNear(gamma + M_PI), circle.elbow, 0, 0, 0;
+  }
+
+  // The branch to use: the one nearest the previous posture when locked to it.
+  int lockedBranch(const ArmAngles branch[2]) const {
+    double d[2] = {0, 0};
+    for (int b = 0; b < 2; ++b)
+      for (int k = 0; k < 3; ++k) d[b] += std::abs(wrapNear(branch[b][k] - (*prev)[k]));
+    return d[1] < d[0] ? 1 : 0;
+  }
+
+  bool inLimits(const ArmAngles& q, int from, int to) const {
+    for (int k = from; k < to; ++k)
+      if (q[k] < chain.lower[k] || q[k] > chain.upper[k]) return false;
+    return true;
+  }
+
+  // Forearm and wrist angles for a shoulder rotation: (Rs Ry(-q4))^T R_H = Rz(q5) Rx(q6) Ry(q7).
+  void wristFor(const Eigen::Matrix3d& Rs, ArmAngles& q) const {
     const Eigen::Matrix3d Rw = (Rs * rotY(-circle.elbow)).transpose() * R_H;
-    const double q6 = std::asin(std::clamp(Rw(2, 1), -1.0, 1.0));
-    const double q7 = std::atan2(-Rw(2, 0), Rw(2, 2));
-    const double q5 = std::atan2(-Rw(0, 1), Rw(1, 1));
+    q[5] = std::asin(std::clamp(Rw(2, 1), -1.0, 1.0));
+    q[6] = std::atan2(-Rw(2, 0), Rw(2, 2));
+    q[4] = std::atan2(-Rw(0, 1), Rw(1, 1));
+  }
+
+  // Whether every joint is inside its limits at swivel phi (early outs; the inner loop).
+  bool feasible(double phi) const {
+    Eigen::Matrix3d Rs;
+    ArmAngles branch[2];
+    shoulderAt(phi, Rs, branch);
+    bool any = false;
+    if (lock_branch) {
+      any = inLimits(branch[lockedBranch(branch)], 0, 3);
+    } else {
+      any = inLimits(branch[0], 0, 3) || inLimits(branch[1], 0, 3);
+    }
+    if (!any) return false;
+    ArmAngles q = branch[0];
+    wristFor(Rs, q);
+    return inLimits(q, 4, 7);
+  }
+
+  Eval evaluate(double phi) const {
+    Eigen::Matrix3d Rs;
+    ArmAngles branch[2];
+    shoulderAt(phi, Rs, branch);
+    ArmAngles wrist = branch[0];
+    wristFor(Rs, wrist);
     Eval best;
     double best_score = std::numeric_limits<double>::infinity();
+    const int locked = lock_branch ? lockedBranch(branch) : -1;
     for (int b = 0; b < 2; ++b) {
+      if (locked >= 0 && b != locked) continue;
       Eval e;
       e.q = branch[b];
-      e.q[4] = q5;
-      e.q[5] = q6;
-      e.q[6] = q7;
+      e.q.tail<3>() = wrist.tail<3>();
       double worst = 0.0;
       for (int k = 0; k < 7; ++k) {
         const double v = violationOf(k, e.q[k]);
@@ -316,11 +359,10 @@ struct Problem {
         if (k < 3) e.shoulder_violation += v;
         if (v > worst) worst = v, e.worst = k;
       }
-      // Feasible first (unless the branch is locked to the previous posture's); then the one
-      // nearest the previous posture, else the smaller violation.
-      double score = lock_branch ? 0.0 : e.violation * 1e3;
+      // Feasible first; then the one nearest the previous posture, else the smaller violation.
+      double score = e.violation * 1e3;
       if (prev)
-        for (int k = 0; k < 3; ++k) score += std::abs(wrap(e.q[k] - (*prev)[k]));
+        for (int k = 0; k < 3; ++k) score += std::abs(wrapNear(e.q[k] - (*prev)[k]));
       else
         score += 1e-3 * b;
       if (score < best_score) best_score = score, best = e;
@@ -330,9 +372,9 @@ struct Problem {
 
   // Between a feasible and an infeasible swivel angle: the feasible one nearest the boundary.
   double boundary(double feasible, double infeasible) const {
-    for (int i = 0; i < 16; ++i) {
+    for (int i = 0; i < 13; ++i) {  // 10 degrees / 2^13: 0.001 degree
       const double mid = 0.5 * (feasible + infeasible);
-      (evaluate(mid).feasible() ? feasible : infeasible) = mid;
+      (this->feasible(mid) ? feasible : infeasible) = mid;
     }
     return feasible;
   }
@@ -347,7 +389,7 @@ struct Problem {
         double found = std::numeric_limits<double>::quiet_NaN(), dist = std::numeric_limits<double>::infinity();
         for (const int s : {1, -1}) {
           const double phi = phi0 + s * k * step;
-          if (!evaluate(phi).feasible()) continue;
+          if (!feasible(phi)) continue;
           const double b = boundary(phi, phi0 + s * (k - 1) * step);
           if (std::abs(b - phi0) < dist) dist = std::abs(b - phi0), found = b;
         }
@@ -475,7 +517,7 @@ ArmSolution ArmIk::solveArm(const Eigen::Isometry3d& X_SH_in, const ArmAngles* p
     p.lock_branch = true;
     const double phi_prev = c.angleOf(p.kin.shoulder(*previous) * Eigen::Vector3d(0, 0, -L1));
     double start = phi_prev;
-    if (!p.evaluate(start).feasible()) start = p.nearestFeasible(phi_prev);
+    if (!p.feasible(start)) start = p.nearestFeasible(phi_prev);
     if (!std::isnan(start)) {
       tracked = true;
       const double delta = wrap(out.model_swivel - start);
@@ -484,7 +526,7 @@ ArmSolution ArmIk::solveArm(const Eigen::Isometry3d& X_SH_in, const ArmAngles* p
       phi = out.model_swivel;
       for (int k = 1; k <= steps; ++k) {
         const double next = start + delta * k / steps;
-        if (!p.evaluate(next).feasible()) {
+        if (!p.feasible(next)) {
           phi = p.boundary(last, next);
           moved = true;
           break;
@@ -495,7 +537,7 @@ ArmSolution ArmIk::solveArm(const Eigen::Isometry3d& X_SH_in, const ArmAngles* p
       p.lock_branch = false;  // the previous branch is infeasible everywhere: allow the other
     }
   }
-  if (!tracked && !p.evaluate(phi).feasible()) {
+  if (!tracked && !p.feasible(phi)) {
     phi = p.nearestFeasible(out.model_swivel);
     moved = true;
   }
