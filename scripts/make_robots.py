@@ -179,7 +179,7 @@ def obj_box_taper(path, x0, x1, w0, h0, w1, h1):
             fh.write("f %d %d %d\nf %d %d %d\n" % (a, b, c, a, c, d))
 
 
-def puma560():
+def puma560(gripper=False):
     # Armstrong, Khatib and Burdick (1986): modified DH, masses, centres of mass (link frames),
     # inertias about the centres of mass (link axes).
     mdh = [(0.0, 0.0, 0.0), (-math.pi / 2, 0.0, 0.2435), (0.0, 0.4318, -0.0934),
@@ -197,7 +197,9 @@ def puma560():
     os.makedirs(os.path.join(OUT, "meshes"), exist_ok=True)
     obj_box_taper(os.path.join(OUT, "meshes", "puma_upper_arm.obj"), -0.09, 0.50, 0.20, 0.16, 0.12, 0.10)
     obj_box_taper(os.path.join(OUT, "meshes", "puma_forearm.obj"), -0.02, 0.39, 0.11, 0.11, 0.075, 0.075)
-    s = header("puma560", "Unimation PUMA 560, Armstrong, Khatib & Burdick 1986 (modified DH)")
+    s = header("puma560_gripper" if gripper else "puma560",
+               "Unimation PUMA 560, Armstrong, Khatib & Burdick 1986 (modified DH)" +
+               (", with a three-finger gripper (thesis figure 4.9)" if gripper else ""))
     s += materials([("cream", (0.86, 0.84, 0.78, 1)), ("dark", (0.18, 0.18, 0.2, 1)), ("steel", (0.6, 0.62, 0.66, 1))])
     s += link("base_link", inertial(30.0, (0, 0, 0.3), 1.0, 1.0, 0.2) +
               geom("cylinder", (0, 0, 0.27), (0, 0, 0), (0.11, 0.54), "dark"))
@@ -230,9 +232,30 @@ def puma560():
         s += joint(f"joint_{i + 1}", "revolute", parent, name, oxyz, orpy, (0, 0, 1),
                    (deg(lim[i][0]), deg(lim[i][1]), vel[i], eff[i]))
         parent = name
+    if not gripper:
+        s += link("tool")
+        s += joint("tool_mount", "fixed", "link_6", "tool", (0, 0, 0.13), (0, 0, 0))
+        write("puma560.urdf", s + "</robot>\n")
+        return
+    # The partner robot of thesis figure 4.9: a three-finger gripper on the flange, one joint
+    # per finger (3 DOF), fingers 120 degrees apart closing towards the tool axis.
+    s += link("palm", inertial(0.25, (0, 0, 0.015), 1.5e-4, 1.5e-4, 2.5e-4) +
+              geom("cylinder", (0, 0, 0.015), (0, 0, 0), (0.045, 0.03), "dark"))
+    s += joint("palm_mount", "fixed", "link_6", "palm", (0, 0, 0.14), (0, 0, 0))
+    for k in range(3):
+        a = 2 * math.pi * k / 3
+        name = f"finger_{k + 1}"
+        # Finger frame: z along the finger (out of the palm), x the closing axis (tangential).
+        body = inertial(0.03, (0, 0, 0.03), 1e-5, 1e-5, 2e-6)
+        body += geom("box", (0, 0, 0.025), (0, 0, 0), (0.016, 0.014, 0.05), "steel")
+        body += geom("box", (0, 0.005, 0.062), (-0.3, 0, 0), (0.014, 0.012, 0.032), "steel")
+        s += link(name, body)
+        s += joint(f"finger_{k + 1}_joint", "revolute", "palm", name,
+                   (0.035 * math.cos(a), 0.035 * math.sin(a), 0.03), (0, 0, a + math.pi / 2), (-1, 0, 0),
+                   (deg(-10), deg(60), 2.0, 5.0))
     s += link("tool")
-    s += joint("tool_mount", "fixed", "link_6", "tool", (0, 0, 0.13), (0, 0, 0))
-    write("puma560.urdf", s + "</robot>\n")
+    s += joint("tool_mount", "fixed", "palm", "tool", (0, 0, 0.10), (0, 0, 0))
+    write("puma560_gripper.urdf", s + "</robot>\n")
 
 
 def general6r():
@@ -273,4 +296,5 @@ if __name__ == "__main__":
     planar3()
     scara()
     puma560()
+    puma560(gripper=True)
     general6r()

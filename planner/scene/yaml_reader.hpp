@@ -280,7 +280,8 @@ class Reader {
   /// figures with dozens of joints).
   std::optional<Eigen::VectorXd> joints(const YAML::Node& node, const KinematicModel& model, const std::string& what) {
     std::optional<Eigen::VectorXd> v;
-    std::vector<YAML::Node> places(static_cast<std::size_t>(model.nq()), node);
+    std::vector<YAML::Node> places(static_cast<std::size_t>(model.nq()));
+    for (auto& p : places) p.reset(node);
     if (node.IsMap()) {
       v = Eigen::VectorXd::Zero(model.nq());
       bool named_ok = true;
@@ -304,13 +305,13 @@ class Reader {
         }
         const int qi = model.joint(*j).q_index;
         (*v)[qi] = *x;
-        places[static_cast<std::size_t>(qi)] = kv.second;
+        places[static_cast<std::size_t>(qi)].reset(kv.second);
       }
       if (!named_ok) return std::nullopt;
     } else {
       v = numbers(node, what, model.nq());
       if (!v) return std::nullopt;
-      for (int i = 0; i < model.nq(); ++i) places[static_cast<std::size_t>(i)] = node[static_cast<std::size_t>(i)];
+      for (int i = 0; i < model.nq(); ++i) places[static_cast<std::size_t>(i)].reset(node[static_cast<std::size_t>(i)]);
     }
     bool ok = true;
     for (int i = 0; i < model.nq(); ++i) {
