@@ -59,7 +59,9 @@ inline Eigen::Matrix3d rotZ(double a) {
   return R;
 }
 
-double wrap(double a) { return planner::wrapAngle(a); }
+double wrap(double a) {
+  return planner::wrapAngle(a);
+}
 // For angles within a few turns of (-pi, pi]: cheaper than std::remainder in the inner loop.
 inline double wrapNear(double a) {
   while (a > M_PI) a -= 2 * M_PI;
@@ -277,9 +279,9 @@ struct Problem {
     Eigen::Vector3d x = f - f.dot(a) * a;
     if (x.norm() < 1e-9) {
       // Straight arm: bend towards the line from the elbow's side (the swivel still decides).
-      const Eigen::Vector3d e = (E - circle.c).norm() > 1e-12 ? Eigen::Vector3d((E - circle.c).normalized())
-                                                              : Eigen::Vector3d(std::cos(phi) * circle.u +
-                                                                                std::sin(phi) * circle.v);
+      const Eigen::Vector3d e = (E - circle.c).norm() > 1e-12
+                                    ? Eigen::Vector3d((E - circle.c).normalized())
+                                    : Eigen::Vector3d(std::cos(phi) * circle.u + std::sin(phi) * circle.v);
       x = -(e - e.dot(a) * a);
     }
     x.normalize();

@@ -29,28 +29,28 @@ ClassShape shapeOf(GraspClass grasp) {
   };
   switch (grasp) {
     case GraspClass::Power:
-      set(Finger::Thumb, {45, -10, 5, 5}, {65, 35, 45, 70});
+      set(Finger::Thumb, {40, -15, 0, 0}, {5, -15, 50, 60});
       set(Finger::Index, {4, 5, 5, 5}, {0, 90, 100, 70});
       set(Finger::Middle, {5, 5, 5}, {90, 100, 70});
       set(Finger::Ring, {4, 5, 5, 5}, {0, 90, 100, 70});
       set(Finger::Little, {6, 5, 5, 5}, {2, 90, 100, 70});
       break;
     case GraspClass::Pinch:
-      set(Finger::Thumb, {55, -10, 10, 5}, {65, 30, 35, 40});
+      set(Finger::Thumb, {30, -15, 0, 0}, {25, -10, 50, 50});
       set(Finger::Index, {0, 10, 10, 5}, {0, 60, 65, 35});
       set(Finger::Middle, {30, 40, 25}, {70, 90, 60});
       set(Finger::Ring, {0, 40, 50, 30}, {0, 80, 95, 65});
       set(Finger::Little, {0, 45, 55, 35}, {0, 85, 95, 65});
       break;
     case GraspClass::TwoFinger:
-      set(Finger::Thumb, {35, -10, 5, 5}, {50, 30, 40, 55});
+      set(Finger::Thumb, {20, -15, 0, 0}, {25, -15, 50, 80});
       set(Finger::Index, {0, 10, 10, 5}, {0, 75, 80, 50});
       set(Finger::Middle, {15, 15, 10}, {80, 85, 55});
       set(Finger::Ring, {0, 50, 60, 40}, {0, 85, 100, 70});
       set(Finger::Little, {0, 55, 65, 40}, {0, 90, 100, 70});
       break;
     case GraspClass::FlatPalm:
-      set(Finger::Thumb, {25, -5, 5, 5}, {25, -5, 5, 5});
+      set(Finger::Thumb, {10, -10, 5, 5}, {10, -10, 5, 5});
       set(Finger::Index, {3, 2, 4, 3}, {3, 2, 4, 3});
       set(Finger::Middle, {2, 4, 3}, {2, 4, 3});
       set(Finger::Ring, {3, 2, 4, 3}, {3, 2, 4, 3});

@@ -20,8 +20,8 @@ Eigen::VectorXd armsOutPosture(const planner::KinematicModel& model) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq());
   for (const char* side : {"right", "left"}) {
     const std::string p = side;
-    for (const auto& [joint, value] : std::map<std::string, double>{
-             {"_shoulder_abduction", 80}, {"_elbow", 20}, {"_shoulder_rotation", -20}}) {
+    for (const auto& [joint, value] :
+         std::map<std::string, double>{{"_shoulder_abduction", 80}, {"_elbow", 20}, {"_shoulder_rotation", -20}}) {
       const auto j = model.findJoint(p + joint);
       if (j && model.joint(*j).q_index >= 0) q[model.joint(*j).q_index] = value * kDeg;
     }
@@ -44,7 +44,9 @@ int ReachEnvelope::count() const {
   return n;
 }
 
-double ReachEnvelope::volume() const { return count() * voxel * voxel * voxel; }
+double ReachEnvelope::volume() const {
+  return count() * voxel * voxel * voxel;
+}
 
 std::pair<double, double> ReachEnvelope::heightRange() const {
   int lo = dims.z(), hi = -1;
@@ -72,21 +74,50 @@ std::vector<std::vector<Eigen::Vector3d>> ReachEnvelope::contours(double z) cons
       const Key bottom{2 * i + 1, 2 * j}, right{2 * i + 2, 2 * j + 1}, top{2 * i + 1, 2 * j + 2},
           left{2 * i, 2 * j + 1};
       switch (code) {
-        case 1: seg(left, bottom); break;
-        case 2: seg(bottom, right); break;
-        case 3: seg(left, right); break;
-        case 4: seg(right, top); break;
-        case 5: seg(left, top), seg(right, bottom); break;  // saddle: keep the filled corners apart
-        case 6: seg(bottom, top); break;
-        case 7: seg(left, top); break;
-        case 8: seg(top, left); break;
-        case 9: seg(top, bottom); break;
-        case 10: seg(bottom, left), seg(top, right); break;
-        case 11: seg(top, right); break;
-        case 12: seg(right, left); break;
-        case 13: seg(right, bottom); break;
-        case 14: seg(bottom, left); break;
-        default: break;
+        case 1:
+          seg(left, bottom);
+          break;
+        case 2:
+          seg(bottom, right);
+          break;
+        case 3:
+          seg(left, right);
+          break;
+        case 4:
+          seg(right, top);
+          break;
+        case 5:
+          seg(left, top), seg(right, bottom);
+          break;  // saddle: keep the filled corners apart
+        case 6:
+          seg(bottom, top);
+          break;
+        case 7:
+          seg(left, top);
+          break;
+        case 8:
+          seg(top, left);
+          break;
+        case 9:
+          seg(top, bottom);
+          break;
+        case 10:
+          seg(bottom, left), seg(top, right);
+          break;
+        case 11:
+          seg(top, right);
+          break;
+        case 12:
+          seg(right, left);
+          break;
+        case 13:
+          seg(right, bottom);
+          break;
+        case 14:
+          seg(bottom, left);
+          break;
+        default:
+          break;
       }
     }
   const double zc = centre(0, 0, k).z();
@@ -97,7 +128,8 @@ std::vector<std::vector<Eigen::Vector3d>> ReachEnvelope::contours(double z) cons
     while (true) {
       auto it = next.find(at_key);
       if (it == next.end()) break;
-      loop.emplace_back(origin.x() + voxel * (0.5 + 0.5 * at_key.first), origin.y() + voxel * (0.5 + 0.5 * at_key.second));
+      loop.emplace_back(origin.x() + voxel * (0.5 + 0.5 * at_key.first),
+                        origin.y() + voxel * (0.5 + 0.5 * at_key.second));
       const Key to = it->second;
       next.erase(it);
       at_key = to;

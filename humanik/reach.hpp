@@ -15,12 +15,12 @@
 namespace humanik {
 
 struct ReachOptions {
-  int samples = 100000;     ///< arm postures drawn
-  std::uint64_t seed = 1;   ///< the postures' random seed
-  double voxel = 0.02;      ///< m, edge of the envelope's cells
-  bool collisions = true;   ///< reject postures in which the arm hits the body or the chair
-  double chair = 0.0;       ///< rad, the chair's angle while sampling
-  int threads = 2;          ///< collision checking threads (the result does not depend on it)
+  int samples = 100000;    ///< arm postures drawn
+  std::uint64_t seed = 1;  ///< the postures' random seed
+  double voxel = 0.02;     ///< m, edge of the envelope's cells
+  bool collisions = true;  ///< reject postures in which the arm hits the body or the chair
+  double chair = 0.0;      ///< rad, the chair's angle while sampling
+  int threads = 2;         ///< collision checking threads (the result does not depend on it)
   /// Posture of the rest of the figure (dim nq; empty: the other arm held out to the side).
   Eigen::VectorXd posture;
   /// Called from the calling thread with (postures checked, total).
@@ -32,17 +32,17 @@ struct ReachEnvelope {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();  ///< corner of cell (0, 0, 0), model root frame
   double voxel = 0.02;
   Eigen::Vector3i dims = Eigen::Vector3i::Zero();
-  std::vector<std::uint8_t> filled;  ///< dims.x * dims.y * dims.z, x fastest
+  std::vector<std::uint8_t> filled;                    ///< dims.x * dims.y * dims.z, x fastest
   Eigen::Vector3d shoulder = Eigen::Vector3d::Zero();  ///< the shoulder centre, model root frame
-  Eigen::VectorXd posture;  ///< the posture of the rest of the figure used
-  int samples = 0;          ///< postures drawn
-  int rejected = 0;         ///< of them, in collision with the body or chair
-  double max_reach = 0.0;   ///< largest palm distance from the shoulder among accepted postures, m
+  Eigen::VectorXd posture;                             ///< the posture of the rest of the figure used
+  int samples = 0;                                     ///< postures drawn
+  int rejected = 0;                                    ///< of them, in collision with the body or chair
+  double max_reach = 0.0;  ///< largest palm distance from the shoulder among accepted postures, m
 
   bool at(int i, int j, int k) const;
   Eigen::Vector3d centre(int i, int j, int k) const;
-  int count() const;                          ///< filled cells
-  double volume() const;                      ///< m^3
+  int count() const;      ///< filled cells
+  double volume() const;  ///< m^3
   /// Lowest and highest filled cell centre heights.
   std::pair<double, double> heightRange() const;
   /// Closed contour lines (model root frame) of the section at height z: the boundary of the

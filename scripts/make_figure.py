@@ -747,17 +747,20 @@ def figure(variant, stature, body_mass, shirt, trousers, hair, note):
                 phalanx(parent, ln, lens[k], r0, r1, masses[k], f"{n}_{fname}_tip" if k == 2 else None)
                 u.joint(f"{n}_{fname}_{jn}", "revolute", parent, ln, P(origin), None, A([1, 0, 0]), lim(key, "finger"))
                 parent, origin = ln, [0, 0, -lens[k]]
-        # Thumb: from the base of the palm on the radial side, pointing down, forward and a little
-        # toward the palm; flexion curls it across the palm.
+        # Thumb: from the base of the palm on the radial side, pointing along the fingers and out
+        # to the radial side. Flexion (CMC, MCP, IP) curls it across the palm towards the little
+        # finger; CMC abduction lifts it out of the palm's plane, in front of the palm.
         t_ratios = BUCHHOLZ["thumb"]
         t_lens = [r * hand_len for r in t_ratios]
-        cmc = [0.024 * hk, 0.008 * hk, -0.012 * hk]
-        t_dir = unit([0.55, 0.42, -0.72])
-        # Thumb frame: -z along the thumb, +x its flexion axis (curls toward the palm centre).
-        t_flex_axis = unit(cross(t_dir, [0.3, -1.0, 0.0]))
+        cmc = [0.022 * hk, 0.010 * hk, -0.014 * hk]
+        t_dir = unit([0.50, 0.22, -0.84])
+        curl = [-1.0, 0.35, 0.0]
+        # Thumb frame: -z along the thumb, +x the flexion axis, so positive flexion turns -z
+        # towards `curl` and positive abduction (about -y) towards the palm side.
+        t_flex_axis = unit(cross(t_dir, curl))
         Rt = frame_from(t_flex_axis, mul(t_dir, -1))
         u.link(f"{n}_thumb_base", None)
-        u.joint(f"{n}_thumb_cmc_abduction", "revolute", f"{n}_hand", f"{n}_thumb_base", P(cmc), Rm(Rt), A([0, 1, 0]),
+        u.joint(f"{n}_thumb_cmc_abduction", "revolute", f"{n}_hand", f"{n}_thumb_base", P(cmc), Rm(Rt), A([0, -1, 0]),
                 lim("thumb_cmc_abduction", "finger"))
         tw0 = 0.012 * hk
         meta = loft([0, 0, 0.0], [0, 0, -t_lens[0]], [(0.0, tw0 * 1.15, tw0 * 1.2), (1.0, tw0, tw0 * 0.95)], [1, 0, 0],

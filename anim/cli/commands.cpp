@@ -37,6 +37,7 @@ const std::vector<Command>& commands() {
       {"plan2d", "plan a two-arm manipulation path in the plane (resolution-complete)", runPlan2d},
       {"validate", "check a manipulation path against its scene, independently of the planner", runValidate},
       {"reach", "the reach envelope of a seated figure's hand, drawn around the figure", runReach},
+      {"hands", "a figure's hand closing onto test objects in each grasp class", runHands},
   };
   return list;
 }

@@ -24,5 +24,6 @@ int runTopp(const Args& args);
 int runPlan2d(const Args& args);
 int runValidate(const Args& args);
 int runReach(const Args& args);
+int runHands(const Args& args);
 
 }  // namespace taskanim::cli

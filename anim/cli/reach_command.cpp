@@ -1,10 +1,11 @@
 // taskanim reach: the reach envelope of a seated figure's hand, drawn as contour lines around the
 // figure (a view from the front and side, and one from above).
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <unistd.h>
 #include <optional>
 #include <string>
 
@@ -49,8 +50,8 @@ Eigen::Vector4f heightColour(double t) {
   // Blue (low) through green to orange-red (high).
   const Eigen::Vector3f low(0.15f, 0.35f, 0.85f), mid(0.20f, 0.70f, 0.35f), high(0.92f, 0.35f, 0.12f);
   const float u = static_cast<float>(std::clamp(t, 0.0, 1.0));
-  const Eigen::Vector3f c = u < 0.5f ? Eigen::Vector3f(low + (mid - low) * (2 * u))
-                                     : Eigen::Vector3f(mid + (high - mid) * (2 * u - 1));
+  const Eigen::Vector3f c =
+      u < 0.5f ? Eigen::Vector3f(low + (mid - low) * (2 * u)) : Eigen::Vector3f(mid + (high - mid) * (2 * u - 1));
   return Eigen::Vector4f(c.x(), c.y(), c.z(), 1.0f);
 }
 
@@ -121,8 +122,8 @@ int runReach(const Args& args) {
     }
   }
   if (figure.empty()) return usage("expected --figure FIGURE.urdf");
-  if (arm != "right" && arm != "left") return usage(arm.empty() ? "expected --arm right or --arm left"
-                                                                : "--arm '" + arm + "': expected right or left");
+  if (arm != "right" && arm != "left")
+    return usage(arm.empty() ? "expected --arm right or --arm left" : "--arm '" + arm + "': expected right or left");
   if (output.empty()) return usage("expected -o REACH.png");
   if (!endsWith(output, ".png")) return usage("-o '" + output + "': the file name must end in .png");
   const humanik::Side side = arm == "right" ? humanik::Side::Right : humanik::Side::Left;
@@ -217,12 +218,14 @@ int runReach(const Args& args) {
             }
     });
   render::writePng(image, output);
-  std::printf("%s hand of %s: %d of %d postures clear of the body; envelope %.3f m3 (%d cells of %.0f mm), "
-              "heights %.3f .. %.3f m, largest reach %.3f m from the shoulder; %d contour lines\n",
-              arm.c_str(), model->name().c_str(), env.samples - env.rejected, env.samples, env.volume(), env.count(),
-              env.voxel * 1000, z_lo, z_hi, env.max_reach, lines);
-  if (!quiet) std::fprintf(stderr, "wrote %s%s%s in %.1f s\n", output.c_str(), csv.empty() ? "" : " and ",
-                           csv.c_str(), elapsed());
+  std::printf(
+      "%s hand of %s: %d of %d postures clear of the body; envelope %.3f m3 (%d cells of %.0f mm), "
+      "heights %.3f .. %.3f m, largest reach %.3f m from the shoulder; %d contour lines\n",
+      arm.c_str(), model->name().c_str(), env.samples - env.rejected, env.samples, env.volume(), env.count(),
+      env.voxel * 1000, z_lo, z_hi, env.max_reach, lines);
+  if (!quiet)
+    std::fprintf(stderr, "wrote %s%s%s in %.1f s\n", output.c_str(), csv.empty() ? "" : " and ", csv.c_str(),
+                 elapsed());
   return 0;
 }
 

@@ -802,8 +802,8 @@
   <joint name="right_thumb_cmc_abduction" type="revolute">
     <parent link="right_hand"/>
     <child link="right_thumb_base"/>
-    <origin xyz="0.024 0.008 -0.012" rpy="-0.247082 0.732424 -2.850136"/>
-    <axis xyz="0 1 0"/>
+    <origin xyz="0.022 0.01 -0.014" rpy="-0.409833 -0.417718 1.234122"/>
+    <axis xyz="0 -1 0"/>
     <limit lower="0" upper="1.22173" effort="2" velocity="10"/>
   </joint>
   <link name="right_thumb_metacarpal">
@@ -1440,8 +1440,8 @@
   <joint name="left_thumb_cmc_abduction" type="revolute">
     <parent link="left_hand"/>
     <child link="left_thumb_base"/>
-    <origin xyz="0.024 -0.008 -0.012" rpy="0.247082 0.732424 2.850136"/>
-    <axis xyz="0 1 0"/>
+    <origin xyz="0.022 -0.01 -0.014" rpy="0.409833 -0.417718 -1.234122"/>
+    <axis xyz="0 -1 0"/>
     <limit lower="0" upper="1.22173" effort="2" velocity="10"/>
   </joint>
   <link name="left_thumb_metacarpal">
