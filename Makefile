@@ -61,7 +61,13 @@ demo: build
 	$(BUILD)/taskanim render $(DEMO_SCENE) -o renders/three_puma_box_orbit.mp4 --orbit 10 --fps 30 --size 1280x720
 	$(BUILD)/taskanim render $(DEMO_SCENE) -o renders/three_puma_box_sheet.png --orbit 10 --sheet 8 --columns 4
 	$(BUILD)/taskanim topp assets/timing/closed_chain.yaml -o renders/closed_chain_timing.csv --plot renders/closed_chain_timing
-	@echo "demo: renders/scara_2d.mp4, renders/scara_2d_sheet.png, renders/three_puma_box.png, renders/three_puma_box_orbit.mp4, renders/three_puma_box_sheet.png, renders/closed_chain_timing/"
+	$(BUILD)/taskanim check assets/scenes/human_glasses.yaml
+	$(BUILD)/taskanim render assets/scenes/human_glasses.yaml -o renders/human_glasses.png --size 1280x720
+	$(BUILD)/taskanim render assets/scenes/human_glasses.yaml --state goal -o renders/human_glasses_goal.png --size 1280x720
+	$(BUILD)/taskanim render assets/scenes/human_robot_chess.yaml --state goal -o renders/human_robot_chess.png --size 1280x720
+	$(BUILD)/taskanim reach --figure assets/figures/seated_human.urdf --arm right -o renders/reach_right.png
+	$(BUILD)/taskanim hands --figure assets/figures/seated_human.urdf -o renders/hands.png
+	@echo "demo: renders/scara_2d.mp4, renders/scara_2d_sheet.png, renders/three_puma_box.png, renders/three_puma_box_orbit.mp4, renders/three_puma_box_sheet.png, renders/closed_chain_timing/, renders/human_glasses.png, renders/human_glasses_goal.png, renders/human_robot_chess.png, renders/reach_right.png, renders/hands.png"
 
 bench: deps
 	cmake -S . -B $(BENCH_BUILD) -DCMAKE_BUILD_TYPE=Release -DBUILD_BENCHMARKS=ON -DBUILD_TESTING=OFF $(CMAKE_ARGS)

@@ -418,14 +418,17 @@ void humanikArmOnly(benchmark::State& state) {
   std::vector<Eigen::Isometry3d> X_SH;
   for (std::size_t i = 0; i < t.X.size(); ++i)
     X_SH.push_back(ik.chain().shoulderPose(t.rest[i][ik.chain().chair_q]).inverse() * t.X[i] * ik.X_HT().inverse());
-  std::size_t i = 0, n = 0;
+  std::size_t i = 0, n = 0, moved = 0;
   for (auto _ : state) {
     const humanik::ArmSolution s = ik.solveArm(X_SH[i]);
     benchmark::DoNotOptimize(s.q.data());
+    moved += s.limit_active;
     ++n;
     i = (i + 1) % X_SH.size();
   }
   state.SetItemsProcessed(static_cast<int64_t>(n));
+  // How often the sensorimotor swivel violated a limit and the elbow was moved.
+  state.counters["limit_active_%"] = 100.0 * moved / std::max<std::size_t>(1, n);
 }
 BENCHMARK(humanikArmOnly);
 

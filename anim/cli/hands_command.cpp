@@ -64,11 +64,12 @@ std::vector<TestGrasp> testGrasps() {
   out.push_back({humanik::GraspClass::Power, "power grasp, 32 mm bar",
                  shape(planner::Shape::cylinder(0.016, 0.16), {0.80, 0.45, 0.15, 1}),
                  pose({0.045, 0.0, 0.024}, across)});
-  out.push_back({humanik::GraspClass::Pinch, "pinch, 24 mm ball", shape(planner::Shape::sphere(0.012), {0.85, 0.2, 0.2, 1}),
-                 pose({0.105, -0.028, 0.038})});
-  out.push_back({humanik::GraspClass::TwoFinger, "two-finger hold, 5 mm rod",
-                 shape(planner::Shape::cylinder(0.0025, 0.16), {0.12, 0.12, 0.14, 1}),
-                 pose({0.07, -0.030, 0.028}, Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix())});
+  out.push_back({humanik::GraspClass::Pinch, "pinch, 24 mm ball",
+                 shape(planner::Shape::sphere(0.012), {0.85, 0.2, 0.2, 1}), pose({0.105, -0.028, 0.038})});
+  out.push_back(
+      {humanik::GraspClass::TwoFinger, "two-finger hold, 5 mm rod",
+       shape(planner::Shape::cylinder(0.0025, 0.16), {0.12, 0.12, 0.14, 1}),
+       pose({0.07, -0.030, 0.028}, Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix())});
   out.push_back({humanik::GraspClass::FlatPalm, "flat-palm support, tray",
                  shape(planner::Shape::box({0.20, 0.16, 0.008}), {0.55, 0.62, 0.70, 1}), pose({0.06, 0.0, 0.0065})});
   return out;
@@ -114,9 +115,11 @@ int runHands(const Args& args) {
   const auto model = planner::KinematicModel::fromUrdfFile(figure);
   // The hand held out in front, palm up, where nothing else is near it.
   Eigen::VectorXd q = humanik::armsOutPosture(*model);
-  for (const auto& [joint, deg] : std::vector<std::pair<std::string, double>>{
-           {"_shoulder_flexion", 60}, {"_shoulder_abduction", 10}, {"_shoulder_rotation", 0}, {"_elbow", 40},
-           {"_forearm_rotation", -80}}) {
+  for (const auto& [joint, deg] : std::vector<std::pair<std::string, double>>{{"_shoulder_flexion", 60},
+                                                                              {"_shoulder_abduction", 10},
+                                                                              {"_shoulder_rotation", 0},
+                                                                              {"_elbow", 40},
+                                                                              {"_forearm_rotation", -80}}) {
     const auto j = model->findJoint(arm + joint);
     if (!j) planner::fail(figure, ": no joint '", arm + joint, "' (not a humanik figure)");
     q[model->joint(*j).q_index] = deg * M_PI / 180;
@@ -147,11 +150,12 @@ int runHands(const Args& args) {
   for (std::size_t t = 0; t < tests.size(); ++t) {
     const TestGrasp& g = tests[t];
     planner::PlacedShape object = g.shape;
-    Eigen::Isometry3d X_BO = X_BP * (side == humanik::Side::Right
-                                         ? g.X_PO
-                                         : pose(Eigen::Vector3d(g.X_PO.translation().x(), -g.X_PO.translation().y(),
-                                                                g.X_PO.translation().z()),
-                                                g.X_PO.linear()));
+    Eigen::Isometry3d X_BO =
+        X_BP *
+        (side == humanik::Side::Right
+             ? g.X_PO
+             : pose(Eigen::Vector3d(g.X_PO.translation().x(), -g.X_PO.translation().y(), g.X_PO.translation().z()),
+                    g.X_PO.linear()));
     if (g.grasp == humanik::GraspClass::Pinch || g.grasp == humanik::GraspClass::TwoFinger) {
       // Between the thumb and index tips where the closed posture brings them together.
       Eigen::VectorXd closed = q;

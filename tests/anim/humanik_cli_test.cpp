@@ -73,16 +73,18 @@ TEST(HumanikCli, SceneErrorsNameThePlace) {
   std::string path = variant("bad_joint.yaml", "      right_elbow: 20\n", "      right_elbo: 20\n");
   CliRun r = run("check " + path);
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.out.find(path + ":" + std::to_string(lineOf(path, "right_elbo:")) + ":7: error: arm 'person' home: "
-                                                                                   "no movable joint 'right_elbo'"),
+  EXPECT_NE(r.out.find(path + ":" + std::to_string(lineOf(path, "right_elbo:")) +
+                       ":7: error: arm 'person' home: "
+                       "no movable joint 'right_elbo'"),
             std::string::npos)
       << r.out;
   // A named joint outside its limits: the message points at the value.
   path = variant("bad_limit.yaml", "      right_elbow: 20\n", "      right_elbow: 170\n");
   r = run("check " + path);
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.out.find(":" + std::to_string(lineOf(path, "right_elbow: 170")) + ":20: error: arm 'person' home: joint "),
-            std::string::npos)
+  EXPECT_NE(
+      r.out.find(":" + std::to_string(lineOf(path, "right_elbow: 170")) + ":20: error: arm 'person' home: joint "),
+      std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("(right_elbow) 170 deg is outside its limits 0 .. 150 deg"), std::string::npos) << r.out;
   // humanik needs a frame on a hand.
@@ -140,8 +142,8 @@ TEST(HumanikCli, ReachUsageAndInputErrors) {
 
 TEST(HumanikCli, HandsCloseOntoTheTestObjects) {
   const std::string png = temp("hands.png");
-  const CliRun r =
-      run("hands --figure " + testutil::sourcePath("assets/figures/seated_human.urdf") + " -o " + png + " --size 200x160");
+  const CliRun r = run("hands --figure " + testutil::sourcePath("assets/figures/seated_human.urdf") + " -o " + png +
+                       " --size 200x160");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("power grasp, 32 mm bar       5 fingers touch"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("pinch, 24 mm ball            2 fingers touch: thumb, index"), std::string::npos) << r.out;
