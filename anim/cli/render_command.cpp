@@ -249,7 +249,8 @@ int runRender(const Args& args) {
   render::Renderer renderer(options);
   render::WorkcellView scene(cell, renderer);
   const planner::TaskState& task_state = state == "goal" ? cell.goal : cell.initial;
-  const render::FrameContent frame = scene.frame(task_state.config);
+  // Figures' hands that hold the object close onto it (docs/humanik.md).
+  const render::FrameContent frame = scene.frame(humanik::withHandsClosed(cell, task_state));
   const Eigen::AlignedBox3d bounds = renderer.bounds(frame, true);
   const double aspect = double(*width) / *height;
   const render::OverlayFonts fonts;

@@ -27,10 +27,11 @@ object:
   grasps:
     # Where the palm frame (z out of the palm, x along the fingers) goes to hold a temple between
     # thumb and fingers: from above (on the table) or from the side, fingers up (at the face).
-    - {name: right_temple, xyz: [-0.08, -0.07, 0.05], rpy: [180, 15, 30]}
-    - {name: right_temple_up, xyz: [-0.075, -0.105, 0.03], rpy: [-90, -75, 30]}
-    - {name: left_temple, xyz: [-0.08, 0.07, 0.05], rpy: [180, 15, -30]}
-    - {name: left_temple_up, xyz: [-0.075, 0.105, 0.03], rpy: [90, -75, -30]}
+    # `hand`: how the fingers close on it (docs/humanik.md).
+    - {name: right_temple, xyz: [-0.08, -0.07, 0.05], rpy: [180, 15, 30], hand: pinch}
+    - {name: right_temple_up, xyz: [-0.075, -0.105, 0.03], rpy: [-90, -75, 30], hand: two-finger}
+    - {name: left_temple, xyz: [-0.08, 0.07, 0.05], rpy: [180, 15, -30], hand: pinch}
+    - {name: left_temple_up, xyz: [-0.075, 0.105, 0.03], rpy: [90, -75, -30], hand: two-finger}
   placements:
     - {name: unfolded, rpy: [0, 0, 0]}
 

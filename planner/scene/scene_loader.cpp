@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -56,6 +57,11 @@ std::string Diagnostic::toString() const {
   std::string out = file;
   if (line > 0) out += ":" + std::to_string(line) + ":" + std::to_string(column);
   return out + ": error: " + message;
+}
+
+const std::vector<std::string>& handShapes() {
+  static const std::vector<std::string> shapes = {"power", "pinch", "two-finger", "flat-palm"};
+  return shapes;
 }
 
 int MovableObject::findGrasp(const std::string& grasp) const {
@@ -256,7 +262,7 @@ SceneCheck readAndCheck(const std::string& path, const IkFactory& ik_factory) {
       if (!g.IsSequence()) r.error(g, "object grasps: expected a list");
       for (std::size_t i = 0; g.IsSequence() && i < g.size(); ++i) {
         const std::string w = "object grasp " + std::to_string(i + 1);
-        if (!r.map(g[i], w, {"name", "xyz", "rpy"}, {"name"})) continue;
+        if (!r.map(g[i], w, {"name", "xyz", "rpy", "hand"}, {"name"})) continue;
         auto n = r.text(g[i]["name"], w + " name");
         if (!n) continue;
         auto X = r.inlinePose(g[i], "grasp '" + *n + "'");
@@ -265,7 +271,19 @@ SceneCheck readAndCheck(const std::string& path, const IkFactory& ik_factory) {
           r.error(g[i]["name"], "grasp '" + *n + "': the name is used twice");
           continue;
         }
-        o.grasps.push_back({*n, *X});
+        std::string hand;
+        if (g[i]["hand"]) {
+          auto h = r.text(g[i]["hand"], "grasp '" + *n + "' hand");
+          if (!h) continue;
+          const auto& shapes = handShapes();
+          if (std::find(shapes.begin(), shapes.end(), *h) == shapes.end()) {
+            r.error(g[i]["hand"],
+                    "grasp '" + *n + "': unknown hand shape '" + *h + "' (expected " + join(shapes) + ")");
+            continue;
+          }
+          hand = *h;
+        }
+        o.grasps.push_back({*n, *X, hand});
         grasp_places[*n] = r.place(g[i]);
       }
     }

@@ -31,7 +31,14 @@ struct WorkcellArm {
 struct GraspLocation {
   std::string name;
   Eigen::Isometry3d X_OG = Eigen::Isometry3d::Identity();
+  /// How a hand with fingers shapes itself here: "power", "pinch", "two-finger", "flat-palm",
+  /// or "" (no fingers to close: a gripper, or not said). Renderers close a figure's fingers
+  /// onto the object in this way (docs/humanik.md).
+  std::string hand;
 };
+
+/// The hand shapes a grasp location may name.
+const std::vector<std::string>& handShapes();
 
 /// A stable placement: an orientation of the object in which it rests on a horizontal surface.
 struct Placement {

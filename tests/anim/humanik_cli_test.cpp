@@ -93,6 +93,15 @@ TEST(HumanikCli, SceneErrorsNameThePlace) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("frame 'nose_bridge'"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("is not on a hand"), std::string::npos) << r.out;
+  // A hand shape that does not exist.
+  path = variant("bad_hand.yaml", "hand: pinch}", "hand: fist}");
+  r = run("check " + path);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find(":" + std::to_string(lineOf(path, "hand: fist")) + ":"), std::string::npos) << r.out;
+  EXPECT_NE(
+      r.out.find("grasp 'right_temple': unknown hand shape 'fist' (expected power, pinch, two-finger, flat-palm)"),
+      std::string::npos)
+      << r.out;
   // An unknown solver lists humanik among the known ones.
   path = variant("bad_ik.yaml", "ik: humanik", "ik: kondo");
   r = run("check " + path);

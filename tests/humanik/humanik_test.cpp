@@ -386,3 +386,20 @@ TEST(Hand, ClosingStopsEachFingerAtTheObject) {
   EXPECT_EQ(graspClassFromString("pinch"), GraspClass::Pinch);
   EXPECT_THROW(graspClassFromString("fist"), planner::Error);
 }
+
+TEST(Hand, SceneStatesCloseTheHoldingHandOntoTheObject) {
+  const auto cell = planner::loadScene(testutil::sourcePath("assets/scenes/human_glasses.yaml"), makeIkSolver);
+  const planner::SystemConfig closed = withHandsClosed(*cell, cell->goal);
+  const auto& model = *cell->arms[0].model;
+  const HandChain right(model, Side::Right), left(model, Side::Left);
+  // The right hand holds the glasses (two-finger): its fingers moved; the left hand holds nothing.
+  double moved = 0, left_moved = 0;
+  for (int f = 0; f < kFingers; ++f) {
+    for (const int q : right.joints[f]) moved += std::abs(closed.arms[0][q] - cell->goal.config.arms[0][q]);
+    for (const int q : left.joints[f]) left_moved += std::abs(closed.arms[0][q] - cell->goal.config.arms[0][q]);
+  }
+  EXPECT_GT(moved, 0.5);
+  EXPECT_EQ(left_moved, 0.0);
+  // The initial state holds nothing: unchanged.
+  EXPECT_EQ(withHandsClosed(*cell, cell->initial).arms[0], cell->initial.config.arms[0]);
+}
