@@ -292,9 +292,12 @@ class Urdf:
         s = f'  <link name="{name}">\n'
         if inertial:
             m, c, I = inertial
-            s += (f'    <inertial>\n      <origin xyz="{v3(c)}" rpy="0 0 0"/>\n      <mass value="{f(m)}"/>\n'
-                  f'      <inertia ixx="{f(I[0][0])}" ixy="{f(I[0][1])}" ixz="{f(I[0][2])}" iyy="{f(I[1][1])}" '
-                  f'iyz="{f(I[1][2])}" izz="{f(I[2][2])}"/>\n    </inertial>\n')
+            # Inertias of phalanges are ~1e-7 kg m^2: six significant digits, not six decimals.
+            def g(x):
+                return f"{x:.6g}" if abs(x) > 1e-15 else "0"
+            s += (f'    <inertial>\n      <origin xyz="{v3(c)}" rpy="0 0 0"/>\n      <mass value="{g(m)}"/>\n'
+                  f'      <inertia ixx="{g(I[0][0])}" ixy="{g(I[0][1])}" ixz="{g(I[0][2])}" iyy="{g(I[1][1])}" '
+                  f'iyz="{g(I[1][2])}" izz="{g(I[2][2])}"/>\n    </inertial>\n')
         for geom, mat in visuals:
             s += f'    <visual>\n      <origin xyz="0 0 0" rpy="0 0 0"/>\n      <geometry>{geom}</geometry>\n'
             s += f'      <material name="{mat}"/>\n    </visual>\n'

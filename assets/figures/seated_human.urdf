@@ -67,7 +67,7 @@
     <inertial>
       <origin xyz="0.198899 0 -0.059072" rpy="0 0 0"/>
       <mass value="37.1497"/>
-      <inertia ixx="1.142367" ixy="0" ixz="0.762477" iyy="2.155363" iyz="0" izz="1.603104"/>
+      <inertia ixx="1.14237" ixy="0" ixz="0.762477" iyy="2.15536" iyz="0" izz="1.6031"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -192,7 +192,7 @@
     <inertial>
       <origin xyz="0.01 0 0.098248" rpy="0 0 0"/>
       <mass value="5.0662"/>
-      <inertia ixx="0.042696" ixy="0" ixz="0" iyy="0.039576" iyz="0" izz="0.029398"/>
+      <inertia ixx="0.0426964" ixy="0" ixz="0" iyy="0.0395761" iyz="0" izz="0.0293985"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -275,7 +275,7 @@
     <inertial>
       <origin xyz="0 0 -0.163438" rpy="0 0 0"/>
       <mass value="1.9783"/>
-      <inertia ixx="0.011478" ixy="0" ixz="0" iyy="0.012884" iyz="0" izz="0.00396"/>
+      <inertia ixx="0.0114775" ixy="0" ixz="0" iyy="0.0128835" iyz="0" izz="0.00395967"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -314,7 +314,7 @@
     <inertial>
       <origin xyz="0 0 -0.123631" rpy="0 0 0"/>
       <mass value="1.1826"/>
-      <inertia ixx="0.006067" ixy="0" ixz="0" iyy="0.006581" iyz="0" izz="0.001265"/>
+      <inertia ixx="0.00606722" ixy="0" ixz="0" iyy="0.00658137" iyz="0" izz="0.00126494"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -353,7 +353,7 @@
     <inertial>
       <origin xyz="0 0.002 -0.043323" rpy="0 0 0"/>
       <mass value="0.276086"/>
-      <inertia ixx="0.000254" ixy="0" ixz="0" iyy="0.00042" iyz="0" izz="0.000187"/>
+      <inertia ixx="0.000253906" ixy="0" ixz="0" iyy="0.000419723" iyz="0" izz="0.000186543"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -389,8 +389,8 @@
   <link name="right_index_proximal">
     <inertial>
       <origin xyz="0 0 -0.025043" rpy="0 0 0"/>
-      <mass value="0.017168"/>
-      <inertia ixx="0.000004" ixy="0" ixz="0" iyy="0.000004" iyz="0" izz="0.000001"/>
+      <mass value="0.0171676"/>
+      <inertia ixx="3.97609e-06" ixy="0" ixz="0" iyy="3.97609e-06" iyz="0" izz="7.74687e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -420,8 +420,8 @@
   <link name="right_index_middle">
     <inertial>
       <origin xyz="0 0 -0.013513" rpy="0 0 0"/>
-      <mass value="0.009264"/>
-      <inertia ixx="0.000001" ixy="0" ixz="0" iyy="0.000001" iyz="0" izz="0"/>
+      <mass value="0.00926401"/>
+      <inertia ixx="7.25779e-07" ixy="0" ixz="0" iyy="7.25779e-07" iyz="0" izz="3.23729e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -451,8 +451,8 @@
   <link name="right_index_distal">
     <inertial>
       <origin xyz="0 0 -0.009167" rpy="0 0 0"/>
-      <mass value="0.006284"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+      <mass value="0.00628398"/>
+      <inertia ixx="2.66744e-07" ixy="0" ixz="0" iyy="2.66744e-07" iyz="0" izz="1.81481e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -489,7 +489,7 @@
     <inertial>
       <origin xyz="0 0 -0.026177" rpy="0 0 0"/>
       <mass value="0.017945"/>
-      <inertia ixx="0.000005" ixy="0" ixz="0" iyy="0.000005" iyz="0" izz="0.000001"/>
+      <inertia ixx="4.52955e-06" ixy="0" ixz="0" iyy="4.52955e-06" iyz="0" izz="8.61718e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -519,8 +519,8 @@
   <link name="right_middle_middle">
     <inertial>
       <origin xyz="0 0 -0.016065" rpy="0 0 0"/>
-      <mass value="0.011013"/>
-      <inertia ixx="0.000001" ixy="0" ixz="0" iyy="0.000001" iyz="0" izz="0"/>
+      <mass value="0.0110132"/>
+      <inertia ixx="1.15221e-06" ixy="0" ixz="0" iyy="1.15221e-06" iyz="0" izz="4.09543e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -550,8 +550,8 @@
   <link name="right_middle_distal">
     <inertial>
       <origin xyz="0 0 -0.010206" rpy="0 0 0"/>
-      <mass value="0.006997"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+      <mass value="0.0069966"/>
+      <inertia ixx="3.5044e-07" ixy="0" ixz="0" iyy="3.5044e-07" iyz="0" izz="2.15025e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -595,8 +595,8 @@
   <link name="right_ring_proximal">
     <inertial>
       <origin xyz="0 0 -0.024476" rpy="0 0 0"/>
-      <mass value="0.016779"/>
-      <inertia ixx="0.000004" ixy="0" ixz="0" iyy="0.000004" iyz="0" izz="0.000001"/>
+      <mass value="0.0167789"/>
+      <inertia ixx="3.7055e-06" ixy="0" ixz="0" iyy="3.7055e-06" iyz="0" izz="7.10082e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -626,8 +626,8 @@
   <link name="right_ring_middle">
     <inertial>
       <origin xyz="0 0 -0.015593" rpy="0 0 0"/>
-      <mass value="0.010689"/>
-      <inertia ixx="0.000001" ixy="0" ixz="0" iyy="0.000001" iyz="0" izz="0"/>
+      <mass value="0.0106892"/>
+      <inertia ixx="1.04144e-06" ixy="0" ixz="0" iyy="1.04144e-06" iyz="0" izz="3.50314e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -657,8 +657,8 @@
   <link name="right_ring_distal">
     <inertial>
       <origin xyz="0 0 -0.010112" rpy="0 0 0"/>
-      <mass value="0.006932"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+      <mass value="0.00693181"/>
+      <inertia ixx="3.30115e-07" ixy="0" ixz="0" iyy="3.30115e-07" iyz="0" izz="1.87747e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -702,8 +702,8 @@
   <link name="right_little_proximal">
     <inertial>
       <origin xyz="0 0 -0.019467" rpy="0 0 0"/>
-      <mass value="0.013345"/>
-      <inertia ixx="0.000002" ixy="0" ixz="0" iyy="0.000002" iyz="0" izz="0"/>
+      <mass value="0.0133454"/>
+      <inertia ixx="1.91014e-06" ixy="0" ixz="0" iyy="1.91014e-06" iyz="0" izz="4.48671e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -733,8 +733,8 @@
   <link name="right_little_middle">
     <inertial>
       <origin xyz="0 0 -0.011057" rpy="0 0 0"/>
-      <mass value="0.00758"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+      <mass value="0.00757965"/>
+      <inertia ixx="4.0753e-07" ixy="0" ixz="0" iyy="4.0753e-07" iyz="0" izz="1.97339e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -764,8 +764,8 @@
   <link name="right_little_distal">
     <inertial>
       <origin xyz="0 0 -0.008788" rpy="0 0 0"/>
-      <mass value="0.006025"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+      <mass value="0.00602485"/>
+      <inertia ixx="2.19933e-07" ixy="0" ixz="0" iyy="2.19933e-07" iyz="0" izz="1.29635e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -809,8 +809,8 @@
   <link name="right_thumb_metacarpal">
     <inertial>
       <origin xyz="0 0 -0.02372" rpy="0 0 0"/>
-      <mass value="0.016261"/>
-      <inertia ixx="0.000003" ixy="0" ixz="0" iyy="0.000003" iyz="0" izz="0"/>
+      <mass value="0.0162606"/>
+      <inertia ixx="3.29344e-06" ixy="0" ixz="0" iyy="3.29344e-06" iyz="0" izz="3.65938e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -828,8 +828,8 @@
   <link name="right_thumb_proximal">
     <inertial>
       <origin xyz="0 0 -0.018522" rpy="0 0 0"/>
-      <mass value="0.012698"/>
-      <inertia ixx="0.000002" ixy="0" ixz="0" iyy="0.000002" iyz="0" izz="0.000001"/>
+      <mass value="0.0126975"/>
+      <inertia ixx="1.90913e-06" ixy="0" ixz="0" iyy="1.90913e-06" iyz="0" izz="9.14222e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -859,8 +859,8 @@
   <link name="right_thumb_distal">
     <inertial>
       <origin xyz="0 0 -0.014931" rpy="0 0 0"/>
-      <mass value="0.010236"/>
-      <inertia ixx="0.000001" ixy="0" ixz="0" iyy="0.000001" iyz="0" izz="0.000001"/>
+      <mass value="0.0102358"/>
+      <inertia ixx="1.0932e-06" ixy="0" ixz="0" iyy="1.0932e-06" iyz="0" izz="6.6512e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -913,7 +913,7 @@
     <inertial>
       <origin xyz="0 0 -0.163438" rpy="0 0 0"/>
       <mass value="1.9783"/>
-      <inertia ixx="0.011478" ixy="0" ixz="0" iyy="0.012884" iyz="0" izz="0.00396"/>
+      <inertia ixx="0.0114775" ixy="0" ixz="0" iyy="0.0128835" iyz="0" izz="0.00395967"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -952,7 +952,7 @@
     <inertial>
       <origin xyz="0 0 -0.123631" rpy="0 0 0"/>
       <mass value="1.1826"/>
-      <inertia ixx="0.006067" ixy="0" ixz="0" iyy="0.006581" iyz="0" izz="0.001265"/>
+      <inertia ixx="0.00606722" ixy="0" ixz="0" iyy="0.00658137" iyz="0" izz="0.00126494"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -991,7 +991,7 @@
     <inertial>
       <origin xyz="0 0.002 -0.043323" rpy="0 0 0"/>
       <mass value="0.276086"/>
-      <inertia ixx="0.000254" ixy="0" ixz="0" iyy="0.00042" iyz="0" izz="0.000187"/>
+      <inertia ixx="0.000253906" ixy="0" ixz="0" iyy="0.000419723" iyz="0" izz="0.000186543"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1027,8 +1027,8 @@
   <link name="left_index_proximal">
     <inertial>
       <origin xyz="0 0 -0.025043" rpy="0 0 0"/>
-      <mass value="0.017168"/>
-      <inertia ixx="0.000004" ixy="0" ixz="0" iyy="0.000004" iyz="0" izz="0.000001"/>
+      <mass value="0.0171676"/>
+      <inertia ixx="3.97609e-06" ixy="0" ixz="0" iyy="3.97609e-06" iyz="0" izz="7.74687e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1058,8 +1058,8 @@
   <link name="left_index_middle">
     <inertial>
       <origin xyz="0 0 -0.013513" rpy="0 0 0"/>
-      <mass value="0.009264"/>
-      <inertia ixx="0.000001" ixy="0" ixz="0" iyy="0.000001" iyz="0" izz="0"/>
+      <mass value="0.00926401"/>
+      <inertia ixx="7.25779e-07" ixy="0" ixz="0" iyy="7.25779e-07" iyz="0" izz="3.23729e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1089,8 +1089,8 @@
   <link name="left_index_distal">
     <inertial>
       <origin xyz="0 0 -0.009167" rpy="0 0 0"/>
-      <mass value="0.006284"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+      <mass value="0.00628398"/>
+      <inertia ixx="2.66744e-07" ixy="0" ixz="0" iyy="2.66744e-07" iyz="0" izz="1.81481e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1127,7 +1127,7 @@
     <inertial>
       <origin xyz="0 0 -0.026177" rpy="0 0 0"/>
       <mass value="0.017945"/>
-      <inertia ixx="0.000005" ixy="0" ixz="0" iyy="0.000005" iyz="0" izz="0.000001"/>
+      <inertia ixx="4.52955e-06" ixy="0" ixz="0" iyy="4.52955e-06" iyz="0" izz="8.61718e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1157,8 +1157,8 @@
   <link name="left_middle_middle">
     <inertial>
       <origin xyz="0 0 -0.016065" rpy="0 0 0"/>
-      <mass value="0.011013"/>
-      <inertia ixx="0.000001" ixy="0" ixz="0" iyy="0.000001" iyz="0" izz="0"/>
+      <mass value="0.0110132"/>
+      <inertia ixx="1.15221e-06" ixy="0" ixz="0" iyy="1.15221e-06" iyz="0" izz="4.09543e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1188,8 +1188,8 @@
   <link name="left_middle_distal">
     <inertial>
       <origin xyz="0 0 -0.010206" rpy="0 0 0"/>
-      <mass value="0.006997"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+      <mass value="0.0069966"/>
+      <inertia ixx="3.5044e-07" ixy="0" ixz="0" iyy="3.5044e-07" iyz="0" izz="2.15025e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1233,8 +1233,8 @@
   <link name="left_ring_proximal">
     <inertial>
       <origin xyz="0 0 -0.024476" rpy="0 0 0"/>
-      <mass value="0.016779"/>
-      <inertia ixx="0.000004" ixy="0" ixz="0" iyy="0.000004" iyz="0" izz="0.000001"/>
+      <mass value="0.0167789"/>
+      <inertia ixx="3.7055e-06" ixy="0" ixz="0" iyy="3.7055e-06" iyz="0" izz="7.10082e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1264,8 +1264,8 @@
   <link name="left_ring_middle">
     <inertial>
       <origin xyz="0 0 -0.015593" rpy="0 0 0"/>
-      <mass value="0.010689"/>
-      <inertia ixx="0.000001" ixy="0" ixz="0" iyy="0.000001" iyz="0" izz="0"/>
+      <mass value="0.0106892"/>
+      <inertia ixx="1.04144e-06" ixy="0" ixz="0" iyy="1.04144e-06" iyz="0" izz="3.50314e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1295,8 +1295,8 @@
   <link name="left_ring_distal">
     <inertial>
       <origin xyz="0 0 -0.010112" rpy="0 0 0"/>
-      <mass value="0.006932"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+      <mass value="0.00693181"/>
+      <inertia ixx="3.30115e-07" ixy="0" ixz="0" iyy="3.30115e-07" iyz="0" izz="1.87747e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1340,8 +1340,8 @@
   <link name="left_little_proximal">
     <inertial>
       <origin xyz="0 0 -0.019467" rpy="0 0 0"/>
-      <mass value="0.013345"/>
-      <inertia ixx="0.000002" ixy="0" ixz="0" iyy="0.000002" iyz="0" izz="0"/>
+      <mass value="0.0133454"/>
+      <inertia ixx="1.91014e-06" ixy="0" ixz="0" iyy="1.91014e-06" iyz="0" izz="4.48671e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1371,8 +1371,8 @@
   <link name="left_little_middle">
     <inertial>
       <origin xyz="0 0 -0.011057" rpy="0 0 0"/>
-      <mass value="0.00758"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+      <mass value="0.00757965"/>
+      <inertia ixx="4.0753e-07" ixy="0" ixz="0" iyy="4.0753e-07" iyz="0" izz="1.97339e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1402,8 +1402,8 @@
   <link name="left_little_distal">
     <inertial>
       <origin xyz="0 0 -0.008788" rpy="0 0 0"/>
-      <mass value="0.006025"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+      <mass value="0.00602485"/>
+      <inertia ixx="2.19933e-07" ixy="0" ixz="0" iyy="2.19933e-07" iyz="0" izz="1.29635e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1447,8 +1447,8 @@
   <link name="left_thumb_metacarpal">
     <inertial>
       <origin xyz="0 0 -0.02372" rpy="0 0 0"/>
-      <mass value="0.016261"/>
-      <inertia ixx="0.000003" ixy="0" ixz="0" iyy="0.000003" iyz="0" izz="0"/>
+      <mass value="0.0162606"/>
+      <inertia ixx="3.29344e-06" ixy="0" ixz="0" iyy="3.29344e-06" iyz="0" izz="3.65938e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1466,8 +1466,8 @@
   <link name="left_thumb_proximal">
     <inertial>
       <origin xyz="0 0 -0.018522" rpy="0 0 0"/>
-      <mass value="0.012698"/>
-      <inertia ixx="0.000002" ixy="0" ixz="0" iyy="0.000002" iyz="0" izz="0.000001"/>
+      <mass value="0.0126975"/>
+      <inertia ixx="1.90913e-06" ixy="0" ixz="0" iyy="1.90913e-06" iyz="0" izz="9.14222e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1497,8 +1497,8 @@
   <link name="left_thumb_distal">
     <inertial>
       <origin xyz="0 0 -0.014931" rpy="0 0 0"/>
-      <mass value="0.010236"/>
-      <inertia ixx="0.000001" ixy="0" ixz="0" iyy="0.000001" iyz="0" izz="0.000001"/>
+      <mass value="0.0102358"/>
+      <inertia ixx="1.0932e-06" ixy="0" ixz="0" iyy="1.0932e-06" iyz="0" izz="6.6512e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>

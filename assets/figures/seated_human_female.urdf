@@ -67,7 +67,7 @@
     <inertial>
       <origin xyz="0.151781 0 -0.044937" rpy="0 0 0"/>
       <mass value="32.538"/>
-      <inertia ixx="0.895327" ixy="0" ixz="0.56422" iyy="1.524209" iyz="0" izz="1.05181"/>
+      <inertia ixx="0.895327" ixy="0" ixz="0.56422" iyy="1.52421" iyz="0" izz="1.05181"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -192,7 +192,7 @@
     <inertial>
       <origin xyz="0.01 0 0.093431" rpy="0 0 0"/>
       <mass value="4.008"/>
-      <inertia ixx="0.026746" ixy="0" ixz="0" iyy="0.022599" iyz="0" izz="0.020986"/>
+      <inertia ixx="0.026746" ixy="0" ixz="0" iyy="0.0225994" iyz="0" izz="0.0209857"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -275,7 +275,7 @@
     <inertial>
       <origin xyz="0 0 -0.147801" rpy="0 0 0"/>
       <mass value="1.53"/>
-      <inertia ixx="0.006824" ixy="0" ixz="0" iyy="0.007802" iyz="0" izz="0.002211"/>
+      <inertia ixx="0.00682418" ixy="0" ixz="0" iyy="0.00780177" iyz="0" izz="0.0022112"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -314,7 +314,7 @@
     <inertial>
       <origin xyz="0 0 -0.112508" rpy="0 0 0"/>
       <mass value="0.828"/>
-      <inertia ixx="0.003331" ixy="0" ixz="0" iyy="0.003435" iyz="0" izz="0.000446"/>
+      <inertia ixx="0.0033306" ixy="0" ixz="0" iyy="0.00343508" iyz="0" izz="0.000445565"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -353,7 +353,7 @@
     <inertial>
       <origin xyz="0 0.002 -0.036415" rpy="0 0 0"/>
       <mass value="0.20832"/>
-      <inertia ixx="0.000135" ixy="0" ixz="0" iyy="0.000224" iyz="0" izz="0.000099"/>
+      <inertia ixx="0.000135359" ixy="0" ixz="0" iyy="0.000223757" iyz="0" izz="9.94475e-05"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -389,8 +389,8 @@
   <link name="right_index_proximal">
     <inertial>
       <origin xyz="0 0 -0.023182" rpy="0 0 0"/>
-      <mass value="0.012954"/>
-      <inertia ixx="0.000003" ixy="0" ixz="0" iyy="0.000003" iyz="0" izz="0.000001"/>
+      <mass value="0.0129538"/>
+      <inertia ixx="2.57097e-06" ixy="0" ixz="0" iyy="2.57097e-06" iyz="0" izz="5.00918e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -420,8 +420,8 @@
   <link name="right_index_middle">
     <inertial>
       <origin xyz="0 0 -0.01251" rpy="0 0 0"/>
-      <mass value="0.00699"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+      <mass value="0.00699014"/>
+      <inertia ixx="4.69294e-07" ixy="0" ixz="0" iyy="4.69294e-07" iyz="0" izz="2.09326e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -451,8 +451,8 @@
   <link name="right_index_distal">
     <inertial>
       <origin xyz="0 0 -0.008486" rpy="0 0 0"/>
-      <mass value="0.004742"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+      <mass value="0.00474156"/>
+      <inertia ixx="1.72479e-07" ixy="0" ixz="0" iyy="1.72479e-07" iyz="0" izz="1.17347e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -488,8 +488,8 @@
   <link name="right_middle_proximal">
     <inertial>
       <origin xyz="0 0 -0.024232" rpy="0 0 0"/>
-      <mass value="0.01354"/>
-      <inertia ixx="0.000003" ixy="0" ixz="0" iyy="0.000003" iyz="0" izz="0.000001"/>
+      <mass value="0.0135403"/>
+      <inertia ixx="2.92884e-06" ixy="0" ixz="0" iyy="2.92884e-06" iyz="0" izz="5.57193e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -519,8 +519,8 @@
   <link name="right_middle_middle">
     <inertial>
       <origin xyz="0 0 -0.014872" rpy="0 0 0"/>
-      <mass value="0.00831"/>
-      <inertia ixx="0.000001" ixy="0" ixz="0" iyy="0.000001" iyz="0" izz="0"/>
+      <mass value="0.00830995"/>
+      <inertia ixx="7.45029e-07" ixy="0" ixz="0" iyy="7.45029e-07" iyz="0" izz="2.64813e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -550,8 +550,8 @@
   <link name="right_middle_distal">
     <inertial>
       <origin xyz="0 0 -0.009448" rpy="0 0 0"/>
-      <mass value="0.005279"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+      <mass value="0.00527926"/>
+      <inertia ixx="2.26597e-07" ixy="0" ixz="0" iyy="2.26597e-07" iyz="0" izz="1.39037e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -595,8 +595,8 @@
   <link name="right_ring_proximal">
     <inertial>
       <origin xyz="0 0 -0.022657" rpy="0 0 0"/>
-      <mass value="0.01266"/>
-      <inertia ixx="0.000002" ixy="0" ixz="0" iyy="0.000002" iyz="0" izz="0"/>
+      <mass value="0.0126605"/>
+      <inertia ixx="2.39601e-06" ixy="0" ixz="0" iyy="2.39601e-06" iyz="0" izz="4.59144e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -626,8 +626,8 @@
   <link name="right_ring_middle">
     <inertial>
       <origin xyz="0 0 -0.014434" rpy="0 0 0"/>
-      <mass value="0.008066"/>
-      <inertia ixx="0.000001" ixy="0" ixz="0" iyy="0.000001" iyz="0" izz="0"/>
+      <mass value="0.00806554"/>
+      <inertia ixx="6.734e-07" ixy="0" ixz="0" iyy="6.734e-07" iyz="0" izz="2.26516e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -657,8 +657,8 @@
   <link name="right_ring_distal">
     <inertial>
       <origin xyz="0 0 -0.00936" rpy="0 0 0"/>
-      <mass value="0.00523"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+      <mass value="0.00523038"/>
+      <inertia ixx="2.13455e-07" ixy="0" ixz="0" iyy="2.13455e-07" iyz="0" izz="1.21398e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -702,8 +702,8 @@
   <link name="right_little_proximal">
     <inertial>
       <origin xyz="0 0 -0.018021" rpy="0 0 0"/>
-      <mass value="0.01007"/>
-      <inertia ixx="0.000001" ixy="0" ixz="0" iyy="0.000001" iyz="0" izz="0"/>
+      <mass value="0.0100697"/>
+      <inertia ixx="1.23511e-06" ixy="0" ixz="0" iyy="1.23511e-06" iyz="0" izz="2.90114e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -733,8 +733,8 @@
   <link name="right_little_middle">
     <inertial>
       <origin xyz="0 0 -0.010235" rpy="0 0 0"/>
-      <mass value="0.005719"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+      <mass value="0.0057192"/>
+      <inertia ixx="2.63512e-07" ixy="0" ixz="0" iyy="2.63512e-07" iyz="0" izz="1.27601e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -764,8 +764,8 @@
   <link name="right_little_distal">
     <inertial>
       <origin xyz="0 0 -0.008136" rpy="0 0 0"/>
-      <mass value="0.004546"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+      <mass value="0.00454603"/>
+      <inertia ixx="1.4221e-07" ixy="0" ixz="0" iyy="1.4221e-07" iyz="0" izz="8.38232e-08"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -809,8 +809,8 @@
   <link name="right_thumb_metacarpal">
     <inertial>
       <origin xyz="0 0 -0.021957" rpy="0 0 0"/>
-      <mass value="0.012269"/>
-      <inertia ixx="0.000002" ixy="0" ixz="0" iyy="0.000002" iyz="0" izz="0"/>
+      <mass value="0.0122694"/>
+      <inertia ixx="2.12957e-06" ixy="0" ixz="0" iyy="2.12957e-06" iyz="0" izz="2.36618e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -828,8 +828,8 @@
   <link name="right_thumb_proximal">
     <inertial>
       <origin xyz="0 0 -0.017146" rpy="0 0 0"/>
-      <mass value="0.009581"/>
-      <inertia ixx="0.000001" ixy="0" ixz="0" iyy="0.000001" iyz="0" izz="0.000001"/>
+      <mass value="0.00958089"/>
+      <inertia ixx="1.23446e-06" ixy="0" ixz="0" iyy="1.23446e-06" iyz="0" izz="5.91143e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -859,8 +859,8 @@
   <link name="right_thumb_distal">
     <inertial>
       <origin xyz="0 0 -0.013822" rpy="0 0 0"/>
-      <mass value="0.007723"/>
-      <inertia ixx="0.000001" ixy="0" ixz="0" iyy="0.000001" iyz="0" izz="0"/>
+      <mass value="0.00772337"/>
+      <inertia ixx="7.06868e-07" ixy="0" ixz="0" iyy="7.06868e-07" iyz="0" izz="4.30071e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -913,7 +913,7 @@
     <inertial>
       <origin xyz="0 0 -0.147801" rpy="0 0 0"/>
       <mass value="1.53"/>
-      <inertia ixx="0.006824" ixy="0" ixz="0" iyy="0.007802" iyz="0" izz="0.002211"/>
+      <inertia ixx="0.00682418" ixy="0" ixz="0" iyy="0.00780177" iyz="0" izz="0.0022112"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -952,7 +952,7 @@
     <inertial>
       <origin xyz="0 0 -0.112508" rpy="0 0 0"/>
       <mass value="0.828"/>
-      <inertia ixx="0.003331" ixy="0" ixz="0" iyy="0.003435" iyz="0" izz="0.000446"/>
+      <inertia ixx="0.0033306" ixy="0" ixz="0" iyy="0.00343508" iyz="0" izz="0.000445565"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -991,7 +991,7 @@
     <inertial>
       <origin xyz="0 0.002 -0.036415" rpy="0 0 0"/>
       <mass value="0.20832"/>
-      <inertia ixx="0.000135" ixy="0" ixz="0" iyy="0.000224" iyz="0" izz="0.000099"/>
+      <inertia ixx="0.000135359" ixy="0" ixz="0" iyy="0.000223757" iyz="0" izz="9.94475e-05"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1027,8 +1027,8 @@
   <link name="left_index_proximal">
     <inertial>
       <origin xyz="0 0 -0.023182" rpy="0 0 0"/>
-      <mass value="0.012954"/>
-      <inertia ixx="0.000003" ixy="0" ixz="0" iyy="0.000003" iyz="0" izz="0.000001"/>
+      <mass value="0.0129538"/>
+      <inertia ixx="2.57097e-06" ixy="0" ixz="0" iyy="2.57097e-06" iyz="0" izz="5.00918e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1058,8 +1058,8 @@
   <link name="left_index_middle">
     <inertial>
       <origin xyz="0 0 -0.01251" rpy="0 0 0"/>
-      <mass value="0.00699"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+      <mass value="0.00699014"/>
+      <inertia ixx="4.69294e-07" ixy="0" ixz="0" iyy="4.69294e-07" iyz="0" izz="2.09326e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1089,8 +1089,8 @@
   <link name="left_index_distal">
     <inertial>
       <origin xyz="0 0 -0.008486" rpy="0 0 0"/>
-      <mass value="0.004742"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+      <mass value="0.00474156"/>
+      <inertia ixx="1.72479e-07" ixy="0" ixz="0" iyy="1.72479e-07" iyz="0" izz="1.17347e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1126,8 +1126,8 @@
   <link name="left_middle_proximal">
     <inertial>
       <origin xyz="0 0 -0.024232" rpy="0 0 0"/>
-      <mass value="0.01354"/>
-      <inertia ixx="0.000003" ixy="0" ixz="0" iyy="0.000003" iyz="0" izz="0.000001"/>
+      <mass value="0.0135403"/>
+      <inertia ixx="2.92884e-06" ixy="0" ixz="0" iyy="2.92884e-06" iyz="0" izz="5.57193e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1157,8 +1157,8 @@
   <link name="left_middle_middle">
     <inertial>
       <origin xyz="0 0 -0.014872" rpy="0 0 0"/>
-      <mass value="0.00831"/>
-      <inertia ixx="0.000001" ixy="0" ixz="0" iyy="0.000001" iyz="0" izz="0"/>
+      <mass value="0.00830995"/>
+      <inertia ixx="7.45029e-07" ixy="0" ixz="0" iyy="7.45029e-07" iyz="0" izz="2.64813e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1188,8 +1188,8 @@
   <link name="left_middle_distal">
     <inertial>
       <origin xyz="0 0 -0.009448" rpy="0 0 0"/>
-      <mass value="0.005279"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+      <mass value="0.00527926"/>
+      <inertia ixx="2.26597e-07" ixy="0" ixz="0" iyy="2.26597e-07" iyz="0" izz="1.39037e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1233,8 +1233,8 @@
   <link name="left_ring_proximal">
     <inertial>
       <origin xyz="0 0 -0.022657" rpy="0 0 0"/>
-      <mass value="0.01266"/>
-      <inertia ixx="0.000002" ixy="0" ixz="0" iyy="0.000002" iyz="0" izz="0"/>
+      <mass value="0.0126605"/>
+      <inertia ixx="2.39601e-06" ixy="0" ixz="0" iyy="2.39601e-06" iyz="0" izz="4.59144e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1264,8 +1264,8 @@
   <link name="left_ring_middle">
     <inertial>
       <origin xyz="0 0 -0.014434" rpy="0 0 0"/>
-      <mass value="0.008066"/>
-      <inertia ixx="0.000001" ixy="0" ixz="0" iyy="0.000001" iyz="0" izz="0"/>
+      <mass value="0.00806554"/>
+      <inertia ixx="6.734e-07" ixy="0" ixz="0" iyy="6.734e-07" iyz="0" izz="2.26516e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1295,8 +1295,8 @@
   <link name="left_ring_distal">
     <inertial>
       <origin xyz="0 0 -0.00936" rpy="0 0 0"/>
-      <mass value="0.00523"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+      <mass value="0.00523038"/>
+      <inertia ixx="2.13455e-07" ixy="0" ixz="0" iyy="2.13455e-07" iyz="0" izz="1.21398e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1340,8 +1340,8 @@
   <link name="left_little_proximal">
     <inertial>
       <origin xyz="0 0 -0.018021" rpy="0 0 0"/>
-      <mass value="0.01007"/>
-      <inertia ixx="0.000001" ixy="0" ixz="0" iyy="0.000001" iyz="0" izz="0"/>
+      <mass value="0.0100697"/>
+      <inertia ixx="1.23511e-06" ixy="0" ixz="0" iyy="1.23511e-06" iyz="0" izz="2.90114e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1371,8 +1371,8 @@
   <link name="left_little_middle">
     <inertial>
       <origin xyz="0 0 -0.010235" rpy="0 0 0"/>
-      <mass value="0.005719"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+      <mass value="0.0057192"/>
+      <inertia ixx="2.63512e-07" ixy="0" ixz="0" iyy="2.63512e-07" iyz="0" izz="1.27601e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1402,8 +1402,8 @@
   <link name="left_little_distal">
     <inertial>
       <origin xyz="0 0 -0.008136" rpy="0 0 0"/>
-      <mass value="0.004546"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+      <mass value="0.00454603"/>
+      <inertia ixx="1.4221e-07" ixy="0" ixz="0" iyy="1.4221e-07" iyz="0" izz="8.38232e-08"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1447,8 +1447,8 @@
   <link name="left_thumb_metacarpal">
     <inertial>
       <origin xyz="0 0 -0.021957" rpy="0 0 0"/>
-      <mass value="0.012269"/>
-      <inertia ixx="0.000002" ixy="0" ixz="0" iyy="0.000002" iyz="0" izz="0"/>
+      <mass value="0.0122694"/>
+      <inertia ixx="2.12957e-06" ixy="0" ixz="0" iyy="2.12957e-06" iyz="0" izz="2.36618e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1466,8 +1466,8 @@
   <link name="left_thumb_proximal">
     <inertial>
       <origin xyz="0 0 -0.017146" rpy="0 0 0"/>
-      <mass value="0.009581"/>
-      <inertia ixx="0.000001" ixy="0" ixz="0" iyy="0.000001" iyz="0" izz="0.000001"/>
+      <mass value="0.00958089"/>
+      <inertia ixx="1.23446e-06" ixy="0" ixz="0" iyy="1.23446e-06" iyz="0" izz="5.91143e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -1497,8 +1497,8 @@
   <link name="left_thumb_distal">
     <inertial>
       <origin xyz="0 0 -0.013822" rpy="0 0 0"/>
-      <mass value="0.007723"/>
-      <inertia ixx="0.000001" ixy="0" ixz="0" iyy="0.000001" iyz="0" izz="0"/>
+      <mass value="0.00772337"/>
+      <inertia ixx="7.06868e-07" ixy="0" ixz="0" iyy="7.06868e-07" iyz="0" izz="4.30071e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>

@@ -1,13 +1,17 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 
 #include "humanik/arm_ik.hpp"
 #include "humanik/chair.hpp"
 #include "humanik/figure.hpp"
 #include "humanik/hand.hpp"
+#include "humanik/reach.hpp"
 #include "planner/collision/collision_world.hpp"
 #include "planner/core/random.hpp"
+#include "planner/dynamics/dynamics.hpp"
+#include "planner/dynamics/rnea.hpp"
 #include "planner/model/kinematics.hpp"
 #include "test_util.hpp"
 
@@ -402,4 +406,41 @@ TEST(Hand, SceneStatesCloseTheHoldingHandOntoTheObject) {
   EXPECT_EQ(left_moved, 0.0);
   // The initial state holds nothing: unchanged.
   EXPECT_EQ(withHandsClosed(*cell, cell->initial).arms[0], cell->initial.config.arms[0]);
+}
+
+TEST(Figure, InertiasArePhysicalAndDynamicsAgreeWithSimbody) {
+  for (const char* name : {"seated_human", "seated_human_female"}) {
+    const auto model = figure(name);
+    for (int l = 0; l < model->numLinks(); ++l) {
+      const auto& in = model->link(l).inertial;
+      if (in.mass == 0) continue;
+      const Eigen::Vector3d d = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(in.I_C).eigenvalues();
+      EXPECT_GT(d.minCoeff(), 0) << name << " " << model->link(l).name;
+      EXPECT_GE(d[0] + d[1], d[2] * (1 - 1e-9)) << name << " " << model->link(l).name;  // triangle inequality
+    }
+    // Our recursive Newton-Euler against Simbody on the 53-joint figure.
+    planner::Dynamics simbody(model);
+    planner::Rnea rnea(model);
+    planner::Rng rng(testutil::seed(31));
+    for (int t = 0; t < 5; ++t) {
+      const Eigen::VectorXd q = planner::sampleConfiguration(*model, rng);
+      Eigen::VectorXd qd(model->nq()), qdd(model->nq());
+      for (int i = 0; i < model->nq(); ++i) qd[i] = rng.uniform(-1, 1), qdd[i] = rng.uniform(-2, 2);
+      const Eigen::VectorXd a = simbody.inverseDynamics(q, qd, qdd), b = rnea.inverseDynamics(q, qd, qdd);
+      // Simbody needs mass on every body: the adapter gives each massless link (the figure's
+      // 30-odd frames: palms, fingertips, eyes, joint links) 1e-6 kg, which shows at ~1e-5 N m.
+      EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-4) << name << " " << t;
+      EXPECT_GT(a.cwiseAbs().maxCoeff(), 1.0);
+    }
+    // Holding the arms out to the side costs the shoulder torque of an arm's weight at its
+    // centre of mass: a rough check of the masses' placement (within a quarter).
+    Eigen::VectorXd q = armsOutPosture(*model);
+    const Eigen::VectorXd g = simbody.gravityTorques(q);
+    const ArmChain arm(*model, Side::Right);
+    const double torque = std::abs(g[arm.q_index[1]]);
+    const double body = std::string(name) == "seated_human" ? 73.0 : 60.0;
+    const double arm_mass = body * (std::string(name) == "seated_human" ? 0.0494 : 0.0449);
+    const double lever = 0.5 * (arm.upper_arm + arm.forearm) * std::sin(80 * kDeg);
+    EXPECT_NEAR(torque, arm_mass * 9.81 * lever, 0.25 * arm_mass * 9.81 * lever) << name;
+  }
 }
