@@ -385,7 +385,8 @@ def rotate_inertia(R, I):
 # Anthropometry. de Leva (1996), J. Biomech. 29(9):1223-1230, tables 1 and 4 (adjusted
 # Zatsiorsky-Seluyanov): lengths in mm for the reference stature, masses in % of body mass,
 # centres of mass in % of length from the proximal end, radii of gyration in % of length
-# (sagittal, transverse, longitudinal).
+# (sagittal, transverse, longitudinal). The head and trunk rows are those for segments measured
+# from the seventh cervical vertebra (CERV), the shank's to the lateral malleolus (LMAL).
 DELEVA = {
     "male": dict(
         stature=1741.0,
@@ -393,9 +394,9 @@ DELEVA = {
                     forearm=268.9, hand=86.2, thigh=422.2, shank=434.0, foot=258.1),
         mass=dict(head=6.94, upper_trunk=15.96, mid_trunk=16.33, lower_trunk=11.17, upper_arm=2.71, forearm=1.62,
                   hand=0.61, thigh=14.16, shank=4.33, foot=1.37),
-        com=dict(head=59.76, upper_trunk=50.66, mid_trunk=45.02, lower_trunk=61.15, upper_arm=57.72, forearm=45.74,
+        com=dict(head=50.02, upper_trunk=50.66, mid_trunk=45.02, lower_trunk=61.15, upper_arm=57.72, forearm=45.74,
                  hand=79.00, thigh=40.95, shank=44.59, foot=44.15),
-        rog=dict(head=(36.2, 37.6, 31.2), upper_trunk=(50.5, 32.0, 46.5), mid_trunk=(48.2, 38.3, 46.8),
+        rog=dict(head=(30.3, 31.5, 26.1), upper_trunk=(50.5, 32.0, 46.5), mid_trunk=(48.2, 38.3, 46.8),
                  lower_trunk=(61.5, 55.1, 58.7), upper_arm=(28.5, 26.9, 15.8), forearm=(27.6, 26.5, 12.1),
                  hand=(62.8, 51.3, 40.1), thigh=(32.9, 32.9, 14.9), shank=(25.5, 24.9, 10.3), foot=(25.7, 24.5, 12.4)),
     ),
@@ -405,9 +406,9 @@ DELEVA = {
                     forearm=264.3, hand=78.0, thigh=368.5, shank=432.3, foot=228.3),
         mass=dict(head=6.68, upper_trunk=15.45, mid_trunk=14.65, lower_trunk=12.47, upper_arm=2.55, forearm=1.38,
                   hand=0.56, thigh=14.78, shank=4.81, foot=1.29),
-        com=dict(head=58.94, upper_trunk=50.50, mid_trunk=45.12, lower_trunk=49.20, upper_arm=57.54, forearm=45.59,
+        com=dict(head=48.41, upper_trunk=50.50, mid_trunk=45.12, lower_trunk=49.20, upper_arm=57.54, forearm=45.59,
                  hand=74.74, thigh=36.12, shank=44.16, foot=40.14),
-        rog=dict(head=(33.0, 35.9, 31.8), upper_trunk=(46.6, 31.4, 44.9), mid_trunk=(43.3, 35.4, 41.5),
+        rog=dict(head=(27.1, 29.5, 26.1), upper_trunk=(46.6, 31.4, 44.9), mid_trunk=(43.3, 35.4, 41.5),
                  lower_trunk=(43.3, 40.2, 44.4), upper_arm=(27.8, 26.0, 14.8), forearm=(26.1, 25.7, 9.4),
                  hand=(53.1, 45.4, 33.5), thigh=(36.9, 36.4, 16.2), shank=(27.1, 26.7, 9.3), foot=(29.9, 27.9, 13.9)),
     ),

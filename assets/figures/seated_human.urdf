@@ -190,9 +190,9 @@
   </joint>
   <link name="head">
     <inertial>
-      <origin xyz="0.01 0 0.098248" rpy="0 0 0"/>
+      <origin xyz="0.01 0 0.122029" rpy="0 0 0"/>
       <mass value="5.0662"/>
-      <inertia ixx="0.0426964" ixy="0" ixz="0" iyy="0.0395761" iyz="0" izz="0.0293985"/>
+      <inertia ixx="0.0299666" ixy="0" ixz="0" iyy="0.0277269" iyz="0" izz="0.020573"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>

@@ -190,9 +190,9 @@
   </joint>
   <link name="head">
     <inertial>
-      <origin xyz="0.01 0 0.093431" rpy="0 0 0"/>
+      <origin xyz="0.01 0 0.117391" rpy="0 0 0"/>
       <mass value="4.008"/>
-      <inertia ixx="0.026746" ixy="0" ixz="0" iyy="0.0225994" iyz="0" izz="0.0209857"/>
+      <inertia ixx="0.0180598" ixy="0" ixz="0" iyy="0.0152408" iyz="0" izz="0.0141368"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
