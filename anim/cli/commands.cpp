@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "anim/cli/cli_util.hpp"
+#include "humanik/arm_ik.hpp"
 #include "humanik/figure.hpp"
 #include "planner/core/error.hpp"
 #include "planner/scene/workcell.hpp"
@@ -111,6 +112,17 @@ int runInfo(const Args& args) {
   if (model->findLink("tool")) {
     const auto solver = planner::makeIkSolver("auto", model, "tool");
     std::printf("  IK for 'tool': %s, %d branches\n", solver->method().c_str(), solver->numBranches());
+  }
+  // A seated figure: its palms take the human arm IK (docs/humanik.md).
+  for (const char* palm : {"right_palm", "left_palm"}) {
+    if (!model->findLink(palm)) continue;
+    try {
+      const humanik::ArmIk ik(model, palm);
+      std::printf("  IK for '%s': humanik (upper arm %.4f m, forearm %.4f m%s)\n", palm, ik.chain().upper_arm,
+                  ik.chain().forearm, ik.chain().chair_q >= 0 ? ", on the chair's swivel" : "");
+    } catch (const planner::Error& e) {
+      std::printf("  IK for '%s': not a humanik arm (%s)\n", palm, e.what());
+    }
   }
   return 0;
 }

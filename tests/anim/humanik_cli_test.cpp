@@ -63,6 +63,12 @@ TEST(HumanikCli, TheGlassesSceneIsSoundAndRenders) {
                        " --size 320x180 --quiet");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_GT(std::filesystem::file_size(png), 1000u);
+  const CliRun info = run("info " + testutil::sourcePath("assets/figures/seated_human.urdf"));
+  EXPECT_EQ(info.status, 0) << info.out;
+  EXPECT_NE(info.out.find("53 dof, 87.000 kg"), std::string::npos) << info.out;  // 73 kg person, 14 kg chair
+  EXPECT_NE(info.out.find("IK for 'left_palm': humanik (upper arm 0.2832 m, forearm 0.2703 m, on the chair's swivel)"),
+            std::string::npos)
+      << info.out;
   const CliRun chess = run("check " + testutil::sourcePath("assets/scenes/human_robot_chess.yaml"));
   EXPECT_EQ(chess.status, 0) << chess.out;
   EXPECT_NE(chess.out.find("goal: arm 'robot' reaches grasp 'robot_top'"), std::string::npos) << chess.out;
