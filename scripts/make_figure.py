@@ -478,8 +478,8 @@ def figure(variant, stature, body_mass, shirt, trousers, hair, note):
     for k in range(5):
         a = 2 * math.pi * k / 5 + math.pi / 5
         tip = [0.30 * math.cos(a), 0.30 * math.sin(a), 0.055]
-        base.extend(loft([0, 0, 0.06], tip, [(0, 0.022, 0.014), (1, 0.018, 0.011)], [0, 0, 1], 8, 3.0))
-        base.extend(ellipsoid([tip[0], tip[1], 0.026], [0.024, 0.024, 0.024], 12, 8))   # caster
+        base.extend(loft([0, 0, 0.06], tip, [(0, 0.022, 0.014), (1, 0.018, 0.011)], [0, 0, 1], 8, 3.0, (False, True), 2))
+        base.extend(ellipsoid([tip[0], tip[1], 0.026], [0.024, 0.024, 0.024], 10, 6))   # caster
     u.link("chair_base", (8.0, [0, 0, 0.1], [[0.2, 0, 0], [0, 0.2, 0], [0, 0, 0.3]]),
            [(mesh(base, "chair_base"), "chrome")],
            [(cyl_geom(0.03, seat_top - 0.2), [0, 0, 0.03 + (seat_top - 0.2) / 2], [0, 0, 0]),
@@ -516,9 +516,9 @@ def figure(variant, stature, body_mass, shirt, trousers, hair, note):
         kn = [knee[0], y * 1.05, knee[2]]
         an = [ankle[0], y * 1.1, ankle[2]]
         thigh = loft(hip, kn, [(-0.05, 0.085, 0.075), (0.3, 0.080, 0.072), (0.7, 0.065, 0.060), (1.0, 0.055, 0.052)],
-                     [0, 0, 1], 18, 2.0)
+                     [0, 0, 1], 14, 2.0, (True, True), 3)
         shank = loft(kn, an, [(-0.02, 0.052, 0.050), (0.3, 0.055, 0.052), (0.75, 0.040, 0.036), (1.0, 0.033, 0.030)],
-                     [1, 0, 0], 16, 2.0)
+                     [1, 0, 0], 12, 2.0, (True, True), 3)
         shoe = rounded_box([an[0] + 0.07, an[1], floor_z + 0.005 + 0.045],
                            [L["foot"] + 0.02, 0.10, 0.09], e=3.2, nu=18, nv=10)
         pelvis_vis.extend(thigh).extend(shank)
@@ -568,7 +568,7 @@ def figure(variant, stature, body_mass, shirt, trousers, hair, note):
     torso.extend(loft([-0.01, 0, -0.02], [-0.015, 0, torso_len + 0.0],
                       [(0.0, hw * 0.84, hd * 0.86), (0.2, tw * 0.86, hd * 0.82), (0.45, tw * 0.95, hd * 0.9),
                        (0.7, tw * 1.0, hd * 0.95), (0.86, tw * 1.02, hd * 0.90), (0.95, tw * 0.98, hd * 0.80),
-                       (1.0, tw * 0.80, hd * 0.62)], [0, 1, 0], 32, 2.8, (False, True), 4))
+                       (1.0, tw * 0.80, hd * 0.62)], [0, 1, 0], 28, 2.8, (False, True), 4))
     # Shoulder caps (deltoids) over the joint centres.
     for side in (1, -1):
         torso.extend(ellipsoid([sjc[0] + 0.002, side * (sjc_y - 0.004), sjc[2] - 0.004], [0.050, 0.052, 0.050], 16, 10))
@@ -597,7 +597,7 @@ def figure(variant, stature, body_mass, shirt, trousers, hair, note):
             q[1] *= max(0.74, k)
             q[0] = q[0] * max(0.84, k) + (0.008 if q[0] > 0 else 0.0)
         return q
-    head.extend(ellipsoid(hc, [0.098, 0.077, 0.118], 32, 22, deform=jaw))
+    head.extend(ellipsoid(hc, [0.098, 0.077, 0.118], 28, 18, deform=jaw))
     nose_R = rot_axis([0, 1, 0], math.radians(-20))
     head.extend(ellipsoid(add(hc, [0.097, 0, -0.018]), [0.016, 0.011, 0.026], 10, 8, R=nose_R))
     for side in (1, -1):
@@ -616,7 +616,7 @@ def figure(variant, stature, body_mass, shirt, trousers, hair, note):
         if q[2] < limit:
             q[2] = limit + (q[2] - limit) * 0.08
         return q
-    hair_m = ellipsoid(add(hc, [-0.006, 0, 0.006]), [0.101, 0.081, 0.121], 40, 28, deform=cap)
+    hair_m = ellipsoid(add(hc, [-0.006, 0, 0.006]), [0.101, 0.081, 0.121], 30, 20, deform=cap)
     u.link("head", (M["head"], [0.01, 0, hl * (1 - d["com"]["head"] / 100)], inertia_of("head")),
            [(mesh(head, "head"), "skin"), (mesh(hair_m, "hair"), "hair"), (mesh(eyes, "eyes"), "eye")],
            [(sphere_geom(0.095), hc, [0, 0, 0])])
@@ -721,8 +721,8 @@ def figure(variant, stature, body_mass, shirt, trousers, hair, note):
         finger_mass = (hand_mass - palm_mass)
 
         def phalanx(parent, nm, length, r0, r1, mass, tip):
-            seg = loft([0, 0, 0.0], [0, 0, -length], [(0.0, r0, r0 * 0.92), (1.0, r1, r1 * 0.9)], [1, 0, 0], 10, 2.0,
-                       (True, True), 3)
+            seg = loft([0, 0, 0.0], [0, 0, -length], [(0.0, r0, r0 * 0.92), (1.0, r1, r1 * 0.9)], [1, 0, 0], 8, 2.0,
+                       (True, True), 2)
             I = [[mass * (length ** 2 / 12 + r0 ** 2 / 4), 0, 0], [0, mass * (length ** 2 / 12 + r0 ** 2 / 4), 0],
                  [0, 0, mass * r0 ** 2 / 2]]
             u.link(nm, (mass, [0, 0, -length / 2], I), [(G(seg, nm.split("_", 1)[1]), "skin")],
@@ -798,8 +798,8 @@ def props():
     g = Mesh()
     Rf = rot_axis([0, 1, 0], math.pi / 2)          # rims in the y-z plane, facing x
     for side in (1, -1):
-        g.extend(torus([0, side * 0.032, 0], 0.024, 0.0025, Rf, 28, 6, sx=0.75, sy=1.0))
-        g.extend(ellipsoid([0, side * 0.032, 0], [0.0012, 0.023, 0.0175], 16, 8))   # lens
+        g.extend(torus([0, side * 0.032, 0], 0.024, 0.0025, Rf, 24, 5, sx=0.75, sy=1.0))
+        g.extend(ellipsoid([0, side * 0.032, 0], [0.0012, 0.023, 0.0175], 14, 6))   # lens
         g.extend(loft([-0.002, side * 0.056, 0.006], [-0.13, side * 0.062, 0.0], [(0, 0.0022, 0.003), (1, 0.002, 0.0025)],
                       [0, 0, 1], 6, 2.0))
         g.extend(loft([-0.125, side * 0.062, 0.001], [-0.145, side * 0.060, -0.025],
