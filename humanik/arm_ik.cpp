@@ -59,9 +59,6 @@ inline Eigen::Matrix3d rotZ(double a) {
   return R;
 }
 
-double wrap(double a) {
-  return planner::wrapAngle(a);
-}
 // For angles within a few turns of (-pi, pi]: cheaper than std::remainder in the inner loop.
 inline double wrapNear(double a) {
   while (a > M_PI) a -= 2 * M_PI;
@@ -79,28 +76,35 @@ std::string deg(double rad) {
   return num(std::round(rad / kDeg * 10.0) / 10.0);
 }
 
-// The canonical (right-arm) kinematics in S.
-struct Canonical {
-  double L1, L2;
-  Eigen::Matrix3d R0;  // hand link orientation in S at zero
-
-  Eigen::Matrix3d shoulder(const ArmAngles& q) const { return rotY(-q[0]) * rotX(-q[1]) * rotZ(q[2]); }
-  Eigen::Isometry3d hand(const ArmAngles& q) const {
-    const Eigen::Matrix3d Rs = shoulder(q);
-    const Eigen::Matrix3d Re = Rs * rotY(-q[3]);
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.linear() = Re * rotZ(q[4]) * rotX(q[5]) * rotY(q[6]) * R0;
-    X.translation() = Rs * Eigen::Vector3d(0, 0, -L1) + Re * Eigen::Vector3d(0, 0, -L2);
-    return X;
-  }
-};
+// The canonical (right-arm) kinematics in S (the hand link has S's axes at zero, checked by
+// ArmIk): the upper arm's rotation, and the hand link's pose.
+Eigen::Matrix3d shoulderRotation(const ArmAngles& q) {
+  return rotY(-q[0]) * rotX(-q[1]) * rotZ(q[2]);
+}
+Eigen::Isometry3d canonicalHand(const ArmAngles& q, double L1, double L2) {
+  const Eigen::Matrix3d Rs = shoulderRotation(q);
+  const Eigen::Matrix3d Re = Rs * rotY(-q[3]);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Re * rotZ(q[4]) * rotX(q[5]) * rotY(q[6]);
+  X.translation() = Rs * Eigen::Vector3d(0, 0, -L1) + Re * Eigen::Vector3d(0, 0, -L2);
+  return X;
+}
 
 // The elbow's circle for one wrist centre.
 struct Circle {
-  Eigen::Vector3d W, n, c, u, v;
+  Eigen::Vector3d W = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::UnitZ(), c = Eigen::Vector3d::Zero();
+  Eigen::Vector3d u = Eigen::Vector3d::UnitX(), v = Eigen::Vector3d::UnitY();
   double r = 0.0;
   double elbow = 0.0;  // q4
   Eigen::Vector3d at(double phi) const { return c + r * (std::cos(phi) * u + std::sin(phi) * v); }
+  // u, v across the axis n: u points as far down as the circle goes (swivel 0), forward when
+  // the axis is vertical.
+  void setBasis() {
+    u = Eigen::Vector3d(0, 0, -1) - Eigen::Vector3d(0, 0, -1).dot(n) * n;
+    if (u.norm() < 1e-6) u = Eigen::Vector3d::UnitX() - n.x() * n;
+    u.normalize();
+    v = n.cross(u);
+  }
   double angleOf(const Eigen::Vector3d& E) const {
     const Eigen::Vector3d p = E - c;
     const double x = p.dot(u), y = p.dot(v);
@@ -212,17 +216,13 @@ bool ArmChain::withinLimits(const ArmAngles& q, double tolerance) const {
   return true;
 }
 
-// The hand link's rotation at zero is read from the model by ArmIk; ArmChain's own forward
-// kinematics assume the generator's identity (checked in ArmIk's constructor).
 Eigen::Isometry3d ArmChain::handPose(const ArmAngles& q) const {
-  const Canonical k{upper_arm, forearm, Eigen::Matrix3d::Identity()};
-  const Eigen::Isometry3d X = k.hand(q);
+  const Eigen::Isometry3d X = canonicalHand(q, upper_arm, forearm);
   return side == Side::Right ? X : mirrored(X);
 }
 
 Eigen::Vector3d ArmChain::elbow(const ArmAngles& q) const {
-  const Canonical k{upper_arm, forearm, Eigen::Matrix3d::Identity()};
-  const Eigen::Vector3d E = k.shoulder(q) * Eigen::Vector3d(0, 0, -upper_arm);
+  const Eigen::Vector3d E = shoulderRotation(q) * Eigen::Vector3d(0, 0, -upper_arm);
   return side == Side::Right ? E : Eigen::Vector3d(kMirror * E);
 }
 
@@ -258,9 +258,8 @@ namespace {
 
 struct Problem {
   const ArmChain& chain;
-  Canonical kin;
   Circle circle;
-  Eigen::Matrix3d R_H;  // canonical hand rotation with R0 taken off
+  Eigen::Matrix3d R_H;  // the hand link's rotation, canonical frame
   const ArmAngles* prev = nullptr;
   bool lock_branch = false;  // keep the shoulder's Euler branch nearest prev even if infeasible
 
@@ -272,7 +271,7 @@ struct Problem {
 
   // The shoulder rotation for an elbow at swivel phi, and the two Euler branches of it.
   void shoulderAt(double phi, Eigen::Matrix3d& Rs, ArmAngles branch[2]) const {
-    const double L1 = kin.L1, L2 = kin.L2;
+    const double L1 = chain.upper_arm, L2 = chain.forearm;
     const Eigen::Vector3d E = circle.at(phi);
     const Eigen::Vector3d a = E / L1;
     const Eigen::Vector3d f = (circle.W - E) / L2;
@@ -430,20 +429,21 @@ ArmIk::ArmIk(planner::KinematicModelPtr model, const std::string& frame)
 }
 
 double ArmIk::swivelOf(const ArmAngles& q) const {
-  const Canonical kin{chain_.upper_arm, chain_.forearm, Eigen::Matrix3d::Identity()};
-  const Eigen::Isometry3d X = kin.hand(q);
-  const Eigen::Vector3d W = X.translation();
-  const Eigen::Vector3d n = W.normalized();
-  Eigen::Vector3d u = Eigen::Vector3d(0, 0, -1) - Eigen::Vector3d(0, 0, -1).dot(n) * n;
-  if (u.norm() < 1e-6) u = Eigen::Vector3d::UnitX() - n.x() * n;
-  u.normalize();
-  const Eigen::Vector3d v = n.cross(u);
-  const Eigen::Vector3d E = kin.shoulder(q) * Eigen::Vector3d(0, 0, -chain_.upper_arm);
-  const Eigen::Vector3d p = E - E.dot(n) * n;
-  return std::atan2(p.dot(v), p.dot(u));
+  Circle c;
+  c.n = canonicalHand(q, chain_.upper_arm, chain_.forearm).translation().normalized();
+  c.setBasis();
+  return c.angleOf(shoulderRotation(q) * Eigen::Vector3d(0, 0, -chain_.upper_arm));
 }
 
 namespace {
+// The problem in the canonical (right-arm) frame: the left arm's target is mirrored.
+Problem canonicalProblem(const ArmChain& chain, const Eigen::Isometry3d& X_SH_in, const ArmAngles* previous) {
+  const Eigen::Isometry3d X_SH = chain.side == Side::Right ? X_SH_in : mirrored(X_SH_in);
+  Problem p{chain, {}, X_SH.linear(), previous};
+  p.circle.W = X_SH.translation();
+  return p;
+}
+
 // The circle of the elbow for a hand pose (canonical frame); false with the reason when the
 // wrist centre cannot be reached at any swivel angle.
 bool setUp(const ArmChain& chain, Problem& p, ArmSolution& out) {
@@ -472,23 +472,18 @@ bool setUp(const ArmChain& chain, Problem& p, ArmSolution& out) {
   const double cos_a = std::clamp((L1 * L1 + d * d - L2 * L2) / (2 * L1 * d), -1.0, 1.0);
   c.c = c.n * (L1 * cos_a);
   c.r = L1 * std::sqrt(std::max(0.0, 1 - cos_a * cos_a));
-  c.u = Eigen::Vector3d(0, 0, -1) - Eigen::Vector3d(0, 0, -1).dot(c.n) * c.n;
-  if (c.u.norm() < 1e-6) c.u = Eigen::Vector3d::UnitX() - c.n.x() * c.n;
-  c.u.normalize();
-  c.v = c.n.cross(c.u);
+  c.setBasis();
   return true;
 }
 }  // namespace
 
-ArmSolution ArmIk::solveAtSwivel(const Eigen::Isometry3d& X_SH_in, double swivel) const {
+ArmSolution ArmIk::solveAtSwivel(const Eigen::Isometry3d& X_SH, double swivel) const {
   ArmSolution out;
-  const Eigen::Isometry3d X_SH = chain_.side == Side::Right ? X_SH_in : mirrored(X_SH_in);
-  Problem p{chain_, {chain_.upper_arm, chain_.forearm, Eigen::Matrix3d::Identity()}, {}, X_SH.linear(), nullptr};
-  p.circle.W = X_SH.translation();
+  Problem p = canonicalProblem(chain_, X_SH, nullptr);
   if (!setUp(chain_, p, out)) return out;
   const Eval e = p.evaluate(swivel);
   out.q = e.q;
-  out.swivel = wrap(swivel);
+  out.swivel = planner::wrapAngle(swivel);
   out.model_swivel = out.swivel;
   out.status = e.feasible() ? IkStatus::Success : IkStatus::JointLimit;
   if (!e.feasible())
@@ -497,18 +492,16 @@ ArmSolution ArmIk::solveAtSwivel(const Eigen::Isometry3d& X_SH_in, double swivel
   return out;
 }
 
-ArmSolution ArmIk::solveArm(const Eigen::Isometry3d& X_SH_in, const ArmAngles* previous) const {
+ArmSolution ArmIk::solveArm(const Eigen::Isometry3d& X_SH, const ArmAngles* previous) const {
   ArmSolution out;
-  const Eigen::Isometry3d X_SH = chain_.side == Side::Right ? X_SH_in : mirrored(X_SH_in);
-  Problem p{chain_, {chain_.upper_arm, chain_.forearm, Eigen::Matrix3d::Identity()}, {}, X_SH.linear(), previous};
+  Problem p = canonicalProblem(chain_, X_SH, previous);
   const double L1 = chain_.upper_arm;
   Circle& c = p.circle;
-  c.W = X_SH.translation();
   if (!setUp(chain_, p, out)) return out;
 
   // The model's swivel: its predicted elbow seen on the circle.
   const Eigen::Vector3d E_model = sensorimotorElbow(c.W, L1);
-  out.model_swivel = c.angleOf(E_model - c.n.dot(E_model - c.c) * c.n);
+  out.model_swivel = c.angleOf(E_model);
 
   double phi = out.model_swivel;
   bool moved = false;
@@ -517,12 +510,12 @@ ArmSolution ArmIk::solveArm(const Eigen::Isometry3d& X_SH_in, const ArmAngles* p
     // Continue the previous posture: its shoulder branch, and the elbow from where it was,
     // walked towards the model's swivel until a limit stops it.
     p.lock_branch = true;
-    const double phi_prev = c.angleOf(p.kin.shoulder(*previous) * Eigen::Vector3d(0, 0, -L1));
+    const double phi_prev = c.angleOf(shoulderRotation(*previous) * Eigen::Vector3d(0, 0, -L1));
     double start = phi_prev;
     if (!p.feasible(start)) start = p.nearestFeasible(phi_prev);
     if (!std::isnan(start)) {
       tracked = true;
-      const double delta = wrap(out.model_swivel - start);
+      const double delta = planner::wrapAngle(out.model_swivel - start);
       const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(delta) / (2.0 * kDeg))));
       double last = start;
       phi = out.model_swivel;
@@ -574,7 +567,7 @@ ArmSolution ArmIk::solveArm(const Eigen::Isometry3d& X_SH_in, const ArmAngles* p
   }
   const Eval e = p.evaluate(phi);
   out.q = e.q;
-  out.swivel = wrap(phi);
+  out.swivel = planner::wrapAngle(phi);
   out.limit_active = moved;
   out.status = IkStatus::Success;
   return out;

@@ -1,5 +1,7 @@
 #include "humanik/figure.hpp"
 
+#include <algorithm>
+
 #include "humanik/arm_ik.hpp"
 #include "humanik/hand.hpp"
 #include "planner/core/error.hpp"
@@ -8,15 +10,25 @@ namespace humanik {
 
 planner::IkSolverPtr makeIkSolver(const std::string& kind, planner::KinematicModelPtr model, const std::string& frame) {
   if (kind == "humanik") return std::make_shared<ArmIk>(model, frame);
-  try {
-    return planner::makeIkSolver(kind, model, frame);
-  } catch (const planner::Error& e) {
-    const std::string text = e.what();
-    if (text.rfind("unknown IK solver", 0) == 0)
-      planner::fail("unknown IK solver '", kind,
-                    "' (expected auto, planar3, scara, spherical-wrist, puma560, numeric or humanik)");
-    throw;
-  }
+  const auto& kinds = planner::ikSolverKinds();
+  if (std::find(kinds.begin(), kinds.end(), kind) == kinds.end())
+    planner::fail("unknown IK solver '", kind, "' (expected ", planner::listOfIkSolverKinds({"humanik"}), ")");
+  return planner::makeIkSolver(kind, model, frame);
+}
+
+planner::Workcell figureWorkcell(const planner::KinematicModelPtr& model, Side side, const Eigen::VectorXd& posture) {
+  planner::Workcell cell;
+  cell.name = model->name();
+  planner::WorkcellArm arm;
+  arm.name = "figure";
+  arm.model = model;
+  arm.urdf_path = model->source();
+  arm.end_effector = std::string(toString(side)) + "_palm";
+  arm.end_effector_link = model->linkIndex(arm.end_effector);
+  arm.ik = std::make_shared<ArmIk>(model, arm.end_effector);
+  arm.home = posture;
+  cell.arms.push_back(std::move(arm));
+  return cell;
 }
 
 planner::SystemConfig withHandsClosed(const planner::Workcell& cell, const planner::TaskState& state) {

@@ -22,7 +22,7 @@ struct ClassShape {
   std::array<FingerShape, kFingers> finger;
 };
 
-ClassShape shapeOf(GraspClass grasp) {
+ClassShape makeShape(GraspClass grasp) {
   ClassShape s;
   auto set = [&](Finger f, std::vector<double> open, std::vector<double> closed) {
     s.finger[static_cast<std::size_t>(f)] = {std::move(open), std::move(closed)};
@@ -58,6 +58,13 @@ ClassShape shapeOf(GraspClass grasp) {
       break;
   }
   return s;
+}
+
+// The four tables, built once (setFingerPosture runs in closeHand's inner loop).
+const ClassShape& shapeOf(GraspClass grasp) {
+  static const std::array<ClassShape, 4> shapes = {makeShape(GraspClass::TwoFinger), makeShape(GraspClass::Pinch),
+                                                   makeShape(GraspClass::Power), makeShape(GraspClass::FlatPalm)};
+  return shapes[static_cast<std::size_t>(grasp)];
 }
 
 bool closes(GraspClass grasp) {
@@ -135,8 +142,7 @@ int HandChain::dof() const {
 }
 
 void setFingerPosture(const HandChain& hand, GraspClass grasp, Finger finger, double t, Eigen::VectorXd& q) {
-  const ClassShape s = shapeOf(grasp);
-  const auto& shape = s.finger[static_cast<std::size_t>(finger)];
+  const auto& shape = shapeOf(grasp).finger[static_cast<std::size_t>(finger)];
   const auto& joints = hand.joints[static_cast<std::size_t>(finger)];
   for (std::size_t k = 0; k < joints.size(); ++k)
     q[joints[k]] = (shape.open[k] + t * (shape.closed[k] - shape.open[k])) * kDeg;

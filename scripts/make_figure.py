@@ -453,7 +453,6 @@ def figure(variant, stature, body_mass, shirt, trousers, hair, note):
     H = stature
     name = "seated_human" if variant == "male" else "seated_human_female"
     prefix = "m" if variant == "male" else "f"
-    meshdir = os.path.join(FIG, "meshes")
 
     def mesh(mesh_obj, part):
         rel = f"meshes/{prefix}_{part}.obj"

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <Eigen/Core>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -35,26 +36,44 @@ inline int usageError(const char* command, const std::string& message) {
   return 2;
 }
 
-/// Video progress on stderr: rewritten in place on a terminal, a line every two seconds
-/// otherwise: "PREFIXframe 120/300  37.5 fps  4.8 s left".
-class ProgressPrinter {
+/// One line of progress on stderr: rewritten in place on a terminal, otherwise a line at most
+/// every two seconds (and always the last one). Nothing when quiet.
+class StatusLine {
  public:
-  explicit ProgressPrinter(bool quiet, std::string prefix = "")
-      : quiet_(quiet), tty_(::isatty(2) == 1), prefix_(std::move(prefix)) {}
-  void operator()(const video::FrameProgress& p) {
+  explicit StatusLine(bool quiet) : quiet_(quiet), tty_(::isatty(2) == 1), started_(std::chrono::steady_clock::now()) {}
+  bool quiet() const { return quiet_; }
+  bool tty() const { return tty_; }
+  /// Seconds since the line was made.
+  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count(); }
+  /// `last`: the final state, which ends the line.
+  void show(const std::string& text, bool last = false) {
     if (quiet_) return;
-    const bool last = p.done == p.total;
-    if (!tty_ && !last && p.elapsed - last_line_ < 2.0) return;
-    last_line_ = p.elapsed;
-    std::fprintf(stderr, "%s%sframe %d/%d  %.1f fps  %.1f s left%s", tty_ ? "\r" : "", prefix_.c_str(), p.done, p.total,
-                 p.fps, p.remaining, tty_ && !last ? "   " : "\n");
+    const double t = elapsed();
+    if (!tty_ && !last && t - last_line_ < 2.0) return;
+    last_line_ = t;
+    std::fprintf(stderr, "%s%s%s", tty_ ? "\r" : "", text.c_str(), tty_ && !last ? "   " : "\n");
     std::fflush(stderr);
   }
 
  private:
   bool quiet_, tty_;
-  std::string prefix_;
+  std::chrono::steady_clock::time_point started_;
   double last_line_ = -10.0;
+};
+
+/// Video progress: "PREFIXframe 120/300  37.5 fps  4.8 s left".
+class ProgressPrinter {
+ public:
+  explicit ProgressPrinter(bool quiet, std::string prefix = "") : line_(quiet), prefix_(std::move(prefix)) {}
+  void operator()(const video::FrameProgress& p) {
+    char text[128];
+    std::snprintf(text, sizeof text, "frame %d/%d  %.1f fps  %.1f s left", p.done, p.total, p.fps, p.remaining);
+    line_.show(prefix_ + text, p.done == p.total);
+  }
+
+ private:
+  StatusLine line_;
+  std::string prefix_;
 };
 
 inline bool endsWith(const std::string& s, const std::string& suffix) {

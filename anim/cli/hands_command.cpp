@@ -14,6 +14,7 @@
 #include "anim/render/renderer.hpp"
 #include "anim/render/text.hpp"
 #include "anim/render/workcell_view.hpp"
+#include "humanik/figure.hpp"
 #include "humanik/hand.hpp"
 #include "humanik/reach.hpp"
 #include "planner/core/error.hpp"
@@ -129,14 +130,7 @@ int runHands(const Args& args) {
   const Eigen::Isometry3d X_BP = planner::linkPose(*model, data, q, palm);
   const humanik::HandChain hand(*model, side);
 
-  planner::Workcell cell;
-  planner::WorkcellArm figure_arm;
-  figure_arm.name = "figure";
-  figure_arm.model = model;
-  figure_arm.end_effector = arm + "_palm";
-  figure_arm.end_effector_link = palm;
-  figure_arm.home = q;
-  cell.arms.push_back(figure_arm);
+  planner::Workcell cell = humanik::figureWorkcell(model, side, q);
 
   render::RenderOptions ro;
   ro.width = width;

@@ -114,7 +114,6 @@ int runPlan2d(const Args& args) {
   if (output.empty()) return usage("expected -o RESULT.json");
   ro.quiet = quiet;
 
-  const auto started = std::chrono::steady_clock::now();
   planner::plan2d::PlanarScene scene;
   try {
     scene = planner::plan2d::loadPlanarScene(scene_path);
@@ -129,27 +128,20 @@ int runPlan2d(const Args& args) {
                  "grid %d^4 (%.4f rad), clearance %.1f mm\n",
                  scene_path.c_str(), scene.arms[0].name.c_str(), scene.arms[1].name.c_str(), scene.obstacles.size(),
                  scene.grasps.size(), scene.nx, scene.ny, scene.rotations, n, 2 * M_PI / n, scene.margin * 1000);
-  const bool tty = ::isatty(2) == 1;
-  double last = -1;
+  StatusLine status(quiet);
   planner::plan2d::Plan2dOptions options;
   options.min_regrasps = min_regrasps;
   options.threads = threads;
   if (!quiet)
     options.progress = [&](double f, const char* stage) {
-      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      if (!tty && f < 1.0 && t - last < 2.0) return;
-      last = t;
-      std::fprintf(stderr, "%s  %-26s %3.0f%%%s", tty ? "\r" : "", stage, 100 * f, tty && f < 1.0 ? "" : "\n");
-      std::fflush(stderr);
+      char text[96];
+      std::snprintf(text, sizeof text, "  %-26s %3.0f%%", stage, 100 * f);
+      status.show(text, f >= 1.0);
     };
   const planner::plan2d::ArmGrid grid(scene, options.progress, threads);
   if (!quiet)
     options.search_progress = [&](std::size_t expanded) {
-      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      if (!tty && t - last < 2.0) return;
-      last = t;
-      std::fprintf(stderr, "%s  search: %zu configurations expanded%s", tty ? "\r" : "", expanded, tty ? "" : "\n");
-      std::fflush(stderr);
+      status.show("  search: " + std::to_string(expanded) + " configurations expanded");
     };
   const auto& g = grid.stats();
   if (!quiet)
@@ -160,7 +152,7 @@ int runPlan2d(const Args& args) {
                  g.free_cells ? 100.0 * g.largest_component / g.free_cells : 0.0, g.runs, g.label_seconds,
                  g.component_seconds, g.label_seconds + g.component_seconds, mib(g.bytes).c_str());
   const planner::plan2d::Plan2dResult res = planner::plan2d::plan(scene, grid, options);
-  if (!quiet && tty && res.expanded >= 8192) std::fprintf(stderr, "\r%60s\r", "");
+  if (!quiet && status.tty() && res.expanded >= 8192) std::fprintf(stderr, "\r%60s\r", "");
   if (res.status != planner::plan2d::Plan2dStatus::Success) {
     if (!quiet && res.expanded > 0)
       std::fprintf(stderr, "search: %zu configurations expanded, %zu in the tree, %.3f s\n", res.expanded, res.tree,

@@ -15,6 +15,7 @@
 #include "anim/render/renderer.hpp"
 #include "anim/render/text.hpp"
 #include "anim/render/workcell_view.hpp"
+#include "humanik/figure.hpp"
 #include "humanik/reach.hpp"
 #include "planner/core/error.hpp"
 #include "planner/scene/workcell.hpp"
@@ -128,35 +129,20 @@ int runReach(const Args& args) {
   if (!endsWith(output, ".png")) return usage("-o '" + output + "': the file name must end in .png");
   const humanik::Side side = arm == "right" ? humanik::Side::Right : humanik::Side::Left;
 
-  const auto started = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
+  StatusLine status(quiet);
   const auto model = planner::KinematicModel::fromUrdfFile(figure);
-  const bool tty = ::isatty(2) == 1;
-  double last_line = -10;
   if (!quiet)
     options.progress = [&](int done, int total) {
-      const double t = elapsed();
-      if (!tty && done < total && t - last_line < 2.0) return;
-      last_line = t;
-      std::fprintf(stderr, "%sreach: %d/%d postures  %.1f s%s", tty ? "\r" : "", done, total, t,
-                   tty && done < total ? "   " : "\n");
-      std::fflush(stderr);
+      char text[96];
+      std::snprintf(text, sizeof text, "reach: %d/%d postures  %.1f s", done, total, status.elapsed());
+      status.show(text, done >= total);
     };
   const humanik::ReachEnvelope env = humanik::computeReach(model, side, options);
   const auto [z_lo, z_hi] = env.heightRange();
   if (env.count() == 0) planner::fail("reach: no collision-free posture among ", env.samples, " samples");
 
   // The figure as a one-arm workcell, in the posture the envelope was computed for.
-  planner::Workcell cell;
-  cell.name = model->name();
-  planner::WorkcellArm figure_arm;
-  figure_arm.name = "figure";
-  figure_arm.model = model;
-  figure_arm.urdf_path = figure;
-  figure_arm.end_effector = arm + "_palm";
-  figure_arm.end_effector_link = model->linkIndex(figure_arm.end_effector);
-  figure_arm.home = env.posture;
-  cell.arms.push_back(figure_arm);
+  const planner::Workcell cell = humanik::figureWorkcell(model, side, env.posture);
   planner::SystemConfig config;
   config.arms = {env.posture};
 
@@ -225,7 +211,7 @@ int runReach(const Args& args) {
       env.voxel * 1000, z_lo, z_hi, env.max_reach, lines);
   if (!quiet)
     std::fprintf(stderr, "wrote %s%s%s in %.1f s\n", output.c_str(), csv.empty() ? "" : " and ", csv.c_str(),
-                 elapsed());
+                 status.elapsed());
   return 0;
 }
 

@@ -132,7 +132,20 @@ IkSolverPtr makeIkSolver(const std::string& kind, KinematicModelPtr model, const
     }
     return std::make_shared<NumericIk>(model, frame);
   }
-  fail("unknown IK solver '", kind, "' (expected auto, planar3, scara, spherical-wrist, puma560 or numeric)");
+  fail("unknown IK solver '", kind, "' (expected ", listOfIkSolverKinds(), ")");
+}
+
+const std::vector<std::string>& ikSolverKinds() {
+  static const std::vector<std::string> kinds = {"auto", "planar3", "scara", "spherical-wrist", "puma560", "numeric"};
+  return kinds;
+}
+
+std::string listOfIkSolverKinds(const std::vector<std::string>& extra) {
+  std::vector<std::string> all = ikSolverKinds();
+  all.insert(all.end(), extra.begin(), extra.end());
+  std::string text;
+  for (std::size_t i = 0; i < all.size(); ++i) text += (i == 0 ? "" : i + 1 == all.size() ? " or " : ", ") + all[i];
+  return text;
 }
 
 }  // namespace planner

@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "planner/model/kinematic_model.hpp"
 
@@ -76,6 +77,10 @@ using IkSolverPtr = std::shared_ptr<const IkSolver>;
 /// whose structure the chain matches, else numeric. Throws planner::Error for unknown names or a
 /// chain that does not fit the asked closed form.
 IkSolverPtr makeIkSolver(const std::string& kind, KinematicModelPtr model, const std::string& frame);
+/// The names makeIkSolver knows, in the order its messages list them.
+const std::vector<std::string>& ikSolverKinds();
+/// "a, b, c or d" for messages that list the kinds (with `extra` appended, e.g. "humanik").
+std::string listOfIkSolverKinds(const std::vector<std::string>& extra = {});
 
 /// Makes an IK solver from a scene file's `ik:` name. Libraries that add solvers (humanik)
 /// provide one that knows their names and defers to makeIkSolver for the rest.

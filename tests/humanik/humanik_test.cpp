@@ -13,6 +13,7 @@
 #include "planner/dynamics/dynamics.hpp"
 #include "planner/dynamics/rnea.hpp"
 #include "planner/model/kinematics.hpp"
+#include "planner/scene/workcell.hpp"
 #include "test_util.hpp"
 
 using namespace humanik;
@@ -388,6 +389,8 @@ TEST(Hand, ClosingStopsEachFingerAtTheObject) {
   const HandClosure flat = closeHand(model, q, Side::Right, GraspClass::FlatPalm, {bar}, X_BO);
   EXPECT_EQ(flat.touchingCount(), 0);
   EXPECT_EQ(graspClassFromString("pinch"), GraspClass::Pinch);
+  // Every hand shape a scene may name is a grasp class.
+  for (const auto& shape : planner::handShapes()) EXPECT_EQ(toString(graspClassFromString(shape)), shape);
   EXPECT_THROW(graspClassFromString("fist"), planner::Error);
 }
 
