@@ -22,9 +22,10 @@ const char* kCheckHelp =
     "format: docs/formats.md\n";
 
 const char* kInfoHelp =
-    "usage: taskanim info ROBOT.urdf\n\n"
-    "Prints a URDF's kinematic tree: links, joints with their types and limits, masses and\n"
-    "collision geometry, and which IK solver 'auto' would choose for the frame 'tool' (if any).\n\n"
+    "usage: taskanim info ROBOT.urdf [--frame LINK]\n\n"
+    "Prints a URDF's kinematic tree: links, joints with their types and limits (mimic joints\n"
+    "under the joint they follow), masses and collision geometry, and which IK solver 'auto'\n"
+    "would choose for the frame LINK (default: the first of tool, tool0, ee_link, flange, tcp).\n\n"
     "exit status: 0 the model loaded, 1 it did not, 2 usage error\n";
 
 }  // namespace
@@ -85,33 +86,73 @@ int runCheck(const Args& args) {
   return 0;
 }
 
+namespace {
+
+void printJointLine(const planner::KinematicModel& model, const planner::Joint& joint, const char* indent) {
+  std::printf("%s%-16s %-10s %s -> %s", indent, joint.name.c_str(), planner::toString(joint.type),
+              model.link(joint.parent_link).name.c_str(), model.link(joint.child_link).name.c_str());
+  if (joint.isMimic()) {
+    std::printf("  mimics %s: %g x %s%+g%s\n", model.joint(joint.mimic_of).name.c_str(), joint.multiplier,
+                model.joint(joint.mimic_of).name.c_str(), joint.offset,
+                joint.type == planner::JointType::Prismatic ? " m" : " rad");
+    return;
+  }
+  if (joint.type == planner::JointType::Revolute)
+    std::printf("  [%.1f, %.1f] deg, %.3g rad/s, %.4g N·m", joint.limits.lower * 180 / M_PI,
+                joint.limits.upper * 180 / M_PI, joint.limits.velocity, joint.limits.effort);
+  else if (joint.type == planner::JointType::Prismatic)
+    std::printf("  [%.3f, %.3f] m, %.3g m/s, %.4g N", joint.limits.lower, joint.limits.upper, joint.limits.velocity,
+                joint.limits.effort);
+  else if (joint.type == planner::JointType::Continuous)
+    std::printf("  unlimited, %.3g rad/s, %.4g N·m", joint.limits.velocity, joint.limits.effort);
+  std::printf("\n");
+}
+
+// The frame whose IK info reports: the one asked for, else the first of the usual tool names.
+std::string ikFrameOf(const planner::KinematicModel& model, const std::string& asked) {
+  if (!asked.empty()) {
+    model.linkIndex(asked);  // throws, listing the links, when there is none
+    return asked;
+  }
+  for (const char* name : {"tool", "tool0", "ee_link", "flange", "tcp"})
+    if (model.findLink(name)) return name;
+  return "";
+}
+
+}  // namespace
+
 int runInfo(const Args& args) {
   if (wantsHelp(args)) {
     std::fputs(kInfoHelp, stdout);
     return 0;
   }
-  if (args.size() != 1) return usageError("info", "expected one URDF file");
-  const auto model = planner::KinematicModel::fromUrdfFile(args[0]);
-  std::printf("%s: robot '%s', %d links, %d joints, %d dof, %.3f kg, %zu collision triangles\n", args[0].c_str(),
+  std::string urdf, frame;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--frame") {
+      if (i + 1 >= args.size()) return usageError("info", "--frame needs a link name");
+      frame = args[++i];
+    } else if (urdf.empty() && args[i].rfind("--", 0) != 0) {
+      urdf = args[i];
+    } else {
+      return usageError("info", "unexpected argument '" + args[i] + "'");
+    }
+  }
+  if (urdf.empty()) return usageError("info", "expected one URDF file");
+  const auto model = planner::KinematicModel::fromUrdfFile(urdf);
+  std::printf("%s: robot '%s', %d links, %d joints, %d dof, %.3f kg, %zu collision triangles\n", urdf.c_str(),
               model->name().c_str(), model->numLinks(), model->numJoints(), model->nq(), model->totalMass(),
               model->triangleCount(false));
+  // Mimic joints are listed under the joint they follow: they are not degrees of freedom.
   for (int j = 0; j < model->numJoints(); ++j) {
     const auto& joint = model->joint(j);
-    std::printf("  %-16s %-10s %s -> %s", joint.name.c_str(), planner::toString(joint.type),
-                model->link(joint.parent_link).name.c_str(), model->link(joint.child_link).name.c_str());
-    if (joint.type == planner::JointType::Revolute)
-      std::printf("  [%.1f, %.1f] deg, %.3g rad/s, %.4g N·m", joint.limits.lower * 180 / M_PI,
-                  joint.limits.upper * 180 / M_PI, joint.limits.velocity, joint.limits.effort);
-    else if (joint.type == planner::JointType::Prismatic)
-      std::printf("  [%.3f, %.3f] m, %.3g m/s, %.4g N", joint.limits.lower, joint.limits.upper, joint.limits.velocity,
-                  joint.limits.effort);
-    else if (joint.type == planner::JointType::Continuous)
-      std::printf("  unlimited, %.3g rad/s, %.4g N·m", joint.limits.velocity, joint.limits.effort);
-    std::printf("\n");
+    if (joint.isMimic()) continue;
+    printJointLine(*model, joint, "  ");
+    for (int f : model->followersOf(j)) printJointLine(*model, model->joint(f), "    + ");
   }
-  if (model->findLink("tool")) {
-    const auto solver = planner::makeIkSolver("auto", model, "tool");
-    std::printf("  IK for 'tool': %s, %d branches\n", solver->method().c_str(), solver->numBranches());
+  const std::string ik_frame = ikFrameOf(*model, frame);
+  if (!ik_frame.empty()) {
+    const auto solver = planner::makeIkSolver("auto", model, ik_frame);
+    std::printf("  IK for '%s': %s, %d branches\n", ik_frame.c_str(), solver->method().c_str(), solver->numBranches());
   }
   // A seated figure: its palms take the human arm IK (docs/humanik.md).
   for (const char* palm : {"right_palm", "left_palm"}) {

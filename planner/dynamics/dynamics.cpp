@@ -70,7 +70,13 @@ struct Dynamics::Impl {
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter{system};
   SimTK::GeneralForceSubsystem forces{system};
-  std::vector<SimTK::MobilizedBody> mobilizers;      ///< one per q, in q order
+  std::vector<SimTK::MobilizedBody> mobilizers;      ///< one per movable joint, in joint order
+  std::vector<const Joint*> mobilizer_joint;         ///< the joint of each
+  /// Mimic joints are mobilizers of their own whose coordinate is merged into the leader's q:
+  /// q_full = G q + offsets, so forces map back as G^T tau_full (virtual work). Without mimic
+  /// joints G is the identity and the reduction is skipped.
+  Eigen::MatrixXd G;
+  bool merged = false;
   std::vector<SimTK::MobilizedBodyIndex> link_body;  ///< Simbody body of every link
   std::vector<Eigen::Isometry3d> X_BL;               ///< every link in its Simbody body frame
   SimTK::State state;
@@ -80,10 +86,26 @@ struct Dynamics::Impl {
       fail("dynamics of '", model.name(), "': q has ", q.size(), " entries, expected ", model.nq());
     if (qd && qd->size() != model.nq())
       fail("dynamics of '", model.name(), "': qd has ", qd->size(), " entries, expected ", model.nq());
-    for (int i = 0; i < model.nq(); ++i) {
-      mobilizers[static_cast<std::size_t>(i)].setOneQ(state, SimTK::MobilizerQIndex(0), q[i]);
-      mobilizers[static_cast<std::size_t>(i)].setOneU(state, SimTK::MobilizerUIndex(0), qd ? (*qd)[i] : 0.0);
+    for (std::size_t k = 0; k < mobilizers.size(); ++k) {
+      const Joint& joint = *mobilizer_joint[k];
+      mobilizers[k].setOneQ(state, SimTK::MobilizerQIndex(0), joint.position(q));
+      const double u = qd ? (*qd)[joint.q_index] : 0.0;
+      mobilizers[k].setOneU(state, SimTK::MobilizerUIndex(0), joint.isMimic() ? joint.rate() * u : u);
     }
+  }
+  /// Per-mobility values of a per-q vector (accelerations): G v.
+  SimTK::Vector toMobilities(const Eigen::VectorXd& v) const {
+    SimTK::Vector out(static_cast<int>(mobilizers.size()));
+    for (std::size_t k = 0; k < mobilizers.size(); ++k) {
+      const Joint& joint = *mobilizer_joint[k];
+      out[static_cast<int>(k)] = joint.isMimic() ? joint.rate() * v[joint.q_index] : v[joint.q_index];
+    }
+    return out;
+  }
+  /// Per-q forces of per-mobility ones: G^T f.
+  Eigen::VectorXd toCoordinates(const SimTK::Vector& f) const {
+    const Eigen::VectorXd full = toEigen(f);
+    return merged ? Eigen::VectorXd(G.transpose() * full) : full;
   }
   // Simbody orders mobilities by body index, which is our q order (bodies are added in q order).
   Eigen::VectorXd toEigen(const SimTK::Vector& v) const {
@@ -152,7 +174,12 @@ Dynamics::Dynamics(KinematicModelPtr model, const Eigen::Vector3d& gravity, cons
     impl_->link_body[static_cast<std::size_t>(child)] = mobod.getMobilizedBodyIndex();
     impl_->X_BL[static_cast<std::size_t>(child)] = Eigen::Isometry3d::Identity();
     impl_->mobilizers.push_back(mobod);
+    impl_->mobilizer_joint.push_back(&joint);
   }
+  impl_->merged = m.numMimics() > 0;
+  impl_->G = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(impl_->mobilizers.size()), m.nq());
+  for (std::size_t k = 0; k < impl_->mobilizers.size(); ++k)
+    impl_->G(static_cast<Eigen::Index>(k), impl_->mobilizer_joint[k]->q_index) = impl_->mobilizer_joint[k]->rate();
   impl_->state = impl_->system.realizeTopology();
 }
 
@@ -163,18 +190,22 @@ Eigen::VectorXd Dynamics::inverseDynamics(const Eigen::VectorXd& q, const Eigen:
   if (qdd.size() != model_->nq()) fail("inverse dynamics: qdd has ", qdd.size(), " entries, expected ", model_->nq());
   impl_->set(*model_, q, &qd);
   impl_->system.realize(impl_->state, SimTK::Stage::Dynamics);
-  SimTK::Vector udot(model_->nq());
-  for (int i = 0; i < model_->nq(); ++i) udot[i] = qdd[i];
+  const SimTK::Vector udot = impl_->toMobilities(qdd);
   SimTK::Vector residual;
   impl_->matter.calcResidualForceIgnoringConstraints(
       impl_->state, impl_->system.getMobilityForces(impl_->state, SimTK::Stage::Dynamics),
       impl_->system.getRigidBodyForces(impl_->state, SimTK::Stage::Dynamics), udot, residual);
-  return impl_->toEigen(residual);
+  return impl_->toCoordinates(residual);
 }
 
 Eigen::VectorXd Dynamics::forwardDynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                           const Eigen::VectorXd& tau) {
   if (tau.size() != model_->nq()) fail("forward dynamics: tau has ", tau.size(), " entries, expected ", model_->nq());
+  if (impl_->merged) {
+    // Reduced equations of motion: G^T M_full G qdd = tau - G^T h_full.
+    const Eigen::VectorXd h = inverseDynamics(q, qd, Eigen::VectorXd::Zero(model_->nq()));
+    return massMatrix(q).ldlt().solve(tau - h);
+  }
   impl_->set(*model_, q, &qd);
   impl_->system.realize(impl_->state, SimTK::Stage::Dynamics);
   SimTK::Vector mobility = impl_->system.getMobilityForces(impl_->state, SimTK::Stage::Dynamics);
@@ -194,6 +225,7 @@ Eigen::MatrixXd Dynamics::massMatrix(const Eigen::VectorXd& q) {
   Eigen::MatrixXd out(M.nrow(), M.ncol());
   for (int r = 0; r < M.nrow(); ++r)
     for (int c = 0; c < M.ncol(); ++c) out(r, c) = M(r, c);
+  if (impl_->merged) return impl_->G.transpose() * out * impl_->G;
   return out;
 }
 
@@ -220,12 +252,13 @@ OperationalSpace Dynamics::operationalSpace(const Eigen::VectorXd& q, const Eige
   SimTK::Matrix JS;
   impl_->matter.calcFrameJacobian(impl_->state, body, toSimTK(p_BF), JS);  // rows: w then v
   OperationalSpace os;
-  os.J.resize(6, n);
-  for (int c = 0; c < n; ++c)
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J_full(6, JS.ncol());
+  for (int c = 0; c < JS.ncol(); ++c)
     for (int r = 0; r < 3; ++r) {
-      os.J(r, c) = JS(3 + r, c);
-      os.J(3 + r, c) = JS(r, c);
+      J_full(r, c) = JS(3 + r, c);
+      J_full(3 + r, c) = JS(r, c);
     }
+  os.J = impl_->merged ? Eigen::Matrix<double, 6, Eigen::Dynamic>(J_full * impl_->G) : J_full;
   const SimTK::SpatialVec bias = impl_->matter.calcBiasForFrameJacobian(impl_->state, body, toSimTK(p_BF));
   Eigen::Matrix<double, 6, 1> Jdot_qd;
   for (int r = 0; r < 3; ++r) {

@@ -30,6 +30,7 @@ Rnea::Rnea(KinematicModelPtr model, const Eigen::Vector3d& gravity, const Eigen:
   c_ = dw_ = a_ = f_ = n_ = w_;
   axis_.assign(J, Eigen::Vector3d::Zero());
   r_ = d_ = axis_;
+  joint_tau_.assign(J, 0.0);
   body_R_.assign(bodies_.size(), Eigen::Matrix3d::Identity());
   body_I_.assign(bodies_.size(), Eigen::Matrix3d::Zero());
   body_o_.assign(bodies_.size(), Eigen::Vector3d::Zero());
@@ -57,10 +58,10 @@ void Rnea::kinematics(const Eigen::VectorXd& q) {
     switch (joint.type) {
       case JointType::Revolute:
       case JointType::Continuous:
-        X_[c].linear() = X_WJ.linear() * Eigen::AngleAxisd(q[joint.q_index], joint.axis).toRotationMatrix();
+        X_[c].linear() = X_WJ.linear() * Eigen::AngleAxisd(joint.position(q), joint.axis).toRotationMatrix();
         break;
       case JointType::Prismatic:
-        d_[J] = q[joint.q_index] * axis_[J];
+        d_[J] = joint.position(q) * axis_[J];
         X_[c].translation() += d_[J];
         break;
       case JointType::Fixed:
@@ -118,8 +119,8 @@ void Rnea::dynamics(const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, bool 
     const auto c = static_cast<std::size_t>(joint.child_link);
     const auto J = static_cast<std::size_t>(j);
     const int qi = joint.q_index;
-    const double v = qi >= 0 && !at_rest ? qd[qi] : 0.0;
-    const double dv = qi >= 0 ? qdd[qi] : 0.0;
+    const double v = qi >= 0 && !at_rest ? joint.rate() * qd[qi] : 0.0;
+    const double dv = qi >= 0 ? joint.rate() * qdd[qi] : 0.0;
     const Eigen::Vector3d& axis = axis_[J];
     // Acceleration of the joint frame's origin as a point of the parent.
     a_[c] = a_[p] + dw_[p].cross(r_[J]);
@@ -175,10 +176,19 @@ void Rnea::dynamics(const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, bool 
     const auto c = static_cast<std::size_t>(joint.child_link);
     const auto J = static_cast<std::size_t>(j);
     if (joint.q_index >= 0)
-      tau[joint.q_index] = joint.type == JointType::Prismatic ? axis_[J].dot(f_[c]) : axis_[J].dot(n_[c]);
+      joint_tau_[J] = joint.type == JointType::Prismatic ? axis_[J].dot(f_[c]) : axis_[J].dot(n_[c]);
     const Eigen::Vector3d r = r_[J] + d_[J];  // child origin relative to the parent's
     f_[p] += f_[c];
     n_[p] += n_[c] + r.cross(f_[c]);
+  }
+  // Each q's force: its joint's, plus (virtual work) every mimic joint's times its multiplier.
+  for (int j = 0; j < m.numJoints(); ++j) {
+    const Joint& joint = m.joint(j);
+    if (joint.q_index >= 0 && !joint.isMimic()) tau[joint.q_index] = joint_tau_[static_cast<std::size_t>(j)];
+  }
+  for (int j = 0; j < m.numJoints(); ++j) {
+    const Joint& joint = m.joint(j);
+    if (joint.isMimic()) tau[joint.q_index] += joint.rate() * joint_tau_[static_cast<std::size_t>(j)];
   }
 }
 

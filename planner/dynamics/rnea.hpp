@@ -72,6 +72,7 @@ class Rnea {
   std::vector<Eigen::Matrix3d> I_;
   std::vector<Eigen::Vector3d> c_, w_, dw_, a_, f_, n_;
   std::vector<Eigen::Vector3d> axis_, r_, d_;
+  std::vector<double> joint_tau_;  ///< per joint: the force along its own axis
   std::vector<Eigen::Matrix3d> body_R_, body_I_;
   std::vector<Eigen::Vector3d> body_o_, body_c_;
   std::vector<Wrench> channel_;

@@ -49,4 +49,23 @@ class SphericalWristIk final : public IkSolver {
   double wrist_psi_ = 0.0;    ///< rotation about z of S5*S6
 };
 
+/// Six revolute joints whose axes 2, 3 and 4 are parallel, axis 5 perpendicular to axis 4 and
+/// axis 6 perpendicular to axis 5, meeting it (Universal Robots UR3/5/10/16 and e-series, and
+/// arms built the same way). Eight branches: bit 0 the shoulder, bit 1 the elbow, bit 2 the
+/// wrist (the sign of joint 5 about its mid-position). Derivation in docs/robots.md.
+class UrIk final : public IkSolver {
+ public:
+  UrIk(KinematicModelPtr model, const std::string& frame);
+  int numBranches() const override { return 8; }
+  IkResult solve(const Eigen::Isometry3d& X_BT, int branch, const Eigen::VectorXd& rest = {}) const override;
+  std::string method() const override { return "ur"; }
+
+ private:
+  detail::ZChain chain_;
+  double c5_ = 0.0;     ///< height of axis 5 along the parallel axes, in the shoulder plane frame
+  double d6_ = 0.0;     ///< from where axis 6 meets axis 5 to the origin of joint 6's frame
+  double gamma_ = 0.0;  ///< direction of the parallel axes in joint 5's frame
+  double beta_ = 0.0;   ///< direction of axis 6 in joint 5's frame at q5 = 0
+};
+
 }  // namespace planner

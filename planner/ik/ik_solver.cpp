@@ -121,9 +121,10 @@ IkSolverPtr makeIkSolver(const std::string& kind, KinematicModelPtr model, const
   if (kind == "planar3") return std::make_shared<Planar3Ik>(model, frame);
   if (kind == "scara") return std::make_shared<ScaraIk>(model, frame);
   if (kind == "spherical-wrist" || kind == "puma560") return std::make_shared<SphericalWristIk>(model, frame);
+  if (kind == "ur") return std::make_shared<UrIk>(model, frame);
   if (kind == "numeric") return std::make_shared<NumericIk>(model, frame);
   if (kind == "auto") {
-    for (const char* closed : {"spherical-wrist", "scara", "planar3"}) {
+    for (const char* closed : {"spherical-wrist", "ur", "scara", "planar3"}) {
       try {
         return makeIkSolver(closed, model, frame);
       } catch (const Error&) {
@@ -136,7 +137,7 @@ IkSolverPtr makeIkSolver(const std::string& kind, KinematicModelPtr model, const
 }
 
 const std::vector<std::string>& ikSolverKinds() {
-  static const std::vector<std::string> kinds = {"auto", "planar3", "scara", "spherical-wrist", "puma560", "numeric"};
+  static const std::vector<std::string> kinds = {"auto", "planar3", "scara", "spherical-wrist", "puma560", "ur", "numeric"};
   return kinds;
 }
 

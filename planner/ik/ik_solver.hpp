@@ -52,7 +52,7 @@ class IkSolver {
   /// (revolute angles shifted by 2*pi where the limits allow, to stay close to q_prev).
   virtual IkResult track(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q_prev) const;
 
-  /// A short name of the method ("planar3", "scara", "spherical-wrist", "numeric").
+  /// A short name of the method ("planar3", "scara", "spherical-wrist", "ur", "numeric").
   virtual std::string method() const = 0;
 
   const KinematicModel& model() const { return *model_; }
@@ -73,7 +73,8 @@ class IkSolver {
 using IkSolverPtr = std::shared_ptr<const IkSolver>;
 
 /// Chooses the solver for a model by name: "planar3", "scara", "spherical-wrist" (PUMA 560 and
-/// other arms with three intersecting wrist axes) or "numeric"; "auto" picks the closed form
+/// other arms with three intersecting wrist axes), "ur" (three parallel middle axes: Universal
+/// Robots and their kin) or "numeric"; "auto" picks the closed form
 /// whose structure the chain matches, else numeric. Throws planner::Error for unknown names or a
 /// chain that does not fit the asked closed form.
 IkSolverPtr makeIkSolver(const std::string& kind, KinematicModelPtr model, const std::string& frame);

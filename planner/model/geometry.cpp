@@ -1,11 +1,5 @@
 #include "planner/model/geometry.hpp"
 
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-
-#include <assimp/Importer.hpp>
-#include <fstream>
-
 #include "planner/core/error.hpp"
 
 namespace planner {
@@ -15,40 +9,7 @@ namespace {
 constexpr int kRoundSegments = 32;
 constexpr int kSphereRings = 16;
 
-void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, const Eigen::Vector3d& scale,
-                TriangleMesh& out) {
-  const aiMatrix4x4 X = parent * node->mTransformation;
-  for (unsigned m = 0; m < node->mNumMeshes; ++m) {
-    const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
-    const int base = static_cast<int>(out.vertices.size());
-    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-      const aiVector3D p = X * mesh->mVertices[v];
-      out.vertices.emplace_back(p.x * scale.x(), p.y * scale.y(), p.z * scale.z());
-    }
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points and lines left by aiProcess_Triangulate
-      out.triangles.emplace_back(base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
-                                 base + static_cast<int>(face.mIndices[2]));
-    }
-  }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) appendNode(scene, node->mChildren[c], X, scale, out);
-}
-
 }  // namespace
-
-TriangleMeshPtr loadMesh(const std::string& path, const Eigen::Vector3d& scale) {
-  if (!std::ifstream(path).good()) fail("mesh '", path, "': file not found or not readable");
-  Assimp::Importer importer;
-  const aiScene* scene =
-      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
-  if (scene == nullptr || scene->mRootNode == nullptr)
-    fail("mesh '", path, "': assimp could not read it: ", importer.GetErrorString());
-  auto mesh = std::make_shared<TriangleMesh>();
-  appendNode(scene, scene->mRootNode, aiMatrix4x4(), scale, *mesh);
-  if (mesh->triangles.empty()) fail("mesh '", path, "': holds no triangles");
-  return mesh;
-}
 
 Shape Shape::box(const Eigen::Vector3d& size) {
   Shape s;

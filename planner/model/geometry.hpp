@@ -16,11 +16,6 @@ struct TriangleMesh {
 };
 using TriangleMeshPtr = std::shared_ptr<const TriangleMesh>;
 
-/// Reads every mesh of a file that assimp understands (OBJ, STL, glTF, COLLADA, ...) into one
-/// triangle mesh, applying the node transforms and the per-axis scale. Throws planner::Error
-/// naming the file when it cannot be read or holds no triangles.
-TriangleMeshPtr loadMesh(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
-
 enum class ShapeType { Box, Sphere, Cylinder, Mesh };
 
 /// One primitive or mesh. Box: full edge lengths `size`; Sphere: `radius`; Cylinder: `radius`

@@ -4,7 +4,9 @@
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -13,6 +15,7 @@
 
 #include "planner/core/error.hpp"
 #include "planner/core/paths.hpp"
+#include "planner/model/mesh_file.hpp"
 
 namespace planner {
 namespace {
@@ -44,28 +47,8 @@ Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
   return X;
 }
 
-bool fileExists(const std::string& path) {
-  return std::ifstream(path).good();
-}
-
-std::string resolveMeshPath(const std::string& filename, const std::string& base_dir) {
-  std::string name = filename;
-  if (name.rfind("file://", 0) == 0) name = name.substr(7);
-  if (name.rfind("package://", 0) == 0) {
-    // package://PKG/rest: TaskAnim has no ROS package index; look for rest beside the URDF
-    // and one folder up (the usual robots/PKG/urdf + robots/PKG/meshes layout).
-    const std::string rest = name.substr(10);
-    const auto slash = rest.find('/');
-    const std::string tail = slash == std::string::npos ? rest : rest.substr(slash + 1);
-    for (const std::string& candidate : {base_dir + "/" + tail, base_dir + "/../" + tail})
-      if (fileExists(candidate)) return candidate;
-    return base_dir + "/" + tail;
-  }
-  if (!name.empty() && name[0] == '/') return name;
-  return base_dir.empty() ? name : base_dir + "/" + name;
-}
-
-Shape convertGeometry(const urdf::GeometrySharedPtr& geometry, const std::string& base_dir, const std::string& where) {
+Shape convertGeometry(const urdf::GeometrySharedPtr& geometry, const std::string& path, const Eigen::Vector3d& scale,
+                      const std::string& where) {
   if (!geometry) fail(where, ": has no geometry");
   switch (geometry->type) {
     case urdf::Geometry::BOX: {
@@ -78,25 +61,186 @@ Shape convertGeometry(const urdf::GeometrySharedPtr& geometry, const std::string
       const auto& cyl = static_cast<const urdf::Cylinder&>(*geometry);
       return Shape::cylinder(cyl.radius, cyl.length);
     }
-    case urdf::Geometry::MESH: {
-      const auto& mesh = static_cast<const urdf::Mesh&>(*geometry);
-      const std::string path = resolveMeshPath(mesh.filename, base_dir);
+    case urdf::Geometry::MESH:
       try {
-        return Shape::fromMesh(loadMesh(path, Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z)), path);
+        return Shape::fromMesh(loadMesh(path, scale), path);
       } catch (const Error& e) {
         fail(where, ": ", e.what());
       }
-    }
   }
   fail(where, ": unsupported geometry type ", static_cast<int>(geometry->type));
 }
 
-template <typename UrdfShape>
-PlacedShape convertPlaced(const UrdfShape& element, const std::string& base_dir, const std::string& where) {
+// Where a URDF element's mesh is, and its scale; an empty path for primitives.
+std::pair<std::string, Eigen::Vector3d> meshFileOf(const urdf::GeometrySharedPtr& geometry, const std::string& base_dir,
+                                                   const PackagePath& packages, const std::string& where) {
+  if (!geometry || geometry->type != urdf::Geometry::MESH) return {"", Eigen::Vector3d::Ones()};
+  const auto& mesh = static_cast<const urdf::Mesh&>(*geometry);
+  try {
+    return {resolveResourcePath(mesh.filename, base_dir, packages),
+            Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z)};
+  } catch (const Error& e) {
+    fail(where, ": mesh ", e.what());
+  }
+}
+
+struct ShapeSource {
+  std::string base_dir;
+  const PackagePath& packages;
+};
+
+PlacedShape convertCollision(const urdf::Collision& element, const ShapeSource& src, const std::string& where) {
   PlacedShape placed;
   placed.X_BS = toIsometry(element.origin);
-  placed.shape = convertGeometry(element.geometry, base_dir, where);
+  const auto [path, scale] = meshFileOf(element.geometry, src.base_dir, src.packages, where);
+  placed.shape = convertGeometry(element.geometry, path, scale, where);
   return placed;
+}
+
+// A visual: one shape, in the URDF's colour when it gives one; a mesh without one becomes a
+// shape per material of the mesh file, each in the file's colour.
+void appendVisual(const urdf::Visual& element, const ShapeSource& src, const std::string& where,
+                  std::vector<PlacedShape>& out) {
+  PlacedShape placed;
+  placed.X_BS = toIsometry(element.origin);
+  bool urdf_colour = false;
+  if (element.material) {
+    placed.material = element.material->name;
+    const auto& c = element.material->color;
+    urdf_colour = c.r != 0 || c.g != 0 || c.b != 0 || c.a != 0;
+    if (urdf_colour) placed.rgba = Eigen::Vector4d(c.r, c.g, c.b, c.a);
+  }
+  const auto [path, scale] = meshFileOf(element.geometry, src.base_dir, src.packages, where);
+  if (path.empty() || urdf_colour) {
+    placed.shape = convertGeometry(element.geometry, path, scale, where);
+    out.push_back(std::move(placed));
+    return;
+  }
+  std::vector<MeshPart> parts;
+  try {
+    parts = loadMeshParts(path, scale);
+  } catch (const Error& e) {
+    fail(where, ": ", e.what());
+  }
+  for (auto& part : parts) {
+    PlacedShape piece = placed;
+    piece.shape = Shape::fromMesh(part.mesh, path);
+    if (part.rgba) piece.rgba = *part.rgba;
+    if (piece.material.empty()) piece.material = part.material;
+    out.push_back(std::move(piece));
+  }
+}
+
+JointType jointTypeOf(const urdf::Joint& ujoint, const std::string& where) {
+  switch (ujoint.type) {
+    case urdf::Joint::REVOLUTE:
+      return JointType::Revolute;
+    case urdf::Joint::CONTINUOUS:
+      return JointType::Continuous;
+    case urdf::Joint::PRISMATIC:
+      return JointType::Prismatic;
+    case urdf::Joint::FIXED:
+      return JointType::Fixed;
+    case urdf::Joint::FLOATING:
+      fail(where, ": joint type 'floating' is not supported (use a fixed base)");
+    case urdf::Joint::PLANAR:
+      fail(where, ": joint type 'planar' is not supported");
+    default:
+      fail(where, ": unknown joint type");
+  }
+}
+
+Joint convertJoint(const urdf::Joint& ujoint, int parent_link, int child_link, const std::string& source) {
+  Joint joint;
+  joint.name = ujoint.name;
+  joint.parent_link = parent_link;
+  joint.child_link = child_link;
+  joint.X_PJ = toIsometry(ujoint.parent_to_joint_origin_transform);
+  const std::string where = "URDF '" + source + "': joint '" + ujoint.name + "'";
+  joint.type = jointTypeOf(ujoint, where);
+  if (joint.type != JointType::Fixed) {
+    const Eigen::Vector3d axis(ujoint.axis.x, ujoint.axis.y, ujoint.axis.z);
+    if (axis.norm() < 1e-12) fail(where, ": zero axis");
+    joint.axis = axis.normalized();
+  }
+  if (ujoint.limits) {
+    joint.limits.lower = ujoint.limits->lower;
+    joint.limits.upper = ujoint.limits->upper;
+    joint.limits.velocity = ujoint.limits->velocity;
+    joint.limits.effort = ujoint.limits->effort;
+  } else if ((joint.type == JointType::Revolute || joint.type == JointType::Prismatic) && !ujoint.mimic) {
+    fail(where, ": a ", toString(joint.type), " joint needs <limit lower upper effort velocity>");
+  }
+  if (joint.type == JointType::Continuous) {
+    joint.limits.lower = -std::numeric_limits<double>::infinity();
+    joint.limits.upper = std::numeric_limits<double>::infinity();
+  }
+  if (joint.limits.lower > joint.limits.upper)
+    fail(where, ": lower limit ", joint.limits.lower, " exceeds upper limit ", joint.limits.upper);
+  if (ujoint.mimic) {
+    if (joint.type == JointType::Fixed) fail(where, ": a fixed joint cannot mimic another");
+    joint.multiplier = ujoint.mimic->multiplier;
+    joint.offset = ujoint.mimic->offset;
+    if (!std::isfinite(joint.multiplier) || !std::isfinite(joint.offset))
+      fail(where, ": mimic multiplier ", joint.multiplier, " and offset ", joint.offset, " must be finite");
+  }
+  return joint;
+}
+
+Inertial convertInertial(const urdf::Inertial& u, const std::string& where) {
+  Inertial in;
+  in.mass = u.mass;
+  const Eigen::Isometry3d X_LI = toIsometry(u.origin);
+  in.p_LC = X_LI.translation();
+  Eigen::Matrix3d I;
+  I << u.ixx, u.ixy, u.ixz,  //
+      u.ixy, u.iyy, u.iyz,   //
+      u.ixz, u.iyz, u.izz;
+  in.I_C = X_LI.linear() * I * X_LI.linear().transpose();
+  if (in.mass < 0) fail(where, ": negative mass ", in.mass);
+  return in;
+}
+
+Link convertLink(const urdf::Link& ulink, int parent_link, const ShapeSource& src, const std::string& source) {
+  Link link;
+  link.name = ulink.name;
+  link.parent_link = parent_link;
+  const std::string where = "URDF '" + source + "': link '" + ulink.name + "'";
+  if (ulink.inertial) link.inertial = convertInertial(*ulink.inertial, where);
+  for (std::size_t i = 0; i < ulink.visual_array.size(); ++i)
+    appendVisual(*ulink.visual_array[i], src, where + " visual " + std::to_string(i), link.visuals);
+  for (std::size_t i = 0; i < ulink.collision_array.size(); ++i)
+    link.collisions.push_back(convertCollision(*ulink.collision_array[i], src, where + " collision " + std::to_string(i)));
+  return link;
+}
+
+// Points every mimic joint at its final leader, composing multipliers and offsets along chains
+// of mimics: q_c = m_c (m_b q_a + o_b) + o_c.
+void resolveMimics(const urdf::ModelInterface& model, std::vector<Joint>& joints, const std::string& source) {
+  std::map<std::string, int> index;
+  for (std::size_t j = 0; j < joints.size(); ++j) index[joints[j].name] = static_cast<int>(j);
+  for (auto& joint : joints) {
+    const auto ujoint = model.getJoint(joint.name);
+    if (!ujoint || !ujoint->mimic) continue;
+    const std::string where = "URDF '" + source + "': joint '" + joint.name + "'";
+    double m = 1.0, o = 0.0;
+    std::string leader = joint.name;
+    for (int hops = 0;; ++hops) {
+      const auto u = model.getJoint(leader);
+      if (!u || !u->mimic) break;
+      if (hops > static_cast<int>(joints.size())) fail(where, ": its mimic joints form a cycle");
+      o = m * u->mimic->offset + o;
+      m = m * u->mimic->multiplier;
+      leader = u->mimic->joint_name;
+      const auto it = index.find(leader);
+      if (it == index.end()) fail(where, ": mimics joint '", leader, "', which the URDF does not have");
+      if (joints[static_cast<std::size_t>(it->second)].type == JointType::Fixed)
+        fail(where, ": mimics joint '", leader, "', which is fixed");
+    }
+    joint.mimic_of = index.at(leader);
+    joint.multiplier = m;
+    joint.offset = o;
+  }
 }
 
 }  // namespace
@@ -115,16 +259,17 @@ const char* toString(JointType type) {
   return "?";
 }
 
-KinematicModelPtr KinematicModel::fromUrdfFile(const std::string& path) {
+KinematicModelPtr KinematicModel::fromUrdfFile(const std::string& path, const PackagePath& packages) {
   std::ifstream in(path);
   if (!in) fail("URDF '", path, "': file not found or not readable");
   std::stringstream text;
   text << in.rdbuf();
-  return fromUrdfString(text.str(), directoryOf(path), path);
+  return fromUrdfString(text.str(), directoryOf(path), path, packages);
 }
 
-KinematicModelPtr KinematicModel::fromUrdfString(const std::string& xml, const std::string& base_dir,
-                                                 const std::string& source) {
+namespace {
+
+urdf::ModelInterfaceSharedPtr parseUrdf(const std::string& xml, const std::string& source) {
   urdf::ModelInterfaceSharedPtr urdf_model;
   std::string parser_messages;
   {
@@ -137,10 +282,16 @@ KinematicModelPtr KinematicModel::fromUrdfString(const std::string& xml, const s
   }
   if (!urdf_model)
     fail("URDF '", source, "': could not be parsed", parser_messages.empty() ? std::string() : ": " + parser_messages);
+  if (!urdf_model->getRoot()) fail("URDF '", source, "': no root link");
+  return urdf_model;
+}
 
-  const urdf::LinkConstSharedPtr root = urdf_model->getRoot();
-  if (!root) fail("URDF '", source, "': no root link");
+}  // namespace
 
+KinematicModelPtr KinematicModel::fromUrdfString(const std::string& xml, const std::string& base_dir,
+                                                 const std::string& source, const PackagePath& packages) {
+  const urdf::ModelInterfaceSharedPtr urdf_model = parseUrdf(xml, source);
+  const ShapeSource shapes{base_dir, packages};
   std::vector<Link> links;
   std::vector<Joint> joints;
   // Depth-first, children in the order urdfdom keeps them (by joint name), so that the joints
@@ -148,91 +299,17 @@ KinematicModelPtr KinematicModel::fromUrdfString(const std::string& xml, const s
   std::function<void(const urdf::LinkConstSharedPtr&, int, const urdf::JointConstSharedPtr&)> visit =
       [&](const urdf::LinkConstSharedPtr& ulink, int parent_link, const urdf::JointConstSharedPtr& ujoint) {
         const int index = static_cast<int>(links.size());
-        Link link;
-        link.name = ulink->name;
-        link.parent_link = parent_link;
+        Link link = convertLink(*ulink, parent_link, shapes, source);
         if (ujoint) {
-          Joint joint;
-          joint.name = ujoint->name;
-          joint.parent_link = parent_link;
-          joint.child_link = index;
-          joint.X_PJ = toIsometry(ujoint->parent_to_joint_origin_transform);
-          const std::string where = "URDF '" + source + "': joint '" + ujoint->name + "'";
-          switch (ujoint->type) {
-            case urdf::Joint::REVOLUTE:
-              joint.type = JointType::Revolute;
-              break;
-            case urdf::Joint::CONTINUOUS:
-              joint.type = JointType::Continuous;
-              break;
-            case urdf::Joint::PRISMATIC:
-              joint.type = JointType::Prismatic;
-              break;
-            case urdf::Joint::FIXED:
-              joint.type = JointType::Fixed;
-              break;
-            case urdf::Joint::FLOATING:
-              fail(where, ": joint type 'floating' is not supported (use a fixed base)");
-            case urdf::Joint::PLANAR:
-              fail(where, ": joint type 'planar' is not supported");
-            default:
-              fail(where, ": unknown joint type");
-          }
-          if (ujoint->mimic) fail(where, ": mimic joints are not supported");
-          if (joint.type != JointType::Fixed) {
-            const Eigen::Vector3d axis(ujoint->axis.x, ujoint->axis.y, ujoint->axis.z);
-            if (axis.norm() < 1e-12) fail(where, ": zero axis");
-            joint.axis = axis.normalized();
-          }
-          if (ujoint->limits) {
-            joint.limits.lower = ujoint->limits->lower;
-            joint.limits.upper = ujoint->limits->upper;
-            joint.limits.velocity = ujoint->limits->velocity;
-            joint.limits.effort = ujoint->limits->effort;
-          } else if (joint.type == JointType::Revolute || joint.type == JointType::Prismatic) {
-            fail(where, ": a ", toString(joint.type), " joint needs <limit lower upper effort velocity>");
-          }
-          if (joint.type == JointType::Continuous) {
-            joint.limits.lower = -std::numeric_limits<double>::infinity();
-            joint.limits.upper = std::numeric_limits<double>::infinity();
-          }
-          if (joint.limits.lower > joint.limits.upper)
-            fail(where, ": lower limit ", joint.limits.lower, " exceeds upper limit ", joint.limits.upper);
           link.parent_joint = static_cast<int>(joints.size());
-          joints.push_back(joint);
+          joints.push_back(convertJoint(*ujoint, parent_link, index, source));
         }
-        const std::string where = "URDF '" + source + "': link '" + ulink->name + "'";
-        if (ulink->inertial) {
-          link.inertial.mass = ulink->inertial->mass;
-          const Eigen::Isometry3d X_LI = toIsometry(ulink->inertial->origin);
-          link.inertial.p_LC = X_LI.translation();
-          Eigen::Matrix3d I;
-          I << ulink->inertial->ixx, ulink->inertial->ixy, ulink->inertial->ixz,  //
-              ulink->inertial->ixy, ulink->inertial->iyy, ulink->inertial->iyz,   //
-              ulink->inertial->ixz, ulink->inertial->iyz, ulink->inertial->izz;
-          link.inertial.I_C = X_LI.linear() * I * X_LI.linear().transpose();
-          if (link.inertial.mass < 0) fail(where, ": negative mass ", link.inertial.mass);
-        }
-        for (std::size_t i = 0; i < ulink->visual_array.size(); ++i) {
-          const auto& visual = ulink->visual_array[i];
-          PlacedShape placed = convertPlaced(*visual, base_dir, where + " visual " + std::to_string(i));
-          if (visual->material) {
-            placed.material = visual->material->name;
-            const auto& c = visual->material->color;
-            if (c.r != 0 || c.g != 0 || c.b != 0 || c.a != 0) placed.rgba = Eigen::Vector4d(c.r, c.g, c.b, c.a);
-          }
-          link.visuals.push_back(std::move(placed));
-        }
-        for (std::size_t i = 0; i < ulink->collision_array.size(); ++i)
-          link.collisions.push_back(
-              convertPlaced(*ulink->collision_array[i], base_dir, where + " collision " + std::to_string(i)));
         links.push_back(std::move(link));
-        for (const auto& child_joint : ulink->child_joints) {
-          const auto child = urdf_model->getLink(child_joint->child_link_name);
-          visit(child, index, child_joint);
-        }
+        for (const auto& child_joint : ulink->child_joints)
+          visit(urdf_model->getLink(child_joint->child_link_name), index, child_joint);
       };
-  visit(root, -1, nullptr);
+  visit(urdf_model->getRoot(), -1, nullptr);
+  resolveMimics(*urdf_model, joints, source);
   return std::make_shared<KinematicModel>(urdf_model->getName(), source, std::move(links), std::move(joints));
 }
 
@@ -249,12 +326,19 @@ KinematicModel::KinematicModel(std::string name, std::string source, std::vector
     if (child.parent_joint != j || child.parent_link != joint.parent_link)
       fail("model '", name_, "': link '", child.name, "' does not name joint '", joint.name, "' as its parent");
     links_[static_cast<std::size_t>(joint.parent_link)].child_joints.push_back(j);
-    if (joint.type != JointType::Fixed) {
+    joint.q_index = -1;
+    if (joint.type != JointType::Fixed && !joint.isMimic()) {
       joint.q_index = static_cast<int>(q_joints_.size());
       q_joints_.push_back(j);
-    } else {
-      joint.q_index = -1;
     }
+  }
+  for (auto& joint : joints_) {
+    if (!joint.isMimic()) continue;
+    if (joint.mimic_of >= numJoints() || joints_[static_cast<std::size_t>(joint.mimic_of)].isMimic() ||
+        joints_[static_cast<std::size_t>(joint.mimic_of)].q_index < 0)
+      fail("model '", name_, "': mimic joint '", joint.name, "' must follow a movable joint that is no mimic itself");
+    if (joint.type == JointType::Fixed) fail("model '", name_, "': fixed joint '", joint.name, "' cannot mimic");
+    joint.q_index = joints_[static_cast<std::size_t>(joint.mimic_of)].q_index;
   }
   for (int l = 1; l < numLinks(); ++l)
     if (links_[static_cast<std::size_t>(l)].parent_joint < 0)
@@ -317,9 +401,27 @@ std::vector<int> KinematicModel::chainTo(int link) const {
   std::vector<int> chain;
   for (int l = link; l > 0; l = links_[static_cast<std::size_t>(l)].parent_link) {
     const Joint& joint = joints_[static_cast<std::size_t>(links_[static_cast<std::size_t>(l)].parent_joint)];
-    if (joint.q_index >= 0) chain.insert(chain.begin(), joint.q_index);
+    if (joint.q_index >= 0 && std::find(chain.begin(), chain.end(), joint.q_index) == chain.end())
+      chain.insert(chain.begin(), joint.q_index);
   }
   return chain;
+}
+
+bool KinematicModel::chainHasMimic(int link) const {
+  for (int l = link; l > 0; l = links_[static_cast<std::size_t>(l)].parent_link)
+    if (joints_[static_cast<std::size_t>(links_[static_cast<std::size_t>(l)].parent_joint)].isMimic()) return true;
+  return false;
+}
+
+std::vector<int> KinematicModel::followersOf(int leader) const {
+  std::vector<int> out;
+  for (int j = 0; j < numJoints(); ++j)
+    if (joints_[static_cast<std::size_t>(j)].mimic_of == leader) out.push_back(j);
+  return out;
+}
+
+int KinematicModel::numMimics() const {
+  return static_cast<int>(std::count_if(joints_.begin(), joints_.end(), [](const Joint& j) { return j.isMimic(); }));
 }
 
 std::size_t KinematicModel::triangleCount(bool visual) const {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "planner/model/geometry.hpp"
+#include "planner/model/package_path.hpp"
 
 namespace planner {
 
@@ -33,7 +34,21 @@ struct Joint {
   Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit axis in J
   JointLimits limits;
-  int q_index = -1;  ///< index into q, -1 for fixed joints
+  /// Index into q, -1 for fixed joints. A mimic joint shares its leader's index.
+  int q_index = -1;
+  /// Mimic joints (URDF <mimic>): the joint that drives this one (its final leader, through
+  /// chains of mimics), -1 for a joint of its own. Its position is multiplier * q + offset.
+  int mimic_of = -1;
+  double multiplier = 1.0;
+  double offset = 0.0;
+
+  bool isMimic() const { return mimic_of >= 0; }
+  /// The joint's position for the model's q (0 for fixed joints).
+  double position(const Eigen::VectorXd& q) const {
+    return q_index < 0 ? 0.0 : mimic_of < 0 ? q[q_index] : multiplier * q[q_index] + offset;
+  }
+  /// d(position)/dq[q_index]: 1, or the mimic multiplier.
+  double rate() const { return mimic_of < 0 ? 1.0 : multiplier; }
 };
 
 struct Inertial {
@@ -57,12 +72,15 @@ using KinematicModelPtr = std::shared_ptr<const KinematicModel>;
 
 class KinematicModel {
  public:
-  /// Loads a URDF file; mesh file names resolve relative to the file's folder. Throws
-  /// planner::Error naming the file and the element at fault.
-  static KinematicModelPtr fromUrdfFile(const std::string& path);
+  /// Loads a URDF file; mesh file names resolve relative to the file's folder, package://
+  /// names on `packages` (package_path.hpp). Throws planner::Error naming the file and the
+  /// element at fault.
+  static KinematicModelPtr fromUrdfFile(const std::string& path,
+                                        const PackagePath& packages = PackagePath::fromEnvironment());
   /// Parses URDF text; `base_dir` resolves relative mesh names, `source` names it in errors.
   static KinematicModelPtr fromUrdfString(const std::string& xml, const std::string& base_dir,
-                                          const std::string& source = "<string>");
+                                          const std::string& source = "<string>",
+                                          const PackagePath& packages = PackagePath::fromEnvironment());
 
   const std::string& name() const { return name_; }
   const std::string& source() const { return source_; }
@@ -74,7 +92,7 @@ class KinematicModel {
   const Link& link(int index) const { return links_.at(static_cast<std::size_t>(index)); }
   /// Joints in the same order; joint j's child link comes after its parent link.
   const Joint& joint(int index) const { return joints_.at(static_cast<std::size_t>(index)); }
-  /// The joint that moves q[q_index].
+  /// The joint that moves q[q_index] (the leader, when mimic joints follow it).
   const Joint& jointOfQ(int q_index) const { return joints_.at(static_cast<std::size_t>(q_joints_.at(q_index))); }
 
   std::optional<int> findLink(const std::string& name) const;
@@ -92,14 +110,22 @@ class KinematicModel {
 
   /// True if `ancestor` is `link` or lies on the path from the root to `link`.
   bool isAncestorOrSelf(int ancestor, int link) const;
-  /// q indices of the movable joints from the root to `link`, root first.
+  /// q indices of the movable joints from the root to `link`, root first (each once: a mimic
+  /// joint on the way adds its leader's index if the leader is not on the way itself).
   std::vector<int> chainTo(int link) const;
+  /// True if a mimic joint lies between the root and `link`.
+  bool chainHasMimic(int link) const;
+  /// Indices of the joints that mimic joint `leader` (empty for most).
+  std::vector<int> followersOf(int leader) const;
+  /// Number of mimic joints.
+  int numMimics() const;
 
   /// Sum of triangles over all collision (or visual) shapes.
   std::size_t triangleCount(bool visual) const;
   double totalMass() const;
 
-  /// Builds a model from parts (used by the URDF loader and by tests). Validates the tree.
+  /// Builds a model from parts (used by the URDF loader and by tests). Validates the tree and
+  /// gives mimic joints (mimic_of set to their leader) their leader's q index.
   KinematicModel(std::string name, std::string source, std::vector<Link> links, std::vector<Joint> joints);
 
  private:

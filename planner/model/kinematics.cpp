@@ -41,8 +41,7 @@ void forwardKinematics(const KinematicModel& model, KinematicData& data, const E
     const Eigen::Isometry3d X_WJ = data.X_WL[static_cast<std::size_t>(joint.parent_link)] * joint.X_PJ;
     data.axis_W[static_cast<std::size_t>(j)] = X_WJ.linear() * joint.axis;
     data.origin_W[static_cast<std::size_t>(j)] = X_WJ.translation();
-    const double qj = joint.q_index >= 0 ? q[joint.q_index] : 0.0;
-    data.X_WL[static_cast<std::size_t>(joint.child_link)] = X_WJ * jointMotion(joint, qj);
+    data.X_WL[static_cast<std::size_t>(joint.child_link)] = X_WJ * jointMotion(joint, joint.position(q));
   }
 }
 
@@ -52,18 +51,28 @@ void frameJacobian(const KinematicModel& model, const KinematicData& data, int l
   if (link < 0 || link >= model.numLinks()) fail("frameJacobian: link index ", link, " out of range");
   J.setZero();
   const Eigen::Vector3d p_WF = data.X_WL[static_cast<std::size_t>(link)] * p_LF;
-  for (int l = link; l > 0; l = model.link(l).parent_link) {
-    const int j = model.link(l).parent_joint;
-    const Joint& joint = model.joint(j);
-    if (joint.q_index < 0) continue;
+  auto column = [&](int j, const Joint& joint) {
     const Eigen::Vector3d& a = data.axis_W[static_cast<std::size_t>(j)];
+    Eigen::Matrix<double, 6, 1> c = Eigen::Matrix<double, 6, 1>::Zero();
     if (joint.type == JointType::Prismatic) {
-      J.col(joint.q_index).head<3>() = a;
+      c.head<3>() = a;
     } else {
-      J.col(joint.q_index).head<3>() = a.cross(p_WF - data.origin_W[static_cast<std::size_t>(j)]);
-      J.col(joint.q_index).tail<3>() = a;
+      c.head<3>() = a.cross(p_WF - data.origin_W[static_cast<std::size_t>(j)]);
+      c.tail<3>() = a;
     }
-  }
+    return c;
+  };
+  // Joints of their own first; then each mimic joint adds its column, scaled, to its leader's.
+  for (const bool mimics : {false, true})
+    for (int l = link; l > 0; l = model.link(l).parent_link) {
+      const int j = model.link(l).parent_joint;
+      const Joint& joint = model.joint(j);
+      if (joint.q_index < 0 || joint.isMimic() != mimics) continue;
+      if (mimics)
+        J.col(joint.q_index) += joint.rate() * column(j, joint);
+      else
+        J.col(joint.q_index) = column(j, joint);
+    }
 }
 
 Matrix6Xd frameJacobian(const KinematicModel& model, const KinematicData& data, int link, const Eigen::Vector3d& p_LF) {

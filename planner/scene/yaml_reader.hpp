@@ -14,6 +14,7 @@
 
 #include "planner/core/error.hpp"
 #include "planner/model/kinematic_model.hpp"
+#include "planner/model/mesh_file.hpp"
 #include "planner/scene/workcell.hpp"
 
 namespace planner::yaml {
@@ -288,6 +289,15 @@ class Reader {
       for (const auto& kv : node) {
         const std::string name = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
         const auto j = model.findJoint(name);
+        if (j && model.joint(*j).isMimic()) {
+          const Joint& follower = model.joint(*j);
+          error(kv.first, what + ": joint '" + name + "' of " + model.name() + " mimics joint '" +
+                              model.joint(follower.mimic_of).name + "' (it moves as " +
+                              formatNumber(follower.multiplier) + " x " + model.joint(follower.mimic_of).name +
+                              (follower.offset != 0 ? " + offset" : "") + "): give '" + model.joint(follower.mimic_of).name + "' instead");
+          named_ok = false;
+          continue;
+        }
         if (!j || model.joint(*j).q_index < 0) {
           std::vector<std::string> names;
           for (int i = 0; i < model.nq(); ++i) names.push_back(model.jointOfQ(i).name);

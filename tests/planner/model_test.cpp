@@ -4,6 +4,7 @@
 
 #include "planner/core/random.hpp"
 #include "planner/model/kinematics.hpp"
+#include "planner/model/mesh_file.hpp"
 #include "test_util.hpp"
 
 using namespace planner;

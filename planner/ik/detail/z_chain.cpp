@@ -32,6 +32,9 @@ bool isZRotation(const Eigen::Matrix3d& R, double tol, double* angle) {
 
 ZChain extractZChain(const KinematicModel& model, int frame) {
   ZChain chain;
+  if (model.chainHasMimic(frame))
+    fail("the chain to '", model.link(frame).name, "' of model '", model.name(),
+         "' has a mimic joint: closed forms need independent joints");
   chain.q_index = model.chainTo(frame);
   const int n = chain.size();
   KinematicData data(model);
