@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <string>
 
 #include "anim/cli/cli_util.hpp"
 #include "humanik/arm_ik.hpp"
@@ -13,11 +15,13 @@ namespace taskanim::cli {
 namespace {
 
 const char* kCheckHelp =
-    "usage: taskanim check SCENE.yaml\n\n"
+    "usage: taskanim check SCENE.yaml [--verbose]\n\n"
     "Loads a workcell scene and checks it: URDFs, meshes and frames exist, values are in range,\n"
     "the initial and goal configurations are collision-free, every grasp they name is reachable\n"
     "by the arm's IK and every home configuration is free. Prints every problem as\n"
-    "FILE:LINE:COL: error: MESSAGE on stderr, then a summary of a sound scene on stdout.\n\n"
+    "FILE:LINE:COL: error: MESSAGE on stderr, then a summary of a sound scene on stdout;\n"
+    "--verbose adds every collision body with its shapes and triangles (what the planner\n"
+    "collides with; 'taskanim render --show collision' draws it).\n\n"
     "exit status: 0 the scene is sound, 1 it has problems, 2 usage error\n"
     "format: docs/formats.md\n";
 
@@ -27,6 +31,22 @@ const char* kInfoHelp =
     "under the joint they follow), masses and collision geometry, and which IK solver 'auto'\n"
     "would choose for the frame LINK (default: the first of tool, tool0, ee_link, flange, tcp).\n\n"
     "exit status: 0 the model loaded, 1 it did not, 2 usage error\n";
+
+// Every collision body: its shapes by kind and the triangles they make.
+void printCollisionBodies(const planner::CollisionWorld& world) {
+  for (int b = 0; b < world.numBodies(); ++b) {
+    const auto& body = world.body(b);
+    std::map<std::string, int> kinds;
+    std::size_t triangles = 0;
+    for (const auto& s : body.shapes) {
+      ++kinds[planner::toString(s.shape.type)];
+      triangles += s.shape.triangleCount();
+    }
+    std::string list;
+    for (const auto& [kind, count] : kinds) list += (list.empty() ? "" : ", ") + std::to_string(count) + " " + kind;
+    std::printf("    body %-28s %-22s %7zu triangles\n", body.name.c_str(), list.c_str(), triangles);
+  }
+}
 
 }  // namespace
 
@@ -49,8 +69,17 @@ int runCheck(const Args& args) {
     std::fputs(kCheckHelp, stdout);
     return 0;
   }
-  if (args.size() != 1) return usageError("check", "expected one scene file");
-  const std::string& path = args[0];
+  std::string path;
+  bool verbose = false;
+  for (const auto& a : args) {
+    if (a == "--verbose" || a == "-v")
+      verbose = true;
+    else if (path.empty() && a.rfind("--", 0) != 0)
+      path = a;
+    else
+      return usageError("check", "unexpected argument '" + a + "'");
+  }
+  if (path.empty()) return usageError("check", "expected one scene file");
   const planner::SceneCheck check = planner::checkScene(path, humanik::makeIkSolver);
   if (!check.ok()) {
     for (const auto& p : check.problems) std::fprintf(stderr, "%s\n", p.toString().c_str());
@@ -81,6 +110,7 @@ int runCheck(const Args& args) {
     std::printf("    %s (%zu shape%s)\n", ob.name.c_str(), ob.shapes.size(), ob.shapes.size() == 1 ? "" : "s");
   std::printf("  bodies     %d collision bodies, %zu triangles, %zu allowed pairs\n", world->numBodies(),
               world->triangleCount(), world->allowedPairs().size());
+  if (verbose) printCollisionBodies(*world);
   for (const auto& note : check.notes) std::printf("  check      %s\n", note.c_str());
   std::printf("OK\n");
   return 0;

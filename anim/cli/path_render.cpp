@@ -66,7 +66,7 @@ void renderPathVideo(const planner::Workcell& cell, const std::string& scene_pat
   ro.height = options.height;
   ro.shadows = !spec.top;  // seen from straight above, shadows of tall posts only confuse
   render::Renderer renderer(ro);
-  render::WorkcellView view(cell, renderer);
+  render::WorkcellView view(cell, renderer, options.shown);
   const double aspect = double(options.width) / options.height;
   const render::Camera camera = spec.resolve(motionBounds(renderer, view, tl, path.segments.size()), aspect);
   const render::OverlayFonts fonts;
@@ -121,7 +121,7 @@ void renderPathSheet(const planner::Workcell& cell, const std::string& scene_pat
   ro.height = std::max(120, options.height / 3);
   ro.shadows = !spec.top;
   render::Renderer renderer(ro);
-  render::WorkcellView view(cell, renderer);
+  render::WorkcellView view(cell, renderer, options.shown);
   const render::Camera camera =
       spec.resolve(motionBounds(renderer, view, tl, path.segments.size()), double(ro.width) / ro.height);
   const render::OverlayFonts fonts;

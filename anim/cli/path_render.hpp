@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "anim/render/workcell_view.hpp"
+
 #include "planner/core/manipulation_path.hpp"
 #include "planner/scene/workcell.hpp"
 
@@ -17,6 +19,7 @@ struct PathRenderOptions {
   bool deterministic = false;
   bool quiet = false;
   std::string caption;
+  render::GeometryShown shown = render::GeometryShown::Visual;
 };
 
 /// Writes OUT.mp4 (atomically, as the video writer does). Progress on stderr unless quiet.

@@ -34,6 +34,8 @@ const char* kRenderHelp =
     "  -o, --output FILE    .png (still or contact sheet) or .mp4 (needs --orbit)\n"
     "  --size WxH           image size in pixels (default 1280x720; sheet panels 480x300)\n"
     "  --state NAME         initial (default) or goal\n"
+    "  --show WHAT          visual (default), collision (what the planner collides with, in orange),\n"
+    "                       or both (the collision shapes translucent over the visuals)\n"
     "camera (default: the scene's view: section, else iso):\n"
     "  --camera VIEW        iso, front, side, back, top, or AZIMUTH,ELEVATION in degrees\n"
     "  --eye X,Y,Z --target X,Y,Z   a look-at camera (metres, world frame)\n"
@@ -77,6 +79,7 @@ int runRender(const Args& args) {
   std::optional<int> width, height;
   int samples = 4, fps = 30, crf = 20, sheet = 0, columns = 4;
   std::string preset = "ultrafast";
+  render::GeometryShown shown = render::GeometryShown::Visual;
   bool shadows = true, ground = true, deterministic = false, quiet = false, caption_given = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -102,6 +105,12 @@ int runRender(const Args& args) {
       if (!v) return need(a);
       if (*v != "initial" && *v != "goal") return usage("--state '" + *v + "': expected initial or goal");
       state = *v;
+    } else if (a == "--show") {
+      auto v = value("--show");
+      if (!v) return need(a);
+      const auto g = render::geometryShownFromString(*v);
+      if (!g) return usage("--show '" + *v + "': expected visual, collision or both");
+      shown = *g;
     } else if (a == "--camera") {
       auto v = value("--camera");
       if (!v) return need(a);
@@ -198,6 +207,7 @@ int runRender(const Args& args) {
     ro.deterministic = deterministic;
     ro.quiet = quiet;
     ro.caption = caption_given ? caption : cell->name;
+    ro.shown = shown;
     if (endsWith(output, ".mp4"))
       renderPathVideo(*cell, scene_path, path, output, ro);
     else
@@ -247,7 +257,7 @@ int runRender(const Args& args) {
   options.shadows = shadows;
   options.ground = ground;
   render::Renderer renderer(options);
-  render::WorkcellView scene(cell, renderer);
+  render::WorkcellView scene(cell, renderer, shown);
   const planner::TaskState& task_state = state == "goal" ? cell.goal : cell.initial;
   // Figures' hands that hold the object close onto it (docs/humanik.md).
   const render::FrameContent frame = scene.frame(humanik::withHandsClosed(cell, task_state));

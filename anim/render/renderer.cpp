@@ -434,6 +434,36 @@ struct Renderer::Impl {
     if (sp.shadow_map >= 0) glUniform1i(sp.shadow_map, 0);
   }
 
+  // Translucent items (opacity < 1) over everything else: farthest first, blended
+  // (premultiplied), testing depth without writing it.
+  void drawTranslucent(const FrameContent& frame, const Camera& camera, const Eigen::Matrix4f& vp,
+                       const Eigen::Vector3f& fill) {
+    std::vector<std::pair<double, const DrawItem*>> order;
+    for (const auto& item : frame.items)
+      if (item.material.rgba.w() < 1.0f)
+        order.emplace_back(-(item.X_WM * meshes[item.mesh].bounds.center() - camera.eye).squaredNorm(), &item);
+    if (order.empty()) return;
+    std::stable_sort(order.begin(), order.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    setFrame(scene, vp, camera, fill);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    // An overlay that coincides with an opaque surface (collision over visual geometry) wins
+    // the depth test instead of fighting it.
+    glDepthFunc(GL_LEQUAL);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(-1.0f, -4.0f);
+    for (const auto& [key, item] : order) {
+      setMaterial(scene, item->material);
+      drawMesh(scene, meshes[item->mesh], item->X_WM);
+    }
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  }
+
   void render(const FrameContent& frame, const Camera& camera, Image& out) {
     for (const auto& item : frame.items)
       if (item.mesh < 0 || std::size_t(item.mesh) >= meshes.size())
@@ -469,6 +499,7 @@ struct Renderer::Impl {
     glBindTexture(GL_TEXTURE_2D, shadow_texture);
     setFrame(scene, vp, camera, fill);
     for (const auto& item : frame.items) {
+      if (item.material.rgba.w() < 1.0f) continue;  // translucent: drawn last
       setMaterial(scene, item.material);
       drawMesh(scene, meshes[item.mesh], item.X_WM);
     }
@@ -503,6 +534,8 @@ struct Renderer::Impl {
       setMaterial(ground_pass, m);
       drawMesh(ground_pass, ground, X);
     }
+
+    drawTranslucent(frame, camera, vp, fill);
 
     // Resolve with the background into the output target, then read it back.
     glBindFramebuffer(GL_FRAMEBUFFER, output_fbo);

@@ -31,6 +31,7 @@ flat out vec3 v_colour;
 flat out vec3 v_material;
 flat out vec3 v_fill;
 flat out float v_two_sided;
+flat out float v_alpha;
 void main() {
   vec4 world = u_model * vec4(a_position, 1.0);
   v_normal = u_normal_matrix * a_normal;
@@ -41,6 +42,7 @@ void main() {
   v_material = u_material;
   v_fill = u_fill_direction;
   v_two_sided = u_two_sided;
+  v_alpha = u_colour.a;
   gl_Position = u_view_projection * world;
 }
 )";
@@ -57,6 +59,7 @@ flat in vec3 v_colour;
 flat in vec3 v_material;
 flat in vec3 v_fill;
 flat in float v_two_sided;
+flat in float v_alpha;
 #if SHADOWS
 uniform sampler2DShadow u_shadow_map;
 #endif
@@ -105,7 +108,8 @@ void main() {
   float r = 1.0 - max(dot(n, v), 0.0);
   colour += RIM_COLOUR * (r * r * r) * (0.35 + 0.65 * ambient_mix) * mix(base, vec3(1.0), 0.5);
   colour = mix(colour, base, emissive);
-  o_colour = vec4(sqrt(clamp(colour, 0.0, 1.0)), 1.0);
+  // Premultiplied by the material's opacity (1 but for translucent overlays).
+  o_colour = vec4(sqrt(clamp(colour, 0.0, 1.0)) * v_alpha, v_alpha);
 }
 #endif
 )";

@@ -16,9 +16,23 @@ int segmentsFor(const planner::Shape& shape) {
   return r > 0.08 ? 48 : r > 0.02 ? 32 : 16;
 }
 
+// Collision geometry in the collision view: a flat, matte orange, opaque or translucent.
+Material collisionMaterial(bool translucent) {
+  Material m = Material::named("matte", Eigen::Vector4f(0.95f, 0.45f, 0.12f, translucent ? 0.45f : 1.0f));
+  m.specular = 0.1f;
+  return m;
+}
+
 }  // namespace
 
-WorkcellView::WorkcellView(const planner::Workcell& cell, Renderer& renderer) : cell_(cell) {
+std::optional<GeometryShown> geometryShownFromString(const std::string& text) {
+  if (text == "visual") return GeometryShown::Visual;
+  if (text == "collision") return GeometryShown::Collision;
+  if (text == "both") return GeometryShown::Both;
+  return std::nullopt;
+}
+
+WorkcellView::WorkcellView(const planner::Workcell& cell, Renderer& renderer, GeometryShown shown) : cell_(cell) {
   auto add = [&](const planner::PlacedShape& s) {
     const MeshData mesh = tessellate(s.shape, segmentsFor(s.shape));
     triangles_ += mesh.triangleCount();
@@ -30,8 +44,16 @@ WorkcellView::WorkcellView(const planner::Workcell& cell, Renderer& renderer) : 
     for (int l = 0; l < model.numLinks(); ++l) any_visual = any_visual || !model.link(l).visuals.empty();
     auto& links = arm_links_.emplace_back(model.numLinks());
     for (int l = 0; l < model.numLinks(); ++l) {
-      const auto& shapes = any_visual ? model.link(l).visuals : model.link(l).collisions;
-      for (const auto& s : shapes) links[l].push_back(add(s));
+      const auto& link = model.link(l);
+      if (shown != GeometryShown::Collision)
+        for (const auto& s : any_visual ? link.visuals : link.collisions) links[l].push_back(add(s));
+      if (shown == GeometryShown::Visual) continue;
+      for (const auto& s : link.collisions) {
+        Piece p = add(s);
+        p.material = collisionMaterial(shown == GeometryShown::Both);
+        p.casts_shadow = shown != GeometryShown::Both;
+        links[l].push_back(p);
+      }
     }
     kinematics_.emplace_back(model);
   }
@@ -85,7 +107,7 @@ FrameContent WorkcellView::frame(const planner::SystemConfig& config) {
     planner::forwardKinematics(*arm.model, kinematics_[a], config.arms[a], arm.X_WB);
     for (std::size_t l = 0; l < arm_links_[a].size(); ++l)
       for (const auto& p : arm_links_[a][l])
-        f.items.push_back(DrawItem{p.mesh, kinematics_[a].X_WL[l] * p.X_BS, p.material, true, true});
+        f.items.push_back(DrawItem{p.mesh, kinematics_[a].X_WL[l] * p.X_BS, p.material, p.casts_shadow, true});
   }
   for (const auto& p : object_) f.items.push_back(DrawItem{p.mesh, config.object * p.X_BS, p.material, true, true});
   return f;

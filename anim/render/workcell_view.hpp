@@ -3,6 +3,7 @@
 // obstacles, uploaded to a Renderer once; FrameContent for any system configuration.
 
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,11 +14,18 @@
 
 namespace taskanim::render {
 
+/// Which geometry of the arms is drawn: what people see (URDF visuals), what the planner
+/// collides with (collision shapes, in one flat colour), or the collision shapes translucent
+/// over the visuals. Objects and obstacles have one geometry for both.
+enum class GeometryShown { Visual, Collision, Both };
+/// "visual", "collision" or "both"; nothing for another word.
+std::optional<GeometryShown> geometryShownFromString(const std::string& text);
+
 class WorkcellView {
  public:
   /// Tessellates and uploads every shape. Arms are drawn with their URDF visuals (their
-  /// collision shapes when a model has no visuals at all).
-  WorkcellView(const planner::Workcell& cell, Renderer& renderer);
+  /// collision shapes when a model has no visuals at all), or as `shown` says.
+  WorkcellView(const planner::Workcell& cell, Renderer& renderer, GeometryShown shown = GeometryShown::Visual);
 
   /// The frame for a system configuration (arm joints and object pose).
   FrameContent frame(const planner::SystemConfig& config);
@@ -29,6 +37,7 @@ class WorkcellView {
     int mesh;
     Eigen::Isometry3d X_BS;  ///< in its body (link, object, obstacle)
     Material material;
+    bool casts_shadow = true;
   };
   const planner::Workcell& cell_;
   std::vector<std::vector<std::vector<Piece>>> arm_links_;  ///< [arm][link] -> pieces
