@@ -84,6 +84,10 @@ BENCHMARK_CAPTURE(ikSolve, puma560_closed_form, "puma560", "puma560");
 BENCHMARK_CAPTURE(ikSolve, general6r_numeric, "general6r", "numeric");
 BENCHMARK_CAPTURE(ikSolve, planar3_closed_form, "planar3", "planar3");
 BENCHMARK_CAPTURE(ikSolve, scara_closed_form, "scara", "scara");
+// A UR5 from a ROS-style description package (three parallel middle axes), closed form beside
+// the numeric solver on the same targets.
+BENCHMARK_CAPTURE(ikSolve, ur5_closed_form, "ur5_description/urdf/ur5_gripper", "ur");
+BENCHMARK_CAPTURE(ikSolve, ur5_numeric, "ur5_description/urdf/ur5_gripper", "numeric");
 BENCHMARK_CAPTURE(ikTrack, puma560_closed_form, "puma560", "puma560");
 BENCHMARK_CAPTURE(ikTrack, general6r_numeric, "general6r", "numeric");
 
