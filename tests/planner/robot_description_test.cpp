@@ -67,6 +67,26 @@ TEST(MeshFile, ColladaWithZUpAndCentimetresLandsOnTheSameShapeAsStl) {
   fs::remove_all(dir);
 }
 
+TEST(MeshFile, GltfIsTurnedFromYUpToZUp) {
+  const fs::path dir = fixtureDir("gltf");
+  // One triangle (0,0,0) (1,0,0) (0,1,0) in glTF's own axes, Y up.
+  testutil::writeText(dir / "tri.gltf",
+                      R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
+                      R"("meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],)"
+                      R"("buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,)"
+                      R"(AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],)"
+                      R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36}],)"
+                      R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3",)"
+                      R"("max":[1,1,0],"min":[0,0,0]}]})");
+  const auto mesh = loadMesh((dir / "tri.gltf").string());
+  ASSERT_EQ(mesh->triangles.size(), 1u);
+  bool up = false;
+  for (const auto& v : mesh->vertices) up = up || (v - Eigen::Vector3d(0, 0, 1)).norm() < 1e-9;
+  EXPECT_TRUE(up) << "glTF +Y should land on +Z";
+  for (const auto& v : mesh->vertices) EXPECT_NEAR(v.y(), 0.0, 1e-9);
+  fs::remove_all(dir);
+}
+
 TEST(MeshFile, ColladaMaterialsColourTheirOwnParts) {
   const fs::path dir = fixtureDir("materials");
   const auto parts = loadMeshParts((dir / "meshes/solid.dae").string());
