@@ -10,7 +10,7 @@ CMAKE_ARGS ?=
 DEB_PACKAGES := g++ cmake make pkg-config \
   libeigen3-dev liburdfdom-dev libfcl-dev libsimbody-dev libassimp-dev libyaml-cpp-dev \
   libgtest-dev libbenchmark-dev \
-  libosmesa6-dev libavcodec-dev libavformat-dev libavutil-dev libfreetype-dev libpng-dev fonts-dejavu-core \
+  libosmesa6-dev libavcodec-dev libavformat-dev libavutil-dev libfreetype-dev libpng-dev libjpeg-dev fonts-dejavu-core \
   ffmpeg libglpk-dev gnuplot-nox nlohmann-json3-dev
 
 .PHONY: all deps build test test-unit test-sanitize demo bench format clean

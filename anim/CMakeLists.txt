@@ -3,6 +3,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET GLOBAL libavcodec libavformat libavutil)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+find_package(JPEG REQUIRED)
 find_package(Threads REQUIRED)
 
 file(GLOB_RECURSE TASKANIM_ANIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp
@@ -13,7 +14,7 @@ add_library(taskanim_anim ${TASKANIM_ANIM_SOURCES})
 add_library(TaskAnim::anim ALIAS taskanim_anim)
 target_include_directories(taskanim_anim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(taskanim_anim PUBLIC taskanim_planner PRIVATE PkgConfig::OSMESA PkgConfig::FFMPEG
-                      PkgConfig::FREETYPE PkgConfig::LIBPNG yaml-cpp Threads::Threads taskanim_warnings)
+                      PkgConfig::FREETYPE PkgConfig::LIBPNG JPEG::JPEG yaml-cpp Threads::Threads taskanim_warnings)
 
 # The command-line front end.
 add_executable(taskanim cli/main.cpp cli/commands.cpp cli/render_command.cpp cli/topp_command.cpp

@@ -67,6 +67,8 @@ void renderPathVideo(const planner::Workcell& cell, const std::string& scene_pat
   ro.shadows = !spec.top;  // seen from straight above, shadows of tall posts only confuse
   render::Renderer renderer(ro);
   render::WorkcellView view(cell, renderer, options.shown);
+  if (!options.quiet)
+    for (const auto& w : view.warnings()) std::fprintf(stderr, "render: warning: %s\n", w.c_str());
   const double aspect = double(options.width) / options.height;
   const render::Camera camera = spec.resolve(motionBounds(renderer, view, tl, path.segments.size()), aspect);
   const render::OverlayFonts fonts;
@@ -122,6 +124,8 @@ void renderPathSheet(const planner::Workcell& cell, const std::string& scene_pat
   ro.shadows = !spec.top;
   render::Renderer renderer(ro);
   render::WorkcellView view(cell, renderer, options.shown);
+  if (!options.quiet)
+    for (const auto& w : view.warnings()) std::fprintf(stderr, "render: warning: %s\n", w.c_str());
   const render::Camera camera =
       spec.resolve(motionBounds(renderer, view, tl, path.segments.size()), double(ro.width) / ro.height);
   const render::OverlayFonts fonts;

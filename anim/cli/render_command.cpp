@@ -258,6 +258,7 @@ int runRender(const Args& args) {
   options.ground = ground;
   render::Renderer renderer(options);
   render::WorkcellView scene(cell, renderer, shown);
+  for (const auto& w : scene.warnings()) std::fprintf(stderr, "render: warning: %s\n", w.c_str());
   const planner::TaskState& task_state = state == "goal" ? cell.goal : cell.initial;
   // Figures' hands that hold the object close onto it (docs/humanik.md).
   const render::FrameContent frame = scene.frame(humanik::withHandsClosed(cell, task_state));

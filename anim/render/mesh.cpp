@@ -69,6 +69,13 @@ void MeshData::append(const MeshData& other, const Eigen::Isometry3d& X) {
     normals.push_back(R * other.normals[i]);
   }
   for (auto i : other.indices) indices.push_back(base + i);
+  if (!other.uvs.empty() || !uvs.empty()) {
+    uvs.resize(base, Eigen::Vector2f::Zero());
+    if (other.uvs.size() == other.positions.size())
+      uvs.insert(uvs.end(), other.uvs.begin(), other.uvs.end());
+    else
+      uvs.resize(positions.size(), Eigen::Vector2f::Zero());
+  }
 }
 
 MeshData boxMesh(const Eigen::Vector3d& size) {
@@ -172,12 +179,16 @@ MeshData smoothMesh(const planner::TriangleMesh& mesh, double crease_deg) {
       corner_angle[t][k] = a.norm() > 0 && b.norm() > 0 ? std::atan2(a.cross(b).norm(), a.dot(b)) : 0.0;
     }
   }
-  // Faces around each vertex (positions welded by value so split OBJ vertices still smooth).
-  std::map<std::array<double, 3>, std::vector<std::pair<std::size_t, int>>> around;
+  // Faces around each vertex (positions welded by value so split OBJ vertices still smooth;
+  // with texture coordinates, only corners that also share them, so texture seams stay).
+  const bool textured = mesh.uvs.size() == mesh.vertices.size() && !mesh.uvs.empty();
+  std::map<std::array<double, 5>, std::vector<std::pair<std::size_t, int>>> around;
   for (std::size_t t = 0; t < nt; ++t)
     for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d& p = mesh.vertices[mesh.triangles[t][k]];
-      around[{p.x(), p.y(), p.z()}].emplace_back(t, k);
+      const int v = mesh.triangles[t][k];
+      const Eigen::Vector3d& p = mesh.vertices[v];
+      const Eigen::Vector2f uv = textured ? mesh.uvs[v] : Eigen::Vector2f::Zero();
+      around[{p.x(), p.y(), p.z(), uv.x(), uv.y()}].emplace_back(t, k);
     }
   const double cos_crease = std::cos(crease_deg * kPi / 180.0);
   MeshData out;
@@ -206,6 +217,7 @@ MeshData smoothMesh(const planner::TriangleMesh& mesh, double crease_deg) {
       if (n.squaredNorm() == 0.0) n = g.first;
       const auto index = std::uint32_t(out.positions.size());
       addVertex(out, Eigen::Vector3d(key[0], key[1], key[2]), n);
+      if (textured) out.uvs.emplace_back(float(key[3]), float(key[4]));
       for (auto c : g.second) {
         out.indices[corners[c].first * 3 + corners[c].second] = index;
         done[c] = true;

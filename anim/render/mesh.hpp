@@ -15,6 +15,7 @@ struct MeshData {
   std::vector<Eigen::Vector3f> positions;
   std::vector<Eigen::Vector3f> normals;  ///< unit, one per position
   std::vector<std::uint32_t> indices;    ///< three per triangle, counter-clockwise outward
+  std::vector<Eigen::Vector2f> uvs;      ///< texture coordinates, one per position, or empty
 
   std::size_t triangleCount() const { return indices.size() / 3; }
   /// True when the surface is closed and consistently wound (every edge, with positions

@@ -82,13 +82,17 @@ struct GpuMesh {
   GLsizei index_count = 0;
   Eigen::AlignedBox3d bounds;
   bool closed = false;  ///< back faces can be culled
+  bool has_uv = false;  ///< carries texture coordinates (attribute 2)
 };
 
 void upload(GpuMesh& g, const MeshData& mesh, GLenum usage) {
-  std::vector<float> interleaved(mesh.positions.size() * 6);
+  const bool uv = !mesh.uvs.empty() && mesh.uvs.size() == mesh.positions.size();
+  const std::size_t stride = uv ? 8 : 6;
+  std::vector<float> interleaved(mesh.positions.size() * stride);
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-    std::memcpy(&interleaved[i * 6], mesh.positions[i].data(), 3 * sizeof(float));
-    std::memcpy(&interleaved[i * 6 + 3], mesh.normals[i].data(), 3 * sizeof(float));
+    std::memcpy(&interleaved[i * stride], mesh.positions[i].data(), 3 * sizeof(float));
+    std::memcpy(&interleaved[i * stride + 3], mesh.normals[i].data(), 3 * sizeof(float));
+    if (uv) std::memcpy(&interleaved[i * stride + 6], mesh.uvs[i].data(), 2 * sizeof(float));
   }
   if (!g.vao) {
     glGenVertexArrays(1, &g.vao);
@@ -101,11 +105,19 @@ void upload(GpuMesh& g, const MeshData& mesh, GLenum usage) {
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ebo);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)), mesh.indices.data(),
                usage);
+  const GLsizei bytes = GLsizei(stride * sizeof(float));
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, bytes, nullptr);
   glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, bytes, reinterpret_cast<void*>(3 * sizeof(float)));
+  if (uv) {
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, bytes, reinterpret_cast<void*>(6 * sizeof(float)));
+  } else {
+    glDisableVertexAttribArray(2);
+  }
   glBindVertexArray(0);
+  g.has_uv = uv;
   g.index_count = GLsizei(mesh.indices.size());
   g.bounds = mesh.bounds();
   g.closed = usage == GL_STATIC_DRAW && mesh.isClosed() && mesh.signedVolume() > 0.0;
@@ -224,9 +236,10 @@ struct Renderer::Impl {
   struct SceneProgram {
     GLuint id = 0;
     GLint model = -1, normal_matrix = -1, view_projection = -1, light_matrix = -1, eye = -1, colour = -1, material = -1,
-          fill_direction = -1, ground = -1, shadow_map = -1, two_sided = -1;
+          fill_direction = -1, ground = -1, shadow_map = -1, two_sided = -1, texture = -1;
   };
-  SceneProgram scene, ground_pass;
+  SceneProgram scene, ground_pass, textured;  ///< textured: scene with a diffuse texture
+  std::vector<GLuint> textures;
   GLint depth_light_model = -1, resolve_scene = -1;
 
   void makeCurrent() {
@@ -290,7 +303,7 @@ struct Renderer::Impl {
   }
 
   // The constants the fragment shaders are compiled with (see shaders.hpp).
-  std::string prelude(bool ground) const {
+  std::string prelude(bool ground, bool texture = false) const {
     auto vec3 = [](const Eigen::Vector3f& v) {
       char text[96];
       std::snprintf(text, sizeof text, "vec3(%.6f, %.6f, %.6f)", v.x(), v.y(), v.z());
@@ -300,6 +313,7 @@ struct Renderer::Impl {
     std::string p = "#version 330 core\n";
     p += "#define SHADOWS " + std::string(options.shadows ? "1" : "0") + "\n";
     p += "#define GROUND " + std::string(ground ? "1" : "0") + "\n";
+    p += "#define TEXTURED " + std::string(texture ? "1" : "0") + "\n";
     p += "#define SHADOW_TEXEL " + std::to_string(1.0 / options.shadow_map_size) + "\n";
     p += "#define KEY_DIRECTION " + vec3(key) + "\n";
     p += "#define KEY_COLOUR " + vec3({0.95f, 0.90f, 0.82f}) + "\n";
@@ -314,9 +328,9 @@ struct Renderer::Impl {
     return p;
   }
 
-  SceneProgram sceneProgram(bool ground) {
+  SceneProgram sceneProgram(bool ground, bool texture = false) {
     SceneProgram sp;
-    const std::string head = prelude(ground);
+    const std::string head = prelude(ground, texture);
     sp.id = link((head + shaders::kSceneVertex).c_str(), (head + shaders::kSceneFragment).c_str());
     auto loc = [&](const char* name) { return glGetUniformLocation(sp.id, name); };
     sp.model = loc("u_model");
@@ -330,12 +344,14 @@ struct Renderer::Impl {
     sp.ground = loc("u_ground");
     sp.shadow_map = loc("u_shadow_map");
     sp.two_sided = loc("u_two_sided");
+    sp.texture = loc("u_texture");
     return sp;
   }
 
   void createPrograms() {
     scene = sceneProgram(false);
     ground_pass = sceneProgram(true);
+    textured = sceneProgram(false, true);
     depth_program = link(shaders::kDepthVertex, shaders::kDepthFragment);
     resolve_program = link(shaders::kFullscreenVertex, (prelude(false) + shaders::kResolveFragment).c_str());
     depth_light_model = glGetUniformLocation(depth_program, "u_light_model");
@@ -432,6 +448,32 @@ struct Renderer::Impl {
     glUniform3fv(sp.fill_direction, 1, fill.data());
     glUniform3f(sp.ground, 0.0f, 0.0f, 1.0f);
     if (sp.shadow_map >= 0) glUniform1i(sp.shadow_map, 0);
+    if (sp.texture >= 0) glUniform1i(sp.texture, 2);
+  }
+
+  bool isTextured(const DrawItem& item) const {
+    return item.material.texture >= 0 && meshes[item.mesh].has_uv;
+  }
+
+  void bindTexture(int texture) const {
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, textures[std::size_t(texture)]);
+    glActiveTexture(GL_TEXTURE0);
+  }
+
+  // Opaque textured items, with the program that samples their texture.
+  void drawTextured(const FrameContent& frame, const Camera& camera, const Eigen::Matrix4f& vp,
+                    const Eigen::Vector3f& fill) {
+    bool any = false;
+    for (const auto& item : frame.items) {
+      if (item.material.rgba.w() < 1.0f || !isTextured(item)) continue;
+      if (!any) setFrame(textured, vp, camera, fill);
+      any = true;
+      bindTexture(item.material.texture);
+      setMaterial(textured, item.material);
+      drawMesh(textured, meshes[item.mesh], item.X_WM);
+    }
+    if (any) setFrame(scene, vp, camera, fill);
   }
 
   // Translucent items (opacity < 1) over everything else: farthest first, blended
@@ -455,8 +497,16 @@ struct Renderer::Impl {
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(-1.0f, -4.0f);
     for (const auto& [key, item] : order) {
-      setMaterial(scene, item->material);
-      drawMesh(scene, meshes[item->mesh], item->X_WM);
+      const bool tex = isTextured(*item);
+      const SceneProgram& sp = tex ? textured : scene;
+      if (tex) {
+        setFrame(textured, vp, camera, fill);
+        bindTexture(item->material.texture);
+      } else {
+        setFrame(scene, vp, camera, fill);
+      }
+      setMaterial(sp, item->material);
+      drawMesh(sp, meshes[item->mesh], item->X_WM);
     }
     glDisable(GL_POLYGON_OFFSET_FILL);
     glDepthFunc(GL_LESS);
@@ -465,9 +515,12 @@ struct Renderer::Impl {
   }
 
   void render(const FrameContent& frame, const Camera& camera, Image& out) {
-    for (const auto& item : frame.items)
+    for (const auto& item : frame.items) {
       if (item.mesh < 0 || std::size_t(item.mesh) >= meshes.size())
         planner::fail("renderer: draw item refers to mesh ", item.mesh, " of ", meshes.size());
+      if (item.material.texture >= int(textures.size()))
+        planner::fail("renderer: draw item refers to texture ", item.material.texture, " of ", textures.size());
+    }
     const int w = options.width, h = options.height;
     const Eigen::AlignedBox3d b = bounds(frame);
     const bool have_scene = !b.isEmpty();
@@ -499,10 +552,11 @@ struct Renderer::Impl {
     glBindTexture(GL_TEXTURE_2D, shadow_texture);
     setFrame(scene, vp, camera, fill);
     for (const auto& item : frame.items) {
-      if (item.material.rgba.w() < 1.0f) continue;  // translucent: drawn last
+      if (item.material.rgba.w() < 1.0f || isTextured(item)) continue;  // translucent: drawn last
       setMaterial(scene, item.material);
       drawMesh(scene, meshes[item.mesh], item.X_WM);
     }
+    drawTextured(frame, camera, vp, fill);
     // Traces: one batch (one upload, one draw) per colour, in the order the colours appear.
     std::vector<Eigen::Vector4f> colours;
     for (const auto& t : frame.traces)
@@ -624,6 +678,31 @@ int Renderer::addMesh(const MeshData& mesh) {
   upload(g, mesh, GL_STATIC_DRAW);
   impl_->meshes.push_back(g);
   return int(impl_->meshes.size() - 1);
+}
+
+int Renderer::addTexture(const Image& image) {
+  if (image.empty() || image.width() > 16384 || image.height() > 16384)
+    planner::fail("renderer: a texture of ", image.width(), "x", image.height(), " pixels cannot be used");
+  impl_->makeCurrent();
+  // GL's first row is the bottom one (v = 0): upload the image bottom row first.
+  std::vector<std::uint8_t> rows(image.bytes());
+  const std::size_t stride = std::size_t(image.width()) * 4;
+  for (int y = 0; y < image.height(); ++y)
+    std::memcpy(&rows[std::size_t(image.height() - 1 - y) * stride], image.row(y), stride);
+  GLuint id = 0;
+  glGenTextures(1, &id);
+  glBindTexture(GL_TEXTURE_2D, id);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, image.width(), image.height(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
+               rows.data());
+  glGenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  impl_->textures.push_back(id);
+  return int(impl_->textures.size() - 1);
 }
 
 Eigen::AlignedBox3d Renderer::meshBounds(int mesh) const {

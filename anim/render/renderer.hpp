@@ -23,6 +23,9 @@ struct Material {
   float specular = 0.25f;   ///< strength of the Blinn-Phong highlight
   float shininess = 40.0f;  ///< its exponent
   float emissive = 0.0f;    ///< 1 = drawn in its flat colour, unlit (traces, markers)
+  /// A texture from Renderer::addTexture that multiplies the colour (meshes with texture
+  /// coordinates), or -1.
+  int texture = -1;
   /// A preset by name: "metal"/"steel"/"aluminium" shine, "rubber"/"matte"/"wood" do not,
   /// anything else is a satin plastic. The colour is `rgba`.
   static Material named(const std::string& name, const Eigen::Vector4f& rgba);
@@ -86,6 +89,9 @@ class Renderer {
 
   /// Uploads a mesh once; returns its id for DrawItem::mesh.
   int addMesh(const MeshData& mesh);
+  /// Uploads an sRGB image as a texture (mipmapped, repeating) for Material::texture; returns
+  /// its index. Throws planner::Error for an empty or oversized image.
+  int addTexture(const Image& image);
   std::size_t meshCount() const;
   std::size_t triangleCount(int mesh) const;
   /// Bounds of a mesh in its own frame.

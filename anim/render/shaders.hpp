@@ -8,11 +8,15 @@
 
 namespace taskanim::render::shaders {
 
-// Prelude defines: SHADOWS (0/1), GROUND (0/1), SHADOW_TEXEL, KEY_DIRECTION, KEY_COLOUR,
+// Prelude defines: SHADOWS (0/1), GROUND (0/1), TEXTURED (0/1), SHADOW_TEXEL, KEY_DIRECTION, KEY_COLOUR,
 // FILL_COLOUR, RIM_COLOUR, SKY, GROUND_AMBIENT (vec3 expressions, linear light).
 inline constexpr const char* kSceneVertex = R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
+#if TEXTURED
+layout(location = 2) in vec2 a_uv;
+out vec2 v_uv;
+#endif
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
 uniform mat4 u_view_projection;
@@ -43,6 +47,9 @@ void main() {
   v_fill = u_fill_direction;
   v_two_sided = u_two_sided;
   v_alpha = u_colour.a;
+#if TEXTURED
+  v_uv = a_uv;
+#endif
   gl_Position = u_view_projection * world;
 }
 )";
@@ -60,6 +67,10 @@ flat in vec3 v_material;
 flat in vec3 v_fill;
 flat in float v_two_sided;
 flat in float v_alpha;
+#if TEXTURED
+in vec2 v_uv;
+uniform sampler2D u_texture;  // sRGB texels, read back in linear light
+#endif
 #if SHADOWS
 uniform sampler2DShadow u_shadow_map;
 #endif
@@ -90,6 +101,9 @@ void main() {
 #else
 void main() {
   vec3 base = v_colour;
+#if TEXTURED
+  base *= texture(u_texture, v_uv).rgb;
+#endif
   float specular = v_material.x, shininess = v_material.y, emissive = v_material.z;
   vec3 n = normalize(v_normal);
   if (v_two_sided > 0.5 && !gl_FrontFacing) n = -n;

@@ -1,5 +1,6 @@
 #include "anim/render/workcell_view.hpp"
 
+#include "anim/render/image_file.hpp"
 #include "planner/core/error.hpp"
 
 namespace taskanim::render {
@@ -32,11 +33,31 @@ std::optional<GeometryShown> geometryShownFromString(const std::string& text) {
   return std::nullopt;
 }
 
+int WorkcellView::textureOf(const std::string& file, Renderer& renderer) {
+  const auto known = textures_.find(file);
+  if (known != textures_.end()) return known->second;
+  int id = -1;
+  if (!file.empty() && file[0] == '*') {
+    warnings_.push_back("texture " + file + " is embedded in its mesh file, which is not read: drawn in the "
+                        "material's colour");
+  } else {
+    try {
+      id = renderer.addTexture(readImage(file));
+    } catch (const planner::Error& e) {
+      warnings_.push_back(std::string("texture: ") + e.what() + ": drawn in the material's colour");
+    }
+  }
+  textures_[file] = id;
+  return id;
+}
+
 WorkcellView::WorkcellView(const planner::Workcell& cell, Renderer& renderer, GeometryShown shown) : cell_(cell) {
   auto add = [&](const planner::PlacedShape& s) {
     const MeshData mesh = tessellate(s.shape, segmentsFor(s.shape));
     triangles_ += mesh.triangleCount();
-    return Piece{renderer.addMesh(mesh), s.X_BS, materialOf(s)};
+    Material material = materialOf(s);
+    if (!s.texture.empty() && !mesh.uvs.empty()) material.texture = textureOf(s.texture, renderer);
+    return Piece{renderer.addMesh(mesh), s.X_BS, material};
   };
   for (const auto& arm : cell.arms) {
     const auto& model = *arm.model;

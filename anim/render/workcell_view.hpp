@@ -3,6 +3,7 @@
 // obstacles, uploaded to a Renderer once; FrameContent for any system configuration.
 
 #include <Eigen/Geometry>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,6 +32,9 @@ class WorkcellView {
   FrameContent frame(const planner::SystemConfig& config);
   /// Triangles drawn per frame.
   std::size_t triangleCount() const { return triangles_; }
+  /// What could not be drawn as the files say (a texture that could not be read, say), one
+  /// line each, for the caller to report.
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   struct Piece {
@@ -46,6 +50,9 @@ class WorkcellView {
   std::vector<DrawItem> obstacles_;
   Eigen::AlignedBox2d floor_;  ///< footprint of the floor slabs' top faces
   std::size_t triangles_ = 0;
+  std::map<std::string, int> textures_;  ///< image file -> renderer texture (-1: unreadable)
+  std::vector<std::string> warnings_;
+  int textureOf(const std::string& file, Renderer& renderer);
 };
 
 }  // namespace taskanim::render

@@ -13,6 +13,9 @@ namespace planner {
 struct TriangleMesh {
   std::vector<Eigen::Vector3d> vertices;
   std::vector<Eigen::Vector3i> triangles;  ///< indices into vertices, counter-clockwise outward
+  /// Texture coordinates, one per vertex (u right, v up: 0,0 is the image's bottom left), for
+  /// visual meshes whose material has a texture; empty otherwise.
+  std::vector<Eigen::Vector2f> uvs;
 };
 using TriangleMeshPtr = std::shared_ptr<const TriangleMesh>;
 
@@ -45,6 +48,9 @@ struct PlacedShape {
   Shape shape;
   Eigen::Vector4d rgba{0.7, 0.7, 0.7, 1.0};  ///< colour for renderers (visuals only)
   std::string material;
+  /// Image file of the diffuse texture (visual meshes with texture coordinates), "" if none;
+  /// the colour multiplies it.
+  std::string texture;
 };
 
 /// Human-readable name of a shape type ("box", "sphere", "cylinder", "mesh").

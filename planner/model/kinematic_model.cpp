@@ -97,21 +97,20 @@ PlacedShape convertCollision(const urdf::Collision& element, const ShapeSource& 
   return placed;
 }
 
-// A visual: one shape, in the URDF's colour when it gives one; a mesh without one becomes a
-// shape per material of the mesh file, each in the file's colour.
+// A visual: a primitive in the URDF's colour; a mesh as one shape per material of its file.
+// As in RViz, a part with a material of its own keeps that colour and the URDF's <material>
+// colours the parts without one (STL, OBJ without .mtl).
 void appendVisual(const urdf::Visual& element, const ShapeSource& src, const std::string& where,
                   std::vector<PlacedShape>& out) {
   PlacedShape placed;
   placed.X_BS = toIsometry(element.origin);
-  bool urdf_colour = false;
   if (element.material) {
     placed.material = element.material->name;
     const auto& c = element.material->color;
-    urdf_colour = c.r != 0 || c.g != 0 || c.b != 0 || c.a != 0;
-    if (urdf_colour) placed.rgba = Eigen::Vector4d(c.r, c.g, c.b, c.a);
+    if (c.r != 0 || c.g != 0 || c.b != 0 || c.a != 0) placed.rgba = Eigen::Vector4d(c.r, c.g, c.b, c.a);
   }
   const auto [path, scale] = meshFileOf(element.geometry, src.base_dir, src.packages, where);
-  if (path.empty() || urdf_colour) {
+  if (path.empty()) {
     placed.shape = convertGeometry(element.geometry, path, scale, where);
     out.push_back(std::move(placed));
     return;
@@ -125,8 +124,11 @@ void appendVisual(const urdf::Visual& element, const ShapeSource& src, const std
   for (auto& part : parts) {
     PlacedShape piece = placed;
     piece.shape = Shape::fromMesh(part.mesh, path);
-    if (part.rgba) piece.rgba = *part.rgba;
-    if (piece.material.empty()) piece.material = part.material;
+    if (part.rgba) {
+      piece.rgba = *part.rgba;
+      piece.material = part.material;
+    }
+    piece.texture = part.texture;
     out.push_back(std::move(piece));
   }
 }

@@ -38,10 +38,31 @@ struct PartBuilder {
   std::shared_ptr<TriangleMesh> mesh = std::make_shared<TriangleMesh>();
   std::optional<Eigen::Vector4d> rgba;
   std::string material;
+  std::string texture;
 };
 
+// The diffuse texture a material names: a file beside the mesh file (URL-ish prefixes and
+// escapes that exporters write undone), "*N" for an embedded one, "" for none.
+std::string textureOf(const aiMaterial* material, const std::string& mesh_path) {
+  aiString name;
+  if (material == nullptr || material->GetTextureCount(aiTextureType_DIFFUSE) == 0 ||
+      material->GetTexture(aiTextureType_DIFFUSE, 0, &name) != AI_SUCCESS)
+    return "";
+  std::string file = name.C_Str();
+  if (file.empty()) return "";
+  if (file[0] == '*') return file;
+  if (file.rfind("file://", 0) == 0) file = file.substr(7);
+  for (std::size_t i; (i = file.find("%20")) != std::string::npos;) file.replace(i, 3, " ");
+  std::replace(file.begin(), file.end(), '\\', '/');
+  if (file[0] == '/') return file;
+  const auto slash = mesh_path.find_last_of('/');
+  return slash == std::string::npos ? file : mesh_path.substr(0, slash + 1) + file;
+}
+
+// The colour a file gives a material; nothing for the stand-in assimp makes for files that
+// have none (STL, OBJ without .mtl).
 std::optional<Eigen::Vector4d> diffuseOf(const aiMaterial* material) {
-  if (material == nullptr) return std::nullopt;
+  if (material == nullptr || std::string(material->GetName().C_Str()) == AI_DEFAULT_MATERIAL_NAME) return std::nullopt;
   aiColor4D c;
   if (material->Get(AI_MATKEY_COLOR_DIFFUSE, c) != AI_SUCCESS) return std::nullopt;
   float opacity = 1.0f;
@@ -51,11 +72,15 @@ std::optional<Eigen::Vector4d> diffuseOf(const aiMaterial* material) {
   return Eigen::Vector4d(c.r, c.g, c.b, std::clamp(double(opacity), 0.0, 1.0));
 }
 
-void appendMesh(const aiMesh* mesh, const aiMatrix4x4& X, const Eigen::Vector3d& scale, TriangleMesh& out) {
+void appendMesh(const aiMesh* mesh, const aiMatrix4x4& X, const Eigen::Vector3d& scale, bool textured,
+                TriangleMesh& out) {
   const int base = static_cast<int>(out.vertices.size());
   for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
     const aiVector3D p = X * mesh->mVertices[v];
     out.vertices.emplace_back(p.x * scale.x(), p.y * scale.y(), p.z * scale.z());
+    if (!textured) continue;
+    const bool has = mesh->HasTextureCoords(0);
+    out.uvs.emplace_back(has ? mesh->mTextureCoords[0][v].x : 0.0f, has ? mesh->mTextureCoords[0][v].y : 0.0f);
   }
   // A transform that mirrors (negative determinant) turns the winding: keep it outward.
   const bool mirrored = X.Determinant() < 0;
@@ -69,24 +94,33 @@ void appendMesh(const aiMesh* mesh, const aiMatrix4x4& X, const Eigen::Vector3d&
   }
 }
 
-void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, const Eigen::Vector3d& scale,
-                std::vector<PartBuilder>& parts, std::map<unsigned, std::size_t>& part_of_material) {
+struct NodeWalk {
+  const aiScene* scene;
+  std::string path;
+  Eigen::Vector3d scale;
+  std::vector<PartBuilder> parts;
+  std::map<unsigned, std::size_t> part_of_material;
+};
+
+void appendNode(NodeWalk& walk, const aiNode* node, const aiMatrix4x4& parent) {
+  const aiScene* scene = walk.scene;
   const aiMatrix4x4 X = parent * node->mTransformation;
   for (unsigned m = 0; m < node->mNumMeshes; ++m) {
     const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
-    auto [it, added] = part_of_material.emplace(mesh->mMaterialIndex, parts.size());
+    auto [it, added] = walk.part_of_material.emplace(mesh->mMaterialIndex, walk.parts.size());
     if (added) {
       PartBuilder part;
       const aiMaterial* material =
           mesh->mMaterialIndex < scene->mNumMaterials ? scene->mMaterials[mesh->mMaterialIndex] : nullptr;
       part.rgba = diffuseOf(material);
       if (material) part.material = material->GetName().C_Str();
-      parts.push_back(std::move(part));
+      part.texture = textureOf(material, walk.path);
+      walk.parts.push_back(std::move(part));
     }
-    appendMesh(mesh, X, scale, *parts[it->second].mesh);
+    PartBuilder& part = walk.parts[it->second];
+    appendMesh(mesh, X, walk.scale, !part.texture.empty(), *part.mesh);
   }
-  for (unsigned c = 0; c < node->mNumChildren; ++c)
-    appendNode(scene, node->mChildren[c], X, scale, parts, part_of_material);
+  for (unsigned c = 0; c < node->mNumChildren; ++c) appendNode(walk, node->mChildren[c], X);
 }
 
 }  // namespace
@@ -108,19 +142,18 @@ std::vector<MeshPart> loadMeshParts(const std::string& path, const Eigen::Vector
   if (scene == nullptr || scene->mRootNode == nullptr)
     fail("mesh '", path, "': assimp could not read it: ", importer.GetErrorString());
   const aiMatrix4x4 root = meshPlacementRule(path) == "gltf" ? yUpToZUp() : aiMatrix4x4();
-  std::vector<PartBuilder> builders;
-  std::map<unsigned, std::size_t> part_of_material;
-  appendNode(scene, scene->mRootNode, root, scale, builders, part_of_material);
+  NodeWalk walk{scene, path, scale, {}, {}};
+  appendNode(walk, scene->mRootNode, root);
   std::vector<MeshPart> parts;
-  for (auto& b : builders)
-    if (!b.mesh->triangles.empty()) parts.push_back(MeshPart{b.mesh, b.rgba, b.material});
+  for (auto& b : walk.parts)
+    if (!b.mesh->triangles.empty()) parts.push_back(MeshPart{b.mesh, b.rgba, b.material, b.texture});
   if (parts.empty()) fail("mesh '", path, "': holds no triangles");
   return parts;
 }
 
 TriangleMeshPtr loadMesh(const std::string& path, const Eigen::Vector3d& scale) {
   const std::vector<MeshPart> parts = loadMeshParts(path, scale);
-  if (parts.size() == 1) return parts.front().mesh;
+  if (parts.size() == 1 && parts.front().mesh->uvs.empty()) return parts.front().mesh;
   auto merged = std::make_shared<TriangleMesh>();
   for (const auto& part : parts) {
     const int base = static_cast<int>(merged->vertices.size());

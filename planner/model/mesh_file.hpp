@@ -6,7 +6,9 @@
 //   (URDF origins in ROS description packages are written against that);
 // - glTF/GLB: Y is up by the format's definition and is turned to Z up (as Gazebo does);
 // - OBJ, STL, PLY carry no axis and are taken as they are.
-// Materials: every sub-mesh keeps the diffuse colour (and opacity) of its material.
+// Materials: every sub-mesh keeps the diffuse colour (and opacity) of its material and its
+// diffuse texture with the texture coordinates; files without materials of their own (STL, OBJ
+// without .mtl) give none.
 
 #include <Eigen/Core>
 #include <optional>
@@ -20,8 +22,12 @@ namespace planner {
 /// The triangles of one material of a mesh file.
 struct MeshPart {
   TriangleMeshPtr mesh;
-  std::optional<Eigen::Vector4d> rgba;  ///< diffuse colour and opacity, if the file gives one
+  std::optional<Eigen::Vector4d> rgba;  ///< diffuse colour and opacity, if the file gives a material
   std::string material;                 ///< the material's name in the file
+  /// The material's diffuse texture: an image file (resolved against the mesh file's folder)
+  /// when the file names one and the part has texture coordinates (then mesh->uvs is filled);
+  /// "*N" for a texture embedded in the file (GLB), which is not read.
+  std::string texture;
 };
 
 /// Reads a mesh file into one part per material (in the order the materials first appear),

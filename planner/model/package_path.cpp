@@ -62,18 +62,23 @@ std::optional<fs::path> crawl(const fs::path& dir, const std::string& package, i
   return std::nullopt;
 }
 
-// The URDF's surroundings: a folder named PACKAGE that holds it, its folder, its parent.
+// The URDF's surroundings, where FILE is looked for: a folder named PACKAGE that holds the
+// URDF; PACKAGE inside the URDF's folder (simulators' data folders, e.g. pybullet's, write
+// package://meshes/... for a meshes/ folder beside the URDF); the URDF's folder and its
+// parent (the PKG/urdf + PKG/meshes layout); PACKAGE beside the URDF's folder.
 std::vector<fs::path> besideUrdf(const std::string& urdf_dir, const std::string& package) {
   std::vector<fs::path> out;
   std::error_code ec;
-  fs::path dir = fs::absolute(urdf_dir.empty() ? "." : urdf_dir, ec);
+  const fs::path dir = fs::absolute(urdf_dir.empty() ? "." : urdf_dir, ec).lexically_normal();
   for (fs::path d = dir; !d.empty() && d != d.root_path(); d = d.parent_path())
     if (d.filename() == package) {
       out.push_back(d);
       break;
     }
-  out.push_back(urdf_dir.empty() ? fs::path(".") : fs::path(urdf_dir));
-  out.push_back((urdf_dir.empty() ? fs::path(".") : fs::path(urdf_dir)) / "..");
+  out.push_back(dir / package);
+  out.push_back(dir);
+  out.push_back(dir.parent_path());
+  out.push_back(dir.parent_path() / package);
   return out;
 }
 

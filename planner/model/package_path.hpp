@@ -6,7 +6,8 @@
 // then the entries of ROS_PACKAGE_PATH), each taken as the package itself when its folder is
 // named PKG or its package.xml says <name>PKG</name>, else searched below (up to six folders
 // deep) for such a folder; then the URDF's own surroundings: a folder named PKG that holds the
-// URDF, the URDF's folder and its parent (the robots/PKG/urdf + robots/PKG/meshes layout).
+// URDF, a folder PKG inside the URDF's folder (pybullet-style data), the URDF's folder and its
+// parent (the robots/PKG/urdf + robots/PKG/meshes layout), a folder PKG beside the URDF's.
 
 #include <string>
 #include <vector>

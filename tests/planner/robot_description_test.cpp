@@ -95,21 +95,26 @@ TEST(MeshFile, ColladaMaterialsColourTheirOwnParts) {
   EXPECT_NEAR((*parts[0].rgba - Eigen::Vector4d(0.9, 0.1, 0.1, 1)).norm(), 0, 1e-6);
   EXPECT_NEAR((*parts[1].rgba - Eigen::Vector4d(0.1, 0.8, 0.2, 1)).norm(), 0, 1e-6);
   EXPECT_EQ(parts[0].mesh->triangles.size(), 12u);
-  // A URDF visual without a <material> takes the file's colours, one shape per part; with one,
-  // the URDF's colour wins.
-  const auto model = KinematicModel::fromUrdfString(testutil::fixtureUrdf("meshes/solid.dae", "meshes/solid.stl"),
-                                                    dir.string(), "fixture.urdf");
-  const Link& body = model->link(*model->findLink("body"));
-  ASSERT_EQ(body.visuals.size(), 2u);
-  EXPECT_NEAR(body.visuals[1].rgba[1], 0.8, 1e-6);
-  EXPECT_EQ(body.collisions.size(), 1u);
-  const auto painted = KinematicModel::fromUrdfString(
-      testutil::fixtureUrdf("meshes/solid.dae", "meshes/solid.stl",
-                            "<material name=\"blue\"><color rgba=\"0 0 1 1\"/></material>"),
-      dir.string(), "fixture.urdf");
-  const Link& pbody = painted->link(*painted->findLink("body"));
-  ASSERT_EQ(pbody.visuals.size(), 1u);
-  EXPECT_EQ(pbody.visuals[0].rgba, Eigen::Vector4d(0, 0, 1, 1));
+  // A URDF visual takes the file's colours, one shape per part, whether or not the URDF gives
+  // a <material> (as RViz does); the URDF's colour goes to meshes without materials (STL).
+  const std::string blue = "<material name=\"blue\"><color rgba=\"0 0 1 1\"/></material>";
+  for (const std::string& material : {std::string(), blue}) {
+    const auto model = KinematicModel::fromUrdfString(
+        testutil::fixtureUrdf("meshes/solid.dae", "meshes/solid.stl", material), dir.string(), "fixture.urdf");
+    const Link& body = model->link(*model->findLink("body"));
+    ASSERT_EQ(body.visuals.size(), 2u);
+    EXPECT_NEAR((body.visuals[0].rgba - Eigen::Vector4d(0.9, 0.1, 0.1, 1)).norm(), 0, 1e-6);
+    EXPECT_NEAR((body.visuals[1].rgba - Eigen::Vector4d(0.1, 0.8, 0.2, 1)).norm(), 0, 1e-6);
+    EXPECT_EQ(body.visuals[1].material, "paint1");
+    EXPECT_EQ(body.collisions.size(), 1u);
+  }
+  const auto stl = KinematicModel::fromUrdfString(testutil::fixtureUrdf("meshes/solid.stl", "meshes/solid.stl", blue),
+                                                  dir.string(), "fixture.urdf");
+  const Link& sbody = stl->link(*stl->findLink("body"));
+  ASSERT_EQ(sbody.visuals.size(), 1u);
+  EXPECT_EQ(sbody.visuals[0].rgba, Eigen::Vector4d(0, 0, 1, 1));
+  EXPECT_EQ(sbody.visuals[0].material, "blue");
+  EXPECT_FALSE(loadMeshParts((dir / "meshes/solid.stl").string()).at(0).rgba.has_value());
   fs::remove_all(dir);
 }
 
