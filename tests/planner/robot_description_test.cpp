@@ -11,6 +11,7 @@
 #include "planner/core/random.hpp"
 #include "planner/dynamics/dynamics.hpp"
 #include "planner/dynamics/rnea.hpp"
+#include "planner/ik/ik_solver.hpp"
 #include "planner/model/kinematics.hpp"
 #include "planner/model/mesh_file.hpp"
 #include "support/robot_fixtures.hpp"
@@ -292,4 +293,26 @@ TEST(Mimic, BadMimicsAreRefusedByName) {
       "<joint name=\"y\" type=\"revolute\"><parent link=\"b\"/><child link=\"c\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" "
       "upper=\"1\" effort=\"1\" velocity=\"1\"/><mimic joint=\"x\"/></joint></robot>";
   EXPECT_ERROR_CONTAINS(KinematicModel::fromUrdfString(two_way, ".", "c.urdf"), "its mimic joints form a cycle");
+}
+
+TEST(Mimic, NumericIkSolvesThroughAMimicJointAndClosedFormsStepAside) {
+  const auto mimic = KinematicModel::fromUrdfString(mimicUrdf(false), ".", "mimic.urdf");
+  EXPECT_ERROR_CONTAINS(makeIkSolver("planar3", mimic, "c"), "has a mimic joint");
+  const auto ik = makeIkSolver("auto", mimic, "f2");
+  EXPECT_EQ(ik->method(), "numeric");
+  KinematicData data(*mimic);
+  Rng rng(testutil::seed(8));
+  int solved = 0;
+  for (int t = 0; t < testutil::cases(20); ++t) {
+    const Eigen::VectorXd q = sampleConfiguration(*mimic, rng, 0.2);
+    const Eigen::Isometry3d target = linkPose(*mimic, data, q, ik->frame());
+    // Three joints cannot set six coordinates: the target is one the chain reaches, and the
+    // solver finds a configuration that reaches it from a seed near q.
+    const IkResult r = ik->track(target, q + Eigen::VectorXd::Constant(3, 0.05));
+    if (!r.ok()) continue;
+    ++solved;
+    const Eigen::Isometry3d X = linkPose(*mimic, data, r.q, ik->frame());
+    EXPECT_LT((X.translation() - target.translation()).norm(), 1e-8);
+  }
+  EXPECT_GT(solved, testutil::cases(20) / 2);
 }
