@@ -7,6 +7,7 @@ add_library(TaskAnim::planner ALIAS taskanim_planner)
 target_include_directories(taskanim_planner PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(taskanim_planner
   PUBLIC Eigen3::Eigen
-  PRIVATE taskanim_warnings fcl assimp::assimp SimTKsimbody SimTKmath SimTKcommon yaml-cpp
+  PUBLIC yaml-cpp
+  PRIVATE taskanim_warnings fcl assimp::assimp SimTKsimbody SimTKmath SimTKcommon
           urdfdom::urdfdom_model PkgConfig::CONSOLE_BRIDGE nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(taskanim_planner PRIVATE TASKANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "planner/core/error.hpp"
-#include "planner/scene/yaml_reader.hpp"
+#include "planner/scene/detail/yaml_reader.hpp"
 
 namespace taskanim::render {
 namespace {

@@ -6,7 +6,7 @@
 #include "planner/core/error.hpp"
 #include "planner/core/paths.hpp"
 #include "planner/model/kinematics.hpp"
-#include "planner/scene/yaml_reader.hpp"
+#include "planner/scene/detail/yaml_reader.hpp"
 
 namespace planner::plan2d {
 

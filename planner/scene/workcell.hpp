@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "planner/collision/collision_world.hpp"
+#include "planner/core/diagnostic.hpp"
 #include "planner/core/system_config.hpp"
 #include "planner/ik/ik_solver.hpp"
 #include "planner/model/kinematic_model.hpp"
@@ -94,15 +95,6 @@ struct Workcell {
   /// X_BG: where arm `arm` must put its end effector, in its base frame, to hold the object at
   /// X_WO with grasp location `grasp`.
   Eigen::Isometry3d graspTarget(int arm, int grasp, const Eigen::Isometry3d& X_WO) const;
-};
-
-/// One finding about a scene file, with its place: "scene.yaml:12:7: arm 'left': ...".
-struct Diagnostic {
-  std::string file;
-  int line = 0;    ///< 1-based; 0 when the problem has no single place
-  int column = 0;  ///< 1-based
-  std::string message;
-  std::string toString() const;
 };
 
 struct SceneCheck {

@@ -1,0 +1,125 @@
+// Checks a workcell as a whole: configurations collision-free, homes free, grasps reachable.
+
+#include "planner/scene/scene_io.hpp"
+
+namespace planner {
+namespace {
+
+struct Checker {
+  const Workcell& cell;
+  const ScenePlaces* places;
+  std::shared_ptr<CollisionWorld> world;
+  CollisionContext context;
+  SceneCheck& out;
+
+  void error(const SourcePlace& at, const std::string& message) {
+    out.problems.push_back({places ? places->file : cell.source, at.line, at.column, message});
+  }
+  const StatePlaces* statePlaces(const TaskState* state) const {
+    if (!places) return nullptr;
+    return state == &cell.initial ? &places->initial : &places->goal;
+  }
+  SourcePlace armPlace(const std::string& arm) const {
+    if (!places || !places->arms.count(arm)) return {};
+    return places->arms.at(arm);
+  }
+  // Only the collisions that involve arm `a`.
+  CollisionReport armPairs(const CollisionReport& report, std::size_t a) const {
+    CollisionReport mine;
+    for (const auto& p : report.pairs)
+      if (world->body(p.first).arm == static_cast<int>(a) || world->body(p.second).arm == static_cast<int>(a))
+        mine.pairs.push_back(p);
+    mine.collision = !mine.pairs.empty();
+    return mine;
+  }
+};
+
+void checkStateCollisions(Checker& k, const TaskState& state, const std::string& what) {
+  const CollisionReport report = k.context.check(state.config, k.cell.allowedContacts(*k.world, state), true);
+  const StatePlaces* sp = k.statePlaces(&state);
+  if (report.collision)
+    k.error(sp ? sp->state : SourcePlace{}, what + " configuration collides: " + report.describe(*k.world));
+  else
+    k.out.notes.push_back(what + " configuration: collision-free");
+}
+
+// Every arm's home must be collision-free with the object where it starts and ends (home is
+// where idle arms wait, thesis 4.1). Only collisions of that arm count here; the others are
+// reported with the states.
+void checkHomes(Checker& k) {
+  for (std::size_t a = 0; a < k.cell.arms.size(); ++a) {
+    for (const auto* state : {&k.cell.initial, &k.cell.goal}) {
+      if (state->grasps.count(k.cell.arms[a].name)) continue;
+      TaskState s = *state;
+      s.config.arms[a] = k.cell.arms[a].home;
+      const CollisionReport report = k.armPairs(k.context.check(s.config, k.cell.allowedContacts(*k.world, s), true), a);
+      if (report.collision) {
+        k.error(k.armPlace(k.cell.arms[a].name), "arm '" + k.cell.arms[a].name + "': home configuration collides (" +
+                                                     std::string(state == &k.cell.initial ? "initial" : "goal") +
+                                                     " object pose): " + report.describe(*k.world));
+        break;
+      }
+    }
+  }
+}
+
+// How many grasp locations arm `a` reaches collision-free with the object at `state`.
+int reachableGrasps(Checker& k, const TaskState& state, std::size_t a) {
+  const auto& arm = k.cell.arms[a];
+  int reachable = 0;
+  for (std::size_t g = 0; g < k.cell.object.grasps.size(); ++g) {
+    const IkResult ik =
+        arm.ik->track(k.cell.graspTarget(static_cast<int>(a), static_cast<int>(g), state.config.object), arm.home);
+    if (!ik.ok()) continue;
+    TaskState held;
+    held.config = state.config;
+    for (std::size_t b = 0; b < k.cell.arms.size(); ++b) held.config.arms[b] = k.cell.arms[b].home;
+    held.config.arms[a] = ik.q;
+    held.resting_on = state.resting_on;
+    held.grasps[arm.name] = k.cell.object.grasps[g].name;
+    if (!k.armPairs(k.context.check(held.config, k.cell.allowedContacts(*k.world, held), true), a).collision)
+      ++reachable;
+  }
+  return reachable;
+}
+
+// Which grasp locations each arm reaches, collision-free, where the object starts and ends: an
+// object no arm can take hold of cannot be manipulated at all.
+void checkReach(Checker& k, const TaskState& state, const std::string& what) {
+  std::string summary;
+  int total = 0;
+  for (std::size_t a = 0; a < k.cell.arms.size(); ++a) {
+    const int reachable = reachableGrasps(k, state, a);
+    total += reachable;
+    summary += (summary.empty() ? "" : ", ") + k.cell.arms[a].name + " " + std::to_string(reachable) + "/" +
+               std::to_string(k.cell.object.grasps.size());
+  }
+  if (k.cell.object.grasps.empty()) return;
+  const StatePlaces* sp = k.statePlaces(&state);
+  if (total == 0)
+    k.error(sp ? sp->object : SourcePlace{}, what + ": no arm reaches any grasp location of '" + k.cell.object.name +
+                                                 "' without collision here (" + summary + ")");
+  else
+    k.out.notes.push_back(what + " object pose: grasps reachable collision-free: " + summary);
+}
+
+}  // namespace
+
+SceneCheck checkWorkcell(const Workcell& cell, const ScenePlaces* places) {
+  SceneCheck out;
+  const auto world = cell.buildCollisionWorld();
+  out.world = world;
+  Checker k{cell, places, world, CollisionContext(world), out};
+  checkStateCollisions(k, cell.initial, "initial");
+  checkStateCollisions(k, cell.goal, "goal");
+  checkHomes(k);
+  checkReach(k, cell.initial, "initial");
+  checkReach(k, cell.goal, "goal");
+  for (const auto& [arm_name, grasp_name] : cell.initial.grasps)
+    out.notes.push_back("initial: arm '" + arm_name + "' reaches grasp '" + grasp_name + "'");
+  for (const auto& [arm_name, grasp_name] : cell.goal.grasps)
+    out.notes.push_back("goal: arm '" + arm_name + "' reaches grasp '" + grasp_name + "'");
+  return out;
+}
+
+}  // namespace planner

@@ -1,0 +1,395 @@
+// Reads the workcell sections of a scene document (docs/formats.md) into a Workcell, collecting
+// every problem with its file, line and column. Each step reads one part of the format.
+
+#include <algorithm>
+#include <fstream>
+
+#include "planner/core/error.hpp"
+#include "planner/core/format.hpp"
+#include "planner/model/kinematics.hpp"
+#include "planner/scene/detail/yaml_reader.hpp"
+#include "planner/scene/scene_io.hpp"
+
+namespace planner {
+namespace {
+
+using yaml::formatNumber;
+using yaml::join;
+using yaml::kDeg;
+using yaml::Reader;
+
+struct Context {
+  Reader& r;
+  Workcell& cell;
+  ScenePlaces& places;
+};
+
+Eigen::Matrix3d boxInertia(double mass, const Eigen::Vector3d& size) {
+  Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+  I(0, 0) = mass * (size.y() * size.y() + size.z() * size.z()) / 12.0;
+  I(1, 1) = mass * (size.x() * size.x() + size.z() * size.z()) / 12.0;
+  I(2, 2) = mass * (size.x() * size.x() + size.y() * size.y()) / 12.0;
+  return I;
+}
+
+Eigen::AlignedBox3d shapesBounds(const std::vector<PlacedShape>& shapes) {
+  Eigen::AlignedBox3d box;
+  for (const auto& s : shapes) {
+    const Eigen::AlignedBox3d local = s.shape.localBounds();
+    for (int c = 0; c < 8; ++c) box.extend(s.X_BS * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+  }
+  return box;
+}
+
+// ---- arms ----------------------------------------------------------------------------------
+
+// The URDF of an arm entry, loaded; false after reporting why not.
+bool readArmModel(Context& c, const YAML::Node& a, const std::string& what, WorkcellArm& arm) {
+  const auto urdf = c.r.text(a["urdf"], what + " urdf");
+  if (!urdf) return false;
+  arm.urdf_path = c.r.resolve(*urdf);
+  if (!std::ifstream(arm.urdf_path).good()) {
+    c.r.error(a["urdf"], what + ": URDF file '" + *urdf + "' not found (looked for " + arm.urdf_path + ")");
+    return false;
+  }
+  try {
+    arm.model = KinematicModel::fromUrdfFile(arm.urdf_path);
+  } catch (const Error& e) {
+    c.r.error(a["urdf"], what + ": " + e.what());
+    return false;
+  }
+  const auto ee = c.r.text(a["end_effector"], what + " end_effector");
+  if (!ee) return false;
+  arm.end_effector = *ee;
+  if (auto link = arm.model->findLink(*ee)) {
+    arm.end_effector_link = *link;
+    return true;
+  }
+  std::vector<std::string> names;
+  for (int l = 0; l < arm.model->numLinks(); ++l) names.push_back(arm.model->link(l).name);
+  c.r.error(a["end_effector"], what + ": no frame '" + *ee + "' in " + *urdf + " (it has: " + join(names) + ")");
+  return false;
+}
+
+// The arm's IK solver and home configuration; false after reporting why not.
+bool readArmIkAndHome(Context& c, const YAML::Node& a, const std::string& what, const IkFactory& ik_factory,
+                      WorkcellArm& arm) {
+  std::string ik_kind = "auto";
+  if (a["ik"])
+    if (auto k = c.r.text(a["ik"], what + " ik")) ik_kind = *k;
+  try {
+    arm.ik = ik_factory ? ik_factory(ik_kind, arm.model, arm.end_effector)
+                        : makeIkSolver(ik_kind, arm.model, arm.end_effector);
+  } catch (const Error& e) {
+    c.r.error(a["ik"] ? a["ik"] : a, what + ": " + e.what());
+    return false;
+  }
+  auto home = c.r.joints(a["home"], *arm.model, what + " home");
+  if (!home) return false;
+  arm.home = *home;
+  return true;
+}
+
+void readArm(Context& c, const YAML::Node& a, std::size_t i, const IkFactory& ik_factory) {
+  const std::string fallback = "arm " + std::to_string(i + 1);
+  if (!c.r.map(a, fallback, {"name", "urdf", "base", "end_effector", "ik", "home"},
+               {"name", "urdf", "end_effector", "home"}))
+    return;
+  WorkcellArm arm;
+  const auto name = c.r.text(a["name"], fallback + " name");
+  if (!name) return;
+  arm.name = *name;
+  const std::string what = "arm '" + arm.name + "'";
+  if (c.cell.findArm(arm.name) >= 0 || c.places.arms.count(arm.name)) {
+    c.r.error(a["name"], what + ": the name is used twice");
+    return;
+  }
+  c.places.arms[arm.name] = c.r.place(a);
+  if (a["base"])
+    if (auto X = c.r.pose(a["base"], what + " base")) arm.X_WB = *X;
+  if (!readArmModel(c, a, what, arm) || !readArmIkAndHome(c, a, what, ik_factory, arm)) return;
+  c.cell.arms.push_back(std::move(arm));
+}
+
+void readArms(Context& c, const YAML::Node& arms, const IkFactory& ik_factory) {
+  if (!arms.IsSequence() || arms.size() == 0) {
+    c.r.error(arms, "arms: expected a list of arms");
+    return;
+  }
+  for (std::size_t i = 0; i < arms.size(); ++i) readArm(c, arms[i], i, ik_factory);
+}
+
+// ---- the movable object --------------------------------------------------------------------
+
+void readInertia(Context& c, const YAML::Node& node, MovableObject& o) {
+  // [ixx, iyy, izz] or [ixx, iyy, izz, ixy, ixz, iyz] about the centre of mass, kg·m².
+  auto I = c.r.numbers(node, "object inertia");
+  if (I && (I->size() == 3 || I->size() == 6)) {
+    o.I_C.diagonal() = I->head<3>();
+    if (I->size() == 6) {
+      o.I_C(0, 1) = o.I_C(1, 0) = (*I)[3];
+      o.I_C(0, 2) = o.I_C(2, 0) = (*I)[4];
+      o.I_C(1, 2) = o.I_C(2, 1) = (*I)[5];
+    }
+    const Eigen::Vector3d d = o.I_C.diagonal();
+    if ((d.array() <= 0).any() || d.x() + d.y() < d.z() || d.x() + d.z() < d.y() || d.y() + d.z() < d.x())
+      c.r.error(node, "object inertia: the diagonal must be positive and obey the triangle inequality");
+  } else if (I) {
+    c.r.error(node, "object inertia: expected [ixx, iyy, izz] or [ixx, iyy, izz, ixy, ixz, iyz]");
+  }
+}
+
+// One grasp location entry; appended to the object when sound.
+void readGrasp(Context& c, const YAML::Node& g, std::size_t i, MovableObject& o) {
+  const std::string w = "object grasp " + std::to_string(i + 1);
+  if (!c.r.map(g, w, {"name", "xyz", "rpy", "hand"}, {"name"})) return;
+  auto n = c.r.text(g["name"], w + " name");
+  if (!n) return;
+  auto X = c.r.inlinePose(g, "grasp '" + *n + "'");
+  if (!X) return;
+  if (o.findGrasp(*n) >= 0) {
+    c.r.error(g["name"], "grasp '" + *n + "': the name is used twice");
+    return;
+  }
+  std::string hand;
+  if (g["hand"]) {
+    auto h = c.r.text(g["hand"], "grasp '" + *n + "' hand");
+    if (!h) return;
+    const auto& shapes = handShapes();
+    if (std::find(shapes.begin(), shapes.end(), *h) == shapes.end()) {
+      c.r.error(g["hand"], "grasp '" + *n + "': unknown hand shape '" + *h + "' (expected " + join(shapes) + ")");
+      return;
+    }
+    hand = *h;
+  }
+  o.grasps.push_back({*n, *X, hand});
+  c.places.grasps[*n] = c.r.place(g);
+}
+
+void readPlacements(Context& c, const YAML::Node& p, MovableObject& o) {
+  if (!p.IsSequence()) c.r.error(p, "object placements: expected a list");
+  for (std::size_t i = 0; p.IsSequence() && i < p.size(); ++i) {
+    const std::string w = "object placement " + std::to_string(i + 1);
+    if (!c.r.map(p[i], w, {"name", "rpy"}, {"name", "rpy"})) continue;
+    auto n = c.r.text(p[i]["name"], w + " name");
+    auto X = c.r.inlinePose(p[i], w);
+    if (n && X) o.placements.push_back({*n, X->linear()});
+  }
+}
+
+void readObject(Context& c, const YAML::Node& obj) {
+  if (!c.r.map(obj, "object", {"name", "shapes", "mass", "center_of_mass", "inertia", "grasps", "placements"},
+               {"name", "shapes", "mass"}))
+    return;
+  MovableObject& o = c.cell.object;
+  if (auto n = c.r.text(obj["name"], "object name")) o.name = *n;
+  if (auto s = c.r.shapes(obj["shapes"], "object '" + o.name + "'")) o.shapes = *s;
+  if (auto m = c.r.positive(obj["mass"], "object mass (kg)")) o.mass = *m;
+  const Eigen::AlignedBox3d bounds = shapesBounds(o.shapes);
+  o.p_OC = o.shapes.empty() ? Eigen::Vector3d(Eigen::Vector3d::Zero()) : Eigen::Vector3d(bounds.center());
+  if (obj["center_of_mass"])
+    if (auto com = c.r.numbers(obj["center_of_mass"], "object center_of_mass", 3)) o.p_OC = *com;
+  if (obj["inertia"]) {
+    readInertia(c, obj["inertia"], o);
+  } else if (!o.shapes.empty()) {
+    o.I_C = boxInertia(o.mass, bounds.sizes());
+    o.inertia_from_bounds = true;
+  }
+  if (obj["grasps"]) {
+    const YAML::Node g = obj["grasps"];
+    if (!g.IsSequence()) c.r.error(g, "object grasps: expected a list");
+    for (std::size_t i = 0; g.IsSequence() && i < g.size(); ++i) readGrasp(c, g[i], i, o);
+  }
+  if (obj["placements"]) readPlacements(c, obj["placements"], o);
+}
+
+// ---- obstacles -----------------------------------------------------------------------------
+
+void readObstacles(Context& c, const YAML::Node& obs) {
+  if (!obs.IsSequence()) c.r.error(obs, "obstacles: expected a list");
+  for (std::size_t i = 0; obs.IsSequence() && i < obs.size(); ++i) {
+    const std::string w = "obstacle " + std::to_string(i + 1);
+    if (!c.r.map(obs[i], w, {"name", "xyz", "rpy", "shapes"}, {"name", "shapes"})) continue;
+    Obstacle o;
+    auto n = c.r.text(obs[i]["name"], w + " name");
+    if (!n) continue;
+    o.name = *n;
+    if (c.cell.findObstacle(o.name) >= 0 || o.name == c.cell.object.name || c.places.arms.count(o.name)) {
+      c.r.error(obs[i]["name"], "obstacle '" + o.name + "': the name is used twice");
+      continue;
+    }
+    auto X = c.r.inlinePose(obs[i], "obstacle '" + o.name + "'");
+    auto s = c.r.shapes(obs[i]["shapes"], "obstacle '" + o.name + "'");
+    if (!X || !s) continue;
+    o.X_WO = *X;
+    o.shapes = *s;
+    c.cell.obstacles.push_back(std::move(o));
+  }
+}
+
+// ---- initial and goal states ---------------------------------------------------------------
+
+std::vector<std::string> armNames(const ScenePlaces& places) {
+  std::vector<std::string> names;
+  for (const auto& [n, p] : places.arms) names.push_back(n);
+  return names;
+}
+
+void readRestingOn(Context& c, const YAML::Node& node, const std::string& what, TaskState& state, StatePlaces& sp) {
+  sp.resting_on = c.r.place(node);
+  auto s = c.r.text(node, what + " resting_on");
+  if (!s) return;
+  if (c.cell.findObstacle(*s) >= 0) {
+    state.resting_on = *s;
+    return;
+  }
+  std::vector<std::string> names;
+  for (const auto& o : c.cell.obstacles) names.push_back(o.name);
+  c.r.error(node, what + ": no obstacle '" + *s + "' to rest on (obstacles: " + join(names) + ")");
+}
+
+void readStateGrasps(Context& c, const YAML::Node& g, const std::string& what, TaskState& state, StatePlaces& sp) {
+  if (!c.r.map(g, what + " grasps", armNames(c.places))) return;
+  for (const auto& kv : g) {
+    const std::string arm = kv.first.as<std::string>();
+    auto grasp = c.r.text(kv.second, what + " grasp of arm '" + arm + "'");
+    if (!grasp) continue;
+    if (c.cell.object.findGrasp(*grasp) < 0) {
+      std::vector<std::string> names;
+      for (const auto& gl : c.cell.object.grasps) names.push_back(gl.name);
+      c.r.error(kv.second,
+                what + ": arm '" + arm + "' holds unknown grasp '" + *grasp + "' (grasps: " + join(names) + ")");
+      continue;
+    }
+    state.grasps[arm] = *grasp;
+    sp.grasps[arm] = c.r.place(kv.second);
+  }
+}
+
+// Arm configurations: "home", "grasp" (solved by IK from the arm's grasp) or joint values.
+void readStateArms(Context& c, const YAML::Node& a, const std::string& what, TaskState& state, StatePlaces& sp) {
+  if (!c.r.map(a, what + " arms", armNames(c.places))) return;
+  for (const auto& kv : a) {
+    const std::string arm_name = kv.first.as<std::string>();
+    const int ai = c.cell.findArm(arm_name);
+    if (ai < 0) continue;  // unknown (reported) or failed to load (reported)
+    sp.configs[arm_name] = c.r.place(kv.second);
+    if (kv.second.IsScalar() && kv.second.Scalar() == "home") continue;
+    if (kv.second.IsScalar() && kv.second.Scalar() == "grasp") {
+      sp.from_grasp.insert(arm_name);
+      continue;
+    }
+    const auto& model = *c.cell.arms[static_cast<std::size_t>(ai)].model;
+    if (kv.second.IsScalar()) {
+      c.r.error(kv.second, what + " arm '" + arm_name + "': expected 'home', 'grasp' or " +
+                               std::to_string(model.nq()) + " joint values, got '" + kv.second.Scalar() + "'");
+      continue;
+    }
+    if (auto q = c.r.joints(kv.second, model, what + " arm '" + arm_name + "'"))
+      state.config.arms[static_cast<std::size_t>(ai)] = *q;
+  }
+}
+
+void readState(Context& c, const YAML::Node& node, const std::string& what, TaskState& state, StatePlaces& sp) {
+  sp.state = c.r.place(node);
+  if (!c.r.map(node, what, {"object", "resting_on", "grasps", "arms"}, {"object"})) return;
+  sp.object = c.r.place(node["object"]);
+  if (auto X = c.r.pose(node["object"], what + " object")) state.config.object = *X;
+  if (node["resting_on"]) readRestingOn(c, node["resting_on"], what, state, sp);
+  if (node["grasps"]) readStateGrasps(c, node["grasps"], what, state, sp);
+  state.config.arms.clear();
+  for (const auto& arm : c.cell.arms) state.config.arms.push_back(arm.home);
+  if (node["arms"]) readStateArms(c, node["arms"], what, state, sp);
+}
+
+// ---- grasps of the states ------------------------------------------------------------------
+
+std::string ikTally(const WorkcellArm& arm, const Eigen::Isometry3d& target) {
+  // Every branch's verdict, and the target as it would be written in a scene file.
+  std::map<std::string, int> verdicts;
+  for (int b = 0; b < arm.ik->numBranches(); ++b) ++verdicts[toString(arm.ik->solve(target, b, arm.home).status)];
+  std::string tally;
+  for (const auto& [status, count] : verdicts) tally += (tally.empty() ? "" : ", ") + std::to_string(count) + " " + status;
+  return tally;
+}
+
+// An arm that holds a grasp: "grasp" takes the IK solution nearest to home; given joint values
+// must put the end effector at the grasp.
+void resolveGrasp(Context& c, TaskState& state, const StatePlaces& sp, const std::string& what,
+                  const std::string& arm_name, const std::string& grasp_name) {
+  const int ai = c.cell.findArm(arm_name);
+  const int gi = c.cell.object.findGrasp(grasp_name);
+  const auto& arm = c.cell.arms[static_cast<std::size_t>(ai)];
+  const Eigen::Isometry3d target = c.cell.graspTarget(ai, gi, state.config.object);
+  const IkResult ik = arm.ik->track(target, arm.home);
+  const SourcePlace at = sp.grasps.at(arm_name);
+  if (!ik.ok()) {
+    c.r.error(at, what + ": arm '" + arm_name + "' cannot reach grasp '" + grasp_name + "' (" + arm.ik->method() +
+                      " IK, " + std::to_string(arm.ik->numBranches()) + " branches: " + ikTally(arm, target) +
+                      "; target in the arm's base frame " + formatPose(target) + ")");
+    return;
+  }
+  if (sp.from_grasp.count(arm_name)) {
+    state.config.arms[static_cast<std::size_t>(ai)] = ik.q;
+  } else if (sp.configs.count(arm_name)) {
+    KinematicData data(*arm.model);
+    const Eigen::Isometry3d X =
+        linkPose(*arm.model, data, state.config.arms[static_cast<std::size_t>(ai)], arm.end_effector_link);
+    const double dp = (X.translation() - target.translation()).norm();
+    const double dr = Eigen::AngleAxisd(X.linear().transpose() * target.linear()).angle();
+    if (dp > 1e-3 || dr > 1e-2)
+      c.r.error(sp.configs.at(arm_name), what + ": arm '" + arm_name + "' holds grasp '" + grasp_name +
+                                             "' but its joints put the end effector " + formatNumber(dp) + " m and " +
+                                             formatNumber(dr / kDeg) + " deg away from it");
+  } else {
+    c.r.error(at, what + ": arm '" + arm_name + "' holds grasp '" + grasp_name +
+                      "': set its configuration to 'grasp' (solved by IK) or to joint values at the grasp");
+  }
+}
+
+void resolveGrasps(Context& c, TaskState& state, const StatePlaces& sp, const std::string& what) {
+  for (const auto& [arm_name, grasp_name] : state.grasps) resolveGrasp(c, state, sp, what, arm_name, grasp_name);
+  for (const auto& arm_name : sp.from_grasp)
+    if (!state.grasps.count(arm_name))
+      c.r.error(sp.configs.at(arm_name), what + ": arm '" + arm_name + "' is set to 'grasp' but holds no grasp");
+}
+
+}  // namespace
+
+SceneRead readWorkcell(const SceneDocument& doc, const IkFactory& ik_factory) {
+  SceneRead result;
+  result.places.file = doc.file;
+  if (!doc.ok()) {
+    result.problems = doc.problems;
+    return result;
+  }
+  Reader r(doc.file, doc.base_dir);
+  auto cell = std::make_shared<Workcell>();
+  cell->source = doc.file;
+  Context c{r, *cell, result.places};
+  const YAML::Node& root = doc.root;
+  if (!r.map(root, "scene", {"name", "gravity", "arms", "object", "obstacles", "initial", "goal", "view", "plan2d"},
+             {"name", "arms", "object", "initial", "goal"})) {
+    result.problems = r.problems;
+    return result;
+  }
+  if (auto name = r.text(root["name"], "scene name")) cell->name = *name;
+  if (root["gravity"])
+    if (auto g = r.numbers(root["gravity"], "gravity", 3)) cell->gravity = *g;
+  readArms(c, root["arms"], ik_factory);
+  readObject(c, root["object"]);
+  if (root["obstacles"]) readObstacles(c, root["obstacles"]);
+  readState(c, root["initial"], "initial", cell->initial, result.places.initial);
+  readState(c, root["goal"], "goal", cell->goal, result.places.goal);
+  // Semantic steps, possible once the parts loaded.
+  const bool arms_complete = root["arms"].IsSequence() && cell->arms.size() == root["arms"].size();
+  if (r.problems.empty() && arms_complete) {
+    resolveGrasps(c, cell->initial, result.places.initial, "initial");
+    resolveGrasps(c, cell->goal, result.places.goal, "goal");
+  }
+  result.problems = r.problems;
+  result.workcell = cell;
+  return result;
+}
+
+}  // namespace planner

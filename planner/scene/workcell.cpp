@@ -1,0 +1,74 @@
+#include "planner/scene/workcell.hpp"
+
+#include <algorithm>
+
+namespace planner {
+
+const std::vector<std::string>& handShapes() {
+  static const std::vector<std::string> shapes = {"power", "pinch", "two-finger", "flat-palm"};
+  return shapes;
+}
+
+int MovableObject::findGrasp(const std::string& grasp) const {
+  for (std::size_t i = 0; i < grasps.size(); ++i)
+    if (grasps[i].name == grasp) return static_cast<int>(i);
+  return -1;
+}
+
+int Workcell::findArm(const std::string& arm) const {
+  for (std::size_t i = 0; i < arms.size(); ++i)
+    if (arms[i].name == arm) return static_cast<int>(i);
+  return -1;
+}
+
+int Workcell::findObstacle(const std::string& obstacle) const {
+  for (std::size_t i = 0; i < obstacles.size(); ++i)
+    if (obstacles[i].name == obstacle) return static_cast<int>(i);
+  return -1;
+}
+
+int Workcell::dof() const {
+  int n = 6;
+  for (const auto& arm : arms) n += arm.model->nq();
+  return n;
+}
+
+std::shared_ptr<CollisionWorld> Workcell::buildCollisionWorld() const {
+  auto world = std::make_shared<CollisionWorld>();
+  for (const auto& arm : arms) world->addArm(arm.name, arm.model, arm.X_WB);
+  if (!object.shapes.empty()) world->addObject(object.name, object.shapes);
+  for (const auto& obstacle : obstacles) world->addObstacle(obstacle.name, obstacle.shapes, obstacle.X_WO);
+  world->allowAlwaysColliding();
+  return world;
+}
+
+ContactAllowance Workcell::allowedContacts(const CollisionWorld& world, const TaskState& state) const {
+  ContactAllowance allowed;
+  const int object_body = world.objectBody();
+  if (object_body < 0) return allowed;
+  if (!state.resting_on.empty())
+    if (auto support = world.findBody(state.resting_on)) allowed.emplace_back(object_body, *support);
+  for (const auto& [arm_name, grasp] : state.grasps) {
+    const int a = findArm(arm_name);
+    if (a < 0) continue;
+    const auto& arm = arms[static_cast<std::size_t>(a)];
+    const auto& model = *arm.model;
+    // The hand: the links rigidly attached to the end effector, up to the last movable joint,
+    // and the link just before it (the fingers' palm may sit there).
+    int l = arm.end_effector_link;
+    while (l > 0 && model.joint(model.link(l).parent_joint).type == JointType::Fixed) l = model.link(l).parent_link;
+    for (int k = 0; k < model.numLinks(); ++k) {
+      if (!model.isAncestorOrSelf(l, k)) continue;
+      const int body = world.arm(a).link_body[static_cast<std::size_t>(k)];
+      if (body >= 0) allowed.emplace_back(object_body, body);
+    }
+  }
+  return allowed;
+}
+
+Eigen::Isometry3d Workcell::graspTarget(int arm, int grasp, const Eigen::Isometry3d& X_WO) const {
+  return arms.at(static_cast<std::size_t>(arm)).X_WB.inverse() * X_WO *
+         object.grasps.at(static_cast<std::size_t>(grasp)).X_OG;
+}
+
+}  // namespace planner
