@@ -19,6 +19,7 @@
 #include "humanik/figure.hpp"
 #include "planner/core/error.hpp"
 #include "planner/core/manipulation_path.hpp"
+#include "planner/scene/scene_io.hpp"
 #include "planner/scene/workcell.hpp"
 
 namespace taskanim::cli {
@@ -230,7 +231,8 @@ int runRender(const Args& args) {
   if (mp4 && (*width % 2 || *height % 2)) return usage("--size: an H.264 video needs an even width and height");
 
   const auto started = std::chrono::steady_clock::now();
-  const planner::SceneCheck check = planner::checkScene(scene_path, humanik::makeIkSolver);
+  const planner::SceneDocument doc = planner::readSceneDocument(scene_path);
+  const planner::SceneCheck check = planner::checkSceneDocument(doc, humanik::makeIkSolver);
   if (!check.ok()) {
     for (const auto& p : check.problems) std::fprintf(stderr, "%s\n", p.toString().c_str());
     std::fprintf(stderr, "%s: %zu problem%s; nothing rendered\n", scene_path.c_str(), check.problems.size(),
@@ -238,7 +240,7 @@ int runRender(const Args& args) {
     return 1;
   }
   const planner::Workcell& cell = *check.workcell;
-  const render::ViewSettings view = render::readViewSettings(scene_path);
+  const render::ViewSettings view = render::readViewSettings(doc);
 
   // Camera: the command line over the scene's view: section over the defaults.
   render::CameraSpec spec = camera_text ? render::CameraSpec::parse(*camera_text) : render::cameraOf(view);

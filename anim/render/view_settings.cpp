@@ -41,7 +41,15 @@ Eigen::Vector3d vector3(const std::string& path, const YAML::Node& node, const s
 }  // namespace
 
 ViewSettings readViewSettings(const std::string& path) {
-  const YAML::Node root = planner::yaml::loadFile(path, "scene");
+  return readViewSection(path, planner::yaml::loadFile(path, "scene"));
+}
+
+ViewSettings readViewSettings(const planner::SceneDocument& doc) {
+  if (!doc.ok()) planner::fail(doc.problems.front().toString());
+  return readViewSection(doc.file, doc.root);
+}
+
+ViewSettings readViewSection(const std::string& path, const YAML::Node& root) {
   ViewSettings v;
   if (!root.IsMap() || !root["view"]) return v;
   const YAML::Node view = root["view"];

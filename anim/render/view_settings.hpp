@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "planner/scene/scene_io.hpp"
+
 #include "anim/render/camera.hpp"
 
 namespace taskanim::render {
@@ -23,6 +25,10 @@ struct ViewSettings {
 /// Reads the `view:` section of a scene file (all fields optional; none when it is absent).
 /// Throws planner::Error as FILE:LINE:COL: message for a bad value or unknown key.
 ViewSettings readViewSettings(const std::string& scene_path);
+/// The same from a scene document already read (render reads a scene once).
+ViewSettings readViewSettings(const planner::SceneDocument& doc);
+/// The `view:` section of a parsed scene; `path` names it in errors.
+ViewSettings readViewSection(const std::string& path, const YAML::Node& root);
 
 /// The camera a view section asks for (projection, azimuth, elevation, field of view, eye and
 /// target), the defaults for what it leaves out.

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/scene/scene_io.hpp"
 #include "planner/scene/workcell.hpp"
 
 namespace planner::plan2d {
@@ -157,5 +158,12 @@ struct PlanarScene {
 /// Builds the planar model of a scene with a `plan2d:` section. Throws planner::Error listing
 /// every problem as FILE:LINE:COL: error: ... (not planar, unknown grasp, off-grid start, ...).
 PlanarScene loadPlanarScene(const std::string& path);
+/// The same from a scene document read once (the workcell is read and checked from it first).
+PlanarScene loadPlanarScene(const SceneDocument& doc);
+
+/// Heading of a rotation about z (the angle of its x axis in the x-y plane).
+inline double yawOf(const Eigen::Matrix3d& R) {
+  return std::atan2(R(1, 0), R(0, 0));
+}
 
 }  // namespace planner::plan2d

@@ -70,4 +70,10 @@ SceneRead readWorkcell(const SceneDocument& doc, const IkFactory& ik = {});
 /// workcell's source and no line).
 SceneCheck checkWorkcell(const Workcell& cell, const ScenePlaces* places = nullptr);
 
+/// readWorkcell then checkWorkcell, as checkScene does for a file: the document's problems, or
+/// the checked workcell. A part yaml-cpp cannot convert becomes a located problem too.
+SceneCheck checkSceneDocument(const SceneDocument& doc, const IkFactory& ik = {});
+/// The same, throwing planner::Error with every problem (one FILE:LINE:COL: error: ... a line).
+std::shared_ptr<Workcell> loadSceneDocument(const SceneDocument& doc, const IkFactory& ik = {});
+
 }  // namespace planner

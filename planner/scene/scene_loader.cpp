@@ -6,8 +6,8 @@
 namespace planner {
 namespace {
 
-SceneCheck readAndCheck(const std::string& path, const IkFactory& ik) {
-  const SceneRead read = readWorkcell(readSceneDocument(path), ik);
+SceneCheck readAndCheck(const SceneDocument& doc, const IkFactory& ik) {
+  const SceneRead read = readWorkcell(doc, ik);
   if (!read.problems.empty() || !read.workcell) {
     SceneCheck failed;
     failed.problems = read.problems;
@@ -20,11 +20,12 @@ SceneCheck readAndCheck(const std::string& path, const IkFactory& ik) {
 
 }  // namespace
 
-SceneCheck checkScene(const std::string& path, const IkFactory& ik) {
+SceneCheck checkSceneDocument(const SceneDocument& doc, const IkFactory& ik) {
   // The reader validates as it goes; what still escapes it (a key that is itself a list, a
   // value yaml-cpp cannot convert) becomes a located problem, never a crash.
+  const std::string& path = doc.file;
   try {
-    return readAndCheck(path, ik);
+    return readAndCheck(doc, ik);
   } catch (const YAML::Exception& e) {
     SceneCheck failed;
     failed.problems.push_back({path, e.mark.is_null() ? 0 : e.mark.line + 1, e.mark.is_null() ? 0 : e.mark.column + 1,
@@ -37,14 +38,22 @@ SceneCheck checkScene(const std::string& path, const IkFactory& ik) {
   }
 }
 
-std::shared_ptr<Workcell> loadScene(const std::string& path, const IkFactory& ik) {
-  SceneCheck check = checkScene(path, ik);
+SceneCheck checkScene(const std::string& path, const IkFactory& ik) {
+  return checkSceneDocument(readSceneDocument(path), ik);
+}
+
+std::shared_ptr<Workcell> loadSceneDocument(const SceneDocument& doc, const IkFactory& ik) {
+  SceneCheck check = checkSceneDocument(doc, ik);
   if (!check.ok()) {
     std::string text;
     for (const auto& p : check.problems) text += (text.empty() ? "" : "\n") + p.toString();
     throw Error(text);
   }
   return check.workcell;
+}
+
+std::shared_ptr<Workcell> loadScene(const std::string& path, const IkFactory& ik) {
+  return loadSceneDocument(readSceneDocument(path), ik);
 }
 
 }  // namespace planner
