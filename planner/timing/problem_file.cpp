@@ -174,227 +174,270 @@ class ProblemReader : public yaml::Reader {
 
 }  // namespace
 
-TimingProblem loadTimingProblem(const std::string& path) {
-  const YAML::Node root = yaml::loadFile(path, "problem");
-  ProblemReader r(path, directoryOf(path));
-  auto finish = [&]() {
-    if (r.problems.empty()) return;
-    std::string all;
-    for (const auto& p : r.problems) all += (all.empty() ? "" : "\n") + p.toString();
-    throw Error(all);
-  };
-  TimingProblem out;
-  out.source = path;
-  if (!r.map(root, "problem",
-             {"description", "gravity", "grid", "start_speed", "end_speed", "velocity_limits", "arms", "payload",
-              "object"},
-             {"arms"})) {
-    finish();
+namespace {
+
+// Reads a timing problem file step by step: settings, arms, then a payload (one arm) or a held
+// object (a closed chain).
+class ProblemLoader {
+ public:
+  explicit ProblemLoader(const std::string& path)
+      : root_(yaml::loadFile(path, "problem")), r_(path, directoryOf(path)) {
+    out_.source = path;
   }
-  Eigen::Vector3d gravity(0, 0, -9.81);
-  if (root["gravity"])
-    if (auto g = r.numbers(root["gravity"], "gravity", 3)) gravity = *g;
-  if (root["grid"]) {
-    auto g = r.number(root["grid"], "grid");
+  TimingProblem load();
+
+ private:
+  void finish() {
+    if (r_.problems.empty()) return;
+    std::string all;
+    for (const auto& p : r_.problems) all += (all.empty() ? "" : "\n") + p.toString();
+    throw Error(all);
+  }
+  void readSettings();
+  void readArm(const YAML::Node& a, std::size_t i);
+  void readArms();
+  std::optional<int> linkOf(const YAML::Node& node, const KinematicModel& model, const std::string& what);
+  std::optional<HeldPayload> readPayload(const YAML::Node& p);
+  void loadOpenChain();
+  void readObjectGrasp(const YAML::Node& g, std::size_t k, bool no_slip);
+  void readGraspMatrix(const YAML::Node& gm);
+  void loadClosedChain();
+
+  const YAML::Node root_;
+  ProblemReader r_;
+  TimingProblem out_;
+  Eigen::Vector3d gravity_{0, 0, -9.81};
+  bool velocity_limits_ = false;
+  std::vector<ArmPath> arms_;
+  std::vector<std::string> arm_names_;
+  // A closed chain's grasps, one per arm, and how its internal forces split.
+  std::vector<ObjectGrasp> grasps_;
+  std::vector<bool> have_;
+  std::vector<Eigen::Vector3d> p_OG_;
+  Eigen::MatrixXd partition_;
+};
+
+void ProblemLoader::readSettings() {
+  if (!r_.map(root_, "problem",
+              {"description", "gravity", "grid", "start_speed", "end_speed", "velocity_limits", "arms", "payload",
+               "object"},
+              {"arms"}))
+    finish();
+  if (root_["gravity"])
+    if (auto g = r_.numbers(root_["gravity"], "gravity", 3)) gravity_ = *g;
+  if (root_["grid"]) {
+    auto g = r_.number(root_["grid"], "grid");
     if (g && (*g < 1 || *g > 1e7 || std::floor(*g) != *g))
-      r.error(root["grid"],
-              "grid: expected a whole number of intervals in 1 .. 10000000, got " + yaml::formatNumber(*g));
+      r_.error(root_["grid"],
+               "grid: expected a whole number of intervals in 1 .. 10000000, got " + yaml::formatNumber(*g));
     else if (g)
-      out.grid = static_cast<int>(*g);
+      out_.grid = static_cast<int>(*g);
   }
   for (const char* key : {"start_speed", "end_speed"}) {
-    if (!root[key]) continue;
-    auto v = r.number(root[key], key);
-    if (v && *v < 0) r.error(root[key], std::string(key) + ": must be >= 0, got " + yaml::formatNumber(*v));
-    if (v) (std::string(key) == "start_speed" ? out.start_speed : out.end_speed) = *v;
+    if (!root_[key]) continue;
+    auto v = r_.number(root_[key], key);
+    if (v && *v < 0) r_.error(root_[key], std::string(key) + ": must be >= 0, got " + yaml::formatNumber(*v));
+    if (v) (std::string(key) == "start_speed" ? out_.start_speed : out_.end_speed) = *v;
   }
-  bool velocity_limits = false;
-  if (root["velocity_limits"])
-    if (auto f = r.flag(root["velocity_limits"], "velocity_limits")) velocity_limits = *f;
+  if (root_["velocity_limits"])
+    if (auto f = r_.flag(root_["velocity_limits"], "velocity_limits")) velocity_limits_ = *f;
+}
 
-  // Arms.
-  std::vector<ArmPath> arms;
-  std::vector<std::string> arm_names;
-  const YAML::Node arms_node = root["arms"];
+void ProblemLoader::readArm(const YAML::Node& a, std::size_t i) {
+  const std::string what = "arm " + std::to_string(i + 1);
+  if (!r_.map(a, what, {"name", "urdf", "xyz", "rpy", "path"}, {"name", "urdf", "path"})) return;
+  auto name = r_.text(a["name"], what + " name");
+  auto urdf = r_.text(a["urdf"], what + " urdf");
+  auto pose = r_.inlinePose(a, what);
+  auto csv = r_.text(a["path"], what + " path");
+  if (!name || !urdf || !pose || !csv) return;
+  if (std::find(arm_names_.begin(), arm_names_.end(), *name) != arm_names_.end()) {
+    r_.error(a["name"], what + ": the name '" + *name + "' is used twice");
+    return;
+  }
+  KinematicModelPtr model;
+  try {
+    model = KinematicModel::fromUrdfFile(r_.resolve(*urdf));
+  } catch (const Error& e) {
+    r_.error(a["urdf"], "arm '" + *name + "': " + e.what());
+    return;
+  }
+  try {
+    arms_.push_back(ArmPath{*name, model, *pose, readPathCsv(r_.resolve(*csv), *model)});
+    arm_names_.push_back(*name);
+  } catch (const Error& e) {
+    r_.error(a["path"], "arm '" + *name + "': " + e.what());
+  }
+}
+
+void ProblemLoader::readArms() {
+  const YAML::Node arms_node = root_["arms"];
   if (!arms_node.IsSequence() || arms_node.size() == 0) {
-    r.error(arms_node, "arms: expected a non-empty list of arms");
+    r_.error(arms_node, "arms: expected a non-empty list of arms");
     finish();
   }
-  for (std::size_t i = 0; i < arms_node.size(); ++i) {
-    const YAML::Node a = arms_node[i];
-    const std::string what = "arm " + std::to_string(i + 1);
-    if (!r.map(a, what, {"name", "urdf", "xyz", "rpy", "path"}, {"name", "urdf", "path"})) continue;
-    auto name = r.text(a["name"], what + " name");
-    auto urdf = r.text(a["urdf"], what + " urdf");
-    auto pose = r.inlinePose(a, what);
-    auto csv = r.text(a["path"], what + " path");
-    if (!name || !urdf || !pose || !csv) continue;
-    if (std::find(arm_names.begin(), arm_names.end(), *name) != arm_names.end()) {
-      r.error(a["name"], what + ": the name '" + *name + "' is used twice");
-      continue;
-    }
-    KinematicModelPtr model;
-    try {
-      model = KinematicModel::fromUrdfFile(r.resolve(*urdf));
-    } catch (const Error& e) {
-      r.error(a["urdf"], "arm '" + *name + "': " + e.what());
-      continue;
-    }
-    try {
-      arms.push_back(ArmPath{*name, model, *pose, readPathCsv(r.resolve(*csv), *model)});
-      arm_names.push_back(*name);
-    } catch (const Error& e) {
-      r.error(a["path"], "arm '" + *name + "': " + e.what());
-    }
-  }
+  for (std::size_t i = 0; i < arms_node.size(); ++i) readArm(arms_node[i], i);
   const bool closed = arms_node.size() > 1;
-  if (closed && root["payload"])
-    r.error(root["payload"], "payload: only for one arm; " + std::to_string(arms_node.size()) +
-                                 " arms hold an 'object' (a closed chain)");
-  if (closed && !root["object"])
-    r.error(root, "problem: " + std::to_string(arms_node.size()) + " arms need an 'object' they hold together");
-  if (!closed && root["object"])
-    r.error(root["object"], "object: needs two or more arms (one arm carries a 'payload')");
+  if (closed && root_["payload"])
+    r_.error(root_["payload"], "payload: only for one arm; " + std::to_string(arms_node.size()) +
+                                   " arms hold an 'object' (a closed chain)");
+  if (closed && !root_["object"])
+    r_.error(root_, "problem: " + std::to_string(arms_node.size()) + " arms need an 'object' they hold together");
+  if (!closed && root_["object"]) r_.error(root_["object"], "object: needs two or more arms (one arm carries a 'payload')");
   finish();
+}
 
-  auto linkOf = [&](const YAML::Node& node, const KinematicModel& model,
-                    const std::string& what) -> std::optional<int> {
-    auto name = r.text(node, what);
-    if (!name) return std::nullopt;
-    if (auto l = model.findLink(*name)) return *l;
-    r.error(node, what + ": robot '" + model.name() + "' has no link '" + *name + "'");
+std::optional<int> ProblemLoader::linkOf(const YAML::Node& node, const KinematicModel& model, const std::string& what) {
+  auto name = r_.text(node, what);
+  if (!name) return std::nullopt;
+  if (auto l = model.findLink(*name)) return *l;
+  r_.error(node, what + ": robot '" + model.name() + "' has no link '" + *name + "'");
+  return std::nullopt;
+}
+
+std::optional<HeldPayload> ProblemLoader::readPayload(const YAML::Node& p) {
+  if (!r_.map(p, "payload", {"link", "xyz", "rpy", "mass", "center", "inertia", "no_slip", "friction"},
+              {"link", "mass", "inertia"}))
     return std::nullopt;
-  };
+  auto link = linkOf(p["link"], *arms_[0].model, "payload link");
+  auto X = r_.inlinePose(p, "payload");
+  auto mass = r_.positive(p["mass"], "payload mass");
+  auto I = r_.inertia(p["inertia"], "payload inertia");
+  std::optional<Eigen::VectorXd> center = Eigen::VectorXd(Eigen::Vector3d::Zero());
+  if (p["center"]) center = r_.numbers(p["center"], "payload center", 3);
+  bool no_slip = false;
+  if (p["no_slip"])
+    if (auto f = r_.flag(p["no_slip"], "payload no_slip")) no_slip = *f;
+  std::optional<Contact> contact = Contact{"grasp", {}, false};
+  if (p["friction"])
+    contact = r_.contact(p["friction"], "payload friction", "grasp", no_slip);
+  else if (no_slip)
+    r_.error(p, "payload: no_slip needs 'friction' (mu, alpha, finger_force)");
+  if (!link || !X || !mass || !I || !center || !contact) return std::nullopt;
+  HeldPayload h;
+  h.link = *link;
+  h.X_LG = *X;
+  h.mass = *mass;
+  h.I_C = *I;
+  h.p_GC = *center;
+  h.contact = *contact;
+  return h;
+}
 
-  if (!closed) {
-    std::optional<HeldPayload> payload;
-    if (root["payload"]) {
-      const YAML::Node p = root["payload"];
-      if (r.map(p, "payload", {"link", "xyz", "rpy", "mass", "center", "inertia", "no_slip", "friction"},
-                {"link", "mass", "inertia"})) {
-        HeldPayload h;
-        auto link = linkOf(p["link"], *arms[0].model, "payload link");
-        auto X = r.inlinePose(p, "payload");
-        auto mass = r.positive(p["mass"], "payload mass");
-        auto I = r.inertia(p["inertia"], "payload inertia");
-        std::optional<Eigen::VectorXd> center = Eigen::VectorXd(Eigen::Vector3d::Zero());
-        if (p["center"]) center = r.numbers(p["center"], "payload center", 3);
-        bool no_slip = false;
-        if (p["no_slip"])
-          if (auto f = r.flag(p["no_slip"], "payload no_slip")) no_slip = *f;
-        std::optional<Contact> contact = Contact{"grasp", {}, false};
-        if (p["friction"])
-          contact = r.contact(p["friction"], "payload friction", "grasp", no_slip);
-        else if (no_slip)
-          r.error(p, "payload: no_slip needs 'friction' (mu, alpha, finger_force)");
-        if (link && X && mass && I && center && contact) {
-          h.link = *link;
-          h.X_LG = *X;
-          h.mass = *mass;
-          h.I_C = *I;
-          h.p_GC = *center;
-          h.contact = *contact;
-          payload = h;
-        }
-      }
-    }
-    finish();
-    out.kind = payload ? (payload->contact.no_slip ? "one arm carrying a payload, no-slip friction bounds"
-                                                   : "one arm carrying a rigidly attached payload")
-                       : "one arm (open chain)";
-    out.dynamics = std::make_unique<OpenChainPath>(std::move(arms[0]), payload, gravity);
-  } else {
-    const YAML::Node o = root["object"];
-    HeldObject object;
-    std::vector<ObjectGrasp> grasps(arms.size());
-    std::vector<bool> have(arms.size(), false);
-    Eigen::MatrixXd partition;
-    std::vector<Eigen::Vector3d> p_OG(arms.size(), Eigen::Vector3d::Zero());
-    if (r.map(o, "object", {"mass", "inertia", "no_slip", "grasps", "grasp_matrix"}, {"mass", "inertia", "grasps"})) {
-      auto mass = r.positive(o["mass"], "object mass");
-      auto I = r.inertia(o["inertia"], "object inertia");
-      if (mass) object.mass = *mass;
-      if (I) object.I_C = *I;
-      bool no_slip = false;
-      if (o["no_slip"])
-        if (auto f = r.flag(o["no_slip"], "object no_slip")) no_slip = *f;
-      const YAML::Node gs = o["grasps"];
-      if (!gs.IsSequence() || gs.size() != arms.size()) {
-        r.error(gs, "object grasps: expected a list of " + std::to_string(arms.size()) + " grasps, one per arm");
-      } else {
-        for (std::size_t k = 0; k < gs.size(); ++k) {
-          const YAML::Node g = gs[k];
-          const std::string what = "object grasp " + std::to_string(k + 1);
-          if (!r.map(g, what, {"arm", "link", "in_link", "in_object", "friction"}, {"arm", "link", "in_object"}))
-            continue;
-          auto arm = r.text(g["arm"], what + " arm");
-          if (!arm) continue;
-          const auto it = std::find(arm_names.begin(), arm_names.end(), *arm);
-          if (it == arm_names.end()) {
-            r.error(g["arm"], what + ": no arm named '" + *arm + "' (arms: " + yaml::join(arm_names) + ")");
-            continue;
-          }
-          const auto a = static_cast<std::size_t>(it - arm_names.begin());
-          if (have[a]) {
-            r.error(g["arm"], what + ": arm '" + *arm + "' already has a grasp");
-            continue;
-          }
-          auto link = linkOf(g["link"], *arms[a].model, what + " link");
-          auto in_link = r.pose(g["in_link"], what + " in_link");
-          auto in_object = r.pose(g["in_object"], what + " in_object");
-          std::optional<Contact> contact = Contact{*arm, {}, false};
-          if (g["friction"])
-            contact = r.contact(g["friction"], what + " friction", *arm, no_slip);
-          else if (no_slip)
-            r.error(g, what + ": the object's no_slip needs 'friction' at every grasp");
-          if (!link || !in_link || !in_object || !contact) continue;
-          grasps[a] = ObjectGrasp{*link, *in_link, *in_object, *contact};
-          p_OG[a] = in_object->translation();
-          have[a] = true;
-        }
-      }
-      if (o["grasp_matrix"]) {
-        const YAML::Node gm = o["grasp_matrix"];
-        const int size = 6 * static_cast<int>(arms.size());
-        if (!gm.IsSequence() || static_cast<int>(gm.size()) != size) {
-          r.error(gm, "object grasp_matrix: expected " + std::to_string(size) + " rows of " + std::to_string(size) +
-                          " numbers");
-        } else {
-          Eigen::MatrixXd G(size, size);
-          bool ok = true;
-          for (int i = 0; i < size; ++i) {
-            auto row =
-                r.numbers(gm[static_cast<std::size_t>(i)], "object grasp_matrix row " + std::to_string(i + 1), size);
-            if (row)
-              G.row(i) = row->transpose();
-            else
-              ok = false;
-          }
-          if (ok) {
-            try {
-              partition = partitionFromGraspMatrix(G);
-            } catch (const Error& e) {
-              r.error(gm, std::string("object ") + e.what());
-            }
-          }
-        }
-      }
-    }
-    finish();
-    if (partition.size() == 0) {
-      try {
-        partition = virtualLinkagePartition(p_OG);
-      } catch (const Error& e) {
-        r.error(o["grasps"], std::string("object grasps: ") + e.what());
-        finish();
-      }
-    }
-    out.kind = "closed chain of " + std::to_string(arms.size()) + " arms holding one object" +
-               (grasps[0].contact.no_slip ? ", no-slip friction bounds" : "");
-    out.dynamics = std::make_unique<ClosedChainPath>(std::move(arms), object, std::move(grasps), partition, gravity);
+void ProblemLoader::loadOpenChain() {
+  std::optional<HeldPayload> payload;
+  if (root_["payload"]) payload = readPayload(root_["payload"]);
+  finish();
+  out_.kind = payload ? (payload->contact.no_slip ? "one arm carrying a payload, no-slip friction bounds"
+                                                  : "one arm carrying a rigidly attached payload")
+                      : "one arm (open chain)";
+  out_.dynamics = std::make_unique<OpenChainPath>(std::move(arms_[0]), payload, gravity_);
+}
+
+void ProblemLoader::readObjectGrasp(const YAML::Node& g, std::size_t k, bool no_slip) {
+  const std::string what = "object grasp " + std::to_string(k + 1);
+  if (!r_.map(g, what, {"arm", "link", "in_link", "in_object", "friction"}, {"arm", "link", "in_object"})) return;
+  auto arm = r_.text(g["arm"], what + " arm");
+  if (!arm) return;
+  const auto it = std::find(arm_names_.begin(), arm_names_.end(), *arm);
+  if (it == arm_names_.end()) {
+    r_.error(g["arm"], what + ": no arm named '" + *arm + "' (arms: " + yaml::join(arm_names_) + ")");
+    return;
   }
-  if (velocity_limits) out.limits.velocity = out.dynamics->velocityLimits();
-  return out;
+  const auto a = static_cast<std::size_t>(it - arm_names_.begin());
+  if (have_[a]) {
+    r_.error(g["arm"], what + ": arm '" + *arm + "' already has a grasp");
+    return;
+  }
+  auto link = linkOf(g["link"], *arms_[a].model, what + " link");
+  auto in_link = r_.pose(g["in_link"], what + " in_link");
+  auto in_object = r_.pose(g["in_object"], what + " in_object");
+  std::optional<Contact> contact = Contact{*arm, {}, false};
+  if (g["friction"])
+    contact = r_.contact(g["friction"], what + " friction", *arm, no_slip);
+  else if (no_slip)
+    r_.error(g, what + ": the object's no_slip needs 'friction' at every grasp");
+  if (!link || !in_link || !in_object || !contact) return;
+  grasps_[a] = ObjectGrasp{*link, *in_link, *in_object, *contact};
+  p_OG_[a] = in_object->translation();
+  have_[a] = true;
+}
+
+void ProblemLoader::readGraspMatrix(const YAML::Node& gm) {
+  const int size = 6 * static_cast<int>(arms_.size());
+  if (!gm.IsSequence() || static_cast<int>(gm.size()) != size) {
+    r_.error(gm, "object grasp_matrix: expected " + std::to_string(size) + " rows of " + std::to_string(size) +
+                     " numbers");
+    return;
+  }
+  Eigen::MatrixXd G(size, size);
+  bool ok = true;
+  for (int i = 0; i < size; ++i) {
+    auto row = r_.numbers(gm[static_cast<std::size_t>(i)], "object grasp_matrix row " + std::to_string(i + 1), size);
+    if (row)
+      G.row(i) = row->transpose();
+    else
+      ok = false;
+  }
+  if (!ok) return;
+  try {
+    partition_ = partitionFromGraspMatrix(G);
+  } catch (const Error& e) {
+    r_.error(gm, std::string("object ") + e.what());
+  }
+}
+
+void ProblemLoader::loadClosedChain() {
+  const YAML::Node o = root_["object"];
+  HeldObject object;
+  grasps_.assign(arms_.size(), ObjectGrasp{});
+  have_.assign(arms_.size(), false);
+  p_OG_.assign(arms_.size(), Eigen::Vector3d::Zero());
+  if (r_.map(o, "object", {"mass", "inertia", "no_slip", "grasps", "grasp_matrix"}, {"mass", "inertia", "grasps"})) {
+    auto mass = r_.positive(o["mass"], "object mass");
+    auto I = r_.inertia(o["inertia"], "object inertia");
+    if (mass) object.mass = *mass;
+    if (I) object.I_C = *I;
+    bool no_slip = false;
+    if (o["no_slip"])
+      if (auto f = r_.flag(o["no_slip"], "object no_slip")) no_slip = *f;
+    const YAML::Node gs = o["grasps"];
+    if (!gs.IsSequence() || gs.size() != arms_.size())
+      r_.error(gs, "object grasps: expected a list of " + std::to_string(arms_.size()) + " grasps, one per arm");
+    else
+      for (std::size_t k = 0; k < gs.size(); ++k) readObjectGrasp(gs[k], k, no_slip);
+    if (o["grasp_matrix"]) readGraspMatrix(o["grasp_matrix"]);
+  }
+  finish();
+  if (partition_.size() == 0) {
+    try {
+      partition_ = virtualLinkagePartition(p_OG_);
+    } catch (const Error& e) {
+      r_.error(o["grasps"], std::string("object grasps: ") + e.what());
+      finish();
+    }
+  }
+  out_.kind = "closed chain of " + std::to_string(arms_.size()) + " arms holding one object" +
+              (grasps_[0].contact.no_slip ? ", no-slip friction bounds" : "");
+  out_.dynamics =
+      std::make_unique<ClosedChainPath>(std::move(arms_), object, std::move(grasps_), partition_, gravity_);
+}
+
+TimingProblem ProblemLoader::load() {
+  readSettings();
+  readArms();
+  if (root_["arms"].size() > 1)
+    loadClosedChain();
+  else
+    loadOpenChain();
+  if (velocity_limits_) out_.limits.velocity = out_.dynamics->velocityLimits();
+  return std::move(out_);
+}
+
+}  // namespace
+
+TimingProblem loadTimingProblem(const std::string& path) {
+  return ProblemLoader(path).load();
 }
 
 }  // namespace planner::timing
