@@ -187,6 +187,314 @@ Lp2Result maximize2(const HalfPlanes& h, double cu, double cx, double u_cap, dou
   return r;
 }
 
+namespace {
+
+// The passes of the reachability analysis over one grid (as toppra splits them): the limit
+// curve, the controllable sets backward from the end, the forward pass that picks the largest
+// acceleration keeping the profile controllable, and the switching points and times. Each pass
+// returns false after recording the failure in the profile.
+class ReachabilitySolver {
+ public:
+  ReachabilitySolver(const std::vector<double>& s, const std::vector<GridConstraints>& grid,
+                     const ReachabilityOptions& options)
+      : s_(s), grid_(grid), options_(options), N_(static_cast<int>(s.size()) - 1), x_cap_(options.x_cap),
+        u_cap_(1e2 * options.x_cap) {
+    const auto N1 = s.size();
+    p_.s = s;
+    p_.x.assign(N1, 0.0);
+    p_.u.assign(N1, 0.0);
+    p_.mvc.assign(N1, 0.0);
+    p_.saturated.assign(N1, false);
+    p_.controllable.assign(N1, {});
+  }
+
+  Profile solve() {
+    if (limitCurve() && endSet() && controllableSets() && startInside()) {
+      forwardPass();
+      if (!failed_) endAcceleration();
+      if (!failed_ && timesFinite()) p_.ok = true;
+    }
+    return p_;
+  }
+
+ private:
+  bool failAt(int i, int row, const std::string& what) {
+    p_.ok = false;
+    p_.failure.index = i;
+    p_.failure.s = s_[static_cast<std::size_t>(i)];
+    p_.failure.row_id = row;
+    p_.failure.what = what;
+    failed_ = true;
+    return false;
+  }
+  // The pieces of point i: common rows, each alternative appended.
+  std::size_t pieceCount(int i) const {
+    return std::max<std::size_t>(1, grid_[static_cast<std::size_t>(i)].alternatives.size());
+  }
+  void loadPiece(int i, std::size_t piece) {
+    hp_.clear();
+    const GridConstraints& g = grid_[static_cast<std::size_t>(i)];
+    hp_.addRows(g.common);
+    if (!g.alternatives.empty()) hp_.addRows(g.alternatives[piece]);
+  }
+  Interval pieceURange(int i, std::size_t piece, double x, int* blocking) const {
+    const GridConstraints& g = grid_[static_cast<std::size_t>(i)];
+    Interval r = uRange(g.common, x, u_cap_, blocking);
+    if (!g.alternatives.empty() && r.lo <= r.hi) r = intersect(r, uRange(g.alternatives[piece], x, u_cap_, blocking));
+    return r;
+  }
+  double twoDelta(int i) const {
+    return 2.0 * (s_[static_cast<std::size_t>(i) + 1] - s_[static_cast<std::size_t>(i)]);
+  }
+
+  bool limitCurve();
+  bool endSet();
+  bool controllableSets();
+  void controllableAt(int i, int& blocking);
+  int blockingBound(int i);
+  bool startInside();
+  void forwardPass();
+  void forwardStep(int i);
+  void endAcceleration();
+  bool timesFinite();
+
+  const std::vector<double>& s_;
+  const std::vector<GridConstraints>& grid_;
+  const ReachabilityOptions& options_;
+  const int N_;
+  const double x_cap_, u_cap_;
+  HalfPlanes hp_;
+  Profile p_;
+  bool failed_ = false;
+};
+
+// The limit curve: the largest x at each point for which some acceleration is feasible.
+bool ReachabilitySolver::limitCurve() {
+  for (int i = 0; i <= N_; ++i) {
+    double best = -1.0;
+    int blocking = -1;
+    for (std::size_t piece = 0; piece < pieceCount(i); ++piece) {
+      loadPiece(i, piece);
+      const Lp2Result r = maximize2(hp_, 0.0, 1.0, u_cap_, x_cap_);
+      if (r.feasible)
+        best = std::max(best, r.x);
+      else
+        blocking = r.blocking;
+    }
+    if (best < 0.0) return failAt(i, blocking, "no path acceleration satisfies the constraints even at rest");
+    p_.mvc[static_cast<std::size_t>(i)] = best;
+  }
+  return true;
+}
+
+bool ReachabilitySolver::endSet() {
+  const double x_end = options_.sd_end * options_.sd_end;
+  int blocking = -1;
+  bool ok = false;
+  for (std::size_t piece = 0; piece < pieceCount(N_); ++piece) {
+    const Interval r = pieceURange(N_, piece, x_end, &blocking);
+    if (r.lo <= r.hi) ok = true;
+  }
+  if (!ok) {
+    std::ostringstream what;
+    what << "the end speed " << options_.sd_end << " is not feasible (the limit curve allows at most "
+         << std::sqrt(p_.mvc[static_cast<std::size_t>(N_)]) << ")";
+    return failAt(N_, blocking, what.str());
+  }
+  p_.controllable[static_cast<std::size_t>(N_)] = {Interval{x_end, x_end}};
+  return true;
+}
+
+// K_i: the speeds at point i from which some feasible acceleration reaches K_{i+1}.
+void ReachabilitySolver::controllableAt(int i, int& blocking) {
+  const double two_delta = twoDelta(i);
+  std::vector<Interval>& K = p_.controllable[static_cast<std::size_t>(i)];
+  for (std::size_t piece = 0; piece < pieceCount(i); ++piece) {
+    loadPiece(i, piece);
+    const std::size_t rows = hp_.size();
+    for (const Interval& next : p_.controllable[static_cast<std::size_t>(i) + 1]) {
+      hp_.truncate(rows);  // this point's rows, then the reach of this interval of K_{i+1}
+      hp_.add(two_delta, 1.0, next.hi, -1);
+      hp_.add(-two_delta, -1.0, -next.lo, -1);
+      const Lp2Result hi = maximize2(hp_, 0.0, 1.0, u_cap_, x_cap_);
+      if (!hi.feasible) {
+        if (hi.blocking >= 0) blocking = hi.blocking;
+        continue;
+      }
+      const Lp2Result lo = maximize2(hp_, 0.0, -1.0, u_cap_, x_cap_);
+      addInterval(K, Interval{std::max(0.0, lo.feasible ? std::min(lo.x, hi.x) : hi.x), std::max(0.0, hi.x)});
+    }
+  }
+}
+
+// When K_i is empty: the bound whose removal would let some speed here reach K_{i+1}; of those
+// that would do, the one most violated when the path holds still.
+int ReachabilitySolver::blockingBound(int i) {
+  const double two_delta = twoDelta(i);
+  std::vector<int> ids;
+  int blocking = -1;
+  double blocking_score = 0.0;
+  const GridConstraints& g = grid_[static_cast<std::size_t>(i)];
+  for (int id : g.common.id) ids.push_back(id);
+  for (const Rows& alt : g.alternatives)
+    for (int id : alt.id) ids.push_back(id);
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  for (int skip : ids) {
+    bool feasible = false;
+    for (std::size_t piece = 0; piece < pieceCount(i) && !feasible; ++piece) {
+      for (const Interval& next : p_.controllable[static_cast<std::size_t>(i) + 1]) {
+        loadPiece(i, piece);
+        HalfPlanes reduced;
+        for (std::size_t k = 0; k < hp_.size(); ++k)
+          if (hp_.id[k] != skip) reduced.add(hp_.alpha[k], hp_.beta[k], hp_.gamma[k], hp_.id[k]);
+        reduced.add(two_delta, 1.0, next.hi, -1);
+        reduced.add(-two_delta, -1.0, -next.lo, -1);
+        if (maximize2(reduced, 0.0, 1.0, u_cap_, x_cap_).feasible) feasible = true;
+      }
+    }
+    if (!feasible) continue;
+    const double x_rest = p_.controllable[static_cast<std::size_t>(i) + 1].front().lo;
+    double violation = 0.0;
+    auto measure = [&](const Rows& rows) {
+      for (std::size_t k = 0; k < rows.size(); ++k) {
+        if (rows.id[k] != skip) continue;
+        const double v = rows.b[k] * x_rest + rows.c[k];
+        const double scale = std::max({std::abs(rows.lo[k]) * std::isfinite(rows.lo[k]),
+                                       std::abs(rows.hi[k]) * std::isfinite(rows.hi[k]), 1e-300});
+        violation = std::max(violation, std::max(rows.lo[k] - v, v - rows.hi[k]) / scale);
+      }
+    };
+    measure(g.common);
+    for (const Rows& alt : g.alternatives) measure(alt);
+    if (blocking < 0 || violation > blocking_score) {
+      blocking = skip;
+      blocking_score = violation;
+    }
+  }
+  return blocking;
+}
+
+// Backward pass: the controllable sets.
+bool ReachabilitySolver::controllableSets() {
+  for (int i = N_ - 1; i >= 0; --i) {
+    int blocking = -1;
+    controllableAt(i, blocking);
+    if (p_.controllable[static_cast<std::size_t>(i)].empty()) {
+      std::ostringstream what;
+      what << "no speed here can reach the controllable speeds at s = " << s_[static_cast<std::size_t>(i) + 1];
+      return failAt(i, blockingBound(i), what.str());
+    }
+  }
+  return true;
+}
+
+bool ReachabilitySolver::startInside() {
+  const double x_start = options_.sd_start * options_.sd_start;
+  const std::vector<Interval>& K0 = p_.controllable[0];
+  bool inside = false;
+  for (const Interval& k : K0)
+    if (x_start >= k.lo * (1.0 - 1e-9) - 1e-12 && x_start <= k.hi * (1.0 + 1e-9) + 1e-12) inside = true;
+  if (!inside) {
+    std::ostringstream what;
+    what << "the start speed " << options_.sd_start << " is not controllable: from s = " << s_[0]
+         << " the end speed can be met only from path speeds in";
+    for (const Interval& k : K0) what << " [" << std::sqrt(k.lo) << ", " << std::sqrt(k.hi) << "]";
+    return failAt(0, -1, what.str());
+  }
+  p_.x[0] = x_start;
+  return true;
+}
+
+// One step of the forward pass: the largest acceleration that keeps the profile controllable.
+void ReachabilitySolver::forwardStep(int i) {
+  const auto I = static_cast<std::size_t>(i);
+  const double two_delta = twoDelta(i);
+  const double xi = p_.x[I];
+  double best_u = -kInf, best_free = -kInf;
+  Interval best_target{0.0, 0.0};
+  double nearest_u = 0.0, nearest_gap = kInf;
+  Interval nearest_target{0.0, 0.0};
+  for (std::size_t piece = 0; piece < pieceCount(i); ++piece) {
+    const Interval free = pieceURange(i, piece, xi, nullptr);
+    if (free.lo > free.hi) continue;
+    best_free = std::max(best_free, free.hi);
+    for (const Interval& next : p_.controllable[I + 1]) {
+      const Interval reach{(next.lo - xi) / two_delta, (next.hi - xi) / two_delta};
+      const Interval u = intersect(free, reach);
+      if (u.lo <= u.hi) {
+        if (u.hi > best_u) {
+          best_u = u.hi;
+          best_target = next;
+        }
+      } else {
+        const double gap = u.lo - u.hi;
+        if (gap < nearest_gap) {
+          nearest_gap = gap;
+          nearest_u = free.hi < reach.lo ? free.hi : free.lo;
+          nearest_target = next;
+        }
+      }
+    }
+  }
+  if (!std::isfinite(best_u)) {
+    // Only rounding can cause this (x_i is in K_i): accept the nearest point if it is close.
+    if (nearest_gap > 1e-9 * (std::abs(nearest_u) + 1.0)) {
+      std::ostringstream what;
+      what << "the forward pass left the controllable set (speed " << std::sqrt(xi) << ")";
+      failAt(i, -1, what.str());
+      return;
+    }
+    best_u = nearest_u;
+    best_target = nearest_target;
+  }
+  p_.u[I] = best_u;
+  p_.saturated[I] = best_u >= best_free - 1e-9 * (std::abs(best_free) + 1.0);
+  double next_x = xi + two_delta * best_u;
+  next_x = std::clamp(next_x, best_target.lo, best_target.hi);
+  p_.x[I + 1] = std::max(0.0, next_x);
+}
+
+void ReachabilitySolver::forwardPass() {
+  for (int i = 0; i < N_ && !failed_; ++i) forwardStep(i);
+}
+
+// A feasible acceleration at the end point: the one closest to the last interval's.
+void ReachabilitySolver::endAcceleration() {
+  double best = p_.u[static_cast<std::size_t>(N_) - 1], gap = kInf, chosen = best;
+  for (std::size_t piece = 0; piece < pieceCount(N_); ++piece) {
+    const Interval r = pieceURange(N_, piece, p_.x[static_cast<std::size_t>(N_)], nullptr);
+    if (r.lo > r.hi) continue;
+    const double c = std::clamp(best, r.lo, r.hi);
+    if (std::abs(c - best) < gap) {
+      gap = std::abs(c - best);
+      chosen = c;
+    }
+  }
+  p_.u[static_cast<std::size_t>(N_)] = chosen;
+  p_.saturated[static_cast<std::size_t>(N_)] = false;
+}
+
+// Switching points (where the saturation changes) and the times, which must stay finite.
+bool ReachabilitySolver::timesFinite() {
+  for (int i = 1; i < N_; ++i)
+    if (p_.saturated[static_cast<std::size_t>(i) - 1] != p_.saturated[static_cast<std::size_t>(i)])
+      p_.switching.push_back(i);
+  const std::vector<double> t = gridTimes(s_, p_.x);
+  for (int i = 0; i < N_; ++i) {
+    const auto I = static_cast<std::size_t>(i);
+    if (std::isfinite(t[I + 1])) continue;
+    std::ostringstream what;
+    what << "the profile stops between s = " << s_[I] << " and s = " << s_[I + 1]
+         << " (zero speed at both points): the path cannot be traversed";
+    return failAt(i, -1, what.str());
+  }
+  p_.time = t.back();
+  return true;
+}
+
+}  // namespace
+
 Profile solveReachability(const std::vector<double>& s, const std::vector<GridConstraints>& grid,
                           const ReachabilityOptions& options) {
   const int N1 = static_cast<int>(s.size());
@@ -197,243 +505,7 @@ Profile solveReachability(const std::vector<double>& s, const std::vector<GridCo
       !std::isfinite(options.sd_end))
     fail("time-optimal parameterization: boundary speeds must be finite and >= 0, got start ", options.sd_start,
          " and end ", options.sd_end);
-  const int N = N1 - 1;
-  const double x_cap = options.x_cap;
-  const double u_cap = 1e2 * x_cap;
-  Profile p;
-  p.s = s;
-  p.x.assign(static_cast<std::size_t>(N1), 0.0);
-  p.u.assign(static_cast<std::size_t>(N1), 0.0);
-  p.mvc.assign(static_cast<std::size_t>(N1), 0.0);
-  p.saturated.assign(static_cast<std::size_t>(N1), false);
-  p.controllable.assign(static_cast<std::size_t>(N1), {});
-
-  auto failAt = [&](int i, int row, const std::string& what) {
-    p.ok = false;
-    p.failure.index = i;
-    p.failure.s = s[static_cast<std::size_t>(i)];
-    p.failure.row_id = row;
-    p.failure.what = what;
-    return p;
-  };
-  // The pieces of point i: common rows, each alternative appended.
-  HalfPlanes hp;
-  auto pieceCount = [&](int i) {
-    return std::max<std::size_t>(1, grid[static_cast<std::size_t>(i)].alternatives.size());
-  };
-  auto loadPiece = [&](int i, std::size_t piece) {
-    hp.clear();
-    const GridConstraints& g = grid[static_cast<std::size_t>(i)];
-    hp.addRows(g.common);
-    if (!g.alternatives.empty()) hp.addRows(g.alternatives[piece]);
-  };
-  auto pieceURange = [&](int i, std::size_t piece, double x, int* blocking) {
-    const GridConstraints& g = grid[static_cast<std::size_t>(i)];
-    Interval r = uRange(g.common, x, u_cap, blocking);
-    if (!g.alternatives.empty() && r.lo <= r.hi) r = intersect(r, uRange(g.alternatives[piece], x, u_cap, blocking));
-    return r;
-  };
-
-  // The limit curve.
-  for (int i = 0; i <= N; ++i) {
-    double best = -1.0;
-    int blocking = -1;
-    for (std::size_t piece = 0; piece < pieceCount(i); ++piece) {
-      loadPiece(i, piece);
-      const Lp2Result r = maximize2(hp, 0.0, 1.0, u_cap, x_cap);
-      if (r.feasible)
-        best = std::max(best, r.x);
-      else
-        blocking = r.blocking;
-    }
-    if (best < 0.0) {
-      std::ostringstream what;
-      what << "no path acceleration satisfies the constraints even at rest";
-      return failAt(i, blocking, what.str());
-    }
-    p.mvc[static_cast<std::size_t>(i)] = best;
-  }
-
-  // Backward pass: controllable sets.
-  const double x_end = options.sd_end * options.sd_end;
-  {
-    int blocking = -1;
-    bool ok = false;
-    for (std::size_t piece = 0; piece < pieceCount(N); ++piece) {
-      const Interval r = pieceURange(N, piece, x_end, &blocking);
-      if (r.lo <= r.hi) ok = true;
-    }
-    if (!ok) {
-      std::ostringstream what;
-      what << "the end speed " << options.sd_end << " is not feasible (the limit curve allows at most "
-           << std::sqrt(p.mvc[static_cast<std::size_t>(N)]) << ")";
-      return failAt(N, blocking, what.str());
-    }
-    p.controllable[static_cast<std::size_t>(N)] = {Interval{x_end, x_end}};
-  }
-  for (int i = N - 1; i >= 0; --i) {
-    const double two_delta = 2.0 * (s[static_cast<std::size_t>(i) + 1] - s[static_cast<std::size_t>(i)]);
-    std::vector<Interval>& K = p.controllable[static_cast<std::size_t>(i)];
-    int blocking = -1;
-    for (std::size_t piece = 0; piece < pieceCount(i); ++piece) {
-      loadPiece(i, piece);
-      const std::size_t rows = hp.size();
-      for (const Interval& next : p.controllable[static_cast<std::size_t>(i) + 1]) {
-        hp.truncate(rows);  // this point's rows, then the reach of this interval of K_{i+1}
-        hp.add(two_delta, 1.0, next.hi, -1);
-        hp.add(-two_delta, -1.0, -next.lo, -1);
-        const Lp2Result hi = maximize2(hp, 0.0, 1.0, u_cap, x_cap);
-        if (!hi.feasible) {
-          if (hi.blocking >= 0) blocking = hi.blocking;
-          continue;
-        }
-        const Lp2Result lo = maximize2(hp, 0.0, -1.0, u_cap, x_cap);
-        addInterval(K, Interval{std::max(0.0, lo.feasible ? std::min(lo.x, hi.x) : hi.x), std::max(0.0, hi.x)});
-      }
-    }
-    if (K.empty()) {
-      // Name the bound whose removal would let some speed here reach K_{i+1}.
-      std::vector<int> ids;
-      blocking = -1;
-      double blocking_score = 0.0;
-      const GridConstraints& g = grid[static_cast<std::size_t>(i)];
-      for (int id : g.common.id) ids.push_back(id);
-      for (const Rows& alt : g.alternatives)
-        for (int id : alt.id) ids.push_back(id);
-      std::sort(ids.begin(), ids.end());
-      ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-      for (int skip : ids) {
-        bool feasible = false;
-        for (std::size_t piece = 0; piece < pieceCount(i) && !feasible; ++piece) {
-          for (const Interval& next : p.controllable[static_cast<std::size_t>(i) + 1]) {
-            loadPiece(i, piece);
-            HalfPlanes reduced;
-            for (std::size_t k = 0; k < hp.size(); ++k)
-              if (hp.id[k] != skip) reduced.add(hp.alpha[k], hp.beta[k], hp.gamma[k], hp.id[k]);
-            reduced.add(two_delta, 1.0, next.hi, -1);
-            reduced.add(-two_delta, -1.0, -next.lo, -1);
-            if (maximize2(reduced, 0.0, 1.0, u_cap, x_cap).feasible) feasible = true;
-          }
-        }
-        if (!feasible) continue;
-        // Of the bounds that would do, the one most violated when the path holds still.
-        const double x_rest = p.controllable[static_cast<std::size_t>(i) + 1].front().lo;
-        double violation = 0.0;
-        auto measure = [&](const Rows& rows) {
-          for (std::size_t k = 0; k < rows.size(); ++k) {
-            if (rows.id[k] != skip) continue;
-            const double v = rows.b[k] * x_rest + rows.c[k];
-            const double scale = std::max({std::abs(rows.lo[k]) * std::isfinite(rows.lo[k]),
-                                           std::abs(rows.hi[k]) * std::isfinite(rows.hi[k]), 1e-300});
-            violation = std::max(violation, std::max(rows.lo[k] - v, v - rows.hi[k]) / scale);
-          }
-        };
-        measure(g.common);
-        for (const Rows& alt : g.alternatives) measure(alt);
-        if (blocking < 0 || violation > blocking_score) {
-          blocking = skip;
-          blocking_score = violation;
-        }
-      }
-      std::ostringstream what;
-      what << "no speed here can reach the controllable speeds at s = " << s[static_cast<std::size_t>(i) + 1];
-      return failAt(i, blocking, what.str());
-    }
-  }
-
-  // Forward pass: the largest acceleration that keeps the profile controllable.
-  const double x_start = options.sd_start * options.sd_start;
-  {
-    const std::vector<Interval>& K0 = p.controllable[0];
-    bool inside = false;
-    for (const Interval& k : K0)
-      if (x_start >= k.lo * (1.0 - 1e-9) - 1e-12 && x_start <= k.hi * (1.0 + 1e-9) + 1e-12) inside = true;
-    if (!inside) {
-      std::ostringstream what;
-      what << "the start speed " << options.sd_start << " is not controllable: from s = " << s[0]
-           << " the end speed can be met only from path speeds in";
-      for (const Interval& k : K0) what << " [" << std::sqrt(k.lo) << ", " << std::sqrt(k.hi) << "]";
-      return failAt(0, -1, what.str());
-    }
-  }
-  p.x[0] = x_start;
-  for (int i = 0; i < N; ++i) {
-    const auto I = static_cast<std::size_t>(i);
-    const double two_delta = 2.0 * (s[I + 1] - s[I]);
-    const double xi = p.x[I];
-    double best_u = -kInf, best_free = -kInf;
-    Interval best_target{0.0, 0.0};
-    double nearest_u = 0.0, nearest_gap = kInf;
-    Interval nearest_target{0.0, 0.0};
-    for (std::size_t piece = 0; piece < pieceCount(i); ++piece) {
-      const Interval free = pieceURange(i, piece, xi, nullptr);
-      if (free.lo > free.hi) continue;
-      best_free = std::max(best_free, free.hi);
-      for (const Interval& next : p.controllable[I + 1]) {
-        const Interval reach{(next.lo - xi) / two_delta, (next.hi - xi) / two_delta};
-        const Interval u = intersect(free, reach);
-        if (u.lo <= u.hi) {
-          if (u.hi > best_u) {
-            best_u = u.hi;
-            best_target = next;
-          }
-        } else {
-          const double gap = u.lo - u.hi;
-          if (gap < nearest_gap) {
-            nearest_gap = gap;
-            nearest_u = free.hi < reach.lo ? free.hi : free.lo;
-            nearest_target = next;
-          }
-        }
-      }
-    }
-    if (!std::isfinite(best_u)) {
-      // Only rounding can cause this (x_i is in K_i): accept the nearest point if it is close.
-      if (nearest_gap <= 1e-9 * (std::abs(nearest_u) + 1.0)) {
-        best_u = nearest_u;
-        best_target = nearest_target;
-      } else {
-        std::ostringstream what;
-        what << "the forward pass left the controllable set (speed " << std::sqrt(xi) << ")";
-        return failAt(i, -1, what.str());
-      }
-    }
-    p.u[I] = best_u;
-    p.saturated[I] = best_u >= best_free - 1e-9 * (std::abs(best_free) + 1.0);
-    double next_x = xi + two_delta * best_u;
-    next_x = std::clamp(next_x, best_target.lo, best_target.hi);
-    p.x[I + 1] = std::max(0.0, next_x);
-  }
-  {
-    // A feasible acceleration at the end point: the one closest to the last interval's.
-    double best = p.u[static_cast<std::size_t>(N) - 1], gap = kInf, chosen = best;
-    for (std::size_t piece = 0; piece < pieceCount(N); ++piece) {
-      const Interval r = pieceURange(N, piece, p.x[static_cast<std::size_t>(N)], nullptr);
-      if (r.lo > r.hi) continue;
-      const double c = std::clamp(best, r.lo, r.hi);
-      if (std::abs(c - best) < gap) {
-        gap = std::abs(c - best);
-        chosen = c;
-      }
-    }
-    p.u[static_cast<std::size_t>(N)] = chosen;
-    p.saturated[static_cast<std::size_t>(N)] = false;
-  }
-  for (int i = 1; i < N; ++i)
-    if (p.saturated[static_cast<std::size_t>(i) - 1] != p.saturated[static_cast<std::size_t>(i)])
-      p.switching.push_back(i);
-  const std::vector<double> t = gridTimes(s, p.x);
-  for (int i = 0; i < N; ++i) {
-    const auto I = static_cast<std::size_t>(i);
-    if (std::isfinite(t[I + 1])) continue;
-    std::ostringstream what;
-    what << "the profile stops between s = " << s[I] << " and s = " << s[I + 1]
-         << " (zero speed at both points): the path cannot be traversed";
-    return failAt(i, -1, what.str());
-  }
-  p.time = t.back();
-  p.ok = true;
-  return p;
+  return ReachabilitySolver(s, grid, options).solve();
 }
 
 std::vector<double> gridTimes(const std::vector<double>& s, const std::vector<double>& x) {
