@@ -9,7 +9,8 @@ find_package(Threads REQUIRED)
 file(GLOB_RECURSE TASKANIM_ANIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/video/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/plot/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/timeline/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/timeline/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/export/*.cpp)
 add_library(taskanim_anim ${TASKANIM_ANIM_SOURCES})
 add_library(TaskAnim::anim ALIAS taskanim_anim)
 target_include_directories(taskanim_anim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -117,19 +117,6 @@ inline std::optional<std::pair<int, int>> toSize(const std::string& s, int low, 
   return std::pair<int, int>{*w, *h};
 }
 
-/// Writes a file through a temporary beside it, renamed when complete: readers never see half a
-/// file, and a failure leaves no file behind. `what` names it in errors ("trajectory").
-inline void writeAtomically(const std::string& path, const char* what,
-                            const std::function<void(std::ostream&)>& write) {
-  render::AtomicFile file(path);
-  {
-    std::ofstream out(file.tempPath());
-    if (!out) planner::fail(path, ": cannot write the ", what);
-    write(out);
-    out.flush();
-    if (!out) planner::fail(path, ": writing the ", what, " failed");
-  }
-  file.commit();
-}
+using render::writeAtomically;
 
 }  // namespace taskanim::cli

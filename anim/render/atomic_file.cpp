@@ -1,5 +1,7 @@
 #include "anim/render/atomic_file.hpp"
 
+#include <fstream>
+
 #include <unistd.h>
 
 #include <cerrno>
@@ -28,6 +30,18 @@ void AtomicFile::commit() {
   if (std::rename(temp_.c_str(), path_.c_str()) != 0)
     planner::fail(path_, ": cannot move the finished file into place: ", std::strerror(errno));
   committed_ = true;
+}
+
+void writeAtomically(const std::string& path, const char* what, const std::function<void(std::ostream&)>& write) {
+  AtomicFile file(path);
+  {
+    std::ofstream out(file.tempPath());
+    if (!out) planner::fail(path, ": cannot write the ", what);
+    write(out);
+    out.flush();
+    if (!out) planner::fail(path, ": writing the ", what, " failed");
+  }
+  file.commit();
 }
 
 }  // namespace taskanim::render

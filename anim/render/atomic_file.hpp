@@ -3,6 +3,8 @@
 // temporary name beside it, then rename. An AtomicFile destroyed without commit() removes the
 // temporary file.
 
+#include <functional>
+#include <ostream>
 #include <string>
 
 namespace taskanim::render {
@@ -23,5 +25,9 @@ class AtomicFile {
   std::string path_, temp_;
   bool committed_ = false;
 };
+
+/// Writes a file through a temporary beside it, renamed when complete: readers never see half a
+/// file, and a failure leaves no file behind. `what` names it in errors ("trajectory").
+void writeAtomically(const std::string& path, const char* what, const std::function<void(std::ostream&)>& write);
 
 }  // namespace taskanim::render
