@@ -14,7 +14,7 @@ file(GLOB_RECURSE TASKANIM_ANIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
 add_library(taskanim_anim ${TASKANIM_ANIM_SOURCES})
 add_library(TaskAnim::anim ALIAS taskanim_anim)
 target_include_directories(taskanim_anim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(taskanim_anim PUBLIC taskanim_planner PRIVATE PkgConfig::OSMESA PkgConfig::FFMPEG
+target_link_libraries(taskanim_anim PUBLIC taskanim_planner taskanim_humanik PRIVATE PkgConfig::OSMESA PkgConfig::FFMPEG
                       PkgConfig::FREETYPE PkgConfig::LIBPNG JPEG::JPEG yaml-cpp Threads::Threads taskanim_warnings)
 
 # The command-line front end.

@@ -11,11 +11,9 @@
 
 #include "anim/cli/cli_util.hpp"
 #include "anim/cli/commands.hpp"
-#include "anim/render/contact_sheet.hpp"
-#include "anim/render/renderer.hpp"
-#include "anim/render/text.hpp"
-#include "anim/render/workcell_view.hpp"
-#include "humanik/figure.hpp"
+#include "anim/export/reach_export.hpp"
+#include "anim/render/image.hpp"
+#include "anim/render/reach_picture.hpp"
 #include "humanik/reach.hpp"
 #include "planner/core/error.hpp"
 #include "planner/scene/workcell.hpp"
@@ -46,15 +44,6 @@ const char* kReachHelp =
     "  --quiet              no progress on stderr\n\n"
     "exit status: 0 written, 1 the figure or computation failed (nothing written), 2 usage error\n"
     "method and figures: docs/humanik.md\n";
-
-Eigen::Vector4f heightColour(double t) {
-  // Blue (low) through green to orange-red (high).
-  const Eigen::Vector3f low(0.15f, 0.35f, 0.85f), mid(0.20f, 0.70f, 0.35f), high(0.92f, 0.35f, 0.12f);
-  const float u = static_cast<float>(std::clamp(t, 0.0, 1.0));
-  const Eigen::Vector3f c =
-      u < 0.5f ? Eigen::Vector3f(low + (mid - low) * (2 * u)) : Eigen::Vector3f(mid + (high - mid) * (2 * u - 1));
-  return Eigen::Vector4f(c.x(), c.y(), c.z(), 1.0f);
-}
 
 }  // namespace
 
@@ -141,68 +130,14 @@ int runReach(const Args& args) {
   const auto [z_lo, z_hi] = env.heightRange();
   if (env.count() == 0) planner::fail("reach: no collision-free posture among ", env.samples, " samples");
 
-  // The figure as a one-arm workcell, in the posture the envelope was computed for.
-  const planner::Workcell cell = humanik::figureWorkcell(model, side, env.posture);
-  planner::SystemConfig config;
-  config.arms = {env.posture};
-
-  render::RenderOptions ro;
-  ro.width = width;
-  ro.height = height;
-  render::Renderer renderer(ro);
-  render::WorkcellView view(cell, renderer);
-  render::FrameContent frame = view.frame(config);
-  int lines = 0;
-  const int first = static_cast<int>(std::ceil((z_lo - env.shoulder.z()) / slice));
-  const int last = static_cast<int>(std::floor((z_hi - env.shoulder.z()) / slice));
-  for (int s = first; s <= last; ++s) {
-    const double z = env.shoulder.z() + s * slice;
-    for (auto& line : env.contours(z)) {
-      render::Trace trace;
-      trace.points = std::move(line);
-      trace.rgba = heightColour(z_hi > z_lo ? (z - z_lo) / (z_hi - z_lo) : 0.5);
-      trace.radius = 0.0035;
-      frame.traces.push_back(std::move(trace));
-      ++lines;
-    }
-  }
-  // Frame the contours and the figure.
-  Eigen::AlignedBox3d tight;
-  for (const auto& t : frame.traces)
-    for (const auto& p : t.points) tight.extend(p);
-  tight.extend(renderer.bounds(frame, true));
-  const double aspect = double(width) / height;
-  const render::OverlayFonts fonts;
-  std::vector<render::Image> panels(2);
-  const double az = side == humanik::Side::Right ? -35.0 : 35.0;
-  renderer.render(frame, render::Camera::framing(tight, az, 22.0, aspect, 35.0, 1.04), panels[0]);
-  renderer.render(frame, render::Camera::topView(tight, aspect, 1.04), panels[1]);
-  char title[160], ca[200], cb[200];
-  std::snprintf(title, sizeof title, "Reach of the %s hand: %s", arm.c_str(), model->name().c_str());
-  std::snprintf(ca, sizeof ca, "%.3f m3, palm heights %.2f .. %.2f m, reach %.2f m from the shoulder", env.volume(),
-                z_lo, z_hi, env.max_reach);
-  std::snprintf(cb, sizeof cb, "from above: contours every %.0f cm, blue low to red high; %d postures", slice * 100,
-                env.samples - env.rejected);
-  render::drawOverlay(panels[0], {"(a)", std::nullopt, ca}, fonts);
-  render::drawOverlay(panels[1], {"(b)", std::nullopt, cb}, fonts);
-  render::SheetOptions sheet;
-  sheet.columns = 2;
-  sheet.title = title;
-  const render::Image image = render::composeSheet(panels, {"", ""}, sheet, fonts);
-
-  if (!csv.empty())
-    writeAtomically(csv, "reach cells", [&](std::ostream& out) {
-      out << "x,y,z\n";
-      char row[96];
-      for (int k = 0; k < env.dims.z(); ++k)
-        for (int j = 0; j < env.dims.y(); ++j)
-          for (int i = 0; i < env.dims.x(); ++i)
-            if (env.at(i, j, k)) {
-              const Eigen::Vector3d c = env.centre(i, j, k);
-              std::snprintf(row, sizeof row, "%.4f,%.4f,%.4f\n", c.x(), c.y(), c.z());
-              out << row;
-            }
-    });
+  render::ReachPictureOptions po;
+  po.width = width;
+  po.height = height;
+  po.slice = slice;
+  const render::ReachPicture picture = render::drawReach(model, side, env, po);
+  const int lines = picture.contour_lines;
+  const render::Image& image = picture.image;
+  if (!csv.empty()) exporting::writeReachCells(csv, env);
   render::writePng(image, output);
   std::printf(
       "%s hand of %s: %d of %d postures clear of the body; envelope %.3f m3 (%d cells of %.0f mm), "
