@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "anim/render/atomic_file.hpp"
+#include "anim/video/path_playback.hpp"
 #include "anim/video/pipeline.hpp"
 #include "planner/core/error.hpp"
 
@@ -118,5 +119,28 @@ inline std::optional<std::pair<int, int>> toSize(const std::string& s, int low, 
 }
 
 using render::writeAtomically;
+
+// A saved manipulation path as a video or a contact sheet, with progress on stderr.
+inline void playPath(const planner::Workcell& cell, const planner::ManipulationPath& path, const std::string& output,
+              video::PathPlaybackOptions& o, bool quiet) {
+  ProgressPrinter progress(quiet, "video: ");
+  if (!quiet) {
+    o.on_warning = [](const std::string& w) { std::fprintf(stderr, "render: warning: %s\n", w.c_str()); };
+    o.on_frame = [&](const video::FrameProgress& p) { progress(p); };
+    o.on_panel = [](std::size_t done, std::size_t total) {
+      std::fprintf(stderr, "%ssheet: panel %zu/%zu", ::isatty(2) ? "\r" : "", done, total);
+    };
+  }
+  if (endsWith(output, ".mp4")) {
+    const video::PathVideoStats stats = video::renderPathVideo(cell, path, output, o);
+    if (!quiet)
+      std::fprintf(stderr, "wrote %s: %d frames (%.1f s of motion), %dx%d, in %.1f s\n", output.c_str(), stats.frames,
+                   stats.duration, o.width, o.height, stats.seconds);
+  } else {
+    const std::size_t panels = video::renderPathSheet(cell, path, output, o);
+    if (!quiet) std::fprintf(stderr, "\nwrote %s (%zu panels)\n", output.c_str(), panels);
+  }
+}
+
 
 }  // namespace taskanim::cli

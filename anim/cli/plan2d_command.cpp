@@ -11,7 +11,6 @@
 
 #include "anim/cli/cli_util.hpp"
 #include "anim/cli/commands.hpp"
-#include "anim/cli/path_render.hpp"
 #include "planner/core/error.hpp"
 #include "planner/plan2d/plan2d.hpp"
 
@@ -65,7 +64,7 @@ int runPlan2d(const Args& args) {
   std::string scene_path, output, video, sheet;
   bool min_regrasps = false, quiet = false;
   int threads = 0;
-  PathRenderOptions ro;
+  video::PathPlaybackOptions ro;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string* { return i + 1 < args.size() ? &args[++i] : nullptr; };
@@ -112,11 +111,11 @@ int runPlan2d(const Args& args) {
   }
   if (scene_path.empty()) return usage("expected a scene file");
   if (output.empty()) return usage("expected -o RESULT.json");
-  ro.quiet = quiet;
 
   planner::plan2d::PlanarScene scene;
+  const planner::SceneDocument doc = planner::readSceneDocument(scene_path);
   try {
-    scene = planner::plan2d::loadPlanarScene(scene_path);
+    scene = planner::plan2d::loadPlanarScene(doc);
   } catch (const planner::Error& e) {
     std::fprintf(stderr, "%s\n%s: not planned\n", e.what(), scene_path.c_str());
     return 1;
@@ -184,8 +183,9 @@ int runPlan2d(const Args& args) {
   std::fflush(stdout);
   ro.caption = scene.cell->name + ": " + std::to_string(res.regrasps) + " regrasp" + (res.regrasps == 1 ? "" : "s") +
                (min_regrasps ? " (minimised)" : "");
-  if (!video.empty()) renderPathVideo(*scene.cell, scene_path, path, video, ro);
-  if (!sheet.empty()) renderPathSheet(*scene.cell, scene_path, path, sheet, ro);
+  if (!video.empty() || !sheet.empty()) ro.view = render::readViewSettings(doc);
+  if (!video.empty()) playPath(*scene.cell, path, video, ro, quiet);
+  if (!sheet.empty()) playPath(*scene.cell, path, sheet, ro, quiet);
   return 0;
 }
 

@@ -1,5 +1,7 @@
 // taskanim render: stills, orbit videos and contact sheets of a workcell scene.
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,7 +11,7 @@
 
 #include "anim/cli/cli_util.hpp"
 #include "anim/cli/commands.hpp"
-#include "anim/cli/path_render.hpp"
+#include "anim/video/path_playback.hpp"
 #include "anim/render/contact_sheet.hpp"
 #include "anim/render/renderer.hpp"
 #include "anim/render/text.hpp"
@@ -194,8 +196,9 @@ int runRender(const Args& args) {
       return usage("-o '" + output + "': the file name must end in .png or .mp4");
     const planner::ManipulationPath path = planner::readManipulationPath(path_file);
     if (scene_path.empty()) scene_path = planner::sceneFileOf(path, path_file);
-    const auto cell = planner::loadScene(scene_path, humanik::makeIkSolver);
-    PathRenderOptions ro;
+    const planner::SceneDocument doc = planner::readSceneDocument(scene_path);
+    const auto cell = planner::loadSceneDocument(doc, humanik::makeIkSolver);
+    video::PathPlaybackOptions ro;
     if (width) {
       ro.width = *width;
       ro.height = *height;
@@ -206,13 +209,10 @@ int runRender(const Args& args) {
     ro.crf = crf;
     ro.preset = preset;
     ro.deterministic = deterministic;
-    ro.quiet = quiet;
     ro.caption = caption_given ? caption : cell->name;
     ro.shown = shown;
-    if (endsWith(output, ".mp4"))
-      renderPathVideo(*cell, scene_path, path, output, ro);
-    else
-      renderPathSheet(*cell, scene_path, path, output, ro);
+    ro.view = render::readViewSettings(doc);
+    playPath(*cell, path, output, ro, quiet);
     return 0;
   }
   if (scene_path.empty()) return usage("expected a scene file");

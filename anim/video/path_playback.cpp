@@ -1,27 +1,18 @@
-#include "anim/cli/path_render.hpp"
-
-#include <unistd.h>
+#include "anim/video/path_playback.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
-#include <cstdio>
 
-#include "anim/cli/cli_util.hpp"
 #include "anim/render/contact_sheet.hpp"
 #include "anim/render/renderer.hpp"
 #include "anim/render/text.hpp"
-#include "anim/render/view_settings.hpp"
-#include "anim/render/workcell_view.hpp"
 #include "anim/timeline/path_timeline.hpp"
-#include "anim/video/pipeline.hpp"
+#include "anim/video/video_writer.hpp"
 
-namespace taskanim::cli {
+namespace taskanim::video {
 
 namespace {
-
-render::CameraSpec cameraFor(const std::string& scene_path) {
-  return render::cameraOf(render::readViewSettings(scene_path));
-}
 
 // The frame at time t with the object's path so far traced a little above the floor.
 render::FrameContent frameAt(render::WorkcellView& view, const timeline::PathTimeline& tl, double t) {
@@ -54,55 +45,15 @@ std::string describe(const planner::PathSegment& s) {
   return out;
 }
 
-}  // namespace
-
-void renderPathVideo(const planner::Workcell& cell, const std::string& scene_path,
-                     const planner::ManipulationPath& path, const std::string& output,
-                     const PathRenderOptions& options) {
-  const timeline::PathTimeline tl(path);
-  const render::CameraSpec spec = cameraFor(scene_path);
-  render::RenderOptions ro;
-  ro.width = options.width;
-  ro.height = options.height;
-  ro.shadows = !spec.top;  // seen from straight above, shadows of tall posts only confuse
-  render::Renderer renderer(ro);
-  render::WorkcellView view(cell, renderer, options.shown);
-  if (!options.quiet)
-    for (const auto& w : view.warnings()) std::fprintf(stderr, "render: warning: %s\n", w.c_str());
-  const double aspect = double(options.width) / options.height;
-  const render::Camera camera = spec.resolve(motionBounds(renderer, view, tl, path.segments.size()), aspect);
-  const render::OverlayFonts fonts;
-  video::VideoOptions vo;
-  vo.width = options.width;
-  vo.height = options.height;
-  vo.fps = options.fps;
-  vo.crf = options.crf;
-  vo.preset = options.preset;
-  vo.deterministic = options.deterministic;
-  video::validate(vo);
-  const int frames = std::max(1, static_cast<int>(std::lround(tl.duration() * options.fps)) + 1);
-  video::VideoWriter writer(output, vo);
-  ProgressPrinter progress(options.quiet, "video: ");
-  const video::PipelineTimes times = video::renderVideo(
-      frames,
-      [&](int i, render::Image& image) { renderer.render(frameAt(view, tl, double(i) / options.fps), camera, image); },
-      writer, [&](const video::FrameProgress& p) { progress(p); },
-      [&](int i, render::Image& image) {
-        const double t = double(i) / options.fps;
-        const auto& seg = path.segments[static_cast<std::size_t>(tl.segmentAt(t))];
-        render::drawOverlay(image, {describe(seg), t, options.caption}, fonts);
-      });
-  if (!options.quiet)
-    std::fprintf(stderr, "wrote %s: %d frames (%.1f s of motion), %dx%d, in %.1f s\n", output.c_str(), frames,
-                 tl.duration(), options.width, options.height, times.total);
+void reportWarnings(const render::WorkcellView& view, const PathPlaybackOptions& options) {
+  if (options.on_warning)
+    for (const auto& w : view.warnings()) options.on_warning(w);
 }
 
-void renderPathSheet(const planner::Workcell& cell, const std::string& scene_path,
-                     const planner::ManipulationPath& path, const std::string& output,
-                     const PathRenderOptions& options) {
-  const timeline::PathTimeline tl(path);
-  // Panels: the start, then where every transfer path starts (grasp or regrasp) and ends, and
-  // the goal; at most 24 (evenly thinned beyond that).
+// Panels: the start, then where every transfer path starts (grasp or regrasp), and the goal; at
+// most 24 (evenly thinned beyond that).
+std::vector<std::pair<double, std::string>> sheetMoments(const planner::ManipulationPath& path,
+                                                         const timeline::PathTimeline& tl) {
   std::vector<std::pair<double, std::string>> moments{{0.0, "start"}};
   int regrasp = 0;
   for (std::size_t i = 0; i < path.segments.size(); ++i) {
@@ -117,15 +68,62 @@ void renderPathSheet(const planner::Workcell& cell, const std::string& scene_pat
     for (int k = 0; k < 24; ++k) thin.push_back(moments[static_cast<std::size_t>(k * (moments.size() - 1) / 23)]);
     moments = thin;
   }
-  const render::CameraSpec spec = cameraFor(scene_path);
+  return moments;
+}
+
+}  // namespace
+
+PathVideoStats renderPathVideo(const planner::Workcell& cell, const planner::ManipulationPath& path,
+                               const std::string& output, const PathPlaybackOptions& options) {
+  const timeline::PathTimeline tl(path);
+  const render::CameraSpec spec = render::cameraOf(options.view);
+  render::RenderOptions ro;
+  ro.width = options.width;
+  ro.height = options.height;
+  ro.shadows = !spec.top;  // seen from straight above, shadows of tall posts only confuse
+  render::Renderer renderer(ro);
+  render::WorkcellView view(cell, renderer, options.shown);
+  reportWarnings(view, options);
+  const double aspect = double(options.width) / options.height;
+  const render::Camera camera = spec.resolve(motionBounds(renderer, view, tl, path.segments.size()), aspect);
+  const render::OverlayFonts fonts;
+  VideoOptions vo;
+  vo.width = options.width;
+  vo.height = options.height;
+  vo.fps = options.fps;
+  vo.crf = options.crf;
+  vo.preset = options.preset;
+  vo.deterministic = options.deterministic;
+  validate(vo);
+  const int frames = std::max(1, static_cast<int>(std::lround(tl.duration() * options.fps)) + 1);
+  VideoWriter writer(output, vo);
+  const PipelineTimes times = renderVideo(
+      frames,
+      [&](int i, render::Image& image) { renderer.render(frameAt(view, tl, double(i) / options.fps), camera, image); },
+      writer,
+      [&](const FrameProgress& p) {
+        if (options.on_frame) options.on_frame(p);
+      },
+      [&](int i, render::Image& image) {
+        const double t = double(i) / options.fps;
+        const auto& seg = path.segments[static_cast<std::size_t>(tl.segmentAt(t))];
+        render::drawOverlay(image, {describe(seg), t, options.caption}, fonts);
+      });
+  return PathVideoStats{frames, tl.duration(), times.total};
+}
+
+std::size_t renderPathSheet(const planner::Workcell& cell, const planner::ManipulationPath& path,
+                            const std::string& output, const PathPlaybackOptions& options) {
+  const timeline::PathTimeline tl(path);
+  const std::vector<std::pair<double, std::string>> moments = sheetMoments(path, tl);
+  const render::CameraSpec spec = render::cameraOf(options.view);
   render::RenderOptions ro;
   ro.width = std::max(160, options.width / 3);
   ro.height = std::max(120, options.height / 3);
   ro.shadows = !spec.top;
   render::Renderer renderer(ro);
   render::WorkcellView view(cell, renderer, options.shown);
-  if (!options.quiet)
-    for (const auto& w : view.warnings()) std::fprintf(stderr, "render: warning: %s\n", w.c_str());
+  reportWarnings(view, options);
   const render::Camera camera =
       spec.resolve(motionBounds(renderer, view, tl, path.segments.size()), double(ro.width) / ro.height);
   const render::OverlayFonts fonts;
@@ -135,14 +133,13 @@ void renderPathSheet(const planner::Workcell& cell, const std::string& scene_pat
     renderer.render(frameAt(view, tl, moments[i].first), camera, panels[i]);
     render::drawOverlay(panels[i], {render::panelLabel(static_cast<int>(i)), moments[i].first, ""}, fonts);
     captions.push_back(moments[i].second);
-    if (!options.quiet) std::fprintf(stderr, "%ssheet: panel %zu/%zu", ::isatty(2) ? "\r" : "", i + 1, moments.size());
+    if (options.on_panel) options.on_panel(i + 1, moments.size());
   }
-  if (!options.quiet) std::fprintf(stderr, "\n");
   render::SheetOptions so;
   so.columns = moments.size() <= 8 ? 4 : 6;
   so.title = options.caption.empty() ? cell.name : options.caption;
   render::writePng(render::composeSheet(panels, captions, so, fonts), output);
-  if (!options.quiet) std::fprintf(stderr, "wrote %s (%zu panels)\n", output.c_str(), moments.size());
+  return moments.size();
 }
 
-}  // namespace taskanim::cli
+}  // namespace taskanim::video
