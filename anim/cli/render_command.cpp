@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -70,11 +71,9 @@ int usage(const std::string& message) {
 
 }  // namespace
 
-int runRender(const Args& args) {
-  if (wantsHelp(args)) {
-    std::fputs(kRenderHelp, stdout);
-    return 0;
-  }
+namespace {
+
+struct RenderCli {
   std::string scene_path, output, state = "initial", caption, label, path_file;
   std::optional<std::string> camera_text;
   std::optional<Eigen::Vector3d> eye, target;
@@ -84,250 +83,284 @@ int runRender(const Args& args) {
   std::string preset = "ultrafast";
   render::GeometryShown shown = render::GeometryShown::Visual;
   bool shadows = true, ground = true, deterministic = false, quiet = false, caption_given = false;
+};
+
+// The whole-number options.
+std::optional<int> takeCount(const std::string& a, const std::string& v, RenderCli& o) {
+  const auto n = toInt(v);
+  if (a == "--fps") {
+    if (!n || *n < 1 || *n > 240) return usage("--fps '" + v + "': expected 1 .. 240");
+    o.fps = *n;
+  } else if (a == "--crf") {
+    if (!n || *n < 0 || *n > 51) return usage("--crf '" + v + "': expected 0 .. 51");
+    o.crf = *n;
+  } else if (a == "--sheet") {
+    if (!n || *n < 1 || *n > 64) return usage("--sheet '" + v + "': expected 1 .. 64 snapshots");
+    o.sheet = *n;
+  } else {
+    if (!n || *n < 1 || *n > 16) return usage("--columns '" + v + "': expected 1 .. 16");
+    o.columns = *n;
+  }
+  return std::nullopt;
+}
+
+// One option that takes a value `v`: a usage error's exit status, or nothing when it was taken.
+std::optional<int> takeValue(const std::string& a, const std::string& v, RenderCli& o) {
+  if (a == "-o" || a == "--output") {
+    o.output = v;
+  } else if (a == "--size") {
+    const auto size = toSize(v, 16, 8192);
+    if (!size) return usage("--size '" + v + "': expected WIDTHxHEIGHT, each within 16 .. 8192");
+    o.width = size->first;
+    o.height = size->second;
+  } else if (a == "--state") {
+    if (v != "initial" && v != "goal") return usage("--state '" + v + "': expected initial or goal");
+    o.state = v;
+  } else if (a == "--show") {
+    const auto g = render::geometryShownFromString(v);
+    if (!g) return usage("--show '" + v + "': expected visual, collision or both");
+    o.shown = *g;
+  } else if (a == "--camera") {
+    o.camera_text = v;
+  } else if (a == "--eye" || a == "--target") {
+    const auto p = toVector(v);
+    if (!p) return usage(a + " '" + v + "': expected X,Y,Z in metres");
+    (a == "--eye" ? o.eye : o.target) = *p;
+  } else if (a == "--fov") {
+    o.fov = toDouble(v);
+    if (!o.fov || *o.fov < 5 || *o.fov > 120) return usage("--fov '" + v + "': expected degrees within 5 .. 120");
+  } else if (a == "--samples") {
+    const auto n = toInt(v);
+    if (!n || (*n != 1 && *n != 2 && *n != 4)) return usage("--samples '" + v + "': expected 1, 2 or 4");
+    o.samples = *n;
+  } else if (a == "--caption") {
+    o.caption = v;
+    o.caption_given = true;
+  } else if (a == "--label") {
+    o.label = v;
+  } else if (a == "--orbit") {
+    o.orbit = toDouble(v);
+    if (!o.orbit || *o.orbit <= 0 || *o.orbit > 3600) return usage("--orbit '" + v + "': expected seconds in (0, 3600]");
+  } else if (a == "--path") {
+    o.path_file = v;
+  } else if (a == "--preset") {
+    o.preset = v;
+  } else {
+    return takeCount(a, v, o);
+  }
+  return std::nullopt;
+}
+
+const char* const kValueOptions[] = {"-o",      "--output", "--size",    "--state",   "--show",  "--camera",
+                                     "--eye",   "--target", "--fov",     "--samples", "--caption", "--label",
+                                     "--orbit", "--fps",    "--crf",     "--sheet",   "--columns", "--path",
+                                     "--preset"};
+
+// The option table: a usage error's exit status, or nothing when the arguments are sound.
+std::optional<int> parseRenderOptions(const Args& args, RenderCli& o) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto value = [&](const char* name) -> std::optional<std::string> {
-      if (i + 1 >= args.size()) return std::nullopt;
-      static_cast<void>(name);
-      return args[++i];
-    };
-    auto need = [&](const std::string& name) { return usage(name + " needs a value"); };
-    if (a == "-o" || a == "--output") {
-      auto v = value("-o");
-      if (!v) return need(a);
-      output = *v;
-    } else if (a == "--size") {
-      auto v = value("--size");
-      if (!v) return need(a);
-      const auto size = toSize(*v, 16, 8192);
-      if (!size) return usage("--size '" + *v + "': expected WIDTHxHEIGHT, each within 16 .. 8192");
-      width = size->first;
-      height = size->second;
-    } else if (a == "--state") {
-      auto v = value("--state");
-      if (!v) return need(a);
-      if (*v != "initial" && *v != "goal") return usage("--state '" + *v + "': expected initial or goal");
-      state = *v;
-    } else if (a == "--show") {
-      auto v = value("--show");
-      if (!v) return need(a);
-      const auto g = render::geometryShownFromString(*v);
-      if (!g) return usage("--show '" + *v + "': expected visual, collision or both");
-      shown = *g;
-    } else if (a == "--camera") {
-      auto v = value("--camera");
-      if (!v) return need(a);
-      camera_text = *v;
-    } else if (a == "--eye" || a == "--target") {
-      auto v = value("--eye");
-      if (!v) return need(a);
-      const auto p = toVector(*v);
-      if (!p) return usage(a + " '" + *v + "': expected X,Y,Z in metres");
-      (a == "--eye" ? eye : target) = *p;
-    } else if (a == "--fov") {
-      auto v = value("--fov");
-      if (!v) return need(a);
-      fov = toDouble(*v);
-      if (!fov || *fov < 5 || *fov > 120) return usage("--fov '" + *v + "': expected degrees within 5 .. 120");
-    } else if (a == "--samples") {
-      auto v = value("--samples");
-      if (!v) return need(a);
-      const auto n = toInt(*v);
-      if (!n || (*n != 1 && *n != 2 && *n != 4)) return usage("--samples '" + *v + "': expected 1, 2 or 4");
-      samples = *n;
+    if (std::find(std::begin(kValueOptions), std::end(kValueOptions), a) != std::end(kValueOptions)) {
+      if (i + 1 >= args.size()) return usage(a + " needs a value");
+      if (auto status = takeValue(a, args[++i], o)) return status;
     } else if (a == "--no-shadows") {
-      shadows = false;
+      o.shadows = false;
     } else if (a == "--no-ground") {
-      ground = false;
-    } else if (a == "--caption") {
-      auto v = value("--caption");
-      if (!v) return need(a);
-      caption = *v;
-      caption_given = true;
-    } else if (a == "--label") {
-      auto v = value("--label");
-      if (!v) return need(a);
-      label = *v;
-    } else if (a == "--orbit") {
-      auto v = value("--orbit");
-      if (!v) return need(a);
-      orbit = toDouble(*v);
-      if (!orbit || *orbit <= 0 || *orbit > 3600) return usage("--orbit '" + *v + "': expected seconds in (0, 3600]");
-    } else if (a == "--fps" || a == "--crf" || a == "--sheet" || a == "--columns") {
-      auto v = value("--fps");
-      if (!v) return need(a);
-      const auto n = toInt(*v);
-      if (a == "--fps") {
-        if (!n || *n < 1 || *n > 240) return usage("--fps '" + *v + "': expected 1 .. 240");
-        fps = *n;
-      } else if (a == "--crf") {
-        if (!n || *n < 0 || *n > 51) return usage("--crf '" + *v + "': expected 0 .. 51");
-        crf = *n;
-      } else if (a == "--sheet") {
-        if (!n || *n < 1 || *n > 64) return usage("--sheet '" + *v + "': expected 1 .. 64 snapshots");
-        sheet = *n;
-      } else {
-        if (!n || *n < 1 || *n > 16) return usage("--columns '" + *v + "': expected 1 .. 16");
-        columns = *n;
-      }
-    } else if (a == "--path") {
-      auto v = value("--path");
-      if (!v) return need(a);
-      path_file = *v;
-    } else if (a == "--preset") {
-      auto v = value("--preset");
-      if (!v) return need(a);
-      preset = *v;
+      o.ground = false;
     } else if (a == "--deterministic") {
-      deterministic = true;
+      o.deterministic = true;
     } else if (a == "--quiet") {
-      quiet = true;
+      o.quiet = true;
     } else if (!a.empty() && a[0] == '-') {
       return usage("unknown option '" + a + "'");
-    } else if (scene_path.empty()) {
-      scene_path = a;
+    } else if (o.scene_path.empty()) {
+      o.scene_path = a;
     } else {
       return usage("unexpected argument '" + a + "' (one scene file)");
     }
   }
-  if (!path_file.empty()) {
-    if (output.empty()) return usage("expected -o OUT.mp4 or -o OUT.png");
-    if (!endsWith(output, ".mp4") && !endsWith(output, ".png"))
-      return usage("-o '" + output + "': the file name must end in .png or .mp4");
-    const planner::ManipulationPath path = planner::readManipulationPath(path_file);
-    if (scene_path.empty()) scene_path = planner::sceneFileOf(path, path_file);
-    const planner::SceneDocument doc = planner::readSceneDocument(scene_path);
-    const auto cell = planner::loadSceneDocument(doc, humanik::makeIkSolver);
-    video::PathPlaybackOptions ro;
-    if (width) {
-      ro.width = *width;
-      ro.height = *height;
-    }
-    if (endsWith(output, ".mp4") && (ro.width % 2 || ro.height % 2))
-      return usage("--size: an H.264 video needs an even width and height");
-    ro.fps = fps;
-    ro.crf = crf;
-    ro.preset = preset;
-    ro.deterministic = deterministic;
-    ro.caption = caption_given ? caption : cell->name;
-    ro.shown = shown;
-    ro.view = render::readViewSettings(doc);
-    playPath(*cell, path, output, ro, quiet);
-    return 0;
-  }
-  if (scene_path.empty()) return usage("expected a scene file");
-  if (output.empty()) return usage("expected -o OUT.png or -o OUT.mp4");
-  const bool mp4 = endsWith(output, ".mp4"), png = endsWith(output, ".png");
-  if (!mp4 && !png) return usage("-o '" + output + "': the file name must end in .png or .mp4");
-  if (mp4 && !orbit) return usage("an .mp4 needs a motion: give --orbit SECONDS");
-  if (mp4 && sheet) return usage("--sheet writes a .png contact sheet, not an .mp4");
-  if (sheet && !orbit) return usage("--sheet needs --orbit SECONDS (the motion to take snapshots of)");
-  if (png && orbit && !sheet) return usage("--orbit with a .png needs --sheet N (or write an .mp4)");
-  if (eye.has_value() != target.has_value()) return usage("--eye and --target go together");
-  if (!width) {
-    width = sheet ? 480 : 1280;
-    height = sheet ? 300 : 720;
-  }
-  if (mp4 && (*width % 2 || *height % 2)) return usage("--size: an H.264 video needs an even width and height");
+  return std::nullopt;
+}
 
+// --path: a saved manipulation path as a video or a contact sheet.
+int renderSavedPath(RenderCli& o) {
+  if (o.output.empty()) return usage("expected -o OUT.mp4 or -o OUT.png");
+  if (!endsWith(o.output, ".mp4") && !endsWith(o.output, ".png"))
+    return usage("-o '" + o.output + "': the file name must end in .png or .mp4");
+  const planner::ManipulationPath path = planner::readManipulationPath(o.path_file);
+  if (o.scene_path.empty()) o.scene_path = planner::sceneFileOf(path, o.path_file);
+  const planner::SceneDocument doc = planner::readSceneDocument(o.scene_path);
+  const auto cell = planner::loadSceneDocument(doc, humanik::makeIkSolver);
+  video::PathPlaybackOptions ro;
+  if (o.width) {
+    ro.width = *o.width;
+    ro.height = *o.height;
+  }
+  if (endsWith(o.output, ".mp4") && (ro.width % 2 || ro.height % 2))
+    return usage("--size: an H.264 video needs an even width and height");
+  ro.fps = o.fps;
+  ro.crf = o.crf;
+  ro.preset = o.preset;
+  ro.deterministic = o.deterministic;
+  ro.caption = o.caption_given ? o.caption : cell->name;
+  ro.shown = o.shown;
+  ro.view = render::readViewSettings(doc);
+  playPath(*cell, path, o.output, ro, o.quiet);
+  return 0;
+}
+
+// What the output asks for, checked before any work: a usage error's exit status, or nothing.
+std::optional<int> checkSceneOutput(RenderCli& o) {
+  if (o.scene_path.empty()) return usage("expected a scene file");
+  if (o.output.empty()) return usage("expected -o OUT.png or -o OUT.mp4");
+  const bool mp4 = endsWith(o.output, ".mp4"), png = endsWith(o.output, ".png");
+  if (!mp4 && !png) return usage("-o '" + o.output + "': the file name must end in .png or .mp4");
+  if (mp4 && !o.orbit) return usage("an .mp4 needs a motion: give --orbit SECONDS");
+  if (mp4 && o.sheet) return usage("--sheet writes a .png contact sheet, not an .mp4");
+  if (o.sheet && !o.orbit) return usage("--sheet needs --orbit SECONDS (the motion to take snapshots of)");
+  if (png && o.orbit && !o.sheet) return usage("--orbit with a .png needs --sheet N (or write an .mp4)");
+  if (o.eye.has_value() != o.target.has_value()) return usage("--eye and --target go together");
+  if (!o.width) {
+    o.width = o.sheet ? 480 : 1280;
+    o.height = o.sheet ? 300 : 720;
+  }
+  if (mp4 && (*o.width % 2 || *o.height % 2)) return usage("--size: an H.264 video needs an even width and height");
+  return std::nullopt;
+}
+
+// The camera: the command line over the scene's view: section over the defaults.
+render::CameraSpec cameraSpec(const RenderCli& o, const render::ViewSettings& view) {
+  render::CameraSpec spec = o.camera_text ? render::CameraSpec::parse(*o.camera_text) : render::cameraOf(view);
+  if (view.fov) spec.fov = *view.fov;
+  if (o.fov) spec.fov = *o.fov;
+  if (o.eye) {
+    spec.eye = o.eye;
+    spec.target = o.target;
+  }
+  return spec;
+}
+
+// A scene's state drawn once, ready for stills, sheets and orbit videos.
+struct SceneShot {
+  render::Renderer& renderer;
+  const render::FrameContent& frame;
+  const render::CameraSpec& spec;
+  Eigen::AlignedBox3d bounds;
+  double aspect;
+  const render::OverlayFonts& fonts;
+};
+
+int writeStill(const RenderCli& o, const SceneShot& shot) {
+  render::Image image;
+  shot.renderer.render(shot.frame, shot.spec.resolve(shot.bounds, shot.aspect), image);
+  render::drawOverlay(image, {o.label, std::nullopt, o.caption}, shot.fonts);
+  render::writePng(image, o.output);
+  if (!o.quiet) std::fprintf(stderr, "wrote %s (%dx%d)\n", o.output.c_str(), *o.width, *o.height);
+  return 0;
+}
+
+int writeOrbitSheet(const RenderCli& o, const SceneShot& shot, const std::string& title,
+                    std::chrono::steady_clock::time_point started) {
+  std::vector<render::Image> panels(o.sheet);
+  std::vector<std::string> captions;
+  ProgressPrinter progress(o.quiet);
+  for (int i = 0; i < o.sheet; ++i) {
+    const double fraction = double(i) / o.sheet;
+    shot.renderer.render(shot.frame, shot.spec.orbit(shot.bounds, shot.aspect, fraction), panels[i]);
+    render::drawOverlay(panels[i], {render::panelLabel(i), std::nullopt, ""}, shot.fonts);
+    char text[64];
+    std::snprintf(text, sizeof text, "t = %.2f s", fraction * *o.orbit);
+    captions.push_back(text);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    progress({i + 1, o.sheet, elapsed, (i + 1) / elapsed, (o.sheet - i - 1) * elapsed / (i + 1)});
+  }
+  render::SheetOptions sheet_options;
+  sheet_options.columns = o.columns;
+  sheet_options.title = title;
+  render::writePng(render::composeSheet(panels, captions, sheet_options, shot.fonts), o.output);
+  if (!o.quiet) std::fprintf(stderr, "wrote %s (%d panels)\n", o.output.c_str(), o.sheet);
+  return 0;
+}
+
+int writeOrbitVideo(const RenderCli& o, const SceneShot& shot) {
+  video::VideoOptions vo;
+  vo.width = *o.width;
+  vo.height = *o.height;
+  vo.fps = o.fps;
+  vo.crf = o.crf;
+  vo.preset = o.preset;
+  vo.deterministic = o.deterministic;
+  video::validate(vo);
+  const int frames = std::max(1, int(std::lround(*o.orbit * o.fps)));
+  video::VideoWriter writer(o.output, vo);
+  ProgressPrinter progress(o.quiet);
+  const video::PipelineTimes times = video::renderVideo(
+      frames,
+      [&](int i, render::Image& image) {
+        shot.renderer.render(shot.frame, shot.spec.orbit(shot.bounds, shot.aspect, double(i) / frames), image);
+      },
+      writer, [&](const video::FrameProgress& p) { progress(p); },
+      [&](int i, render::Image& image) {
+        render::drawOverlay(image, {"", double(i) / o.fps, o.caption}, shot.fonts);
+      });
+  if (!o.quiet)
+    std::fprintf(stderr,
+                 "wrote %s: %d frames, %dx%d, H.264 %s crf %d, in %.2f s (%.1f fps; render %.2f s, encode %.2f s)\n",
+                 o.output.c_str(), frames, *o.width, *o.height, o.preset.c_str(), o.crf, times.total,
+                 frames / times.total, times.render, times.encode);
+  return 0;
+}
+
+// A scene: a still, a contact sheet of an orbit, or an orbit video.
+int renderScene(RenderCli& o) {
+  if (auto status = checkSceneOutput(o)) return *status;
   const auto started = std::chrono::steady_clock::now();
-  const planner::SceneDocument doc = planner::readSceneDocument(scene_path);
+  const planner::SceneDocument doc = planner::readSceneDocument(o.scene_path);
   const planner::SceneCheck check = planner::checkSceneDocument(doc, humanik::makeIkSolver);
   if (!check.ok()) {
     for (const auto& p : check.problems) std::fprintf(stderr, "%s\n", p.toString().c_str());
-    std::fprintf(stderr, "%s: %zu problem%s; nothing rendered\n", scene_path.c_str(), check.problems.size(),
+    std::fprintf(stderr, "%s: %zu problem%s; nothing rendered\n", o.scene_path.c_str(), check.problems.size(),
                  check.problems.size() == 1 ? "" : "s");
     return 1;
   }
   const planner::Workcell& cell = *check.workcell;
   const render::ViewSettings view = render::readViewSettings(doc);
-
-  // Camera: the command line over the scene's view: section over the defaults.
-  render::CameraSpec spec = camera_text ? render::CameraSpec::parse(*camera_text) : render::cameraOf(view);
-  if (view.fov) spec.fov = *view.fov;
-  if (fov) spec.fov = *fov;
-  if (eye) {
-    spec.eye = eye;
-    spec.target = target;
-  }
-  if (!caption_given) caption = view.caption;
-
+  const render::CameraSpec spec = cameraSpec(o, view);
+  if (!o.caption_given) o.caption = view.caption;
   render::RenderOptions options;
-  options.width = *width;
-  options.height = *height;
-  options.samples = samples;
-  options.shadows = shadows;
-  options.ground = ground;
+  options.width = *o.width;
+  options.height = *o.height;
+  options.samples = o.samples;
+  options.shadows = o.shadows;
+  options.ground = o.ground;
   render::Renderer renderer(options);
-  render::WorkcellView scene(cell, renderer, shown);
+  render::WorkcellView scene(cell, renderer, o.shown);
   for (const auto& w : scene.warnings()) std::fprintf(stderr, "render: warning: %s\n", w.c_str());
-  const planner::TaskState& task_state = state == "goal" ? cell.goal : cell.initial;
+  const planner::TaskState& task_state = o.state == "goal" ? cell.goal : cell.initial;
   // Figures' hands that hold the object close onto it (docs/humanik.md).
   const render::FrameContent frame = scene.frame(humanik::withHandsClosed(cell, task_state));
-  const Eigen::AlignedBox3d bounds = renderer.bounds(frame, true);
-  const double aspect = double(*width) / *height;
   const render::OverlayFonts fonts;
-  if (!quiet)
-    std::fprintf(stderr, "render: %s, %zu triangles, %dx%d, %dx MSAA%s (%s)\n", scene_path.c_str(),
-                 scene.triangleCount(), *width, *height, samples, shadows ? ", shadows" : "",
+  const SceneShot shot{renderer, frame, spec, renderer.bounds(frame, true), double(*o.width) / *o.height, fonts};
+  if (!o.quiet)
+    std::fprintf(stderr, "render: %s, %zu triangles, %dx%d, %dx MSAA%s (%s)\n", o.scene_path.c_str(),
+                 scene.triangleCount(), *o.width, *o.height, o.samples, o.shadows ? ", shadows" : "",
                  renderer.glInfo().c_str());
+  if (endsWith(o.output, ".png") && !o.sheet) return writeStill(o, shot);
+  if (o.sheet) return writeOrbitSheet(o, shot, o.caption.empty() ? cell.name : o.caption, started);
+  return writeOrbitVideo(o, shot);
+}
 
-  if (png && !sheet) {
-    render::Image image;
-    renderer.render(frame, spec.resolve(bounds, aspect), image);
-    render::drawOverlay(image, {label, std::nullopt, caption}, fonts);
-    render::writePng(image, output);
-    if (!quiet) std::fprintf(stderr, "wrote %s (%dx%d)\n", output.c_str(), *width, *height);
+}  // namespace
+
+int runRender(const Args& args) {
+  if (wantsHelp(args)) {
+    std::fputs(kRenderHelp, stdout);
     return 0;
   }
-  if (sheet) {
-    std::vector<render::Image> panels(sheet);
-    std::vector<std::string> captions;
-    ProgressPrinter progress(quiet);
-    for (int i = 0; i < sheet; ++i) {
-      const double fraction = double(i) / sheet;
-      renderer.render(frame, spec.orbit(bounds, aspect, fraction), panels[i]);
-      render::drawOverlay(panels[i], {render::panelLabel(i), std::nullopt, ""}, fonts);
-      char text[64];
-      std::snprintf(text, sizeof text, "t = %.2f s", fraction * *orbit);
-      captions.push_back(text);
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      progress({i + 1, sheet, elapsed, (i + 1) / elapsed, (sheet - i - 1) * elapsed / (i + 1)});
-    }
-    render::SheetOptions sheet_options;
-    sheet_options.columns = columns;
-    sheet_options.title = caption.empty() ? cell.name : caption;
-    render::writePng(render::composeSheet(panels, captions, sheet_options, fonts), output);
-    if (!quiet) std::fprintf(stderr, "wrote %s (%d panels)\n", output.c_str(), sheet);
-    return 0;
-  }
-
-  video::VideoOptions vo;
-  vo.width = *width;
-  vo.height = *height;
-  vo.fps = fps;
-  vo.crf = crf;
-  vo.preset = preset;
-  vo.deterministic = deterministic;
-  video::validate(vo);
-  const int frames = std::max(1, int(std::lround(*orbit * fps)));
-  video::VideoWriter writer(output, vo);
-  ProgressPrinter progress(quiet);
-  const video::PipelineTimes times = video::renderVideo(
-      frames,
-      [&](int i, render::Image& image) {
-        renderer.render(frame, spec.orbit(bounds, aspect, double(i) / frames), image);
-      },
-      writer, [&](const video::FrameProgress& p) { progress(p); },
-      [&](int i, render::Image& image) {
-        render::drawOverlay(image, {"", double(i) / fps, caption}, fonts);
-      });
-  if (!quiet)
-    std::fprintf(stderr,
-                 "wrote %s: %d frames, %dx%d, H.264 %s crf %d, in %.2f s (%.1f fps; render %.2f s, encode %.2f s)\n",
-                 output.c_str(), frames, *width, *height, preset.c_str(), crf, times.total, frames / times.total,
-                 times.render, times.encode);
-  return 0;
+  RenderCli o;
+  if (auto status = parseRenderOptions(args, o)) return *status;
+  if (!o.path_file.empty()) return renderSavedPath(o);
+  return renderScene(o);
 }
 
 }  // namespace taskanim::cli
