@@ -55,6 +55,8 @@ const char* toString(Plan2dStatus status) {
       return "no grasp at goal";
     case Plan2dStatus::GoalUnreachable:
       return "goal unreachable";
+    case Plan2dStatus::Stopped:
+      return "stopped";
   }
   return "?";
 }
@@ -134,6 +136,8 @@ class Planner {
     if (s.points.size() > kMaxPoints) fail("plan2d: at most ", kMaxPoints, " grasp points");
   }
 
+  bool stopped_ = false;  ///< the search ended because the options' stop said so
+
   Plan2dResult run() {
     Plan2dResult res;
     res.grid_cells = ncfg_;
@@ -145,6 +149,12 @@ class Planner {
     const auto t1 = Clock::now();
     const bool found = search(res);
     res.search_seconds = since(t1);
+    if (!found && stopped_) {
+      res.status = Plan2dStatus::Stopped;
+      res.reason = "stopped before an answer, after " + std::to_string(res.expanded) +
+                   " object configurations of the search (time limit or cancel)";
+      return res;
+    }
     if (!found) {
       res.status = Plan2dStatus::GoalUnreachable;
       std::ostringstream m;
@@ -554,7 +564,13 @@ class Planner {
       const Entry top = open.top();
       open.pop();
       ++res.expanded;
-      if (opt_.search_progress && (res.expanded & 8191) == 0) opt_.search_progress(res.expanded);
+      if ((res.expanded & 8191) == 0) {
+        if (opt_.search_progress) opt_.search_progress(res.expanded);
+        if (opt_.stop && opt_.stop()) {
+          stopped_ = true;
+          return false;
+        }
+      }
       const Node n = nodes_[static_cast<std::size_t>(top.node)];
       if (minimise && n.cfg == goal) {
         goal_node_ = top.node;
@@ -890,6 +906,51 @@ Plan2dResult plan(const PlanarScene& scene, const ArmGrid& grid, const Plan2dOpt
 Plan2dResult plan(const PlanarScene& scene, const Plan2dOptions& options) {
   const ArmGrid grid(scene, options.progress, options.threads);
   return plan(scene, grid, options);
+}
+
+PlanStatus planStatusOf(Plan2dStatus status) {
+  switch (status) {
+    case Plan2dStatus::Success:
+      return PlanStatus::Solved;
+    case Plan2dStatus::StartArmsBlocked:
+    case Plan2dStatus::GoalArmsBlocked:
+    case Plan2dStatus::NoGraspAtStart:
+    case Plan2dStatus::NoGraspAtGoal:
+      return PlanStatus::InvalidProblem;
+    case Plan2dStatus::DifferentComponents:
+    case Plan2dStatus::GoalUnreachable:
+      return PlanStatus::NoPath;
+    case Plan2dStatus::Stopped:
+      return PlanStatus::TimedOut;  // refined by the caller, who knows which limit it was
+  }
+  return PlanStatus::NoPath;
+}
+
+Plan2dPlanner::Plan2dPlanner(const PlanarScene& scene, Plan2dOptions options)
+    : scene_(scene), options_(std::move(options)) {}
+
+Plan2dPlanner::~Plan2dPlanner() = default;
+
+PlanResult Plan2dPlanner::solve(const Termination& stop) {
+  PlanResult out;
+  if (stop.stop()) {
+    out.status = stop.cancelled() ? PlanStatus::Cancelled : PlanStatus::TimedOut;
+    out.reason = "stopped before planning";
+    return out;
+  }
+  if (!grid_) grid_ = std::make_unique<ArmGrid>(scene_, options_.progress, options_.threads);
+  Plan2dOptions options = options_;
+  const auto own = options_.stop;
+  options.stop = [&stop, own] { return stop.stop() || (own && own()); };
+  last_ = plan(scene_, *grid_, options);
+  out.status = planStatusOf(last_.status);
+  if (last_.status == Plan2dStatus::Stopped && stop.cancelled()) out.status = PlanStatus::Cancelled;
+  out.reason = last_.reason;
+  out.path = last_.path;
+  out.stats = last_.path.stats;
+  out.stats["search_seconds"] = last_.search_seconds;
+  out.stats["grid_seconds"] = last_.arm_grid.seconds();
+  return out;
 }
 
 }  // namespace planner::plan2d

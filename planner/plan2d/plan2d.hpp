@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "planner/core/manipulation_path.hpp"
+#include "planner/core/manipulation_planner.hpp"
 #include "planner/plan2d/arm_grid.hpp"
 #include "planner/plan2d/planar_scene.hpp"
 
@@ -30,6 +31,9 @@ struct Plan2dOptions {
   /// calling thread.
   std::function<void(std::size_t expanded)> search_progress;
   int threads = 0;  ///< 0: all cores
+  /// Checked every 8192 expansions of the search: when it says stop, the search ends with
+  /// status Stopped (the arm grid's precomputation runs to its end).
+  std::function<bool()> stop;
 };
 
 enum class Plan2dStatus {
@@ -40,6 +44,7 @@ enum class Plan2dStatus {
   NoGraspAtStart,       ///< no feasible grasp in that component at the object's start
   NoGraspAtGoal,        ///< nor at its goal
   GoalUnreachable,      ///< BFP* explored every object configuration it could reach
+  Stopped,              ///< the options' stop said so (time limit, cancel) before an answer
 };
 const char* toString(Plan2dStatus status);
 
@@ -81,5 +86,26 @@ class GraspFeasibility {
 Plan2dResult plan(const PlanarScene& scene, const ArmGrid& grid, const Plan2dOptions& options = {});
 /// Builds the arm grid, then plans.
 Plan2dResult plan(const PlanarScene& scene, const Plan2dOptions& options = {});
+
+/// The 2D planner behind the ManipulationPlanner interface: made for one planar scene (its arm
+/// grid is built on the first solve and kept), solve() plans within the termination's limits.
+class Plan2dPlanner final : public ManipulationPlanner {
+ public:
+  explicit Plan2dPlanner(const PlanarScene& scene, Plan2dOptions options = {});
+  ~Plan2dPlanner() override;
+  std::string name() const override { return "plan2d"; }
+  PlanResult solve(const Termination& stop = {}) override;
+  /// The 2D planner's own account of the last solve (search counts, stage times).
+  const Plan2dResult& details() const { return last_; }
+
+ private:
+  const PlanarScene& scene_;
+  Plan2dOptions options_;
+  std::unique_ptr<ArmGrid> grid_;
+  Plan2dResult last_;
+};
+
+/// How a 2D planner status reads in the planners' common terms.
+PlanStatus planStatusOf(Plan2dStatus status);
 
 }  // namespace planner::plan2d
