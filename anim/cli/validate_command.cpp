@@ -76,7 +76,7 @@ int runValidate(const Args& args) {
         if (done == total) std::fprintf(stderr, "\n");
       });
   if (!report.ok()) {
-    for (const auto& p : report.problems) std::fprintf(stderr, "%s: %s\n", file.c_str(), p.c_str());
+    for (const auto& p : report.problems) std::fprintf(stderr, "%s: %s\n", file.c_str(), p.message.c_str());
     std::fprintf(stderr, "%s: INVALID: %zu problem%s found (listing at most %zu)\n", file.c_str(),
                  report.problems.size(), report.problems.size() == 1 ? "" : "s", options.max_problems);
     return 1;

@@ -34,58 +34,220 @@ double difference(const SystemConfig& a, const SystemConfig& b) {
   return d;
 }
 
-}  // namespace
+using Kind = ValidationProblem::Kind;
 
-ValidationReport validatePath(const Workcell& cell, const ManipulationPath& path, const ValidationOptions& options,
-                              const ValidationProgress& progress) {
+// Collects the problems (up to the limit) and the counts while the checks run.
+struct Checker {
+  const Workcell& cell;
+  const ManipulationPath& path;
+  const ValidationOptions& options;
   ValidationReport report;
-  auto problem = [&](const std::string& text) {
-    if (report.problems.size() < options.max_problems) report.problems.push_back(text);
-  };
-  // Shape: the arms of the scene, in its order, with its joint counts.
+
+  void problem(Kind kind, const std::string& text, int segment = -1, int configuration = -1,
+               std::vector<std::string> bodies = {}, double t = -1.0) {
+    if (report.problems.size() < options.max_problems)
+      report.problems.push_back({kind, text, segment, configuration, std::move(bodies), t});
+  }
+  void problemAt(Kind kind, std::size_t si, std::size_t ci, const std::string& text,
+                 std::vector<std::string> bodies = {}, double t = -1.0) {
+    problem(kind, at(si, ci) + ": " + text, static_cast<int>(si), static_cast<int>(ci), std::move(bodies), t);
+  }
+};
+
+std::vector<std::string> pairNames(const CollisionWorld& world, const CollisionReport& r) {
+  if (r.pairs.empty()) return {};
+  return {world.body(r.pairs.front().first).name, world.body(r.pairs.front().second).name};
+}
+
+// The path has the scene's arms, in its order, with its joint counts, and some segments.
+bool checkShape(Checker& k) {
+  const auto& cell = k.cell;
+  const auto& path = k.path;
   if (path.arms.size() != cell.arms.size()) {
-    problem("the path has " + std::to_string(path.arms.size()) + " arms, the scene " +
-            std::to_string(cell.arms.size()));
-    return report;
+    k.problem(Kind::Shape, "the path has " + std::to_string(path.arms.size()) + " arms, the scene " +
+                               std::to_string(cell.arms.size()));
+    return false;
   }
   for (std::size_t a = 0; a < cell.arms.size(); ++a)
     if (path.arms[a] != cell.arms[a].name) {
-      problem("arm " + std::to_string(a) + " of the path is '" + path.arms[a] + "', the scene's is '" +
-              cell.arms[a].name + "'");
-      return report;
+      k.problem(Kind::Shape, "arm " + std::to_string(a) + " of the path is '" + path.arms[a] + "', the scene's is '" +
+                                 cell.arms[a].name + "'");
+      return false;
     }
   if (path.segments.empty()) {
-    problem("the path has no segments");
-    return report;
+    k.problem(Kind::Shape, "the path has no segments");
+    return false;
   }
   for (std::size_t si = 0; si < path.segments.size(); ++si)
     for (std::size_t ci = 0; ci < path.segments[si].configs.size(); ++ci) {
       const SystemConfig& q = path.segments[si].configs[ci];
       for (std::size_t a = 0; a < cell.arms.size(); ++a)
         if (q.arms[a].size() != cell.arms[a].model->nq()) {
-          problem(at(si, ci) + ": arm '" + cell.arms[a].name + "' has " + std::to_string(q.arms[a].size()) +
-                  " joint values, its model " + std::to_string(cell.arms[a].model->nq()));
-          return report;
+          k.problemAt(Kind::Shape, si, ci,
+                      "arm '" + cell.arms[a].name + "' has " + std::to_string(q.arms[a].size()) +
+                          " joint values, its model " + std::to_string(cell.arms[a].model->nq()),
+                      {cell.arms[a].name});
+          return false;
         }
     }
+  return true;
+}
 
-  // Start, goal, alternation and meeting points.
-  if (difference(path.segments.front().configs.front(), cell.initial.config) > options.meet_tolerance)
-    problem("the path does not start at the scene's initial state (off by " +
-            number(difference(path.segments.front().configs.front(), cell.initial.config)) + ")");
-  if (difference(path.segments.back().configs.back(), cell.goal.config) > options.meet_tolerance)
-    problem("the path does not end at the scene's goal state (off by " +
-            number(difference(path.segments.back().configs.back(), cell.goal.config)) + ")");
-  for (std::size_t si = 1; si < path.segments.size(); ++si) {
-    if (path.segments[si].kind == path.segments[si - 1].kind)
-      problem("segments " + std::to_string(si - 1) + " and " + std::to_string(si) + " are both " +
-              toString(path.segments[si].kind) + " paths; transit and transfer paths alternate");
-    const double d = difference(path.segments[si - 1].configs.back(), path.segments[si].configs.front());
-    if (d > options.meet_tolerance)
-      problem("segment " + std::to_string(si) + " does not start where segment " + std::to_string(si - 1) +
-              " ends (off by " + number(d) + ")");
+// Start, goal, alternation and meeting points.
+void checkEnds(Checker& k) {
+  const auto& segs = k.path.segments;
+  const double start = difference(segs.front().configs.front(), k.cell.initial.config);
+  if (start > k.options.meet_tolerance)
+    k.problem(Kind::Endpoints, "the path does not start at the scene's initial state (off by " + number(start) + ")", 0,
+              0);
+  const double end = difference(segs.back().configs.back(), k.cell.goal.config);
+  if (end > k.options.meet_tolerance)
+    k.problem(Kind::Endpoints, "the path does not end at the scene's goal state (off by " + number(end) + ")",
+              static_cast<int>(segs.size()) - 1, static_cast<int>(segs.back().configs.size()) - 1);
+  for (std::size_t si = 1; si < segs.size(); ++si) {
+    if (segs[si].kind == segs[si - 1].kind)
+      k.problem(Kind::Alternation,
+                "segments " + std::to_string(si - 1) + " and " + std::to_string(si) + " are both " +
+                    toString(segs[si].kind) + " paths; transit and transfer paths alternate",
+                static_cast<int>(si));
+    const double d = difference(segs[si - 1].configs.back(), segs[si].configs.front());
+    if (d > k.options.meet_tolerance)
+      k.problem(Kind::Alternation,
+                "segment " + std::to_string(si) + " does not start where segment " + std::to_string(si - 1) +
+                    " ends (off by " + number(d) + ")",
+                static_cast<int>(si), 0);
+  }
+}
+
+// The working arms of a segment: (arm, grasp location), with the state they make.
+std::vector<std::pair<int, int>> segmentHolders(Checker& k, std::size_t si, TaskState& state) {
+  const PathSegment& seg = k.path.segments[si];
+  std::vector<std::pair<int, int>> holders;
+  const int s = static_cast<int>(si);
+  if (seg.kind == PathSegment::Kind::Transfer) {
+    if (seg.grasps.empty()) k.problem(Kind::Grasps, "segment " + std::to_string(si) + ": a transfer path without working arms", s);
+    for (const auto& g : seg.grasps) {
+      const int a = k.cell.findArm(g.arm), gi = k.cell.object.findGrasp(g.grasp);
+      if (a < 0 || gi < 0) {
+        k.problem(Kind::Grasps,
+                  "segment " + std::to_string(si) + ": unknown " + (a < 0 ? "arm '" + g.arm : "grasp '" + g.grasp) +
+                      "'",
+                  s);
+        continue;
+      }
+      holders.emplace_back(a, gi);
+      state.grasps[g.arm] = g.grasp;
+    }
+  } else if (!seg.grasps.empty()) {
+    k.problem(Kind::Grasps, "segment " + std::to_string(si) + ": a transit path lists grasps", s);
+  }
+  return holders;
+}
+
+// The per-configuration checks of one segment: limits, the object at rest in transit, the
+// grasps held, collisions of the configuration and of the motion to it.
+struct SegmentChecks {
+  Checker& k;
+  const CollisionWorld& world;
+  CollisionContext& context;
+  std::vector<KinematicData>& kin;
+
+  Eigen::Isometry3d endEffector(int a, const Eigen::VectorXd& q) {
+    const WorkcellArm& arm = k.cell.arms[static_cast<std::size_t>(a)];
+    return linkPose(*arm.model, kin[static_cast<std::size_t>(a)], q, arm.end_effector_link, arm.X_WB);
   }
 
+  // Halfway to this configuration the arms and the object are interpolated separately: how far
+  // apart do they drift (a measure of the path's density, not a failure)?
+  void midstep(const SystemConfig& prev, const SystemConfig& q, const std::vector<std::pair<int, int>>& holders) {
+    const SystemConfig mid = interpolate(prev, q, 0.5);
+    for (const auto& [a, gi] : holders) {
+      const Eigen::Isometry3d X_WE = endEffector(a, mid.arms[static_cast<std::size_t>(a)]);
+      const Eigen::Isometry3d X_WG = mid.object * k.cell.object.grasps[static_cast<std::size_t>(gi)].X_OG;
+      k.report.worst_midstep_error =
+          std::max(k.report.worst_midstep_error, (X_WE.translation() - X_WG.translation()).norm());
+    }
+  }
+
+  void grasps(std::size_t si, std::size_t ci, const SystemConfig& q, const std::vector<std::pair<int, int>>& holders) {
+    for (const auto& [a, gi] : holders) {
+      const WorkcellArm& arm = k.cell.arms[static_cast<std::size_t>(a)];
+      const Eigen::Isometry3d X_WE = endEffector(a, q.arms[static_cast<std::size_t>(a)]);
+      const Eigen::Isometry3d X_WG = q.object * k.cell.object.grasps[static_cast<std::size_t>(gi)].X_OG;
+      const double dp = (X_WE.translation() - X_WG.translation()).norm();
+      const double dr = Eigen::AngleAxisd(X_WE.linear().transpose() * X_WG.linear()).angle();
+      k.report.worst_grasp_error = std::max({k.report.worst_grasp_error, dp, dr});
+      if (dp > k.options.fk_tolerance || dr > k.options.fk_tolerance)
+        k.problemAt(Kind::GraspLost, si, ci,
+                    "arm '" + arm.name + "' is " + number(dp) + " m and " + number(dr) + " rad away from grasp '" +
+                        k.cell.object.grasps[static_cast<std::size_t>(gi)].name + "' on the object it carries",
+                    {arm.name});
+    }
+  }
+
+  void configuration(std::size_t si, std::size_t ci, const std::vector<std::pair<int, int>>& holders,
+                     const ContactAllowance& allowed) {
+    const PathSegment& seg = k.path.segments[si];
+    const SystemConfig& q = seg.configs[ci];
+    ++k.report.configurations;
+    for (std::size_t a = 0; a < k.cell.arms.size(); ++a)
+      if (!k.cell.arms[a].model->withinLimits(q.arms[a], 1e-9))
+        k.problemAt(Kind::JointLimits, si, ci, "arm '" + k.cell.arms[a].name + "' is outside its joint limits",
+                    {k.cell.arms[a].name});
+    if (seg.kind == PathSegment::Kind::Transit) {
+      const double moved = objectDifference(seg.configs.front().object, q.object);
+      if (moved > k.options.meet_tolerance)
+        k.problemAt(Kind::ObjectMoves, si, ci,
+                    "the object moves (by " + number(moved) + ") in a transit path, where no arm holds it");
+    }
+    if (ci > 0 && !holders.empty()) midstep(seg.configs[ci - 1], q, holders);
+    grasps(si, ci, q, holders);
+    const CollisionReport c = context.check(q, allowed);
+    if (c.collision) k.problemAt(Kind::Collision, si, ci, "collision: " + c.describe(world), pairNames(world, c));
+    if (ci > 0) {
+      const SegmentReport sr = context.checkSegment(seg.configs[ci - 1], q, k.options.resolution, allowed);
+      k.report.samples += static_cast<std::size_t>(sr.samples);
+      ++k.report.segments;
+      if (sr.collision)
+        k.problemAt(Kind::MotionCollision, si, ci,
+                    "the motion from the previous configuration collides at t = " + number(sr.t) + ": " +
+                        sr.at.describe(world),
+                    pairNames(world, sr.at), sr.t);
+    }
+  }
+};
+
+}  // namespace
+
+const char* toString(ValidationProblem::Kind kind) {
+  switch (kind) {
+    case Kind::Shape:
+      return "shape";
+    case Kind::Endpoints:
+      return "endpoints";
+    case Kind::Alternation:
+      return "alternation";
+    case Kind::Grasps:
+      return "grasps";
+    case Kind::JointLimits:
+      return "joint limits";
+    case Kind::ObjectMoves:
+      return "object moves";
+    case Kind::GraspLost:
+      return "grasp lost";
+    case Kind::Collision:
+      return "collision";
+    case Kind::MotionCollision:
+      return "motion collision";
+  }
+  return "?";
+}
+
+ValidationReport validatePath(const Workcell& cell, const ManipulationPath& path, const ValidationOptions& options,
+                              const ValidationProgress& progress) {
+  Checker k{cell, path, options, {}};
+  if (!checkShape(k)) return k.report;
+  checkEnds(k);
   const CollisionWorldPtr world = cell.buildCollisionWorld();
   CollisionContext context(world);
   std::vector<KinematicData> kin;
@@ -93,82 +255,19 @@ ValidationReport validatePath(const Workcell& cell, const ManipulationPath& path
   std::size_t total = 0;
   for (const auto& s : path.segments) total += s.configs.size();
   std::size_t done = 0;
-
+  SegmentChecks checks{k, *world, context, kin};
   for (std::size_t si = 0; si < path.segments.size(); ++si) {
-    const PathSegment& seg = path.segments[si];
     TaskState state;
     state.resting_on = path.resting_on;
-    std::vector<std::pair<int, int>> holders;  // (arm, grasp location)
-    if (seg.kind == PathSegment::Kind::Transfer) {
-      if (seg.grasps.empty()) problem("segment " + std::to_string(si) + ": a transfer path without working arms");
-      for (const auto& g : seg.grasps) {
-        const int a = cell.findArm(g.arm), gi = cell.object.findGrasp(g.grasp);
-        if (a < 0 || gi < 0) {
-          problem("segment " + std::to_string(si) + ": unknown " + (a < 0 ? "arm '" + g.arm : "grasp '" + g.grasp) +
-                  "'");
-          continue;
-        }
-        holders.emplace_back(a, gi);
-        state.grasps[g.arm] = g.grasp;
-      }
-    } else if (!seg.grasps.empty()) {
-      problem("segment " + std::to_string(si) + ": a transit path lists grasps");
-    }
+    const std::vector<std::pair<int, int>> holders = segmentHolders(k, si, state);
     const ContactAllowance allowed = cell.allowedContacts(*world, state);
-    for (std::size_t ci = 0; ci < seg.configs.size(); ++ci) {
-      const SystemConfig& q = seg.configs[ci];
-      ++report.configurations;
-      for (std::size_t a = 0; a < cell.arms.size(); ++a)
-        if (!cell.arms[a].model->withinLimits(q.arms[a], 1e-9))
-          problem(at(si, ci) + ": arm '" + cell.arms[a].name + "' is outside its joint limits");
-      if (seg.kind == PathSegment::Kind::Transit) {
-        const double moved = objectDifference(seg.configs.front().object, q.object);
-        if (moved > options.meet_tolerance)
-          problem(at(si, ci) + ": the object moves (by " + number(moved) +
-                  ") in a transit path, where no arm holds it");
-      }
-      // Halfway to this configuration the arms and the object are interpolated separately: how
-      // far apart do they drift (a measure of the path's density, not a failure)?
-      if (ci > 0 && !holders.empty()) {
-        const SystemConfig mid = interpolate(seg.configs[ci - 1], q, 0.5);
-        for (const auto& [a, gi] : holders) {
-          const WorkcellArm& arm = cell.arms[static_cast<std::size_t>(a)];
-          const Eigen::Isometry3d X_WE =
-              linkPose(*arm.model, kin[static_cast<std::size_t>(a)], mid.arms[static_cast<std::size_t>(a)],
-                       arm.end_effector_link, arm.X_WB);
-          const Eigen::Isometry3d X_WG = mid.object * cell.object.grasps[static_cast<std::size_t>(gi)].X_OG;
-          report.worst_midstep_error =
-              std::max(report.worst_midstep_error, (X_WE.translation() - X_WG.translation()).norm());
-        }
-      }
-      for (const auto& [a, gi] : holders) {
-        const WorkcellArm& arm = cell.arms[static_cast<std::size_t>(a)];
-        const Eigen::Isometry3d X_WE = linkPose(*arm.model, kin[static_cast<std::size_t>(a)],
-                                                q.arms[static_cast<std::size_t>(a)], arm.end_effector_link, arm.X_WB);
-        const Eigen::Isometry3d X_WG = q.object * cell.object.grasps[static_cast<std::size_t>(gi)].X_OG;
-        const double dp = (X_WE.translation() - X_WG.translation()).norm();
-        const double dr = Eigen::AngleAxisd(X_WE.linear().transpose() * X_WG.linear()).angle();
-        report.worst_grasp_error = std::max({report.worst_grasp_error, dp, dr});
-        if (dp > options.fk_tolerance || dr > options.fk_tolerance)
-          problem(at(si, ci) + ": arm '" + arm.name + "' is " + number(dp) + " m and " + number(dr) +
-                  " rad away from grasp '" + cell.object.grasps[static_cast<std::size_t>(gi)].name +
-                  "' on the object it carries");
-      }
-      const CollisionReport c = context.check(q, allowed);
-      if (c.collision) problem(at(si, ci) + ": collision: " + c.describe(*world));
-      if (ci > 0) {
-        const SegmentReport sr = context.checkSegment(seg.configs[ci - 1], q, options.resolution, allowed);
-        report.samples += static_cast<std::size_t>(sr.samples);
-        ++report.segments;
-        if (sr.collision)
-          problem(at(si, ci) + ": the motion from the previous configuration collides at t = " + number(sr.t) + ": " +
-                  sr.at.describe(*world));
-      }
+    for (std::size_t ci = 0; ci < path.segments[si].configs.size(); ++ci) {
+      checks.configuration(si, ci, holders, allowed);
       ++done;
       if (progress && (done % 64 == 0 || done == total)) progress(done, total);
     }
   }
-  return report;
+  return k.report;
 }
 
 }  // namespace planner

@@ -27,8 +27,32 @@ struct ValidationOptions {
   std::size_t max_problems = 20;
 };
 
+/// One thing wrong with a path, with where it is: the interpreter points at the command that
+/// produced that segment, a viewer at the moment.
+struct ValidationProblem {
+  enum class Kind {
+    Shape,            ///< the path does not fit the scene (arms, joint counts, no segments)
+    Endpoints,        ///< it does not start at the initial state or end at the goal
+    Alternation,      ///< segments do not alternate or do not meet
+    Grasps,           ///< a segment's grasps are unknown or do not fit its kind
+    JointLimits,      ///< a configuration leaves an arm's joint limits
+    ObjectMoves,      ///< the object moves in a transit path
+    GraspLost,        ///< a working arm's end effector is off its grasp
+    Collision,        ///< a configuration collides
+    MotionCollision,  ///< the motion between two configurations collides
+  };
+  Kind kind = Kind::Shape;
+  std::string message;  ///< the whole sentence, with its place ("segment 1, configuration 3: ...")
+  int segment = -1;        ///< -1 when it concerns the whole path
+  int configuration = -1;  ///< within the segment; -1 when it concerns the whole segment
+  std::vector<std::string> bodies;  ///< the colliding pair, or the arm at fault
+  double t = -1.0;  ///< MotionCollision: where on the motion from the previous configuration (0..1)
+  const std::string& toString() const { return message; }
+};
+const char* toString(ValidationProblem::Kind kind);
+
 struct ValidationReport {
-  std::vector<std::string> problems;                          ///< each names the segment and configuration
+  std::vector<ValidationProblem> problems;                    ///< at most max_problems
   std::size_t configurations = 0, segments = 0, samples = 0;  ///< what was checked
   double worst_grasp_error = 0.0;                             ///< largest end-effector error in transfers (m or rad)
   /// The same (m) halfway between consecutive configurations, where joints and object are

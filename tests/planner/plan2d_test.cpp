@@ -312,7 +312,7 @@ TEST(Plan2d, ShippedExampleSucceedsBothWaysAndEveryPathValidates) {
     EXPECT_EQ(r->path.transferCount(), r->transfers);
     EXPECT_EQ(r->path.segments.size(), std::size_t(2 * r->transfers + 1));
     const ValidationReport v = validatePath(*s.cell, r->path);
-    EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front());
+    EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front().message);
     EXPECT_LT(v.worst_grasp_error, 1e-9);
     EXPECT_GT(v.samples, v.segments);
   }
@@ -440,7 +440,7 @@ TEST(Validator, FindsEveryKindOfBrokenPath) {
   ASSERT_EQ(r.status, Plan2dStatus::Success);
   auto problemsOf = [&](const ManipulationPath& p) {
     std::string all;
-    for (const auto& x : validatePath(*s.cell, p).problems) all += x + "\n";
+    for (const auto& x : validatePath(*s.cell, p).problems) all += x.message + "\n";
     return all;
   };
   ASSERT_EQ(problemsOf(r.path), "");
@@ -461,6 +461,22 @@ TEST(Validator, FindsEveryKindOfBrokenPath) {
     q.arms[0][0] = std::atan2(0.55, 0.31);  // the left arm stretched straight through post_c
     q.arms[0][1] = 0.0;
     EXPECT_NE(problemsOf(p).find("collision: "), std::string::npos) << problemsOf(p);
+    // The problems are structured: which segment and configuration, which bodies, what kind.
+    bool located = false;
+    for (const auto& x : validatePath(*s.cell, p).problems)
+      if (x.kind == ValidationProblem::Kind::Collision) {
+        EXPECT_EQ(x.segment, 0);
+        EXPECT_EQ(x.configuration, 1);
+        ASSERT_EQ(x.bodies.size(), 2u);
+        EXPECT_NE(x.message.find(x.bodies[0]), std::string::npos) << x.message;
+        located = true;
+      } else if (x.kind == ValidationProblem::Kind::MotionCollision) {
+        EXPECT_GE(x.t, 0.0);
+        EXPECT_LE(x.t, 1.0);
+        EXPECT_EQ(x.segment, 0);
+      }
+    EXPECT_TRUE(located);
+    EXPECT_STREQ(toString(ValidationProblem::Kind::MotionCollision), "motion collision");
   }
   {  // joint limits, start state, alternation
     ManipulationPath p = r.path;
