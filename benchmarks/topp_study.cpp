@@ -26,7 +26,12 @@ double solve(const planner::KinematicModelPtr& model, bench::PathFamily family, 
              std::string* why) {
   OpenChainPath d(ArmPath{"", model, Eigen::Isometry3d::Identity(), bench::spline(bench::waypoints(family, seed))});
   try {
-    return solveTiming(d, uniformGrid(0.0, 1.0, N), {}).profile.time;
+    const TimingSolution sol = solveTiming(d, uniformGrid(0.0, 1.0, N), {});
+    if (!sol.ok()) {
+      if (why) *why = sol.reason;
+      return -1.0;
+    }
+    return sol.profile.time;
   } catch (const planner::Error& e) {
     if (why) *why = e.what();
     return -1.0;

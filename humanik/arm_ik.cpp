@@ -452,19 +452,19 @@ bool setUp(const ArmChain& chain, Problem& p, ArmSolution& out) {
   const double d = c.W.norm();
   if (d > L1 + L2) {
     out.status = IkStatus::OutOfReach;
-    out.message =
+    out.reason =
         "too far: the wrist centre is " + num(d) + " m from the shoulder, the arm reaches " + num(L1 + L2) + " m";
     return false;
   }
   if (d < std::abs(L1 - L2) + 1e-9) {
     out.status = IkStatus::OutOfReach;
-    out.message = "too close: the wrist centre is " + num(d) + " m from the shoulder";
+    out.reason = "too close: the wrist centre is " + num(d) + " m from the shoulder";
     return false;
   }
   c.elbow = std::acos(std::clamp((d * d - L1 * L1 - L2 * L2) / (2 * L1 * L2), -1.0, 1.0));
   if (c.elbow > chain.upper[3] || c.elbow < chain.lower[3]) {
     out.status = IkStatus::JointLimit;
-    out.message = "too close to the shoulder: the wrist needs elbow flexion " + deg(c.elbow) + " deg (limits " +
+    out.reason = "too close to the shoulder: the wrist needs elbow flexion " + deg(c.elbow) + " deg (limits " +
                   deg(chain.lower[3]) + " .. " + deg(chain.upper[3]) + ")";
     return false;
   }
@@ -487,7 +487,7 @@ ArmSolution ArmIk::solveAtSwivel(const Eigen::Isometry3d& X_SH, double swivel) c
   out.model_swivel = out.swivel;
   out.status = e.feasible() ? IkStatus::Success : IkStatus::JointLimit;
   if (!e.feasible())
-    out.message = std::string(kJointWords[e.worst]) + " would be " + deg(e.q[e.worst]) + " deg (limits " +
+    out.reason = std::string(kJointWords[e.worst]) + " would be " + deg(e.q[e.worst]) + " deg (limits " +
                   deg(chain_.lower[e.worst]) + " .. " + deg(chain_.upper[e.worst]) + ")";
   return out;
 }
@@ -557,7 +557,7 @@ ArmSolution ArmIk::solveArm(const Eigen::Isometry3d& X_SH, const ArmAngles* prev
     out.q = shown.q;
     out.swivel = shoulder_ok_somewhere ? best_phi : best_sphi;
     out.status = shoulder_ok_somewhere ? IkStatus::Orientation : IkStatus::JointLimit;
-    out.message = std::string(shoulder_ok_somewhere ? "orientation: the hand cannot take this orientation"
+    out.reason = std::string(shoulder_ok_somewhere ? "orientation: the hand cannot take this orientation"
                                                     : "joint limit: the shoulder cannot put the elbow anywhere on "
                                                       "its circle") +
                   " within the joint limits; at the best elbow posture (swivel " + deg(out.swivel) + " deg) " +
@@ -576,7 +576,7 @@ ArmSolution ArmIk::solveArm(const Eigen::Isometry3d& X_SH, const ArmAngles* prev
 IkResult ArmIk::toResult(const ArmSolution& s, const Eigen::VectorXd& base, const Eigen::Isometry3d& X_ST) const {
   IkResult r;
   r.status = s.status;
-  r.message = s.message;
+  r.reason = s.reason;
   if (s.status != IkStatus::Success && s.status != IkStatus::JointLimit && s.status != IkStatus::Orientation) return r;
   r.q = base;
   for (int k = 0; k < 7; ++k) r.q[chain_.q_index[static_cast<std::size_t>(k)]] = s.q[k];

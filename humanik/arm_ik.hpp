@@ -74,14 +74,12 @@ SensorimotorAngles sensorimotorAngles(const Eigen::Vector3d& target_S);
 Eigen::Vector3d sensorimotorElbow(const Eigen::Vector3d& target_S, double upper_arm);
 
 /// What the solver did, beyond the joint values.
-struct ArmSolution {
-  planner::IkStatus status = planner::IkStatus::NoConvergence;
+struct ArmSolution : planner::Outcome<planner::IkStatus> {
+  ArmSolution() { status = planner::IkStatus::NoConvergence; }
   ArmAngles q = ArmAngles::Zero();
   double swivel = 0.0;        ///< the elbow's angle on its circle (0 = lowest), rad
   double model_swivel = 0.0;  ///< the angle the sensorimotor model asked for
   bool limit_active = false;  ///< the swivel was moved off the model's to respect a limit
-  std::string message;        ///< why not, when status != Success
-  bool ok() const { return status == planner::IkStatus::Success; }
 };
 
 class ArmIk : public planner::IkSolver {

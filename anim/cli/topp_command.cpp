@@ -200,6 +200,7 @@ int runTopp(const Args& args) {
                    fraction > 0 ? elapsed * (1.0 - fraction) / fraction : 0.0, fraction >= 1.0 ? ", solving" : "");
     };
     const TimingSolution sol = solveTiming(d, uniformGrid(d.begin(), d.end(), N), limits, sd0, sd1, progress);
+    if (!sol.ok()) throw planner::Error(sol.reason);  // reported below, as bad input is
     const auto t1 = std::chrono::steady_clock::now();
     const std::vector<TrajectorySample> at_grid = gridTrajectory(d, sol);
     const std::vector<TrajectorySample> resampled =

@@ -82,7 +82,7 @@ IkResult IkSolver::finish(Eigen::VectorXd q, const Eigen::Isometry3d& X_BT, cons
   result.residual = poseError(result.q, X_BT);
   if (!inside) {
     result.status = IkStatus::JointLimit;
-    result.message = "joint '" + which + "' would leave its limits";
+    result.reason = "joint '" + which + "' would leave its limits";
   } else {
     result.status = IkStatus::Success;
   }
@@ -94,7 +94,7 @@ IkResult IkSolver::track(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q
     fail("IkSolver::track: q_prev has ", q_prev.size(), " entries, model '", model_->name(), "' has ", model_->nq());
   IkResult best;
   best.status = IkStatus::OutOfReach;
-  best.message = "no branch reaches the target";
+  best.reason = "no branch reaches the target";
   double best_distance = std::numeric_limits<double>::infinity();
   for (int b = 0; b < numBranches(); ++b) {
     IkResult r = solve(X_BT, b, q_prev);

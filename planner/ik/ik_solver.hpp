@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/core/result.hpp"
 #include "planner/model/kinematic_model.hpp"
 
 namespace planner {
@@ -24,12 +25,11 @@ enum class IkStatus {
 };
 const char* toString(IkStatus status);
 
-struct IkResult {
-  IkStatus status = IkStatus::NoConvergence;
+/// An IK answer on the one result pattern (core/result.hpp): status, reason, and the solution.
+struct IkResult : Outcome<IkStatus> {
+  IkResult() { status = IkStatus::NoConvergence; }
   Eigen::VectorXd q;      ///< dim model.nq(); filled for Success and JointLimit
   double residual = 0.0;  ///< |position error| + |orientation error| (m + rad) at q
-  std::string message;    ///< why not, in words, when status != Success
-  bool ok() const { return status == IkStatus::Success; }
 };
 
 class IkSolver {

@@ -108,7 +108,7 @@ IkResult NumericIk::solveFrom(const Eigen::Isometry3d& X_BT, Eigen::VectorXd q) 
     std::ostringstream msg;
     msg.precision(3);
     msg << "stopped at pose error " << err << " (tolerance " << options_.tolerance << ")";
-    result.message = msg.str();
+    result.reason = msg.str();
     return result;
   }
   return finish(q, X_BT, &q);

@@ -48,9 +48,8 @@ enum class Plan2dStatus {
 };
 const char* toString(Plan2dStatus status);
 
-struct Plan2dResult {
-  Plan2dStatus status = Plan2dStatus::Success;
-  std::string reason;     ///< one sentence; empty on success
+/// The 2D planner's answer on the one result pattern (status, reason), with its counts.
+struct Plan2dResult : Outcome<Plan2dStatus> {
   ManipulationPath path;  ///< transit, transfer, transit, ... (success only)
   int transfers = 0, regrasps = 0;
   int search_regrasps = -1;            ///< regrasps the minimising search counted (-1 without minimisation)

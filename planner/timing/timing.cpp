@@ -1,5 +1,7 @@
 #include "planner/timing/timing.hpp"
 
+#include <sstream>
+
 #include <algorithm>
 #include <cmath>
 
@@ -14,6 +16,18 @@ std::vector<double> uniformGrid(double begin, double end, int intervals) {
   for (int i = 0; i <= intervals; ++i) s[static_cast<std::size_t>(i)] = begin + (end - begin) * i / intervals;
   s.back() = end;
   return s;
+}
+
+const char* toString(TimingStatus status) {
+  switch (status) {
+    case TimingStatus::Solved:
+      return "solved";
+    case TimingStatus::Infeasible:
+      return "infeasible";
+    case TimingStatus::Unbounded:
+      return "unbounded";
+  }
+  return "?";
 }
 
 TimingSolution solveTiming(PathDynamics& d, const std::vector<double>& grid, const TimingLimits& limits,
@@ -33,15 +47,31 @@ TimingSolution solveTiming(PathDynamics& d, const std::vector<double>& grid, con
   options.sd_start = sd_start;
   options.sd_end = sd_end;
   sol.profile = solveReachability(grid, sol.constraints, options);
+  auto failAt = [&](TimingStatus status, int index, const std::string& reason) {
+    sol.status = status;
+    sol.reason = reason;
+    OutcomePlace place;
+    place.configuration = index;
+    sol.place = place;
+    return sol;
+  };
   if (!sol.profile.ok) {
     const Infeasibility& f = sol.profile.failure;
-    fail("no time parameterization exists: at grid point ", f.index, " (s = ", f.s, ") ", f.what,
-         f.row_id >= 0 ? "; the " + rowName(d, f.row_id) + " cannot be met" : std::string());
+    std::ostringstream m;
+    m.precision(10);
+    m << "no time parameterization exists: at grid point " << f.index << " (s = " << f.s << ") " << f.what
+      << (f.row_id >= 0 ? "; the " + rowName(d, f.row_id) + " cannot be met" : std::string());
+    return failAt(TimingStatus::Infeasible, f.index, m.str());
   }
   for (std::size_t i = 0; i < grid.size(); ++i)
-    if (sol.profile.x[i] >= options.x_cap * (1.0 - 1e-9))
-      fail("time-optimal parameterization: the path speed is unbounded at grid point ", i, " (s = ", grid[i],
-           "): nothing limits the motion there (does the path move any joint?)");
+    if (sol.profile.x[i] >= options.x_cap * (1.0 - 1e-9)) {
+      std::ostringstream m;
+      m.precision(10);
+      m << "time-optimal parameterization: the path speed is unbounded at grid point " << i << " (s = " << grid[i]
+        << "): nothing limits the motion there (does the path move any joint?)";
+      return failAt(TimingStatus::Unbounded, static_cast<int>(i), m.str());
+    }
+  sol.status = TimingStatus::Solved;
   return sol;
 }
 
@@ -72,6 +102,7 @@ TrajectorySample sampleAt(PathDynamics& d, const PathPoint& pt, double t, double
 }  // namespace
 
 std::vector<TrajectorySample> gridTrajectory(PathDynamics& d, const TimingSolution& sol) {
+  if (!sol.ok()) fail("trajectory: the timing has no profile (", sol.reason, ")");
   const Profile& p = sol.profile;
   const std::vector<double> t = gridTimes(p);
   std::vector<TrajectorySample> out;
@@ -83,6 +114,7 @@ std::vector<TrajectorySample> gridTrajectory(PathDynamics& d, const TimingSoluti
 
 std::vector<TrajectorySample> resampleTrajectory(PathDynamics& d, const TimingSolution& sol, double rate) {
   if (!(rate > 0.0) || !std::isfinite(rate)) fail("trajectory: the sample rate must be > 0 Hz, got ", rate);
+  if (!sol.ok()) fail("trajectory: the timing has no profile (", sol.reason, ")");
   const Profile& p = sol.profile;
   const std::vector<double> t = gridTimes(p);
   const double T = t.back();

@@ -6,6 +6,7 @@
 #include <functional>
 #include <vector>
 
+#include "planner/core/result.hpp"
 #include "planner/timing/path_dynamics.hpp"
 #include "planner/timing/reachability.hpp"
 
@@ -14,14 +15,24 @@ namespace planner::timing {
 /// N intervals, N + 1 points, uniform in s.
 std::vector<double> uniformGrid(double begin, double end, int intervals);
 
-struct TimingSolution {
+enum class TimingStatus {
+  Solved,      ///< the profile is the time-optimal one
+  Infeasible,  ///< no profile meets the bounds: `reason` names the grid point, s and the bound
+  Unbounded,   ///< nothing limits the path speed somewhere (the path does not move a joint)
+};
+const char* toString(TimingStatus status);
+
+/// The time-optimal profile on the one result pattern: status and reason, the place being the
+/// grid point where it fails (OutcomePlace::configuration).
+struct TimingSolution : Outcome<TimingStatus> {
   Profile profile;
   std::vector<PathPoint> points;  ///< the quantities at every grid point
   std::vector<GridConstraints> constraints;
 };
 
-/// Builds the rows at every grid point and solves. Throws planner::Error if no profile exists,
-/// naming the grid point, s and the bound that cannot be met.
+/// Builds the rows at every grid point and solves. When no profile exists the status says so and
+/// the reason names the grid point, s and the bound that cannot be met. Throws planner::Error
+/// for misuse (a grid too short, dynamics that are not finite).
 /// progress (optional) is called with the fraction of grid points whose rows are built, then
 /// with 1 before the (much faster) solve.
 TimingSolution solveTiming(PathDynamics& dynamics, const std::vector<double>& grid, const TimingLimits& limits,

@@ -108,7 +108,7 @@ TEST(ArmIk, RoundTripWithinLimitsForBothArmsAndFigures) {
         // see nearGimbalLock).
         if (r.status != IkStatus::Success) {
           EXPECT_TRUE(nearGimbalLock(ik.chain().anglesOf(q_true)))
-              << name << " " << frame << " trial " << t << ": " << r.message;
+              << name << " " << frame << " trial " << t << ": " << r.reason;
           continue;
         }
         ++solved;
@@ -142,7 +142,7 @@ TEST(ArmIk, SwivelIsTheSensorimotorModelsUnlessALimitIsActive) {
       const Eigen::Isometry3d X_SH = ik.chain().handPose(ik.chain().anglesOf(q));
       const ArmSolution s = ik.solveArm(X_SH);
       if (!s.ok() && nearGimbalLock(ik.chain().anglesOf(q))) continue;
-      ASSERT_TRUE(s.ok()) << s.message;
+      ASSERT_TRUE(s.ok()) << s.reason;
       if (!s.limit_active) {
         ++free;
         EXPECT_NEAR(planner::wrapAngle(s.swivel - s.model_swivel), 0.0, 1e-9);
@@ -251,11 +251,11 @@ TEST(ArmIk, NoFlipsAlongTaskPaths) {
       };
       const int steps = static_cast<int>(std::ceil((B.translation() - A.translation()).norm() / 0.002));
       ArmSolution prev = ik.solveArm(pose(0));
-      ASSERT_TRUE(prev.ok()) << toString(side) << " path " << w << ": " << prev.message;
+      ASSERT_TRUE(prev.ok()) << toString(side) << " path " << w << ": " << prev.reason;
       double worst = 0;
       for (int k = 1; k <= steps; ++k) {
         const ArmSolution r = ik.solveArm(pose(static_cast<double>(k) / steps), &prev.q);
-        ASSERT_TRUE(r.ok()) << toString(side) << " path " << w << " step " << k << ": " << r.message;
+        ASSERT_TRUE(r.ok()) << toString(side) << " path " << w << " step " << k << ": " << r.reason;
         worst = std::max(worst, (r.q - prev.q).cwiseAbs().maxCoeff());
         prev = r;
       }
@@ -273,26 +273,26 @@ TEST(ArmIk, UnreachableTargetsSayWhy) {
   X.translation() = Eigen::Vector3d(1.0, 0, 0);
   ArmSolution s = ik.solveArm(X);
   EXPECT_EQ(s.status, IkStatus::OutOfReach);
-  EXPECT_NE(s.message.find("too far"), std::string::npos) << s.message;
+  EXPECT_NE(s.reason.find("too far"), std::string::npos) << s.reason;
   // Orientation: a comfortable wrist position, the hand bent back 170 degrees.
   ArmAngles q;
   q << 40 * kDeg, 10 * kDeg, 20 * kDeg, 80 * kDeg, 0, 0, 0;
   X = arm.handPose(q);
   X.linear() = X.linear() * Eigen::AngleAxisd(170 * kDeg, Eigen::Vector3d::UnitX()).toRotationMatrix();
   s = ik.solveArm(X);
-  EXPECT_EQ(s.status, IkStatus::Orientation) << s.message;
-  EXPECT_NE(s.message.find("wrist"), std::string::npos) << s.message;
+  EXPECT_EQ(s.status, IkStatus::Orientation) << s.reason;
+  EXPECT_NE(s.reason.find("wrist"), std::string::npos) << s.reason;
   // Joint limit: the hand far behind the back, where no elbow posture is inside the shoulder's limits.
   X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(-0.3, 0.3, 0.0);
   s = ik.solveArm(X);
-  EXPECT_EQ(s.status, IkStatus::JointLimit) << s.message;
-  EXPECT_NE(s.message.find("shoulder flexion would be"), std::string::npos) << s.message;
+  EXPECT_EQ(s.status, IkStatus::JointLimit) << s.reason;
+  EXPECT_NE(s.reason.find("shoulder flexion would be"), std::string::npos) << s.reason;
   // A wrist closer to the shoulder than the elbow can fold.
   X.translation() = Eigen::Vector3d(0.05, 0, -0.05);
   s = ik.solveArm(X);
-  EXPECT_TRUE(s.status == IkStatus::JointLimit || s.status == IkStatus::OutOfReach) << s.message;
-  EXPECT_NE(s.message.find("too close"), std::string::npos) << s.message;
+  EXPECT_TRUE(s.status == IkStatus::JointLimit || s.status == IkStatus::OutOfReach) << s.reason;
+  EXPECT_NE(s.reason.find("too close"), std::string::npos) << s.reason;
 }
 
 TEST(ArmIk, FrameMustBeOnAHand) {

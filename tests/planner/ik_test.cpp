@@ -32,7 +32,7 @@ void roundTrip(const char* robot, const std::string& kind, int trials, bool expe
     for (int b = 0; b < solver->numBranches(); ++b) {
       const IkResult r = solver->solve(target, b);
       if (r.status != IkStatus::Success && r.status != IkStatus::JointLimit) {
-        EXPECT_FALSE(expect_all_branches) << robot << " branch " << b << ": " << toString(r.status) << " " << r.message;
+        EXPECT_FALSE(expect_all_branches) << robot << " branch " << b << ": " << toString(r.status) << " " << r.reason;
         continue;
       }
       ++answered;
@@ -79,7 +79,7 @@ TEST(Ik, Puma560BranchesAreDistinct) {
   std::vector<Eigen::VectorXd> solutions;
   for (int b = 0; b < 8; ++b) {
     const IkResult r = ik.solve(target, b);
-    ASSERT_TRUE(r.status == IkStatus::Success || r.status == IkStatus::JointLimit) << b << ": " << r.message;
+    ASSERT_TRUE(r.status == IkStatus::Success || r.status == IkStatus::JointLimit) << b << ": " << r.reason;
     for (const auto& s : solutions) {
       Eigen::VectorXd d = r.q - s;
       for (int i = 0; i < 6; ++i) d[i] = wrapAngle(d[i]);
@@ -99,7 +99,7 @@ TEST(Ik, UnreachableTargetsFailClearly) {
     for (int b = 0; b < solver->numBranches(); ++b) {
       const IkResult r = solver->solve(far, b);
       EXPECT_FALSE(r.ok()) << robot;
-      EXPECT_FALSE(r.message.empty()) << robot;
+      EXPECT_FALSE(r.reason.empty()) << robot;
       EXPECT_TRUE(r.status == IkStatus::OutOfReach || r.status == IkStatus::NoConvergence) << robot;
     }
   }
@@ -110,7 +110,7 @@ TEST(Ik, UnreachableTargetsFailClearly) {
   off.translation() << 1.0, 0.3, 0.5;
   const auto r = ik.solve(off, 0);
   EXPECT_EQ(r.status, IkStatus::OutOfReach);
-  EXPECT_NE(r.message.find("plane"), std::string::npos) << r.message;
+  EXPECT_NE(r.reason.find("plane"), std::string::npos) << r.reason;
 }
 
 TEST(Ik, ClosedFormsRejectTheWrongStructure) {
@@ -151,7 +151,7 @@ TEST(Ik, TrackingIsContinuousAlongAPath) {
       else
         target.rotate(Eigen::AngleAxisd(2 * s, Eigen::Vector3d::UnitZ()));
       const IkResult r = solver->track(target, q_prev);
-      ASSERT_TRUE(r.ok()) << robot << " step " << k << ": " << r.message;
+      ASSERT_TRUE(r.ok()) << robot << " step " << k << ": " << r.reason;
       EXPECT_LT((r.q - q_prev).norm(), 0.1) << robot << " step " << k;
       EXPECT_LT(poseDistance(linkPose(*model, data, r.q, solver->frame()), target), 1e-9);
       q_prev = r.q;
@@ -199,7 +199,7 @@ TEST(Ik, Planar3SolvesForTheWristFrameToo) {
     const Eigen::Isometry3d target = linkPose(*model, data, q, ik.frame());
     for (int b = 0; b < 2; ++b) {
       const IkResult r = ik.solve(target, b);
-      ASSERT_TRUE(r.status == IkStatus::Success || r.status == IkStatus::JointLimit) << r.message;
+      ASSERT_TRUE(r.status == IkStatus::Success || r.status == IkStatus::JointLimit) << r.reason;
       EXPECT_LT(poseDistance(linkPose(*model, data, r.q, ik.frame()), target), 1e-9);
     }
   }

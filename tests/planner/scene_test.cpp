@@ -119,7 +119,7 @@ TEST(Scene, GraspTargetsRoundTripThroughIk) {
   const Eigen::Isometry3d target = cell->graspTarget(left, grasp, cell->initial.config.object);
   const auto& arm = cell->arms[static_cast<std::size_t>(left)];
   const IkResult r = arm.ik->track(target, arm.home);
-  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_TRUE(r.ok()) << r.reason;
   // The tool then sits on the box's top face, pointing down.
   KinematicData data(*arm.model);
   forwardKinematics(*arm.model, data, r.q, arm.X_WB);

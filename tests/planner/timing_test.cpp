@@ -369,13 +369,13 @@ TEST(Timing, BoundarySpeedsAreMetOrRefusedClearly) {
   const TimingSolution sol = solveTiming(dyn, grid, {}, 0.5, 0.8);
   EXPECT_NEAR(std::sqrt(sol.profile.x.front()), 0.5, 1e-12);
   EXPECT_NEAR(std::sqrt(sol.profile.x.back()), 0.8, 1e-9);
-  try {
-    solveTiming(dyn, grid, {}, 0.0, 1e3);
-    FAIL() << "accepted an end speed above the limit curve";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("grid point 200 (s = 1)"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("end speed 1000 is not feasible"), std::string::npos) << e.what();
-  }
+  const TimingSolution fast = solveTiming(dyn, grid, {}, 0.0, 1e3);
+  EXPECT_EQ(fast.status, TimingStatus::Infeasible) << "accepted an end speed above the limit curve";
+  EXPECT_NE(fast.reason.find("grid point 200 (s = 1)"), std::string::npos) << fast.reason;
+  EXPECT_NE(fast.reason.find("end speed 1000 is not feasible"), std::string::npos) << fast.reason;
+  ASSERT_TRUE(fast.place.has_value());
+  EXPECT_EQ(fast.place->configuration, 200);
+  EXPECT_ERROR_CONTAINS(gridTrajectory(dyn, fast), "the timing has no profile");
 }
 
 TEST(Timing, InfeasibleProblemNamesTheGridPointAndTheJoint) {
@@ -390,14 +390,12 @@ TEST(Timing, InfeasibleProblemNamesTheGridPointAndTheJoint) {
   auto weak = std::make_shared<KinematicModel>("weak", "weak.urdf", links, joints);
   ArmPath arm{"", weak, Eigen::Isometry3d::Identity(), planarPath()};
   OpenChainPath dyn(arm);
-  try {
-    solveTiming(dyn, uniformGrid(0.0, 1.0, 100), {}, 0.0, 0.0);
-    FAIL() << "a wrist that cannot hold the hand was accepted";
-  } catch (const Error& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("no time parameterization exists: at grid point "), std::string::npos) << m;
-    EXPECT_NE(m.find("joint 'joint_3' torque bound cannot be met"), std::string::npos) << m;
-  }
+  const TimingSolution sol = solveTiming(dyn, uniformGrid(0.0, 1.0, 100), {}, 0.0, 0.0);
+  EXPECT_EQ(sol.status, TimingStatus::Infeasible) << "a wrist that cannot hold the hand was accepted";
+  EXPECT_FALSE(sol.ok());
+  EXPECT_NE(sol.reason.find("no time parameterization exists: at grid point "), std::string::npos) << sol.reason;
+  EXPECT_NE(sol.reason.find("joint 'joint_3' torque bound cannot be met"), std::string::npos) << sol.reason;
+  EXPECT_STREQ(toString(TimingStatus::Unbounded), "unbounded");
 }
 
 TEST(Timing, HardPathsMatchGlpk) {

@@ -137,7 +137,7 @@ TEST(Tree, NumericIkMovesOneArmOnly) {
   for (int i : model->chainTo(model->linkIndex("l_palm"))) q_goal[i] += rng.uniform(-0.4, 0.4);
   const Eigen::Isometry3d target = linkPose(*model, data, q_goal, ik.frame());
   const IkResult r = ik.solve(target, 0, rest);
-  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_TRUE(r.ok()) << r.reason;
   EXPECT_LT(r.residual, 1e-9);
   const auto chain = model->chainTo(ik.frame());
   for (int i = 0; i < model->nq(); ++i) {

@@ -120,7 +120,7 @@ TEST(UrIk, UnreachableTargetsSayWhy) {
   for (int b = 0; b < 8; ++b) {
     const IkResult r = solver->solve(far, b);
     EXPECT_EQ(r.status, IkStatus::OutOfReach);
-    EXPECT_NE(r.message.find("out of the arm's reach"), std::string::npos) << r.message;
+    EXPECT_NE(r.reason.find("out of the arm's reach"), std::string::npos) << r.reason;
   }
   Eigen::Isometry3d axis = Eigen::Isometry3d::Identity();
   axis.translation() = Eigen::Vector3d(0.0, 0.0, 0.5);  // the wrist on the base axis, inside the shoulder offset
@@ -142,7 +142,7 @@ TEST(UrIk, AgreesWithTheNumericSolver) {
     const IkResult n = numeric.track(target, q_true + Eigen::VectorXd::Constant(6, 0.02));
     const IkResult c = closed->track(target, q_true + Eigen::VectorXd::Constant(6, 0.02));
     if (!n.ok()) continue;
-    ASSERT_TRUE(c.ok()) << c.message;
+    ASSERT_TRUE(c.ok()) << c.reason;
     EXPECT_LT((c.q - n.q).cwiseAbs().maxCoeff(), 1e-5);
     ++compared;
   }
@@ -157,6 +157,6 @@ TEST(UrIk, WristSingularityKeepsJointSixAndStillReachesTheTarget) {
   q << 0.3, -1.2, 1.4, -0.5, 0.0, 0.7;  // wrist 2 at zero: axes 4 and 6 parallel
   const Eigen::Isometry3d target = linkPose(*ur5, data, q, solver->frame());
   const IkResult r = solver->solve(target, 0, q);
-  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_TRUE(r.ok()) << r.reason;
   EXPECT_LT(poseDistance(linkPose(*ur5, data, r.q, solver->frame()), target), 1e-9);
 }

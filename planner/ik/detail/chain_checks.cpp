@@ -31,7 +31,7 @@ void requireParallel(const KinematicModel& model, const ZChain& chain, int i, co
 IkResult failure(IkStatus status, std::string message) {
   IkResult r;
   r.status = status;
-  r.message = std::move(message);
+  r.reason = std::move(message);
   return r;
 }
 
