@@ -13,6 +13,8 @@
 
 #include "planner/core/error.hpp"
 #include "planner/ik/ik_solver.hpp"
+#include "planner/search/shortcut.hpp"
+#include "planner/search/transfer_runs.hpp"
 
 namespace planner::plan2d {
 
@@ -291,7 +293,8 @@ class Planner {
       }
       for (std::size_t gi = 0; gi < s_.grasps.size(); ++gi) {
         const GraspAssignment& g = s_.grasps[gi];
-        const int pa = g.point[0], pb = g.point[1], ea = branch(g.elbow[0]), eb = branch(g.elbow[1]);
+        const int pa = g.working[0].location, pb = g.working[1].location, ea = g.working[0].branch,
+                  eb = g.working[1].branch;
         if (!sol.ok[0][pa][ea] || !sol.ok[1][pb][eb]) continue;
         // The grid lookup first: it is cheaper than the exact arm-arm test and rules out most.
         const ArmCell cell{sol.cell[0][pa][ea][0], sol.cell[0][pa][ea][1], sol.cell[1][pb][eb][0],
@@ -318,13 +321,14 @@ class Planner {
   }
   Eigen::Vector4d inverse(IkCache& k, const GraspAssignment& g) const {
     Eigen::Vector4d q;
-    solveInto(k, 0, g.point[0], g.elbow[0], q[0], q[1]);
-    solveInto(k, 1, g.point[1], g.elbow[1], q[2], q[3]);
+    solveInto(k, 0, g.working[0].location, elbowSign(g.working[0]), q[0], q[1]);
+    solveInto(k, 1, g.working[1].location, elbowSign(g.working[1]), q[2], q[3]);
     return q;
   }
   bool armsAt(const Eigen::Vector3d& c, const GraspAssignment& g, Eigen::Vector4d& q) const {
-    const Eigen::Vector2d ta = s_.graspPosition(g.point[0], c), tb = s_.graspPosition(g.point[1], c);
-    if (!s_.arms[0].inverse(ta, g.elbow[0], q[0], q[1]) || !s_.arms[1].inverse(tb, g.elbow[1], q[2], q[3]))
+    const Eigen::Vector2d ta = s_.graspPosition(g.working[0].location, c), tb = s_.graspPosition(g.working[1].location, c);
+    if (!s_.arms[0].inverse(ta, elbowSign(g.working[0]), q[0], q[1]) ||
+        !s_.arms[1].inverse(tb, elbowSign(g.working[1]), q[2], q[3]))
       return false;
     return s_.systemFree(q, s_.margin);
   }
@@ -692,14 +696,7 @@ class Planner {
     std::vector<Eigen::Vector4d> w{a};
     for (const ArmCell& c : grid_.cellPath(ca, cb)) w.push_back(grid_.angles(c));
     w.push_back(b);
-    for (std::size_t span = w.size() / 2; span >= 1; span /= 2) {
-      for (std::size_t i = 0; i + 1 < w.size(); ++i) {
-        const std::size_t j = std::min(i + span, w.size() - 1);
-        if (j > i + 1 && segmentFree(w[i], w[j]))
-          w.erase(w.begin() + static_cast<long>(i) + 1, w.begin() + static_cast<long>(j));
-      }
-      if (span == 1) break;
-    }
+    shortcutPath(w, [this](const Eigen::Vector4d& a, const Eigen::Vector4d& b) { return segmentFree(a, b); });
     return w;
   }
 
@@ -768,27 +765,10 @@ class Planner {
     res.object_path = chain.size();
 
     // Section 3.5: the longest run of one grasp from where the last one ended, and so on.
-    struct Transfer {
-      int grasp;
-      std::size_t from, to;
-    };
-    std::vector<Transfer> transfers;
-    for (std::size_t i = 0; i + 1 < chain.size();) {
-      int best = -1;
-      std::size_t best_to = i;
-      for (std::uint32_t bits = fs[i]; bits; bits &= bits - 1) {
-        const int gi = __builtin_ctz(bits);
-        std::size_t j = i;
-        while (j + 1 < chain.size() && (carried[j + 1] >> gi) & 1u) ++j;
-        if (j > best_to) {
-          best = gi;
-          best_to = j;
-        }
-      }
-      if (best < 0) fail("plan2d: internal error: the object path breaks at configuration ", i);
-      transfers.push_back({best, i, best_to});
-      i = best_to;
-    }
+    const auto runs = longestRuns(std::vector<GraspMask>(fs.begin(), fs.end()),
+                                  std::vector<GraspMask>(carried.begin(), carried.end()));
+    if (!runs) fail("plan2d: internal error: the object path breaks");
+    const std::vector<TransferRun>& transfers = *runs;
     res.transfers = static_cast<int>(transfers.size());
     res.regrasps = std::max(0, res.transfers - 1);
 
@@ -797,7 +777,7 @@ class Planner {
     path.resting_on = s_.cell->initial.resting_on;
     for (const auto& arm : s_.cell->arms) path.arms.push_back(arm.name);
     SystemConfig current = systemConfig(s_.initial_arms, poses.front());
-    for (const Transfer& t : transfers) {
+    for (const TransferRun& t : transfers) {
       const GraspAssignment& g = s_.grasps[static_cast<std::size_t>(t.grasp)];
       std::vector<Sample> samples;
       Eigen::Vector4d q0 = Eigen::Vector4d::Zero();
@@ -817,14 +797,14 @@ class Planner {
       std::array<double, 2> quill{0, 0}, wrist{0, 0};
       for (int a = 0; a < 2; ++a) {
         const PlanarArm& A = s_.arms[a];
-        const GraspPoint& gp = s_.points[static_cast<std::size_t>(g.point[a])];
+        const GraspPoint& gp = s_.points[static_cast<std::size_t>(g.working[a].location)];
         if (A.q_quill >= 0) quill[a] = (s_.object_z + gp.z - A.tool_z0) / A.quill_rate;
-        seg.grasps.push_back({A.name, gp.name, g.elbow[a] > 0 ? "elbow+" : "elbow-"});
+        seg.grasps.push_back({A.name, gp.name, elbowSign(g.working[a]) > 0 ? "elbow+" : "elbow-"});
       }
       for (std::size_t k = 0; k < samples.size(); ++k) {
         for (int a = 0; a < 2; ++a) {
           const PlanarArm& A = s_.arms[a];
-          const double want = samples[k].object.z() + s_.points[static_cast<std::size_t>(g.point[a])].yaw -
+          const double want = samples[k].object.z() + s_.points[static_cast<std::size_t>(g.working[a].location)].yaw -
                               A.tool_yaw0 - samples[k].q[2 * a] - samples[k].q[2 * a + 1];
           wrist[a] = k == 0 ? wrapAngle(want) : wrist[a] + wrapAngle(want - wrist[a]);
         }

@@ -145,8 +145,8 @@ std::string PlanarScene::describe(const GraspAssignment& g) const {
   auto branch = [](int e) { return e > 0 ? "+" : "-"; };
   std::string out;
   for (int a = 0; a < 2; ++a)
-    out += (a ? ", " : "") + arms[a].name + ": " + points[static_cast<std::size_t>(g.point[a])].name + " (elbow " +
-           branch(g.elbow[a]) + ")";
+    out += (a ? ", " : "") + arms[a].name + ": " + points[static_cast<std::size_t>(g.working[a].location)].name +
+           " (elbow " + branch(elbowSign(g.working[a])) + ")";
   return out;
 }
 

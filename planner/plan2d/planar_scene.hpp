@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/grasp/grasp_assignment.hpp"
 #include "planner/scene/scene_io.hpp"
 #include "planner/scene/workcell.hpp"
 
@@ -83,11 +84,16 @@ struct GraspPoint {
   double z = 0.0;                               ///< height of the tool frame in the object frame
 };
 
-/// Definition 3.2: which grasp point each arm holds and with which IK branch.
-struct GraspAssignment {
-  std::array<int, 2> point{};  ///< index into PlanarScene::points
-  std::array<int, 2> elbow{};  ///< +1 or -1
-};
+/// Definition 3.2 in the planners' common terms (grasp/grasp_assignment.hpp): both arms work,
+/// manipulator a is PlanarScene::arms[a], the location is an index into PlanarScene::points and
+/// branch 0 / 1 is the elbow bent + / -.
+inline int elbowSign(const ManipulatorGrasp& g) {
+  return g.branch == 0 ? 1 : -1;
+}
+/// The assignment with arm 0 at point pa (elbow sign ea) and arm 1 at pb (eb).
+inline GraspAssignment planarGrasp(int pa, int ea, int pb, int eb) {
+  return GraspAssignment{{{0, pa, ea > 0 ? 0 : 1}, {1, pb, eb > 0 ? 0 : 1}}};
+}
 
 /// An object configuration on the grid: workspace node (ix, iy) and rotation step ir.
 struct ObjectCell {

@@ -370,7 +370,7 @@ void SectionReader::makeGraspSet() {
     for (int j = 0; j < static_cast<int>(s_.points.size()); ++j) {
       if (s_.points.size() > 1 && i == j) continue;
       for (int ea : {1, -1})
-        for (int eb : {1, -1}) s_.grasps.push_back({{i, j}, {ea, eb}});
+        for (int eb : {1, -1}) s_.grasps.push_back(planarGrasp(i, ea, j, eb));
     }
 }
 

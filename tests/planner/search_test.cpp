@@ -1,0 +1,103 @@
+// The planners' shared parts: grasp assignments and masks, section 3.5's transfer runs (the
+// fewest, checked against an exhaustive count), and shortcut smoothing.
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <functional>
+#include <limits>
+
+#include "planner/core/random.hpp"
+#include "planner/grasp/grasp_assignment.hpp"
+#include "planner/search/shortcut.hpp"
+#include "planner/search/transfer_runs.hpp"
+#include "test_util.hpp"
+
+using namespace planner;
+
+TEST(GraspAssignment, WorkingAndFreeManipulatorsAndMasks) {
+  const GraspAssignment g{{{0, 3, 1}, {2, 0, 0}}};
+  ASSERT_NE(g.of(2), nullptr);
+  EXPECT_EQ(g.of(2)->location, 0);
+  EXPECT_EQ(g.of(1), nullptr);  // free
+  std::vector<int> bits;
+  forEachGrasp(GraspMask(0b101001) | (GraspMask(1) << 63), [&](int i) { bits.push_back(i); });
+  EXPECT_EQ(bits, (std::vector<int>{0, 3, 5, 63}));
+  EXPECT_EQ(graspCount(GraspMask(0b1011)), 3);
+}
+
+namespace {
+
+// The fewest runs that cover the path, by dynamic programming over every (configuration, grasp).
+int fewestRuns(const std::vector<GraspMask>& feasible, const std::vector<GraspMask>& carried) {
+  const std::size_t n = feasible.size();
+  std::vector<int> best(n, std::numeric_limits<int>::max());
+  best[0] = 0;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    if (best[i] == std::numeric_limits<int>::max()) continue;
+    forEachGrasp(feasible[i], [&](int g) {
+      for (std::size_t j = i + 1; j < n && ((carried[j] >> g) & 1u); ++j) best[j] = std::min(best[j], best[i] + 1);
+    });
+  }
+  return best[n - 1];
+}
+
+}  // namespace
+
+TEST(TransferRuns, GreedyRunsAreTheFewestAndCoverThePath) {
+  Rng rng(testutil::seed(17));
+  for (int t = 0; t < testutil::cases(300); ++t) {
+    const std::size_t n = 2 + static_cast<std::size_t>(rng.uniform(0, 30));
+    std::vector<GraspMask> feasible(n), carried(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      feasible[i] = static_cast<GraspMask>(rng.uniform(1, 64));
+      if (i > 0) carried[i] = feasible[i] & static_cast<GraspMask>(rng.uniform(0, 64));
+    }
+    // Runs can continue where the grasp both holds on and carries; make the path passable.
+    for (std::size_t i = 1; i < n; ++i)
+      if ((carried[i] & feasible[i - 1]) == 0) carried[i] |= feasible[i - 1] & feasible[i] ? feasible[i - 1] & feasible[i] : 0;
+    const int optimum = fewestRuns(feasible, carried);
+    const auto runs = longestRuns(feasible, carried);
+    if (optimum == std::numeric_limits<int>::max()) {
+      EXPECT_FALSE(runs.has_value());
+      continue;
+    }
+    ASSERT_TRUE(runs.has_value());
+    EXPECT_EQ(static_cast<int>(runs->size()), optimum);
+    std::size_t at = 0;
+    for (const auto& r : *runs) {
+      EXPECT_EQ(r.from, at);
+      EXPECT_TRUE((feasible[r.from] >> r.grasp) & 1u);
+      for (std::size_t j = r.from + 1; j <= r.to; ++j) EXPECT_TRUE((carried[j] >> r.grasp) & 1u);
+      at = r.to;
+    }
+    EXPECT_EQ(at, n - 1);
+  }
+}
+
+TEST(Shortcut, KeepsTheEndsAndOnlyFreeSegments) {
+  // Points on a zigzag; a segment is free when it does not cross the wall x = 5 between y 2..8.
+  auto free = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    if ((a.x() - 5) * (b.x() - 5) >= 0) return true;
+    const double t = (5 - a.x()) / (b.x() - a.x());
+    const double y = a.y() + t * (b.y() - a.y());
+    return y < 2 || y > 8;
+  };
+  std::vector<Eigen::Vector2d> w;
+  for (int i = 0; i <= 10; ++i) w.emplace_back(i, i % 2 == 0 ? 0.0 : 1.0);
+  w.insert(w.begin() + 5, Eigen::Vector2d(4.5, 9.5));
+  w.insert(w.begin() + 6, Eigen::Vector2d(5.5, 9.5));
+  const std::size_t before = w.size();
+  const auto first = w.front(), last = w.back();
+  shortcutPath(w, free);
+  EXPECT_LT(w.size(), before);
+  EXPECT_EQ(w.front(), first);
+  EXPECT_EQ(w.back(), last);
+  for (std::size_t i = 0; i + 1 < w.size(); ++i) EXPECT_TRUE(free(w[i], w[i + 1])) << i;
+  // Nothing to do for a path of two points; every detour of a free path is cut.
+  std::vector<Eigen::Vector2d> two{{0, 0}, {1, 0}};
+  shortcutPath(two, free);
+  EXPECT_EQ(two.size(), 2u);
+  std::vector<Eigen::Vector2d> detour{{0, 0}, {1, 3}, {2, 0}, {3, 3}, {4, 0}};
+  shortcutPath(detour, [](const Eigen::Vector2d&, const Eigen::Vector2d&) { return true; });
+  EXPECT_LE(detour.size(), 3u);
+}
