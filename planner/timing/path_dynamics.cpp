@@ -9,7 +9,6 @@
 namespace planner::timing {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-const double kHalfSqrt2 = std::sqrt(0.5);  // the thesis's 0.707: splits the shear bound between x and y
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   Eigen::Matrix3d m;
@@ -232,87 +231,6 @@ std::pair<double, double> ClosedChainPath::closureError(int samples) {
     }
   }
   return {dp, dr};
-}
-
-// ---------------------------------------------------------------------------------------------
-std::string rowName(const PathDynamics& d, int id) {
-  const int nj = d.numJoints();
-  if (id < 0) return "the speeds reachable from the next grid point";
-  if (id < nj) return "joint '" + d.jointNames()[static_cast<std::size_t>(id)] + "' torque bound";
-  if (id < 2 * nj) return "joint '" + d.jointNames()[static_cast<std::size_t>(id - nj)] + "' velocity limit";
-  if (id < 3 * nj) return "joint '" + d.jointNames()[static_cast<std::size_t>(id - 2 * nj)] + "' acceleration limit";
-  const int c = (id - 3 * nj) / 3, k = (id - 3 * nj) % 3;
-  if (c < d.numContacts()) {
-    const char* what[] = {"shear x friction bound", "shear y friction bound", "torsion friction bound"};
-    return "contact '" + d.contacts()[static_cast<std::size_t>(c)].name + "' " + what[k];
-  }
-  return "constraint " + std::to_string(id);
-}
-
-std::pair<double, double> frictionLimits(const FrictionModel& f, const Wrench& w) {
-  const double normal = f.grip_force + std::abs(w[2]);
-  const double shear = kHalfSqrt2 * (f.mu * normal - f.alpha * std::abs(w[5]));
-  const double torsion = f.alpha > 0.0 ? f.mu * normal / f.alpha : kInf;
-  return {shear, torsion};
-}
-
-void buildConstraints(const PathDynamics& d, const PathPoint& p, const TimingLimits& limits, GridConstraints& out) {
-  const int nj = d.numJoints();
-  out.common.clear();
-  out.alternatives.clear();
-  out.common.reserve(static_cast<std::size_t>(3 * nj + 10 * d.numContacts()));
-  if (limits.torque)
-    for (int j = 0; j < nj; ++j)
-      if (std::isfinite(d.torqueLower()[j]) || std::isfinite(d.torqueUpper()[j]))
-        out.common.add(p.tau(j, 0), p.tau(j, 1), p.tau(j, 2), d.torqueLower()[j], d.torqueUpper()[j], j);
-  if (limits.velocity.size() == nj)
-    for (int j = 0; j < nj; ++j)
-      if (limits.velocity[j] > 0.0 && p.dq[j] != 0.0)
-        out.common.add(0.0, p.dq[j] * p.dq[j], 0.0, -kInf, limits.velocity[j] * limits.velocity[j], nj + j);
-  if (limits.acceleration.size() == nj)
-    for (int j = 0; j < nj; ++j)
-      if (limits.acceleration[j] > 0.0)
-        out.common.add(p.dq[j], p.ddq[j], 0.0, -limits.acceleration[j], limits.acceleration[j], 2 * nj + j);
-  // Friction: the union over the sign of f_z (|f_z| = max(f_z, -f_z)) of convex pieces; the
-  // signs of f_x, f_y and m_z only add rows.
-  bool split = false;
-  for (int c = 0; c < d.numContacts(); ++c) {
-    if (!d.contacts()[static_cast<std::size_t>(c)].no_slip) continue;
-    // f_z that is rounding noise (a planar grasp, normal out of the plane) does not split.
-    const double scale = p.wrench.block(6 * c, 0, 6, 3).cwiseAbs().maxCoeff() +
-                         d.contacts()[static_cast<std::size_t>(c)].friction.grip_force;
-    if (p.wrench.row(6 * c + 2).cwiseAbs().maxCoeff() > 1e-12 * scale) split = true;
-  }
-  const int pieces = split ? 2 : 1;
-  if (split) out.alternatives.resize(2);
-  for (int piece = 0; piece < pieces; ++piece) {
-    Rows& rows = split ? out.alternatives[static_cast<std::size_t>(piece)] : out.common;
-    const double phi = piece == 0 ? 1.0 : -1.0;
-    for (int c = 0; c < d.numContacts(); ++c) {
-      const Contact& contact = d.contacts()[static_cast<std::size_t>(c)];
-      if (!contact.no_slip) continue;
-      const FrictionModel& f = contact.friction;
-      const Eigen::RowVector3d fx = p.wrench.row(6 * c), fy = p.wrench.row(6 * c + 1), fz = p.wrench.row(6 * c + 2),
-                               mz = p.wrench.row(6 * c + 5);
-      const int base = 3 * nj + 3 * c;
-      const double k = kHalfSqrt2;
-      const double psis[2] = {1.0, -1.0};
-      const int npsi = f.alpha > 0.0 ? 2 : 1;
-      for (int ip = 0; ip < npsi; ++ip) {
-        const double psi = f.alpha > 0.0 ? psis[ip] : 0.0;
-        for (double sigma : {1.0, -1.0}) {
-          const Eigen::RowVector3d rx = sigma * fx - k * f.mu * phi * fz + k * f.alpha * psi * mz;
-          rows.add(rx[0], rx[1], rx[2], -kInf, k * f.mu * f.grip_force, base);
-          const Eigen::RowVector3d ry = sigma * fy - k * f.mu * phi * fz + k * f.alpha * psi * mz;
-          rows.add(ry[0], ry[1], ry[2], -kInf, k * f.mu * f.grip_force, base + 1);
-        }
-        if (f.alpha > 0.0) {
-          const Eigen::RowVector3d rt = psi * mz - (f.mu / f.alpha) * phi * fz;
-          rows.add(rt[0], rt[1], rt[2], -kInf, f.mu * f.grip_force / f.alpha, base + 2);
-        }
-      }
-    }
-  }
 }
 
 }  // namespace planner::timing

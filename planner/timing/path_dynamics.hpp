@@ -146,21 +146,4 @@ class ClosedChainPath : public PathDynamics {
   std::vector<int> offset_;
 };
 
-/// Which bounds to impose, and names of the rows for messages.
-struct TimingLimits {
-  bool torque = true;
-  Eigen::VectorXd velocity;      ///< per joint, rad/s (empty: none; 0 entries: none for that joint)
-  Eigen::VectorXd acceleration;  ///< per joint, rad/s^2 (empty: none)
-};
-
-/// Row ids: joint j's torque j, velocity nj + j, acceleration 2 nj + j; contact c's shear x
-/// 3 nj + 3 c, shear y + 1, torsion + 2.
-std::string rowName(const PathDynamics& dynamics, int id);
-void buildConstraints(const PathDynamics& dynamics, const PathPoint& point, const TimingLimits& limits,
-                      GridConstraints& out);
-
-/// Friction limits of contact c at a wrench w: the shear bound on |f_x| and |f_y|, and the
-/// torsion bound on |m_z| (inf if alpha = 0).
-std::pair<double, double> frictionLimits(const FrictionModel& f, const Wrench& w);
-
 }  // namespace planner::timing

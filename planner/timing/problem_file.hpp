@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/timing/constraint_rows.hpp"
 #include "planner/timing/path_dynamics.hpp"
 
 namespace planner::timing {

@@ -67,9 +67,10 @@ SwitchingProfile solveSwitchingPoints(PathDynamics& d, const TimingLimits& limit
   const double h = s[1] - s[0];
   std::vector<GridConstraints> g(s.size());
   PathPoint p;
+  const auto rows = constraintRowsFor(d, limits);
   for (std::size_t k = 0; k < s.size(); ++k) {
     d.evaluate(s[k], p);
-    buildConstraints(d, p, limits, g[k]);
+    buildConstraints(rows, d, p, g[k]);
   }
   // The limit curve: the largest x with some feasible u, by bisection on the feasibility of the
   // u interval (not by the other solver's LP, so that the two stay independent).

@@ -35,11 +35,12 @@ TimingSolution solveTiming(PathDynamics& d, const std::vector<double>& grid, con
   TimingSolution sol;
   sol.points.resize(grid.size());
   sol.constraints.resize(grid.size());
+  const auto rows = constraintRowsFor(d, limits);
   for (std::size_t i = 0; i < grid.size(); ++i) {
     d.evaluate(grid[i], sol.points[i]);
     if (!sol.points[i].tau.allFinite() || !sol.points[i].wrench.allFinite())
       fail("time-optimal parameterization: the dynamics are not finite at grid point ", i, " (s = ", grid[i], ")");
-    buildConstraints(d, sol.points[i], limits, sol.constraints[i]);
+    buildConstraints(rows, d, sol.points[i], sol.constraints[i]);
     if (progress && (i & 4095) == 4095) progress(static_cast<double>(i + 1) / static_cast<double>(grid.size()));
   }
   if (progress) progress(1.0);

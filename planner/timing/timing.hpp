@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "planner/core/result.hpp"
+#include "planner/timing/constraint_rows.hpp"
 #include "planner/timing/path_dynamics.hpp"
 #include "planner/timing/reachability.hpp"
 
