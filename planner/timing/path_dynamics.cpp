@@ -39,12 +39,37 @@ Eigen::VectorXd toVector(const std::vector<double>& v) {
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
+namespace {
+
+struct OpenChainScratch final : PathScratch {
+  Rnea rnea;
+  std::vector<Eigen::Matrix<double, 6, 3>> w;
+  OpenChainScratch(const ArmPath& arm, const Eigen::Vector3d& gravity, const std::vector<AttachedBody>& bodies)
+      : rnea(arm.model, gravity, arm.X_WB, bodies) {}
+};
+
+struct ClosedChainScratch final : PathScratch {
+  std::vector<Rnea> rnea;            ///< per arm, no bodies
+  std::unique_ptr<Rnea> probe;       ///< arm 0 with the object attached at O
+  std::vector<KinematicData> kin;    ///< per arm
+};
+
+template <typename Scratch>
+Scratch& scratchOf(PathScratch& s) {
+  auto* mine = dynamic_cast<Scratch*>(&s);
+  if (!mine) fail("path dynamics: the scratch was made by another kind of path dynamics");
+  return *mine;
+}
+
+}  // namespace
+
 OpenChainPath::OpenChainPath(ArmPath arm, std::optional<HeldPayload> payload, const Eigen::Vector3d& gravity)
     : arm_(std::move(arm)),
-      rnea_(arm_.model, gravity, arm_.X_WB,
-            payload ? std::vector<AttachedBody>{AttachedBody{payload->link, payload->X_LG, payload->mass, payload->p_GC,
-                                                             payload->I_C}}
-                    : std::vector<AttachedBody>{}) {
+      gravity_(gravity),
+      bodies_(payload ? std::vector<AttachedBody>{AttachedBody{payload->link, payload->X_LG, payload->mass,
+                                                               payload->p_GC, payload->I_C}}
+                      : std::vector<AttachedBody>{}) {
+  OpenChainScratch check(arm_, gravity_, bodies_);  // validates the model and the payload now
   std::vector<std::string> names;
   std::vector<double> lo, hi, vel;
   appendArm(arm_, false, names, lo, hi, vel);
@@ -57,7 +82,12 @@ OpenChainPath::OpenChainPath(ArmPath arm, std::optional<HeldPayload> payload, co
   end_ = arm_.path.end();
 }
 
-void OpenChainPath::evaluate(double s, PathPoint& out) {
+std::unique_ptr<PathScratch> OpenChainPath::makeScratch() const {
+  return std::make_unique<OpenChainScratch>(arm_, gravity_, bodies_);
+}
+
+void OpenChainPath::evaluate(double s, PathPoint& out, PathScratch& scratch) const {
+  OpenChainScratch& k = scratchOf<OpenChainScratch>(scratch);
   const int n = arm_.model->nq();
   out.s = s;
   out.q.resize(n);
@@ -66,9 +96,9 @@ void OpenChainPath::evaluate(double s, PathPoint& out) {
   arm_.path.evaluate(s, out.q, out.dq, out.ddq);
   const bool held = !contacts_.empty();
   out.tau.resize(n, 3);
-  rnea_.pathCoefficients(out.q, out.dq, out.ddq, out.tau, held ? &w_ : nullptr);
+  k.rnea.pathCoefficients(out.q, out.dq, out.ddq, out.tau, held ? &k.w : nullptr);
   out.wrench.resize(6 * numContacts(), 3);
-  if (held) out.wrench = w_[0];
+  if (held) out.wrench = k.w[0];
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -122,7 +152,11 @@ Eigen::MatrixXd partitionFromGraspMatrix(const Eigen::MatrixXd& G) {
 
 ClosedChainPath::ClosedChainPath(std::vector<ArmPath> arms, HeldObject object, std::vector<ObjectGrasp> grasps,
                                  Eigen::MatrixXd partition, const Eigen::Vector3d& gravity)
-    : arms_(std::move(arms)), object_(object), grasps_(std::move(grasps)), partition_(std::move(partition)) {
+    : arms_(std::move(arms)),
+      object_(object),
+      grasps_(std::move(grasps)),
+      partition_(std::move(partition)),
+      gravity_(gravity) {
   const int r = static_cast<int>(arms_.size());
   if (r < 2) fail("closed chain: needs at least 2 arms, got ", r);
   if (static_cast<int>(grasps_.size()) != r) fail("closed chain: ", r, " arms but ", grasps_.size(), " grasps");
@@ -136,8 +170,6 @@ ClosedChainPath::ClosedChainPath(std::vector<ArmPath> arms, HeldObject object, s
     const auto& g = grasps_[static_cast<std::size_t>(i)];
     if (g.link < 0 || g.link >= arms_[static_cast<std::size_t>(i)].model->numLinks())
       fail("closed chain: grasp ", i, " names link index ", g.link);
-    rnea_.emplace_back(arms_[static_cast<std::size_t>(i)].model, gravity, arms_[static_cast<std::size_t>(i)].X_WB);
-    kin_.emplace_back(*arms_[static_cast<std::size_t>(i)].model);
     contacts_.push_back(g.contact);
   }
   offset_.push_back(static_cast<int>(names.size()));
@@ -155,13 +187,22 @@ ClosedChainPath::ClosedChainPath(std::vector<ArmPath> arms, HeldObject object, s
            "] but arm '", arms_[0].name, "' spans [", begin_, ", ", end_, "]");
   // Arm 0 carrying the object at O: its attached-body wrench is the object's Newton-Euler wrench.
   const ObjectGrasp& g0 = grasps_[0];
-  object_probe_ =
-      std::make_unique<Rnea>(arms_[0].model, gravity, arms_[0].X_WB,
-                             std::vector<AttachedBody>{AttachedBody{g0.link, g0.X_LG * g0.X_OG.inverse(), object_.mass,
-                                                                    Eigen::Vector3d::Zero(), object_.I_C}});
+  probe_body_ = AttachedBody{g0.link, g0.X_LG * g0.X_OG.inverse(), object_.mass, Eigen::Vector3d::Zero(), object_.I_C};
+  makeScratch();  // validates the models and the object now
 }
 
-void ClosedChainPath::evaluate(double s, PathPoint& out) {
+std::unique_ptr<PathScratch> ClosedChainPath::makeScratch() const {
+  auto k = std::make_unique<ClosedChainScratch>();
+  for (const auto& arm : arms_) {
+    k->rnea.emplace_back(arm.model, gravity_, arm.X_WB);
+    k->kin.emplace_back(*arm.model);
+  }
+  k->probe = std::make_unique<Rnea>(arms_[0].model, gravity_, arms_[0].X_WB, std::vector<AttachedBody>{probe_body_});
+  return k;
+}
+
+void ClosedChainPath::evaluate(double s, PathPoint& out, PathScratch& scratch) const {
+  ClosedChainScratch& k = scratchOf<ClosedChainScratch>(scratch);
   const int r = static_cast<int>(arms_.size());
   const int nj = numJoints();
   out.s = s;
@@ -181,14 +222,14 @@ void ClosedChainPath::evaluate(double s, PathPoint& out) {
   // The object's wrench eta (object axes, about O) in the three channels, from arm 0's motion.
   const int n0 = offset_[1];
   const Eigen::VectorXd q0 = out.q.head(n0), dq0 = out.dq.head(n0), ddq0 = out.ddq.head(n0);
-  Eigen::MatrixXd scratch(n0, 3);
+  Eigen::MatrixXd coefficients(n0, 3);
   std::vector<Eigen::Matrix<double, 6, 3>> w;
-  object_probe_->pathCoefficients(q0, dq0, ddq0, scratch, &w);
+  k.probe->pathCoefficients(q0, dq0, ddq0, coefficients, &w);
   const Eigen::Matrix<double, 6, 3>& eta = w[0];
   // Object pose from arm 0.
-  forwardKinematics(*arms_[0].model, kin_[0], q0, arms_[0].X_WB);
+  forwardKinematics(*arms_[0].model, k.kin[0], q0, arms_[0].X_WB);
   const Eigen::Isometry3d X_WO =
-      kin_[0].X_WL[static_cast<std::size_t>(grasps_[0].link)] * grasps_[0].X_LG * grasps_[0].X_OG.inverse();
+      k.kin[0].X_WL[static_cast<std::size_t>(grasps_[0].link)] * grasps_[0].X_LG * grasps_[0].X_OG.inverse();
   const Eigen::Matrix3d R_WO = X_WO.linear();
   const Eigen::MatrixXd shares = partition_ * eta;  // 6r x 3: [f_i; m_i] in object axes, about grasp i
   for (int i = 0; i < r; ++i) {
@@ -196,11 +237,11 @@ void ClosedChainPath::evaluate(double s, PathPoint& out) {
     const int o = offset_[I], n = offset_[I + 1] - o;
     const Eigen::VectorXd q = out.q.segment(o, n), dq = out.dq.segment(o, n), ddq = out.ddq.segment(o, n);
     Eigen::MatrixXd own(n, 3);
-    rnea_[I].pathCoefficients(q, dq, ddq, own);
-    forwardKinematics(*arms_[I].model, kin_[I], q, arms_[I].X_WB);
+    k.rnea[I].pathCoefficients(q, dq, ddq, own);
+    forwardKinematics(*arms_[I].model, k.kin[I], q, arms_[I].X_WB);
     const ObjectGrasp& g = grasps_[I];
-    const Eigen::Isometry3d X_WG = kin_[I].X_WL[static_cast<std::size_t>(g.link)] * g.X_LG;
-    const Matrix6Xd J = frameJacobian(*arms_[I].model, kin_[I], g.link, g.X_LG.translation());
+    const Eigen::Isometry3d X_WG = k.kin[I].X_WL[static_cast<std::size_t>(g.link)] * g.X_LG;
+    const Matrix6Xd J = frameJacobian(*arms_[I].model, k.kin[I], g.link, g.X_LG.translation());
     Eigen::Matrix<double, 6, 3> wW;  // arm i's wrench on the object, world axes, about its grasp point
     wW.topRows<3>() = R_WO * shares.block(6 * i, 0, 3, 3);
     wW.bottomRows<3>() = R_WO * shares.block(6 * i + 3, 0, 3, 3);
@@ -212,17 +253,19 @@ void ClosedChainPath::evaluate(double s, PathPoint& out) {
   }
 }
 
-std::pair<double, double> ClosedChainPath::closureError(int samples) {
+std::pair<double, double> ClosedChainPath::closureError(int samples) const {
   double dp = 0.0, dr = 0.0;
   const int r = static_cast<int>(arms_.size());
+  std::vector<KinematicData> kin;
+  for (const auto& arm : arms_) kin.emplace_back(*arm.model);
   for (int k = 0; k <= samples; ++k) {
     const double s = begin_ + (end_ - begin_) * k / std::max(1, samples);
     std::vector<Eigen::Isometry3d> X_WO(static_cast<std::size_t>(r));
     for (int i = 0; i < r; ++i) {
       const auto I = static_cast<std::size_t>(i);
       const Eigen::VectorXd q = arms_[I].path.value(s);
-      forwardKinematics(*arms_[I].model, kin_[I], q, arms_[I].X_WB);
-      X_WO[I] = kin_[I].X_WL[static_cast<std::size_t>(grasps_[I].link)] * grasps_[I].X_LG * grasps_[I].X_OG.inverse();
+      forwardKinematics(*arms_[I].model, kin[I], q, arms_[I].X_WB);
+      X_WO[I] = kin[I].X_WL[static_cast<std::size_t>(grasps_[I].link)] * grasps_[I].X_LG * grasps_[I].X_OG.inverse();
     }
     for (int i = 1; i < r; ++i) {
       const auto I = static_cast<std::size_t>(i);

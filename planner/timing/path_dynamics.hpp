@@ -48,6 +48,13 @@ struct PathPoint {
   Eigen::MatrixXd wrench;      ///< 6 nc x 3: per contact [f_x f_y f_z m_x m_y m_z] in the contact frame, on the payload
 };
 
+/// Working memory of a PathDynamics for one thread (its Newton-Euler passes and kinematics),
+/// from PathDynamics::makeScratch: the dynamics themselves stay a const model.
+class PathScratch {
+ public:
+  virtual ~PathScratch() = default;
+};
+
 class PathDynamics {
  public:
   virtual ~PathDynamics() = default;
@@ -61,7 +68,10 @@ class PathDynamics {
   const Eigen::VectorXd& torqueUpper() const { return tau_hi_; }
   const Eigen::VectorXd& velocityLimits() const { return vel_; }  ///< from the URDFs (0: none)
 
-  virtual void evaluate(double s, PathPoint& out) = 0;
+  /// Working memory for evaluate(); one per thread.
+  virtual std::unique_ptr<PathScratch> makeScratch() const = 0;
+  /// The path point at s. `scratch` must come from this object's makeScratch().
+  virtual void evaluate(double s, PathPoint& out, PathScratch& scratch) const = 0;
 
  protected:
   double begin_ = 0.0, end_ = 1.0;
@@ -93,13 +103,14 @@ class OpenChainPath : public PathDynamics {
  public:
   OpenChainPath(ArmPath arm, std::optional<HeldPayload> payload = std::nullopt,
                 const Eigen::Vector3d& gravity = Eigen::Vector3d(0, 0, -9.81));
-  void evaluate(double s, PathPoint& out) override;
+  std::unique_ptr<PathScratch> makeScratch() const override;
+  void evaluate(double s, PathPoint& out, PathScratch& scratch) const override;
   const ArmPath& arm() const { return arm_; }
 
  private:
   ArmPath arm_;
-  Rnea rnea_;
-  std::vector<Eigen::Matrix<double, 6, 3>> w_;
+  Eigen::Vector3d gravity_;
+  std::vector<AttachedBody> bodies_;  ///< the payload, if any
 };
 
 /// The object of a closed chain: operational point O at its centre of mass.
@@ -130,19 +141,19 @@ class ClosedChainPath : public PathDynamics {
   /// arms[i] holds grasps[i]; the object's path is that of arm 0's grasp. partition: 6r x 6.
   ClosedChainPath(std::vector<ArmPath> arms, HeldObject object, std::vector<ObjectGrasp> grasps,
                   Eigen::MatrixXd partition, const Eigen::Vector3d& gravity = Eigen::Vector3d(0, 0, -9.81));
-  void evaluate(double s, PathPoint& out) override;
+  std::unique_ptr<PathScratch> makeScratch() const override;
+  void evaluate(double s, PathPoint& out, PathScratch& scratch) const override;
   /// The largest distance between where arm i's grasp is and where the object (carried by arm 0)
   /// says it is, over samples of the path: metres and radians.
-  std::pair<double, double> closureError(int samples);
+  std::pair<double, double> closureError(int samples) const;
 
  private:
   std::vector<ArmPath> arms_;
   HeldObject object_;
   std::vector<ObjectGrasp> grasps_;
   Eigen::MatrixXd partition_;
-  std::vector<Rnea> rnea_;
-  std::unique_ptr<Rnea> object_probe_;  ///< arm 0 with the object attached at O: the object's wrench
-  std::vector<KinematicData> kin_;
+  Eigen::Vector3d gravity_;
+  AttachedBody probe_body_;  ///< the object attached to arm 0 at O: its Newton-Euler wrench
   std::vector<int> offset_;
 };
 

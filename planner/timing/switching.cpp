@@ -60,7 +60,7 @@ struct Phase {
 
 }  // namespace
 
-SwitchingProfile solveSwitchingPoints(PathDynamics& d, const TimingLimits& limits, const SwitchingOptions& o) {
+SwitchingProfile solveSwitchingPoints(const PathDynamics& d, const TimingLimits& limits, const SwitchingOptions& o) {
   const int M = o.steps;
   if (M < 2) fail("switching-point integration: needs at least 2 steps, got ", M);
   const std::vector<double> s = uniformGrid(d.begin(), d.end(), M);
@@ -68,8 +68,9 @@ SwitchingProfile solveSwitchingPoints(PathDynamics& d, const TimingLimits& limit
   std::vector<GridConstraints> g(s.size());
   PathPoint p;
   const auto rows = constraintRowsFor(d, limits);
+  const auto scratch = d.makeScratch();
   for (std::size_t k = 0; k < s.size(); ++k) {
-    d.evaluate(s[k], p);
+    d.evaluate(s[k], p, *scratch);
     buildConstraints(rows, d, p, g[k]);
   }
   // The limit curve: the largest x with some feasible u, by bisection on the feasibility of the

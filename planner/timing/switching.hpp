@@ -25,7 +25,7 @@ struct SwitchingProfile {
 };
 
 /// Throws planner::Error if the integration cannot join start and end.
-SwitchingProfile solveSwitchingPoints(PathDynamics& dynamics, const TimingLimits& limits,
+SwitchingProfile solveSwitchingPoints(const PathDynamics& dynamics, const TimingLimits& limits,
                                       const SwitchingOptions& options = {});
 
 }  // namespace planner::timing

@@ -30,14 +30,15 @@ const char* toString(TimingStatus status) {
   return "?";
 }
 
-TimingSolution solveTiming(PathDynamics& d, const std::vector<double>& grid, const TimingLimits& limits,
+TimingSolution solveTiming(const PathDynamics& d, const std::vector<double>& grid, const TimingLimits& limits,
                            double sd_start, double sd_end, const std::function<void(double)>& progress) {
   TimingSolution sol;
   sol.points.resize(grid.size());
   sol.constraints.resize(grid.size());
   const auto rows = constraintRowsFor(d, limits);
+  const auto scratch = d.makeScratch();
   for (std::size_t i = 0; i < grid.size(); ++i) {
-    d.evaluate(grid[i], sol.points[i]);
+    d.evaluate(grid[i], sol.points[i], *scratch);
     if (!sol.points[i].tau.allFinite() || !sol.points[i].wrench.allFinite())
       fail("time-optimal parameterization: the dynamics are not finite at grid point ", i, " (s = ", grid[i], ")");
     buildConstraints(rows, d, sol.points[i], sol.constraints[i]);
@@ -77,7 +78,7 @@ TimingSolution solveTiming(PathDynamics& d, const std::vector<double>& grid, con
 }
 
 namespace {
-TrajectorySample sampleAt(PathDynamics& d, const PathPoint& pt, double t, double sd, double sdd) {
+TrajectorySample sampleAt(const PathDynamics& d, const PathPoint& pt, double t, double sd, double sdd) {
   TrajectorySample r;
   r.t = t;
   r.s = pt.s;
@@ -102,7 +103,7 @@ TrajectorySample sampleAt(PathDynamics& d, const PathPoint& pt, double t, double
 }
 }  // namespace
 
-std::vector<TrajectorySample> gridTrajectory(PathDynamics& d, const TimingSolution& sol) {
+std::vector<TrajectorySample> gridTrajectory(const PathDynamics& d, const TimingSolution& sol) {
   if (!sol.ok()) fail("trajectory: the timing has no profile (", sol.reason, ")");
   const Profile& p = sol.profile;
   const std::vector<double> t = gridTimes(p);
@@ -113,7 +114,7 @@ std::vector<TrajectorySample> gridTrajectory(PathDynamics& d, const TimingSoluti
   return out;
 }
 
-std::vector<TrajectorySample> resampleTrajectory(PathDynamics& d, const TimingSolution& sol, double rate) {
+std::vector<TrajectorySample> resampleTrajectory(const PathDynamics& d, const TimingSolution& sol, double rate) {
   if (!(rate > 0.0) || !std::isfinite(rate)) fail("trajectory: the sample rate must be > 0 Hz, got ", rate);
   if (!sol.ok()) fail("trajectory: the timing has no profile (", sol.reason, ")");
   const Profile& p = sol.profile;
@@ -124,6 +125,7 @@ std::vector<TrajectorySample> resampleTrajectory(PathDynamics& d, const TimingSo
   std::vector<TrajectorySample> out;
   std::size_t i = 0;
   PathPoint pt;
+  const auto scratch = d.makeScratch();
   const auto n = static_cast<std::size_t>(samples);
   for (std::size_t k = 0; k <= n; ++k) {
     const double tk = static_cast<double>(k) / rate;
@@ -134,7 +136,7 @@ std::vector<TrajectorySample> resampleTrajectory(PathDynamics& d, const TimingSo
     double s = p.s[i] + sd0 * tau + 0.5 * u * tau * tau;
     s = std::clamp(s, p.s[i], p.s[i + 1]);
     const double sd = std::sqrt(std::max(0.0, p.x[i] + 2.0 * u * (s - p.s[i])));
-    d.evaluate(s, pt);
+    d.evaluate(s, pt, *scratch);
     out.push_back(sampleAt(d, pt, tk, sd, u));
   }
   if (T - static_cast<double>(n) / rate > 1e-9)

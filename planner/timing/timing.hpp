@@ -36,7 +36,7 @@ struct TimingSolution : Outcome<TimingStatus> {
 /// for misuse (a grid too short, dynamics that are not finite).
 /// progress (optional) is called with the fraction of grid points whose rows are built, then
 /// with 1 before the (much faster) solve.
-TimingSolution solveTiming(PathDynamics& dynamics, const std::vector<double>& grid, const TimingLimits& limits,
+TimingSolution solveTiming(const PathDynamics& dynamics, const std::vector<double>& grid, const TimingLimits& limits,
                            double sd_start = 0.0, double sd_end = 0.0,
                            const std::function<void(double)>& progress = nullptr);
 
@@ -49,9 +49,9 @@ struct TrajectorySample {
 };
 
 /// One sample per grid point.
-std::vector<TrajectorySample> gridTrajectory(PathDynamics& dynamics, const TimingSolution& solution);
+std::vector<TrajectorySample> gridTrajectory(const PathDynamics& dynamics, const TimingSolution& solution);
 /// Samples every 1/rate seconds from t = 0 (and one at the end): within a grid interval the path
 /// acceleration is constant, so s(t) is exact; the quantities are evaluated at the sample.
-std::vector<TrajectorySample> resampleTrajectory(PathDynamics& dynamics, const TimingSolution& solution, double rate);
+std::vector<TrajectorySample> resampleTrajectory(const PathDynamics& dynamics, const TimingSolution& solution, double rate);
 
 }  // namespace planner::timing

@@ -10,6 +10,7 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <random>
+#include <thread>
 
 #include "benchmarks/timing_paths.hpp"
 #include "planner/core/error.hpp"
@@ -360,6 +361,31 @@ TEST(Timing, ResampledTrajectoryIsContinuousAndEndsAtTheEnd) {
     const double dt = r[k].t - r[k - 1].t;
     EXPECT_NEAR(r[k].s - r[k - 1].s, 0.5 * (r[k].sd + r[k - 1].sd) * dt, 2e-5);
   }
+}
+
+TEST(Timing, OnePathDynamicsServesThreadsWithTheirOwnScratch) {
+  const TimingProblem problem = loadTimingProblem(testutil::sourcePath("assets/timing/closed_chain.yaml"));
+  const PathDynamics& d = *problem.dynamics;
+  const std::vector<double> grid = uniformGrid(d.begin(), d.end(), 64);
+  auto evaluateAll = [&](std::vector<PathPoint>& out) {
+    const auto scratch = d.makeScratch();
+    out.resize(grid.size());
+    for (std::size_t i = 0; i < grid.size(); ++i) d.evaluate(grid[i], out[i], *scratch);
+  };
+  std::vector<PathPoint> one, a, b;
+  evaluateAll(one);
+  std::thread ta([&] { evaluateAll(a); }), tb([&] { evaluateAll(b); });
+  ta.join();
+  tb.join();
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    EXPECT_EQ(one[i].tau, a[i].tau);
+    EXPECT_EQ(one[i].wrench, b[i].wrench);
+  }
+  // A scratch belongs to its kind of dynamics.
+  OpenChainPath open(ArmPath{"", testutil::robot("planar3"), Eigen::Isometry3d::Identity(), planarPath()});
+  const auto wrong = open.makeScratch();
+  PathPoint p;
+  EXPECT_ERROR_CONTAINS(d.evaluate(d.begin(), p, *wrong), "made by another kind of path dynamics");
 }
 
 TEST(Timing, BoundarySpeedsAreMetOrRefusedClearly) {
