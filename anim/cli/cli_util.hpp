@@ -124,11 +124,14 @@ using render::writeAtomically;
 inline void playPath(const planner::Workcell& cell, const planner::ManipulationPath& path, const std::string& output,
               video::PathPlaybackOptions& o, bool quiet) {
   ProgressPrinter progress(quiet, "video: ");
+  StatusLine panels(quiet);
   if (!quiet) {
     o.on_warning = [](const std::string& w) { std::fprintf(stderr, "render: warning: %s\n", w.c_str()); };
     o.on_frame = [&](const video::FrameProgress& p) { progress(p); };
-    o.on_panel = [](std::size_t done, std::size_t total) {
-      std::fprintf(stderr, "%ssheet: panel %zu/%zu", ::isatty(2) ? "\r" : "", done, total);
+    o.on_panel = [&](std::size_t done, std::size_t total) {
+      char text[64];
+      std::snprintf(text, sizeof text, "sheet: panel %zu/%zu", done, total);
+      panels.show(text, done == total);
     };
   }
   if (endsWith(output, ".mp4")) {
@@ -137,8 +140,8 @@ inline void playPath(const planner::Workcell& cell, const planner::ManipulationP
       std::fprintf(stderr, "wrote %s: %d frames (%.1f s of motion), %dx%d, in %.1f s\n", output.c_str(), stats.frames,
                    stats.duration, o.width, o.height, stats.seconds);
   } else {
-    const std::size_t panels = video::renderPathSheet(cell, path, output, o);
-    if (!quiet) std::fprintf(stderr, "\nwrote %s (%zu panels)\n", output.c_str(), panels);
+    const std::size_t count = video::renderPathSheet(cell, path, output, o);
+    if (!quiet) std::fprintf(stderr, "wrote %s (%zu panels)\n", output.c_str(), count);
   }
 }
 

@@ -68,12 +68,12 @@ int runValidate(const Args& args) {
   const planner::ManipulationPath path = planner::readManipulationPath(file);
   if (scene_path.empty()) scene_path = planner::sceneFileOf(path, file);
   const auto cell = planner::loadScene(scene_path, humanik::makeIkSolver);
-  const bool tty = ::isatty(2) == 1;
+  StatusLine status(quiet);
   const planner::ValidationReport report =
       planner::validatePath(*cell, path, options, [&](std::size_t done, std::size_t total) {
-        if (quiet || !tty) return;
-        std::fprintf(stderr, "\rvalidate: configuration %zu/%zu", done, total);
-        if (done == total) std::fprintf(stderr, "\n");
+        char text[96];
+        std::snprintf(text, sizeof text, "validate: configuration %zu/%zu", done, total);
+        status.show(text, done == total);
       });
   if (!report.ok()) {
     for (const auto& p : report.problems) std::fprintf(stderr, "%s: %s\n", file.c_str(), p.message.c_str());
