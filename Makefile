@@ -11,7 +11,7 @@ DEB_PACKAGES := g++ cmake make pkg-config \
   libeigen3-dev liburdfdom-dev libfcl-dev libsimbody-dev libassimp-dev libyaml-cpp-dev \
   libgtest-dev libbenchmark-dev \
   libosmesa6-dev libavcodec-dev libavformat-dev libavutil-dev libfreetype-dev libpng-dev libjpeg-dev fonts-dejavu-core \
-  ffmpeg libglpk-dev gnuplot-nox nlohmann-json3-dev
+  ffmpeg libglpk-dev gnuplot-nox nlohmann-json3-dev libcli11-dev
 
 .PHONY: all deps build test test-unit test-sanitize demo bench format clean
 

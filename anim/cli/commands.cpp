@@ -6,6 +6,7 @@
 #include <string>
 
 #include "anim/cli/cli_util.hpp"
+#include "anim/cli/option_table.hpp"
 #include "humanik/arm_ik.hpp"
 #include "humanik/figure.hpp"
 #include "planner/core/error.hpp"
@@ -71,14 +72,10 @@ int runCheck(const Args& args) {
   }
   std::string path;
   bool verbose = false;
-  for (const auto& a : args) {
-    if (a == "--verbose" || a == "-v")
-      verbose = true;
-    else if (path.empty() && a.rfind("--", 0) != 0)
-      path = a;
-    else
-      return usageError("check", "unexpected argument '" + a + "'");
-  }
+  OptionTable table("check", "unexpected argument '%s'", "unexpected argument '%s'");
+  table.flag("-v,--verbose", verbose);
+  table.positional("scene", path);
+  if (auto status = table.parse(args)) return *status;
   if (path.empty()) return usageError("check", "expected one scene file");
   const planner::SceneCheck check = planner::checkScene(path, humanik::makeIkSolver);
   if (!check.ok()) {
@@ -157,16 +154,10 @@ int runInfo(const Args& args) {
     return 0;
   }
   std::string urdf, frame;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--frame") {
-      if (i + 1 >= args.size()) return usageError("info", "--frame needs a link name");
-      frame = args[++i];
-    } else if (urdf.empty() && args[i].rfind("--", 0) != 0) {
-      urdf = args[i];
-    } else {
-      return usageError("info", "unexpected argument '" + args[i] + "'");
-    }
-  }
+  OptionTable table("info", "unexpected argument '%s'", "unexpected argument '%s'");
+  table.text("--frame", frame);
+  table.positional("urdf", urdf);
+  if (auto status = table.parse(args)) return *status;
   if (urdf.empty()) return usageError("info", "expected one URDF file");
   const auto model = planner::KinematicModel::fromUrdfFile(urdf);
   std::printf("%s: robot '%s', %d links, %d joints, %d dof, %.3f kg, %zu collision triangles\n", urdf.c_str(),

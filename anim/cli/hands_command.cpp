@@ -10,6 +10,7 @@
 
 #include "anim/cli/cli_util.hpp"
 #include "anim/cli/commands.hpp"
+#include "anim/cli/option_table.hpp"
 #include "anim/render/hands_picture.hpp"
 #include "anim/render/image.hpp"
 #include "planner/core/error.hpp"
@@ -41,27 +42,18 @@ int runHands(const Args& args) {
   auto usage = [](const std::string& m) { return usageError("hands", m); };
   std::string figure, arm = "right", output;
   int width = 480, height = 400;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--figure" || a == "--arm" || a == "-o" || a == "--output" || a == "--size") {
-      if (i + 1 >= args.size()) return usage(a + " needs a value");
-      const std::string v = args[++i];
-      if (a == "--figure") {
-        figure = v;
-      } else if (a == "--arm") {
-        arm = v;
-      } else if (a == "--size") {
-        const auto size = toSize(v, 64, 4096);
-        if (!size) return usage("--size '" + v + "': expected WIDTHxHEIGHT within 64 .. 4096, e.g. 480x400");
-        width = size->first;
-        height = size->second;
-      } else {
-        output = v;
-      }
-    } else {
-      return usage("unknown argument '" + a + "'");
-    }
-  }
+  OptionTable table("hands", "unknown argument '%s'", "unknown argument '%s'");
+  table.text("--figure", figure);
+  table.text("--arm", arm);
+  table.text("-o,--output", output);
+  table.value("--size", [&](const std::string& v) {
+    const auto size = toSize(v, 64, 4096);
+    if (!size) return "--size '" + v + "': expected WIDTHxHEIGHT within 64 .. 4096, e.g. 480x400";
+    width = size->first;
+    height = size->second;
+    return std::string();
+  });
+  if (auto status = table.parse(args)) return *status;
   if (figure.empty()) return usage("expected --figure FIGURE.urdf");
   if (arm != "right" && arm != "left") return usage("--arm '" + arm + "': expected right or left");
   if (output.empty()) return usage("expected -o HANDS.png");

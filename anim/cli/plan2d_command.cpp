@@ -11,6 +11,7 @@
 
 #include "anim/cli/cli_util.hpp"
 #include "anim/cli/commands.hpp"
+#include "anim/cli/option_table.hpp"
 #include "planner/core/error.hpp"
 #include "planner/plan2d/plan2d.hpp"
 
@@ -65,50 +66,43 @@ int runPlan2d(const Args& args) {
   bool min_regrasps = false, quiet = false;
   int threads = 0;
   video::PathPlaybackOptions ro;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string* { return i + 1 < args.size() ? &args[++i] : nullptr; };
-    if (a == "-o" || a == "--output" || a == "--video" || a == "--sheet" || a == "--size" || a == "--fps" ||
-        a == "--threads") {
-      const std::string* v = value();
-      if (!v) return usage(a + " needs a value");
-      if (a == "-o" || a == "--output") {
-        output = *v;
-      } else if (a == "--video") {
-        if (!endsWith(*v, ".mp4")) return usage("--video '" + *v + "': the file name must end in .mp4");
-        video = *v;
-      } else if (a == "--sheet") {
-        if (!endsWith(*v, ".png")) return usage("--sheet '" + *v + "': the file name must end in .png");
-        sheet = *v;
-      } else if (a == "--size") {
-        const auto size = toSize(*v, 64, 8192);
-        if (!size || size->first % 2 || size->second % 2)
-          return usage("--size '" + *v + "': expected WIDTHxHEIGHT, even, each within 64 .. 8192");
-        ro.width = size->first;
-        ro.height = size->second;
-      } else if (a == "--fps") {
-        const auto n = toInt(*v);
-        if (!n || *n < 1 || *n > 240) return usage("--fps '" + *v + "': expected 1 .. 240");
-        ro.fps = *n;
-      } else {
-        const auto n = toInt(*v);
-        if (!n || *n < 1 || *n > 256) return usage("--threads '" + *v + "': expected 1 .. 256");
-        threads = *n;
-      }
-    } else if (a == "--min-regrasps") {
-      min_regrasps = true;
-    } else if (a == "--deterministic") {
-      ro.deterministic = true;
-    } else if (a == "--quiet") {
-      quiet = true;
-    } else if (!a.empty() && a[0] == '-') {
-      return usage("unknown option '" + a + "'");
-    } else if (scene_path.empty()) {
-      scene_path = a;
-    } else {
-      return usage("unexpected argument '" + a + "' (one scene file)");
-    }
-  }
+  OptionTable table("plan2d", "unknown option '%s'", "unexpected argument '%s' (one scene file)");
+  table.text("-o,--output", output);
+  table.value("--video", [&](const std::string& v) {
+    if (!endsWith(v, ".mp4")) return "--video '" + v + "': the file name must end in .mp4";
+    video = v;
+    return std::string();
+  });
+  table.value("--sheet", [&](const std::string& v) {
+    if (!endsWith(v, ".png")) return "--sheet '" + v + "': the file name must end in .png";
+    sheet = v;
+    return std::string();
+  });
+  table.value("--size", [&](const std::string& v) {
+    const auto size = toSize(v, 64, 8192);
+    if (!size || size->first % 2 || size->second % 2)
+      return "--size '" + v + "': expected WIDTHxHEIGHT, even, each within 64 .. 8192";
+    ro.width = size->first;
+    ro.height = size->second;
+    return std::string();
+  });
+  table.value("--fps", [&](const std::string& v) {
+    const auto n = toInt(v);
+    if (!n || *n < 1 || *n > 240) return "--fps '" + v + "': expected 1 .. 240";
+    ro.fps = *n;
+    return std::string();
+  });
+  table.value("--threads", [&](const std::string& v) {
+    const auto n = toInt(v);
+    if (!n || *n < 1 || *n > 256) return "--threads '" + v + "': expected 1 .. 256";
+    threads = *n;
+    return std::string();
+  });
+  table.flag("--min-regrasps", min_regrasps);
+  table.flag("--deterministic", ro.deterministic);
+  table.flag("--quiet", quiet);
+  table.positional("scene", scene_path);
+  if (auto status = table.parse(args)) return *status;
   if (scene_path.empty()) return usage("expected a scene file");
   if (output.empty()) return usage("expected -o RESULT.json");
 

@@ -11,6 +11,7 @@
 
 #include "anim/cli/cli_util.hpp"
 #include "anim/cli/commands.hpp"
+#include "anim/cli/option_table.hpp"
 #include "anim/export/reach_export.hpp"
 #include "anim/render/image.hpp"
 #include "anim/render/reach_picture.hpp"
@@ -45,6 +46,13 @@ const char* kReachHelp =
     "exit status: 0 written, 1 the figure or computation failed (nothing written), 2 usage error\n"
     "method and figures: docs/humanik.md\n";
 
+// "0.005 .. 0.2", as the ranges of the messages are written.
+std::string formatRange(double lo, double hi) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%g .. %g", lo, hi);
+  return text;
+}
+
 }  // namespace
 
 int runReach(const Args& args) {
@@ -59,58 +67,56 @@ int runReach(const Args& args) {
   double slice = 0.08;
   int width = 800, height = 600;
   bool quiet = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::optional<std::string> {
-      if (i + 1 >= args.size()) return std::nullopt;
-      return args[++i];
+  OptionTable table("reach", "unknown argument '%s'", "unknown argument '%s'");
+  table.text("--figure", figure);
+  table.text("--arm", arm);
+  table.text("-o,--output", output);
+  table.text("--csv", csv);
+  auto count = [](const char* name, int& into) {
+    return [name, &into](const std::string& v) {
+      const auto n = toInt(v);
+      if (!n || *n < 1) return std::string(name) + " '" + v + "': expected a positive whole number";
+      into = *n;
+      return std::string();
     };
-    if (a == "--figure" || a == "--arm" || a == "-o" || a == "--output" || a == "--samples" || a == "--seed" ||
-        a == "--voxel" || a == "--slice" || a == "--chair" || a == "--csv" || a == "--size" || a == "--threads") {
-      const auto v = value();
-      if (!v) return usage(a + " needs a value");
-      if (a == "--figure") {
-        figure = *v;
-      } else if (a == "--arm") {
-        arm = *v;
-      } else if (a == "-o" || a == "--output") {
-        output = *v;
-      } else if (a == "--csv") {
-        csv = *v;
-      } else if (a == "--samples" || a == "--threads") {
-        const auto n = toInt(*v);
-        if (!n || *n < 1) return usage(a + " '" + *v + "': expected a positive whole number");
-        (a == "--samples" ? options.samples : options.threads) = *n;
-      } else if (a == "--seed") {
-        const auto n = toInt(*v);
-        if (!n || *n < 0) return usage("--seed '" + *v + "': expected a whole number >= 0");
-        options.seed = static_cast<std::uint64_t>(*n);
-      } else if (a == "--voxel" || a == "--slice" || a == "--chair") {
-        const auto x = toDouble(*v);
-        if (!x) return usage(a + " '" + *v + "': expected a number");
-        if (a == "--voxel") {
-          if (*x < 0.005 || *x > 0.2) return usage("--voxel " + *v + ": expected 0.005 .. 0.2 m");
-          options.voxel = *x;
-        } else if (a == "--slice") {
-          if (*x < 0.01 || *x > 0.5) return usage("--slice " + *v + ": expected 0.01 .. 0.5 m");
-          slice = *x;
-        } else {
-          options.chair = *x * M_PI / 180.0;
-        }
-      } else {
-        const auto size = toSize(*v, 64, 4096);
-        if (!size) return usage("--size '" + *v + "': expected WIDTHxHEIGHT within 64 .. 4096, e.g. 800x600");
-        width = size->first;
-        height = size->second;
-      }
-    } else if (a == "--no-collisions") {
-      options.collisions = false;
-    } else if (a == "--quiet") {
-      quiet = true;
-    } else {
-      return usage("unknown argument '" + a + "'");
-    }
-  }
+  };
+  table.value("--samples", count("--samples", options.samples));
+  table.value("--threads", count("--threads", options.threads));
+  table.value("--seed", [&](const std::string& v) {
+    const auto n = toInt(v);
+    if (!n || *n < 0) return "--seed '" + v + "': expected a whole number >= 0";
+    options.seed = static_cast<std::uint64_t>(*n);
+    return std::string();
+  });
+  auto metres = [](const char* name, double lo, double hi, double& into) {
+    return [=, &into](const std::string& v) {
+      const auto x = toDouble(v);
+      if (!x) return std::string(name) + " '" + v + "': expected a number";
+      if (*x < lo || *x > hi) return std::string(name) + " " + v + ": expected " + formatRange(lo, hi) + " m";
+      into = *x;
+      return std::string();
+    };
+  };
+  table.value("--voxel", metres("--voxel", 0.005, 0.2, options.voxel));
+  table.value("--slice", metres("--slice", 0.01, 0.5, slice));
+  table.value("--chair", [&](const std::string& v) {
+    const auto x = toDouble(v);
+    if (!x) return "--chair '" + v + "': expected a number";
+    options.chair = *x * M_PI / 180.0;
+    return std::string();
+  });
+  table.value("--size", [&](const std::string& v) {
+    const auto size = toSize(v, 64, 4096);
+    if (!size) return "--size '" + v + "': expected WIDTHxHEIGHT within 64 .. 4096, e.g. 800x600";
+    width = size->first;
+    height = size->second;
+    return std::string();
+  });
+  bool collisions = true;
+  table.flag("--no-collisions", collisions, false);
+  table.flag("--quiet", quiet);
+  if (auto status = table.parse(args)) return *status;
+  options.collisions = collisions;
   if (figure.empty()) return usage("expected --figure FIGURE.urdf");
   if (arm != "right" && arm != "left")
     return usage(arm.empty() ? "expected --arm right or --arm left" : "--arm '" + arm + "': expected right or left");

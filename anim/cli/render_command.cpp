@@ -12,6 +12,7 @@
 
 #include "anim/cli/cli_util.hpp"
 #include "anim/cli/commands.hpp"
+#include "anim/cli/option_table.hpp"
 #include "anim/video/path_playback.hpp"
 #include "anim/render/contact_sheet.hpp"
 #include "anim/render/renderer.hpp"
@@ -86,52 +87,52 @@ struct RenderCli {
 };
 
 // The whole-number options.
-std::optional<int> takeCount(const std::string& a, const std::string& v, RenderCli& o) {
+std::string takeCount(const std::string& a, const std::string& v, RenderCli& o) {
   const auto n = toInt(v);
   if (a == "--fps") {
-    if (!n || *n < 1 || *n > 240) return usage("--fps '" + v + "': expected 1 .. 240");
+    if (!n || *n < 1 || *n > 240) return "--fps '" + v + "': expected 1 .. 240";
     o.fps = *n;
   } else if (a == "--crf") {
-    if (!n || *n < 0 || *n > 51) return usage("--crf '" + v + "': expected 0 .. 51");
+    if (!n || *n < 0 || *n > 51) return "--crf '" + v + "': expected 0 .. 51";
     o.crf = *n;
   } else if (a == "--sheet") {
-    if (!n || *n < 1 || *n > 64) return usage("--sheet '" + v + "': expected 1 .. 64 snapshots");
+    if (!n || *n < 1 || *n > 64) return "--sheet '" + v + "': expected 1 .. 64 snapshots";
     o.sheet = *n;
   } else {
-    if (!n || *n < 1 || *n > 16) return usage("--columns '" + v + "': expected 1 .. 16");
+    if (!n || *n < 1 || *n > 16) return "--columns '" + v + "': expected 1 .. 16";
     o.columns = *n;
   }
-  return std::nullopt;
+  return std::string();
 }
 
-// One option that takes a value `v`: a usage error's exit status, or nothing when it was taken.
-std::optional<int> takeValue(const std::string& a, const std::string& v, RenderCli& o) {
+// One option that takes a value `v`: why it cannot, or "" once it is taken.
+std::string takeValue(const std::string& a, const std::string& v, RenderCli& o) {
   if (a == "-o" || a == "--output") {
     o.output = v;
   } else if (a == "--size") {
     const auto size = toSize(v, 16, 8192);
-    if (!size) return usage("--size '" + v + "': expected WIDTHxHEIGHT, each within 16 .. 8192");
+    if (!size) return "--size '" + v + "': expected WIDTHxHEIGHT, each within 16 .. 8192";
     o.width = size->first;
     o.height = size->second;
   } else if (a == "--state") {
-    if (v != "initial" && v != "goal") return usage("--state '" + v + "': expected initial or goal");
+    if (v != "initial" && v != "goal") return "--state '" + v + "': expected initial or goal";
     o.state = v;
   } else if (a == "--show") {
     const auto g = render::geometryShownFromString(v);
-    if (!g) return usage("--show '" + v + "': expected visual, collision or both");
+    if (!g) return "--show '" + v + "': expected visual, collision or both";
     o.shown = *g;
   } else if (a == "--camera") {
     o.camera_text = v;
   } else if (a == "--eye" || a == "--target") {
     const auto p = toVector(v);
-    if (!p) return usage(a + " '" + v + "': expected X,Y,Z in metres");
+    if (!p) return a + " '" + v + "': expected X,Y,Z in metres";
     (a == "--eye" ? o.eye : o.target) = *p;
   } else if (a == "--fov") {
     o.fov = toDouble(v);
-    if (!o.fov || *o.fov < 5 || *o.fov > 120) return usage("--fov '" + v + "': expected degrees within 5 .. 120");
+    if (!o.fov || *o.fov < 5 || *o.fov > 120) return "--fov '" + v + "': expected degrees within 5 .. 120";
   } else if (a == "--samples") {
     const auto n = toInt(v);
-    if (!n || (*n != 1 && *n != 2 && *n != 4)) return usage("--samples '" + v + "': expected 1, 2 or 4");
+    if (!n || (*n != 1 && *n != 2 && *n != 4)) return "--samples '" + v + "': expected 1, 2 or 4";
     o.samples = *n;
   } else if (a == "--caption") {
     o.caption = v;
@@ -140,7 +141,7 @@ std::optional<int> takeValue(const std::string& a, const std::string& v, RenderC
     o.label = v;
   } else if (a == "--orbit") {
     o.orbit = toDouble(v);
-    if (!o.orbit || *o.orbit <= 0 || *o.orbit > 3600) return usage("--orbit '" + v + "': expected seconds in (0, 3600]");
+    if (!o.orbit || *o.orbit <= 0 || *o.orbit > 3600) return "--orbit '" + v + "': expected seconds in (0, 3600]";
   } else if (a == "--path") {
     o.path_file = v;
   } else if (a == "--preset") {
@@ -148,38 +149,27 @@ std::optional<int> takeValue(const std::string& a, const std::string& v, RenderC
   } else {
     return takeCount(a, v, o);
   }
-  return std::nullopt;
+  return std::string();
 }
 
-const char* const kValueOptions[] = {"-o",      "--output", "--size",    "--state",   "--show",  "--camera",
-                                     "--eye",   "--target", "--fov",     "--samples", "--caption", "--label",
-                                     "--orbit", "--fps",    "--crf",     "--sheet",   "--columns", "--path",
-                                     "--preset"};
+const char* const kValueOptions[] = {"-o,--output", "--size",    "--state",   "--show",  "--camera",
+                                     "--eye",       "--target",  "--fov",     "--samples", "--caption",
+                                     "--label",     "--orbit",   "--fps",     "--crf",     "--sheet",
+                                     "--columns",   "--path",    "--preset"};
 
 // The option table: a usage error's exit status, or nothing when the arguments are sound.
 std::optional<int> parseRenderOptions(const Args& args, RenderCli& o) {
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (std::find(std::begin(kValueOptions), std::end(kValueOptions), a) != std::end(kValueOptions)) {
-      if (i + 1 >= args.size()) return usage(a + " needs a value");
-      if (auto status = takeValue(a, args[++i], o)) return status;
-    } else if (a == "--no-shadows") {
-      o.shadows = false;
-    } else if (a == "--no-ground") {
-      o.ground = false;
-    } else if (a == "--deterministic") {
-      o.deterministic = true;
-    } else if (a == "--quiet") {
-      o.quiet = true;
-    } else if (!a.empty() && a[0] == '-') {
-      return usage("unknown option '" + a + "'");
-    } else if (o.scene_path.empty()) {
-      o.scene_path = a;
-    } else {
-      return usage("unexpected argument '" + a + "' (one scene file)");
-    }
+  OptionTable table("render", "unknown option '%s'", "unexpected argument '%s' (one scene file)");
+  for (const char* names : kValueOptions) {
+    const std::string name = std::string(names).substr(std::string(names).rfind(',') + 1);
+    table.value(names, [name, &o](const std::string& v) { return takeValue(name, v, o); });
   }
-  return std::nullopt;
+  table.flag("--no-shadows", o.shadows, false);
+  table.flag("--no-ground", o.ground, false);
+  table.flag("--deterministic", o.deterministic);
+  table.flag("--quiet", o.quiet);
+  table.positional("scene", o.scene_path);
+  return table.parse(args);
 }
 
 // --path: a saved manipulation path as a video or a contact sheet.

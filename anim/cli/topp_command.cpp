@@ -10,6 +10,7 @@
 
 #include "anim/cli/cli_util.hpp"
 #include "anim/cli/commands.hpp"
+#include "anim/cli/option_table.hpp"
 #include "anim/export/timing_export.hpp"
 #include "anim/plot/timing_plots.hpp"
 #include "anim/render/atomic_file.hpp"
@@ -62,59 +63,40 @@ struct ToppOptions {
   bool velocity_limits = false, quiet = false, cross_check = false;
 };
 
-// The option table: options with a value (text, or a number >= 0, > 0 where zero makes no
-// sense, or --grid), flags, then the problem file. Returns an exit status on a usage error.
+// A number >= 0 (> 0 where zero makes no sense) into `into`.
+std::function<std::string(const std::string&)> number(const char* name, std::optional<double>& into, bool positive) {
+  return [name, &into, positive](const std::string& v) {
+    const auto x = toDouble(v);
+    if (!x || *x < 0.0 || (positive && *x == 0.0))
+      return std::string(name) + " expects a number " + (positive ? "> 0" : ">= 0") + ", got '" + v + "'";
+    into = *x;
+    return std::string();
+  };
+}
+
+// The option table: a usage error's exit status, or nothing when the arguments are sound.
 std::optional<int> parseToppOptions(const Args& args, ToppOptions& o) {
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    const std::pair<const char*, std::string*> text_options[] = {
-        {"-o", &o.output},       {"--output", &o.output},       {"--robot", &o.robot},
-        {"--path", &o.path_csv}, {"--profile", &o.profile_csv}, {"--plot", &o.plot_dir}};
-    struct NumberOption {
-      const char* name;
-      std::optional<double>* into;
-      bool positive;
-    };
-    const NumberOption number_options[] = {{"--start-speed", &o.start_speed, false},
-                                           {"--end-speed", &o.end_speed, false},
-                                           {"--rate", &o.rate, true},
-                                           {"--accel-limit", &o.accel, true}};
-    const std::pair<const char*, bool*> flags[] = {
-        {"--velocity-limits", &o.velocity_limits}, {"--cross-check", &o.cross_check}, {"--quiet", &o.quiet}};
-    std::string* text_target = nullptr;
-    for (const auto& [name, target] : text_options)
-      if (a == name) text_target = target;
-    const NumberOption* number_target = nullptr;
-    for (const auto& option : number_options)
-      if (a == option.name) number_target = &option;
-    bool* flag = nullptr;
-    for (const auto& [name, target] : flags)
-      if (a == name) flag = target;
-    if (text_target || number_target || a == "--grid") {
-      if (i + 1 >= args.size()) return usage(a + " needs a value");
-      const std::string& v = args[++i];
-      if (text_target) {
-        *text_target = v;
-      } else if (number_target) {
-        const auto x = toDouble(v);
-        if (!x || *x < 0.0 || (number_target->positive && *x == 0.0))
-          return usage(a + " expects a number " + (number_target->positive ? "> 0" : ">= 0") + ", got '" + v + "'");
-        *number_target->into = *x;
-      } else {
-        const auto n = toInt(v);
-        if (!n || *n < 1) return usage("--grid expects a whole number of intervals >= 1, got '" + v + "'");
-        o.grid = *n;
-      }
-    } else if (flag) {
-      *flag = true;
-    } else if (!a.empty() && a[0] == '-') {
-      return usage("unknown option '" + a + "'");
-    } else if (o.problem_path.empty()) {
-      o.problem_path = a;
-    } else {
-      return usage("unexpected argument '" + a + "'");
-    }
-  }
+  OptionTable table("topp");
+  table.text("-o,--output", o.output);
+  table.text("--robot", o.robot);
+  table.text("--path", o.path_csv);
+  table.text("--profile", o.profile_csv);
+  table.text("--plot", o.plot_dir);
+  table.value("--start-speed", number("--start-speed", o.start_speed, false));
+  table.value("--end-speed", number("--end-speed", o.end_speed, false));
+  table.value("--rate", number("--rate", o.rate, true));
+  table.value("--accel-limit", number("--accel-limit", o.accel, true));
+  table.value("--grid", [&o](const std::string& v) {
+    const auto n = toInt(v);
+    if (!n || *n < 1) return "--grid expects a whole number of intervals >= 1, got '" + v + "'";
+    o.grid = *n;
+    return std::string();
+  });
+  table.flag("--velocity-limits", o.velocity_limits);
+  table.flag("--cross-check", o.cross_check);
+  table.flag("--quiet", o.quiet);
+  table.positional("problem", o.problem_path);
+  if (auto status = table.parse(args)) return status;
   if (o.output.empty()) return usage("no output: give -o TRAJ.csv");
   if (!o.problem_path.empty() && (!o.robot.empty() || !o.path_csv.empty()))
     return usage("give either PROBLEM.yaml or --robot and --path, not both");

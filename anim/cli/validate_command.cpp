@@ -7,6 +7,7 @@
 
 #include "anim/cli/cli_util.hpp"
 #include "anim/cli/commands.hpp"
+#include "anim/cli/option_table.hpp"
 #include "humanik/figure.hpp"
 #include "planner/core/error.hpp"
 #include "planner/validate/validator.hpp"
@@ -42,28 +43,17 @@ int runValidate(const Args& args) {
   std::string file, scene_path;
   planner::ValidationOptions options;
   bool quiet = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--scene" || a == "--resolution") {
-      if (i + 1 >= args.size()) return usage(a + " needs a value");
-      const std::string& v = args[++i];
-      if (a == "--scene") {
-        scene_path = v;
-      } else {
-        const auto r = toDouble(v);
-        if (!r || *r <= 0 || *r > 0.5) return usage("--resolution '" + v + "': expected a step in (0, 0.5]");
-        options.resolution = *r;
-      }
-    } else if (a == "--quiet") {
-      quiet = true;
-    } else if (!a.empty() && a[0] == '-') {
-      return usage("unknown option '" + a + "'");
-    } else if (file.empty()) {
-      file = a;
-    } else {
-      return usage("unexpected argument '" + a + "' (one path file)");
-    }
-  }
+  OptionTable table("validate", "unknown option '%s'", "unexpected argument '%s' (one path file)");
+  table.text("--scene", scene_path);
+  table.value("--resolution", [&](const std::string& v) {
+    const auto r = toDouble(v);
+    if (!r || *r <= 0 || *r > 0.5) return "--resolution '" + v + "': expected a step in (0, 0.5]";
+    options.resolution = *r;
+    return std::string();
+  });
+  table.flag("--quiet", quiet);
+  table.positional("path", file);
+  if (auto status = table.parse(args)) return *status;
   if (file.empty()) return usage("expected a manipulation path file");
   const planner::ManipulationPath path = planner::readManipulationPath(file);
   if (scene_path.empty()) scene_path = planner::sceneFileOf(path, file);
