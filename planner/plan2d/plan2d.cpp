@@ -13,6 +13,8 @@
 
 #include "planner/core/error.hpp"
 #include "planner/ik/ik_solver.hpp"
+#include "planner/search/open_list.hpp"
+#include "planner/search/regrasps.hpp"
 #include "planner/search/shortcut.hpp"
 #include "planner/search/transfer_runs.hpp"
 
@@ -535,14 +537,7 @@ class Planner {
     // Minimising: a node is not installed when one of the same configuration has no more
     // regrasps and a superset of its FS* (it could not do better: FS is the configuration's).
     std::vector<std::int32_t> next_same;
-    struct Entry {
-      double key;
-      std::uint64_t seq;
-      std::int32_t node;
-      bool operator>(const Entry& o) const { return key != o.key ? key > o.key : seq > o.seq; }
-    };
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-    std::uint64_t seq = 0;
+    OpenList open;
     double U0 = 0;
     if (!potential(s_.initial_object, U0)) {
       res.reachable_cells = 1;
@@ -556,7 +551,7 @@ class Planner {
     state_[start].visited = minimise ? 0x3f : 1;
     state_[start].reached = 1;
     std::size_t reach_count = 1;
-    open.push({U0, seq++, 0});
+    open.push(U0, 0);
     goal_node_ = -1;
     if (start == goal) {
       goal_node_ = 0;
@@ -565,8 +560,7 @@ class Planner {
     }
     IkCache here, there;
     while (!open.empty() && goal_node_ < 0) {
-      const Entry top = open.top();
-      open.pop();
+      const std::int32_t top = open.pop();
       ++res.expanded;
       if ((res.expanded & 8191) == 0) {
         if (opt_.search_progress) opt_.search_progress(res.expanded);
@@ -575,9 +569,9 @@ class Planner {
           return false;
         }
       }
-      const Node n = nodes_[static_cast<std::size_t>(top.node)];
+      const Node n = nodes_[static_cast<std::size_t>(top)];
       if (minimise && n.cfg == goal) {
-        goal_node_ = top.node;
+        goal_node_ = top;
         break;
       }
       const ObjectCell c = cellOf(n.cfg);
@@ -606,20 +600,18 @@ class Planner {
         if (common == 0) continue;
         const std::uint32_t carried = closeness(n.cfg, pc, here, dc, pd, there, dir, common);
         if (carried == 0) continue;
-        Node child{dc, top.node, fs, carried, n.regrasps, carried};
+        Node child{dc, top, fs, carried, n.regrasps, carried};
         if (minimise) {
           // FS*: the grasps held since the last regrasp; empty: a regrasp at the parent, and FS*
           // restarts with the grasps that carry it from there.
-          child.fsstar = carried & n.fsstar;
-          if (child.fsstar == 0) {
-            ++child.regrasps;
-            child.fsstar = carried;
-          }
+          const RegraspCount count = afterStep({n.fsstar, n.regrasps}, carried);
+          child.fsstar = static_cast<std::uint32_t>(count.held);
+          child.regrasps = count.regrasps;
           state_[dc].visited |= from;
           bool dominated = false;
           for (std::int32_t k = state_[dc].first; k >= 0 && !dominated; k = next_same[static_cast<std::size_t>(k)]) {
             const Node& o = nodes_[static_cast<std::size_t>(k)];
-            dominated = o.regrasps <= child.regrasps && (o.fsstar & child.fsstar) == child.fsstar;
+            dominated = dominates({o.fsstar, o.regrasps}, count);
           }
           if (dominated) continue;
           next_same.resize(nodes_.size() + 1, -1);
@@ -635,7 +627,7 @@ class Planner {
         }
         nodes_.push_back(child);
         const std::int32_t id = static_cast<std::int32_t>(nodes_.size() - 1);
-        open.push({U + (minimise ? penalty_ * child.regrasps : 0.0), seq++, id});
+        open.push(U + (minimise ? penalty_ * child.regrasps : 0.0), id);
         if (!minimise && dc == goal) {
           goal_node_ = id;
           break;

@@ -8,6 +8,8 @@
 
 #include "planner/core/random.hpp"
 #include "planner/grasp/grasp_assignment.hpp"
+#include "planner/search/open_list.hpp"
+#include "planner/search/regrasps.hpp"
 #include "planner/search/shortcut.hpp"
 #include "planner/search/transfer_runs.hpp"
 #include "test_util.hpp"
@@ -100,4 +102,29 @@ TEST(Shortcut, KeepsTheEndsAndOnlyFreeSegments) {
   std::vector<Eigen::Vector2d> detour{{0, 0}, {1, 3}, {2, 0}, {3, 3}, {4, 0}};
   shortcutPath(detour, [](const Eigen::Vector2d&, const Eigen::Vector2d&) { return true; });
   EXPECT_LE(detour.size(), 3u);
+}
+
+TEST(OpenList, SmallestKeyFirstAndTiesInInsertionOrder) {
+  OpenList open;
+  open.push(2.0, 10);
+  open.push(1.0, 11);
+  open.push(2.0, 12);
+  open.push(1.0, 13);
+  EXPECT_EQ(open.size(), 4u);
+  std::vector<int> order;
+  while (!open.empty()) order.push_back(open.pop());
+  EXPECT_EQ(order, (std::vector<int>{11, 13, 10, 12}));
+}
+
+TEST(Regrasps, FsStarNarrowsThenRestartsWithARegrasp) {
+  RegraspCount c{0b0111, 0};
+  c = afterStep(c, 0b0110);  // grasps 1 and 2 carry it on
+  EXPECT_EQ(c.held, 0b0110u);
+  EXPECT_EQ(c.regrasps, 0);
+  c = afterStep(c, 0b1000);  // only grasp 3: a regrasp at the parent
+  EXPECT_EQ(c.held, 0b1000u);
+  EXPECT_EQ(c.regrasps, 1);
+  EXPECT_TRUE(dominates({0b1100, 1}, {0b0100, 1}));   // no more regrasps, superset of FS*
+  EXPECT_FALSE(dominates({0b1100, 2}, {0b0100, 1}));  // more regrasps
+  EXPECT_FALSE(dominates({0b1000, 0}, {0b0100, 1}));  // not a superset
 }
