@@ -465,7 +465,7 @@ bool setUp(const ArmChain& chain, Problem& p, ArmSolution& out) {
   if (c.elbow > chain.upper[3] || c.elbow < chain.lower[3]) {
     out.status = IkStatus::JointLimit;
     out.reason = "too close to the shoulder: the wrist needs elbow flexion " + deg(c.elbow) + " deg (limits " +
-                  deg(chain.lower[3]) + " .. " + deg(chain.upper[3]) + ")";
+                 deg(chain.lower[3]) + " .. " + deg(chain.upper[3]) + ")";
     return false;
   }
   c.n = c.W / d;
@@ -488,7 +488,7 @@ ArmSolution ArmIk::solveAtSwivel(const Eigen::Isometry3d& X_SH, double swivel) c
   out.status = e.feasible() ? IkStatus::Success : IkStatus::JointLimit;
   if (!e.feasible())
     out.reason = std::string(kJointWords[e.worst]) + " would be " + deg(e.q[e.worst]) + " deg (limits " +
-                  deg(chain_.lower[e.worst]) + " .. " + deg(chain_.upper[e.worst]) + ")";
+                 deg(chain_.lower[e.worst]) + " .. " + deg(chain_.upper[e.worst]) + ")";
   return out;
 }
 
@@ -558,11 +558,11 @@ ArmSolution ArmIk::solveArm(const Eigen::Isometry3d& X_SH, const ArmAngles* prev
     out.swivel = shoulder_ok_somewhere ? best_phi : best_sphi;
     out.status = shoulder_ok_somewhere ? IkStatus::Orientation : IkStatus::JointLimit;
     out.reason = std::string(shoulder_ok_somewhere ? "orientation: the hand cannot take this orientation"
-                                                    : "joint limit: the shoulder cannot put the elbow anywhere on "
-                                                      "its circle") +
-                  " within the joint limits; at the best elbow posture (swivel " + deg(out.swivel) + " deg) " +
-                  kJointWords[k] + " would be " + deg(shown.q[k]) + " deg (limits " + deg(chain_.lower[k]) + " .. " +
-                  deg(chain_.upper[k]) + ")";
+                                                   : "joint limit: the shoulder cannot put the elbow anywhere on "
+                                                     "its circle") +
+                 " within the joint limits; at the best elbow posture (swivel " + deg(out.swivel) + " deg) " +
+                 kJointWords[k] + " would be " + deg(shown.q[k]) + " deg (limits " + deg(chain_.lower[k]) + " .. " +
+                 deg(chain_.upper[k]) + ")";
     return out;
   }
   const Eval e = p.evaluate(phi);

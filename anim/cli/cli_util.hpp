@@ -122,7 +122,7 @@ using render::writeAtomically;
 
 // A saved manipulation path as a video or a contact sheet, with progress on stderr.
 inline void playPath(const planner::Workcell& cell, const planner::ManipulationPath& path, const std::string& output,
-              video::PathPlaybackOptions& o, bool quiet) {
+                     video::PathPlaybackOptions& o, bool quiet) {
   ProgressPrinter progress(quiet, "video: ");
   StatusLine panels(quiet);
   if (!quiet) {
@@ -144,6 +144,5 @@ inline void playPath(const planner::Workcell& cell, const planner::ManipulationP
     if (!quiet) std::fprintf(stderr, "wrote %s (%zu panels)\n", output.c_str(), count);
   }
 }
-
 
 }  // namespace taskanim::cli

@@ -6,7 +6,6 @@
 // text (wantsHelp).
 
 #include <CLI/CLI.hpp>
-
 #include <functional>
 #include <list>
 #include <map>

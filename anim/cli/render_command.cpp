@@ -13,12 +13,12 @@
 #include "anim/cli/cli_util.hpp"
 #include "anim/cli/commands.hpp"
 #include "anim/cli/option_table.hpp"
-#include "anim/video/path_playback.hpp"
 #include "anim/render/contact_sheet.hpp"
 #include "anim/render/renderer.hpp"
 #include "anim/render/text.hpp"
 #include "anim/render/view_settings.hpp"
 #include "anim/render/workcell_view.hpp"
+#include "anim/video/path_playback.hpp"
 #include "anim/video/pipeline.hpp"
 #include "humanik/figure.hpp"
 #include "planner/core/error.hpp"
@@ -152,10 +152,9 @@ std::string takeValue(const std::string& a, const std::string& v, RenderCli& o) 
   return std::string();
 }
 
-const char* const kValueOptions[] = {"-o,--output", "--size",    "--state",   "--show",  "--camera",
-                                     "--eye",       "--target",  "--fov",     "--samples", "--caption",
-                                     "--label",     "--orbit",   "--fps",     "--crf",     "--sheet",
-                                     "--columns",   "--path",    "--preset"};
+const char* const kValueOptions[] = {"-o,--output", "--size", "--state",   "--show",    "--camera", "--eye",
+                                     "--target",    "--fov",  "--samples", "--caption", "--label",  "--orbit",
+                                     "--fps",       "--crf",  "--sheet",   "--columns", "--path",   "--preset"};
 
 // The option table: a usage error's exit status, or nothing when the arguments are sound.
 std::optional<int> parseRenderOptions(const Args& args, RenderCli& o) {

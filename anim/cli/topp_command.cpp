@@ -127,8 +127,8 @@ void printCrossCheck(PathDynamics& d, const TimingLimits& limits, int N, double 
   so.sd_end = sd1;
   try {
     const SwitchingProfile sp = solveSwitchingPoints(d, limits, so);
-    std::printf("cross-check: switching-point integration (%d steps) %.6f s, %.2g relative to reachability\n",
-                so.steps, sp.time, (sp.time - time) / time);
+    std::printf("cross-check: switching-point integration (%d steps) %.6f s, %.2g relative to reachability\n", so.steps,
+                sp.time, (sp.time - time) / time);
   } catch (const planner::Error& e) {
     std::printf("cross-check: switching-point integration failed: %s\n", e.what());
   }

@@ -1,12 +1,11 @@
 #include "anim/render/atomic_file.hpp"
 
-#include <fstream>
-
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 
 #include "planner/core/error.hpp"
 

@@ -53,7 +53,6 @@ std::vector<TestGrasp> testGrasps() {
   return out;
 }
 
-
 // The hand held out in front, palm up, where nothing else is near it.
 Eigen::VectorXd handOutPosture(const planner::KinematicModel& m, const std::string& arm) {
   Eigen::VectorXd q = humanik::armsOutPosture(m);

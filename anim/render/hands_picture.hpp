@@ -13,8 +13,8 @@
 namespace taskanim::render {
 
 struct GraspClassShot {
-  std::string what;              ///< "power grasp, 32 mm bar"
-  int touching = 0;              ///< fingers touching the object
+  std::string what;                  ///< "power grasp, 32 mm bar"
+  int touching = 0;                  ///< fingers touching the object
   std::vector<std::string> fingers;  ///< which
 };
 

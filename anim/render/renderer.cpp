@@ -451,9 +451,7 @@ struct Renderer::Impl {
     if (sp.texture >= 0) glUniform1i(sp.texture, 2);
   }
 
-  bool isTextured(const DrawItem& item) const {
-    return item.material.texture >= 0 && meshes[item.mesh].has_uv;
-  }
+  bool isTextured(const DrawItem& item) const { return item.material.texture >= 0 && meshes[item.mesh].has_uv; }
 
   void bindTexture(int texture) const {
     glActiveTexture(GL_TEXTURE2);
@@ -485,8 +483,7 @@ struct Renderer::Impl {
       if (item.material.rgba.w() < 1.0f)
         order.emplace_back(-(item.X_WM * meshes[item.mesh].bounds.center() - camera.eye).squaredNorm(), &item);
     if (order.empty()) return;
-    std::stable_sort(order.begin(), order.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     setFrame(scene, vp, camera, fill);
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);

@@ -6,9 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "planner/scene/scene_io.hpp"
-
 #include "anim/render/camera.hpp"
+#include "planner/scene/scene_io.hpp"
 
 namespace taskanim::render {
 

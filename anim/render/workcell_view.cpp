@@ -38,7 +38,8 @@ int WorkcellView::textureOf(const std::string& file, Renderer& renderer) {
   if (known != textures_.end()) return known->second;
   int id = -1;
   if (!file.empty() && file[0] == '*') {
-    warnings_.push_back("texture " + file + " is embedded in its mesh file, which is not read: drawn in the "
+    warnings_.push_back("texture " + file +
+                        " is embedded in its mesh file, which is not read: drawn in the "
                         "material's colour");
   } else {
     try {

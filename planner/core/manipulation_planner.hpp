@@ -44,7 +44,7 @@ enum class PlanStatus {
 const char* toString(PlanStatus status);
 
 struct PlanResult : Outcome<PlanStatus> {
-  ManipulationPath path;               ///< Solved only
+  ManipulationPath path;                ///< Solved only
   std::map<std::string, double> stats;  ///< counts and times of the run, by name
 };
 

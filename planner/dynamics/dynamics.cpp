@@ -70,8 +70,8 @@ struct Dynamics::Impl {
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter{system};
   SimTK::GeneralForceSubsystem forces{system};
-  std::vector<SimTK::MobilizedBody> mobilizers;      ///< one per movable joint, in joint order
-  std::vector<const Joint*> mobilizer_joint;         ///< the joint of each
+  std::vector<SimTK::MobilizedBody> mobilizers;  ///< one per movable joint, in joint order
+  std::vector<const Joint*> mobilizer_joint;     ///< the joint of each
   /// Mimic joints are mobilizers of their own whose coordinate is merged into the leader's q:
   /// q_full = G q + offsets, so forces map back as G^T tau_full (virtual work). Without mimic
   /// joints G is the identity and the reduction is skipped.

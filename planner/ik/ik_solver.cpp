@@ -137,7 +137,8 @@ IkSolverPtr makeIkSolver(const std::string& kind, KinematicModelPtr model, const
 }
 
 const std::vector<std::string>& ikSolverKinds() {
-  static const std::vector<std::string> kinds = {"auto", "planar3", "scara", "spherical-wrist", "puma560", "ur", "numeric"};
+  static const std::vector<std::string> kinds = {"auto",    "planar3", "scara",  "spherical-wrist",
+                                                 "puma560", "ur",      "numeric"};
   return kinds;
 }
 

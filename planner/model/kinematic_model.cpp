@@ -6,10 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <sstream>
 
@@ -212,7 +212,8 @@ Link convertLink(const urdf::Link& ulink, int parent_link, const ShapeSource& sr
   for (std::size_t i = 0; i < ulink.visual_array.size(); ++i)
     appendVisual(*ulink.visual_array[i], src, where + " visual " + std::to_string(i), link.visuals);
   for (std::size_t i = 0; i < ulink.collision_array.size(); ++i)
-    link.collisions.push_back(convertCollision(*ulink.collision_array[i], src, where + " collision " + std::to_string(i)));
+    link.collisions.push_back(
+        convertCollision(*ulink.collision_array[i], src, where + " collision " + std::to_string(i)));
   return link;
 }
 

@@ -53,8 +53,7 @@ std::optional<fs::path> crawl(const fs::path& dir, const std::string& package, i
   std::error_code ec;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     std::error_code type_ec;
-    if (it->is_directory(type_ec) && it->path().filename().string().rfind('.', 0) != 0)
-      children.push_back(it->path());
+    if (it->is_directory(type_ec) && it->path().filename().string().rfind('.', 0) != 0) children.push_back(it->path());
   }
   std::sort(children.begin(), children.end());
   for (const auto& child : children)
@@ -122,8 +121,7 @@ PackagePath PackagePath::withEnvironment(const std::vector<std::string>& first) 
   return p;
 }
 
-std::string resolveResourcePath(const std::string& filename, const std::string& urdf_dir,
-                                const PackagePath& packages) {
+std::string resolveResourcePath(const std::string& filename, const std::string& urdf_dir, const PackagePath& packages) {
   std::string name = filename;
   if (name.rfind("package://", 0) == 0) return resolvePackage(name, urdf_dir, packages);
   if (name.rfind("file://", 0) == 0) name = name.substr(7);

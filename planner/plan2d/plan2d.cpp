@@ -328,7 +328,8 @@ class Planner {
     return q;
   }
   bool armsAt(const Eigen::Vector3d& c, const GraspAssignment& g, Eigen::Vector4d& q) const {
-    const Eigen::Vector2d ta = s_.graspPosition(g.working[0].location, c), tb = s_.graspPosition(g.working[1].location, c);
+    const Eigen::Vector2d ta = s_.graspPosition(g.working[0].location, c),
+                          tb = s_.graspPosition(g.working[1].location, c);
     if (!s_.arms[0].inverse(ta, elbowSign(g.working[0]), q[0], q[1]) ||
         !s_.arms[1].inverse(tb, elbowSign(g.working[1]), q[2], q[3]))
       return false;

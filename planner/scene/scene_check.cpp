@@ -52,7 +52,8 @@ void checkHomes(Checker& k) {
       if (state->grasps.count(k.cell.arms[a].name)) continue;
       TaskState s = *state;
       s.config.arms[a] = k.cell.arms[a].home;
-      const CollisionReport report = k.armPairs(k.context.check(s.config, k.cell.allowedContacts(*k.world, s), true), a);
+      const CollisionReport report =
+          k.armPairs(k.context.check(s.config, k.cell.allowedContacts(*k.world, s), true), a);
       if (report.collision) {
         k.error(k.armPlace(k.cell.arms[a].name), "arm '" + k.cell.arms[a].name + "': home configuration collides (" +
                                                      std::string(state == &k.cell.initial ? "initial" : "goal") +

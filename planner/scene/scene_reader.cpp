@@ -281,8 +281,8 @@ void readStateArms(Context& c, const YAML::Node& a, const std::string& what, Tas
     }
     const auto& model = *c.cell.arms[static_cast<std::size_t>(ai)].model;
     if (kv.second.IsScalar()) {
-      c.r.error(kv.second, what + " arm '" + arm_name + "': expected 'home', 'grasp' or " +
-                               std::to_string(model.nq()) + " joint values, got '" + kv.second.Scalar() + "'");
+      c.r.error(kv.second, what + " arm '" + arm_name + "': expected 'home', 'grasp' or " + std::to_string(model.nq()) +
+                               " joint values, got '" + kv.second.Scalar() + "'");
       continue;
     }
     if (auto q = c.r.joints(kv.second, model, what + " arm '" + arm_name + "'"))
@@ -309,7 +309,8 @@ std::string ikTally(const WorkcellArm& arm, const Eigen::Isometry3d& target) {
   std::map<std::string, int> verdicts;
   for (int b = 0; b < arm.ik->numBranches(); ++b) ++verdicts[toString(arm.ik->solve(target, b, arm.home).status)];
   std::string tally;
-  for (const auto& [status, count] : verdicts) tally += (tally.empty() ? "" : ", ") + std::to_string(count) + " " + status;
+  for (const auto& [status, count] : verdicts)
+    tally += (tally.empty() ? "" : ", ") + std::to_string(count) + " " + status;
   return tally;
 }
 

@@ -15,7 +15,8 @@ void shortcutPath(std::vector<Point>& w, Free&& free) {
   for (std::size_t span = w.size() / 2; span >= 1; span /= 2) {
     for (std::size_t i = 0; i + 1 < w.size(); ++i) {
       const std::size_t j = std::min(i + span, w.size() - 1);
-      if (j > i + 1 && free(w[i], w[j])) w.erase(w.begin() + static_cast<long>(i) + 1, w.begin() + static_cast<long>(j));
+      if (j > i + 1 && free(w[i], w[j]))
+        w.erase(w.begin() + static_cast<long>(i) + 1, w.begin() + static_cast<long>(j));
     }
     if (span == 1) break;
   }

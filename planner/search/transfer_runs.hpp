@@ -14,7 +14,7 @@
 namespace planner {
 
 struct TransferRun {
-  int grasp = -1;  ///< index in the grasp set
+  int grasp = -1;                ///< index in the grasp set
   std::size_t from = 0, to = 0;  ///< configurations of the object path it spans
 };
 

@@ -49,9 +49,9 @@ struct OpenChainScratch final : PathScratch {
 };
 
 struct ClosedChainScratch final : PathScratch {
-  std::vector<Rnea> rnea;            ///< per arm, no bodies
-  std::unique_ptr<Rnea> probe;       ///< arm 0 with the object attached at O
-  std::vector<KinematicData> kin;    ///< per arm
+  std::vector<Rnea> rnea;          ///< per arm, no bodies
+  std::unique_ptr<Rnea> probe;     ///< arm 0 with the object attached at O
+  std::vector<KinematicData> kin;  ///< per arm
 };
 
 template <typename Scratch>

@@ -283,7 +283,8 @@ void ProblemLoader::readArms() {
                                    " arms hold an 'object' (a closed chain)");
   if (closed && !root_["object"])
     r_.error(root_, "problem: " + std::to_string(arms_node.size()) + " arms need an 'object' they hold together");
-  if (!closed && root_["object"]) r_.error(root_["object"], "object: needs two or more arms (one arm carries a 'payload')");
+  if (!closed && root_["object"])
+    r_.error(root_["object"], "object: needs two or more arms (one arm carries a 'payload')");
   finish();
 }
 
@@ -366,8 +367,8 @@ void ProblemLoader::readObjectGrasp(const YAML::Node& g, std::size_t k, bool no_
 void ProblemLoader::readGraspMatrix(const YAML::Node& gm) {
   const int size = 6 * static_cast<int>(arms_.size());
   if (!gm.IsSequence() || static_cast<int>(gm.size()) != size) {
-    r_.error(gm, "object grasp_matrix: expected " + std::to_string(size) + " rows of " + std::to_string(size) +
-                     " numbers");
+    r_.error(gm,
+             "object grasp_matrix: expected " + std::to_string(size) + " rows of " + std::to_string(size) + " numbers");
     return;
   }
   Eigen::MatrixXd G(size, size);
@@ -419,8 +420,7 @@ void ProblemLoader::loadClosedChain() {
   }
   out_.kind = "closed chain of " + std::to_string(arms_.size()) + " arms holding one object" +
               (grasps_[0].contact.no_slip ? ", no-slip friction bounds" : "");
-  out_.dynamics =
-      std::make_unique<ClosedChainPath>(std::move(arms_), object, std::move(grasps_), partition_, gravity_);
+  out_.dynamics = std::make_unique<ClosedChainPath>(std::move(arms_), object, std::move(grasps_), partition_, gravity_);
 }
 
 TimingProblem ProblemLoader::load() {

@@ -197,7 +197,11 @@ class ReachabilitySolver {
  public:
   ReachabilitySolver(const std::vector<double>& s, const std::vector<GridConstraints>& grid,
                      const ReachabilityOptions& options)
-      : s_(s), grid_(grid), options_(options), N_(static_cast<int>(s.size()) - 1), x_cap_(options.x_cap),
+      : s_(s),
+        grid_(grid),
+        options_(options),
+        N_(static_cast<int>(s.size()) - 1),
+        x_cap_(options.x_cap),
         u_cap_(1e2 * options.x_cap) {
     const auto N1 = s.size();
     p_.s = s;
@@ -243,9 +247,7 @@ class ReachabilitySolver {
     if (!g.alternatives.empty() && r.lo <= r.hi) r = intersect(r, uRange(g.alternatives[piece], x, u_cap_, blocking));
     return r;
   }
-  double twoDelta(int i) const {
-    return 2.0 * (s_[static_cast<std::size_t>(i) + 1] - s_[static_cast<std::size_t>(i)]);
-  }
+  double twoDelta(int i) const { return 2.0 * (s_[static_cast<std::size_t>(i) + 1] - s_[static_cast<std::size_t>(i)]); }
 
   bool limitCurve();
   bool endSet();

@@ -1,9 +1,8 @@
 #include "planner/timing/timing.hpp"
 
-#include <sstream>
-
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "planner/core/error.hpp"
 

@@ -52,6 +52,7 @@ struct TrajectorySample {
 std::vector<TrajectorySample> gridTrajectory(const PathDynamics& dynamics, const TimingSolution& solution);
 /// Samples every 1/rate seconds from t = 0 (and one at the end): within a grid interval the path
 /// acceleration is constant, so s(t) is exact; the quantities are evaluated at the sample.
-std::vector<TrajectorySample> resampleTrajectory(const PathDynamics& dynamics, const TimingSolution& solution, double rate);
+std::vector<TrajectorySample> resampleTrajectory(const PathDynamics& dynamics, const TimingSolution& solution,
+                                                 double rate);
 
 }  // namespace planner::timing

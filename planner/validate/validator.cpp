@@ -125,14 +125,14 @@ std::vector<std::pair<int, int>> segmentHolders(Checker& k, std::size_t si, Task
   std::vector<std::pair<int, int>> holders;
   const int s = static_cast<int>(si);
   if (seg.kind == PathSegment::Kind::Transfer) {
-    if (seg.grasps.empty()) k.problem(Kind::Grasps, "segment " + std::to_string(si) + ": a transfer path without working arms", s);
+    if (seg.grasps.empty())
+      k.problem(Kind::Grasps, "segment " + std::to_string(si) + ": a transfer path without working arms", s);
     for (const auto& g : seg.grasps) {
       const int a = k.cell.findArm(g.arm), gi = k.cell.object.findGrasp(g.grasp);
       if (a < 0 || gi < 0) {
-        k.problem(Kind::Grasps,
-                  "segment " + std::to_string(si) + ": unknown " + (a < 0 ? "arm '" + g.arm : "grasp '" + g.grasp) +
-                      "'",
-                  s);
+        k.problem(
+            Kind::Grasps,
+            "segment " + std::to_string(si) + ": unknown " + (a < 0 ? "arm '" + g.arm : "grasp '" + g.grasp) + "'", s);
         continue;
       }
       holders.emplace_back(a, gi);
@@ -209,10 +209,10 @@ struct SegmentChecks {
       k.report.samples += static_cast<std::size_t>(sr.samples);
       ++k.report.segments;
       if (sr.collision)
-        k.problemAt(Kind::MotionCollision, si, ci,
-                    "the motion from the previous configuration collides at t = " + number(sr.t) + ": " +
-                        sr.at.describe(world),
-                    pairNames(world, sr.at), sr.t);
+        k.problemAt(
+            Kind::MotionCollision, si, ci,
+            "the motion from the previous configuration collides at t = " + number(sr.t) + ": " + sr.at.describe(world),
+            pairNames(world, sr.at), sr.t);
     }
   }
 };

@@ -42,11 +42,11 @@ struct ValidationProblem {
     MotionCollision,  ///< the motion between two configurations collides
   };
   Kind kind = Kind::Shape;
-  std::string message;  ///< the whole sentence, with its place ("segment 1, configuration 3: ...")
-  int segment = -1;        ///< -1 when it concerns the whole path
-  int configuration = -1;  ///< within the segment; -1 when it concerns the whole segment
+  std::string message;              ///< the whole sentence, with its place ("segment 1, configuration 3: ...")
+  int segment = -1;                 ///< -1 when it concerns the whole path
+  int configuration = -1;           ///< within the segment; -1 when it concerns the whole segment
   std::vector<std::string> bodies;  ///< the colliding pair, or the arm at fault
-  double t = -1.0;  ///< MotionCollision: where on the motion from the previous configuration (0..1)
+  double t = -1.0;                  ///< MotionCollision: where on the motion from the previous configuration (0..1)
   const std::string& toString() const { return message; }
 };
 const char* toString(ValidationProblem::Kind kind);

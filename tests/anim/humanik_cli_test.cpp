@@ -112,9 +112,10 @@ TEST(HumanikCli, SceneErrorsNameThePlace) {
   path = variant("bad_ik.yaml", "ik: humanik", "ik: kondo");
   r = run("check " + path);
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.out.find("unknown IK solver 'kondo' (expected auto, planar3, scara, spherical-wrist, puma560, ur, numeric "
-                       "or humanik)"),
-            std::string::npos)
+  EXPECT_NE(
+      r.out.find("unknown IK solver 'kondo' (expected auto, planar3, scara, spherical-wrist, puma560, ur, numeric "
+                 "or humanik)"),
+      std::string::npos)
       << r.out;
 }
 

@@ -34,11 +34,12 @@ fs::path fixtureScene(const std::string& name) {
   testutil::writeText(pkg / "urdf" / "solid.urdf",
                       testutil::fixtureUrdf("package://solid_description/meshes/solid.dae",
                                             "package://solid_description/meshes/solid.stl"));
-  testutil::writeText(dir / "scene.yaml",
-                      "name: solid\narms:\n  - name: solid\n    urdf: pkgs/solid_description/urdf/solid.urdf\n"
-                      "    end_effector: body\n    ik: numeric\n    home: [30]\n"
-                      "object:\n  name: puck\n  mass: 0.1\n  shapes:\n    - {box: [0.05, 0.05, 0.02]}\n"
-                      "obstacles: []\ninitial:\n  object: {xyz: [0.5, 0.5, 0.01]}\ngoal:\n  object: {xyz: [0.5, 0.5, 0.01]}\n");
+  testutil::writeText(
+      dir / "scene.yaml",
+      "name: solid\narms:\n  - name: solid\n    urdf: pkgs/solid_description/urdf/solid.urdf\n"
+      "    end_effector: body\n    ik: numeric\n    home: [30]\n"
+      "object:\n  name: puck\n  mass: 0.1\n  shapes:\n    - {box: [0.05, 0.05, 0.02]}\n"
+      "obstacles: []\ninitial:\n  object: {xyz: [0.5, 0.5, 0.01]}\ngoal:\n  object: {xyz: [0.5, 0.5, 0.01]}\n");
   return dir;
 }
 
@@ -119,7 +120,7 @@ TEST(RobotDescription, PackagePathOptionAndEnvironmentFindThePackage) {
   // Move the package away from the scene: only the search path can find it now.
   fs::rename(dir / "pkgs", dir / "elsewhere");
   testutil::writeText(dir / "robot.urdf", testutil::fixtureUrdf("package://solid_description/meshes/solid.dae",
-                                                              "package://solid_description/meshes/solid.stl"));
+                                                                "package://solid_description/meshes/solid.stl"));
   auto r = run("info " + (dir / "robot.urdf").string());
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("package 'solid_description' not found"), std::string::npos) << r.out;
@@ -139,14 +140,17 @@ TEST(RobotDescription, InfoListsTheMimicFingerUnderItsLeaderAndNamesTheUrClosedF
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("7 dof"), std::string::npos) << r.out;
   const auto leader = r.out.find("\n  finger_joint1    prismatic");
-  const auto follower = r.out.find("\n    + finger_joint2    prismatic  gripper_base -> finger_2  mimics finger_joint1: 1 x finger_joint1");
+  const auto follower = r.out.find(
+      "\n    + finger_joint2    prismatic  gripper_base -> finger_2  mimics finger_joint1: 1 x finger_joint1");
   EXPECT_NE(leader, std::string::npos) << r.out;
   EXPECT_NE(follower, std::string::npos) << r.out;
   EXPECT_LT(leader, follower);
   EXPECT_NE(r.out.find("IK for 'tool': ur, 8 branches"), std::string::npos) << r.out;
-  const auto bare = run("info " + testutil::sourcePath("assets/robots/ur5_description/urdf/ur5.urdf") + " --frame ee_link");
+  const auto bare =
+      run("info " + testutil::sourcePath("assets/robots/ur5_description/urdf/ur5.urdf") + " --frame ee_link");
   EXPECT_NE(bare.out.find("IK for 'ee_link': ur, 8 branches"), std::string::npos) << bare.out;
-  const auto wrong = run("info " + testutil::sourcePath("assets/robots/ur5_description/urdf/ur5.urdf") + " --frame hand");
+  const auto wrong =
+      run("info " + testutil::sourcePath("assets/robots/ur5_description/urdf/ur5.urdf") + " --frame hand");
   EXPECT_EQ(wrong.status, 1);
   EXPECT_NE(wrong.out.find("no link or frame named 'hand'"), std::string::npos) << wrong.out;
 }
@@ -164,8 +168,10 @@ TEST(RobotDescription, MimicFingersOpenAndCloseTogether) {
   EXPECT_NEAR(gap(cell->goal.config.arms[0]), 2 * 0.0205, 1e-9);
   // In the renders the two fingers stand apart in the initial state and close in the goal.
   for (const char* state : {"initial", "goal"}) {
-    const std::string out = (fs::temp_directory_path() / ("taskanim_ur5_" + std::to_string(::getpid()) + state + ".png")).string();
-    const auto r = run("render " + testutil::sourcePath(kUr5Scene) + " --state " + state + " --show both --size 320x180 --quiet -o " + out);
+    const std::string out =
+        (fs::temp_directory_path() / ("taskanim_ur5_" + std::to_string(::getpid()) + state + ".png")).string();
+    const auto r = run("render " + testutil::sourcePath(kUr5Scene) + " --state " + state +
+                       " --show both --size 320x180 --quiet -o " + out);
     EXPECT_EQ(r.status, 0) << r.out;
     EXPECT_TRUE(fs::exists(out));
     fs::remove(out);
@@ -185,9 +191,10 @@ TEST(RobotDescription, ScenesNameTheLeaderNotTheFollower) {
   testutil::writeText(dir / "scene.yaml", scene);
   const auto r = run("check " + (dir / "scene.yaml").string());
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.out.find("goal arm 'ur5': joint 'finger_joint2' of ur5_gripper mimics joint 'finger_joint1' (it moves as 1 x "
-                       "finger_joint1): give 'finger_joint1' instead"),
-            std::string::npos)
+  EXPECT_NE(
+      r.out.find("goal arm 'ur5': joint 'finger_joint2' of ur5_gripper mimics joint 'finger_joint1' (it moves as 1 x "
+                 "finger_joint1): give 'finger_joint1' instead"),
+      std::string::npos)
       << r.out;
   fs::remove_all(dir);
 }

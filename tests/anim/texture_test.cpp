@@ -28,7 +28,8 @@ namespace {
 render::Image twoBands(int w, int h) {
   render::Image image(w, h);
   for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) image.set(x, y, y < h / 2 ? render::Rgba8{220, 30, 30, 255} : render::Rgba8{30, 40, 220, 255});
+    for (int x = 0; x < w; ++x)
+      image.set(x, y, y < h / 2 ? render::Rgba8{220, 30, 30, 255} : render::Rgba8{30, 40, 220, 255});
   return image;
 }
 
@@ -65,18 +66,21 @@ fs::path texturedScene(const std::string& image_file) {
   const fs::path dir = fs::temp_directory_path() / ("taskanim_texture_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   testutil::writeText(dir / "card.mtl", "newmtl card\nKd 1 1 1\nmap_Kd " + image_file + "\n");
-  testutil::writeText(dir / "card.obj",
-                      "mtllib card.mtl\nv -0.2 0 0\nv 0.2 0 0\nv 0.2 0 0.4\nv -0.2 0 0.4\n"
-                      "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 -1 0\nusemtl card\nf 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n");
-  testutil::writeText(dir / "card.urdf",
-                      "<robot name=\"card\"><link name=\"base\"/><link name=\"card\"><visual><geometry><mesh "
-                      "filename=\"card.obj\"/></geometry></visual></link><joint name=\"turn\" type=\"revolute\"><parent "
-                      "link=\"base\"/><child link=\"card\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" "
-                      "effort=\"1\" velocity=\"1\"/></joint></robot>");
-  testutil::writeText(dir / "scene.yaml",
-                      "name: card\narms:\n  - name: card\n    urdf: card.urdf\n    end_effector: card\n    ik: numeric\n"
-                      "    home: [0]\nobject:\n  name: dot\n  mass: 0.1\n  shapes:\n    - {sphere: 0.005}\n"
-                      "obstacles: []\ninitial:\n  object: {xyz: [0, 3, 0]}\ngoal:\n  object: {xyz: [0, 3, 0]}\n");
+  testutil::writeText(
+      dir / "card.obj",
+      "mtllib card.mtl\nv -0.2 0 0\nv 0.2 0 0\nv 0.2 0 0.4\nv -0.2 0 0.4\n"
+      "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 -1 0\nusemtl card\nf 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n");
+  testutil::writeText(
+      dir / "card.urdf",
+      "<robot name=\"card\"><link name=\"base\"/><link name=\"card\"><visual><geometry><mesh "
+      "filename=\"card.obj\"/></geometry></visual></link><joint name=\"turn\" type=\"revolute\"><parent "
+      "link=\"base\"/><child link=\"card\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" "
+      "effort=\"1\" velocity=\"1\"/></joint></robot>");
+  testutil::writeText(
+      dir / "scene.yaml",
+      "name: card\narms:\n  - name: card\n    urdf: card.urdf\n    end_effector: card\n    ik: numeric\n"
+      "    home: [0]\nobject:\n  name: dot\n  mass: 0.1\n  shapes:\n    - {sphere: 0.005}\n"
+      "obstacles: []\ninitial:\n  object: {xyz: [0, 3, 0]}\ngoal:\n  object: {xyz: [0, 3, 0]}\n");
   return dir;
 }
 

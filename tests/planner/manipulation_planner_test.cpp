@@ -1,8 +1,9 @@
 // The ManipulationPlanner interface over the 2D planner: the same path as plan(), statuses in
 // the common terms, a time limit and a cancel that stop the search.
+#include "planner/core/manipulation_planner.hpp"
+
 #include <gtest/gtest.h>
 
-#include "planner/core/manipulation_planner.hpp"
 #include "planner/plan2d/plan2d.hpp"
 #include "test_util.hpp"
 
@@ -14,8 +15,8 @@ const plan2d::PlanarScene& scene(const char* name) {
   static std::map<std::string, plan2d::PlanarScene> scenes;
   auto it = scenes.find(name);
   if (it == scenes.end())
-    it = scenes.emplace(name, plan2d::loadPlanarScene(testutil::sourcePath(std::string("assets/scenes/") + name)))
-             .first;
+    it =
+        scenes.emplace(name, plan2d::loadPlanarScene(testutil::sourcePath(std::string("assets/scenes/") + name))).first;
   return it->second;
 }
 
@@ -58,8 +59,7 @@ TEST(ManipulationPlanner, ATimeLimitAndACancelStopTheSearch) {
   EXPECT_EQ(r.status, PlanStatus::Cancelled);
   EXPECT_EQ(planner.details().status, plan2d::Plan2dStatus::Stopped);
   EXPECT_EQ(planner.details().expanded, 8192u);
-  EXPECT_NE(r.reason.find("stopped before an answer, after 8192 object configurations"), std::string::npos)
-      << r.reason;
+  EXPECT_NE(r.reason.find("stopped before an answer, after 8192 object configurations"), std::string::npos) << r.reason;
   EXPECT_FALSE(Termination().stop());
   EXPECT_FALSE(Termination::after(3600).stop());
 }

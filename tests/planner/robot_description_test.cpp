@@ -54,7 +54,7 @@ TEST(MeshFile, ColladaWithZUpAndCentimetresLandsOnTheSameShapeAsStl) {
   EXPECT_EQ(dae->triangles.size(), stl->triangles.size());
   EXPECT_LT(setDistance(*dae, *stl), 1e-6);
   const Shape s = Shape::fromMesh(dae, "solid.dae");
-  EXPECT_NEAR(s.localBounds().min().z(), 0.0, 1e-6);  // the node's translate applied
+  EXPECT_NEAR(s.localBounds().min().z(), 0.0, 1e-6);   // the node's translate applied
   EXPECT_NEAR(s.localBounds().max().z(), 0.30, 1e-6);  // centimetres read as such, z stays up
   EXPECT_NEAR(s.localBounds().max().x(), 0.16, 1e-6);
   // Both keep their triangles turned outward: the solid's volume is positive.
@@ -126,7 +126,8 @@ TEST(PackagePath, PackageNamesAreFoundOnTheSearchPathOrTheErrorSaysWhereItLooked
   testutil::writeText(pkg / "package.xml", "<package format=\"2\"><name>my_robot</name></package>");
   fs::create_directories(pkg / "meshes");
   fs::copy_file(dir / "meshes/solid.stl", pkg / "meshes/solid.stl");
-  const std::string urdf = testutil::fixtureUrdf("package://my_robot/meshes/solid.stl", "package://my_robot/meshes/solid.stl");
+  const std::string urdf =
+      testutil::fixtureUrdf("package://my_robot/meshes/solid.stl", "package://my_robot/meshes/solid.stl");
   const std::string elsewhere = (dir / "deep" / "er" / "urdf_only").string();
   fs::create_directories(elsewhere);
   EXPECT_ERROR_CONTAINS(KinematicModel::fromUrdfString(urdf, elsewhere, "r.urdf", PackagePath{}),
@@ -142,16 +143,19 @@ TEST(PackagePath, PackageNamesAreFoundOnTheSearchPathOrTheErrorSaysWhereItLooked
     EXPECT_NE(m.find((dir / "nothing").string() + " (package path)"), std::string::npos) << m;
     EXPECT_NE(m.find("urdf_only/meshes/solid.stl (beside the URDF)"), std::string::npos) << m;
   }
-  const auto found = KinematicModel::fromUrdfString(urdf, elsewhere, "r.urdf", PackagePath{{(dir / "packages").string()}});
+  const auto found =
+      KinematicModel::fromUrdfString(urdf, elsewhere, "r.urdf", PackagePath{{(dir / "packages").string()}});
   EXPECT_EQ(found->link(1).collisions.at(0).shape.mesh_path, (pkg / "meshes/solid.stl").string());
   // The same through ROS_PACKAGE_PATH (each test runs in a process of its own).
   setenv("ROS_PACKAGE_PATH", ("/no/such:" + (dir / "packages").string()).c_str(), 1);
   EXPECT_NO_THROW(KinematicModel::fromUrdfString(urdf, elsewhere, "r.urdf"));
   unsetenv("ROS_PACKAGE_PATH");
   // A package found but missing the file says so.
-  const std::string missing = testutil::fixtureUrdf("package://my_robot/meshes/gone.stl", "package://my_robot/meshes/solid.stl");
-  EXPECT_ERROR_CONTAINS(KinematicModel::fromUrdfString(missing, elsewhere, "r.urdf", PackagePath{{(dir / "packages").string()}}),
-                        "has no file 'meshes/gone.stl'");
+  const std::string missing =
+      testutil::fixtureUrdf("package://my_robot/meshes/gone.stl", "package://my_robot/meshes/solid.stl");
+  EXPECT_ERROR_CONTAINS(
+      KinematicModel::fromUrdfString(missing, elsewhere, "r.urdf", PackagePath{{(dir / "packages").string()}}),
+      "has no file 'meshes/gone.stl'");
   fs::remove_all(dir);
 }
 
@@ -176,25 +180,29 @@ std::string mimicUrdf(bool independent) {
     return "<inertial><origin xyz=\"0.05 0.01 0.1\"/><mass value=\"" + std::to_string(m) +
            "\"/><inertia ixx=\"0.01\" ixy=\"0.001\" ixz=\"0\" iyy=\"0.012\" iyz=\"0\" izz=\"0.008\"/></inertial>";
   };
-  auto joint = [&](const std::string& name, const std::string& type, const std::string& parent, const std::string& child,
-                   const std::string& xyz, const std::string& axis, const std::string& mimic) {
-    return "<joint name=\"" + name + "\" type=\"" + type + "\"><parent link=\"" + parent + "\"/><child link=\"" + child +
-           "\"/><origin xyz=\"" + xyz + "\" rpy=\"0.1 0.2 0.3\"/><axis xyz=\"" + axis +
+  auto joint = [&](const std::string& name, const std::string& type, const std::string& parent,
+                   const std::string& child, const std::string& xyz, const std::string& axis,
+                   const std::string& mimic) {
+    return "<joint name=\"" + name + "\" type=\"" + type + "\"><parent link=\"" + parent + "\"/><child link=\"" +
+           child + "\"/><origin xyz=\"" + xyz + "\" rpy=\"0.1 0.2 0.3\"/><axis xyz=\"" + axis +
            "\"/><limit lower=\"-3\" upper=\"3\" effort=\"10\" velocity=\"1\"/>" + (independent ? "" : mimic) +
            "</joint>";
   };
   std::string s = "<robot name=\"mimic\"><link name=\"base\"/>";
-  for (const char* l : {"a", "b", "c", "f1", "f2"}) s += std::string("<link name=\"") + l + "\">" + inertial(0.7) + "</link>";
+  for (const char* l : {"a", "b", "c", "f1", "f2"})
+    s += std::string("<link name=\"") + l + "\">" + inertial(0.7) + "</link>";
   s += joint("j1", "revolute", "base", "a", "0 0 0.2", "0 0 1", "");
   s += joint("j2", "revolute", "a", "b", "0.3 0 0", "0 1 0", "");
-  s += joint("j3", "revolute", "b", "c", "0.25 0 0.05", "0 1 0", "<mimic joint=\"j2\" multiplier=\"-0.5\" offset=\"0.1\"/>");
+  s += joint("j3", "revolute", "b", "c", "0.25 0 0.05", "0 1 0",
+             "<mimic joint=\"j2\" multiplier=\"-0.5\" offset=\"0.1\"/>");
   s += joint("finger_a", "prismatic", "c", "f1", "0.1 0 0", "1 0 0", "");
   s += joint("finger_b", "prismatic", "c", "f2", "0.1 0 0", "-1 0 0", "<mimic joint=\"finger_a\" multiplier=\"1\"/>");
   return s + "</robot>";
 }
 
 // The full coordinates of the independent model for q of the mimic model: G q + offsets.
-Eigen::VectorXd fullQ(const KinematicModel& mimic, const KinematicModel& full, const Eigen::VectorXd& q, bool rates_only) {
+Eigen::VectorXd fullQ(const KinematicModel& mimic, const KinematicModel& full, const Eigen::VectorXd& q,
+                      bool rates_only) {
   Eigen::VectorXd out(full.nq());
   for (int i = 0; i < full.nq(); ++i) {
     const Joint& joint = mimic.joint(*mimic.findJoint(full.jointOfQ(i).name));
@@ -288,9 +296,11 @@ TEST(Mimic, BadMimicsAreRefusedByName) {
                         "joint 'j3': mimics joint 'j9', which the URDF does not have");
   const std::string two_way =
       "<robot name=\"c\"><link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>"
-      "<joint name=\"x\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" "
+      "<joint name=\"x\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/><axis xyz=\"0 0 1\"/><limit "
+      "lower=\"-1\" "
       "upper=\"1\" effort=\"1\" velocity=\"1\"/><mimic joint=\"y\"/></joint>"
-      "<joint name=\"y\" type=\"revolute\"><parent link=\"b\"/><child link=\"c\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" "
+      "<joint name=\"y\" type=\"revolute\"><parent link=\"b\"/><child link=\"c\"/><axis xyz=\"0 0 1\"/><limit "
+      "lower=\"-1\" "
       "upper=\"1\" effort=\"1\" velocity=\"1\"/><mimic joint=\"x\"/></joint></robot>";
   EXPECT_ERROR_CONTAINS(KinematicModel::fromUrdfString(two_way, ".", "c.urdf"), "its mimic joints form a cycle");
 }

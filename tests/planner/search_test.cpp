@@ -56,7 +56,8 @@ TEST(TransferRuns, GreedyRunsAreTheFewestAndCoverThePath) {
     }
     // Runs can continue where the grasp both holds on and carries; make the path passable.
     for (std::size_t i = 1; i < n; ++i)
-      if ((carried[i] & feasible[i - 1]) == 0) carried[i] |= feasible[i - 1] & feasible[i] ? feasible[i - 1] & feasible[i] : 0;
+      if ((carried[i] & feasible[i - 1]) == 0)
+        carried[i] |= feasible[i - 1] & feasible[i] ? feasible[i - 1] & feasible[i] : 0;
     const int optimum = fewestRuns(feasible, carried);
     const auto runs = longestRuns(feasible, carried);
     if (optimum == std::numeric_limits<int>::max()) {

@@ -47,9 +47,9 @@ std::string ur10DhUrdf() {
          "<limit lower=\"-6.2832\" upper=\"6.2832\" effort=\"100\" velocity=\"2\"/></joint>";
     const std::string fixed = link + "_dh";
     s += "<link name=\"" + fixed + "\"/>";
-    s += "<joint name=\"f" + std::to_string(i + 1) + "\" type=\"fixed\"><parent link=\"" + link +
-         "\"/><child link=\"" + fixed + "\"/><origin xyz=\"" + exact(a[i]) + " 0 " + exact(d[i]) +
-         "\" rpy=\"" + exact(alpha[i]) + " 0 0\"/></joint>";
+    s += "<joint name=\"f" + std::to_string(i + 1) + "\" type=\"fixed\"><parent link=\"" + link + "\"/><child link=\"" +
+         fixed + "\"/><origin xyz=\"" + exact(a[i]) + " 0 " + exact(d[i]) + "\" rpy=\"" + exact(alpha[i]) +
+         " 0 0\"/></joint>";
     parent = fixed;
   }
   s += R"(<link name="tool"/><joint name="tool_mount" type="fixed"><parent link=")" + parent +
@@ -108,7 +108,8 @@ TEST(UrIk, AutoChoosesItForUrArmsAndNotForOthers) {
   EXPECT_EQ(makeIkSolver("auto", ur5, "ee_link")->method(), "ur");
   EXPECT_EQ(makeIkSolver("auto", testutil::robot("puma560"), "tool")->method(), "spherical-wrist");
   EXPECT_EQ(makeIkSolver("auto", testutil::robot("general6r"), "tool")->method(), "numeric");
-  EXPECT_ERROR_CONTAINS(makeIkSolver("ur", testutil::robot("puma560"), "tool"), "is not parallel to the joint before it");
+  EXPECT_ERROR_CONTAINS(makeIkSolver("ur", testutil::robot("puma560"), "tool"),
+                        "is not parallel to the joint before it");
   EXPECT_ERROR_CONTAINS(makeIkSolver("ur", testutil::robot("scara"), "tool"), "expected 6");
 }
 

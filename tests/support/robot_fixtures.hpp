@@ -3,6 +3,7 @@
 // COLLADA in centimetres with Z_UP, a node transform and two materials, the same solid as a
 // binary STL in metres, and URDFs that use them.
 
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -11,8 +12,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace testutil {
 
@@ -59,7 +58,8 @@ inline std::string fixtureCollada() {
     s << "<geometry id=\"g" << i << "\"><mesh><source id=\"g" << i << "p\"><float_array id=\"g" << i << "a\" count=\""
       << 9 * tris.size() << "\">";
     for (const auto& t : tris)
-      for (const auto* p : {&t.a, &t.b, &t.c}) s << 100 * p->x() << " " << 100 * p->y() << " " << 100 * p->z() - 5 << " ";
+      for (const auto* p : {&t.a, &t.b, &t.c})
+        s << 100 * p->x() << " " << 100 * p->y() << " " << 100 * p->z() - 5 << " ";
     s << "</float_array><technique_common><accessor source=\"#g" << i << "a\" count=\"" << 3 * tris.size()
       << "\" stride=\"3\"><param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/><param name=\"Z\" "
          "type=\"float\"/></accessor></technique_common></source><vertices id=\"g"
@@ -68,7 +68,8 @@ inline std::string fixtureCollada() {
     for (std::size_t k = 0; k < 3 * tris.size(); ++k) s << k << " ";
     s << "</p></triangles></mesh></geometry>";
   }
-  s << "</library_geometries>\n<library_visual_scenes><visual_scene id=\"v\"><node id=\"n\"><translate>0 0 5</translate>";
+  s << "</library_geometries>\n<library_visual_scenes><visual_scene id=\"v\"><node id=\"n\"><translate>0 0 "
+       "5</translate>";
   for (int i = 0; i < 2; ++i)
     s << "<instance_geometry url=\"#g" << i << "\"><bind_material><technique_common><instance_material symbol=\"s" << i
       << "\" target=\"#m" << i << "\"/></technique_common></bind_material></instance_geometry>";
@@ -104,9 +105,10 @@ inline void writeText(const std::filesystem::path& path, const std::string& text
 
 /// A one-joint robot: a base and a link turning about z whose visual is `visual` and whose
 /// collision is `collision` (mesh file names as the URDF should give them).
-inline std::string fixtureUrdf(const std::string& visual, const std::string& collision, const std::string& material = "") {
-  return "<robot name=\"fixture\"><link name=\"base\"/><link name=\"body\"><visual><geometry><mesh filename=\"" + visual +
-         "\"/></geometry>" + material + "</visual><collision><geometry><mesh filename=\"" + collision +
+inline std::string fixtureUrdf(const std::string& visual, const std::string& collision,
+                               const std::string& material = "") {
+  return "<robot name=\"fixture\"><link name=\"base\"/><link name=\"body\"><visual><geometry><mesh filename=\"" +
+         visual + "\"/></geometry>" + material + "</visual><collision><geometry><mesh filename=\"" + collision +
          "\"/></geometry></collision></link><joint name=\"turn\" type=\"revolute\"><parent link=\"base\"/><child "
          "link=\"body\"/><axis xyz=\"0 0 1\"/><limit lower=\"-3\" upper=\"3\" effort=\"1\" velocity=\"1\"/></joint>"
          "</robot>";

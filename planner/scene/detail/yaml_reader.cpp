@@ -178,8 +178,8 @@ bool Reader::checkJointLimits(Eigen::VectorXd& v, const std::vector<YAML::Node>&
     const double shown_hi = angular ? joint.limits.upper / kDeg : joint.limits.upper;
     const char* unit = angular ? " deg" : " m";
     if (value < joint.limits.lower - 1e-9 || value > joint.limits.upper + 1e-9) {
-      error(places[static_cast<std::size_t>(i)], what + ": joint " + std::to_string(i + 1) + " (" + joint.name +
-                                                     ") " + formatNumber(v[i]) + unit + " is outside its limits " +
+      error(places[static_cast<std::size_t>(i)], what + ": joint " + std::to_string(i + 1) + " (" + joint.name + ") " +
+                                                     formatNumber(v[i]) + unit + " is outside its limits " +
                                                      formatNumber(shown_lo) + " .. " + formatNumber(shown_hi) + unit);
       ok = false;
     }
