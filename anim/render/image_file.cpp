@@ -3,11 +3,13 @@
 // clang-format off
 #include <cstdio>
 #include <jpeglib.h>
+#include <png.h>
 // clang-format on
 
 #include <csetjmp>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <memory>
 
 #include "planner/core/error.hpp"
@@ -43,9 +45,8 @@ struct CloseFile {
 
 }  // namespace
 
-Image readJpeg(const std::string& path) {
-  std::unique_ptr<std::FILE, CloseFile> file(std::fopen(path.c_str(), "rb"));
-  if (!file) planner::fail(path, ": cannot open: ", std::strerror(errno));
+// Decodes a JPEG from the source that `setSource` installs; `path` names it in errors.
+Image decodeJpeg(const std::string& path, const std::function<void(jpeg_decompress_struct&)>& setSource) {
   jpeg_decompress_struct info;
   JpegError error;
   info.err = jpeg_std_error(&error.base);
@@ -60,7 +61,7 @@ Image readJpeg(const std::string& path) {
     planner::fail(path, ": JPEG read failed: ", error.message);
   }
   jpeg_create_decompress(&info);
-  jpeg_stdio_src(&info, file.get());
+  setSource(info);
   jpeg_read_header(&info, TRUE);
   info.out_color_space = info.jpeg_color_space == JCS_CMYK || info.jpeg_color_space == JCS_YCCK ? JCS_CMYK : JCS_RGB;
   jpeg_start_decompress(&info);
@@ -86,6 +87,33 @@ Image readJpeg(const std::string& path) {
   jpeg_destroy_decompress(&info);
   if (warnings > 0) planner::fail(path, ": JPEG read failed: ", error.message);
   return image;
+}
+
+Image readJpeg(const std::string& path) {
+  std::unique_ptr<std::FILE, CloseFile> file(std::fopen(path.c_str(), "rb"));
+  if (!file) planner::fail(path, ": cannot open: ", std::strerror(errno));
+  return decodeJpeg(path, [&](jpeg_decompress_struct& info) { jpeg_stdio_src(&info, file.get()); });
+}
+
+Image decodeImage(const std::uint8_t* data, std::size_t size, const std::string& what) {
+  if (size >= 8 && data[0] == 0x89 && data[1] == 'P' && data[2] == 'N' && data[3] == 'G') {
+    png_image png;
+    std::memset(&png, 0, sizeof png);
+    png.version = PNG_IMAGE_VERSION;
+    if (!png_image_begin_read_from_memory(&png, data, size)) planner::fail(what, ": PNG read failed: ", png.message);
+    png.format = PNG_FORMAT_RGBA;
+    Image image(static_cast<int>(png.width), static_cast<int>(png.height));
+    if (!png_image_finish_read(&png, nullptr, image.data(), 0, nullptr)) {
+      png_image_free(&png);
+      planner::fail(what, ": PNG read failed: ", png.message);
+    }
+    return image;
+  }
+  if (size >= 3 && data[0] == 0xFF && data[1] == 0xD8 && data[2] == 0xFF)
+    return decodeJpeg(what, [&](jpeg_decompress_struct& info) {
+      jpeg_mem_src(&info, const_cast<unsigned char*>(data), static_cast<unsigned long>(size));
+    });
+  planner::fail(what, ": not a PNG or JPEG image (textures are read in those two formats)");
 }
 
 Image readImage(const std::string& path) {

@@ -1,5 +1,7 @@
 #include "anim/render/workcell_view.hpp"
 
+#include <algorithm>
+
 #include "anim/render/image_file.hpp"
 #include "planner/core/error.hpp"
 
@@ -33,22 +35,37 @@ std::optional<GeometryShown> geometryShownFromString(const std::string& text) {
   return std::nullopt;
 }
 
-int WorkcellView::textureOf(const std::string& file, Renderer& renderer) {
-  const auto known = textures_.find(file);
+namespace {
+
+// An embedded texture as an image: decoded from its file bytes, or its raw texels copied.
+Image embeddedImage(const planner::EmbeddedTexture& t, const std::string& what) {
+  if (t.height == 0) return decodeImage(t.data.data(), t.data.size(), what);
+  if (t.data.size() != std::size_t(t.width) * std::size_t(t.height) * 4)
+    planner::fail(what, ": texel data of the wrong size");
+  Image image(t.width, t.height);
+  std::copy(t.data.begin(), t.data.end(), image.data());
+  return image;
+}
+
+}  // namespace
+
+int WorkcellView::textureOf(const planner::PlacedShape& s, Renderer& renderer) {
+  // Files by name; embedded textures by their mesh file and index.
+  const std::string key = s.embedded || s.texture[0] == '*' ? s.shape.mesh_path + s.texture : s.texture;
+  const auto known = textures_.find(key);
   if (known != textures_.end()) return known->second;
   int id = -1;
-  if (!file.empty() && file[0] == '*') {
-    warnings_.push_back("texture " + file +
-                        " is embedded in its mesh file, which is not read: drawn in the "
-                        "material's colour");
-  } else {
-    try {
-      id = renderer.addTexture(readImage(file));
-    } catch (const planner::Error& e) {
-      warnings_.push_back(std::string("texture: ") + e.what() + ": drawn in the material's colour");
-    }
+  try {
+    if (s.embedded)
+      id = renderer.addTexture(embeddedImage(*s.embedded, s.shape.mesh_path + " texture " + s.texture));
+    else if (s.texture[0] == '*')
+      planner::fail(s.shape.mesh_path, ": embedded texture ", s.texture, " is not in the file");
+    else
+      id = renderer.addTexture(readImage(s.texture));
+  } catch (const planner::Error& e) {
+    warnings_.push_back(std::string("texture: ") + e.what() + ": drawn in the material's colour");
   }
-  textures_[file] = id;
+  textures_[key] = id;
   return id;
 }
 
@@ -57,7 +74,7 @@ WorkcellView::WorkcellView(const planner::Workcell& cell, Renderer& renderer, Ge
     const MeshData mesh = tessellate(s.shape, segmentsFor(s.shape));
     triangles_ += mesh.triangleCount();
     Material material = materialOf(s);
-    if (!s.texture.empty() && !mesh.uvs.empty()) material.texture = textureOf(s.texture, renderer);
+    if (!s.texture.empty() && !mesh.uvs.empty()) material.texture = textureOf(s, renderer);
     return Piece{renderer.addMesh(mesh), s.X_BS, material};
   };
   for (const auto& arm : cell.arms) {

@@ -52,7 +52,7 @@ class WorkcellView {
   std::size_t triangles_ = 0;
   std::map<std::string, int> textures_;  ///< image file -> renderer texture (-1: unreadable)
   std::vector<std::string> warnings_;
-  int textureOf(const std::string& file, Renderer& renderer);
+  int textureOf(const planner::PlacedShape& shape, Renderer& renderer);
 };
 
 }  // namespace taskanim::render

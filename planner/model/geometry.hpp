@@ -3,6 +3,7 @@
 // body's frame.
 
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -42,6 +43,14 @@ struct Shape {
   Eigen::AlignedBox3d localBounds() const;
 };
 
+/// A texture image kept inside a mesh file (GLB, some FBX): the file's bytes of a PNG or JPEG
+/// (height 0), or raw texels (RGBA, rows top first) of width x height.
+struct EmbeddedTexture {
+  std::vector<std::uint8_t> data;
+  int width = 0, height = 0;  ///< height 0: `data` is a compressed image file
+  std::string format;         ///< the file's hint: "png", "jpg", "rgba8888", ...
+};
+
 /// A shape placed in a body: X_BS is the pose of the shape S in the body B.
 struct PlacedShape {
   Eigen::Isometry3d X_BS = Eigen::Isometry3d::Identity();
@@ -49,8 +58,9 @@ struct PlacedShape {
   Eigen::Vector4d rgba{0.7, 0.7, 0.7, 1.0};  ///< colour for renderers (visuals only)
   std::string material;
   /// Image file of the diffuse texture (visual meshes with texture coordinates), "" if none;
-  /// the colour multiplies it.
+  /// the colour multiplies it. "*N" names the mesh file's embedded texture N, in `embedded`.
   std::string texture;
+  std::shared_ptr<const EmbeddedTexture> embedded;
 };
 
 /// Human-readable name of a shape type ("box", "sphere", "cylinder", "mesh").

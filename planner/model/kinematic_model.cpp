@@ -129,6 +129,7 @@ void appendVisual(const urdf::Visual& element, const ShapeSource& src, const std
       piece.material = part.material;
     }
     piece.texture = part.texture;
+    piece.embedded = part.embedded;
     out.push_back(std::move(piece));
   }
 }

@@ -39,7 +39,29 @@ struct PartBuilder {
   std::optional<Eigen::Vector4d> rgba;
   std::string material;
   std::string texture;
+  std::shared_ptr<const EmbeddedTexture> embedded;
 };
+
+// The image of an embedded texture ("*N"), copied out of assimp's scene; null if it has none.
+std::shared_ptr<const EmbeddedTexture> embeddedTexture(const aiScene* scene, const std::string& name) {
+  const aiTexture* t = scene->GetEmbeddedTexture(name.c_str());
+  if (t == nullptr || t->pcData == nullptr) return nullptr;
+  auto out = std::make_shared<EmbeddedTexture>();
+  out->format = t->achFormatHint;
+  if (t->mHeight == 0) {
+    const auto* bytes = reinterpret_cast<const std::uint8_t*>(t->pcData);
+    out->data.assign(bytes, bytes + t->mWidth);
+    return out;
+  }
+  out->width = static_cast<int>(t->mWidth);
+  out->height = static_cast<int>(t->mHeight);
+  out->data.reserve(std::size_t(t->mWidth) * t->mHeight * 4);
+  for (std::size_t i = 0; i < std::size_t(t->mWidth) * t->mHeight; ++i) {
+    const aiTexel& x = t->pcData[i];
+    out->data.insert(out->data.end(), {x.r, x.g, x.b, x.a});
+  }
+  return out;
+}
 
 // The diffuse texture a material names: a file beside the mesh file (URL-ish prefixes and
 // escapes that exporters write undone), "*N" for an embedded one, "" for none.
@@ -115,6 +137,7 @@ void appendNode(NodeWalk& walk, const aiNode* node, const aiMatrix4x4& parent) {
       part.rgba = diffuseOf(material);
       if (material) part.material = material->GetName().C_Str();
       part.texture = textureOf(material, walk.path);
+      if (!part.texture.empty() && part.texture[0] == '*') part.embedded = embeddedTexture(scene, part.texture);
       walk.parts.push_back(std::move(part));
     }
     PartBuilder& part = walk.parts[it->second];
@@ -146,7 +169,7 @@ std::vector<MeshPart> loadMeshParts(const std::string& path, const Eigen::Vector
   appendNode(walk, scene->mRootNode, root);
   std::vector<MeshPart> parts;
   for (auto& b : walk.parts)
-    if (!b.mesh->triangles.empty()) parts.push_back(MeshPart{b.mesh, b.rgba, b.material, b.texture});
+    if (!b.mesh->triangles.empty()) parts.push_back(MeshPart{b.mesh, b.rgba, b.material, b.texture, b.embedded});
   if (parts.empty()) fail("mesh '", path, "': holds no triangles");
   return parts;
 }

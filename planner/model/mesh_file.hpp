@@ -26,8 +26,9 @@ struct MeshPart {
   std::string material;                 ///< the material's name in the file
   /// The material's diffuse texture: an image file (resolved against the mesh file's folder)
   /// when the file names one and the part has texture coordinates (then mesh->uvs is filled);
-  /// "*N" for a texture embedded in the file (GLB), which is not read.
+  /// "*N" for a texture embedded in the file (GLB), whose image is then `embedded`.
   std::string texture;
+  std::shared_ptr<const EmbeddedTexture> embedded;
 };
 
 /// Reads a mesh file into one part per material (in the order the materials first appear),

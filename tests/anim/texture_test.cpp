@@ -8,7 +8,10 @@
 #include <jpeglib.h>
 // clang-format on
 
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "anim/render/image.hpp"
 #include "anim/render/image_file.hpp"
@@ -109,7 +112,73 @@ bool bluish(render::Rgba8 p) {
   return p[2] > p[0] + 60;
 }
 
+// The same card as a GLB (glTF binary: Y up, texture coordinates with v down) whose PNG texture
+// is embedded in the file.
+void writeGlbCard(const fs::path& path, const std::vector<std::uint8_t>& png) {
+  const float pos[12] = {-0.2f, 0, 0, 0.2f, 0, 0, 0.2f, 0.4f, 0, -0.2f, 0.4f, 0};
+  const float uv[8] = {0, 1, 1, 1, 1, 0, 0, 0};
+  const std::uint16_t idx[6] = {0, 1, 2, 0, 2, 3};
+  std::vector<std::uint8_t> bin(92);
+  std::memcpy(bin.data(), pos, 48);
+  std::memcpy(bin.data() + 48, uv, 32);
+  std::memcpy(bin.data() + 80, idx, 12);
+  bin.insert(bin.end(), png.begin(), png.end());
+  while (bin.size() % 4) bin.push_back(0);
+  std::string json =
+      R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
+      R"("meshes":[{"primitives":[{"attributes":{"POSITION":0,"TEXCOORD_0":1},"indices":2,"material":0}]}],)"
+      R"("materials":[{"pbrMetallicRoughness":{"baseColorTexture":{"index":0}}}],)"
+      R"("textures":[{"source":0}],"images":[{"bufferView":3,"mimeType":"image/png"}],)"
+      R"("buffers":[{"byteLength":)" +
+      std::to_string(bin.size()) +
+      R"(}],"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},)"
+      R"({"buffer":0,"byteOffset":48,"byteLength":32},{"buffer":0,"byteOffset":80,"byteLength":12},)"
+      R"({"buffer":0,"byteOffset":92,"byteLength":)" +
+      std::to_string(png.size()) +
+      R"(}],"accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[-0.2,0,0],)"
+      R"("max":[0.2,0.4,0]},{"bufferView":1,"componentType":5126,"count":4,"type":"VEC2"},)"
+      R"({"bufferView":2,"componentType":5123,"count":6,"type":"SCALAR"}]})";
+  while (json.size() % 4) json += ' ';
+  std::ofstream out(path, std::ios::binary);
+  auto u32 = [&](std::uint32_t v) { out.write(reinterpret_cast<const char*>(&v), 4); };
+  u32(0x46546C67);
+  u32(2);
+  u32(static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
+  u32(static_cast<std::uint32_t>(json.size()));
+  u32(0x4E4F534A);
+  out.write(json.data(), static_cast<std::streamsize>(json.size()));
+  u32(static_cast<std::uint32_t>(bin.size()));
+  u32(0x004E4942);
+  out.write(reinterpret_cast<const char*>(bin.data()), static_cast<std::streamsize>(bin.size()));
+}
+
 }  // namespace
+
+TEST(Texture, AGlbsEmbeddedTextureIsDrawnTheRightWayUp) {
+  const fs::path dir = texturedScene("unused.png");
+  render::writePng(twoBands(64, 64), (dir / "bands.png").string());
+  std::ifstream in(dir / "bands.png", std::ios::binary);
+  const std::vector<std::uint8_t> png((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  writeGlbCard(dir / "card.glb", png);
+  const auto parts = planner::loadMeshParts((dir / "card.glb").string());
+  ASSERT_EQ(parts.size(), 1u);
+  EXPECT_EQ(parts[0].texture, "*0");
+  ASSERT_NE(parts[0].embedded, nullptr);
+  EXPECT_EQ(parts[0].embedded->height, 0);  // a PNG file's bytes
+  // The card in the URDF is now the GLB.
+  std::ifstream urdf_in(dir / "card.urdf");
+  std::string urdf((std::istreambuf_iterator<char>(urdf_in)), std::istreambuf_iterator<char>());
+  urdf.replace(urdf.find("card.obj"), 8, "card.glb");
+  testutil::writeText(dir / "card.urdf", urdf);
+  std::vector<std::string> warnings;
+  const render::Image image = renderCard(dir, &warnings);
+  EXPECT_TRUE(warnings.empty()) << (warnings.empty() ? "" : warnings[0]);
+  EXPECT_TRUE(reddish(image.at(100, 70)));
+  EXPECT_TRUE(bluish(image.at(100, 130)));
+  // Broken embedded bytes fall back to the colour, with a warning naming the mesh file.
+  EXPECT_ERROR_CONTAINS(render::decodeImage(png.data(), 3, "x.glb texture *0"), "x.glb texture *0");
+  fs::remove_all(dir);
+}
 
 TEST(Texture, PngAndJpegTexturesAreDrawnTheRightWayUp) {
   for (const std::string format : {"png", "jpg"}) {
@@ -119,6 +188,15 @@ TEST(Texture, PngAndJpegTexturesAreDrawnTheRightWayUp) {
       render::writePng(bands, (dir / "bands.png").string());
     else
       writeJpeg(bands, (dir / "bands.jpg").string());
+    {  // the same image decoded from memory (an embedded texture) as from its file
+      std::ifstream in(dir / ("bands." + format), std::ios::binary);
+      const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      const render::Image a = render::decodeImage(bytes.data(), bytes.size(), "bands");
+      const render::Image b = render::readImage((dir / ("bands." + format)).string());
+      ASSERT_EQ(a.width(), b.width());
+      EXPECT_EQ(a.at(10, 5), b.at(10, 5));
+      EXPECT_EQ(a.at(10, 60), b.at(10, 60));
+    }
     const auto parts = planner::loadMeshParts((dir / "card.obj").string());
     ASSERT_EQ(parts.size(), 1u);
     EXPECT_EQ(parts[0].texture, (dir / ("bands." + format)).string());
