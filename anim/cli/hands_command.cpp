@@ -46,13 +46,7 @@ int runHands(const Args& args) {
   table.text("--figure", figure);
   table.text("--arm", arm);
   table.text("-o,--output", output);
-  table.value("--size", [&](const std::string& v) {
-    const auto size = toSize(v, 64, 4096);
-    if (!size) return "--size '" + v + "': expected WIDTHxHEIGHT within 64 .. 4096, e.g. 480x400";
-    width = size->first;
-    height = size->second;
-    return std::string();
-  });
+  table.size("--size", 64, 4096, "480x400", width, height);
   if (auto status = table.parse(args)) return *status;
   if (figure.empty()) return usage("expected --figure FIGURE.urdf");
   if (arm != "right" && arm != "left") return usage("--arm '" + arm + "': expected right or left");

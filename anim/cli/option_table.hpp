@@ -46,6 +46,19 @@ class OptionTable {
       return std::string();
     });
   }
+  /// An image size WxH, each side within low .. high ("e.g. `example`" in the message).
+  void size(const std::string& names, int low, int high, const std::string& example, int& width, int& height) {
+    const std::string name = split(names).back();
+    value(names, [=, &width, &height](const std::string& v) {
+      const auto s = toSize(v, low, high);
+      if (!s)
+        return name + " '" + v + "': expected WIDTHxHEIGHT within " + std::to_string(low) + " .. " +
+               std::to_string(high) + ", e.g. " + example;
+      width = s->first;
+      height = s->second;
+      return std::string();
+    });
+  }
   /// A flag that sets `into` to `to`.
   void flag(const std::string& names, bool& into, bool to = true) {
     app_.add_flag_callback(names, [&into, to] { into = to; });

@@ -105,13 +105,7 @@ int runReach(const Args& args) {
     options.chair = *x * M_PI / 180.0;
     return std::string();
   });
-  table.value("--size", [&](const std::string& v) {
-    const auto size = toSize(v, 64, 4096);
-    if (!size) return "--size '" + v + "': expected WIDTHxHEIGHT within 64 .. 4096, e.g. 800x600";
-    width = size->first;
-    height = size->second;
-    return std::string();
-  });
+  table.size("--size", 64, 4096, "800x600", width, height);
   bool collisions = true;
   table.flag("--no-collisions", collisions, false);
   table.flag("--quiet", quiet);

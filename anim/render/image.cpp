@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <memory>
 
 #include "anim/render/atomic_file.hpp"
@@ -146,25 +147,25 @@ void writePng(const Image& image, const std::string& path) {
   out.commit();
 }
 
-Image readPng(const std::string& path) {
-  FilePtr file(std::fopen(path.c_str(), "rb"));
-  if (!file) planner::fail(path, ": cannot open: ", std::strerror(errno));
-  unsigned char signature[8];
-  if (std::fread(signature, 1, 8, file.get()) != 8 || png_sig_cmp(signature, 0, 8) != 0)
-    planner::fail(path, ": not a PNG file");
+namespace {
+
+// libpng's read of an image whose 8 signature bytes are already taken; `attach` sets the
+// source (a file, memory). `what` names it in errors.
+Image readPngStream(const std::string& what, const std::function<void(png_structp)>& attach) {
   std::string message;
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &message, pngError, pngWarning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info) {
     png_destroy_read_struct(&png, nullptr, nullptr);
-    planner::fail(path, ": libpng could not start");
+    planner::fail(what, ": libpng could not start");
   }
   Image image;
+  std::vector<png_bytep> rows;  // before setjmp: a longjmp skips destructors
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
-    planner::fail(path, ": PNG read failed: ", message);
+    planner::fail(what, ": PNG read failed: ", message);
   }
-  png_init_io(png, file.get());
+  attach(png);
   png_set_sig_bytes(png, 8);
   png_read_info(png, info);
   png_set_expand(png);
@@ -173,12 +174,41 @@ Image readPng(const std::string& path) {
   png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
   png_read_update_info(png, info);
   image.resize(int(png_get_image_width(png, info)), int(png_get_image_height(png, info)));
-  std::vector<png_bytep> rows(image.height());
-  for (int y = 0; y < image.height(); ++y) rows[y] = image.row(y);
+  rows.resize(std::size_t(image.height()));
+  for (int y = 0; y < image.height(); ++y) rows[std::size_t(y)] = image.row(y);
   png_read_image(png, rows.data());
   png_read_end(png, nullptr);
   png_destroy_read_struct(&png, &info, nullptr);
   return image;
+}
+
+struct MemoryCursor {
+  const std::uint8_t* data;
+  std::size_t size, at;
+};
+
+void readFromMemory(png_structp png, png_bytep out, png_size_t n) {
+  auto* c = static_cast<MemoryCursor*>(png_get_io_ptr(png));
+  if (n > c->size - c->at) png_error(png, "the data ends early");
+  std::memcpy(out, c->data + c->at, n);
+  c->at += n;
+}
+
+}  // namespace
+
+Image readPng(const std::string& path) {
+  FilePtr file(std::fopen(path.c_str(), "rb"));
+  if (!file) planner::fail(path, ": cannot open: ", std::strerror(errno));
+  unsigned char signature[8];
+  if (std::fread(signature, 1, 8, file.get()) != 8 || png_sig_cmp(signature, 0, 8) != 0)
+    planner::fail(path, ": not a PNG file");
+  return readPngStream(path, [&](png_structp png) { png_init_io(png, file.get()); });
+}
+
+Image decodePng(const std::uint8_t* data, std::size_t size, const std::string& what) {
+  if (size < 8 || png_sig_cmp(data, 0, 8) != 0) planner::fail(what, ": not a PNG file");
+  MemoryCursor cursor{data, size, 8};
+  return readPngStream(what, [&](png_structp png) { png_set_read_fn(png, &cursor, readFromMemory); });
 }
 
 }  // namespace taskanim::render

@@ -51,5 +51,7 @@ std::uint8_t linearToSrgb(float v);
 void writePng(const Image& image, const std::string& path);
 /// Reads an 8-bit RGB or RGBA PNG. Throws planner::Error naming the path.
 Image readPng(const std::string& path);
+/// The same from a PNG file's bytes in memory; `what` names them in errors.
+Image decodePng(const std::uint8_t* data, std::size_t size, const std::string& what);
 
 }  // namespace taskanim::render

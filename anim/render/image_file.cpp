@@ -3,7 +3,6 @@
 // clang-format off
 #include <cstdio>
 #include <jpeglib.h>
-#include <png.h>
 // clang-format on
 
 #include <csetjmp>
@@ -96,19 +95,8 @@ Image readJpeg(const std::string& path) {
 }
 
 Image decodeImage(const std::uint8_t* data, std::size_t size, const std::string& what) {
-  if (size >= 8 && data[0] == 0x89 && data[1] == 'P' && data[2] == 'N' && data[3] == 'G') {
-    png_image png;
-    std::memset(&png, 0, sizeof png);
-    png.version = PNG_IMAGE_VERSION;
-    if (!png_image_begin_read_from_memory(&png, data, size)) planner::fail(what, ": PNG read failed: ", png.message);
-    png.format = PNG_FORMAT_RGBA;
-    Image image(static_cast<int>(png.width), static_cast<int>(png.height));
-    if (!png_image_finish_read(&png, nullptr, image.data(), 0, nullptr)) {
-      png_image_free(&png);
-      planner::fail(what, ": PNG read failed: ", png.message);
-    }
-    return image;
-  }
+  if (size >= 8 && data[0] == 0x89 && data[1] == 'P' && data[2] == 'N' && data[3] == 'G')
+    return decodePng(data, size, what);
   if (size >= 3 && data[0] == 0xFF && data[1] == 0xD8 && data[2] == 0xFF)
     return decodeJpeg(what, [&](jpeg_decompress_struct& info) {
       jpeg_mem_src(&info, const_cast<unsigned char*>(data), static_cast<unsigned long>(size));

@@ -3,6 +3,7 @@
 // checker (scenes, timing problems, the scene sections other modules read) reports.
 
 #include <string>
+#include <vector>
 
 namespace planner {
 
@@ -20,5 +21,9 @@ struct Diagnostic {
   std::string message;
   std::string toString() const;
 };
+
+/// Throws planner::Error with every diagnostic, one FILE:LINE:COL: error: ... a line, when there
+/// are any.
+void throwIfAny(const std::vector<Diagnostic>& problems);
 
 }  // namespace planner

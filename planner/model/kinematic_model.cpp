@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -47,8 +48,8 @@ Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
   return X;
 }
 
-Shape convertGeometry(const urdf::GeometrySharedPtr& geometry, const std::string& path, const Eigen::Vector3d& scale,
-                      const std::string& where) {
+// A primitive of a URDF element (meshes are read through ShapeSource::meshParts).
+Shape convertPrimitive(const urdf::GeometrySharedPtr& geometry, const std::string& where) {
   if (!geometry) fail(where, ": has no geometry");
   switch (geometry->type) {
     case urdf::Geometry::BOX: {
@@ -62,11 +63,7 @@ Shape convertGeometry(const urdf::GeometrySharedPtr& geometry, const std::string
       return Shape::cylinder(cyl.radius, cyl.length);
     }
     case urdf::Geometry::MESH:
-      try {
-        return Shape::fromMesh(loadMesh(path, scale), path);
-      } catch (const Error& e) {
-        fail(where, ": ", e.what());
-      }
+      break;
   }
   fail(where, ": unsupported geometry type ", static_cast<int>(geometry->type));
 }
@@ -84,16 +81,33 @@ std::pair<std::string, Eigen::Vector3d> meshFileOf(const urdf::GeometrySharedPtr
   }
 }
 
+// Where a URDF's shapes come from: its folder, the package path, and the mesh files read so
+// far (a link's visual and collision often name the same file: it is read once).
 struct ShapeSource {
   std::string base_dir;
   const PackagePath& packages;
+  mutable std::map<std::string, std::vector<MeshPart>> read;
+
+  const std::vector<MeshPart>& meshParts(const std::string& path, const Eigen::Vector3d& scale,
+                                         const std::string& where) const {
+    char key[64];
+    std::snprintf(key, sizeof key, " %.17g %.17g %.17g", scale.x(), scale.y(), scale.z());
+    const auto known = read.find(path + key);
+    if (known != read.end()) return known->second;
+    try {
+      return read.emplace(path + key, loadMeshParts(path, scale)).first->second;
+    } catch (const Error& e) {
+      fail(where, ": ", e.what());
+    }
+  }
 };
 
 PlacedShape convertCollision(const urdf::Collision& element, const ShapeSource& src, const std::string& where) {
   PlacedShape placed;
   placed.X_BS = toIsometry(element.origin);
   const auto [path, scale] = meshFileOf(element.geometry, src.base_dir, src.packages, where);
-  placed.shape = convertGeometry(element.geometry, path, scale, where);
+  placed.shape = path.empty() ? convertPrimitive(element.geometry, where)
+                              : Shape::fromMesh(mergeMeshParts(src.meshParts(path, scale, where)), path);
   return placed;
 }
 
@@ -111,17 +125,11 @@ void appendVisual(const urdf::Visual& element, const ShapeSource& src, const std
   }
   const auto [path, scale] = meshFileOf(element.geometry, src.base_dir, src.packages, where);
   if (path.empty()) {
-    placed.shape = convertGeometry(element.geometry, path, scale, where);
+    placed.shape = convertPrimitive(element.geometry, where);
     out.push_back(std::move(placed));
     return;
   }
-  std::vector<MeshPart> parts;
-  try {
-    parts = loadMeshParts(path, scale);
-  } catch (const Error& e) {
-    fail(where, ": ", e.what());
-  }
-  for (auto& part : parts) {
+  for (const auto& part : src.meshParts(path, scale, where)) {
     PlacedShape piece = placed;
     piece.shape = Shape::fromMesh(part.mesh, path);
     if (part.rgba) {

@@ -174,8 +174,7 @@ std::vector<MeshPart> loadMeshParts(const std::string& path, const Eigen::Vector
   return parts;
 }
 
-TriangleMeshPtr loadMesh(const std::string& path, const Eigen::Vector3d& scale) {
-  const std::vector<MeshPart> parts = loadMeshParts(path, scale);
+TriangleMeshPtr mergeMeshParts(const std::vector<MeshPart>& parts) {
   if (parts.size() == 1 && parts.front().mesh->uvs.empty()) return parts.front().mesh;
   auto merged = std::make_shared<TriangleMesh>();
   for (const auto& part : parts) {
@@ -184,6 +183,10 @@ TriangleMeshPtr loadMesh(const std::string& path, const Eigen::Vector3d& scale) 
     for (const auto& t : part.mesh->triangles) merged->triangles.push_back(t + Eigen::Vector3i::Constant(base));
   }
   return merged;
+}
+
+TriangleMeshPtr loadMesh(const std::string& path, const Eigen::Vector3d& scale) {
+  return mergeMeshParts(loadMeshParts(path, scale));
 }
 
 }  // namespace planner

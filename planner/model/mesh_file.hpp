@@ -36,6 +36,8 @@ struct MeshPart {
 /// Throws planner::Error naming the file when it cannot be read or holds no triangles.
 std::vector<MeshPart> loadMeshParts(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
 
+/// The parts as one triangle mesh (collision geometry), without texture coordinates.
+TriangleMeshPtr mergeMeshParts(const std::vector<MeshPart>& parts);
 /// The same file as one triangle mesh (collision geometry): the parts merged.
 TriangleMeshPtr loadMesh(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
 

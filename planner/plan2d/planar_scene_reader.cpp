@@ -26,12 +26,7 @@ class SectionReader {
 
  private:
   // Throws with every problem found so far, if any.
-  void finish() {
-    if (r_.problems.empty()) return;
-    std::string text;
-    for (const auto& d : r_.problems) text += (text.empty() ? "" : "\n") + d.toString();
-    throw Error(text);
-  }
+  void finish() { throwIfAny(r_.problems); }
   void readHeader();
   void readArmSettings();
   void readArm(int a);

@@ -44,11 +44,8 @@ SceneCheck checkScene(const std::string& path, const IkFactory& ik) {
 
 std::shared_ptr<Workcell> loadSceneDocument(const SceneDocument& doc, const IkFactory& ik) {
   SceneCheck check = checkSceneDocument(doc, ik);
-  if (!check.ok()) {
-    std::string text;
-    for (const auto& p : check.problems) text += (text.empty() ? "" : "\n") + p.toString();
-    throw Error(text);
-  }
+  throwIfAny(check.problems);
+  if (!check.workcell) fail(doc.file, ": no workcell could be read");
   return check.workcell;
 }
 

@@ -187,12 +187,7 @@ class ProblemLoader {
   TimingProblem load();
 
  private:
-  void finish() {
-    if (r_.problems.empty()) return;
-    std::string all;
-    for (const auto& p : r_.problems) all += (all.empty() ? "" : "\n") + p.toString();
-    throw Error(all);
-  }
+  void finish() { throwIfAny(r_.problems); }
   void readSettings();
   void readArm(const YAML::Node& a, std::size_t i);
   void readArms();
