@@ -57,6 +57,7 @@ const std::vector<Command>& commands() {
       {"info", "print a robot's kinematic tree from its URDF", runInfo},
       {"render", "render a scene offscreen (still, orbit video, contact sheet) or replay a planned path", runRender},
       {"topp", "time-optimal motion along a path: torque, no-slip and closed-chain bounds", runTopp},
+      {"plan", "plan a multi-arm manipulation path in 3D: regrasps, hand-overs (thesis chapter 4)", runPlan},
       {"plan2d", "plan a two-arm manipulation path in the plane (resolution-complete)", runPlan2d},
       {"validate", "check a manipulation path against its scene, independently of the planner", runValidate},
       {"reach", "the reach envelope of a seated figure's hand, drawn around the figure", runReach},

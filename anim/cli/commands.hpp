@@ -22,6 +22,7 @@ int runInfo(const Args& args);
 int runRender(const Args& args);
 int runTopp(const Args& args);
 int runPlan2d(const Args& args);
+int runPlan(const Args& args);
 int runValidate(const Args& args);
 int runReach(const Args& args);
 int runHands(const Args& args);

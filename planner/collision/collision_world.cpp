@@ -2,6 +2,8 @@
 
 #include <fcl/fcl.h>
 
+#include "planner/collision/detail/fcl_geometry.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,18 +13,6 @@
 #include "planner/model/kinematics.hpp"
 
 namespace planner {
-namespace detail {
-
-struct FclShape {
-  std::shared_ptr<fcl::CollisionGeometryd> geometry;
-  Eigen::Isometry3d X_BS;
-};
-
-struct FclGeometry {
-  std::vector<std::vector<FclShape>> bodies;  ///< per body
-};
-
-}  // namespace detail
 
 namespace {
 

@@ -57,12 +57,24 @@ std::string quoted(const std::string& s) {
   return json(s).dump();
 }
 
+void graspList(std::string& out, const std::vector<ArmGrasp>& grasps) {
+  out += "[";
+  for (std::size_t g = 0; g < grasps.size(); ++g)
+    out += std::string(g ? ", " : "") + "{\"arm\": " + quoted(grasps[g].arm) + ", \"grasp\": " +
+           quoted(grasps[g].grasp) + ", \"ik\": " + quoted(grasps[g].ik) + "}";
+  out += "]";
+}
+
 }  // namespace
 
 std::string toJson(const ManipulationPath& path) {
   // Written by hand (not through json::dump) to keep one configuration per line: the files are
   // large and people read them.
-  std::string out = "{\n  \"format\": \"taskanim-manipulation-path\",\n  \"version\": 1,\n";
+  // Version 2 adds transit segments' "holding" arms; files without them stay version 1.
+  bool holding = false;
+  for (const auto& s : path.segments) holding = holding || !s.holding.empty();
+  std::string out = "{\n  \"format\": \"taskanim-manipulation-path\",\n  \"version\": ";
+  out += holding ? "2,\n" : "1,\n";
   out += "  \"planner\": " + quoted(path.planner) + ",\n";
   out += "  \"scene\": " + quoted(path.scene) + ",\n";
   out += "  \"resting_on\": " + quoted(path.resting_on) + ",\n";
@@ -79,11 +91,13 @@ std::string toJson(const ManipulationPath& path) {
   for (std::size_t si = 0; si < path.segments.size(); ++si) {
     const PathSegment& s = path.segments[si];
     out += si ? ",\n    {" : "\n    {";
-    out += "\"kind\": " + quoted(toString(s.kind)) + ", \"grasps\": [";
-    for (std::size_t g = 0; g < s.grasps.size(); ++g)
-      out += std::string(g ? ", " : "") + "{\"arm\": " + quoted(s.grasps[g].arm) +
-             ", \"grasp\": " + quoted(s.grasps[g].grasp) + ", \"ik\": " + quoted(s.grasps[g].ik) + "}";
-    out += "],\n     \"configurations\": [";
+    out += "\"kind\": " + quoted(toString(s.kind)) + ", \"grasps\": ";
+    graspList(out, s.grasps);
+    if (!s.holding.empty()) {
+      out += ", \"holding\": ";
+      graspList(out, s.holding);
+    }
+    out += ",\n     \"configurations\": [";
     for (std::size_t c = 0; c < s.configs.size(); ++c) {
       const SystemConfig& q = s.configs[c];
       out += c ? ",\n       {\"q\": [" : "\n       {\"q\": [";
@@ -138,6 +152,20 @@ struct Reading {
   }
 };
 
+std::vector<ArmGrasp> readGrasps(const Reading& r, const json& list, const std::string& w) {
+  std::vector<ArmGrasp> out;
+  const json& grasps = r.array(list, w);
+  for (std::size_t g = 0; g < grasps.size(); ++g) {
+    const std::string wg = w + "[" + std::to_string(g) + "]";
+    ArmGrasp ag;
+    ag.arm = r.text(r.key(grasps[g], wg, "arm"), wg + ".arm");
+    ag.grasp = r.text(r.key(grasps[g], wg, "grasp"), wg + ".grasp");
+    if (grasps[g].contains("ik")) ag.ik = r.text(grasps[g]["ik"], wg + ".ik");
+    out.push_back(ag);
+  }
+  return out;
+}
+
 }  // namespace
 
 ManipulationPath readManipulationPath(const std::string& file) {
@@ -167,7 +195,8 @@ ManipulationPath readManipulationPath(const std::string& file) {
   if (format != "taskanim-manipulation-path")
     r.bad("format", "expected \"taskanim-manipulation-path\", got \"" + format + "\"");
   const double version = r.num(r.key(root, "top level", "version"), "version");
-  if (version != 1) r.bad("version", "this TaskAnim reads version 1, the file is version " + std::to_string(version));
+  if (version != 1 && version != 2)
+    r.bad("version", "this TaskAnim reads versions 1 and 2, the file is version " + std::to_string(version));
   path.planner = r.text(r.key(root, "top level", "planner"), "planner");
   path.scene = r.text(r.key(root, "top level", "scene"), "scene");
   if (root.contains("resting_on")) path.resting_on = r.text(root["resting_on"], "resting_on");
@@ -187,15 +216,8 @@ ManipulationPath readManipulationPath(const std::string& file) {
       s.kind = PathSegment::Kind::Transfer;
     else
       r.bad(w + ".kind", "expected \"transit\" or \"transfer\", got \"" + kind + "\"");
-    const json& grasps = r.array(r.key(segs[si], w, "grasps"), w + ".grasps");
-    for (std::size_t g = 0; g < grasps.size(); ++g) {
-      const std::string wg = w + ".grasps[" + std::to_string(g) + "]";
-      ArmGrasp ag;
-      ag.arm = r.text(r.key(grasps[g], wg, "arm"), wg + ".arm");
-      ag.grasp = r.text(r.key(grasps[g], wg, "grasp"), wg + ".grasp");
-      if (grasps[g].contains("ik")) ag.ik = r.text(grasps[g]["ik"], wg + ".ik");
-      s.grasps.push_back(ag);
-    }
+    s.grasps = readGrasps(r, r.key(segs[si], w, "grasps"), w + ".grasps");
+    if (segs[si].contains("holding")) s.holding = readGrasps(r, segs[si]["holding"], w + ".holding");
     const json& configs = r.array(r.key(segs[si], w, "configurations"), w + ".configurations");
     for (std::size_t c = 0; c < configs.size(); ++c) {
       const std::string wc = w + ".configurations[" + std::to_string(c) + "]";

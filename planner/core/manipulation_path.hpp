@@ -23,6 +23,9 @@ struct PathSegment {
   enum class Kind { Transit, Transfer };
   Kind kind = Kind::Transit;
   std::vector<ArmGrasp> grasps;       ///< transfer: the working arms; transit: empty
+  /// Transit only: arms that hold the object still while the others move (a change of grasp
+  /// in the air, thesis figure 4.2); empty when the object rests on its support.
+  std::vector<ArmGrasp> holding;
   std::vector<SystemConfig> configs;  ///< consecutive configurations, straight segments between
 };
 

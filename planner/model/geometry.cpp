@@ -89,4 +89,13 @@ const char* toString(ShapeType type) {
   return "?";
 }
 
+Eigen::AlignedBox3d shapesBounds(const std::vector<PlacedShape>& shapes) {
+  Eigen::AlignedBox3d box;
+  for (const auto& s : shapes) {
+    const Eigen::AlignedBox3d local = s.shape.localBounds();
+    for (int c = 0; c < 8; ++c) box.extend(s.X_BS * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+  }
+  return box;
+}
+
 }  // namespace planner

@@ -63,6 +63,9 @@ struct PlacedShape {
   std::shared_ptr<const EmbeddedTexture> embedded;
 };
 
+/// Axis-aligned bounds of placed shapes in their common frame.
+Eigen::AlignedBox3d shapesBounds(const std::vector<PlacedShape>& shapes);
+
 /// Human-readable name of a shape type ("box", "sphere", "cylinder", "mesh").
 const char* toString(ShapeType type);
 

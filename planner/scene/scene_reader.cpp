@@ -32,15 +32,6 @@ Eigen::Matrix3d boxInertia(double mass, const Eigen::Vector3d& size) {
   return I;
 }
 
-Eigen::AlignedBox3d shapesBounds(const std::vector<PlacedShape>& shapes) {
-  Eigen::AlignedBox3d box;
-  for (const auto& s : shapes) {
-    const Eigen::AlignedBox3d local = s.shape.localBounds();
-    for (int c = 0; c < 8; ++c) box.extend(s.X_BS * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
-  }
-  return box;
-}
-
 // ---- arms ----------------------------------------------------------------------------------
 
 // The URDF of an arm entry, loaded; false after reporting why not.
@@ -369,7 +360,7 @@ SceneRead readWorkcell(const SceneDocument& doc, const IkFactory& ik_factory) {
   cell->source = doc.file;
   Context c{r, *cell, result.places};
   const YAML::Node& root = doc.root;
-  if (!r.map(root, "scene", {"name", "gravity", "arms", "object", "obstacles", "initial", "goal", "view", "plan2d"},
+  if (!r.map(root, "scene", {"name", "gravity", "arms", "object", "obstacles", "initial", "goal", "view", "plan2d", "plan3d"},
              {"name", "arms", "object", "initial", "goal"})) {
     result.problems = r.problems;
     return result;

@@ -51,17 +51,26 @@ ContactAllowance Workcell::allowedContacts(const CollisionWorld& world, const Ta
   for (const auto& [arm_name, grasp] : state.grasps) {
     const int a = findArm(arm_name);
     if (a < 0) continue;
-    const auto& arm = arms[static_cast<std::size_t>(a)];
-    const auto& model = *arm.model;
-    // The hand: the links rigidly attached to the end effector, up to the last movable joint,
-    // and the link just before it (the fingers' palm may sit there).
-    int l = arm.end_effector_link;
-    while (l > 0 && model.joint(model.link(l).parent_joint).type == JointType::Fixed) l = model.link(l).parent_link;
-    for (int k = 0; k < model.numLinks(); ++k) {
-      if (!model.isAncestorOrSelf(l, k)) continue;
-      const int body = world.arm(a).link_body[static_cast<std::size_t>(k)];
-      if (body >= 0) allowed.emplace_back(object_body, body);
-    }
+    const ContactAllowance hand = handContacts(world, a);
+    allowed.insert(allowed.end(), hand.begin(), hand.end());
+  }
+  return allowed;
+}
+
+ContactAllowance Workcell::handContacts(const CollisionWorld& world, int a) const {
+  ContactAllowance allowed;
+  const int object_body = world.objectBody();
+  if (object_body < 0) return allowed;
+  const auto& arm = arms.at(static_cast<std::size_t>(a));
+  const auto& model = *arm.model;
+  // The hand: the links rigidly attached to the end effector, up to the last movable joint,
+  // and the link just before it (the fingers' palm may sit there).
+  int l = arm.end_effector_link;
+  while (l > 0 && model.joint(model.link(l).parent_joint).type == JointType::Fixed) l = model.link(l).parent_link;
+  for (int k = 0; k < model.numLinks(); ++k) {
+    if (!model.isAncestorOrSelf(l, k)) continue;
+    const int body = world.arm(a).link_body[static_cast<std::size_t>(k)];
+    if (body >= 0) allowed.emplace_back(object_body, body);
   }
   return allowed;
 }

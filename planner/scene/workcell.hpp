@@ -92,6 +92,9 @@ struct Workcell {
   /// Contacts a state allows: the grasping arms' hands against the object, and the object on
   /// its support.
   ContactAllowance allowedContacts(const CollisionWorld& world, const TaskState& state) const;
+  /// The pairs (object, hand link) of arm `arm`: its end effector's links up to the last
+  /// movable joint and beyond (fingers), which may touch the object it grasps.
+  ContactAllowance handContacts(const CollisionWorld& world, int arm) const;
   /// X_BG: where arm `arm` must put its end effector, in its base frame, to hold the object at
   /// X_WO with grasp location `grasp`.
   Eigen::Isometry3d graspTarget(int arm, int grasp, const Eigen::Isometry3d& X_WO) const;

@@ -93,7 +93,15 @@ bool checkShape(Checker& k) {
   return true;
 }
 
-// Start, goal, alternation and meeting points.
+bool sameArmGrasps(const std::vector<ArmGrasp>& a, const std::vector<ArmGrasp>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].arm != b[i].arm || a[i].grasp != b[i].grasp) return false;
+  return true;
+}
+
+// Start, goal, alternation (a change of grasp in the air may take several transit paths in a
+// row, each with other holding arms) and meeting points.
 void checkEnds(Checker& k) {
   const auto& segs = k.path.segments;
   const double start = difference(segs.front().configs.front(), k.cell.initial.config);
@@ -105,10 +113,13 @@ void checkEnds(Checker& k) {
     k.problem(Kind::Endpoints, "the path does not end at the scene's goal state (off by " + number(end) + ")",
               static_cast<int>(segs.size()) - 1, static_cast<int>(segs.back().configs.size()) - 1);
   for (std::size_t si = 1; si < segs.size(); ++si) {
-    if (segs[si].kind == segs[si - 1].kind)
+    const bool regrasp = segs[si].kind == PathSegment::Kind::Transit &&
+                         segs[si - 1].kind == PathSegment::Kind::Transit && !sameArmGrasps(segs[si].holding, segs[si - 1].holding);
+    if (segs[si].kind == segs[si - 1].kind && !regrasp)
       k.problem(Kind::Alternation,
                 "segments " + std::to_string(si - 1) + " and " + std::to_string(si) + " are both " +
-                    toString(segs[si].kind) + " paths; transit and transfer paths alternate",
+                    toString(segs[si].kind) + " paths; transit and transfer paths alternate (transit paths in a "
+                    "row only with different holding arms)",
                 static_cast<int>(si));
     const double d = difference(segs[si - 1].configs.back(), segs[si].configs.front());
     if (d > k.options.meet_tolerance)
@@ -141,7 +152,35 @@ std::vector<std::pair<int, int>> segmentHolders(Checker& k, std::size_t si, Task
   } else if (!seg.grasps.empty()) {
     k.problem(Kind::Grasps, "segment " + std::to_string(si) + ": a transit path lists grasps", s);
   }
+  for (const auto& g : seg.holding) {
+    const int a = k.cell.findArm(g.arm), gi = k.cell.object.findGrasp(g.grasp);
+    if (a < 0 || gi < 0) {
+      k.problem(Kind::Grasps,
+                "segment " + std::to_string(si) + ": unknown " + (a < 0 ? "arm '" + g.arm : "grasp '" + g.grasp) +
+                    "' among the holding arms",
+                s);
+      continue;
+    }
+    holders.emplace_back(a, gi);
+    state.grasps[g.arm] = g.grasp;
+  }
   return holders;
+}
+
+// The grasps next to a transit path (the transfers and holding arms of its neighbours): the arms
+// that take or leave them may touch the object near them, on their approach or retreat.
+std::vector<std::pair<int, int>> nearbyGrasps(const Checker& k, std::size_t si) {
+  std::vector<std::pair<int, int>> out;
+  const auto& segs = k.path.segments;
+  for (std::size_t n : {si - 1, si, si + 1}) {
+    if (n >= segs.size()) continue;
+    for (const auto* list : {&segs[n].grasps, &segs[n].holding})
+      for (const auto& g : *list) {
+        const int a = k.cell.findArm(g.arm), gi = k.cell.object.findGrasp(g.grasp);
+        if (a >= 0 && gi >= 0) out.emplace_back(a, gi);
+      }
+  }
+  return out;
 }
 
 // The per-configuration checks of one segment: limits, the object at rest in transit, the
@@ -185,10 +224,39 @@ struct SegmentChecks {
     }
   }
 
+  // The base allowance, plus the hands of arms near a grasp they take or leave next to this
+  // transit path (approach and retreat), plus the support the object rests on at the scene's
+  // start or goal.
+  ContactAllowance allowanceAt(const SystemConfig& q, const ContactAllowance& base,
+                               const std::vector<std::pair<int, int>>& nearby) {
+    ContactAllowance out = base;
+    for (const auto& [a, gi] : nearby) {
+      const Eigen::Isometry3d X_WE = endEffector(a, q.arms[static_cast<std::size_t>(a)]);
+      const Eigen::Isometry3d X_WG = q.object * k.cell.object.grasps[static_cast<std::size_t>(gi)].X_OG;
+      if ((X_WE.translation() - X_WG.translation()).norm() <= k.options.approach_distance &&
+          Eigen::AngleAxisd(X_WE.linear().transpose() * X_WG.linear()).angle() <= k.options.approach_angle) {
+        const ContactAllowance hand = k.cell.handContacts(world, a);
+        out.insert(out.end(), hand.begin(), hand.end());
+      }
+    }
+    if (const std::string s = restingOn(q.object); !s.empty())
+      if (auto b = world.findBody(s)) out.emplace_back(world.objectBody(), *b);
+    return out;
+  }
+
+  // The support of the scene's start or goal when the object is there, else "".
+  std::string restingOn(const Eigen::Isometry3d& X_WO) const {
+    for (const TaskState* st : {&k.cell.initial, &k.cell.goal})
+      if (!st->resting_on.empty() && objectDifference(X_WO, st->config.object) <= k.options.meet_tolerance)
+        return st->resting_on;
+    return {};
+  }
+
   void configuration(std::size_t si, std::size_t ci, const std::vector<std::pair<int, int>>& holders,
-                     const ContactAllowance& allowed) {
+                     const ContactAllowance& base, const std::vector<std::pair<int, int>>& nearby) {
     const PathSegment& seg = k.path.segments[si];
     const SystemConfig& q = seg.configs[ci];
+    const ContactAllowance allowed = allowanceAt(q, base, nearby);
     ++k.report.configurations;
     for (std::size_t a = 0; a < k.cell.arms.size(); ++a)
       if (!k.cell.arms[a].model->withinLimits(q.arms[a], 1e-9))
@@ -198,14 +266,19 @@ struct SegmentChecks {
       const double moved = objectDifference(seg.configs.front().object, q.object);
       if (moved > k.options.meet_tolerance)
         k.problemAt(Kind::ObjectMoves, si, ci,
-                    "the object moves (by " + number(moved) + ") in a transit path, where no arm holds it");
+                    "the object moves (by " + number(moved) + ") in a transit path, where no arm carries it");
+      if (holders.empty() && restingOn(q.object).empty() && k.path.planner == "plan3d")
+        k.problemAt(Kind::Unsupported, si, ci,
+                    "the object is unsupported: no arm holds it and it is not resting where the scene starts or ends");
     }
     if (ci > 0 && !holders.empty()) midstep(seg.configs[ci - 1], q, holders);
     grasps(si, ci, q, holders);
     const CollisionReport c = context.check(q, allowed);
     if (c.collision) k.problemAt(Kind::Collision, si, ci, "collision: " + c.describe(world), pairNames(world, c));
     if (ci > 0) {
-      const SegmentReport sr = context.checkSegment(seg.configs[ci - 1], q, k.options.resolution, allowed);
+      ContactAllowance motion = allowanceAt(seg.configs[ci - 1], base, nearby);
+      motion.insert(motion.end(), allowed.begin(), allowed.end());
+      const SegmentReport sr = context.checkSegment(seg.configs[ci - 1], q, k.options.resolution, motion);
       k.report.samples += static_cast<std::size_t>(sr.samples);
       ++k.report.segments;
       if (sr.collision)
@@ -239,6 +312,8 @@ const char* toString(ValidationProblem::Kind kind) {
       return "collision";
     case Kind::MotionCollision:
       return "motion collision";
+    case Kind::Unsupported:
+      return "unsupported";
   }
   return "?";
 }
@@ -261,8 +336,10 @@ ValidationReport validatePath(const Workcell& cell, const ManipulationPath& path
     state.resting_on = path.resting_on;
     const std::vector<std::pair<int, int>> holders = segmentHolders(k, si, state);
     const ContactAllowance allowed = cell.allowedContacts(*world, state);
+    const std::vector<std::pair<int, int>> nearby =
+        path.segments[si].kind == PathSegment::Kind::Transit ? nearbyGrasps(k, si) : std::vector<std::pair<int, int>>{};
     for (std::size_t ci = 0; ci < path.segments[si].configs.size(); ++ci) {
-      checks.configuration(si, ci, holders, allowed);
+      checks.configuration(si, ci, holders, allowed, nearby);
       ++done;
       if (progress && (done % 64 == 0 || done == total)) progress(done, total);
     }

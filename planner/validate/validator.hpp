@@ -25,6 +25,10 @@ struct ValidationOptions {
   double fk_tolerance = 1e-6;    ///< end effector against the grasp: metres and radians
   double meet_tolerance = 1e-9;  ///< consecutive segments, and start and goal states
   std::size_t max_problems = 20;
+  /// In a transit path an arm's hand may touch the object while its end effector is this close
+  /// to a grasp it takes or leaves next to that path (its approach or retreat): m and rad.
+  double approach_distance = 0.05;
+  double approach_angle = 0.1;
 };
 
 /// One thing wrong with a path, with where it is: the interpreter points at the command that
@@ -40,6 +44,7 @@ struct ValidationProblem {
     GraspLost,        ///< a working arm's end effector is off its grasp
     Collision,        ///< a configuration collides
     MotionCollision,  ///< the motion between two configurations collides
+    Unsupported,      ///< 3D plans: in a transit path no arm holds the object and it is not resting
   };
   Kind kind = Kind::Shape;
   std::string message;              ///< the whole sentence, with its place ("segment 1, configuration 3: ...")

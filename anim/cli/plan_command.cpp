@@ -1,0 +1,147 @@
+// taskanim plan: the 3D multi-arm manipulation planner of thesis chapter 4.
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "anim/cli/cli_util.hpp"
+#include "anim/cli/commands.hpp"
+#include "anim/cli/option_table.hpp"
+#include "planner/core/error.hpp"
+#include "planner/plan3d/plan3d.hpp"
+
+namespace taskanim::cli {
+namespace {
+
+const char* kPlanHelp =
+    "usage: taskanim plan SCENE.yaml -o RESULT.json [--seed N] [--time-limit S] [--video OUT.mp4] [--sheet OUT.png]\n\n"
+    "Plans a manipulation path for any number of arms with IK and one movable object in 3D (thesis\n"
+    "chapter 4): RPP* finds the object's path over its configuration grid such that motion grasp\n"
+    "assignments can carry it, the transfer paths are extracted into a layered graph, and transit paths\n"
+    "(RRT-Connect or RPP) link them, changing grasps through intermediate grasp assignments so that the\n"
+    "object is always held or resting. The scene's plan3d: section sets grasp classes, payloads and\n"
+    "resolutions (docs/formats.md, docs/plan3d.md).\n\n"
+    "options:\n"
+    "  -o, --output FILE   the manipulation path (JSON, docs/formats.md \"Manipulation paths\")\n"
+    "  --seed N            seed of every random choice (default 1); same scene and seed, same bytes\n"
+    "  --time-limit S      give up after S seconds (default 60)\n"
+    "  --video FILE.mp4    the path played in the scene's view, grasps captioned\n"
+    "  --sheet FILE.png    a contact sheet of the start, every grasp and regrasp, and the goal\n"
+    "  --size WxH          video size (default 1280x720; sheet panels a third of it)\n"
+    "  --fps N             video frames per second (default 30)\n"
+    "  --deterministic     bit-exact video: same input, same bytes\n"
+    "  --quiet             no progress on stderr\n\n"
+    "exit status: 0 planned and written, 1 no path (with the reason) or bad input (nothing written),\n"
+    "2 usage error\n";
+
+std::string absolutePath(const std::string& file) {
+  std::error_code error;
+  const std::filesystem::path p = std::filesystem::canonical(file, error);
+  return error ? file : p.string();
+}
+
+void printSummary(const std::string& scene, const planner::PlanResult& r, const std::string& output) {
+  auto stat = [&](const char* k) {
+    const auto it = r.stats.find(k);
+    return it == r.stats.end() ? 0.0 : it->second;
+  };
+  std::printf("%s: %d transfer paths, %d regrasps (%d intermediate grasp assignments), %zu configurations -> %s\n",
+              scene.c_str(), static_cast<int>(stat("transfers")), static_cast<int>(stat("regrasps")),
+              static_cast<int>(stat("intermediate_grasps")), r.path.configCount(), output.c_str());
+  std::printf("times: potential %.3f s, object path %.3f s, manipulation path %.3f s; IK calls %.0f, collision "
+              "checks %.0f, transit tasks %.0f (%.0f failed)\n",
+              stat("seconds_potential"), stat("seconds_object_path"), stat("seconds_manipulation_path"),
+              stat("ik_calls"), stat("collision_checks"), stat("transit_tasks"), stat("transit_failures"));
+}
+
+}  // namespace
+
+int runPlan(const Args& args) {
+  if (wantsHelp(args)) {
+    std::fputs(kPlanHelp, stdout);
+    return 0;
+  }
+  std::string scene_path, output, video, sheet;
+  bool quiet = false;
+  double time_limit = 60.0;
+  planner::plan3d::Plan3dOptions options;
+  video::PathPlaybackOptions ro;
+  OptionTable table("plan", "unknown option '%s'", "unexpected argument '%s' (one scene file)");
+  table.text("-o,--output", output);
+  table.value("--seed", [&](const std::string& v) {
+    const auto n = toInt(v);
+    if (!n || *n < 0) return "--seed '" + v + "': expected a whole number >= 0";
+    options.seed = static_cast<std::uint64_t>(*n);
+    return std::string();
+  });
+  table.value("--time-limit", [&](const std::string& v) {
+    const auto s = toDouble(v);
+    if (!s || *s <= 0 || *s > 86400) return "--time-limit '" + v + "': expected seconds in (0, 86400]";
+    time_limit = *s;
+    return std::string();
+  });
+  table.value("--video", [&](const std::string& v) {
+    if (!endsWith(v, ".mp4")) return "--video '" + v + "': the file name must end in .mp4";
+    video = v;
+    return std::string();
+  });
+  table.value("--sheet", [&](const std::string& v) {
+    if (!endsWith(v, ".png")) return "--sheet '" + v + "': the file name must end in .png";
+    sheet = v;
+    return std::string();
+  });
+  table.size("--size", 64, 8192, "1280x720", ro.width, ro.height);
+  table.value("--fps", [&](const std::string& v) {
+    const auto n = toInt(v);
+    if (!n || *n < 1 || *n > 240) return "--fps '" + v + "': expected 1 .. 240";
+    ro.fps = *n;
+    return std::string();
+  });
+  table.flag("--deterministic", ro.deterministic);
+  table.flag("--quiet", quiet);
+  table.positional("scene", scene_path);
+  if (auto status = table.parse(args)) return *status;
+  if (scene_path.empty()) return usageError("plan", "expected a scene file");
+  if (output.empty()) return usageError("plan", "expected -o RESULT.json");
+
+  const planner::SceneDocument doc = planner::readSceneDocument(scene_path);
+  std::shared_ptr<planner::plan3d::Plan3dProblem> problem;
+  try {
+    problem = std::make_shared<planner::plan3d::Plan3dProblem>(
+        planner::plan3d::loadPlan3dProblem(doc, planner::loadSceneDocument(doc)));
+  } catch (const planner::Error& e) {
+    std::fprintf(stderr, "%s\n%s: not planned\n", e.what(), scene_path.c_str());
+    return 1;
+  }
+  const auto& st = problem->settings;
+  if (!quiet)
+    std::fprintf(stderr,
+                 "plan: %s: %zu arms, %zu grasp assignments (%zu classes), object grid %.1f mm / %.2f deg, arm "
+                 "step %.1f deg, transit %s\n",
+                 scene_path.c_str(), problem->cell->arms.size(), problem->grasps.size(), problem->classes.size(),
+                 1000 * st.positionStep(), st.rotationStep() * 180 / M_PI, st.arm_step * 180 / M_PI,
+                 st.transit_planner.c_str());
+  StatusLine status(quiet);
+  if (!quiet)
+    options.progress = [&](const std::string& stage, const std::string& detail) {
+      status.show("  " + stage + ": " + detail + " (" + std::to_string(status.elapsed()).substr(0, 5) + " s)", true);
+    };
+  planner::plan3d::Plan3dPlanner planner3d(problem, options);
+  planner::PlanResult res = planner3d.solve(planner::Termination::after(time_limit));
+  if (!res.ok()) {
+    std::fprintf(stderr, "taskanim plan: no manipulation path (%s): %s\n", planner::toString(res.status),
+                 res.reason.c_str());
+    return 1;
+  }
+  res.path.scene = absolutePath(scene_path);
+  writeAtomically(output, "manipulation path", [&](std::ostream& out) { out << planner::toJson(res.path); });
+  printSummary(scene_path, res, output);
+  std::fflush(stdout);
+  ro.caption = problem->cell->name;
+  if (!video.empty() || !sheet.empty()) ro.view = render::readViewSettings(doc);
+  if (!video.empty()) playPath(*problem->cell, res.path, video, ro, quiet);
+  if (!sheet.empty()) playPath(*problem->cell, res.path, sheet, ro, quiet);
+  return 0;
+}
+
+}  // namespace taskanim::cli

@@ -1,0 +1,58 @@
+#pragma once
+// Grasp sets (thesis definitions 4.1-4.5): the grasp assignments a 3D planner may use, each with
+// its working manipulators (grasp location and IK branch each; the rest are free, at home) and
+// its kind: a motion grasp assignment can carry the object, a static one can only hold it still.
+// Written explicitly, or generated from grasp classes: which manipulators may work, how many at
+// once, at which locations and branches. Kinds are given or classified by the payload rule
+// (docs/plan3d.md): the working manipulators' rated payloads must hold the object's weight
+// (static) and its weight times (1 + a/g) for a design acceleration a (motion).
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/grasp/grasp_assignment.hpp"
+
+namespace planner {
+
+enum class GraspKind { Motion, Static };
+const char* toString(GraspKind kind);
+
+struct GraspClass {
+  std::string name;
+  std::vector<int> manipulators;  ///< those that may work, in order
+  int working = 1;                ///< how many work at once
+  std::vector<int> locations;     ///< grasp locations they may take (two never share one)
+  std::vector<int> branches;      ///< IK branches; empty: every branch of each manipulator
+  std::optional<GraspKind> kind;  ///< given; else classified by payload
+};
+
+struct GraspSet {
+  std::vector<GraspAssignment> assignments;
+  std::vector<GraspKind> kinds;
+  std::vector<int> classes;  ///< the class each came from (-1: written explicitly)
+  std::size_t size() const { return assignments.size(); }
+  void add(GraspAssignment g, GraspKind kind, int klass);
+};
+
+/// How strong each manipulator is, for classifying assignments by payload.
+struct PayloadRule {
+  std::vector<double> payload;        ///< rated payload of every manipulator (kg)
+  double mass = 0.0;                  ///< the object's (kg)
+  double acceleration_ratio = 0.25;   ///< a/g: motion needs payload >= mass (1 + a/g)
+  /// Motion, Static, or nothing when the working manipulators cannot even hold the object.
+  std::optional<GraspKind> classify(const GraspAssignment& g) const;
+};
+
+/// Expands `klass` into `set`: every choice of `working` of its manipulators (in order), every
+/// assignment of distinct locations to them and every branch tuple. `branch_counts[m]` is
+/// manipulator m's number of IK branches. Assignments that cannot hold the object are left out
+/// (counted in `too_weak`). Throws planner::Error when the set would exceed `limit`.
+void expandGraspClass(const GraspClass& klass, int class_index, const std::vector<int>& branch_counts,
+                      const PayloadRule& rule, std::size_t limit, GraspSet& set, std::size_t& too_weak);
+
+/// The locations an assignment's working manipulators hold.
+std::vector<int> locationsOf(const GraspAssignment& g);
+
+}  // namespace planner

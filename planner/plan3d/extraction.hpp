@@ -1,0 +1,68 @@
+#pragma once
+// From the object path to the manipulation path (thesis section 4.3): the layered graph of
+// figure 4.1 (one layer per subpath that one assignment can carry the object along, found
+// greedily; in each layer every assignment that spans it), and a depth-first walk over it that
+// links the chosen transfer paths by transit paths, through intermediate grasp assignments where
+// the grasp must change in the air (figure 4.2).
+
+#include <optional>
+#include <vector>
+
+#include "planner/core/manipulation_planner.hpp"
+#include "planner/core/random.hpp"
+#include "planner/plan3d/grasp_evaluator.hpp"
+#include "planner/plan3d/object_search.hpp"
+#include "planner/plan3d/transit.hpp"
+
+namespace planner::plan3d {
+
+struct Layer {
+  std::size_t from = 0, to = 0;  ///< object path nodes it spans
+  std::vector<int> candidates;   ///< assignments that carry the object along all of it, preferred first
+};
+
+/// The layers of an object path; nothing when some node is carried in by none of the previous
+/// node's assignments (the search would be wrong).
+std::optional<std::vector<Layer>> layersOf(const std::vector<ObjectNode>& path, const GraspSet& grasps);
+
+struct ExtractionStats {
+  int transfers = 0, regrasps = 0, intermediate = 0;
+  std::size_t candidates_tried = 0;
+};
+
+class PathBuilder {
+ public:
+  PathBuilder(GraspEvaluator& evaluator, TransitPlanner& transit, const std::vector<ObjectNode>& path, Rng& rng,
+              const Termination& stop);
+  /// The segments from the initial to the goal state, or the reason there are none.
+  Outcome<PlanStatus> build(std::vector<PathSegment>& out);
+  const ExtractionStats& stats() const { return stats_; }
+
+ private:
+  bool walk(std::size_t layer, int previous, const SystemConfig& at);
+  SystemConfig configOf(int g, const Eigen::Isometry3d& X_WO, const SystemConfig& others);
+  std::optional<std::vector<SystemConfig>> connect(const SystemConfig& from, const SystemConfig& to,
+                                                   const std::vector<int>& releasing,
+                                                   const std::vector<int>& grasping);
+  std::optional<Eigen::VectorXd> retreat(int arm, const Eigen::VectorXd& q);
+  bool changeGrasp(int from, int to, const Eigen::Isometry3d& X_WO, SystemConfig& at);
+  bool changeStep(int from, int to, SystemConfig& at);
+  std::vector<std::vector<int>> changeSequences(int from, int to, const Eigen::Isometry3d& X_WO);
+  bool canChange(int from, int to, bool resting) const;
+  std::vector<SystemConfig> transfer(int g, const Layer& layer, const SystemConfig& at);
+  bool carriedAlong(int g, const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
+  std::vector<ArmGrasp> armGrasps(const std::vector<ManipulatorGrasp>& working) const;
+
+  GraspEvaluator& eval_;
+  TransitPlanner& transit_;
+  const std::vector<ObjectNode>& path_;
+  Rng& rng_;
+  const Termination& stop_;
+  const Plan3dProblem& problem_;
+  std::vector<Layer> layers_;
+  std::vector<PathSegment> segments_;
+  ExtractionStats stats_;
+  std::string failure_;
+};
+
+}  // namespace planner::plan3d

@@ -1,0 +1,212 @@
+#include "planner/plan3d/object_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace planner::plan3d {
+
+namespace {
+constexpr int kEscapes = 4;         // K of appendix C.1: random walks per local minimum
+constexpr int kShortestWalk = 5;    // RANDOM-TIME: steps of a walk, uniform in [5, 40]
+constexpr int kLongestWalk = 40;
+constexpr std::size_t kLongestPath = 200000;
+}  // namespace
+
+ObjectSearch::ObjectSearch(GraspEvaluator& evaluator, const ObjectPotential& potential, std::uint64_t seed,
+                           const Termination& stop)
+    : eval_(evaluator),
+      u_(potential),
+      rng_(seed),
+      stop_(stop),
+      goal_(evaluator.problem().cell->goal.config.object),
+      dp_(evaluator.problem().settings.positionStep()),
+      dr_(evaluator.problem().settings.rotationStep()) {}
+
+ObjectCheck& ObjectSearch::check(const Eigen::Isometry3d& X) {
+  if (!have_last_ || !samePose(last_.X_WO, X, 0.0)) {
+    last_ = ObjectCheck(X);
+    have_last_ = true;
+  }
+  return last_;
+}
+
+// One of the twelve grid moves: +-dp along a world axis, or +-dr about a world axis through `centre`.
+Eigen::Isometry3d ObjectSearch::move(const Eigen::Isometry3d& X, int m, const Eigen::Vector3d& centre) const {
+  const int axis = (m / 2) % 3;
+  const double sign = m % 2 ? -1.0 : 1.0;
+  Eigen::Isometry3d out = X;
+  if (m < 6) {
+    out.translation()[axis] += sign * dp_;
+    return out;
+  }
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(sign * dr_, Eigen::Vector3d::Unit(axis)).toRotationMatrix();
+  out.linear() = R * X.linear();
+  out.translation() = centre + R * (X.translation() - centre);
+  return out;
+}
+
+bool ObjectSearch::step(Path& path, const Eigen::Isometry3d& X) {
+  ++result_.steps_tried;
+  if (path.size() >= kLongestPath) return false;
+  ObjectCheck& from = check(path.back().X_WO);
+  candidate_ = ObjectCheck(X);
+  std::vector<int> carried = eval_.carried(from, candidate_, path.back().held);
+  if (carried.empty()) return false;
+  ObjectNode node;
+  node.X_WO = X;
+  node.held = carried;
+  node.carried = std::move(carried);
+  path.push_back(std::move(node));
+  std::swap(last_, candidate_);
+  return true;
+}
+
+bool ObjectSearch::atGoal(const Path& path) const {
+  return samePose(path.back().X_WO, goal_);
+}
+
+// A step along the straight line to the goal in control point `point`'s grid: rotation about
+// that point, its translation, both divided into grid steps. Taken when it does not raise the
+// point's potential (near the goal: always).
+bool ObjectSearch::lineStep(Path& path, std::size_t point) {
+  const Eigen::Isometry3d& X = path.back().X_WO;
+  const Eigen::Vector3d a = X * u_.controlPoint(point), a_goal = goal_ * u_.controlPoint(point);
+  const Eigen::AngleAxisd turn(goal_.linear() * X.linear().transpose());
+  const Eigen::Vector3d d = a_goal - a;
+  const int n = static_cast<int>(std::ceil(std::max(d.norm() / dp_, turn.angle() / dr_) - 1e-9));
+  if (n <= 0) return false;
+  Eigen::Isometry3d next = goal_;
+  if (n > 1) {
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(turn.angle() / n, turn.axis()).toRotationMatrix();
+    next.linear() = R * X.linear();
+    next.translation() = a + d / n + R * (X.translation() - a);
+  }
+  if (n > 2 && u_.point(point, next) > u_.point(point, X) + 1e-9) return false;
+  if (!step(path, next)) return false;
+  ++result_.gradient_steps;
+  return true;
+}
+
+// Steepest descent of U over the twelve neighbours, rotations about the first control point.
+bool ObjectSearch::descend(Path& path) {
+  const Eigen::Isometry3d X = path.back().X_WO;
+  const double u0 = u_(X);
+  const Eigen::Vector3d centre = X * u_.controlPoint(0);
+  std::vector<std::pair<double, int>> order;
+  for (int m = 0; m < 12; ++m) order.emplace_back(u_(move(X, m, centre)), m);
+  std::sort(order.begin(), order.end());
+  for (const auto& [u, m] : order) {
+    if (u >= u0 - 1e-12) break;
+    if (step(path, move(X, m, centre))) {
+      ++result_.gradient_steps;
+      return true;
+    }
+  }
+  return false;
+}
+
+// Stuck: if motion assignments that GL has lost hold the object here, GL becomes all of them.
+bool ObjectSearch::resetGl(Path& path, const std::vector<Eigen::Isometry3d>&) {
+  ObjectNode& node = path.back();
+  if (node.reset) return false;
+  node.reset = true;
+  std::vector<int> all = eval_.holding(check(node.X_WO), false);
+  if (all.size() <= node.held.size()) return false;
+  node.held = std::move(all);
+  ++result_.resets;
+  return true;
+}
+
+void ObjectSearch::gradient(Path& path) {
+  while (!stop_.stop() && !atGoal(path)) {
+    const double u_start = u_(path.back().X_WO);
+    bool moved = false;
+    for (std::size_t i = 0; i < u_.points() && !atGoal(path); ++i)
+      while (!atGoal(path) && lineStep(path, i)) moved = true;
+    while (!atGoal(path) && descend(path)) moved = true;
+    if (atGoal(path)) return;
+    if (!moved) {
+      if (resetGl(path, {})) continue;
+      return;
+    }
+    if (u_(path.back().X_WO) >= u_start - 1e-9) return;
+  }
+}
+
+void ObjectSearch::randomWalk(Path& path, int steps) {
+  for (int s = 0; s < steps && !stop_.stop(); ++s) {
+    bool moved = false;
+    for (int attempt = 0; attempt < 12 && !moved; ++attempt) {
+      const Eigen::Isometry3d X = path.back().X_WO;
+      moved = step(path, move(X, static_cast<int>(rng_.below(12)), X * u_.controlPoint(0)));
+    }
+    if (!moved) return;
+    ++result_.random_steps;
+  }
+}
+
+ObjectSearchResult ObjectSearch::run() {
+  const Workcell& cell = *eval_.problem().cell;
+  ObjectCheck start(cell.initial.config.object), goal(goal_);
+  ObjectNode first;
+  first.X_WO = start.X_WO;
+  first.held = eval_.holding(start, false);
+  if (first.held.empty()) {
+    result_.status = ObjectSearchStatus::NoGraspAtStart;
+    result_.reason = "no motion grasp assignment holds the object at its initial configuration";
+    return result_;
+  }
+  if (eval_.holding(goal, false).empty()) {
+    result_.status = ObjectSearchStatus::NoGraspAtGoal;
+    result_.reason = "no motion grasp assignment holds the object at its goal configuration";
+    return result_;
+  }
+  Path path{first};
+  gradient(path);
+  while (!atGoal(path) && !stop_.stop()) {
+    const double u_loc = u_(path.back().X_WO);
+    std::vector<Path> walks;
+    bool escaped = false;
+    for (int k = 0; k < kEscapes && !escaped && !stop_.stop(); ++k) {
+      Path tail{path.back()};
+      randomWalk(tail, kShortestWalk + static_cast<int>(rng_.below(kLongestWalk - kShortestWalk + 1)));
+      const std::size_t walked = tail.size();
+      gradient(tail);
+      if (atGoal(tail) || u_(tail.back().X_WO) < u_loc) {
+        path.insert(path.end(), std::make_move_iterator(tail.begin() + 1), std::make_move_iterator(tail.end()));
+        escaped = true;
+        ++result_.escapes;
+      } else {
+        tail.resize(walked);
+        walks.push_back(std::move(tail));
+      }
+    }
+    if (escaped || stop_.stop()) continue;
+    if (++result_.backtracks > static_cast<std::size_t>(eval_.problem().settings.backtracks)) break;
+    // BACKTRACK: a random point of the path or of one of the failed walks, then gradient motion.
+    const Path& walk = walks[rng_.below(walks.size())];
+    if (walk.size() > 1 && rng_.uniform() < 0.5) {
+      const std::size_t keep = 1 + rng_.below(walk.size() - 1);
+      path.insert(path.end(), walk.begin() + 1, walk.begin() + static_cast<long>(keep) + 1);
+    } else if (path.size() > 1) {
+      path.resize(1 + rng_.below(path.size()));
+    }
+    have_last_ = false;
+    gradient(path);
+  }
+  if (atGoal(path)) {
+    result_.status = ObjectSearchStatus::Found;
+    result_.path = std::move(path);
+  } else if (stop_.stop()) {
+    result_.status = ObjectSearchStatus::Stopped;
+    result_.reason = "stopped before the object reached its goal";
+  } else {
+    result_.status = ObjectSearchStatus::NotFound;
+    result_.reason = "RPP* found no object path along which motion grasp assignments carry the object to its goal (" +
+                     std::to_string(result_.backtracks - 1) + " backtracks)";
+  }
+  return result_;
+}
+
+}  // namespace planner::plan3d

@@ -1,0 +1,64 @@
+#pragma once
+// RPP* (thesis section 4.2, appendix C.1): the object's path over its configuration grid, each
+// configuration with the motion grasp assignments that hold it there (its feasible set, FS).
+// Gradient motion follows the potential: first straight to the goal in each control point's
+// grid (rotations about that point), then down the summed potential over the twelve grid
+// neighbours. A neighbour is adjacent when some assignment of the grasp assignment list GL
+// carries the object to it; GL narrows as the object moves. Stuck for want of assignments, GL is
+// reset at q_best to every motion assignment holding there (a regrasp); stuck in a local minimum,
+// random walks escape it, and after K failed escapes the search backtracks.
+
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "planner/core/manipulation_planner.hpp"
+#include "planner/core/random.hpp"
+#include "planner/plan3d/grasp_evaluator.hpp"
+#include "planner/plan3d/potential.hpp"
+
+namespace planner::plan3d {
+
+struct ObjectNode {
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  std::vector<int> held;     ///< FS: motion assignments holding here that may carry it on (GL)
+  std::vector<int> carried;  ///< those that carried the object in from the previous node
+  bool reset = false;        ///< GL was reset here (a regrasp point)
+};
+
+enum class ObjectSearchStatus { Found, NoGraspAtStart, NoGraspAtGoal, NotFound, Stopped };
+
+struct ObjectSearchResult : Outcome<ObjectSearchStatus> {
+  std::vector<ObjectNode> path;
+  std::size_t steps_tried = 0, gradient_steps = 0, random_steps = 0, resets = 0, backtracks = 0, escapes = 0;
+};
+
+class ObjectSearch {
+ public:
+  ObjectSearch(GraspEvaluator& evaluator, const ObjectPotential& potential, std::uint64_t seed,
+               const Termination& stop);
+  ObjectSearchResult run();
+
+ private:
+  using Path = std::vector<ObjectNode>;
+  bool step(Path& path, const Eigen::Isometry3d& X);
+  bool lineStep(Path& path, std::size_t point);
+  bool descend(Path& path);
+  bool resetGl(Path& path, const std::vector<Eigen::Isometry3d>& tried);
+  void gradient(Path& path);
+  void randomWalk(Path& path, int steps);
+  bool atGoal(const Path& path) const;
+  Eigen::Isometry3d move(const Eigen::Isometry3d& X, int m, const Eigen::Vector3d& centre) const;
+  ObjectCheck& check(const Eigen::Isometry3d& X);
+
+  GraspEvaluator& eval_;
+  const ObjectPotential& u_;
+  Rng rng_;
+  const Termination& stop_;
+  Eigen::Isometry3d goal_;
+  double dp_, dr_;
+  ObjectSearchResult result_;
+  ObjectCheck last_, candidate_;
+  bool have_last_ = false;
+};
+
+}  // namespace planner::plan3d

@@ -1,0 +1,177 @@
+#include "planner/plan3d/potential.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "planner/core/error.hpp"
+
+namespace planner::plan3d {
+
+namespace {
+
+// Distance from p (in the shape's frame) to the shape; <= 0 inside. Meshes: their bounding box.
+double shapeDistance(const Shape& s, const Eigen::Vector3d& p) {
+  switch (s.type) {
+    case ShapeType::Sphere:
+      return p.norm() - s.radius;
+    case ShapeType::Cylinder: {
+      const double dr = std::hypot(p.x(), p.y()) - s.radius, dz = std::abs(p.z()) - 0.5 * s.length;
+      return std::hypot(std::max(dr, 0.0), std::max(dz, 0.0)) + std::min(std::max(dr, dz), 0.0);
+    }
+    case ShapeType::Box:
+    case ShapeType::Mesh: {
+      const Eigen::AlignedBox3d b = s.localBounds();
+      const Eigen::Vector3d d = (p - b.center()).cwiseAbs() - 0.5 * b.sizes();
+      return d.cwiseMax(0.0).norm() + std::min(d.maxCoeff(), 0.0);
+    }
+  }
+  return 1e9;
+}
+
+double smallestWidth(const MovableObject& o) {
+  return shapesBounds(o.shapes).sizes().minCoeff();
+}
+
+}  // namespace
+
+WorkspaceBitmap::WorkspaceBitmap(const Plan3dProblem& problem, const Eigen::AlignedBox3d& box)
+    : origin_(box.min()), cell_(problem.settings.cell), arms_(static_cast<int>(problem.cell->arms.size())) {
+  for (int a = 0; a < 3; ++a) n_[a] = std::max(2, static_cast<int>(std::ceil(box.sizes()[a] / cell_)));
+  const std::size_t total = static_cast<std::size_t>(n_[0]) * n_[1] * n_[2];
+  if (total > 60'000'000u) fail("plan3d: the workspace bitmap would have ", total, " cells; make plan3d cell larger");
+  label_.assign(total, Free);
+  reach_.assign(total, 0);
+  std::vector<ArmReach> reach;
+  for (const auto& arm : problem.cell->arms) reach.push_back(armReach(arm));
+  for (int k = 0; k < n_[2]; ++k)
+    for (int j = 0; j < n_[1]; ++j)
+      for (int i = 0; i < n_[0]; ++i) {
+        const Eigen::Vector3d x = centre(i, j, k);
+        int count = 0;
+        for (const auto& r : reach) count += (x - r.centre).norm() <= r.radius ? 1 : 0;
+        reach_[index(i, j, k)] = static_cast<std::uint8_t>(count);
+      }
+  const double grow = problem.settings.grow >= 0 ? problem.settings.grow : 0.5 * smallestWidth(problem.cell->object);
+  markObstacles(problem, grow);
+}
+
+void WorkspaceBitmap::markObstacles(const Plan3dProblem& problem, double grow) {
+  for (const auto& obstacle : problem.cell->obstacles)
+    for (const auto& placed : obstacle.shapes) {
+      const Eigen::Isometry3d X_WS = obstacle.X_WO * placed.X_BS, X_SW = X_WS.inverse();
+      Eigen::AlignedBox3d wb;
+      const Eigen::AlignedBox3d lb = placed.shape.localBounds();
+      for (int c = 0; c < 8; ++c) wb.extend(X_WS * lb.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+      const Eigen::Vector3i lo = cellOf(wb.min() - Eigen::Vector3d::Constant(grow + cell_));
+      const Eigen::Vector3i hi = cellOf(wb.max() + Eigen::Vector3d::Constant(grow + cell_));
+      for (int k = lo.z(); k <= hi.z(); ++k)
+        for (int j = lo.y(); j <= hi.y(); ++j)
+          for (int i = lo.x(); i <= hi.x(); ++i) {
+            const double d = shapeDistance(placed.shape, X_SW * centre(i, j, k));
+            std::uint8_t& l = label_[index(i, j, k)];
+            if (d <= 0) l = Occupied;
+            else if (d <= grow && l == Free) l = Grown;
+          }
+    }
+}
+
+Eigen::Vector3i WorkspaceBitmap::cellOf(const Eigen::Vector3d& p) const {
+  Eigen::Vector3i c;
+  for (int a = 0; a < 3; ++a)
+    c[a] = std::clamp(static_cast<int>(std::floor((p[a] - origin_[a]) / cell_)), 0, n_[a] - 1);
+  return c;
+}
+
+std::size_t WorkspaceBitmap::count(std::uint8_t l) const {
+  return static_cast<std::size_t>(std::count(label_.begin(), label_.end(), l));
+}
+
+// Dial's algorithm over the 6-neighbour bitmap: a step into a cell costs 2 in the region all arms
+// reach, 2 more per arm that does not reach it, 20 more in a grown obstacle; obstacles are walls.
+PointPotential::PointPotential(const WorkspaceBitmap& map, const Eigen::Vector3d& goal) : map_(&map) {
+  const float unreached = std::numeric_limits<float>::max();
+  v_.assign(map.cells(), unreached);
+  const int nx = map.size(0), ny = map.size(1), nz = map.size(2);
+  const int max_cost = 2 + 2 * map.arms() + 20;
+  std::vector<std::vector<std::size_t>> buckets(static_cast<std::size_t>(max_cost + 1));
+  const Eigen::Vector3i g = map.cellOf(goal);
+  const std::size_t start = map.index(g.x(), g.y(), g.z());
+  v_[start] = 0;
+  buckets[0].push_back(start);
+  std::size_t pending = 1;
+  const long strides[3] = {1, nx, static_cast<long>(nx) * ny};
+  for (long d = 0; pending > 0; ++d) {
+    auto& bucket = buckets[static_cast<std::size_t>(d % (max_cost + 1))];
+    while (!bucket.empty()) {
+      const std::size_t c = bucket.back();
+      bucket.pop_back();
+      --pending;
+      if (v_[c] < static_cast<float>(d)) continue;
+      const int coord[3] = {static_cast<int>(c % nx), static_cast<int>((c / nx) % ny), static_cast<int>(c / (static_cast<std::size_t>(nx) * ny))};
+      const int dims[3] = {nx, ny, nz};
+      for (int a = 0; a < 3; ++a)
+        for (int s = -1; s <= 1; s += 2) {
+          if (coord[a] + s < 0 || coord[a] + s >= dims[a]) continue;
+          const std::size_t n = static_cast<std::size_t>(static_cast<long>(c) + s * strides[a]);
+          if (map.label(n) == WorkspaceBitmap::Occupied) continue;
+          const int cost = 2 + 2 * (map.arms() - map.reachedBy(n)) + (map.label(n) == WorkspaceBitmap::Grown ? 20 : 0);
+          if (v_[n] <= static_cast<float>(d + cost)) continue;
+          v_[n] = static_cast<float>(d + cost);
+          buckets[static_cast<std::size_t>((d + cost) % (max_cost + 1))].push_back(n);
+          ++pending;
+        }
+    }
+  }
+  // Walls and cells the wave never reached: above every reached value, so the gradient leaves them.
+  float top = 0;
+  for (float v : v_)
+    if (v != unreached) top = std::max(top, v);
+  for (float& v : v_)
+    if (v == unreached) v = top + 200;
+  for (float& v : v_) v *= static_cast<float>(0.5 * map.cell());
+}
+
+double PointPotential::operator()(const Eigen::Vector3d& p) const {
+  const WorkspaceBitmap& m = *map_;
+  Eigen::Vector3d u = (p - m.origin()) / m.cell() - Eigen::Vector3d::Constant(0.5);
+  int i0[3];
+  double f[3];
+  double outside = 0;
+  for (int a = 0; a < 3; ++a) {
+    const double lim = m.size(a) - 1;
+    const double clamped = std::clamp(u[a], 0.0, lim);
+    outside += std::abs(u[a] - clamped);
+    i0[a] = std::min(static_cast<int>(std::floor(clamped)), m.size(a) - 2);
+    f[a] = clamped - i0[a];
+  }
+  double v = 0;
+  for (int c = 0; c < 8; ++c) {
+    const int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
+    const double w = (di ? f[0] : 1 - f[0]) * (dj ? f[1] : 1 - f[1]) * (dk ? f[2] : 1 - f[2]);
+    if (w > 0) v += w * v_[m.index(i0[0] + di, i0[1] + dj, i0[2] + dk)];
+  }
+  return v + 10.0 * outside * m.cell();
+}
+
+ObjectPotential::ObjectPotential(const Plan3dProblem& problem, const Eigen::Isometry3d& goal)
+    : map_(problem, [&] {
+        const double r = shapesBounds(problem.cell->object.shapes).sizes().norm();
+        Eigen::AlignedBox3d b = problem.settings.workspace;
+        return Eigen::AlignedBox3d(b.min() - Eigen::Vector3d::Constant(r), b.max() + Eigen::Vector3d::Constant(r));
+      }()),
+      points_(problem.settings.control_points) {
+  for (const auto& a : points_) v_.emplace_back(map_, goal * a);
+}
+
+double ObjectPotential::operator()(const Eigen::Isometry3d& X_WO) const {
+  double u = 0;
+  for (std::size_t i = 0; i < points_.size(); ++i) u += v_[i](X_WO * points_[i]);
+  return u;
+}
+
+double ObjectPotential::point(std::size_t i, const Eigen::Isometry3d& X_WO) const {
+  return v_[i](X_WO * points_[i]);
+}
+
+}  // namespace planner::plan3d

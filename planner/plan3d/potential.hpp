@@ -1,0 +1,75 @@
+#pragma once
+// The object's potential (thesis appendix C.2): a bitmap of the workspace with the obstacles
+// grown (holes the object cannot pass through plugged), one wavefront potential per control
+// point of the object from that point's goal position, staged by the regions the arms reach
+// (all N arms, N-1, ..., one, none: each outer region costs more to cross), and the
+// configuration-space potential U(q) that sums the control points' potentials.
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <vector>
+
+#include "planner/plan3d/plan3d_problem.hpp"
+
+namespace planner::plan3d {
+
+/// The workspace bitmap: every cell free, in a grown obstacle, or in an obstacle; and how many
+/// arms reach it.
+class WorkspaceBitmap {
+ public:
+  enum : std::uint8_t { Free = 0, Grown = 1, Occupied = 2 };
+  WorkspaceBitmap(const Plan3dProblem& problem, const Eigen::AlignedBox3d& box);
+  int size(int axis) const { return n_[axis]; }
+  std::size_t cells() const { return label_.size(); }
+  std::size_t index(int i, int j, int k) const {
+    return (static_cast<std::size_t>(k) * n_[1] + j) * static_cast<std::size_t>(n_[0]) + i;
+  }
+  std::uint8_t label(std::size_t c) const { return label_[c]; }
+  int reachedBy(std::size_t c) const { return reach_[c]; }
+  int arms() const { return arms_; }
+  double cell() const { return cell_; }
+  const Eigen::Vector3d& origin() const { return origin_; }
+  /// The cell holding p (clamped into the bitmap).
+  Eigen::Vector3i cellOf(const Eigen::Vector3d& p) const;
+  Eigen::Vector3d centre(int i, int j, int k) const { return origin_ + cell_ * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5); }
+  std::size_t count(std::uint8_t l) const;
+
+ private:
+  void markObstacles(const Plan3dProblem& problem, double grow);
+  Eigen::Vector3d origin_;
+  double cell_;
+  int n_[3];
+  int arms_;
+  std::vector<std::uint8_t> label_, reach_;
+};
+
+/// One control point's potential: the staged wavefront from its goal position (metres of path,
+/// weighted by region), trilinearly interpolated.
+class PointPotential {
+ public:
+  PointPotential(const WorkspaceBitmap& map, const Eigen::Vector3d& goal);
+  double operator()(const Eigen::Vector3d& p) const;
+
+ private:
+  const WorkspaceBitmap* map_;
+  std::vector<float> v_;
+};
+
+/// U(q): the sum of the control points' potentials at the object pose X_WO.
+class ObjectPotential {
+ public:
+  ObjectPotential(const Plan3dProblem& problem, const Eigen::Isometry3d& goal);
+  double operator()(const Eigen::Isometry3d& X_WO) const;
+  /// The potential of control point i alone.
+  double point(std::size_t i, const Eigen::Isometry3d& X_WO) const;
+  std::size_t points() const { return points_.size(); }
+  const Eigen::Vector3d& controlPoint(std::size_t i) const { return points_[i]; }
+  const WorkspaceBitmap& bitmap() const { return map_; }
+
+ private:
+  WorkspaceBitmap map_;
+  std::vector<Eigen::Vector3d> points_;
+  std::vector<PointPotential> v_;
+};
+
+}  // namespace planner::plan3d

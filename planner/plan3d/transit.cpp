@@ -1,0 +1,217 @@
+#include "planner/plan3d/transit.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "planner/core/error.hpp"
+#include "planner/search/shortcut.hpp"
+
+namespace planner::plan3d {
+
+namespace {
+constexpr int kRrtIterations = 20000;
+constexpr double kRrtStep = 0.4;  // rad of composite joint motion per extension
+constexpr double kRppStep = 0.05;  // the thesis's joint grid for transit paths (rad)
+constexpr int kRppSteps = 20000;
+}  // namespace
+
+TransitPlanner::TransitPlanner(const Plan3dProblem& problem, BodyChecker& checker)
+    : problem_(problem), checker_(checker) {}
+
+void TransitPlanner::bind(const TransitTask& task, const std::vector<int>& touching) {
+  task_ = &task;
+  const Workcell& cell = *problem_.cell;
+  const int n = static_cast<int>(cell.arms.size());
+  fixed_poses_.assign(static_cast<std::size_t>(n), {});
+  for (int a = 0; a < n; ++a)
+    if (std::find(task.moving.begin(), task.moving.end(), a) == task.moving.end())
+      checker_.armPoses(a, task.start[static_cast<std::size_t>(a)], fixed_poses_[static_cast<std::size_t>(a)]);
+  offsets_.clear();
+  allowance_.clear();
+  int total = 0;
+  std::vector<double> lo, hi;
+  for (int a : task.moving) {
+    offsets_.push_back(total);
+    const KinematicModel& m = *cell.arms[static_cast<std::size_t>(a)].model;
+    total += m.nq();
+    for (int i = 0; i < m.nq(); ++i) {
+      lo.push_back(std::max(m.jointOfQ(i).limits.lower, -M_PI));
+      hi.push_back(std::min(m.jointOfQ(i).limits.upper, M_PI));
+    }
+    const bool touch = std::find(touching.begin(), touching.end(), a) != touching.end();
+    allowance_.push_back(touch ? cell.handContacts(checker_.world(), a) : ContactAllowance{});
+  }
+  lower_ = Eigen::Map<Eigen::VectorXd>(lo.data(), static_cast<long>(lo.size()));
+  upper_ = Eigen::Map<Eigen::VectorXd>(hi.data(), static_cast<long>(hi.size()));
+  scratch_.assign(task.moving.size(), {});
+}
+
+bool TransitPlanner::free(const Eigen::VectorXd& x) {
+  const Workcell& cell = *problem_.cell;
+  for (std::size_t k = 0; k < task_->moving.size(); ++k) {
+    const int a = task_->moving[k];
+    const int nq = cell.arms[static_cast<std::size_t>(a)].model->nq();
+    checker_.armPoses(a, x.segment(offsets_[k], nq), scratch_[k]);
+    if (!checker_.armFree(a, scratch_[k], &task_->X_WO, allowance_[k])) return false;
+    for (int f = 0; f < static_cast<int>(cell.arms.size()); ++f)
+      if (!fixed_poses_[static_cast<std::size_t>(f)].empty() &&
+          !checker_.armsFree(a, scratch_[k], f, fixed_poses_[static_cast<std::size_t>(f)]))
+        return false;
+    for (std::size_t j = 0; j < k; ++j)
+      if (!checker_.armsFree(a, scratch_[k], task_->moving[j], scratch_[j])) return false;
+  }
+  return true;
+}
+
+bool TransitPlanner::motionFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  ++stats_.edge_checks;
+  const double length = (b - a).cwiseAbs().maxCoeff();
+  const int steps = std::max(1, static_cast<int>(std::ceil(length / problem_.settings.transit_step)));
+  // Coarse to fine: the midpoint first, then quarter points, ...
+  for (int stride = 1 << static_cast<int>(std::ceil(std::log2(steps))); stride >= 1; stride /= 2)
+    for (int k = stride; k < steps; k += 2 * stride)
+      if (!free(a + (b - a) * (static_cast<double>(k) / steps))) return false;
+  return free(b);
+}
+
+Eigen::VectorXd TransitPlanner::sample(Rng& rng) const {
+  Eigen::VectorXd x(lower_.size());
+  for (int i = 0; i < x.size(); ++i) x[i] = rng.uniform(lower_[i], upper_[i]);
+  return x;
+}
+
+std::optional<std::vector<Eigen::VectorXd>> TransitPlanner::plan(const TransitTask& task, Rng& rng,
+                                                                 const Termination& stop) {
+  const auto t0 = std::chrono::steady_clock::now();
+  bind(task);
+  ++stats_.tasks;
+  Eigen::VectorXd a(lower_.size()), b(lower_.size());
+  for (std::size_t k = 0; k < task.moving.size(); ++k) {
+    const auto& q0 = task.start[static_cast<std::size_t>(task.moving[k])];
+    a.segment(offsets_[k], q0.size()) = q0;
+    b.segment(offsets_[k], q0.size()) = task.goal[k];
+  }
+  std::optional<std::vector<Eigen::VectorXd>> path;
+  if (free(a) && free(b)) {
+    if (motionFree(a, b))
+      path = std::vector<Eigen::VectorXd>{a, b};
+    else if (problem_.settings.transit_planner == "rpp")
+      path = rpp(a, b, rng, stop);
+    else
+      path = rrtConnect(a, b, rng, stop);
+  }
+  if (path) shortcutPath(*path, [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y) { return motionFree(x, y); });
+  if (!path) ++stats_.failures;
+  stats_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return path;
+}
+
+namespace {
+
+struct Tree {
+  std::vector<Eigen::VectorXd> q;
+  std::vector<int> parent;
+  int nearest(const Eigen::VectorXd& x) const {
+    int best = 0;
+    double d = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < q.size(); ++i)
+      if (const double e = (q[i] - x).squaredNorm(); e < d) d = e, best = static_cast<int>(i);
+    return best;
+  }
+  std::vector<Eigen::VectorXd> rootPath(int i) const {
+    std::vector<Eigen::VectorXd> out;
+    for (; i >= 0; i = parent[static_cast<std::size_t>(i)]) out.push_back(q[static_cast<std::size_t>(i)]);
+    return out;
+  }
+};
+
+}  // namespace
+
+std::optional<std::vector<Eigen::VectorXd>> TransitPlanner::rrtConnect(const Eigen::VectorXd& a,
+                                                                       const Eigen::VectorXd& b, Rng& rng,
+                                                                       const Termination& stop) {
+  Tree trees[2];
+  trees[0].q = {a};
+  trees[0].parent = {-1};
+  trees[1].q = {b};
+  trees[1].parent = {-1};
+  // Extends tree t toward x by one step; the new node's index, or -1 when blocked.
+  auto extend = [&](Tree& t, const Eigen::VectorXd& x, bool& reached) {
+    const int n = t.nearest(x);
+    const Eigen::VectorXd& from = t.q[static_cast<std::size_t>(n)];
+    const double d = (x - from).norm();
+    reached = d <= kRrtStep;
+    const Eigen::VectorXd to = reached ? x : Eigen::VectorXd(from + (x - from) * (kRrtStep / d));
+    if (!motionFree(from, to)) return -1;
+    t.q.push_back(to);
+    t.parent.push_back(n);
+    ++stats_.nodes;
+    return static_cast<int>(t.q.size()) - 1;
+  };
+  for (int it = 0; it < kRrtIterations && !stop.stop(); ++it) {
+    Tree& grow = trees[it % 2];
+    Tree& other = trees[1 - it % 2];
+    bool reached = false;
+    const int added = extend(grow, sample(rng), reached);
+    if (added < 0) continue;
+    const Eigen::VectorXd target = grow.q[static_cast<std::size_t>(added)];
+    int last = -1;
+    do last = extend(other, target, reached);
+    while (last >= 0 && !reached);
+    if (last < 0) continue;
+    std::vector<Eigen::VectorXd> head = trees[0].rootPath(it % 2 == 0 ? added : last);
+    std::reverse(head.begin(), head.end());
+    const std::vector<Eigen::VectorXd> tail = trees[1].rootPath(it % 2 == 0 ? last : added);
+    head.insert(head.end(), tail.begin() + 1, tail.end());
+    return head;
+  }
+  return std::nullopt;
+}
+
+// RPP over the 0.05 rad joint grid, potential the summed joint distance to the goal.
+std::optional<std::vector<Eigen::VectorXd>> TransitPlanner::rpp(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                                                Rng& rng, const Termination& stop) {
+  auto u = [&](const Eigen::VectorXd& x) { return (x - b).cwiseAbs().sum(); };
+  auto within = [&](const Eigen::VectorXd& x) {
+    return (x.array() >= lower_.array()).all() && (x.array() <= upper_.array()).all();
+  };
+  std::vector<Eigen::VectorXd> path{a};
+  auto tryStep = [&](const Eigen::VectorXd& x) {
+    if (!within(x) || !motionFree(path.back(), x)) return false;
+    path.push_back(x);
+    ++stats_.nodes;
+    return true;
+  };
+  auto descend = [&] {
+    for (int s = 0; s < kRppSteps && !stop.stop(); ++s) {
+      if ((path.back() - b).cwiseAbs().maxCoeff() <= kRppStep) return tryStep(b);
+      std::vector<std::pair<double, Eigen::VectorXd>> next;
+      for (int i = 0; i < a.size(); ++i)
+        for (double sgn : {-1.0, 1.0}) {
+          Eigen::VectorXd x = path.back();
+          x[i] += sgn * kRppStep;
+          next.emplace_back(u(x), x);
+        }
+      std::sort(next.begin(), next.end(), [](const auto& p, const auto& q) { return p.first < q.first; });
+      bool moved = false;
+      for (const auto& [v, x] : next)
+        if (v < u(path.back()) - 1e-12 && (moved = tryStep(x))) break;
+      if (!moved) return false;
+    }
+    return false;
+  };
+  for (int escapes = 0; escapes < 200 && !stop.stop(); ++escapes) {
+    if (descend() && path.back() == b) return path;
+    const int walk = 5 + static_cast<int>(rng.below(60));
+    for (int s = 0; s < walk; ++s) {
+      Eigen::VectorXd x = path.back();
+      x[static_cast<long>(rng.below(static_cast<std::uint64_t>(a.size())))] += (rng.uniform() < 0.5 ? -1 : 1) * kRppStep;
+      tryStep(x);
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace planner::plan3d

@@ -1,0 +1,68 @@
+#pragma once
+// Transit paths (thesis section 4.3): some arms move while the others stay where they are and the
+// object rests or is held. Two planners over the moving arms' joint space: RPP, the thesis's
+// randomized potential planner (gradient motion on a 0.05 rad grid down the summed joint distance
+// to the goal, random walks out of local minima, backtracking), and RRT-Connect (Kuffner and
+// LaValle 2000). Both check every motion at the problem's transit step and end with shortcut
+// smoothing (appendix B.3).
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/collision/body_checker.hpp"
+#include "planner/core/manipulation_planner.hpp"
+#include "planner/core/random.hpp"
+#include "planner/plan3d/plan3d_problem.hpp"
+
+namespace planner::plan3d {
+
+/// One transit task: where every arm starts, which arms move and where to.
+struct TransitTask {
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  std::vector<Eigen::VectorXd> start;  ///< every arm's configuration; the fixed arms keep theirs
+  std::vector<int> moving;             ///< arms that move
+  std::vector<Eigen::VectorXd> goal;   ///< per moving arm
+};
+
+struct TransitStats {
+  std::size_t tasks = 0, failures = 0, nodes = 0, edge_checks = 0;
+  double seconds = 0.0;
+};
+
+class TransitPlanner {
+ public:
+  TransitPlanner(const Plan3dProblem& problem, BodyChecker& checker);
+  /// The moving arms' waypoints (composite joint vectors, start and goal included), or nothing
+  /// when `stop` came first or the planner's budget ran out.
+  std::optional<std::vector<Eigen::VectorXd>> plan(const TransitTask& task, Rng& rng, const Termination& stop);
+  /// Whether the moving arms are free at composite configuration x of `task` (set by plan or bind).
+  bool free(const Eigen::VectorXd& x);
+  /// Whether the straight motion a -> b is free, checked every transit step.
+  bool motionFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
+  /// Binds a task for free()/motionFree() without planning. `touching`: arms whose hands may
+  /// touch the object (on their approach to a grasp).
+  void bind(const TransitTask& task, const std::vector<int>& touching = {});
+  const TransitStats& stats() const { return stats_; }
+
+ private:
+  std::optional<std::vector<Eigen::VectorXd>> rrtConnect(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Rng& rng,
+                                                         const Termination& stop);
+  std::optional<std::vector<Eigen::VectorXd>> rpp(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Rng& rng,
+                                                  const Termination& stop);
+  Eigen::VectorXd sample(Rng& rng) const;
+
+  const Plan3dProblem& problem_;
+  BodyChecker& checker_;
+  CollisionWorldPtr world_;
+  const TransitTask* task_ = nullptr;
+  std::vector<LinkPoses> fixed_poses_;
+  std::vector<int> offsets_;
+  std::vector<ContactAllowance> allowance_;
+  Eigen::VectorXd lower_, upper_;
+  TransitStats stats_;
+  std::vector<LinkPoses> scratch_;
+};
+
+}  // namespace planner::plan3d
