@@ -8,6 +8,7 @@
 #include "anim/cli/commands.hpp"
 #include "anim/cli/option_table.hpp"
 #include "planner/core/error.hpp"
+#include "planner/core/format.hpp"
 #include "planner/plan3d/plan3d.hpp"
 
 namespace taskanim::cli {
@@ -129,6 +130,15 @@ int runPlan(const Args& args) {
   planner::plan3d::Plan3dPlanner planner3d(problem, options);
   planner::PlanResult res = planner3d.solve(planner::Termination::after(time_limit));
   if (!res.ok()) {
+    if (!quiet) {
+      std::string counts;
+      for (const auto& [k, v] : res.stats) {
+        char text[64];
+        std::snprintf(text, sizeof text, " %s=%g", k.c_str(), v);
+        counts += text;
+      }
+      std::fprintf(stderr, "plan: stopped with%s\n", counts.c_str());
+    }
     std::fprintf(stderr, "taskanim plan: no manipulation path (%s): %s\n", planner::toString(res.status),
                  res.reason.c_str());
     return 1;

@@ -78,3 +78,12 @@ goal:
   object: {xyz: [-0.22, 0.0, 0.51], rpy: [0, 0, 180]}
   resting_on: table
   arms: {left: home, right: home, far: home}
+
+# The 3D planner (taskanim plan; docs/plan3d.md): the 4 kg box needs two arms to move it (PUMA
+# 560 rated payload 2.5 kg); two-arm assignments over the 12 locations with four IK branches each
+# (shoulder and elbow; wrist not flipped): 3 arm pairs x 132 location pairs x 16 = 6,336.
+plan3d:
+  workspace: {min: [-0.7, -0.7, 0.45], max: [0.7, 0.7, 1.3]}
+  payload: {left: 2.5, right: 2.5, far: 2.5}
+  grasp_classes:
+    - {name: two arms, manipulators: [left, right, far], working: 2, branches: [0, 1, 2, 3]}

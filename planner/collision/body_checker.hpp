@@ -38,6 +38,7 @@ class BodyChecker {
   /// Body pairs asked about since construction.
   std::size_t pairChecks() const { return pairs_; }
   const CollisionWorld& world() const { return *world_; }
+  const CollisionWorldPtr& worldPtr() const { return world_; }
 
  private:
   struct ShapeRef {

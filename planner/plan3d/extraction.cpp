@@ -14,7 +14,7 @@ namespace planner::plan3d {
 namespace {
 constexpr std::size_t kCandidatesPerLayer = 6;
 constexpr std::size_t kChangeSequences = 4;
-constexpr int kChangeDepth = 4;
+constexpr int kChangeDepth = 6;
 constexpr double kRetreatJump = 0.5;  // rad: a retreat farther than this in joint space is refused
 
 bool contains(const std::vector<int>& sorted, int g) {
@@ -65,7 +65,33 @@ std::optional<std::vector<Layer>> layersOf(const std::vector<ObjectNode>& path, 
 
 PathBuilder::PathBuilder(GraspEvaluator& evaluator, TransitPlanner& transit, const std::vector<ObjectNode>& path,
                          Rng& rng, const Termination& stop)
-    : eval_(evaluator), transit_(transit), path_(path), rng_(rng), stop_(stop), problem_(evaluator.problem()) {}
+    : eval_(evaluator),
+      transit_(transit),
+      path_(path),
+      rng_(rng),
+      stop_(stop),
+      problem_(evaluator.problem()),
+      context_(std::make_unique<CollisionContext>(evaluator.checker().worldPtr())) {}
+
+PathBuilder::~PathBuilder() = default;
+
+// Every motion of a transfer path checked at the fine step, as the validator will: the working
+// arms' hands may touch the object, the object its support where the scene starts or ends.
+bool PathBuilder::transferFree(int g, const std::vector<SystemConfig>& configs) {
+  const CollisionWorld& world = eval_.checker().world();
+  ContactAllowance hands;
+  for (const auto& w : problem_.grasps.assignments[static_cast<std::size_t>(g)].working) {
+    const ContactAllowance h = problem_.cell->handContacts(world, w.manipulator);
+    hands.insert(hands.end(), h.begin(), h.end());
+  }
+  for (std::size_t i = 1; i < configs.size(); ++i) {
+    ContactAllowance allowed = hands;
+    for (const auto* q : {&configs[i - 1], &configs[i]})
+      if (const int s = eval_.supportAt(q->object); s >= 0) allowed.emplace_back(world.objectBody(), s);
+    if (context_->checkSegment(configs[i - 1], configs[i], TransitPlanner::kFineStep, allowed).collision) return false;
+  }
+  return true;
+}
 
 std::vector<ArmGrasp> PathBuilder::armGrasps(const std::vector<ManipulatorGrasp>& working) const {
   std::vector<ArmGrasp> out;
@@ -78,12 +104,32 @@ std::vector<ArmGrasp> PathBuilder::armGrasps(const std::vector<ManipulatorGrasp>
 
 // The system configuration with g's working arms at their grasps of the object at X_WO and the
 // other arms as in `others`.
-SystemConfig PathBuilder::configOf(int g, const Eigen::Isometry3d& X_WO, const SystemConfig& others) {
+std::optional<SystemConfig> PathBuilder::configOf(int g, const Eigen::Isometry3d& X_WO, const SystemConfig& others,
+                                                  const SystemConfig* near) {
+  return configOf(problem_.grasps.assignments[static_cast<std::size_t>(g)], X_WO, others, near);
+}
+
+// Arms already at their grasp keep their joints (a holding arm does not move); the others get
+// IK, solved by branch or, with `near`, tracked from it (numeric solvers).
+std::optional<SystemConfig> PathBuilder::configOf(const GraspAssignment& g, const Eigen::Isometry3d& X_WO,
+                                                  const SystemConfig& others, const SystemConfig* near) {
+  const Workcell& cell = *problem_.cell;
   SystemConfig q = others;
   q.object = X_WO;
   ObjectCheck at(X_WO);
-  for (const auto& w : problem_.grasps.assignments[static_cast<std::size_t>(g)].working)
-    q.arms[static_cast<std::size_t>(w.manipulator)] = eval_.arm(at, w).q;
+  for (const auto& w : g.working) {
+    const auto m = static_cast<std::size_t>(w.manipulator);
+    const WorkcellArm& arm = cell.arms[m];
+    KinematicData data(*arm.model);
+    const Eigen::Isometry3d target = cell.graspTarget(w.manipulator, w.location, X_WO);
+    const Eigen::Isometry3d X_BT = linkPose(*arm.model, data, others.arms[m], arm.end_effector_link);
+    if ((X_BT.translation() - target.translation()).norm() < 1e-9 &&
+        Eigen::AngleAxisd(X_BT.linear().transpose() * target.linear()).angle() < 1e-9)
+      continue;
+    const ArmAtGrasp& a = eval_.arm(at, w, near ? &near->arms[m] : nullptr);
+    if (!a.ok) return std::nullopt;
+    q.arms[m] = a.q;
+  }
   return q;
 }
 
@@ -132,24 +178,25 @@ bool PathBuilder::walk(std::size_t li, int previous, const SystemConfig& at) {
     if (previous < 0) {
       SystemConfig waiting = at;  // the free arms wait at home
       for (std::size_t a = 0; a < cell.arms.size(); ++a) waiting.arms[a] = cell.arms[a].home;
-      const SystemConfig grasp = configOf(g, at.object, waiting);
+      const std::optional<SystemConfig> grasp = configOf(g, at.object, waiting);
       std::vector<int> grasping;
       for (const auto& x : problem_.grasps.assignments[static_cast<std::size_t>(g)].working)
         grasping.push_back(x.manipulator);
-      if (auto first = connect(at, grasp, {}, grasping)) {
+      if (auto first = grasp ? connect(at, *grasp, {}, grasping) : std::nullopt) {
         segments_.push_back({PathSegment::Kind::Transit, {}, {}, std::move(*first)});
-        here = grasp;
+        here = *grasp;
         reached = true;
       }
     } else {
-      reached = changeGrasp(previous, g, at.object, here);
+      reached = changeGrasp(previous, g, here);
     }
-    if (reached) {
-      std::vector<SystemConfig> carry = transfer(g, layer, here);
-      const SystemConfig end = carry.back();
+    std::optional<std::vector<SystemConfig>> carry;
+    if (reached) carry = transfer(g, layer, here);
+    if (carry) {
+      const SystemConfig end = carry->back();
       segments_.push_back({PathSegment::Kind::Transfer,
                            armGrasps(problem_.grasps.assignments[static_cast<std::size_t>(g)].working), {},
-                           std::move(carry)});
+                           std::move(*carry)});
       if (walk(li + 1, g, end)) return true;
     }
     segments_.resize(mark);
@@ -194,7 +241,7 @@ std::optional<std::vector<SystemConfig>> PathBuilder::connect(const SystemConfig
       for (const auto& e : v) out.segment(n, e.size()) = e, n += e.size();
       return out;
     };
-    return arms.empty() || transit_.motionFree(cat(xa), cat(xb));
+    return arms.empty() || transit_.motionFree(cat(xa), cat(xb), TransitPlanner::kFineStep);
   };
   if (!straight(from, from_pre, releasing)) return failure_ = "a retreat collides", std::nullopt;
   if (!straight(to_pre, to, grasping)) return failure_ = "an approach collides", std::nullopt;
@@ -225,54 +272,124 @@ std::optional<std::vector<SystemConfig>> PathBuilder::connect(const SystemConfig
   return out;
 }
 
-// Whether the grasp may change from assignment a to b in one transit: the arms they share at the
-// same grasp hold the object (statically at least) unless it rests on its support, and the arms
-// that let go and those that take hold use different locations.
-bool PathBuilder::canChange(int a, int b, bool resting) const {
-  const GraspAssignment& A = problem_.grasps.assignments[static_cast<std::size_t>(a)];
-  const GraspAssignment& B = problem_.grasps.assignments[static_cast<std::size_t>(b)];
-  const std::vector<ManipulatorGrasp> keep = common(A, B);
-  if (keep.size() == A.working.size() && keep.size() == B.working.size()) return false;
-  if (keep.empty() && !resting) return false;
-  if (!keep.empty() && !problem_.payload.classify(GraspAssignment{keep})) return false;
-  for (const auto& x : A.working) {
-    if (std::find(keep.begin(), keep.end(), x) != keep.end()) continue;
-    for (const auto& y : B.working)
-      if (y.location == x.location && std::find(keep.begin(), keep.end(), y) == keep.end()) return false;
-  }
-  return true;
+// The arms of `s` other than m hold the object still (by payload), or it rests on its support.
+bool PathBuilder::restHolds(const GraspAssignment& s, int m, bool resting) const {
+  GraspAssignment rest;
+  for (const auto& w : s.working)
+    if (w.manipulator != m) rest.working.push_back(w);
+  if (rest.working.empty()) return resting;
+  return problem_.payload.classify(rest).has_value();
 }
 
-// Breadth-first sequences of assignments holding the object at X_WO from `from` to `to`, each
-// step a possible change of grasp; shortest first, each new one avoiding the first step of the
-// ones before.
-std::vector<std::vector<int>> PathBuilder::changeSequences(int from, int to, const Eigen::Isometry3d& X_WO) {
-  ObjectCheck at(X_WO);
-  std::vector<int> holding = eval_.holding(at, true);
-  const bool resting = eval_.supportAt(X_WO) >= 0;
-  std::vector<std::vector<int>> out;
-  std::set<std::pair<int, int>> banned;
+namespace {
+
+std::string keyOf(const GraspAssignment& g) {
+  std::string k;
+  for (const auto& w : g.working)
+    k += std::to_string(w.manipulator) + "@" + std::to_string(w.location) + "/" + std::to_string(w.branch) + " ";
+  return k;
+}
+
+GraspAssignment with(const GraspAssignment& s, int m, const ManipulatorGrasp* grasp) {
+  GraspAssignment out;
+  for (const auto& w : s.working)
+    if (w.manipulator != m) out.working.push_back(w);
+  if (grasp) out.working.push_back(*grasp);
+  std::sort(out.working.begin(), out.working.end(),
+            [](const ManipulatorGrasp& x, const ManipulatorGrasp& y) { return x.manipulator < y.manipulator; });
+  return out;
+}
+
+bool locationTaken(const GraspAssignment& s, int location) {
+  for (const auto& w : s.working)
+    if (w.location == location) return true;
+  return false;
+}
+
+}  // namespace
+
+// The changes of grasp one step from `s` toward `goal`, one arm at a time, while the others
+// hold the object (or it rests): a working arm moves to its grasp in `goal` or lets go; a free
+// arm takes its grasp in `goal`, or, if `goal` does not use it, any free location as a helper
+// (the third arm that holds while two rearrange, figure 4.2).
+std::vector<GraspAssignment> PathBuilder::changesFrom(const GraspAssignment& s, const GraspAssignment& goal,
+                                                      bool resting, ObjectCheck& at) {
+  std::vector<GraspAssignment> out;
+  const int arms = static_cast<int>(problem_.cell->arms.size());
+  auto consider = [&](GraspAssignment n) {
+    if ((!n.working.empty() || resting) && eval_.holds(at, n)) out.push_back(std::move(n));
+  };
+  for (int m = 0; m < arms; ++m) {
+    const ManipulatorGrasp* now = s.of(m);
+    const ManipulatorGrasp* target = goal.of(m);
+    if (now && target && *now == *target) continue;
+    if (now) {
+      if (!restHolds(s, m, resting)) continue;
+      if (target && !locationTaken(s, target->location)) consider(with(s, m, target));
+      if (!target) consider(with(s, m, nullptr));
+    } else if (target) {
+      if (!locationTaken(s, target->location)) consider(with(s, m, target));
+    } else {
+      for (int loc = 0; loc < static_cast<int>(problem_.cell->object.grasps.size()); ++loc)
+        if (!locationTaken(s, loc))
+          for (int b : branchesOf(m)) {
+            const ManipulatorGrasp helper{m, loc, b};
+            consider(with(s, m, &helper));
+          }
+    }
+  }
+  return out;
+}
+
+// The arm's IK branches the grasp set uses.
+const std::vector<int>& PathBuilder::branchesOf(int m) {
+  if (branches_.empty()) {
+    branches_.resize(problem_.cell->arms.size());
+    for (const auto& g : problem_.grasps.assignments)
+      for (const auto& w : g.working) {
+        auto& list = branches_[static_cast<std::size_t>(w.manipulator)];
+        if (std::find(list.begin(), list.end(), w.branch) == list.end()) list.push_back(w.branch);
+      }
+    for (auto& list : branches_) std::sort(list.begin(), list.end());
+  }
+  return branches_[static_cast<std::size_t>(m)];
+}
+
+// Breadth-first over changes of grasp from `from` to `to` at the object's present pose (one arm
+// a step), shortest first; each further sequence avoids the first step of those before it.
+std::vector<std::vector<GraspAssignment>> PathBuilder::changeSequences(int from, int to, const SystemConfig& now) {
+  const GraspAssignment& A = problem_.grasps.assignments[static_cast<std::size_t>(from)];
+  const GraspAssignment& B = problem_.grasps.assignments[static_cast<std::size_t>(to)];
+  ObjectCheck at(now.object);
+  // The arms holding now are where they are (a numeric solver's tracked solution is not its
+  // branch's fresh one).
+  for (const auto& w : A.working) eval_.place(at, w, now.arms[static_cast<std::size_t>(w.manipulator)]);
+  const bool resting = eval_.supportAt(now.object) >= 0;
+  std::vector<std::vector<GraspAssignment>> out;
+  std::set<std::string> banned;
   for (std::size_t attempt = 0; attempt < kChangeSequences; ++attempt) {
-    std::map<int, int> parent{{from, -1}};
-    std::deque<std::pair<int, int>> queue{{from, 0}};
+    std::map<std::string, std::pair<std::string, GraspAssignment>> parent{{keyOf(A), {"", A}}};
+    std::deque<std::pair<GraspAssignment, int>> queue{{A, 0}};
+    const std::string goal = keyOf(B);
     bool found = false;
-    while (!queue.empty() && !found) {
-      const auto [h, depth] = queue.front();
+    while (!queue.empty() && !found && !stop_.stop()) {
+      auto [s, depth] = queue.front();
       queue.pop_front();
       if (depth >= kChangeDepth) continue;
-      for (int n : holding) {
-        if (parent.count(n) || banned.count({h, n}) || !canChange(h, n, resting)) continue;
-        parent[n] = h;
-        if (n == to) found = true;
-        queue.emplace_back(n, depth + 1);
+      for (auto& n : changesFrom(s, B, resting, at)) {
+        const std::string k = keyOf(n);
+        if (parent.count(k) || (depth == 0 && banned.count(k))) continue;
+        parent[k] = {keyOf(s), n};
+        if (k == goal) found = true;
+        queue.emplace_back(std::move(n), depth + 1);
         if (found) break;
       }
     }
     if (!found) break;
-    std::vector<int> seq;
-    for (int v = to; v >= 0; v = parent[v]) seq.push_back(v);
+    std::vector<GraspAssignment> seq;
+    for (std::string k = goal; !k.empty(); k = parent[k].first) seq.push_back(parent[k].second);
     std::reverse(seq.begin(), seq.end());
-    banned.insert({seq[0], seq[1]});
+    banned.insert(keyOf(seq[1]));
     out.push_back(std::move(seq));
   }
   return out;
@@ -280,24 +397,23 @@ std::vector<std::vector<int>> PathBuilder::changeSequences(int from, int to, con
 
 // One change of grasp at the object's pose in `at`: leavers back off (home unless they take
 // another grasp), takers come in, the shared arms hold still.
-bool PathBuilder::changeStep(int a, int b, SystemConfig& at) {
-  const GraspAssignment& A = problem_.grasps.assignments[static_cast<std::size_t>(a)];
-  const GraspAssignment& B = problem_.grasps.assignments[static_cast<std::size_t>(b)];
+bool PathBuilder::changeStep(const GraspAssignment& A, const GraspAssignment& B, SystemConfig& at) {
   const std::vector<ManipulatorGrasp> keep = common(A, B);
   const std::vector<int> releasing = movers(A, keep), grasping = movers(B, keep);
   SystemConfig target = at;
   for (int m : releasing) target.arms[static_cast<std::size_t>(m)] = problem_.cell->arms[static_cast<std::size_t>(m)].home;
-  target = configOf(b, at.object, target);
-  auto way = connect(at, target, releasing, grasping);
+  const std::optional<SystemConfig> grasped = configOf(B, at.object, target);
+  if (!grasped) return failure_ = "no IK for an intermediate grasp", false;
+  auto way = connect(at, *grasped, releasing, grasping);
   if (!way) return false;
   segments_.push_back({PathSegment::Kind::Transit, {}, armGrasps(keep), std::move(*way)});
-  at = target;
+  at = *grasped;
   return true;
 }
 
-bool PathBuilder::changeGrasp(int from, int to, const Eigen::Isometry3d& X_WO, SystemConfig& at) {
+bool PathBuilder::changeGrasp(int from, int to, SystemConfig& at) {
   const std::size_t mark = segments_.size();
-  for (const auto& seq : changeSequences(from, to, X_WO)) {
+  for (const auto& seq : changeSequences(from, to, at)) {
     SystemConfig here = at;
     bool ok = true;
     for (std::size_t i = 0; i + 1 < seq.size() && ok && !stop_.stop(); ++i) ok = changeStep(seq[i], seq[i + 1], here);
@@ -333,7 +449,7 @@ bool PathBuilder::carriedAlong(int g, const Eigen::Isometry3d& a, const Eigen::I
 
 // The transfer path of one layer: its object configurations, shortcut where g carries the object
 // straight (appendix B's smoothing), then sampled at half grid steps with g's arms at every one.
-std::vector<SystemConfig> PathBuilder::transfer(int g, const Layer& layer, const SystemConfig& at) {
+std::optional<std::vector<SystemConfig>> PathBuilder::transfer(int g, const Layer& layer, const SystemConfig& at) {
   std::vector<Eigen::Isometry3d> poses;
   for (std::size_t i = layer.from; i <= layer.to; ++i) poses.push_back(path_[i].X_WO);
   shortcutPath(poses, [&](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) { return carriedAlong(g, a, b); });
@@ -346,8 +462,14 @@ std::vector<SystemConfig> PathBuilder::transfer(int g, const Layer& layer, const
     SystemConfig a = at, b = at;
     a.object = poses[i - 1];
     b.object = poses[i];
-    for (int k = 1; k <= n; ++k) out.push_back(configOf(g, interpolate(a, b, static_cast<double>(k) / n).object, at));
+    for (int k = 1; k <= n; ++k) {
+      const SystemConfig prev = out.back();
+      auto q = configOf(g, interpolate(a, b, static_cast<double>(k) / n).object, prev, &prev);
+      if (!q) return failure_ = "IK fails along a transfer path", std::nullopt;
+      out.push_back(std::move(*q));
+    }
   }
+  if (!transferFree(g, out)) return failure_ = "a transfer motion collides between its configurations", std::nullopt;
   return out;
 }
 

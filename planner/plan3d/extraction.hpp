@@ -5,6 +5,7 @@
 // links the chosen transfer paths by transit paths, through intermediate grasp assignments where
 // the grasp must change in the air (figure 4.2).
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -34,22 +35,30 @@ class PathBuilder {
  public:
   PathBuilder(GraspEvaluator& evaluator, TransitPlanner& transit, const std::vector<ObjectNode>& path, Rng& rng,
               const Termination& stop);
+  ~PathBuilder();
   /// The segments from the initial to the goal state, or the reason there are none.
   Outcome<PlanStatus> build(std::vector<PathSegment>& out);
   const ExtractionStats& stats() const { return stats_; }
 
  private:
   bool walk(std::size_t layer, int previous, const SystemConfig& at);
-  SystemConfig configOf(int g, const Eigen::Isometry3d& X_WO, const SystemConfig& others);
+  std::optional<SystemConfig> configOf(int g, const Eigen::Isometry3d& X_WO, const SystemConfig& others,
+                                       const SystemConfig* near = nullptr);
+  std::optional<SystemConfig> configOf(const GraspAssignment& g, const Eigen::Isometry3d& X_WO,
+                                       const SystemConfig& others, const SystemConfig* near = nullptr);
   std::optional<std::vector<SystemConfig>> connect(const SystemConfig& from, const SystemConfig& to,
                                                    const std::vector<int>& releasing,
                                                    const std::vector<int>& grasping);
   std::optional<Eigen::VectorXd> retreat(int arm, const Eigen::VectorXd& q);
-  bool changeGrasp(int from, int to, const Eigen::Isometry3d& X_WO, SystemConfig& at);
-  bool changeStep(int from, int to, SystemConfig& at);
-  std::vector<std::vector<int>> changeSequences(int from, int to, const Eigen::Isometry3d& X_WO);
-  bool canChange(int from, int to, bool resting) const;
-  std::vector<SystemConfig> transfer(int g, const Layer& layer, const SystemConfig& at);
+  bool changeGrasp(int from, int to, SystemConfig& at);
+  bool changeStep(const GraspAssignment& from, const GraspAssignment& to, SystemConfig& at);
+  std::vector<std::vector<GraspAssignment>> changeSequences(int from, int to, const SystemConfig& now);
+  std::vector<GraspAssignment> changesFrom(const GraspAssignment& s, const GraspAssignment& goal, bool resting,
+                                           ObjectCheck& at);
+  const std::vector<int>& branchesOf(int manipulator);
+  bool restHolds(const GraspAssignment& s, int manipulator, bool resting) const;
+  std::optional<std::vector<SystemConfig>> transfer(int g, const Layer& layer, const SystemConfig& at);
+  bool transferFree(int g, const std::vector<SystemConfig>& configs);
   bool carriedAlong(int g, const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
   std::vector<ArmGrasp> armGrasps(const std::vector<ManipulatorGrasp>& working) const;
 
@@ -63,6 +72,8 @@ class PathBuilder {
   std::vector<PathSegment> segments_;
   ExtractionStats stats_;
   std::string failure_;
+  std::unique_ptr<CollisionContext> context_;
+  std::vector<std::vector<int>> branches_;
 };
 
 }  // namespace planner::plan3d

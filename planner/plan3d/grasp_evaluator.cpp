@@ -1,6 +1,7 @@
 #include "planner/plan3d/grasp_evaluator.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace planner::plan3d {
 
@@ -22,6 +23,7 @@ GraspEvaluator::GraspEvaluator(const Plan3dProblem& problem, CollisionWorldPtr w
     checker_.armPoses(a, problem.cell->arms[static_cast<std::size_t>(a)].home, poses);
     home_poses_.push_back(poses);
     hands_.push_back(problem.cell->handContacts(*world, a));
+    numeric_.push_back(problem.cell->arms[static_cast<std::size_t>(a)].ik->method() == "numeric");
   }
 }
 
@@ -44,19 +46,29 @@ bool GraspEvaluator::objectFree(ObjectCheck& at) {
   return at.object_free == 1;
 }
 
-const ArmAtGrasp& GraspEvaluator::arm(ObjectCheck& at, const ManipulatorGrasp& w) {
+const ArmAtGrasp& GraspEvaluator::arm(ObjectCheck& at, const ManipulatorGrasp& w, const Eigen::VectorXd* near) {
   auto [it, fresh] = at.arms.try_emplace(key(w));
   ArmAtGrasp& s = it->second;
   if (!fresh) return s;
   const Workcell& cell = *problem_.cell;
   const WorkcellArm& arm = cell.arms[static_cast<std::size_t>(w.manipulator)];
   ++stats_.ik_calls;
-  const IkResult r = arm.ik->solve(cell.graspTarget(w.manipulator, w.location, at.X_WO), w.branch, arm.home);
+  // Numeric solvers follow the arm from the neighbouring configuration; closed forms keep the branch.
+  const Eigen::Isometry3d target = cell.graspTarget(w.manipulator, w.location, at.X_WO);
+  const IkResult r = near && numeric_[static_cast<std::size_t>(w.manipulator)] ? arm.ik->track(target, *near)
+                                                                                : arm.ik->solve(target, w.branch, arm.home);
   if (!r.ok()) return s;
   s.q = r.q;
   checker_.armPoses(w.manipulator, s.q, s.poses);
   s.ok = checker_.armFree(w.manipulator, s.poses, &at.X_WO, hands_[static_cast<std::size_t>(w.manipulator)]);
   return s;
+}
+
+void GraspEvaluator::place(ObjectCheck& at, const ManipulatorGrasp& w, const Eigen::VectorXd& q) {
+  ArmAtGrasp& s = at.arms[key(w)];
+  s.q = q;
+  checker_.armPoses(w.manipulator, q, s.poses);
+  s.ok = checker_.armFree(w.manipulator, s.poses, &at.X_WO, hands_[static_cast<std::size_t>(w.manipulator)]);
 }
 
 bool GraspEvaluator::pairFree(ObjectCheck& at, const ManipulatorGrasp& a, const ManipulatorGrasp& b) {
@@ -83,9 +95,12 @@ bool GraspEvaluator::freeArmFree(ObjectCheck& at, int free_arm, const Manipulato
 }
 
 bool GraspEvaluator::holds(ObjectCheck& at, int g) {
+  return holds(at, problem_.grasps.assignments[static_cast<std::size_t>(g)]);
+}
+
+bool GraspEvaluator::holds(ObjectCheck& at, const GraspAssignment& ga) {
   ++stats_.assignment_checks;
   if (!objectFree(at)) return false;
-  const GraspAssignment& ga = problem_.grasps.assignments[static_cast<std::size_t>(g)];
   for (const auto& w : ga.working)
     if (!arm(at, w).ok) return false;
   for (std::size_t i = 0; i < ga.working.size(); ++i)
@@ -101,8 +116,12 @@ bool GraspEvaluator::holds(ObjectCheck& at, int g) {
 }
 
 bool GraspEvaluator::carries(ObjectCheck& from, ObjectCheck& to, int g) {
-  if (!holds(to, g) || !holds(from, g)) return false;
   const GraspAssignment& ga = problem_.grasps.assignments[static_cast<std::size_t>(g)];
+  for (const auto& w : ga.working) {
+    const ArmAtGrasp& a = arm(from, w);
+    if (!a.ok || !arm(to, w, &a.q).ok) return false;
+  }
+  if (!holds(to, g) || !holds(from, g)) return false;
   for (const auto& w : ga.working) {
     const double d = (arm(from, w).q - arm(to, w).q).cwiseAbs().maxCoeff();
     if (d > problem_.settings.arm_step) return false;
@@ -110,9 +129,24 @@ bool GraspEvaluator::carries(ObjectCheck& from, ObjectCheck& to, int g) {
   return true;
 }
 
+bool GraspEvaluator::sweptFree(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  const double length = std::max((b.translation() - a.translation()).norm(),
+                                  Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle());
+  const int steps = std::max(1, static_cast<int>(std::ceil(length / kSweepStep)));
+  const Eigen::Quaterniond qa(a.linear()), qb(b.linear());
+  for (int k = 1; k < steps; ++k) {
+    const double t = static_cast<double>(k) / steps;
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = qa.slerp(t, qb).toRotationMatrix();
+    X.translation() = (1 - t) * a.translation() + t * b.translation();
+    if (!checker_.objectFree(X)) return false;  // between grid configurations it touches nothing
+  }
+  return true;
+}
+
 std::vector<int> GraspEvaluator::carried(ObjectCheck& from, ObjectCheck& to, const std::vector<int>& list) {
   std::vector<int> out;
-  if (!objectFree(to)) return out;
+  if (!objectFree(to) || !sweptFree(from.X_WO, to.X_WO)) return out;
   for (int g : list)
     if (carries(from, to, g)) out.push_back(g);
   return out;

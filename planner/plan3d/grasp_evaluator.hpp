@@ -45,6 +45,7 @@ class GraspEvaluator {
 
   /// Whether assignment g holds the object at `at`.
   bool holds(ObjectCheck& at, int g);
+  bool holds(ObjectCheck& at, const GraspAssignment& g);
   /// Whether g carries the object from `from` to `to` (holds at both, joints within the step).
   bool carries(ObjectCheck& from, ObjectCheck& to, int g);
   /// The assignments of `list` that carry the object from `from` to `to`.
@@ -53,9 +54,15 @@ class GraspEvaluator {
   std::vector<int> holding(ObjectCheck& at, bool any);
   /// The object free of the obstacles at `at` (its support allowed at the scene's start and goal).
   bool objectFree(ObjectCheck& at);
-  /// Arm m at its grasp: IK (nearest to `near` for numeric solvers) and its own collisions.
-  const ArmAtGrasp& arm(ObjectCheck& at, const ManipulatorGrasp& w);
+  /// The object free of the obstacles on the straight motion a -> b, every kSweepStep (m, rad).
+  bool sweptFree(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
+  static constexpr double kSweepStep = 0.0025;
+  /// Arm m at its grasp: IK (numeric solvers: tracking from `near` when given) and its own
+  /// collisions, kept in `at` (the first answer for a grasp stays).
+  const ArmAtGrasp& arm(ObjectCheck& at, const ManipulatorGrasp& w, const Eigen::VectorXd* near = nullptr);
 
+  /// Puts arm w.manipulator at q for grasp w in `at` (an arm that already holds there).
+  void place(ObjectCheck& at, const ManipulatorGrasp& w, const Eigen::VectorXd& q);
   const LinkPoses& homePoses(int arm) const { return home_poses_[static_cast<std::size_t>(arm)]; }
   BodyChecker& checker() { return checker_; }
   const EvaluatorStats& stats() const { return stats_; }
@@ -75,6 +82,7 @@ class GraspEvaluator {
   int locations_, branches_, arms_;
   std::vector<LinkPoses> home_poses_;
   std::vector<ContactAllowance> hands_;
+  std::vector<bool> numeric_;
   EvaluatorStats stats_;
 };
 

@@ -1,6 +1,7 @@
 // Reads a scene's `plan3d:` section (docs/formats.md): resolutions, payloads, grasp classes and
 // explicit grasp assignments.
 
+#include <algorithm>
 #include <cmath>
 
 #include "planner/core/error.hpp"
@@ -276,10 +277,10 @@ void SectionReader::readAssignment(const YAML::Node& node, std::size_t i) {
   if (ok && g.working.size() == node["grasps"].size()) p_.grasps.add(g, *k, -1);
 }
 
-// Without classes: every number of working arms, every location and branch, kinds by payload.
+// Without classes: one and two working arms, every location and branch, kinds by payload.
 void SectionReader::defaultClasses() {
   const int n = static_cast<int>(cell_.arms.size());
-  for (int k = 1; k <= n; ++k) {
+  for (int k = 1; k <= std::min(n, 2); ++k) {
     GraspClass c;
     c.name = std::to_string(k) + " arm" + (k > 1 ? "s" : "");
     for (int a = 0; a < n; ++a) c.manipulators.push_back(a);
@@ -292,8 +293,17 @@ void SectionReader::defaultClasses() {
 void SectionReader::expand() {
   std::vector<int> counts;
   for (int a = 0; a < static_cast<int>(cell_.arms.size()); ++a) counts.push_back(branches(a));
-  for (std::size_t i = 0; i < p_.classes.size(); ++i)
-    expandGraspClass(p_.classes[i], static_cast<int>(i), counts, p_.payload, kMaxAssignments, p_.grasps, p_.too_weak);
+  for (std::size_t i = 0; i < p_.classes.size(); ++i) {
+    try {
+      expandGraspClass(p_.classes[i], static_cast<int>(i), counts, p_.payload, kMaxAssignments, p_.grasps,
+                       p_.too_weak);
+    } catch (const Error& e) {
+      const YAML::Node c = s_ && s_["grasp_classes"] ? s_["grasp_classes"][i] : YAML::Node();
+      r_.error(c ? r_.place(c) : yaml::Place{}, std::string("plan3d: ") + e.what());
+      break;
+    }
+  }
+  throwIfAny(r_.problems);
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 namespace planner::plan3d {
 
 namespace {
-constexpr int kRrtIterations = 20000;
+constexpr int kRrtIterations = 5000;
 constexpr double kRrtStep = 0.4;  // rad of composite joint motion per extension
 constexpr double kRppStep = 0.05;  // the thesis's joint grid for transit paths (rad)
 constexpr int kRppSteps = 20000;
@@ -65,15 +65,22 @@ bool TransitPlanner::free(const Eigen::VectorXd& x) {
   return true;
 }
 
-bool TransitPlanner::motionFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+bool TransitPlanner::motionFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double step) {
   ++stats_.edge_checks;
   const double length = (b - a).cwiseAbs().maxCoeff();
-  const int steps = std::max(1, static_cast<int>(std::ceil(length / problem_.settings.transit_step)));
+  if (step <= 0) step = problem_.settings.transit_step;
+  const int steps = std::max(1, static_cast<int>(std::ceil(length / step)));
   // Coarse to fine: the midpoint first, then quarter points, ...
   for (int stride = 1 << static_cast<int>(std::ceil(std::log2(steps))); stride >= 1; stride /= 2)
     for (int k = stride; k < steps; k += 2 * stride)
       if (!free(a + (b - a) * (static_cast<double>(k) / steps))) return false;
   return free(b);
+}
+
+bool TransitPlanner::fineFree(const std::vector<Eigen::VectorXd>& path) {
+  for (std::size_t i = 1; i < path.size(); ++i)
+    if (!motionFree(path[i - 1], path[i], kFineStep)) return false;
+  return true;
 }
 
 Eigen::VectorXd TransitPlanner::sample(Rng& rng) const {
@@ -102,7 +109,16 @@ std::optional<std::vector<Eigen::VectorXd>> TransitPlanner::plan(const TransitTa
     else
       path = rrtConnect(a, b, rng, stop);
   }
-  if (path) shortcutPath(*path, [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y) { return motionFree(x, y); });
+  if (path) {
+    // Smoothed, then every motion checked again at the fine step; the unsmoothed path if a
+    // shortcut fails that check.
+    std::vector<Eigen::VectorXd> smooth = *path;
+    shortcutPath(smooth, [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y) { return motionFree(x, y); });
+    if (fineFree(smooth))
+      *path = std::move(smooth);
+    else if (!fineFree(*path))
+      path.reset();
+  }
   if (!path) ++stats_.failures;
   stats_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return path;

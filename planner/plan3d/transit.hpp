@@ -39,8 +39,11 @@ class TransitPlanner {
   std::optional<std::vector<Eigen::VectorXd>> plan(const TransitTask& task, Rng& rng, const Termination& stop);
   /// Whether the moving arms are free at composite configuration x of `task` (set by plan or bind).
   bool free(const Eigen::VectorXd& x);
-  /// Whether the straight motion a -> b is free, checked every transit step.
-  bool motionFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
+  /// Whether the straight motion a -> b is free, checked every `step` of joint motion (<= 0: the
+  /// problem's transit step).
+  bool motionFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double step = 0);
+  /// Every motion of a finished path is checked again at this step (rad), half the validator's.
+  static constexpr double kFineStep = 0.0025;
   /// Binds a task for free()/motionFree() without planning. `touching`: arms whose hands may
   /// touch the object (on their approach to a grasp).
   void bind(const TransitTask& task, const std::vector<int>& touching = {});
@@ -52,6 +55,7 @@ class TransitPlanner {
   std::optional<std::vector<Eigen::VectorXd>> rpp(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Rng& rng,
                                                   const Termination& stop);
   Eigen::VectorXd sample(Rng& rng) const;
+  bool fineFree(const std::vector<Eigen::VectorXd>& path);
 
   const Plan3dProblem& problem_;
   BodyChecker& checker_;

@@ -1,0 +1,219 @@
+#!/usr/bin/env python3
+"""Writes the 3D planner's general 6R examples (thesis section 4.6.1) to assets/scenes/.
+
+Run from the repository root:  python3 scripts/make_plan3d_scenes.py
+
+Three general 6R arms (assets/robots/general6r.urdf) in each scene; the objects carry many
+grasp locations, laid out on their faces by this script (a grid of points per face, the tool's
+z axis into the face, each point also turned a quarter turn about the approach):
+
+- general6r_window.yaml: an L-shaped object taken through the window of a central wall; it
+  needs two arms to move (payloads), so the change of grasp on the far side keeps one holding.
+- general6r_bar.yaml: a long bar turned half a turn and set down again (the swap of figure 4.2:
+  the arms' grasp locations exchange ends).
+- general6r_tee.yaml: a T-shaped object passed from one arm to another across the cell.
+
+The scenes are deterministic text; the numbers below are this project's own layout, not the
+thesis's (which does not give its cells' dimensions).
+"""
+import os
+
+OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "assets", "scenes")
+
+
+def fmt(v):
+    s = f"{v:.4f}".rstrip("0").rstrip(".")
+    return "0" if s in ("-0", "") else s
+
+
+def vec(v):
+    return "[" + ", ".join(fmt(x) for x in v) + "]"
+
+
+# The tool frame's orientation (rpy, degrees) that points its z axis into a face with outward
+# normal n (one of +-x, +-y, +-z); `turn` adds a quarter turn about the approach.
+FACE_RPY = {
+    (0, 0, 1): (180, 0, 0),
+    (0, 0, -1): (0, 0, 0),
+    (0, 1, 0): (90, 0, 0),
+    (0, -1, 0): (-90, 0, 0),
+    (1, 0, 0): (0, -90, 0),
+    (-1, 0, 0): (0, 90, 0),
+}
+FACE_NAME = {(0, 0, 1): "top", (0, 0, -1): "bottom", (0, 1, 0): "py", (0, -1, 0): "my", (1, 0, 0): "px",
+             (-1, 0, 0): "mx"}
+
+
+def face_grasps(prefix, centre, size, faces, per_face, turns=True):
+    """Grasp locations on the faces of a box (centre, size) of the object: per_face points
+    spread along the face's longer side."""
+    out = []
+    for n in faces:
+        axis = [i for i in range(3) if n[i] != 0][0]
+        others = [i for i in range(3) if i != axis]
+        along = max(others, key=lambda i: size[i])
+        for k in range(per_face):
+            p = list(centre)
+            p[axis] += n[axis] * size[axis] / 2
+            if per_face > 1:
+                p[along] += (k / (per_face - 1) - 0.5) * size[along] * 0.7
+            rpy = FACE_RPY[n]
+            name = f"{prefix}_{FACE_NAME[n]}{k}"
+            out.append((name, p, rpy))
+            if turns:
+                # A quarter turn about the approach: the same point, the gripper turned.
+                out.append((name + "t", p, (rpy[0], rpy[1], rpy[2] + 90) if n[2] != 0 else
+                            (rpy[0] + 90, rpy[1], rpy[2])))
+    return out
+
+
+def arms_block(arms):
+    lines = ["arms:"]
+    for name, xyz, yaw in arms:
+        lines += [f"  - name: {name}",
+                  "    urdf: ../robots/general6r.urdf",
+                  f"    base: {{xyz: {vec(xyz)}, rpy: [0, 0, {fmt(yaw)}]}}",
+                  "    end_effector: tool",
+                  "    ik: numeric",
+                  "    home: [0, -100, -60, 90, 0, 0]    # standing vertical: the non-obstructive configuration"]
+    return lines
+
+
+def object_block(name, mass, shapes, grasps, placements):
+    lines = ["object:", f"  name: {name}", f"  mass: {fmt(mass)}", "  shapes:"]
+    for size, xyz, colour in shapes:
+        lines.append(f"    - {{box: {vec(size)}, xyz: {vec(xyz)}, color: {vec(colour)}}}")
+    lines.append(f"  # {len(grasps)} grasp locations: the tool frame (z = approach) in the object's frame.")
+    lines.append("  grasps:")
+    for gname, p, rpy in grasps:
+        lines.append(f"    - {{name: {gname}, xyz: {vec(p)}, rpy: {vec(rpy)}}}")
+    lines.append("  placements:")
+    for pname, rpy in placements:
+        lines.append(f"    - {{name: {pname}, rpy: {vec(rpy)}}}")
+    return lines
+
+
+def obstacles_block(obstacles):
+    lines = ["obstacles:"]
+    for name, shapes in obstacles:
+        lines += [f"  - name: {name}", "    shapes:"]
+        for size, xyz, colour in shapes:
+            lines.append(f"      - {{box: {vec(size)}, xyz: {vec(xyz)}, color: {vec(colour)}}}")
+    return lines
+
+
+def table(name, x, y, top, w=0.36, d=0.36):
+    wood, steel = (0.55, 0.42, 0.30), (0.35, 0.35, 0.38)
+    return (name, [((w, d, 0.04), (x, y, top - 0.02), wood), ((0.05, 0.05, top - 0.04), (x, y, (top - 0.04) / 2), steel)])
+
+
+FLOOR = ("floor", [((4, 4, 0.02), (0, 0, -0.011), (0.8, 0.8, 0.8))])
+
+
+def state(which, xyz, rpy, support, arms):
+    arm_text = ", ".join(f"{a}: home" for a in arms)
+    return [f"{which}:", f"  object: {{xyz: {vec(xyz)}, rpy: {vec(rpy)}}}", f"  resting_on: {support}",
+            f"  arms: {{{arm_text}}}"]
+
+
+def write(name, header, parts):
+    text = "\n".join(header) + "\n" + "\n\n".join("\n".join(p) for p in parts) + "\n"
+    with open(os.path.join(OUT, name), "w") as f:
+        f.write(text)
+    print("wrote", os.path.join("assets/scenes", name))
+
+
+def window():
+    arms = [("a", (0.0, -0.75, 0), 90), ("b", (-0.7, 0.3, 0), 0), ("c", (0.7, 0.3, 0), 180)]
+    orange = (0.90, 0.50, 0.15)
+    leg, foot = (0.36, 0.07, 0.07), (0.07, 0.18, 0.07)
+    shapes = [(leg, (0, 0, 0), orange), (foot, (0.145, 0.125, 0), orange)]
+    faces = [(0, 0, 1), (0, 0, -1), (0, 1, 0), (0, -1, 0)]
+    grasps = face_grasps("leg", (0, 0, 0), leg, faces, 4) + face_grasps("foot", (0.145, 0.125, 0), foot,
+                                                                        [(0, 0, 1), (0, 0, -1), (1, 0, 0), (-1, 0, 0)], 4)
+    blue = (0.30, 0.50, 0.70)
+    wall = ("wall", [((0.08, 1.0, 0.62), (0, 0.1, 0.31), blue), ((0.08, 1.0, 0.4), (0, 0.1, 1.22), blue),
+                     ((0.08, 0.2, 0.40), (0, -0.3, 0.82), blue), ((0.08, 0.2, 0.40), (0, 0.5, 0.82), blue)])
+    top = 0.55
+    obstacles = [wall, table("near_table", -0.4, -0.05, top), table("far_table", 0.4, -0.05, top), FLOOR]
+    z = top + 0.035
+    names = [a[0] for a in arms]
+    write("general6r_window.yaml", [
+        "# Three general 6R arms (thesis section 4.6.1, figure 4.3): an L-shaped object taken through the",
+        "# window of the central wall. It needs two arms to move it; on the far side the third arm takes",
+        "# hold while one of the first two keeps holding. Written by scripts/make_plan3d_scenes.py.",
+        "# Format: docs/formats.md. Lengths in metres, angles in degrees.",
+        "name: general6r_window"], [
+        arms_block(arms),
+        object_block("L", 3.0, shapes, grasps, [("flat", (0, 0, 0))]),
+        obstacles_block(obstacles),
+        state("initial", (-0.4, -0.1, z), (0, 0, 0), "near_table", names),
+        state("goal", (0.4, -0.1, z), (0, 0, 0), "far_table", names),
+        ["plan3d:", "  workspace: {min: [-0.8, -0.8, 0.3], max: [0.8, 0.8, 1.3]}",
+         "  payload: {a: 3.2, b: 3.2, c: 3.2}   # one arm holds the 3 kg L still, two move it",
+         "  grasp_classes:", "    - {name: two arms, manipulators: [a, b, c], working: 2, branches: [0]}"],
+        ["view:", "  eye: [1.9, -2.6, 2.0]", "  target: [0.0, 0.0, 0.7]",
+         "  caption: \"Three general 6R arms take an L-shaped object through the window\""]])
+
+
+def bar():
+    arms = [("a", (0.0, -0.75, 0), 90), ("b", (0.0, 0.75, 0), -90), ("c", (-0.8, 0.0, 0), 0)]
+    size = (0.07, 0.62, 0.07)
+    faces = [(0, 0, 1), (0, 0, -1), (1, 0, 0), (-1, 0, 0)]
+    grasps = face_grasps("bar", (0, 0, 0), size, faces, 3)
+    top = 0.5
+    obstacles = [table("stand_a", 0.25, -0.2, top, 0.2, 0.2), table("stand_b", 0.25, 0.2, top, 0.2, 0.2), FLOOR]
+    obstacles = [("stands", obstacles[0][1] + obstacles[1][1]), FLOOR]
+    z = top + 0.035
+    names = [a[0] for a in arms]
+    write("general6r_bar.yaml", [
+        "# Three general 6R arms (thesis section 4.6.1, figure 4.2): a long bar turned half a turn",
+        "# about the vertical and set back on its stands, so that the arms' grasp locations swap ends;",
+        "# the change of grasp goes through intermediate grasp assignments. Written by",
+        "# scripts/make_plan3d_scenes.py. Format: docs/formats.md. Lengths in metres, angles in degrees.",
+        "name: general6r_bar"], [
+        arms_block(arms),
+        object_block("bar", 3.0, [(size, (0, 0, 0), (0.85, 0.75, 0.2))], grasps, [("flat", (0, 0, 0))]),
+        obstacles_block(obstacles),
+        state("initial", (0.25, 0.0, z), (0, 0, 0), "stands", names),
+        state("goal", (0.25, 0.0, z), (0, 0, 180), "stands", names),
+        ["plan3d:", "  workspace: {min: [-0.5, -0.7, 0.3], max: [0.9, 0.7, 1.3]}",
+         "  payload: {a: 3.2, b: 3.2, c: 3.2}   # one arm holds the 3 kg bar still, two move it",
+         "  grasp_classes:", "    - {name: two arms, manipulators: [a, b, c], working: 2, branches: [0]}"],
+        ["view:", "  eye: [2.4, -1.8, 1.9]", "  target: [0.2, 0.0, 0.7]",
+         "  caption: \"Three general 6R arms turn a long bar, swapping their grasps\""]])
+
+
+def tee():
+    arms = [("a", (0.0, -0.85, 0), 90), ("b", (0.0, 0.85, 0), -90), ("c", (-0.85, 0.0, 0), 0)]
+    green = (0.25, 0.65, 0.35)
+    stem, cross = (0.07, 0.26, 0.07), (0.26, 0.07, 0.07)
+    shapes = [(stem, (0, 0, 0), green), (cross, (0, 0.165, 0), green)]
+    grasps = face_grasps("stem", (0, 0, 0), stem, [(0, 0, 1), (1, 0, 0), (-1, 0, 0)], 4, turns=True) + \
+        face_grasps("cross", (0, 0.165, 0), cross, [(0, 0, 1), (0, 1, 0)], 4, turns=True)
+    grasps = grasps[:49]
+    top = 0.45
+    obstacles = [table("start_table", 0.35, -0.45, top), table("goal_table", 0.35, 0.45, top), FLOOR]
+    z = top + 0.035
+    names = [a[0] for a in arms]
+    write("general6r_tee.yaml", [
+        "# Three general 6R arms (thesis section 4.6.1, figure 4.4): a T-shaped object passed from one",
+        "# arm to another across the cell. Written by scripts/make_plan3d_scenes.py.",
+        "# Format: docs/formats.md. Lengths in metres, angles in degrees.",
+        "name: general6r_tee"], [
+        arms_block(arms),
+        object_block("T", 1.0, shapes, grasps, [("flat", (0, 0, 0))]),
+        obstacles_block(obstacles),
+        state("initial", (0.35, -0.5, z), (0, 0, 0), "start_table", names),
+        state("goal", (0.35, 0.4, z), (0, 0, 90), "goal_table", names),
+        ["plan3d:", "  workspace: {min: [-0.4, -0.8, 0.3], max: [0.9, 0.8, 1.2]}",
+         "  payload: {a: 2.0, b: 2.0, c: 2.0}   # one arm carries the 1 kg T",
+         "  grasp_classes:", "    - {name: one arm, manipulators: [a, b, c], working: 1, branches: [0, 1]}"],
+        ["view:", "  eye: [2.4, -2.0, 1.8]", "  target: [0.2, 0.0, 0.6]",
+         "  caption: \"Three general 6R arms pass a T-shaped object from one to another\""]])
+
+
+if __name__ == "__main__":
+    window()
+    bar()
+    tee()
