@@ -142,7 +142,7 @@ Outcome<PlanStatus> PathBuilder::build(std::vector<PathSegment>& out) {
     return result;
   }
   layers_ = std::move(*layers);
-  if (walk(0, -1, problem_.cell->initial.config)) {
+  if (start()) {
     out = std::move(segments_);
     stats_.transfers = static_cast<int>(layers_.size());
     return result;
@@ -154,64 +154,133 @@ Outcome<PlanStatus> PathBuilder::build(std::vector<PathSegment>& out) {
   return result;
 }
 
-// Depth-first over the layers: a candidate, the transit or change of grasp that reaches it from
-// `at`, its transfer path, then the next layer; the goal transit after the last.
-bool PathBuilder::walk(std::size_t li, int previous, const SystemConfig& at) {
-  if (stop_.stop()) return false;
+// The first layer: the transit from the initial state to a candidate's grasp, then the rest.
+bool PathBuilder::start() {
   const Workcell& cell = *problem_.cell;
-  if (li == layers_.size()) {
-    const auto& w = problem_.grasps.assignments[static_cast<std::size_t>(previous)].working;
-    std::vector<int> releasing;
-    for (const auto& x : w) releasing.push_back(x.manipulator);
-    auto last = connect(at, cell.goal.config, releasing, {});
-    if (!last) return false;
-    segments_.push_back({PathSegment::Kind::Transit, {}, {}, std::move(*last)});
-    return true;
-  }
-  const Layer& layer = layers_[li];
+  const SystemConfig& at = cell.initial.config;
   const std::size_t mark = segments_.size();
+  const Layer& layer = layers_.front();
   for (std::size_t k = 0; k < layer.candidates.size() && k < kCandidatesPerLayer && !stop_.stop(); ++k) {
     const int g = layer.candidates[k];
     ++stats_.candidates_tried;
-    SystemConfig here = at;
-    bool reached = false;
-    if (previous < 0) {
-      SystemConfig waiting = at;  // the free arms wait at home
-      for (std::size_t a = 0; a < cell.arms.size(); ++a) waiting.arms[a] = cell.arms[a].home;
-      const std::optional<SystemConfig> grasp = configOf(g, at.object, waiting);
-      std::vector<int> grasping;
-      for (const auto& x : problem_.grasps.assignments[static_cast<std::size_t>(g)].working)
-        grasping.push_back(x.manipulator);
-      if (auto first = grasp ? connect(at, *grasp, {}, grasping) : std::nullopt) {
-        segments_.push_back({PathSegment::Kind::Transit, {}, {}, std::move(*first)});
-        here = *grasp;
-        reached = true;
-      }
-    } else {
-      reached = changeGrasp(previous, g, here);
-    }
-    std::optional<std::vector<SystemConfig>> carry;
-    if (reached) carry = transfer(g, layer, here);
-    if (carry) {
-      const SystemConfig end = carry->back();
-      segments_.push_back({PathSegment::Kind::Transfer,
-                           armGrasps(problem_.grasps.assignments[static_cast<std::size_t>(g)].working), {},
-                           std::move(*carry)});
-      if (walk(li + 1, g, end)) return true;
+    SystemConfig waiting = at;  // the free arms wait at home
+    for (std::size_t a = 0; a < cell.arms.size(); ++a) waiting.arms[a] = cell.arms[a].home;
+    const std::optional<SystemConfig> grasp = configOf(g, at.object, waiting);
+    std::vector<int> grasping;
+    for (const auto& x : problem_.grasps.assignments[static_cast<std::size_t>(g)].working)
+      grasping.push_back(x.manipulator);
+    if (auto first = grasp ? connect(at, *grasp, {}, grasping) : std::nullopt) {
+      segments_.push_back({PathSegment::Kind::Transit, {}, {}, std::move(*first)});
+      if (walk(1, g, layer.from, *grasp)) return true;
     }
     segments_.resize(mark);
   }
   return false;
 }
 
+// The last transfer path, to the goal, then the transit to the goal state.
+bool PathBuilder::finish(int carrying, std::size_t since, const SystemConfig& at) {
+  auto carry = transfer(carrying, since, path_.size() - 1, at);
+  if (!carry) return false;
+  const SystemConfig end = carry->back();
+  pushTransfer(carrying, std::move(*carry));
+  std::vector<int> releasing;
+  for (const auto& x : problem_.grasps.assignments[static_cast<std::size_t>(carrying)].working)
+    releasing.push_back(x.manipulator);
+  auto last = connect(end, problem_.cell->goal.config, releasing, {});
+  if (!last) return false;
+  segments_.push_back({PathSegment::Kind::Transit, {}, {}, std::move(*last)});
+  return true;
+}
+
+void PathBuilder::pushTransfer(int g, std::vector<SystemConfig> configs) {
+  segments_.push_back({PathSegment::Kind::Transfer,
+                       armGrasps(problem_.grasps.assignments[static_cast<std::size_t>(g)].working), {},
+                       std::move(configs)});
+}
+
+// The earliest node k >= limit from which g carries the object along the path to node t.
+std::size_t PathBuilder::carryBack(int g, std::size_t t, std::size_t limit) {
+  ObjectCheck later(path_[t].X_WO);
+  std::size_t k = t;
+  while (k > limit && !stop_.stop()) {
+    ObjectCheck earlier(path_[k - 1].X_WO);
+    if (!eval_.carries(earlier, later, g)) break;
+    later = std::move(earlier);
+    --k;
+  }
+  return k;
+}
+
+// Depth-first over the layers. `carrying` holds the object at node `since` in `at` and carries
+// it at least to layer li's first node. For each candidate of layer li, the change of grasp may
+// happen where the layer starts or earlier, wherever the candidate could already carry the object
+// (weakly connectable transfer paths overlap): there, then halfway back, then the earliest node.
+bool PathBuilder::walk(std::size_t li, int carrying, std::size_t since, const SystemConfig& at) {
+  if (stop_.stop()) return false;
+  if (li == layers_.size()) return finish(carrying, since, at);
+  const Layer& layer = layers_[li];
+  const std::size_t mark = segments_.size();
+  const std::vector<int> order = byRoom(layer.candidates, carrying);
+  for (std::size_t k = 0; k < order.size() && k < kCandidatesPerLayer && !stop_.stop(); ++k) {
+    const int g = order[k];
+    ++stats_.candidates_tried;
+    const std::size_t earliest = carryBack(g, layer.from, since + 1);
+    std::vector<std::size_t> nodes{layer.from};
+    if ((earliest + layer.from) / 2 < layer.from) nodes.push_back((earliest + layer.from) / 2);
+    if (earliest < nodes.back()) nodes.push_back(earliest);
+    for (std::size_t c : nodes) {
+      auto carry = transfer(carrying, since, c, at);
+      if (!carry) continue;
+      SystemConfig here = carry->back();
+      pushTransfer(carrying, std::move(*carry));
+      if (changeGrasp(carrying, g, here) && walk(li + 1, g, c, here)) return true;
+      segments_.resize(mark);
+    }
+  }
+  return false;
+}
+
+// Where the hand backs off a grasp to: along the grasp frame's -z by the approach distance, or
+// by half of it where the arm cannot reach that far (at the edge of its workspace).
+// A layer's candidates for taking over from `previous`: those that keep its grasps first (fewer
+// arms move), then those whose new grasps lie farthest from the ones let go (room for the hands).
+std::vector<int> PathBuilder::byRoom(const std::vector<int>& candidates, int previous) const {
+  const auto& G = problem_.grasps.assignments;
+  const auto& grasps = problem_.cell->object.grasps;
+  const GraspAssignment& A = G[static_cast<std::size_t>(previous)];
+  std::vector<std::pair<std::pair<int, double>, int>> keyed;
+  for (int g : candidates) {
+    const GraspAssignment& B = G[static_cast<std::size_t>(g)];
+    int kept = 0;
+    double room = 1e9;
+    for (const auto& w : B.working) {
+      if (const ManipulatorGrasp* x = A.of(w.manipulator); x && *x == w) {
+        ++kept;
+        continue;
+      }
+      for (const auto& x : A.working)
+        room = std::min(room, (grasps[static_cast<std::size_t>(w.location)].X_OG.translation() -
+                               grasps[static_cast<std::size_t>(x.location)].X_OG.translation())
+                                  .norm());
+    }
+    keyed.push_back({{-kept, -room}, g});
+  }
+  std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<int> out;
+  for (const auto& k : keyed) out.push_back(k.second);
+  return out;
+}
+
 std::optional<Eigen::VectorXd> PathBuilder::retreat(int arm, const Eigen::VectorXd& q) {
   const WorkcellArm& a = problem_.cell->arms[static_cast<std::size_t>(arm)];
   KinematicData data(*a.model);
-  const Eigen::Isometry3d X_BT =
-      linkPose(*a.model, data, q, a.end_effector_link) * Eigen::Translation3d(0, 0, -problem_.settings.approach);
-  const IkResult r = a.ik->track(X_BT, q);
-  if (!r.ok() || (r.q - q).cwiseAbs().maxCoeff() > kRetreatJump) return std::nullopt;
-  return r.q;
+  const Eigen::Isometry3d X_BE = linkPose(*a.model, data, q, a.end_effector_link);
+  for (double d : {problem_.settings.approach, 0.5 * problem_.settings.approach}) {
+    const IkResult r = a.ik->track(X_BE * Eigen::Translation3d(0, 0, -d), q);
+    if (r.ok() && (r.q - q).cwiseAbs().maxCoeff() <= kRetreatJump) return r.q;
+  }
+  return std::nullopt;
 }
 
 // from -> to with the object still: releasing arms back off their grasps along the grasp
@@ -406,7 +475,18 @@ bool PathBuilder::changeStep(const GraspAssignment& A, const GraspAssignment& B,
   if (!grasped) return failure_ = "no IK for an intermediate grasp", false;
   auto way = connect(at, *grasped, releasing, grasping);
   if (!way) return false;
-  segments_.push_back({PathSegment::Kind::Transit, {}, armGrasps(keep), std::move(*way)});
+  std::vector<ArmGrasp> holding = armGrasps(keep);
+  PathSegment* last = segments_.empty() ? nullptr : &segments_.back();
+  const auto same = [&](const std::vector<ArmGrasp>& x) {
+    if (x.size() != holding.size()) return false;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (x[i].arm != holding[i].arm || x[i].grasp != holding[i].grasp) return false;
+    return true;
+  };
+  if (last && last->kind == PathSegment::Kind::Transit && same(last->holding))
+    last->configs.insert(last->configs.end(), way->begin() + 1, way->end());  // the same arms hold on
+  else
+    segments_.push_back({PathSegment::Kind::Transit, {}, std::move(holding), std::move(*way)});
   at = *grasped;
   return true;
 }
@@ -449,9 +529,10 @@ bool PathBuilder::carriedAlong(int g, const Eigen::Isometry3d& a, const Eigen::I
 
 // The transfer path of one layer: its object configurations, shortcut where g carries the object
 // straight (appendix B's smoothing), then sampled at half grid steps with g's arms at every one.
-std::optional<std::vector<SystemConfig>> PathBuilder::transfer(int g, const Layer& layer, const SystemConfig& at) {
+std::optional<std::vector<SystemConfig>> PathBuilder::transfer(int g, std::size_t from, std::size_t to,
+                                                               const SystemConfig& at) {
   std::vector<Eigen::Isometry3d> poses;
-  for (std::size_t i = layer.from; i <= layer.to; ++i) poses.push_back(path_[i].X_WO);
+  for (std::size_t i = from; i <= to; ++i) poses.push_back(path_[i].X_WO);
   shortcutPath(poses, [&](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) { return carriedAlong(g, a, b); });
   const double dp = 0.5 * problem_.settings.positionStep(), dr = 0.5 * problem_.settings.rotationStep();
   std::vector<SystemConfig> out{at};

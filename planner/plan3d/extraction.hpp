@@ -41,7 +41,11 @@ class PathBuilder {
   const ExtractionStats& stats() const { return stats_; }
 
  private:
-  bool walk(std::size_t layer, int previous, const SystemConfig& at);
+  bool start();
+  bool walk(std::size_t layer, int carrying, std::size_t since, const SystemConfig& at);
+  bool finish(int carrying, std::size_t since, const SystemConfig& at);
+  void pushTransfer(int g, std::vector<SystemConfig> configs);
+  std::size_t carryBack(int g, std::size_t t, std::size_t limit);
   std::optional<SystemConfig> configOf(int g, const Eigen::Isometry3d& X_WO, const SystemConfig& others,
                                        const SystemConfig* near = nullptr);
   std::optional<SystemConfig> configOf(const GraspAssignment& g, const Eigen::Isometry3d& X_WO,
@@ -50,6 +54,7 @@ class PathBuilder {
                                                    const std::vector<int>& releasing,
                                                    const std::vector<int>& grasping);
   std::optional<Eigen::VectorXd> retreat(int arm, const Eigen::VectorXd& q);
+  std::vector<int> byRoom(const std::vector<int>& candidates, int previous) const;
   bool changeGrasp(int from, int to, SystemConfig& at);
   bool changeStep(const GraspAssignment& from, const GraspAssignment& to, SystemConfig& at);
   std::vector<std::vector<GraspAssignment>> changeSequences(int from, int to, const SystemConfig& now);
@@ -57,7 +62,7 @@ class PathBuilder {
                                            ObjectCheck& at);
   const std::vector<int>& branchesOf(int manipulator);
   bool restHolds(const GraspAssignment& s, int manipulator, bool resting) const;
-  std::optional<std::vector<SystemConfig>> transfer(int g, const Layer& layer, const SystemConfig& at);
+  std::optional<std::vector<SystemConfig>> transfer(int g, std::size_t from, std::size_t to, const SystemConfig& at);
   bool transferFree(int g, const std::vector<SystemConfig>& configs);
   bool carriedAlong(int g, const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
   std::vector<ArmGrasp> armGrasps(const std::vector<ManipulatorGrasp>& working) const;

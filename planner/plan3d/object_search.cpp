@@ -14,8 +14,9 @@ constexpr std::size_t kLongestPath = 200000;
 }  // namespace
 
 ObjectSearch::ObjectSearch(GraspEvaluator& evaluator, const ObjectPotential& potential, std::uint64_t seed,
-                           const Termination& stop)
-    : eval_(evaluator),
+                           const Termination& stop, int initial_walk)
+    : initial_walk_(initial_walk),
+      eval_(evaluator),
       u_(potential),
       rng_(seed),
       stop_(stop),
@@ -163,6 +164,7 @@ ObjectSearchResult ObjectSearch::run() {
     return result_;
   }
   Path path{first};
+  if (initial_walk_ > 0) randomWalk(path, initial_walk_);
   gradient(path);
   while (!atGoal(path) && !stop_.stop()) {
     const double u_loc = u_(path.back().X_WO);

@@ -34,8 +34,10 @@ struct ObjectSearchResult : Outcome<ObjectSearchStatus> {
 
 class ObjectSearch {
  public:
+  /// `initial_walk`: random steps before the first gradient motion (a restart's way of
+  /// finding another object path).
   ObjectSearch(GraspEvaluator& evaluator, const ObjectPotential& potential, std::uint64_t seed,
-               const Termination& stop);
+               const Termination& stop, int initial_walk = 0);
   ObjectSearchResult run();
 
  private:
@@ -50,6 +52,7 @@ class ObjectSearch {
   Eigen::Isometry3d move(const Eigen::Isometry3d& X, int m, const Eigen::Vector3d& centre) const;
   ObjectCheck& check(const Eigen::Isometry3d& X);
 
+  int initial_walk_;
   GraspEvaluator& eval_;
   const ObjectPotential& u_;
   Rng rng_;

@@ -58,65 +58,87 @@ Plan3dPlanner::Plan3dPlanner(std::shared_ptr<const Plan3dProblem> problem, Plan3
   if (!problem_ || !problem_->cell) fail("Plan3dPlanner: no problem");
 }
 
+namespace {
+
+void add(std::map<std::string, double>& stats, const std::string& key, double v) {
+  stats[key] += v;
+}
+
+}  // namespace
+
+// One attempt: RPP* from `seed` (after a random walk on restarts), then the extraction.
+Outcome<PlanStatus> Plan3dPlanner::attempt(int k, const ObjectPotential& potential, GraspEvaluator& evaluator,
+                                           const Termination& stop, PlanResult& result) {
+  auto t0 = std::chrono::steady_clock::now();
+  const std::uint64_t seed = options_.seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(k);
+  Rng walk(seed ^ 0xD1B54A32D192ED03ULL);
+  ObjectSearch search(evaluator, potential, seed, stop, k == 0 ? 0 : 10 + static_cast<int>(walk.below(40)));
+  const ObjectSearchResult found = search.run();
+  add(result.stats, "seconds_object_path", since(t0));
+  add(result.stats, "resets", static_cast<double>(found.resets));
+  add(result.stats, "backtracks", static_cast<double>(found.backtracks));
+  add(result.stats, "object_steps_tried", static_cast<double>(found.steps_tried));
+  result.stats["object_path_nodes"] = static_cast<double>(found.path.size());
+  Outcome<PlanStatus> out;
+  if (!found.ok()) {
+    out.status = statusOf(found.status, stop);
+    out.reason = found.reason;
+    return out;
+  }
+  if (options_.progress)
+    options_.progress("object path", "attempt " + std::to_string(k + 1) + ": " + std::to_string(found.path.size()) +
+                                         " configurations");
+  t0 = std::chrono::steady_clock::now();
+  TransitPlanner transit(*problem_, evaluator.checker());
+  Rng rng(seed * 0x9E3779B97F4A7C15ULL + 1);
+  PathBuilder builder(evaluator, transit, found.path, rng, stop);
+  out = builder.build(result.path.segments);
+  add(result.stats, "seconds_manipulation_path", since(t0));
+  add(result.stats, "transit_tasks", static_cast<double>(transit.stats().tasks));
+  add(result.stats, "transit_failures", static_cast<double>(transit.stats().failures));
+  result.stats["transfers"] = builder.stats().transfers;
+  result.stats["regrasps"] = builder.stats().regrasps;
+  result.stats["intermediate_grasps"] = builder.stats().intermediate;
+  return out;
+}
+
 PlanResult Plan3dPlanner::solve(const Termination& stop) {
   PlanResult result;
-  auto say = [&](const std::string& stage, const std::string& detail) {
-    if (options_.progress) options_.progress(stage, detail);
-  };
   if (std::string why = problemWith(*problem_); !why.empty()) {
     result.status = PlanStatus::InvalidProblem;
     result.reason = why;
     return result;
   }
   const Workcell& cell = *problem_->cell;
-  auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = std::chrono::steady_clock::now();
   const ObjectPotential potential(*problem_, cell.goal.config.object);
   result.stats["seconds_potential"] = since(t0);
-  say("potential", "done");
-  const CollisionWorldPtr world = cell.buildCollisionWorld();
-  GraspEvaluator evaluator(*problem_, world);
-  t0 = std::chrono::steady_clock::now();
-  ObjectSearch search(evaluator, potential, options_.seed, stop);
-  const ObjectSearchResult found = search.run();
-  result.stats["seconds_object_path"] = since(t0);
-  result.stats["object_path_nodes"] = static_cast<double>(found.path.size());
-  result.stats["resets"] = static_cast<double>(found.resets);
-  result.stats["backtracks"] = static_cast<double>(found.backtracks);
-  result.stats["object_steps_tried"] = static_cast<double>(found.steps_tried);
-  auto finishStats = [&] {
-    result.stats["ik_calls"] = static_cast<double>(evaluator.stats().ik_calls);
-    result.stats["collision_checks"] = static_cast<double>(evaluator.checker().narrowChecks());
-  };
-  if (!found.ok()) {
-    result.status = statusOf(found.status, stop);
-    result.reason = found.reason;
-    finishStats();
+  if (options_.progress) options_.progress("potential", "done");
+  GraspEvaluator evaluator(*problem_, cell.buildCollisionWorld());
+  Outcome<PlanStatus> last;
+  int k = 0;
+  for (; k < kAttempts && !stop.stop(); ++k) {
+    result.path.segments.clear();
+    last = attempt(k, potential, evaluator, stop, result);
+    if (last.ok() || last.status == PlanStatus::InvalidProblem) break;
+  }
+  result.stats["attempts"] = k + (k < kAttempts && last.ok() ? 1 : 0);
+  result.stats["ik_calls"] = static_cast<double>(evaluator.stats().ik_calls);
+  result.stats["collision_checks"] = static_cast<double>(evaluator.checker().narrowChecks());
+  if (!last.ok() || stop.stop()) {
+    result.status = last.ok() ? (stop.cancelled() ? PlanStatus::Cancelled : PlanStatus::TimedOut) : last.status;
+    if (stop.timedOut() && result.status != PlanStatus::InvalidProblem) result.status = PlanStatus::TimedOut;
+    result.reason = (result.status == PlanStatus::TimedOut ? "the time limit passed after " + std::to_string(k) +
+                                                                 " attempts; the last: "
+                                                           : std::string()) +
+                    (last.reason.empty() ? "stopped" : last.reason);
+    result.path.segments.clear();
     return result;
   }
-  say("object path", std::to_string(found.path.size()) + " configurations");
-  t0 = std::chrono::steady_clock::now();
-  TransitPlanner transit(*problem_, evaluator.checker());
-  Rng rng(options_.seed * 0x9E3779B97F4A7C15ULL + 1);
-  PathBuilder builder(evaluator, transit, found.path, rng, stop);
-  std::vector<PathSegment> segments;
-  const Outcome<PlanStatus> built = builder.build(segments);
-  result.stats["seconds_manipulation_path"] = since(t0);
-  result.stats["transit_tasks"] = static_cast<double>(transit.stats().tasks);
-  result.stats["transit_failures"] = static_cast<double>(transit.stats().failures);
-  result.stats["transfers"] = builder.stats().transfers;
-  result.stats["regrasps"] = builder.stats().regrasps;
-  result.stats["intermediate_grasps"] = builder.stats().intermediate;
-  finishStats();
-  if (!built.ok()) {
-    result.status = built.status;
-    result.reason = built.reason;
-    return result;
-  }
-  say("manipulation path", std::to_string(segments.size()) + " segments");
+  if (options_.progress) options_.progress("manipulation path", std::to_string(result.path.segments.size()) + " segments");
   result.path.planner = "plan3d";
   result.path.resting_on = cell.initial.resting_on;
   for (const auto& arm : cell.arms) result.path.arms.push_back(arm.name);
-  result.path.segments = std::move(segments);
   result.path.stats = result.stats;
   return result;
 }
