@@ -15,6 +15,9 @@ namespace {
 constexpr std::size_t kCandidatesPerLayer = 6;
 constexpr std::size_t kChangeSequences = 4;
 constexpr int kChangeDepth = 6;
+// Changes of grasp tried per object path before the planner gives it up for another: the
+// depth-first walk over layers grows as (candidates x change points) ^ layers otherwise.
+constexpr int kChangeBudget = 20;
 constexpr double kRetreatJump = 0.5;  // rad: a retreat farther than this in joint space is refused
 
 bool contains(const std::vector<int>& sorted, int g) {
@@ -222,7 +225,8 @@ bool PathBuilder::walk(std::size_t li, int carrying, std::size_t since, const Sy
   const Layer& layer = layers_[li];
   const std::size_t mark = segments_.size();
   const std::vector<int> order = byRoom(layer.candidates, carrying);
-  for (std::size_t k = 0; k < order.size() && k < kCandidatesPerLayer && !stop_.stop(); ++k) {
+  for (std::size_t k = 0; k < order.size() && k < kCandidatesPerLayer && !stop_.stop() && changes_tried_ <= kChangeBudget;
+       ++k) {
     const int g = order[k];
     ++stats_.candidates_tried;
     const std::size_t earliest = carryBack(g, layer.from, since + 1);
@@ -388,6 +392,9 @@ std::vector<GraspAssignment> PathBuilder::changesFrom(const GraspAssignment& s, 
   auto consider = [&](GraspAssignment n) {
     if ((!n.working.empty() || resting) && eval_.holds(at, n)) out.push_back(std::move(n));
   };
+  // A helper is needed only when no working arm may let go (the others could not hold on).
+  bool someone_may_let_go = false;
+  for (const auto& w : s.working) someone_may_let_go = someone_may_let_go || restHolds(s, w.manipulator, resting);
   for (int m = 0; m < arms; ++m) {
     const ManipulatorGrasp* now = s.of(m);
     const ManipulatorGrasp* target = goal.of(m);
@@ -398,7 +405,7 @@ std::vector<GraspAssignment> PathBuilder::changesFrom(const GraspAssignment& s, 
       if (!target) consider(with(s, m, nullptr));
     } else if (target) {
       if (!locationTaken(s, target->location)) consider(with(s, m, target));
-    } else {
+    } else if (!someone_may_let_go) {
       for (int loc = 0; loc < static_cast<int>(problem_.cell->object.grasps.size()); ++loc)
         if (!locationTaken(s, loc))
           for (int b : branchesOf(m)) {
@@ -492,6 +499,7 @@ bool PathBuilder::changeStep(const GraspAssignment& A, const GraspAssignment& B,
 }
 
 bool PathBuilder::changeGrasp(int from, int to, SystemConfig& at) {
+  if (++changes_tried_ > kChangeBudget) return failure_ = "too many changes of grasp tried on this object path", false;
   const std::size_t mark = segments_.size();
   for (const auto& seq : changeSequences(from, to, at)) {
     SystemConfig here = at;
@@ -547,6 +555,9 @@ std::optional<std::vector<SystemConfig>> PathBuilder::transfer(int g, std::size_
       const SystemConfig prev = out.back();
       auto q = configOf(g, interpolate(a, b, static_cast<double>(k) / n).object, prev, &prev);
       if (!q) return failure_ = "IK fails along a transfer path", std::nullopt;
+      for (std::size_t m = 0; m < q->arms.size(); ++m)
+        if ((q->arms[m] - prev.arms[m]).cwiseAbs().maxCoeff() > problem_.settings.arm_step)
+          return failure_ = "an arm jumps along a transfer path", std::nullopt;
       out.push_back(std::move(*q));
     }
   }

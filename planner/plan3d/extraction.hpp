@@ -79,6 +79,7 @@ class PathBuilder {
   std::string failure_;
   std::unique_ptr<CollisionContext> context_;
   std::vector<std::vector<int>> branches_;
+  int changes_tried_ = 0;
 };
 
 }  // namespace planner::plan3d
