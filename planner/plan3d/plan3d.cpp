@@ -1,6 +1,7 @@
 #include "planner/plan3d/plan3d.hpp"
 
 #include <chrono>
+#include <cstdio>
 
 #include "planner/core/error.hpp"
 #include "planner/plan3d/extraction.hpp"
@@ -31,6 +32,12 @@ PlanStatus statusOf(ObjectSearchStatus s, const Termination& stop) {
   return PlanStatus::NoPath;
 }
 
+std::string kg(double mass) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g kg", mass);
+  return text;
+}
+
 // The start and goal the planner can use: the object resting, all grasp sets non-empty.
 std::string problemWith(const Plan3dProblem& p) {
   const Workcell& cell = *p.cell;
@@ -40,14 +47,13 @@ std::string problemWith(const Plan3dProblem& p) {
     return "the 3D planner ends with the object resting on a support, no arm holding it (goal: resting_on)";
   if (p.grasps.size() == 0)
     return p.too_weak > 0 ? "the grasp set is empty: every one of its " + std::to_string(p.too_weak) +
-                                " assignments is too weak for the object's " + std::to_string(cell.object.mass) +
-                                " kg (plan3d payload)"
+                                " assignments is too weak for the object's " + kg(cell.object.mass) + " (plan3d payload)"
                           : "the grasp set is empty (plan3d grasp_classes and grasp_assignments make none)";
   bool motion = false;
   for (GraspKind k : p.grasps.kinds) motion = motion || k == GraspKind::Motion;
   if (!motion)
     return "no motion grasp assignment: none of the " + std::to_string(p.grasps.size()) +
-           " can carry the object's " + std::to_string(cell.object.mass) + " kg (plan3d payload, acceleration_ratio)";
+           " can carry the object's " + kg(cell.object.mass) + " (plan3d payload, acceleration_ratio)";
   return {};
 }
 
@@ -139,7 +145,9 @@ PlanResult Plan3dPlanner::solve(const Termination& stop) {
   result.path.planner = "plan3d";
   result.path.resting_on = cell.initial.resting_on;
   for (const auto& arm : cell.arms) result.path.arms.push_back(arm.name);
-  result.path.stats = result.stats;
+  // The file keeps the counts, not the times: same scene and seed, same bytes.
+  for (const auto& [k, v] : result.stats)
+    if (k.rfind("seconds_", 0) != 0) result.path.stats[k] = v;
   return result;
 }
 

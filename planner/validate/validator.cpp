@@ -198,13 +198,21 @@ struct SegmentChecks {
 
   // Halfway to this configuration the arms and the object are interpolated separately: how far
   // apart do they drift (a measure of the path's density, not a failure)?
-  void midstep(const SystemConfig& prev, const SystemConfig& q, const std::vector<std::pair<int, int>>& holders) {
+  // Beyond midstep_tolerance the arm lets go of the object between the two configurations (an
+  // IK branch jump: the joints swing while the object barely moves).
+  void midstep(std::size_t si, std::size_t ci, const SystemConfig& prev, const SystemConfig& q,
+               const std::vector<std::pair<int, int>>& holders) {
     const SystemConfig mid = interpolate(prev, q, 0.5);
     for (const auto& [a, gi] : holders) {
       const Eigen::Isometry3d X_WE = endEffector(a, mid.arms[static_cast<std::size_t>(a)]);
       const Eigen::Isometry3d X_WG = mid.object * k.cell.object.grasps[static_cast<std::size_t>(gi)].X_OG;
-      k.report.worst_midstep_error =
-          std::max(k.report.worst_midstep_error, (X_WE.translation() - X_WG.translation()).norm());
+      const double e = (X_WE.translation() - X_WG.translation()).norm();
+      k.report.worst_midstep_error = std::max(k.report.worst_midstep_error, e);
+      if (e > k.options.midstep_tolerance)
+        k.problemAt(Kind::GraspLost, si, ci,
+                    "arm '" + k.cell.arms[static_cast<std::size_t>(a)].name + "' is " + number(e) +
+                        " m off its grasp halfway from the previous configuration (it lets go in between)",
+                    {k.cell.arms[static_cast<std::size_t>(a)].name});
     }
   }
 
@@ -271,7 +279,7 @@ struct SegmentChecks {
         k.problemAt(Kind::Unsupported, si, ci,
                     "the object is unsupported: no arm holds it and it is not resting where the scene starts or ends");
     }
-    if (ci > 0 && !holders.empty()) midstep(seg.configs[ci - 1], q, holders);
+    if (ci > 0 && !holders.empty()) midstep(si, ci, seg.configs[ci - 1], q, holders);
     grasps(si, ci, q, holders);
     const CollisionReport c = context.check(q, allowed);
     if (c.collision) k.problemAt(Kind::Collision, si, ci, "collision: " + c.describe(world), pairNames(world, c));

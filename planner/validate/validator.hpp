@@ -28,6 +28,9 @@ struct ValidationOptions {
   /// In a transit path an arm's hand may touch the object while its end effector is this close
   /// to a grasp it takes or leaves next to that path (its approach or retreat): m and rad.
   double approach_distance = 0.05;
+  /// Halfway between consecutive configurations of a transfer path (joints and object
+  /// interpolated apart) the end effector may be this far off its grasp (m).
+  double midstep_tolerance = 0.005;
   double approach_angle = 0.1;
 };
 

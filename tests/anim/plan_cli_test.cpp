@@ -1,0 +1,73 @@
+// taskanim plan (the 3D planner) run as a user would: plan, validate, replay; clear failures.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "test_util.hpp"
+
+using testutil::CliRun;
+using testutil::run;
+
+namespace {
+
+std::string temp(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("taskanim_plan_cli_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+std::string slurp(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST(PlanCli, PlansTheHandOverValidatesAndReplaysIt) {
+  const std::string out = temp("h.json"), again = temp("h2.json"), sheet = temp("h.png");
+  const std::string scene = testutil::sourcePath("assets/scenes/puma_handover.yaml");
+  const CliRun r = run("plan " + scene + " -o " + out + " --seed 4 --sheet " + sheet);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("2 transfer paths, 1 regrasps"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("potential: done"), std::string::npos) << r.out;  // progress per stage
+  EXPECT_NE(r.out.find("IK calls"), std::string::npos) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(sheet));
+  const CliRun v = run("validate " + out + " --quiet");
+  EXPECT_EQ(v.status, 0) << v.out;
+  EXPECT_NE(v.out.find(": valid: "), std::string::npos) << v.out;
+  // Same scene, same seed: the same bytes.
+  ASSERT_EQ(run("plan " + scene + " -o " + again + " --seed 4 --quiet").status, 0);
+  EXPECT_EQ(slurp(out), slurp(again));
+  const std::string text = slurp(out);
+  EXPECT_NE(text.find("\"version\": 2"), std::string::npos);
+  EXPECT_NE(text.find("\"holding\": [{\"arm\": \"left\""), std::string::npos);
+}
+
+TEST(PlanCli, FailuresSayWhyExitOneAndWriteNothing) {
+  const std::string out = temp("never.json");
+  std::string scene = slurp(testutil::sourcePath("assets/scenes/puma_handover.yaml"));
+  scene.replace(scene.find("mass: 1.0"), 9, "mass: 90");
+  for (std::size_t at; (at = scene.find("../robots/")) != std::string::npos;)
+    scene.replace(at, 10, testutil::sourcePath("assets/robots/"));
+  const std::string heavy = temp("heavy.yaml");
+  std::ofstream(heavy) << scene;
+  const CliRun r = run("plan " + heavy + " -o " + out + " --quiet");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("taskanim plan: no manipulation path (invalid problem): the grasp set is empty"),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(std::filesystem::exists(out));
+
+  const CliRun usage = run("plan " + testutil::sourcePath("assets/scenes/puma_handover.yaml") + " --seed x");
+  EXPECT_EQ(usage.status, 2);
+  EXPECT_NE(usage.out.find("--seed 'x': expected a whole number >= 0"), std::string::npos) << usage.out;
+  const CliRun missing = run("plan /nonexistent/scene.yaml -o " + out);
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_NE(missing.out.find("/nonexistent/scene.yaml"), std::string::npos) << missing.out;
+}

@@ -1,0 +1,248 @@
+// The 3D planner (thesis chapter 4): grasp sets from classes, the plan3d section's errors, the
+// pairwise collision checker against the world's own check, the potential, and whole plans
+// checked by the independent validator.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "planner/collision/body_checker.hpp"
+#include "planner/core/random.hpp"
+#include "planner/plan3d/plan3d.hpp"
+#include "planner/plan3d/potential.hpp"
+#include "planner/validate/validator.hpp"
+#include "test_util.hpp"
+
+using namespace planner;
+using namespace planner::plan3d;
+
+namespace {
+
+std::string scenePath(const std::string& name) {
+  return testutil::sourcePath("assets/scenes/" + name + ".yaml");
+}
+
+// A scene from text beside the shipped ones (its URDF paths resolve as theirs do).
+SceneDocument sceneText(const std::string& text) {
+  return parseSceneDocument(text, "test.yaml", testutil::sourcePath("assets/scenes"));
+}
+
+std::string shippedText(const std::string& name) {
+  std::ifstream in(scenePath(name));
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The shipped scene with its plan3d section replaced.
+std::string withPlan3d(const std::string& name, const std::string& section) {
+  std::string text = shippedText(name);
+  const auto at = text.find("\nplan3d:");
+  const auto end = text.find("\nview:", at);
+  return text.substr(0, at) + "\n" + section + (end == std::string::npos ? "" : text.substr(end));
+}
+
+Plan3dProblem problemOf(const std::string& text) {
+  const SceneDocument doc = sceneText(text);
+  return loadPlan3dProblem(doc, loadSceneDocument(doc));
+}
+
+PlanResult planScene(const std::string& name, std::uint64_t seed) {
+  auto problem = std::make_shared<Plan3dProblem>(loadPlan3dProblem(scenePath(name)));
+  Plan3dOptions options;
+  options.seed = seed;
+  return Plan3dPlanner(problem, options).solve(Termination::after(60));
+}
+
+std::string errorOf(const std::string& text) {
+  try {
+    problemOf(text);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(GraspSet, ClassesExpandToEveryChoiceOfArmsLocationsAndBranches) {
+  const Plan3dProblem p = loadPlan3dProblem(scenePath("three_puma_box"));
+  // 3 pairs of arms x 12 x 11 ordered pairs of distinct locations x 4 x 4 branches.
+  EXPECT_EQ(p.grasps.size(), 3u * 12 * 11 * 16);
+  for (const auto& g : p.grasps.assignments) {
+    ASSERT_EQ(g.working.size(), 2u);
+    EXPECT_LT(g.working[0].manipulator, g.working[1].manipulator);
+    EXPECT_NE(g.working[0].location, g.working[1].location);
+  }
+  // 4 kg on two 2.5 kg arms: 5 >= 4 x 1.25, every assignment carries it.
+  for (GraspKind k : p.grasps.kinds) EXPECT_EQ(k, GraspKind::Motion);
+}
+
+TEST(GraspSet, PayloadRuleSaysStaticMotionOrTooWeak) {
+  PayloadRule rule;
+  rule.payload = {2.5, 2.5, 1.0};
+  rule.mass = 3.0;
+  rule.acceleration_ratio = 0.25;
+  GraspAssignment one{{{0, 0, 0}}}, two{{{0, 0, 0}, {1, 1, 0}}}, weak_pair{{{0, 0, 0}, {2, 1, 0}}};
+  EXPECT_FALSE(rule.classify(one).has_value());            // 2.5 < 3
+  EXPECT_EQ(rule.classify(weak_pair), GraspKind::Static);  // 3.5 >= 3 but < 3.75
+  EXPECT_EQ(rule.classify(two), GraspKind::Motion);        // 5 >= 3.75
+}
+
+TEST(Plan3dScene, ErrorsNameTheFileLineAndValue) {
+  EXPECT_NE(errorOf(withPlan3d("puma_handover", "plan3d:\n  payload: {lefty: 2}\n"))
+                .find("test.yaml:" ),
+            std::string::npos);
+  const std::string unknown_arm = errorOf(withPlan3d("puma_handover", "plan3d:\n  payload: {lefty: 2}\n"));
+  EXPECT_NE(unknown_arm.find("no arm 'lefty' (the scene has left, right, far)"), std::string::npos) << unknown_arm;
+  const std::string bad_location = errorOf(withPlan3d(
+      "puma_handover", "plan3d:\n  grasp_classes:\n    - {working: 1, locations: [top, plus_y]}\n"));
+  EXPECT_NE(bad_location.find("no grasp location 'top' on the object"), std::string::npos) << bad_location;
+  const std::string bad_working =
+      errorOf(withPlan3d("puma_handover", "plan3d:\n  grasp_classes:\n    - {working: 4}\n"));
+  EXPECT_NE(bad_working.find("working: expected 1 .. 3, got 4"), std::string::npos) << bad_working;
+  const std::string bad_key = errorOf(withPlan3d("puma_handover", "plan3d:\n  arm_stepp: 3\n"));
+  EXPECT_NE(bad_key.find("arm_stepp"), std::string::npos) << bad_key;
+}
+
+TEST(BodyChecker, AgreesWithTheWorldsOwnCheckOnRandomConfigurations) {
+  const auto cell = loadScene(scenePath("three_puma_box"));
+  const CollisionWorldPtr world = cell->buildCollisionWorld();
+  BodyChecker checker(world);
+  CollisionContext context(world);
+  Rng rng(testutil::seed(11));
+  int colliding = 0;
+  const int n = testutil::cases(300);
+  for (int s = 0; s < n; ++s) {
+    SystemConfig q = cell->initial.config;
+    for (auto& arm_q : q.arms)
+      for (int i = 0; i < arm_q.size(); ++i) arm_q[i] = rng.uniform(-2.5, 2.5);
+    const bool full = context.check(q).collision;
+    std::vector<LinkPoses> poses(q.arms.size());
+    bool free = checker.objectFree(q.object, cell->allowedContacts(*world, cell->initial));
+    for (std::size_t a = 0; a < q.arms.size(); ++a) {
+      checker.armPoses(static_cast<int>(a), q.arms[a], poses[a]);
+      free = free && checker.armFree(static_cast<int>(a), poses[a], &q.object);
+    }
+    for (std::size_t a = 0; a < q.arms.size(); ++a)
+      for (std::size_t b = a + 1; b < q.arms.size(); ++b)
+        free = free && checker.armsFree(static_cast<int>(a), poses[a], static_cast<int>(b), poses[b]);
+    // The world's check allows the object on its support as the initial state does.
+    const bool full_allowed = context.check(q, cell->allowedContacts(*world, cell->initial)).collision;
+    EXPECT_EQ(!free, full_allowed) << "sample " << s;
+    colliding += full ? 1 : 0;
+  }
+  EXPECT_GT(colliding, n / 10);  // the samples exercise both answers
+  EXPECT_LT(colliding, n);
+  EXPECT_GT(checker.narrowChecks(), 0u);
+}
+
+TEST(ObjectPotential, FallsToZeroAtTheGoalAndWallsStandHigh) {
+  const Plan3dProblem p = loadPlan3dProblem(scenePath("general6r_window"));
+  const Eigen::Isometry3d goal = p.cell->goal.config.object;
+  const ObjectPotential u(p, goal);
+  EXPECT_LT(u(goal), 3 * p.settings.cell * u.points());
+  // Rising away from the goal (straight up, in free space), and higher at the start than near it.
+  double last = u(goal);
+  for (double dz = 0.05; dz <= 0.2; dz += 0.05) {
+    Eigen::Isometry3d up = goal;
+    up.translation().z() += dz;
+    EXPECT_GT(u(up), last) << dz;
+    last = u(up);
+  }
+  const Eigen::Isometry3d start = p.cell->initial.config.object;
+  EXPECT_GT(u(start), last);
+  // Inside the wall the potential is above anything reachable around it.
+  Eigen::Isometry3d in_wall = goal;
+  in_wall.translation() = Eigen::Vector3d(0.0, 0.1, 0.2);
+  EXPECT_GT(u.point(0, in_wall), u.point(0, start));
+  EXPECT_GT(u.bitmap().count(WorkspaceBitmap::Occupied), 0u);
+  EXPECT_GT(u.bitmap().count(WorkspaceBitmap::Grown), 0u);
+}
+
+TEST(Plan3d, HandsTheLightBoxOverAndTheValidatorAgrees) {
+  const PlanResult r = planScene("puma_handover", 1);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  const auto cell = loadScene(scenePath("puma_handover"));
+  const ValidationReport v = validatePath(*cell, r.path);
+  EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front().message);
+  // Two transfers, and between them the box is never let go: a transit held by the left arm
+  // while the right one takes hold, then held by the right while the left lets go.
+  EXPECT_EQ(r.path.transferCount(), 2);
+  bool left_held = false, right_held = false;
+  for (const auto& s : r.path.segments)
+    if (s.kind == PathSegment::Kind::Transit && s.holding.size() == 1) {
+      left_held = left_held || s.holding[0].arm == "left";
+      right_held = right_held || s.holding[0].arm == "right";
+    }
+  EXPECT_TRUE(left_held && right_held);
+  EXPECT_GT(r.stats.at("ik_calls"), 0);
+  EXPECT_GT(r.stats.at("collision_checks"), 0);
+}
+
+TEST(Plan3d, SameSceneAndSeedGiveTheSameBytes) {
+  const PlanResult a = planScene("three_puma_box", 3), b = planScene("three_puma_box", 3);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(toJson(a.path), toJson(b.path));
+  EXPECT_EQ(a.path.stats.count("seconds_object_path"), 0u);  // times stay out of the file
+}
+
+TEST(Plan3d, TooHeavyAnObjectIsRefusedWithTheReason) {
+  std::string text = shippedText("puma_handover");
+  text.replace(text.find("mass: 1.0"), 9, "mass: 90");
+  auto problem = std::make_shared<Plan3dProblem>(problemOf(text));
+  const PlanResult r = Plan3dPlanner(problem).solve(Termination::after(10));
+  EXPECT_EQ(r.status, PlanStatus::InvalidProblem);
+  EXPECT_NE(r.reason.find("the grasp set is empty: every one of its 288 assignments is too weak for the object's 90 kg"),
+            std::string::npos)
+      << r.reason;
+}
+
+TEST(Plan3d, AnEmptyGraspSetAndAGoalNoArmReachesAreRefusedWithTheirReasons) {
+  auto empty = std::make_shared<Plan3dProblem>(problemOf(withPlan3d("puma_handover", "plan3d:\n  grasp_classes: []\n")));
+  const PlanResult e = Plan3dPlanner(empty).solve(Termination::after(10));
+  EXPECT_EQ(e.status, PlanStatus::InvalidProblem);
+  EXPECT_NE(e.reason.find("the grasp set is empty"), std::string::npos) << e.reason;
+
+  std::string text = shippedText("puma_handover");
+  const std::string goal_text = "goal:\n  object: {xyz: [0.35, 0.55, 0.46]}";
+  const auto at = text.find(goal_text);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, goal_text.size(), "goal:\n  object: {xyz: [1.90, 1.90, 0.06]}");
+  text.replace(text.find("resting_on: right_table"), 23, "resting_on: floor");
+  // The scene's own check refuses a goal no arm can take hold of, naming its line.
+  const std::string far = errorOf(text);
+  EXPECT_NE(far.find("test.yaml:"), std::string::npos) << far;
+  EXPECT_NE(far.find("goal: no arm reaches any grasp location of 'box' without collision here"), std::string::npos)
+      << far;
+}
+
+TEST(Validator3d, AnObjectLeftInTheAirAndAnArmThatLetsGoAreCaught) {
+  const PlanResult r = planScene("puma_handover", 1);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  const auto cell = loadScene(scenePath("puma_handover"));
+  ManipulationPath unsupported = r.path;
+  for (auto& s : unsupported.segments) s.holding.clear();
+  const ValidationReport u = validatePath(*cell, unsupported);
+  bool found = false;
+  for (const auto& p : u.problems) found = found || p.kind == ValidationProblem::Kind::Unsupported;
+  EXPECT_TRUE(found);
+
+  ManipulationPath jump = r.path;
+  for (auto& s : jump.segments)
+    if (s.kind == PathSegment::Kind::Transfer) {
+      // Halfway between two configurations an arm swings its shoulder a quarter turn away.
+      const int a = cell->findArm(s.grasps[0].arm);
+      auto& q = s.configs[s.configs.size() / 2].arms[static_cast<std::size_t>(a)];
+      SystemConfig extra = s.configs[s.configs.size() / 2];
+      extra.arms[static_cast<std::size_t>(a)][0] += 2 * M_PI;
+      (void)q;
+      s.configs.insert(s.configs.begin() + static_cast<long>(s.configs.size() / 2) + 1, extra);
+      break;
+    }
+  const ValidationReport j = validatePath(*cell, jump);
+  bool lost = false;
+  for (const auto& p : j.problems) lost = lost || p.kind == ValidationProblem::Kind::GraspLost;
+  EXPECT_TRUE(lost);
+}
