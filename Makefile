@@ -56,6 +56,8 @@ demo: build
 	@mkdir -p renders
 	$(BUILD)/taskanim plan2d assets/scenes/scara_2d.yaml --min-regrasps -o renders/scara_2d.json --video renders/scara_2d.mp4 --sheet renders/scara_2d_sheet.png
 	$(BUILD)/taskanim validate renders/scara_2d.json
+	$(BUILD)/taskanim plan $(DEMO_SCENE) -o renders/three_puma_box_plan.json --seed 1 --video renders/three_puma_box_plan.mp4 --sheet renders/three_puma_box_plan_sheet.png
+	$(BUILD)/taskanim validate renders/three_puma_box_plan.json
 	$(BUILD)/taskanim check $(DEMO_SCENE)
 	$(BUILD)/taskanim render $(DEMO_SCENE) -o renders/three_puma_box.png --size 1280x720
 	$(BUILD)/taskanim render $(DEMO_SCENE) -o renders/three_puma_box_orbit.mp4 --orbit 10 --fps 30 --size 1280x720

@@ -38,11 +38,18 @@ Eigen::AlignedBox3d motionBounds(render::Renderer& renderer, render::WorkcellVie
   return box;
 }
 
-std::string describe(const planner::PathSegment& s) {
-  if (s.kind == planner::PathSegment::Kind::Transit) return "transit";
+std::string describe(const std::vector<planner::ArmGrasp>& grasps) {
   std::string out;
-  for (const auto& g : s.grasps) out += (out.empty() ? "" : ", ") + g.arm + " " + g.grasp;
+  for (const auto& g : grasps) out += (out.empty() ? "" : ", ") + g.arm + " " + g.grasp;
   return out;
+}
+
+// "transit", "change of grasp, held by left top_back" (3D plans' transits in the air), or the
+// working arms' grasps.
+std::string describe(const planner::PathSegment& s) {
+  if (s.kind == planner::PathSegment::Kind::Transit)
+    return s.holding.empty() ? "transit" : "change of grasp, held by " + describe(s.holding);
+  return describe(s.grasps);
 }
 
 void reportWarnings(const render::WorkcellView& view, const PathPlaybackOptions& options) {
@@ -50,13 +57,18 @@ void reportWarnings(const render::WorkcellView& view, const PathPlaybackOptions&
     for (const auto& w : view.warnings()) options.on_warning(w);
 }
 
-// Panels: the start, then where every transfer path starts (grasp or regrasp), and the goal; at
-// most 24 (evenly thinned beyond that).
+// Panels: the start, then where every transfer path starts (grasp or regrasp) and halfway
+// through every change of grasp in the air, and the goal; at most 24 (evenly thinned beyond).
 std::vector<std::pair<double, std::string>> sheetMoments(const planner::ManipulationPath& path,
                                                          const timeline::PathTimeline& tl) {
   std::vector<std::pair<double, std::string>> moments{{0.0, "start"}};
   int regrasp = 0;
   for (std::size_t i = 0; i < path.segments.size(); ++i) {
+    const int si = static_cast<int>(i);
+    if (!path.segments[i].holding.empty()) {  // halfway through a change of grasp in the air
+      const double end = si + 1 < static_cast<int>(path.segments.size()) ? tl.segmentStart(si + 1) : tl.duration();
+      moments.push_back({0.5 * (tl.segmentStart(si) + end), describe(path.segments[i])});
+    }
     if (path.segments[i].kind != planner::PathSegment::Kind::Transfer) continue;
     const std::string what = regrasp == 0 ? "grasp" : "regrasp " + std::to_string(regrasp);
     moments.push_back({tl.segmentStart(static_cast<int>(i)), what + ": " + describe(path.segments[i])});
