@@ -1,5 +1,6 @@
 // taskanim plan: the 3D multi-arm manipulation planner of thesis chapter 4.
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -9,13 +10,15 @@
 #include "anim/cli/option_table.hpp"
 #include "planner/core/error.hpp"
 #include "planner/core/format.hpp"
+#include "planner/plan3d/path_timing.hpp"
 #include "planner/plan3d/plan3d.hpp"
 
 namespace taskanim::cli {
 namespace {
 
 const char* kPlanHelp =
-    "usage: taskanim plan SCENE.yaml -o RESULT.json [--seed N] [--time-limit S] [--video OUT.mp4] [--sheet OUT.png]\n\n"
+    "usage: taskanim plan SCENE.yaml -o RESULT.json [--seed N] [--time-limit S] [--timing] [--video OUT.mp4]\n"
+    "                     [--sheet OUT.png]\n\n"
     "Plans a manipulation path for any number of arms with IK and one movable object in 3D (thesis\n"
     "chapter 4): RPP* finds the object's path over its configuration grid such that motion grasp\n"
     "assignments can carry it, the transfer paths are extracted into a layered graph, and transit paths\n"
@@ -26,6 +29,9 @@ const char* kPlanHelp =
     "  -o, --output FILE   the manipulation path (JSON, docs/formats.md \"Manipulation paths\")\n"
     "  --seed N            seed of every random choice (default 1); same scene and seed, same bytes\n"
     "  --time-limit S      give up after S seconds (default 60)\n"
+    "  --timing            time-optimal times for every configuration (torque limits; one-arm transfers\n"
+    "                      keep the object from slipping; several arms: the closed chain), played at\n"
+    "                      real speed by --video and taskanim render --path\n"
     "  --video FILE.mp4    the path played in the scene's view, grasps captioned\n"
     "  --sheet FILE.png    a contact sheet of the start, every grasp and regrasp, and the goal\n"
     "  --size WxH          video size (default 1280x720; sheet panels a third of it)\n"
@@ -55,6 +61,24 @@ void printSummary(const std::string& scene, const planner::PlanResult& r, const 
               stat("ik_calls"), stat("collision_checks"), stat("transit_tasks"), stat("transit_failures"));
 }
 
+// --timing: every segment's time law; a segment no law fits ends the command (nothing written).
+bool timePlannedPath(const planner::Workcell& cell, planner::ManipulationPath& path, bool quiet) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const planner::plan3d::PathTimingResult t = planner::plan3d::timePath(cell, path);
+  if (!t.ok()) {
+    std::fprintf(stderr, "taskanim plan: the path was planned but cannot be timed (%s): %s\n",
+                 planner::timing::toString(t.status), t.reason.c_str());
+    return false;
+  }
+  if (!quiet) {
+    std::fprintf(stderr, "timing: %.2f s of motion in %zu segments (%.2f s to compute)\n", t.duration,
+                 t.segments.size(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    for (std::size_t i = 0; i < t.segments.size(); ++i)
+      std::fprintf(stderr, "  segment %zu: %6.2f s  %s\n", i, t.segments[i].duration, t.segments[i].dynamics.c_str());
+  }
+  return true;
+}
+
 }  // namespace
 
 int runPlan(const Args& args) {
@@ -63,7 +87,7 @@ int runPlan(const Args& args) {
     return 0;
   }
   std::string scene_path, output, video, sheet;
-  bool quiet = false;
+  bool quiet = false, timed = false;
   double time_limit = 60.0;
   planner::plan3d::Plan3dOptions options;
   video::PathPlaybackOptions ro;
@@ -98,6 +122,7 @@ int runPlan(const Args& args) {
     ro.fps = *n;
     return std::string();
   });
+  table.flag("--timing", timed);
   table.flag("--deterministic", ro.deterministic);
   table.flag("--quiet", quiet);
   table.positional("scene", scene_path);
@@ -143,6 +168,7 @@ int runPlan(const Args& args) {
                  res.reason.c_str());
     return 1;
   }
+  if (timed && !timePlannedPath(*problem->cell, res.path, quiet)) return 1;
   res.path.scene = absolutePath(scene_path);
   writeAtomically(output, "manipulation path", [&](std::ostream& out) { out << planner::toJson(res.path); });
   printSummary(scene_path, res, output);

@@ -9,13 +9,17 @@ namespace taskanim::timeline {
 
 PathTimeline::PathTimeline(const planner::ManipulationPath& path, const PlaybackSpeeds& speeds) : path_(path) {
   if (path.segments.empty()) planner::fail("a manipulation path without segments cannot be played");
-  double t = 0;
+  bool timed = true;
+  for (const auto& seg : path.segments) timed = timed && seg.times.size() == seg.configs.size();
+  double t = 0, hold = 0;
   for (std::size_t si = 0; si < path.segments.size(); ++si) {
     const auto& seg = path.segments[si];
-    if (si > 0) t += speeds.hold;
+    if (si > 0) t += speeds.hold, hold += speeds.hold;
     starts_.push_back(t);
     for (std::size_t ci = 0; ci < seg.configs.size(); ++ci) {
-      if (!keys_.empty()) {
+      if (timed) {
+        t = seg.times[ci] + hold;  // the planner's time-optimal times, holds added between segments
+      } else if (!keys_.empty()) {
         const planner::SystemConfig& a = path.segments[static_cast<std::size_t>(keys_.back().segment)]
                                              .configs[static_cast<std::size_t>(keys_.back().config)];
         const planner::SystemConfig& b = seg.configs[ci];

@@ -2,7 +2,8 @@
 // A manipulation path played in time for display: every straight step between consecutive
 // configurations takes as long as its largest joint or object motion needs at the playback
 // speeds, with a short hold wherever a transit and a transfer path meet (grasp and ungrasp).
-// This is a display timing, not the time-optimal one of planner::timing.
+// This is a display timing, not the time-optimal one of planner::timing; a path timed by the
+// planner (taskanim plan --timing: PathSegment::times) plays at its own times, holds added.
 
 #include <string>
 #include <vector>

@@ -70,9 +70,10 @@ void graspList(std::string& out, const std::vector<ArmGrasp>& grasps) {
 std::string toJson(const ManipulationPath& path) {
   // Written by hand (not through json::dump) to keep one configuration per line: the files are
   // large and people read them.
-  // Version 2 adds transit segments' "holding" arms; files without them stay version 1.
+  // Version 2 adds transit segments' "holding" arms and configurations' times "t"; files
+  // without them stay version 1.
   bool holding = false;
-  for (const auto& s : path.segments) holding = holding || !s.holding.empty();
+  for (const auto& s : path.segments) holding = holding || !s.holding.empty() || !s.times.empty();
   std::string out = "{\n  \"format\": \"taskanim-manipulation-path\",\n  \"version\": ";
   out += holding ? "2,\n" : "1,\n";
   out += "  \"planner\": " + quoted(path.planner) + ",\n";
@@ -115,6 +116,10 @@ std::string toJson(const ManipulationPath& path) {
                               r.z()};
       out += "], \"object\": ";
       numbers(out, pose, 7);
+      if (!s.times.empty()) {
+        out += ", \"t\": ";
+        number(out, s.times[c]);
+      }
       out += '}';
     }
     out += "]}";
@@ -245,7 +250,13 @@ ManipulationPath readManipulationPath(const std::string& file) {
       q.object.linear() = rot.normalized().toRotationMatrix();
       q.object.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
       s.configs.push_back(std::move(q));
+      if (configs[c].contains("t")) s.times.push_back(r.num(configs[c]["t"], wc + ".t"));
     }
+    if (!s.times.empty() && s.times.size() != s.configs.size())
+      r.bad(w + ".configurations", "some configurations have a time \"t\" and some not: all or none");
+    for (std::size_t c = 1; c < s.times.size(); ++c)
+      if (s.times[c] < s.times[c - 1])
+        r.bad(w + ".configurations[" + std::to_string(c) + "].t", "times must not decrease");
     if (s.configs.empty()) r.bad(w + ".configurations", "a segment needs at least one configuration");
     path.segments.push_back(std::move(s));
   }

@@ -27,6 +27,9 @@ struct PathSegment {
   /// in the air, thesis figure 4.2); empty when the object rests on its support.
   std::vector<ArmGrasp> holding;
   std::vector<SystemConfig> configs;  ///< consecutive configurations, straight segments between
+  /// When timed (taskanim plan --timing): the time of every configuration, seconds from the
+  /// start of the path; empty otherwise.
+  std::vector<double> times;
 };
 
 struct ManipulationPath {
