@@ -105,7 +105,15 @@ double solveWithOmpl(const Task& t, TransitPlanner& planner, double limit, unsig
   }
   auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(n));
   ob::RealVectorBounds bounds(static_cast<unsigned>(n));
-  for (int i = 0; i < n; ++i) bounds.setLow(i, lo[i]), bounds.setHigh(i, hi[i]);
+  int at = 0;
+  for (std::size_t j = 0; j < t.task.moving.size(); ++j) {  // the bounds hold start and goal
+    const auto& q0 = t.task.start[static_cast<std::size_t>(t.task.moving[j])];
+    for (int i = 0; i < q0.size(); ++i, ++at) {
+      lo[static_cast<std::size_t>(at)] = std::min({lo[static_cast<std::size_t>(at)], q0[i], t.task.goal[j][i]});
+      hi[static_cast<std::size_t>(at)] = std::max({hi[static_cast<std::size_t>(at)], q0[i], t.task.goal[j][i]});
+    }
+  }
+  for (int i = 0; i < n; ++i) bounds.setLow(i, lo[static_cast<std::size_t>(i)]), bounds.setHigh(i, hi[static_cast<std::size_t>(i)]);
   space->setBounds(bounds);
   og::SimpleSetup ss(space);
   auto si = ss.getSpaceInformation();
@@ -148,6 +156,8 @@ int main(int argc, char** argv) {
   for (const char* s : {"general6r_window", "general6r_bar", "general6r_tee", "puma_handover", "three_puma_box"})
     for (auto& t : tasksOf(s)) tasks.push_back(std::move(t));
   std::vector<double> ours, theirs;
+  double search = 0, smooth = 0, verify = 0;
+  std::size_t checks_ours = 0, narrow_ours = 0;
   int ours_failed = 0, theirs_failed = 0;
   std::printf("| task | scene | moving arms | TaskAnim RRT-Connect median s | OMPL RRTConnect median s | OMPL failures |\n|---|---|---|---|---|---|\n");
   for (std::size_t i = 0; i < tasks.size(); ++i) {
@@ -162,6 +172,11 @@ int main(int argc, char** argv) {
       const bool ok = planner.plan(t.task, rng, Termination::after(limit)).has_value();
       a.push_back(seconds(t0));
       ours_failed += ok ? 0 : 1;
+      search += planner.stats().search_seconds;
+      smooth += planner.stats().smooth_seconds;
+      verify += planner.stats().verify_seconds;
+      checks_ours += planner.stats().configuration_checks;
+      narrow_ours += checker.narrowChecks();
       const double s = solveWithOmpl(t, planner, limit, static_cast<unsigned>(r + 1));
       b.push_back(std::abs(s));
       if (s < 0) ++fails;
@@ -176,5 +191,8 @@ int main(int argc, char** argv) {
   std::printf("\nmedian over %zu tasks: TaskAnim %.4f s, OMPL RRTConnect %.4f s (ratio %.1fx); failures %d and %d of %zu runs\n",
               tasks.size(), median(ours), median(theirs), median(theirs) / std::max(1e-9, median(ours)), ours_failed,
               theirs_failed, tasks.size() * static_cast<std::size_t>(repeat));
+  std::printf("TaskAnim's time: search %.3f s, shortcut %.3f s, fine re-check %.3f s; %zu configuration checks, "
+              "%zu narrow-phase (FCL) shape pairs\n",
+              search, smooth, verify, checks_ours, narrow_ours);
   return 0;
 }

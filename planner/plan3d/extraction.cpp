@@ -148,6 +148,8 @@ Outcome<PlanStatus> PathBuilder::build(std::vector<PathSegment>& out) {
   if (start()) {
     out = std::move(segments_);
     stats_.transfers = static_cast<int>(layers_.size());
+    stats_.regrasps = static_cast<int>(changes_.size());
+    for (int k : changes_) stats_.intermediate += k;
     return result;
   }
   result.status = stop_.stop() ? (stop_.cancelled() ? PlanStatus::Cancelled : PlanStatus::TimedOut) : PlanStatus::NoPath;
@@ -238,7 +240,10 @@ bool PathBuilder::walk(std::size_t li, int carrying, std::size_t since, const Sy
       if (!carry) continue;
       SystemConfig here = carry->back();
       pushTransfer(carrying, std::move(*carry));
-      if (changeGrasp(carrying, g, here) && walk(li + 1, g, c, here)) return true;
+      if (changeGrasp(carrying, g, here)) {
+        if (walk(li + 1, g, c, here)) return true;
+        changes_.pop_back();
+      }
       segments_.resize(mark);
     }
   }
@@ -506,8 +511,7 @@ bool PathBuilder::changeGrasp(int from, int to, SystemConfig& at) {
     bool ok = true;
     for (std::size_t i = 0; i + 1 < seq.size() && ok && !stop_.stop(); ++i) ok = changeStep(seq[i], seq[i + 1], here);
     if (ok && !stop_.stop()) {
-      ++stats_.regrasps;
-      stats_.intermediate += static_cast<int>(seq.size()) - 2;
+      changes_.push_back(static_cast<int>(seq.size()) - 2);
       at = here;
       return true;
     }

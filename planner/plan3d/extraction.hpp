@@ -80,6 +80,7 @@ class PathBuilder {
   std::unique_ptr<CollisionContext> context_;
   std::vector<std::vector<int>> branches_;
   int changes_tried_ = 0;
+  std::vector<int> changes_;  ///< the intermediate assignments of every change of grasp kept
 };
 
 }  // namespace planner::plan3d

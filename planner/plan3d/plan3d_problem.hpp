@@ -25,9 +25,6 @@ struct Plan3dSettings {
   double transit_step = 0.01;     ///< transit motions checked every this much joint motion (rad)
   std::string transit_planner = "rrt-connect";  ///< "rrt-connect" or "rpp"
   int backtracks = 30;            ///< RPP*: failed escapes allowed before giving up
-  bool sliding = true;            ///< section 4.4's sliding grasps between neighbouring assignments
-  double sliding_distance = 0.1;  ///< neighbouring grasp locations: at most this far apart (m) ...
-  double sliding_angle = 0.2;     ///< ... and turned at most this much (rad)
 
   double positionStep() const;
   double rotationStep() const;

@@ -47,7 +47,7 @@ void SectionReader::read() {
   p_.payload.mass = cell_.object.mass;
   if (s_ && !r_.map(s_, "plan3d",
                     {"workspace", "position_steps", "rotation_steps", "arm_step", "cell", "grow", "control_points",
-                     "approach", "transit_step", "transit_planner", "backtracks", "sliding", "payload",
+                     "approach", "transit_step", "transit_planner", "backtracks", "payload",
                      "acceleration_ratio", "grasp_classes", "grasp_assignments"}))
     throwIfAny(r_.problems);
   if (s_) {
@@ -102,13 +102,6 @@ void SectionReader::readSettings() {
       else
         st.transit_planner = *t;
     }
-  if (s_["sliding"]) {
-    auto t = r_.text(s_["sliding"], "plan3d sliding");
-    if (t && *t != "true" && *t != "false")
-      r_.error(s_["sliding"], "plan3d sliding: expected true or false, got '" + *t + "'");
-    else if (t)
-      st.sliding = *t == "true";
-  }
 }
 
 void SectionReader::readWorkspace() {

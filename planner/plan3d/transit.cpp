@@ -49,6 +49,7 @@ void TransitPlanner::bind(const TransitTask& task, const std::vector<int>& touch
 }
 
 bool TransitPlanner::free(const Eigen::VectorXd& x) {
+  ++stats_.configuration_checks;
   const Workcell& cell = *problem_.cell;
   for (std::size_t k = 0; k < task_->moving.size(); ++k) {
     const int a = task_->moving[k];
@@ -101,6 +102,12 @@ std::optional<std::vector<Eigen::VectorXd>> TransitPlanner::plan(const TransitTa
     b.segment(offsets_[k], q0.size()) = task.goal[k];
   }
   std::optional<std::vector<Eigen::VectorXd>> path;
+  auto lap = [&](double& into, std::chrono::steady_clock::time_point& since) {
+    const auto now = std::chrono::steady_clock::now();
+    into += std::chrono::duration<double>(now - since).count();
+    since = now;
+  };
+  auto t1 = t0;
   if (free(a) && free(b)) {
     if (motionFree(a, b))
       path = std::vector<Eigen::VectorXd>{a, b};
@@ -109,16 +116,19 @@ std::optional<std::vector<Eigen::VectorXd>> TransitPlanner::plan(const TransitTa
     else
       path = rrtConnect(a, b, rng, stop);
   }
+  lap(stats_.search_seconds, t1);
   if (path) {
     // Smoothed, then every motion checked again at the fine step; the unsmoothed path if a
     // shortcut fails that check.
     std::vector<Eigen::VectorXd> smooth = *path;
     shortcutPath(smooth, [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y) { return motionFree(x, y); });
+    lap(stats_.smooth_seconds, t1);
     if (fineFree(smooth))
       *path = std::move(smooth);
     else if (!fineFree(*path))
       path.reset();
   }
+  lap(stats_.verify_seconds, t1);
   if (!path) ++stats_.failures;
   stats_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return path;

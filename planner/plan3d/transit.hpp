@@ -27,8 +27,9 @@ struct TransitTask {
 };
 
 struct TransitStats {
-  std::size_t tasks = 0, failures = 0, nodes = 0, edge_checks = 0;
+  std::size_t tasks = 0, failures = 0, nodes = 0, edge_checks = 0, configuration_checks = 0;
   double seconds = 0.0;
+  double search_seconds = 0.0, smooth_seconds = 0.0, verify_seconds = 0.0;  ///< parts of `seconds`
 };
 
 class TransitPlanner {

@@ -246,3 +246,16 @@ TEST(Validator3d, AnObjectLeftInTheAirAndAnArmThatLetsGoAreCaught) {
   for (const auto& p : j.problems) lost = lost || p.kind == ValidationProblem::Kind::GraspLost;
   EXPECT_TRUE(lost);
 }
+
+TEST(Plan3d, TheThesissRandomizedPotentialPlannerLinksTheHeavyBoxToo) {
+  const std::string text = withPlan3d("three_puma_box",
+                                      "plan3d:\n  workspace: {min: [-0.7, -0.7, 0.45], max: [0.7, 0.7, 1.3]}\n"
+                                      "  payload: {left: 2.5, right: 2.5, far: 2.5}\n  transit_planner: rpp\n"
+                                      "  grasp_classes:\n    - {manipulators: [left, right, far], working: 2, "
+                                      "branches: [0, 1, 2, 3]}\n");
+  auto problem = std::make_shared<Plan3dProblem>(problemOf(text));
+  EXPECT_EQ(problem->settings.transit_planner, "rpp");
+  const PlanResult r = Plan3dPlanner(problem).solve(Termination::after(60));
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_TRUE(validatePath(*problem->cell, r.path).ok());
+}
