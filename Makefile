@@ -76,7 +76,8 @@ demo: build
 
 bench: deps
 	cmake -S . -B $(BENCH_BUILD) -DCMAKE_BUILD_TYPE=Release -DBUILD_BENCHMARKS=ON -DBUILD_TESTING=OFF $(CMAKE_ARGS)
-	cmake --build $(BENCH_BUILD) -j $(JOBS) --target taskanim_bench taskanim_topp_study taskanim_plan2d_study
+	cmake --build $(BENCH_BUILD) -j $(JOBS) --target taskanim_bench taskanim_topp_study taskanim_plan2d_study taskanim_plan3d_study
+	-cmake --build $(BENCH_BUILD) -j $(JOBS) --target taskanim_transit_vs_ompl 2>/dev/null || echo "bench: OMPL (libompl-dev) not installed: no transit comparison"
 	$(BENCH_BUILD)/benchmarks/taskanim_bench
 
 format:
