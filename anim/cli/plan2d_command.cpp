@@ -12,6 +12,7 @@
 #include "anim/cli/cli_util.hpp"
 #include "anim/cli/commands.hpp"
 #include "anim/cli/option_table.hpp"
+#include "anim/cli/playback_options.hpp"
 #include "planner/core/error.hpp"
 #include "planner/plan2d/plan2d.hpp"
 
@@ -62,36 +63,14 @@ int runPlan2d(const Args& args) {
     std::fputs(kPlan2dHelp, stdout);
     return 0;
   }
-  std::string scene_path, output, video, sheet;
+  std::string scene_path, output;
   bool min_regrasps = false, quiet = false;
   int threads = 0;
-  video::PathPlaybackOptions ro;
+  PlaybackTargets play;
+  video::PathPlaybackOptions& ro = play.options;
   OptionTable table("plan2d", "unknown option '%s'", "unexpected argument '%s' (one scene file)");
   table.text("-o,--output", output);
-  table.value("--video", [&](const std::string& v) {
-    if (!endsWith(v, ".mp4")) return "--video '" + v + "': the file name must end in .mp4";
-    video = v;
-    return std::string();
-  });
-  table.value("--sheet", [&](const std::string& v) {
-    if (!endsWith(v, ".png")) return "--sheet '" + v + "': the file name must end in .png";
-    sheet = v;
-    return std::string();
-  });
-  table.value("--size", [&](const std::string& v) {
-    const auto size = toSize(v, 64, 8192);
-    if (!size || size->first % 2 || size->second % 2)
-      return "--size '" + v + "': expected WIDTHxHEIGHT, even, each within 64 .. 8192";
-    ro.width = size->first;
-    ro.height = size->second;
-    return std::string();
-  });
-  table.value("--fps", [&](const std::string& v) {
-    const auto n = toInt(v);
-    if (!n || *n < 1 || *n > 240) return "--fps '" + v + "': expected 1 .. 240";
-    ro.fps = *n;
-    return std::string();
-  });
+  addPlaybackOptions(table, play);
   table.value("--threads", [&](const std::string& v) {
     const auto n = toInt(v);
     if (!n || *n < 1 || *n > 256) return "--threads '" + v + "': expected 1 .. 256";
@@ -99,7 +78,6 @@ int runPlan2d(const Args& args) {
     return std::string();
   });
   table.flag("--min-regrasps", min_regrasps);
-  table.flag("--deterministic", ro.deterministic);
   table.flag("--quiet", quiet);
   table.positional("scene", scene_path);
   if (auto status = table.parse(args)) return *status;
@@ -177,9 +155,9 @@ int runPlan2d(const Args& args) {
   std::fflush(stdout);
   ro.caption = scene.cell->name + ": " + std::to_string(res.regrasps) + " regrasp" + (res.regrasps == 1 ? "" : "s") +
                (min_regrasps ? " (minimised)" : "");
-  if (!video.empty() || !sheet.empty()) ro.view = render::readViewSettings(doc);
-  if (!video.empty()) playPath(*scene.cell, path, video, ro, quiet);
-  if (!sheet.empty()) playPath(*scene.cell, path, sheet, ro, quiet);
+  if (!play.video.empty() || !play.sheet.empty()) ro.view = render::readViewSettings(doc);
+  if (!play.video.empty()) playPath(*scene.cell, path, play.video, ro, quiet);
+  if (!play.sheet.empty()) playPath(*scene.cell, path, play.sheet, ro, quiet);
   return 0;
 }
 

@@ -3,11 +3,13 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "anim/cli/cli_util.hpp"
 #include "anim/cli/commands.hpp"
 #include "anim/cli/option_table.hpp"
+#include "anim/cli/playback_options.hpp"
 #include "planner/core/error.hpp"
 #include "planner/core/format.hpp"
 #include "planner/plan3d/path_timing.hpp"
@@ -79,6 +81,40 @@ bool timePlannedPath(const planner::Workcell& cell, planner::ManipulationPath& p
   return true;
 }
 
+struct PlanArgs {
+  std::string scene, output;
+  bool quiet = false, timed = false;
+  double time_limit = 60.0;
+  planner::plan3d::Plan3dOptions options;
+  PlaybackTargets play;
+};
+
+// The command line into `a`; an exit status when the command ends here (help, usage error).
+std::optional<int> readPlanArgs(const Args& args, PlanArgs& a) {
+  OptionTable table("plan", "unknown option '%s'", "unexpected argument '%s' (one scene file)");
+  table.text("-o,--output", a.output);
+  table.value("--seed", [&](const std::string& v) {
+    const auto n = toInt(v);
+    if (!n || *n < 0) return "--seed '" + v + "': expected a whole number >= 0";
+    a.options.seed = static_cast<std::uint64_t>(*n);
+    return std::string();
+  });
+  table.value("--time-limit", [&](const std::string& v) {
+    const auto s = toDouble(v);
+    if (!s || *s <= 0 || *s > 86400) return "--time-limit '" + v + "': expected seconds in (0, 86400]";
+    a.time_limit = *s;
+    return std::string();
+  });
+  addPlaybackOptions(table, a.play);
+  table.flag("--timing", a.timed);
+  table.flag("--quiet", a.quiet);
+  table.positional("scene", a.scene);
+  if (auto status = table.parse(args)) return *status;
+  if (a.scene.empty()) return usageError("plan", "expected a scene file");
+  if (a.output.empty()) return usageError("plan", "expected -o RESULT.json");
+  return std::nullopt;
+}
+
 }  // namespace
 
 int runPlan(const Args& args) {
@@ -86,49 +122,12 @@ int runPlan(const Args& args) {
     std::fputs(kPlanHelp, stdout);
     return 0;
   }
-  std::string scene_path, output, video, sheet;
-  bool quiet = false, timed = false;
-  double time_limit = 60.0;
-  planner::plan3d::Plan3dOptions options;
-  video::PathPlaybackOptions ro;
-  OptionTable table("plan", "unknown option '%s'", "unexpected argument '%s' (one scene file)");
-  table.text("-o,--output", output);
-  table.value("--seed", [&](const std::string& v) {
-    const auto n = toInt(v);
-    if (!n || *n < 0) return "--seed '" + v + "': expected a whole number >= 0";
-    options.seed = static_cast<std::uint64_t>(*n);
-    return std::string();
-  });
-  table.value("--time-limit", [&](const std::string& v) {
-    const auto s = toDouble(v);
-    if (!s || *s <= 0 || *s > 86400) return "--time-limit '" + v + "': expected seconds in (0, 86400]";
-    time_limit = *s;
-    return std::string();
-  });
-  table.value("--video", [&](const std::string& v) {
-    if (!endsWith(v, ".mp4")) return "--video '" + v + "': the file name must end in .mp4";
-    video = v;
-    return std::string();
-  });
-  table.value("--sheet", [&](const std::string& v) {
-    if (!endsWith(v, ".png")) return "--sheet '" + v + "': the file name must end in .png";
-    sheet = v;
-    return std::string();
-  });
-  table.size("--size", 64, 8192, "1280x720", ro.width, ro.height);
-  table.value("--fps", [&](const std::string& v) {
-    const auto n = toInt(v);
-    if (!n || *n < 1 || *n > 240) return "--fps '" + v + "': expected 1 .. 240";
-    ro.fps = *n;
-    return std::string();
-  });
-  table.flag("--timing", timed);
-  table.flag("--deterministic", ro.deterministic);
-  table.flag("--quiet", quiet);
-  table.positional("scene", scene_path);
-  if (auto status = table.parse(args)) return *status;
-  if (scene_path.empty()) return usageError("plan", "expected a scene file");
-  if (output.empty()) return usageError("plan", "expected -o RESULT.json");
+  PlanArgs a;
+  if (auto status = readPlanArgs(args, a)) return *status;
+  const std::string& scene_path = a.scene;
+  const bool quiet = a.quiet;
+  planner::plan3d::Plan3dOptions& options = a.options;
+  video::PathPlaybackOptions& ro = a.play.options;
 
   const planner::SceneDocument doc = planner::readSceneDocument(scene_path);
   std::shared_ptr<planner::plan3d::Plan3dProblem> problem;
@@ -153,7 +152,7 @@ int runPlan(const Args& args) {
       status.show("  " + stage + ": " + detail + " (" + std::to_string(status.elapsed()).substr(0, 5) + " s)", true);
     };
   planner::plan3d::Plan3dPlanner planner3d(problem, options);
-  planner::PlanResult res = planner3d.solve(planner::Termination::after(time_limit));
+  planner::PlanResult res = planner3d.solve(planner::Termination::after(a.time_limit));
   if (!res.ok()) {
     if (!quiet) {
       std::string counts;
@@ -168,15 +167,15 @@ int runPlan(const Args& args) {
                  res.reason.c_str());
     return 1;
   }
-  if (timed && !timePlannedPath(*problem->cell, res.path, quiet)) return 1;
+  if (a.timed && !timePlannedPath(*problem->cell, res.path, quiet)) return 1;
   res.path.scene = absolutePath(scene_path);
-  writeAtomically(output, "manipulation path", [&](std::ostream& out) { out << planner::toJson(res.path); });
-  printSummary(scene_path, res, output);
+  writeAtomically(a.output, "manipulation path", [&](std::ostream& out) { out << planner::toJson(res.path); });
+  printSummary(scene_path, res, a.output);
   std::fflush(stdout);
   ro.caption = problem->cell->name;
-  if (!video.empty() || !sheet.empty()) ro.view = render::readViewSettings(doc);
-  if (!video.empty()) playPath(*problem->cell, res.path, video, ro, quiet);
-  if (!sheet.empty()) playPath(*problem->cell, res.path, sheet, ro, quiet);
+  if (!a.play.video.empty() || !a.play.sheet.empty()) ro.view = render::readViewSettings(doc);
+  if (!a.play.video.empty()) playPath(*problem->cell, res.path, a.play.video, ro, quiet);
+  if (!a.play.sheet.empty()) playPath(*problem->cell, res.path, a.play.sheet, ro, quiet);
   return 0;
 }
 

@@ -147,6 +147,40 @@ void ObjectSearch::randomWalk(Path& path, int steps) {
   }
 }
 
+// Up to K random walks from the local minimum at the path's end, each followed by gradient
+// motion; the first that ends lower is appended. The failed walks are kept for BACKTRACK.
+bool ObjectSearch::escape(Path& path, std::vector<Path>& walks) {
+  const double u_loc = u_(path.back().X_WO);
+  for (int k = 0; k < kEscapes && !stop_.stop(); ++k) {
+    Path tail{path.back()};
+    randomWalk(tail, kShortestWalk + static_cast<int>(rng_.below(kLongestWalk - kShortestWalk + 1)));
+    const std::size_t walked = tail.size();
+    gradient(tail);
+    if (atGoal(tail) || u_(tail.back().X_WO) < u_loc) {
+      path.insert(path.end(), std::make_move_iterator(tail.begin() + 1), std::make_move_iterator(tail.end()));
+      ++result_.escapes;
+      return true;
+    }
+    tail.resize(walked);
+    walks.push_back(std::move(tail));
+  }
+  return false;
+}
+
+// BACKTRACK: a random point of one of the failed walks or of the path, then gradient motion.
+void ObjectSearch::backtrack(Path& path, const std::vector<Path>& walks) {
+  if (walks.empty()) return;
+  const Path& walk = walks[rng_.below(walks.size())];
+  if (walk.size() > 1 && rng_.uniform() < 0.5) {
+    const std::size_t keep = 1 + rng_.below(walk.size() - 1);
+    path.insert(path.end(), walk.begin() + 1, walk.begin() + static_cast<long>(keep) + 1);
+  } else if (path.size() > 1) {
+    path.resize(1 + rng_.below(path.size()));
+  }
+  have_last_ = false;
+  gradient(path);
+}
+
 ObjectSearchResult ObjectSearch::run() {
   const Workcell& cell = *eval_.problem().cell;
   ObjectCheck start(cell.initial.config.object), goal(goal_);
@@ -167,35 +201,10 @@ ObjectSearchResult ObjectSearch::run() {
   if (initial_walk_ > 0) randomWalk(path, initial_walk_);
   gradient(path);
   while (!atGoal(path) && !stop_.stop()) {
-    const double u_loc = u_(path.back().X_WO);
     std::vector<Path> walks;
-    bool escaped = false;
-    for (int k = 0; k < kEscapes && !escaped && !stop_.stop(); ++k) {
-      Path tail{path.back()};
-      randomWalk(tail, kShortestWalk + static_cast<int>(rng_.below(kLongestWalk - kShortestWalk + 1)));
-      const std::size_t walked = tail.size();
-      gradient(tail);
-      if (atGoal(tail) || u_(tail.back().X_WO) < u_loc) {
-        path.insert(path.end(), std::make_move_iterator(tail.begin() + 1), std::make_move_iterator(tail.end()));
-        escaped = true;
-        ++result_.escapes;
-      } else {
-        tail.resize(walked);
-        walks.push_back(std::move(tail));
-      }
-    }
-    if (escaped || stop_.stop()) continue;
+    if (escape(path, walks) || stop_.stop()) continue;
     if (++result_.backtracks > static_cast<std::size_t>(eval_.problem().settings.backtracks)) break;
-    // BACKTRACK: a random point of the path or of one of the failed walks, then gradient motion.
-    const Path& walk = walks[rng_.below(walks.size())];
-    if (walk.size() > 1 && rng_.uniform() < 0.5) {
-      const std::size_t keep = 1 + rng_.below(walk.size() - 1);
-      path.insert(path.end(), walk.begin() + 1, walk.begin() + static_cast<long>(keep) + 1);
-    } else if (path.size() > 1) {
-      path.resize(1 + rng_.below(path.size()));
-    }
-    have_last_ = false;
-    gradient(path);
+    backtrack(path, walks);
   }
   if (atGoal(path)) {
     result_.status = ObjectSearchStatus::Found;

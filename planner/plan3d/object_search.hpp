@@ -48,6 +48,8 @@ class ObjectSearch {
   bool resetGl(Path& path, const std::vector<Eigen::Isometry3d>& tried);
   void gradient(Path& path);
   void randomWalk(Path& path, int steps);
+  bool escape(Path& path, std::vector<Path>& walks);
+  void backtrack(Path& path, const std::vector<Path>& walks);
   bool atGoal(const Path& path) const;
   Eigen::Isometry3d move(const Eigen::Isometry3d& X, int m, const Eigen::Vector3d& centre) const;
   ObjectCheck& check(const Eigen::Isometry3d& X);
