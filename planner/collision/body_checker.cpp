@@ -2,6 +2,10 @@
 
 #include <fcl/fcl.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include "planner/collision/detail/fcl_geometry.hpp"
 #include "planner/core/error.hpp"
 
@@ -22,6 +26,26 @@ void worldBox(const Eigen::Isometry3d& X, const Eigen::Vector3d& c, const Eigen:
   hi = centre + half;
 }
 
+// Balls strung along the longest axis of a box (centre c, half sizes h) that cover it: n balls
+// of length L / n each along that axis, each the sphere around its slab.
+std::vector<std::pair<Eigen::Vector3d, double>> coveringBalls(const Eigen::Vector3d& c, const Eigen::Vector3d& h) {
+  int axis = 0;
+  for (int k = 1; k < 3; ++k)
+    if (h[k] > h[axis]) axis = k;
+  double rest = 0, widest = 0;
+  for (int k = 0; k < 3; ++k)
+    if (k != axis) rest += h[k] * h[k], widest = std::max(widest, h[k]);
+  const int n = std::max(1, static_cast<int>(std::ceil(h[axis] / std::max(widest, 1e-6))));
+  const double slab = h[axis] / n;  // half length of each slab
+  std::vector<std::pair<Eigen::Vector3d, double>> balls;
+  for (int i = 0; i < n; ++i) {
+    Eigen::Vector3d p = c;
+    p[axis] += -h[axis] + (2 * i + 1) * slab;
+    balls.emplace_back(p, std::sqrt(slab * slab + rest));
+  }
+  return balls;
+}
+
 }  // namespace
 
 BodyChecker::BodyChecker(CollisionWorldPtr world) : world_(std::move(world)) {
@@ -36,11 +60,18 @@ BodyChecker::BodyChecker(CollisionWorldPtr world) : world_(std::move(world)) {
       probe.computeAABB();
       const auto& box = probe.getAABB();
       const Eigen::Vector3d lo = box.min_, hi = box.max_;
-      shapes_[static_cast<std::size_t>(b)].push_back({b, s, 0.5 * (lo + hi), 0.5 * (hi - lo)});
+      ShapeRef ref{b, s, 0.5 * (lo + hi), 0.5 * (hi - lo), {}};
+      for (const auto& [p, r] : coveringBalls(ref.centre, ref.half)) ref.balls.push_back({p, r});
+      shapes_[static_cast<std::size_t>(b)].push_back(std::move(ref));
     }
     if (world_->body(b).kind == BodyKind::Obstacle) obstacles_.push_back(b);
   }
   for (int a = 0; a < world_->numArms(); ++a) kin_.emplace_back(*world_->arm(a).model);
+  fixed_boxes_.resize(shapes_.size());
+  for (int o : obstacles_) {
+    WorldBoxes scratch;
+    fixed_boxes_[static_cast<std::size_t>(o)] = boxesOf(o, world_->body(o).X_WB, scratch);
+  }
 }
 
 void BodyChecker::armPoses(int arm, const Eigen::VectorXd& q, LinkPoses& out) {
@@ -60,19 +91,55 @@ bool BodyChecker::skip(int a, int b, const ContactAllowance& allowed) const {
   return false;
 }
 
-// Shapes of body a at X_WA against those of body b at X_WB: box test, then FCL.
-bool BodyChecker::bodiesCollide(int a, const Eigen::Isometry3d& X_WA, int b, const Eigen::Isometry3d& X_WB) {
+// Every ball of a's shape (the one with fewer balls tests) farther from b's shape than its radius.
+bool BodyChecker::ballsApart(const ShapeRef& a, const Eigen::Isometry3d& X_WA, const ShapeRef& b,
+                             const Eigen::Isometry3d& X_WB) const {
+  if (a.balls.size() > b.balls.size()) return ballsApart(b, X_WB, a, X_WA);
+  const auto& gb = world_->geometry().bodies[static_cast<std::size_t>(b.body)][b.shape];
+  const Shape& shape = world_->body(b.body).shapes[b.shape].shape;
+  const Eigen::Isometry3d X_SA = (X_WB * gb.X_BS).inverse() * X_WA;
+  for (const Ball& ball : a.balls)
+    if (distanceToShape(shape, X_SA * ball.centre) <= ball.radius) return false;
+  return true;
+}
+
+// Shapes of body a at X_WA against those of body b at X_WB: box test, ball test, then FCL.
+// The world boxes of body b's shapes and of the whole body at X_WB, into `scratch`.
+const BodyChecker::WorldBoxes& BodyChecker::boxesOf(int b, const Eigen::Isometry3d& X_WB, WorldBoxes& scratch) const {
+  scratch.shapes.clear();
+  scratch.lo.setConstant(std::numeric_limits<double>::infinity());
+  scratch.hi.setConstant(-std::numeric_limits<double>::infinity());
+  for (const ShapeRef& sh : shapes_[static_cast<std::size_t>(b)]) {
+    Eigen::Vector3d lo, hi;
+    worldBox(X_WB, sh.centre, sh.half, lo, hi);
+    scratch.shapes.emplace_back(lo, hi);
+    scratch.lo = scratch.lo.cwiseMin(lo);
+    scratch.hi = scratch.hi.cwiseMax(hi);
+  }
+  return scratch;
+}
+
+// Shapes of body a at X_WA against those of body b at X_WB: box tests (whole bodies, then
+// shapes), the ball test, then FCL.
+bool BodyChecker::bodiesCollide(int a, const Eigen::Isometry3d& X_WA, const WorldBoxes& A, int b,
+                                const Eigen::Isometry3d& X_WB, const WorldBoxes& B) {
   ++pairs_;
+  if (A.shapes.empty() || B.shapes.empty()) return false;
+  if ((A.lo.array() > B.hi.array()).any() || (B.lo.array() > A.hi.array()).any()) return false;
   const auto& geometry = world_->geometry();
-  for (const ShapeRef& sa : shapes_[static_cast<std::size_t>(a)]) {
-    Eigen::Vector3d alo, ahi;
-    worldBox(X_WA, sa.centre, sa.half, alo, ahi);
-    for (const ShapeRef& sb : shapes_[static_cast<std::size_t>(b)]) {
-      Eigen::Vector3d blo, bhi;
-      worldBox(X_WB, sb.centre, sb.half, blo, bhi);
+  const auto& sha = shapes_[static_cast<std::size_t>(a)];
+  const auto& shb = shapes_[static_cast<std::size_t>(b)];
+  for (std::size_t i = 0; i < sha.size(); ++i) {
+    const auto& [alo, ahi] = A.shapes[i];
+    for (std::size_t j = 0; j < shb.size(); ++j) {
+      const auto& [blo, bhi] = B.shapes[j];
       if ((alo.array() > bhi.array()).any() || (blo.array() > ahi.array()).any()) continue;
-      const auto& ga = geometry.bodies[static_cast<std::size_t>(a)][sa.shape];
-      const auto& gb = geometry.bodies[static_cast<std::size_t>(b)][sb.shape];
+      if (ballsApart(sha[i], X_WA, shb[j], X_WB)) {
+        ++ball_;
+        continue;
+      }
+      const auto& ga = geometry.bodies[static_cast<std::size_t>(a)][sha[i].shape];
+      const auto& gb = geometry.bodies[static_cast<std::size_t>(b)][shb[j].shape];
       const Eigen::Isometry3d Ta = X_WA * ga.X_BS, Tb = X_WB * gb.X_BS;
       fcl::CollisionRequestd request;
       fcl::CollisionResultd result;
@@ -85,19 +152,33 @@ bool BodyChecker::bodiesCollide(int a, const Eigen::Isometry3d& X_WA, int b, con
   return false;
 }
 
+// The world boxes of every link of `arm` at X_WL.
+void BodyChecker::linkBoxes(int arm, const LinkPoses& X_WL, std::vector<WorldBoxes>& out) const {
+  const CollisionArm& A = world_->arm(arm);
+  out.resize(A.link_body.size());
+  for (std::size_t l = 0; l < A.link_body.size(); ++l)
+    if (A.link_body[l] >= 0) boxesOf(A.link_body[l], X_WL[l], out[l]);
+}
+
 bool BodyChecker::armFree(int arm, const LinkPoses& X_WL, const Eigen::Isometry3d* X_WO,
                           const ContactAllowance& allowed) {
   const CollisionArm& A = world_->arm(arm);
   const int object = world_->objectBody();
+  linkBoxes(arm, X_WL, boxes_a_);
+  if (X_WO && object >= 0) boxesOf(object, *X_WO, object_boxes_);
   for (std::size_t l = 0; l < A.link_body.size(); ++l) {
     const int b = A.link_body[l];
     if (b < 0) continue;
+    const WorldBoxes& L = boxes_a_[l];
     for (int o : obstacles_)
-      if (!skip(b, o, allowed) && bodiesCollide(b, X_WL[l], o, world_->body(o).X_WB)) return false;
-    if (X_WO && object >= 0 && !skip(b, object, allowed) && bodiesCollide(b, X_WL[l], object, *X_WO)) return false;
+      if (!skip(b, o, allowed) &&
+          bodiesCollide(b, X_WL[l], L, o, world_->body(o).X_WB, fixed_boxes_[static_cast<std::size_t>(o)]))
+        return false;
+    if (X_WO && object >= 0 && !skip(b, object, allowed) && bodiesCollide(b, X_WL[l], L, object, *X_WO, object_boxes_))
+      return false;
     for (std::size_t k = l + 1; k < A.link_body.size(); ++k) {
       const int c = A.link_body[k];
-      if (c >= 0 && !skip(b, c, allowed) && bodiesCollide(b, X_WL[l], c, X_WL[k])) return false;
+      if (c >= 0 && !skip(b, c, allowed) && bodiesCollide(b, X_WL[l], L, c, X_WL[k], boxes_a_[k])) return false;
     }
   }
   return true;
@@ -106,12 +187,14 @@ bool BodyChecker::armFree(int arm, const LinkPoses& X_WL, const Eigen::Isometry3
 bool BodyChecker::armsFree(int a, const LinkPoses& A, int b, const LinkPoses& B) {
   const CollisionArm& arm_a = world_->arm(a);
   const CollisionArm& arm_b = world_->arm(b);
+  linkBoxes(a, A, boxes_a_);
+  linkBoxes(b, B, boxes_b_);
   for (std::size_t i = 0; i < arm_a.link_body.size(); ++i) {
     const int x = arm_a.link_body[i];
     if (x < 0) continue;
     for (std::size_t j = 0; j < arm_b.link_body.size(); ++j) {
       const int y = arm_b.link_body[j];
-      if (y >= 0 && !skip(x, y, {}) && bodiesCollide(x, A[i], y, B[j])) return false;
+      if (y >= 0 && !skip(x, y, {}) && bodiesCollide(x, A[i], boxes_a_[i], y, B[j], boxes_b_[j])) return false;
     }
   }
   return true;
@@ -120,8 +203,11 @@ bool BodyChecker::armsFree(int a, const LinkPoses& A, int b, const LinkPoses& B)
 bool BodyChecker::objectFree(const Eigen::Isometry3d& X_WO, const ContactAllowance& allowed) {
   const int object = world_->objectBody();
   if (object < 0) return true;
+  boxesOf(object, X_WO, object_boxes_);
   for (int o : obstacles_)
-    if (!skip(object, o, allowed) && bodiesCollide(object, X_WO, o, world_->body(o).X_WB)) return false;
+    if (!skip(object, o, allowed) &&
+        bodiesCollide(object, X_WO, object_boxes_, o, world_->body(o).X_WB, fixed_boxes_[static_cast<std::size_t>(o)]))
+      return false;
   return true;
 }
 

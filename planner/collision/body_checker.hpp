@@ -5,7 +5,11 @@
 // grasp assignments that share their arms' configurations). The geometry is the world's; each
 // checker owns its FCL transforms, so use one per thread. Every narrow-phase test is counted.
 //
-// An axis-aligned box test in world coordinates comes before every FCL test of a pair of shapes.
+// Before FCL tests a pair of shapes, two cheaper tests may settle it as apart: their world
+// axis-aligned boxes do not overlap; or every ball of the balls covering one shape (strung along
+// its box's longest axis) lies farther from the other shape than its radius (exact distances to
+// boxes, spheres and cylinders; to a mesh's bounding box). Both are conservative: FCL stays the
+// exact check for the pairs they cannot separate.
 
 #include <Eigen/Geometry>
 #include <cstddef>
@@ -33,27 +37,45 @@ class BodyChecker {
   /// The object at X_WO against the obstacles, except `allowed` (its support).
   bool objectFree(const Eigen::Isometry3d& X_WO, const ContactAllowance& allowed = {});
 
-  /// Shape pairs tested by FCL (after the box test) since construction.
+  /// Shape pairs tested by FCL (after the box and ball tests) since construction.
   std::size_t narrowChecks() const { return narrow_; }
+  /// Shape pairs the ball test separated (no FCL call).
+  std::size_t ballSeparations() const { return ball_; }
   /// Body pairs asked about since construction.
   std::size_t pairChecks() const { return pairs_; }
   const CollisionWorld& world() const { return *world_; }
   const CollisionWorldPtr& worldPtr() const { return world_; }
 
  private:
+  struct Ball {
+    Eigen::Vector3d centre;  ///< in the body frame
+    double radius;
+  };
   struct ShapeRef {
     int body;
     std::size_t shape;
     Eigen::Vector3d centre, half;  ///< box of the shape in its body's frame
+    std::vector<Ball> balls;       ///< covering that box
   };
+  struct WorldBoxes {
+    std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> shapes;  ///< (lo, hi) per shape
+    Eigen::Vector3d lo, hi;                                            ///< the whole body
+  };
+  const WorldBoxes& boxesOf(int body, const Eigen::Isometry3d& X_WB, WorldBoxes& scratch) const;
+  bool ballsApart(const ShapeRef& a, const Eigen::Isometry3d& X_WA, const ShapeRef& b, const Eigen::Isometry3d& X_WB) const;
   bool skip(int a, int b, const ContactAllowance& allowed) const;
-  bool bodiesCollide(int a, const Eigen::Isometry3d& X_WA, int b, const Eigen::Isometry3d& X_WB);
+  void linkBoxes(int arm, const LinkPoses& X_WL, std::vector<WorldBoxes>& out) const;
+  bool bodiesCollide(int a, const Eigen::Isometry3d& X_WA, const WorldBoxes& A, int b, const Eigen::Isometry3d& X_WB,
+                     const WorldBoxes& B);
 
   CollisionWorldPtr world_;
   std::vector<std::vector<ShapeRef>> shapes_;  ///< per body
   std::vector<int> obstacles_;
+  std::vector<WorldBoxes> fixed_boxes_;  ///< per body; filled for the obstacles only
+  std::vector<WorldBoxes> boxes_a_, boxes_b_;  ///< per link, for the call in progress
+  WorldBoxes object_boxes_;
   std::vector<KinematicData> kin_;
-  std::size_t narrow_ = 0, pairs_ = 0;
+  std::size_t narrow_ = 0, pairs_ = 0, ball_ = 0;
 };
 
 }  // namespace planner

@@ -1,5 +1,8 @@
 #include "planner/model/geometry.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "planner/core/error.hpp"
 
 namespace planner {
@@ -96,6 +99,24 @@ Eigen::AlignedBox3d shapesBounds(const std::vector<PlacedShape>& shapes) {
     for (int c = 0; c < 8; ++c) box.extend(s.X_BS * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
   }
   return box;
+}
+
+double distanceToShape(const Shape& s, const Eigen::Vector3d& p) {
+  switch (s.type) {
+    case ShapeType::Sphere:
+      return p.norm() - s.radius;
+    case ShapeType::Cylinder: {
+      const double dr = std::hypot(p.x(), p.y()) - s.radius, dz = std::abs(p.z()) - 0.5 * s.length;
+      return std::hypot(std::max(dr, 0.0), std::max(dz, 0.0)) + std::min(std::max(dr, dz), 0.0);
+    }
+    case ShapeType::Box:
+    case ShapeType::Mesh: {
+      const Eigen::AlignedBox3d b = s.localBounds();
+      const Eigen::Vector3d d = (p - b.center()).cwiseAbs() - 0.5 * b.sizes();
+      return d.cwiseMax(0.0).norm() + std::min(d.maxCoeff(), 0.0);
+    }
+  }
+  return 0.0;
 }
 
 }  // namespace planner

@@ -63,6 +63,10 @@ struct PlacedShape {
   std::shared_ptr<const EmbeddedTexture> embedded;
 };
 
+/// Distance from p (in the shape's own frame) to the shape, <= 0 inside: exact for boxes,
+/// spheres and cylinders; for meshes the distance to their bounding box (a lower bound).
+double distanceToShape(const Shape& shape, const Eigen::Vector3d& p);
+
 /// Axis-aligned bounds of placed shapes in their common frame.
 Eigen::AlignedBox3d shapesBounds(const std::vector<PlacedShape>& shapes);
 

@@ -10,25 +10,6 @@ namespace planner::plan3d {
 
 namespace {
 
-// Distance from p (in the shape's frame) to the shape; <= 0 inside. Meshes: their bounding box.
-double shapeDistance(const Shape& s, const Eigen::Vector3d& p) {
-  switch (s.type) {
-    case ShapeType::Sphere:
-      return p.norm() - s.radius;
-    case ShapeType::Cylinder: {
-      const double dr = std::hypot(p.x(), p.y()) - s.radius, dz = std::abs(p.z()) - 0.5 * s.length;
-      return std::hypot(std::max(dr, 0.0), std::max(dz, 0.0)) + std::min(std::max(dr, dz), 0.0);
-    }
-    case ShapeType::Box:
-    case ShapeType::Mesh: {
-      const Eigen::AlignedBox3d b = s.localBounds();
-      const Eigen::Vector3d d = (p - b.center()).cwiseAbs() - 0.5 * b.sizes();
-      return d.cwiseMax(0.0).norm() + std::min(d.maxCoeff(), 0.0);
-    }
-  }
-  return 1e9;
-}
-
 double smallestWidth(const MovableObject& o) {
   return shapesBounds(o.shapes).sizes().minCoeff();
 }
@@ -37,9 +18,9 @@ double smallestWidth(const MovableObject& o) {
 
 WorkspaceBitmap::WorkspaceBitmap(const Plan3dProblem& problem, const Eigen::AlignedBox3d& box)
     : origin_(box.min()), cell_(problem.settings.cell), arms_(static_cast<int>(problem.cell->arms.size())) {
-  for (int a = 0; a < 3; ++a) n_[a] = std::max(2, static_cast<int>(std::ceil(box.sizes()[a] / cell_)));
+  for (int a = 0; a < 3; ++a) n_[a] = std::max(4, static_cast<int>(std::ceil(box.sizes()[a] / cell_)));
   const std::size_t total = static_cast<std::size_t>(n_[0]) * n_[1] * n_[2];
-  if (total > 60'000'000u) fail("plan3d: the workspace bitmap would have ", total, " cells; make plan3d cell larger");
+  if (total > 60000000u) fail("plan3d: the workspace bitmap would have ", total, " cells; make plan3d cell larger");
   label_.assign(total, Free);
   reach_.assign(total, 0);
   std::vector<ArmReach> reach;
@@ -54,6 +35,7 @@ WorkspaceBitmap::WorkspaceBitmap(const Plan3dProblem& problem, const Eigen::Alig
       }
   const double grow = problem.settings.grow >= 0 ? problem.settings.grow : 0.5 * smallestWidth(problem.cell->object);
   markObstacles(problem, grow);
+  computeCosts();
 }
 
 void WorkspaceBitmap::markObstacles(const Plan3dProblem& problem, double grow) {
@@ -68,7 +50,7 @@ void WorkspaceBitmap::markObstacles(const Plan3dProblem& problem, double grow) {
       for (int k = lo.z(); k <= hi.z(); ++k)
         for (int j = lo.y(); j <= hi.y(); ++j)
           for (int i = lo.x(); i <= hi.x(); ++i) {
-            const double d = shapeDistance(placed.shape, X_SW * centre(i, j, k));
+            const double d = distanceToShape(placed.shape, X_SW * centre(i, j, k));
             std::uint8_t& l = label_[index(i, j, k)];
             if (d <= 0) l = Occupied;
             else if (d <= grow && l == Free) l = Grown;
@@ -87,20 +69,34 @@ std::size_t WorkspaceBitmap::count(std::uint8_t l) const {
   return static_cast<std::size_t>(std::count(label_.begin(), label_.end(), l));
 }
 
-// Dial's algorithm over the 6-neighbour bitmap: a step into a cell costs 2 in the region all arms
-// reach, 2 more per arm that does not reach it, 20 more in a grown obstacle; obstacles are walls.
+// The cost of a step into every cell: 2 in the region all arms reach, 2 more per arm that does
+// not reach it, 20 more in a grown obstacle; 0 (a wall) in an obstacle and on the bitmap's
+// border, so that the wave never needs a bounds check.
+void WorkspaceBitmap::computeCosts() {
+  cost_.assign(label_.size(), 0);
+  for (int k = 1; k + 1 < n_[2]; ++k)
+    for (int j = 1; j + 1 < n_[1]; ++j)
+      for (int i = 1; i + 1 < n_[0]; ++i) {
+        const std::size_t c = index(i, j, k);
+        if (label_[c] == Occupied) continue;
+        cost_[c] = static_cast<std::uint8_t>(2 + 2 * (arms_ - reach_[c]) + (label_[c] == Grown ? 20 : 0));
+      }
+}
+
+// Dial's algorithm (buckets of equal distance, reused round-robin) over the 6-neighbour bitmap.
 PointPotential::PointPotential(const WorkspaceBitmap& map, const Eigen::Vector3d& goal) : map_(&map) {
   const float unreached = std::numeric_limits<float>::max();
   v_.assign(map.cells(), unreached);
-  const int nx = map.size(0), ny = map.size(1), nz = map.size(2);
+  const long nx = map.size(0), ny = map.size(1);
   const int max_cost = 2 + 2 * map.arms() + 20;
-  std::vector<std::vector<std::size_t>> buckets(static_cast<std::size_t>(max_cost + 1));
+  std::vector<std::vector<std::uint32_t>> buckets(static_cast<std::size_t>(max_cost + 1));
   const Eigen::Vector3i g = map.cellOf(goal);
-  const std::size_t start = map.index(g.x(), g.y(), g.z());
+  const std::size_t start = map.index(std::clamp(g.x(), 1, map.size(0) - 2), std::clamp(g.y(), 1, map.size(1) - 2),
+                                      std::clamp(g.z(), 1, map.size(2) - 2));
   v_[start] = 0;
-  buckets[0].push_back(start);
+  buckets[0].push_back(static_cast<std::uint32_t>(start));
   std::size_t pending = 1;
-  const long strides[3] = {1, nx, static_cast<long>(nx) * ny};
+  const long offsets[6] = {1, -1, nx, -nx, nx * ny, -nx * ny};
   for (long d = 0; pending > 0; ++d) {
     auto& bucket = buckets[static_cast<std::size_t>(d % (max_cost + 1))];
     while (!bucket.empty()) {
@@ -108,19 +104,14 @@ PointPotential::PointPotential(const WorkspaceBitmap& map, const Eigen::Vector3d
       bucket.pop_back();
       --pending;
       if (v_[c] < static_cast<float>(d)) continue;
-      const int coord[3] = {static_cast<int>(c % nx), static_cast<int>((c / nx) % ny), static_cast<int>(c / (static_cast<std::size_t>(nx) * ny))};
-      const int dims[3] = {nx, ny, nz};
-      for (int a = 0; a < 3; ++a)
-        for (int s = -1; s <= 1; s += 2) {
-          if (coord[a] + s < 0 || coord[a] + s >= dims[a]) continue;
-          const std::size_t n = static_cast<std::size_t>(static_cast<long>(c) + s * strides[a]);
-          if (map.label(n) == WorkspaceBitmap::Occupied) continue;
-          const int cost = 2 + 2 * (map.arms() - map.reachedBy(n)) + (map.label(n) == WorkspaceBitmap::Grown ? 20 : 0);
-          if (v_[n] <= static_cast<float>(d + cost)) continue;
-          v_[n] = static_cast<float>(d + cost);
-          buckets[static_cast<std::size_t>((d + cost) % (max_cost + 1))].push_back(n);
-          ++pending;
-        }
+      for (long off : offsets) {
+        const std::size_t n = static_cast<std::size_t>(static_cast<long>(c) + off);
+        const int cost = map.cost(n);
+        if (cost == 0 || v_[n] <= static_cast<float>(d + cost)) continue;
+        v_[n] = static_cast<float>(d + cost);
+        buckets[static_cast<std::size_t>((d + cost) % (max_cost + 1))].push_back(static_cast<std::uint32_t>(n));
+        ++pending;
+      }
     }
   }
   // Walls and cells the wave never reached: above every reached value, so the gradient leaves them.

@@ -26,6 +26,8 @@ class WorkspaceBitmap {
   }
   std::uint8_t label(std::size_t c) const { return label_[c]; }
   int reachedBy(std::size_t c) const { return reach_[c]; }
+  /// The wave's cost of a step into cell c; 0 for walls (obstacles and the bitmap's border).
+  int cost(std::size_t c) const { return cost_[c]; }
   int arms() const { return arms_; }
   double cell() const { return cell_; }
   const Eigen::Vector3d& origin() const { return origin_; }
@@ -36,11 +38,12 @@ class WorkspaceBitmap {
 
  private:
   void markObstacles(const Plan3dProblem& problem, double grow);
+  void computeCosts();
   Eigen::Vector3d origin_;
   double cell_;
   int n_[3];
   int arms_;
-  std::vector<std::uint8_t> label_, reach_;
+  std::vector<std::uint8_t> label_, reach_, cost_;
 };
 
 /// One control point's potential: the staged wavefront from its goal position (metres of path,
