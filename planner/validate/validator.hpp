@@ -9,7 +9,9 @@
 // (forward kinematics against the object pose); every configuration, and every straight segment
 // between consecutive ones sampled at a fine resolution, is collision-free (arms against the
 // obstacles, each other and the object; the holding hands may touch the object, the object its
-// support).
+// support); and, for 3D plans, that the object is never unsupported (a transit path without
+// holding arms only where it rests at the scene's start or goal), that holding arms stay on
+// their grasps, and that no hand lets go between two configurations (midstep tolerance).
 
 #include <functional>
 #include <string>
