@@ -63,6 +63,15 @@ bool ObjectSearch::step(Path& path, const Eigen::Isometry3d& X) {
   return true;
 }
 
+// No grid neighbour of X is free of the obstacles (the object alone).
+bool ObjectSearch::stuck(const Eigen::Isometry3d& X) {
+  for (int m = 0; m < 12; ++m) {
+    ObjectCheck next(move(X, m, X * u_.controlPoint(0)));
+    if (eval_.objectFree(next)) return false;
+  }
+  return true;
+}
+
 bool ObjectSearch::atGoal(const Path& path) const {
   return samePose(path.back().X_WO, goal_);
 }
@@ -190,6 +199,18 @@ ObjectSearchResult ObjectSearch::run() {
   if (first.held.empty()) {
     result_.status = ObjectSearchStatus::NoGraspAtStart;
     result_.reason = "no motion grasp assignment holds the object at its initial configuration";
+    return result_;
+  }
+  if (stuck(start.X_WO)) {
+    result_.status = ObjectSearchStatus::NoGraspAtStart;
+    result_.reason = "the object cannot leave its initial configuration: none of its twelve grid neighbours is free of "
+                     "the obstacles (does it sink into its support?)";
+    return result_;
+  }
+  if (stuck(goal_)) {
+    result_.status = ObjectSearchStatus::NoGraspAtGoal;
+    result_.reason = "the object cannot reach its goal configuration: none of the goal's twelve grid neighbours is free "
+                     "of the obstacles (does it sink into its support?)";
     return result_;
   }
   if (eval_.holding(goal, false).empty()) {

@@ -259,3 +259,13 @@ TEST(Plan3d, TheThesissRandomizedPotentialPlannerLinksTheHeavyBoxToo) {
   ASSERT_TRUE(r.ok()) << r.reason;
   EXPECT_TRUE(validatePath(*problem->cell, r.path).ok());
 }
+
+TEST(Plan3d, AnObjectSunkIntoItsSupportIsRefusedWithTheReason) {
+  std::string text = shippedText("puma_handover");
+  const std::string start = "object: {xyz: [0.35, -0.55, 0.46]}";
+  text.replace(text.find(start), start.size(), "object: {xyz: [0.35, -0.55, 0.40]}");
+  auto problem = std::make_shared<Plan3dProblem>(problemOf(text));
+  const PlanResult r = Plan3dPlanner(problem).solve(Termination::after(10));
+  EXPECT_EQ(r.status, PlanStatus::InvalidProblem);
+  EXPECT_NE(r.reason.find("the object cannot leave its initial configuration"), std::string::npos) << r.reason;
+}
