@@ -72,9 +72,7 @@ std::vector<Task> tasksOf(const std::string& name) {
 class SameMotions : public ob::MotionValidator {
  public:
   SameMotions(const ob::SpaceInformationPtr& si, TransitPlanner& p, int n) : ob::MotionValidator(si), p_(p), n_(n) {}
-  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    return p_.motionFree(vec(s1), vec(s2));
-  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override { return p_.motionFree(vec(s1), vec(s2)); }
   bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last) const override {
     const bool ok = checkMotion(s1, s2);
     if (!ok) last.second = 0.0;
@@ -113,7 +111,8 @@ double solveWithOmpl(const Task& t, TransitPlanner& planner, double limit, unsig
       hi[static_cast<std::size_t>(at)] = std::max({hi[static_cast<std::size_t>(at)], q0[i], t.task.goal[j][i]});
     }
   }
-  for (int i = 0; i < n; ++i) bounds.setLow(i, lo[static_cast<std::size_t>(i)]), bounds.setHigh(i, hi[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < n; ++i)
+    bounds.setLow(i, lo[static_cast<std::size_t>(i)]), bounds.setHigh(i, hi[static_cast<std::size_t>(i)]);
   space->setBounds(bounds);
   og::SimpleSetup ss(space);
   auto si = ss.getSpaceInformation();
@@ -124,7 +123,8 @@ double solveWithOmpl(const Task& t, TransitPlanner& planner, double limit, unsig
   int k = 0;
   for (std::size_t j = 0; j < t.task.moving.size(); ++j) {
     const auto& q0 = t.task.start[static_cast<std::size_t>(t.task.moving[j])];
-    for (int i = 0; i < q0.size(); ++i, ++k) start[static_cast<unsigned>(k)] = q0[i], goal[static_cast<unsigned>(k)] = t.task.goal[j][i];
+    for (int i = 0; i < q0.size(); ++i, ++k)
+      start[static_cast<unsigned>(k)] = q0[i], goal[static_cast<unsigned>(k)] = t.task.goal[j][i];
   }
   ss.setStartAndGoalStates(start, goal);
   auto rrt = std::make_shared<og::RRTConnect>(si);
@@ -144,8 +144,10 @@ int main(int argc, char** argv) {
   double limit = 20;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
-    else if (a == "--ompl-limit" && i + 1 < argc) limit = std::atof(argv[++i]);
+    if (a == "--repeat" && i + 1 < argc)
+      repeat = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--ompl-limit" && i + 1 < argc)
+      limit = std::atof(argv[++i]);
     else {
       std::fprintf(stderr, "usage: taskanim_transit_vs_ompl [--repeat N] [--ompl-limit S]\n");
       return 2;
@@ -159,7 +161,9 @@ int main(int argc, char** argv) {
   double search = 0, smooth = 0, verify = 0;
   std::size_t checks_ours = 0, narrow_ours = 0;
   int ours_failed = 0, theirs_failed = 0;
-  std::printf("| task | scene | moving arms | TaskAnim RRT-Connect median s | OMPL RRTConnect median s | OMPL failures |\n|---|---|---|---|---|---|\n");
+  std::printf(
+      "| task | scene | moving arms | TaskAnim RRT-Connect median s | OMPL RRTConnect median s | OMPL failures "
+      "|\n|---|---|---|---|---|---|\n");
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     const Task& t = tasks[i];
     std::vector<double> a, b;
@@ -184,15 +188,18 @@ int main(int argc, char** argv) {
     theirs_failed += fails;
     ours.push_back(median(a));
     theirs.push_back(median(b));
-    std::printf("| %zu | %s | %zu | %.4f | %.4f | %d/%d |\n", i, t.scene.c_str(), t.task.moving.size(), median(a), median(b),
-                fails, repeat);
+    std::printf("| %zu | %s | %zu | %.4f | %.4f | %d/%d |\n", i, t.scene.c_str(), t.task.moving.size(), median(a),
+                median(b), fails, repeat);
     std::fflush(stdout);
   }
-  std::printf("\nmedian over %zu tasks: TaskAnim %.4f s, OMPL RRTConnect %.4f s (ratio %.1fx); failures %d and %d of %zu runs\n",
-              tasks.size(), median(ours), median(theirs), median(theirs) / std::max(1e-9, median(ours)), ours_failed,
-              theirs_failed, tasks.size() * static_cast<std::size_t>(repeat));
-  std::printf("TaskAnim's time: search %.3f s, shortcut %.3f s, fine re-check %.3f s; %zu configuration checks, "
-              "%zu narrow-phase (FCL) shape pairs\n",
-              search, smooth, verify, checks_ours, narrow_ours);
+  std::printf(
+      "\nmedian over %zu tasks: TaskAnim %.4f s, OMPL RRTConnect %.4f s (ratio %.1fx); failures %d and %d of %zu "
+      "runs\n",
+      tasks.size(), median(ours), median(theirs), median(theirs) / std::max(1e-9, median(ours)), ours_failed,
+      theirs_failed, tasks.size() * static_cast<std::size_t>(repeat));
+  std::printf(
+      "TaskAnim's time: search %.3f s, shortcut %.3f s, fine re-check %.3f s; %zu configuration checks, "
+      "%zu narrow-phase (FCL) shape pairs\n",
+      search, smooth, verify, checks_ours, narrow_ours);
   return 0;
 }

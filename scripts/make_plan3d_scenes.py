@@ -116,6 +116,17 @@ def state(which, xyz, rpy, support, arms):
             f"  arms: {{{arm_text}}}"]
 
 
+def plan3d_block(lo, hi, payload, note, klass):
+    """The plan3d: section: workspace box, one payload for every arm, one grasp class."""
+    return ["plan3d:", f"  workspace: {{min: {vec(lo)}, max: {vec(hi)}}}",
+            f"  payload: {{a: {fmt(payload)}, b: {fmt(payload)}, c: {fmt(payload)}}}   # {note}",
+            "  grasp_classes:", f"    - {{{klass}}}"]
+
+
+def view_block(eye, target, caption):
+    return ["view:", f"  eye: {vec(eye)}", f"  target: {vec(target)}", f"  caption: \"{caption}\""]
+
+
 def write(name, header, parts):
     text = "\n".join(header) + "\n" + "\n\n".join("\n".join(p) for p in parts) + "\n"
     with open(os.path.join(OUT, name), "w") as f:
@@ -149,11 +160,9 @@ def window():
         obstacles_block(obstacles),
         state("initial", (-0.4, -0.1, z), (0, 0, 0), "near_table", names),
         state("goal", (0.4, -0.1, z), (0, 0, 0), "far_table", names),
-        ["plan3d:", "  workspace: {min: [-0.8, -0.8, 0.3], max: [0.8, 0.8, 1.3]}",
-         "  payload: {a: 3.2, b: 3.2, c: 3.2}   # one arm holds the 3 kg L still, two move it",
-         "  grasp_classes:", "    - {name: two arms, manipulators: [a, b, c], working: 2, branches: [0]}"],
-        ["view:", "  eye: [1.9, -2.6, 2.0]", "  target: [0.0, 0.0, 0.7]",
-         "  caption: \"Three general 6R arms take an L-shaped object through the window\""]])
+        plan3d_block((-0.8, -0.8, 0.3), (0.8, 0.8, 1.3), 3.2, "one arm holds the 3 kg L still, two move it",
+                     "name: two arms, manipulators: [a, b, c], working: 2, branches: [0]"),
+        view_block((1.9, -2.6, 2.0), (0.0, 0.0, 0.7), "Three general 6R arms take an L-shaped object through the window")])
 
 
 def bar():
@@ -162,8 +171,8 @@ def bar():
     faces = [(0, 0, 1), (0, 0, -1), (1, 0, 0), (-1, 0, 0)]
     grasps = face_grasps("bar", (0, 0, 0), size, faces, 3)
     top = 0.5
-    obstacles = [table("stand_a", 0.25, -0.2, top, 0.2, 0.2), table("stand_b", 0.25, 0.2, top, 0.2, 0.2), FLOOR]
-    obstacles = [("stands", obstacles[0][1] + obstacles[1][1]), FLOOR]
+    stands = table("stand_a", 0.25, -0.2, top, 0.2, 0.2)[1] + table("stand_b", 0.25, 0.2, top, 0.2, 0.2)[1]
+    obstacles = [("stands", stands), FLOOR]
     z = top + 0.035
     names = [a[0] for a in arms]
     write("general6r_bar.yaml", [
@@ -177,11 +186,9 @@ def bar():
         obstacles_block(obstacles),
         state("initial", (0.25, 0.0, z), (0, 0, 0), "stands", names),
         state("goal", (0.25, 0.0, z), (0, 0, 180), "stands", names),
-        ["plan3d:", "  workspace: {min: [-0.5, -0.7, 0.3], max: [0.9, 0.7, 1.3]}",
-         "  payload: {a: 3.2, b: 3.2, c: 3.2}   # one arm holds the 3 kg bar still, two move it",
-         "  grasp_classes:", "    - {name: two arms, manipulators: [a, b, c], working: 2, branches: [0]}"],
-        ["view:", "  eye: [2.4, -1.8, 1.9]", "  target: [0.2, 0.0, 0.7]",
-         "  caption: \"Three general 6R arms turn a long bar, swapping their grasps\""]])
+        plan3d_block((-0.5, -0.7, 0.3), (0.9, 0.7, 1.3), 3.2, "one arm holds the 3 kg bar still, two move it",
+                     "name: two arms, manipulators: [a, b, c], working: 2, branches: [0]"),
+        view_block((2.4, -1.8, 1.9), (0.2, 0.0, 0.7), "Three general 6R arms turn a long bar, swapping their grasps")])
 
 
 def tee():
@@ -191,7 +198,6 @@ def tee():
     shapes = [(stem, (0, 0, 0), green), (cross, (0, 0.165, 0), green)]
     grasps = face_grasps("stem", (0, 0, 0), stem, [(0, 0, 1), (1, 0, 0), (-1, 0, 0)], 4, turns=True) + \
         face_grasps("cross", (0, 0.165, 0), cross, [(0, 0, 1), (0, 1, 0)], 4, turns=True)
-    grasps = grasps[:49]
     top = 0.45
     obstacles = [table("start_table", 0.35, -0.45, top), table("goal_table", 0.35, 0.45, top), FLOOR]
     z = top + 0.035
@@ -206,11 +212,9 @@ def tee():
         obstacles_block(obstacles),
         state("initial", (0.35, -0.5, z), (0, 0, 0), "start_table", names),
         state("goal", (0.35, 0.4, z), (0, 0, 90), "goal_table", names),
-        ["plan3d:", "  workspace: {min: [-0.4, -0.8, 0.3], max: [0.9, 0.8, 1.2]}",
-         "  payload: {a: 2.0, b: 2.0, c: 2.0}   # one arm carries the 1 kg T",
-         "  grasp_classes:", "    - {name: one arm, manipulators: [a, b, c], working: 1, branches: [0, 1]}"],
-        ["view:", "  eye: [2.4, -2.0, 1.8]", "  target: [0.2, 0.0, 0.6]",
-         "  caption: \"Three general 6R arms pass a T-shaped object from one to another\""]])
+        plan3d_block((-0.4, -0.8, 0.3), (0.9, 0.8, 1.2), 2.0, "one arm carries the 1 kg T",
+                     "name: one arm, manipulators: [a, b, c], working: 1, branches: [0, 1]"),
+        view_block((2.4, -2.0, 1.8), (0.2, 0.0, 0.6), "Three general 6R arms pass a T-shaped object from one to another")])
 
 
 if __name__ == "__main__":

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <optional>
@@ -76,6 +77,14 @@ class ProgressPrinter {
   StatusLine line_;
   std::string prefix_;
 };
+
+/// A file as a result names it: absolute (so that the result can be moved), or as given when it
+/// cannot be resolved.
+inline std::string absolutePath(const std::string& file) {
+  std::error_code error;
+  const std::filesystem::path p = std::filesystem::canonical(file, error);
+  return error ? file : p.string();
+}
 
 inline bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;

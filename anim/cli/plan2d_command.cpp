@@ -49,13 +49,6 @@ std::string mib(std::size_t bytes) {
   return text;
 }
 
-// The scene as the result file names it: absolute, so that the result can be moved.
-std::string absolutePath(const std::string& file) {
-  std::error_code error;
-  const std::filesystem::path p = std::filesystem::canonical(file, error);
-  return error ? file : p.string();
-}
-
 }  // namespace
 
 int runPlan2d(const Args& args) {

@@ -43,12 +43,6 @@ const char* kPlanHelp =
     "exit status: 0 planned and written, 1 no path (with the reason) or bad input (nothing written),\n"
     "2 usage error\n";
 
-std::string absolutePath(const std::string& file) {
-  std::error_code error;
-  const std::filesystem::path p = std::filesystem::canonical(file, error);
-  return error ? file : p.string();
-}
-
 void printSummary(const std::string& scene, const planner::PlanResult& r, const std::string& output) {
   auto stat = [&](const char* k) {
     const auto it = r.stats.find(k);
@@ -57,10 +51,11 @@ void printSummary(const std::string& scene, const planner::PlanResult& r, const 
   std::printf("%s: %d transfer paths, %d regrasps (%d intermediate grasp assignments), %zu configurations -> %s\n",
               scene.c_str(), static_cast<int>(stat("transfers")), static_cast<int>(stat("regrasps")),
               static_cast<int>(stat("intermediate_grasps")), r.path.configCount(), output.c_str());
-  std::printf("times: potential %.3f s, object path %.3f s, manipulation path %.3f s; IK calls %.0f, collision "
-              "checks %.0f, transit tasks %.0f (%.0f failed)\n",
-              stat("seconds_potential"), stat("seconds_object_path"), stat("seconds_manipulation_path"),
-              stat("ik_calls"), stat("collision_checks"), stat("transit_tasks"), stat("transit_failures"));
+  std::printf(
+      "times: potential %.3f s, object path %.3f s, manipulation path %.3f s; IK calls %.0f, collision "
+      "checks %.0f, transit tasks %.0f (%.0f failed)\n",
+      stat("seconds_potential"), stat("seconds_object_path"), stat("seconds_manipulation_path"), stat("ik_calls"),
+      stat("collision_checks"), stat("transit_tasks"), stat("transit_failures"));
 }
 
 // --timing: every segment's time law; a segment no law fits ends the command (nothing written).

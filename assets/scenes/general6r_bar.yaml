@@ -86,5 +86,5 @@ plan3d:
 
 view:
   eye: [2.4, -1.8, 1.9]
-  target: [0.2, 0.0, 0.7]
+  target: [0.2, 0, 0.7]
   caption: "Three general 6R arms turn a long bar, swapping their grasps"

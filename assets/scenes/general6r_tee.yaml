@@ -98,11 +98,11 @@ goal:
 
 plan3d:
   workspace: {min: [-0.4, -0.8, 0.3], max: [0.9, 0.8, 1.2]}
-  payload: {a: 2.0, b: 2.0, c: 2.0}   # one arm carries the 1 kg T
+  payload: {a: 2, b: 2, c: 2}   # one arm carries the 1 kg T
   grasp_classes:
     - {name: one arm, manipulators: [a, b, c], working: 1, branches: [0, 1]}
 
 view:
-  eye: [2.4, -2.0, 1.8]
-  target: [0.2, 0.0, 0.6]
+  eye: [2.4, -2, 1.8]
+  target: [0.2, 0, 0.6]
   caption: "Three general 6R arms pass a T-shaped object from one to another"

@@ -134,6 +134,6 @@ plan3d:
     - {name: two arms, manipulators: [a, b, c], working: 2, branches: [0]}
 
 view:
-  eye: [1.9, -2.6, 2.0]
-  target: [0.0, 0.0, 0.7]
+  eye: [1.9, -2.6, 2]
+  target: [0, 0, 0.7]
   caption: "Three general 6R arms take an L-shaped object through the window"

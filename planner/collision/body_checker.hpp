@@ -59,10 +59,11 @@ class BodyChecker {
   };
   struct WorldBoxes {
     std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> shapes;  ///< (lo, hi) per shape
-    Eigen::Vector3d lo, hi;                                            ///< the whole body
+    Eigen::Vector3d lo, hi;                                           ///< the whole body
   };
   const WorldBoxes& boxesOf(int body, const Eigen::Isometry3d& X_WB, WorldBoxes& scratch) const;
-  bool ballsApart(const ShapeRef& a, const Eigen::Isometry3d& X_WA, const ShapeRef& b, const Eigen::Isometry3d& X_WB) const;
+  bool ballsApart(const ShapeRef& a, const Eigen::Isometry3d& X_WA, const ShapeRef& b,
+                  const Eigen::Isometry3d& X_WB) const;
   bool skip(int a, int b, const ContactAllowance& allowed) const;
   void linkBoxes(int arm, const LinkPoses& X_WL, std::vector<WorldBoxes>& out) const;
   bool bodiesCollide(int a, const Eigen::Isometry3d& X_WA, const WorldBoxes& A, int b, const Eigen::Isometry3d& X_WB,
@@ -71,7 +72,7 @@ class BodyChecker {
   CollisionWorldPtr world_;
   std::vector<std::vector<ShapeRef>> shapes_;  ///< per body
   std::vector<int> obstacles_;
-  std::vector<WorldBoxes> fixed_boxes_;  ///< per body; filled for the obstacles only
+  std::vector<WorldBoxes> fixed_boxes_;        ///< per body; filled for the obstacles only
   std::vector<WorldBoxes> boxes_a_, boxes_b_;  ///< per link, for the call in progress
   WorldBoxes object_boxes_;
   std::vector<KinematicData> kin_;

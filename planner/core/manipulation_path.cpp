@@ -67,6 +67,13 @@ void graspList(std::string& out, const std::vector<ArmGrasp>& grasps) {
 
 }  // namespace
 
+bool sameHolders(const std::vector<ArmGrasp>& a, const std::vector<ArmGrasp>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].arm != b[i].arm || a[i].grasp != b[i].grasp) return false;
+  return true;
+}
+
 std::string toJson(const ManipulationPath& path) {
   // Written by hand (not through json::dump) to keep one configuration per line: the files are
   // large and people read them.

@@ -19,6 +19,10 @@ struct ArmGrasp {
   std::string ik;     ///< IK branch, e.g. "elbow+" (informative)
 };
 
+/// Whether two lists name the same arms at the same grasp locations, in the same order (IK
+/// branches aside): the same holders.
+bool sameHolders(const std::vector<ArmGrasp>& a, const std::vector<ArmGrasp>& b);
+
 struct PathSegment {
   enum class Kind { Transit, Transfer };
   Kind kind = Kind::Transit;

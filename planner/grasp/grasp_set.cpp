@@ -52,7 +52,8 @@ struct Expander {
       return;
     }
     if (set.size() >= limit)
-      fail("grasp class '", klass.name, "' makes more than ", limit, " grasp assignments; narrow its locations or branches");
+      fail("grasp class '", klass.name, "' makes more than ", limit,
+           " grasp assignments; narrow its locations or branches");
     set.add(current, *kind, class_index);
   }
 

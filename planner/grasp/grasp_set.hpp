@@ -38,9 +38,9 @@ struct GraspSet {
 
 /// How strong each manipulator is, for classifying assignments by payload.
 struct PayloadRule {
-  std::vector<double> payload;        ///< rated payload of every manipulator (kg)
-  double mass = 0.0;                  ///< the object's (kg)
-  double acceleration_ratio = 0.25;   ///< a/g: motion needs payload >= mass (1 + a/g)
+  std::vector<double> payload;       ///< rated payload of every manipulator (kg)
+  double mass = 0.0;                 ///< the object's (kg)
+  double acceleration_ratio = 0.25;  ///< a/g: motion needs payload >= mass (1 + a/g)
   /// Motion, Static, or nothing when the working manipulators cannot even hold the object.
   std::optional<GraspKind> classify(const GraspAssignment& g) const;
 };

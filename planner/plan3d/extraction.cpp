@@ -20,6 +20,21 @@ constexpr int kChangeDepth = 6;
 constexpr int kChangeBudget = 20;
 constexpr double kRetreatJump = 0.5;  // rad: a retreat farther than this in joint space is refused
 
+// Steps of at most dp (m) and dr (rad) for the straight object motion a -> b; at least one.
+int stepsBetween(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double dp, double dr) {
+  const Eigen::AngleAxisd turn(b.linear() * a.linear().transpose());
+  return std::max(
+      1, static_cast<int>(std::ceil(std::max((b.translation() - a.translation()).norm() / dp, turn.angle() / dr))));
+}
+
+// The object pose a fraction t along a -> b (as SystemConfig's interpolation moves the object).
+Eigen::Isometry3d between(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double t) {
+  SystemConfig ends[2];
+  ends[0].object = a;
+  ends[1].object = b;
+  return interpolate(ends[0], ends[1], t).object;
+}
+
 bool contains(const std::vector<int>& sorted, int g) {
   return std::binary_search(sorted.begin(), sorted.end(), g);
 }
@@ -51,10 +66,10 @@ std::optional<std::vector<Layer>> layersOf(const std::vector<ObjectNode>& path, 
   std::vector<Layer> layers;
   for (std::size_t s = 0; s + 1 < path.size();) {
     std::size_t best = s;
-    for (int g : path[s].held) best = std::max(best, runEnd(path, s, g));
+    for (int g : path[s].held()) best = std::max(best, runEnd(path, s, g));
     if (best == s) return std::nullopt;
     Layer layer{s, best, {}};
-    for (int g : path[s].held)
+    for (int g : path[s].held())
       if (runEnd(path, s, g) >= best) layer.candidates.push_back(g);
     std::stable_sort(layer.candidates.begin(), layer.candidates.end(), [&](int a, int b) {
       return grasps.assignments[static_cast<std::size_t>(a)].working.size() <
@@ -74,7 +89,9 @@ PathBuilder::PathBuilder(GraspEvaluator& evaluator, TransitPlanner& transit, con
       rng_(rng),
       stop_(stop),
       problem_(evaluator.problem()),
-      context_(std::make_unique<CollisionContext>(evaluator.checker().worldPtr())) {}
+      context_(std::make_unique<CollisionContext>(evaluator.checker().worldPtr())) {
+  for (const auto& arm : problem_.cell->arms) kin_.emplace_back(*arm.model);
+}
 
 PathBuilder::~PathBuilder() = default;
 
@@ -101,7 +118,8 @@ std::vector<ArmGrasp> PathBuilder::armGrasps(const std::vector<ManipulatorGrasp>
   const Workcell& cell = *problem_.cell;
   for (const auto& w : working)
     out.push_back({cell.arms[static_cast<std::size_t>(w.manipulator)].name,
-                   cell.object.grasps[static_cast<std::size_t>(w.location)].name, "branch " + std::to_string(w.branch)});
+                   cell.object.grasps[static_cast<std::size_t>(w.location)].name,
+                   "branch " + std::to_string(w.branch)});
   return out;
 }
 
@@ -123,12 +141,8 @@ std::optional<SystemConfig> PathBuilder::configOf(const GraspAssignment& g, cons
   for (const auto& w : g.working) {
     const auto m = static_cast<std::size_t>(w.manipulator);
     const WorkcellArm& arm = cell.arms[m];
-    KinematicData data(*arm.model);
     const Eigen::Isometry3d target = cell.graspTarget(w.manipulator, w.location, X_WO);
-    const Eigen::Isometry3d X_BT = linkPose(*arm.model, data, others.arms[m], arm.end_effector_link);
-    if ((X_BT.translation() - target.translation()).norm() < 1e-9 &&
-        Eigen::AngleAxisd(X_BT.linear().transpose() * target.linear()).angle() < 1e-9)
-      continue;
+    if (samePose(linkPose(*arm.model, kin_[m], others.arms[m], arm.end_effector_link), target)) continue;
     const ArmAtGrasp& a = eval_.arm(at, w, near ? &near->arms[m] : nullptr);
     if (!a.ok) return std::nullopt;
     q.arms[m] = a.q;
@@ -152,7 +166,8 @@ Outcome<PlanStatus> PathBuilder::build(std::vector<PathSegment>& out) {
     for (int k : changes_) stats_.intermediate += k;
     return result;
   }
-  result.status = stop_.stop() ? (stop_.cancelled() ? PlanStatus::Cancelled : PlanStatus::TimedOut) : PlanStatus::NoPath;
+  result.status =
+      stop_.stop() ? (stop_.cancelled() ? PlanStatus::Cancelled : PlanStatus::TimedOut) : PlanStatus::NoPath;
   result.reason = stop_.stop() ? "stopped while linking the transfer paths"
                                : "no transit paths link the transfer paths of the object path" +
                                      (failure_.empty() ? std::string() : " (last: " + failure_ + ")");
@@ -175,7 +190,7 @@ bool PathBuilder::start() {
     for (const auto& x : problem_.grasps.assignments[static_cast<std::size_t>(g)].working)
       grasping.push_back(x.manipulator);
     if (auto first = grasp ? connect(at, *grasp, {}, grasping) : std::nullopt) {
-      segments_.push_back({PathSegment::Kind::Transit, {}, {}, std::move(*first)});
+      pushSegment(PathSegment::Kind::Transit, {}, {}, std::move(*first));
       if (walk(1, g, layer.from, *grasp)) return true;
     }
     segments_.resize(mark);
@@ -194,14 +209,23 @@ bool PathBuilder::finish(int carrying, std::size_t since, const SystemConfig& at
     releasing.push_back(x.manipulator);
   auto last = connect(end, problem_.cell->goal.config, releasing, {});
   if (!last) return false;
-  segments_.push_back({PathSegment::Kind::Transit, {}, {}, std::move(*last)});
+  pushSegment(PathSegment::Kind::Transit, {}, {}, std::move(*last));
   return true;
 }
 
+void PathBuilder::pushSegment(PathSegment::Kind kind, std::vector<ArmGrasp> grasps, std::vector<ArmGrasp> holding,
+                              std::vector<SystemConfig> configs) {
+  PathSegment seg;
+  seg.kind = kind;
+  seg.grasps = std::move(grasps);
+  seg.holding = std::move(holding);
+  seg.configs = std::move(configs);
+  segments_.push_back(std::move(seg));
+}
+
 void PathBuilder::pushTransfer(int g, std::vector<SystemConfig> configs) {
-  segments_.push_back({PathSegment::Kind::Transfer,
-                       armGrasps(problem_.grasps.assignments[static_cast<std::size_t>(g)].working), {},
-                       std::move(configs)});
+  pushSegment(PathSegment::Kind::Transfer, armGrasps(problem_.grasps.assignments[static_cast<std::size_t>(g)].working),
+              {}, std::move(configs));
 }
 
 // The earliest node k >= limit from which g carries the object along the path to node t.
@@ -227,8 +251,8 @@ bool PathBuilder::walk(std::size_t li, int carrying, std::size_t since, const Sy
   const Layer& layer = layers_[li];
   const std::size_t mark = segments_.size();
   const std::vector<int> order = byRoom(layer.candidates, carrying);
-  for (std::size_t k = 0; k < order.size() && k < kCandidatesPerLayer && !stop_.stop() && changes_tried_ <= kChangeBudget;
-       ++k) {
+  for (std::size_t k = 0;
+       k < order.size() && k < kCandidatesPerLayer && !stop_.stop() && changes_tried_ <= kChangeBudget; ++k) {
     const int g = order[k];
     ++stats_.candidates_tried;
     const std::size_t earliest = carryBack(g, layer.from, since + 1);
@@ -283,8 +307,7 @@ std::vector<int> PathBuilder::byRoom(const std::vector<int>& candidates, int pre
 
 std::optional<Eigen::VectorXd> PathBuilder::retreat(int arm, const Eigen::VectorXd& q) {
   const WorkcellArm& a = problem_.cell->arms[static_cast<std::size_t>(arm)];
-  KinematicData data(*a.model);
-  const Eigen::Isometry3d X_BE = linkPose(*a.model, data, q, a.end_effector_link);
+  const Eigen::Isometry3d X_BE = linkPose(*a.model, kin_[static_cast<std::size_t>(arm)], q, a.end_effector_link);
   for (double d : {problem_.settings.approach, 0.5 * problem_.settings.approach}) {
     const IkResult r = a.ik->track(X_BE * Eigen::Translation3d(0, 0, -d), q);
     if (r.ok() && (r.q - q).cwiseAbs().maxCoeff() <= kRetreatJump) return r.q;
@@ -299,33 +322,27 @@ std::optional<std::vector<SystemConfig>> PathBuilder::connect(const SystemConfig
                                                               const std::vector<int>& grasping) {
   SystemConfig from_pre = from, to_pre = to;
   for (int a : releasing)
-    if (auto r = retreat(a, from.arms[static_cast<std::size_t>(a)])) from_pre.arms[static_cast<std::size_t>(a)] = *r;
-    else return failure_ = "no retreat from a grasp", std::nullopt;
+    if (auto r = retreat(a, from.arms[static_cast<std::size_t>(a)]))
+      from_pre.arms[static_cast<std::size_t>(a)] = *r;
+    else
+      return failure_ = "no retreat from a grasp", std::nullopt;
   for (int a : grasping)
-    if (auto r = retreat(a, to.arms[static_cast<std::size_t>(a)])) to_pre.arms[static_cast<std::size_t>(a)] = *r;
-    else return failure_ = "no approach to a grasp", std::nullopt;
+    if (auto r = retreat(a, to.arms[static_cast<std::size_t>(a)]))
+      to_pre.arms[static_cast<std::size_t>(a)] = *r;
+    else
+      return failure_ = "no approach to a grasp", std::nullopt;
   auto straight = [&](const SystemConfig& a, const SystemConfig& b, const std::vector<int>& arms) {
+    if (arms.empty()) return true;
     TransitTask t{a.object, a.arms, arms, {}};
-    Eigen::VectorXd x, y;
-    for (int m : arms) t.goal.push_back(b.arms[static_cast<std::size_t>(m)]);
     transit_.bind(t, arms);
-    std::vector<Eigen::VectorXd> xa, xb;
-    for (int m : arms) xa.push_back(a.arms[static_cast<std::size_t>(m)]), xb.push_back(b.arms[static_cast<std::size_t>(m)]);
-    auto cat = [](const std::vector<Eigen::VectorXd>& v) {
-      Eigen::Index n = 0;
-      for (const auto& e : v) n += e.size();
-      Eigen::VectorXd out(n);
-      n = 0;
-      for (const auto& e : v) out.segment(n, e.size()) = e, n += e.size();
-      return out;
-    };
-    return arms.empty() || transit_.motionFree(cat(xa), cat(xb), TransitPlanner::kFineStep);
+    return transit_.motionFree(transit_.stacked(a.arms), transit_.stacked(b.arms), TransitPlanner::kFineStep);
   };
   if (!straight(from, from_pre, releasing)) return failure_ = "a retreat collides", std::nullopt;
   if (!straight(to_pre, to, grasping)) return failure_ = "an approach collides", std::nullopt;
   TransitTask task{from.object, from_pre.arms, {}, {}};
   for (int a = 0; a < static_cast<int>(from.arms.size()); ++a)
-    if ((from_pre.arms[static_cast<std::size_t>(a)] - to_pre.arms[static_cast<std::size_t>(a)]).cwiseAbs().maxCoeff() > 0) {
+    if ((from_pre.arms[static_cast<std::size_t>(a)] - to_pre.arms[static_cast<std::size_t>(a)]).cwiseAbs().maxCoeff() >
+        0) {
       task.moving.push_back(a);
       task.goal.push_back(to_pre.arms[static_cast<std::size_t>(a)]);
     }
@@ -336,13 +353,8 @@ std::optional<std::vector<SystemConfig>> PathBuilder::connect(const SystemConfig
     if (!way) return failure_ = "no transit path", std::nullopt;
     for (std::size_t i = 1; i < way->size(); ++i) {
       SystemConfig q = from_pre;
-      Eigen::Index off = 0;
-      for (int a : task.moving) {
-        const auto n = q.arms[static_cast<std::size_t>(a)].size();
-        q.arms[static_cast<std::size_t>(a)] = (*way)[i].segment(off, n);
-        off += n;
-      }
-      out.push_back(q);
+      transit_.unstack((*way)[i], q.arms);
+      out.push_back(std::move(q));
     }
   }
   if (!grasping.empty()) out.push_back(to);
@@ -482,23 +494,18 @@ bool PathBuilder::changeStep(const GraspAssignment& A, const GraspAssignment& B,
   const std::vector<ManipulatorGrasp> keep = common(A, B);
   const std::vector<int> releasing = movers(A, keep), grasping = movers(B, keep);
   SystemConfig target = at;
-  for (int m : releasing) target.arms[static_cast<std::size_t>(m)] = problem_.cell->arms[static_cast<std::size_t>(m)].home;
+  for (int m : releasing)
+    target.arms[static_cast<std::size_t>(m)] = problem_.cell->arms[static_cast<std::size_t>(m)].home;
   const std::optional<SystemConfig> grasped = configOf(B, at.object, target);
   if (!grasped) return failure_ = "no IK for an intermediate grasp", false;
   auto way = connect(at, *grasped, releasing, grasping);
   if (!way) return false;
   std::vector<ArmGrasp> holding = armGrasps(keep);
   PathSegment* last = segments_.empty() ? nullptr : &segments_.back();
-  const auto same = [&](const std::vector<ArmGrasp>& x) {
-    if (x.size() != holding.size()) return false;
-    for (std::size_t i = 0; i < x.size(); ++i)
-      if (x[i].arm != holding[i].arm || x[i].grasp != holding[i].grasp) return false;
-    return true;
-  };
-  if (last && last->kind == PathSegment::Kind::Transit && same(last->holding))
+  if (last && last->kind == PathSegment::Kind::Transit && sameHolders(last->holding, holding))
     last->configs.insert(last->configs.end(), way->begin() + 1, way->end());  // the same arms hold on
   else
-    segments_.push_back({PathSegment::Kind::Transit, {}, std::move(holding), std::move(*way)});
+    pushSegment(PathSegment::Kind::Transit, {}, std::move(holding), std::move(*way));
   at = *grasped;
   return true;
 }
@@ -523,16 +530,10 @@ bool PathBuilder::changeGrasp(int from, int to, SystemConfig& at) {
 
 // Whether g carries the object along the straight motion a -> b, checked at grid steps.
 bool PathBuilder::carriedAlong(int g, const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
-  const double dp = problem_.settings.positionStep(), dr = problem_.settings.rotationStep();
-  const Eigen::AngleAxisd turn(b.linear() * a.linear().transpose());
-  const int n = std::max(1, static_cast<int>(std::ceil(std::max((b.translation() - a.translation()).norm() / dp,
-                                                                turn.angle() / dr))));
+  const int n = stepsBetween(a, b, problem_.settings.positionStep(), problem_.settings.rotationStep());
   ObjectCheck prev(a);
   for (int k = 1; k <= n; ++k) {
-    SystemConfig ends[2];
-    ends[0].object = a;
-    ends[1].object = b;
-    ObjectCheck next(interpolate(ends[0], ends[1], static_cast<double>(k) / n).object);
+    ObjectCheck next(between(a, b, static_cast<double>(k) / n));
     if (!eval_.carries(prev, next, g)) return false;
     prev = std::move(next);
   }
@@ -549,15 +550,10 @@ std::optional<std::vector<SystemConfig>> PathBuilder::transfer(int g, std::size_
   const double dp = 0.5 * problem_.settings.positionStep(), dr = 0.5 * problem_.settings.rotationStep();
   std::vector<SystemConfig> out{at};
   for (std::size_t i = 1; i < poses.size(); ++i) {
-    const Eigen::AngleAxisd turn(poses[i].linear() * poses[i - 1].linear().transpose());
-    const int n = std::max(1, static_cast<int>(std::ceil(std::max(
-                                  (poses[i].translation() - poses[i - 1].translation()).norm() / dp, turn.angle() / dr))));
-    SystemConfig a = at, b = at;
-    a.object = poses[i - 1];
-    b.object = poses[i];
+    const int n = stepsBetween(poses[i - 1], poses[i], dp, dr);
     for (int k = 1; k <= n; ++k) {
       const SystemConfig prev = out.back();
-      auto q = configOf(g, interpolate(a, b, static_cast<double>(k) / n).object, prev, &prev);
+      auto q = configOf(g, between(poses[i - 1], poses[i], static_cast<double>(k) / n), prev, &prev);
       if (!q) return failure_ = "IK fails along a transfer path", std::nullopt;
       for (std::size_t m = 0; m < q->arms.size(); ++m)
         if ((q->arms[m] - prev.arms[m]).cwiseAbs().maxCoeff() > problem_.settings.arm_step)

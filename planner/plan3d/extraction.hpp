@@ -11,6 +11,7 @@
 
 #include "planner/core/manipulation_planner.hpp"
 #include "planner/core/random.hpp"
+#include "planner/model/kinematics.hpp"
 #include "planner/plan3d/grasp_evaluator.hpp"
 #include "planner/plan3d/object_search.hpp"
 #include "planner/plan3d/transit.hpp"
@@ -44,6 +45,8 @@ class PathBuilder {
   bool start();
   bool walk(std::size_t layer, int carrying, std::size_t since, const SystemConfig& at);
   bool finish(int carrying, std::size_t since, const SystemConfig& at);
+  void pushSegment(PathSegment::Kind kind, std::vector<ArmGrasp> grasps, std::vector<ArmGrasp> holding,
+                   std::vector<SystemConfig> configs);
   void pushTransfer(int g, std::vector<SystemConfig> configs);
   std::size_t carryBack(int g, std::size_t t, std::size_t limit);
   std::optional<SystemConfig> configOf(int g, const Eigen::Isometry3d& X_WO, const SystemConfig& others,
@@ -51,8 +54,7 @@ class PathBuilder {
   std::optional<SystemConfig> configOf(const GraspAssignment& g, const Eigen::Isometry3d& X_WO,
                                        const SystemConfig& others, const SystemConfig* near = nullptr);
   std::optional<std::vector<SystemConfig>> connect(const SystemConfig& from, const SystemConfig& to,
-                                                   const std::vector<int>& releasing,
-                                                   const std::vector<int>& grasping);
+                                                   const std::vector<int>& releasing, const std::vector<int>& grasping);
   std::optional<Eigen::VectorXd> retreat(int arm, const Eigen::VectorXd& q);
   std::vector<int> byRoom(const std::vector<int>& candidates, int previous) const;
   bool changeGrasp(int from, int to, SystemConfig& at);
@@ -79,6 +81,7 @@ class PathBuilder {
   std::string failure_;
   std::unique_ptr<CollisionContext> context_;
   std::vector<std::vector<int>> branches_;
+  std::vector<KinematicData> kin_;  ///< per arm, for forward kinematics
   int changes_tried_ = 0;
   std::vector<int> changes_;  ///< the intermediate assignments of every change of grasp kept
 };

@@ -38,9 +38,9 @@ int GraspEvaluator::supportAt(const Eigen::Isometry3d& X_WO) const {
 bool GraspEvaluator::objectFree(ObjectCheck& at) {
   if (at.object_free < 0) {
     ContactAllowance allowed;
-    if (const int s = supportAt(at.X_WO); s >= 0) allowed.emplace_back(world_->objectBody(), s);
-    const Eigen::Vector3d p = at.X_WO.translation();
-    const bool inside = problem_.settings.workspace.contains(p) || supportAt(at.X_WO) >= 0;
+    const int support = supportAt(at.X_WO);
+    if (support >= 0) allowed.emplace_back(world_->objectBody(), support);
+    const bool inside = problem_.settings.workspace.contains(at.X_WO.translation()) || support >= 0;
     at.object_free = inside && checker_.objectFree(at.X_WO, allowed) ? 1 : 0;
   }
   return at.object_free == 1;
@@ -55,8 +55,9 @@ const ArmAtGrasp& GraspEvaluator::arm(ObjectCheck& at, const ManipulatorGrasp& w
   ++stats_.ik_calls;
   // Numeric solvers follow the arm from the neighbouring configuration; closed forms keep the branch.
   const Eigen::Isometry3d target = cell.graspTarget(w.manipulator, w.location, at.X_WO);
-  const IkResult r = near && numeric_[static_cast<std::size_t>(w.manipulator)] ? arm.ik->track(target, *near)
-                                                                                : arm.ik->solve(target, w.branch, arm.home);
+  const IkResult r = near && numeric_[static_cast<std::size_t>(w.manipulator)]
+                         ? arm.ik->track(target, *near)
+                         : arm.ik->solve(target, w.branch, arm.home);
   if (!r.ok()) return s;
   s.q = r.q;
   checker_.armPoses(w.manipulator, s.q, s.poses);
@@ -131,7 +132,7 @@ bool GraspEvaluator::carries(ObjectCheck& from, ObjectCheck& to, int g) {
 
 bool GraspEvaluator::sweptFree(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   const double length = std::max((b.translation() - a.translation()).norm(),
-                                  Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle());
+                                 Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle());
   const int steps = std::max(1, static_cast<int>(std::ceil(length / kSweepStep)));
   const Eigen::Quaterniond qa(a.linear()), qb(b.linear());
   for (int k = 1; k < steps; ++k) {

@@ -7,8 +7,8 @@
 namespace planner::plan3d {
 
 namespace {
-constexpr int kEscapes = 4;         // K of appendix C.1: random walks per local minimum
-constexpr int kShortestWalk = 5;    // RANDOM-TIME: steps of a walk, uniform in [5, 40]
+constexpr int kEscapes = 4;       // K of appendix C.1: random walks per local minimum
+constexpr int kShortestWalk = 5;  // RANDOM-TIME: steps of a walk, uniform in [5, 40]
 constexpr int kLongestWalk = 40;
 constexpr std::size_t kLongestPath = 200000;
 }  // namespace
@@ -52,11 +52,10 @@ bool ObjectSearch::step(Path& path, const Eigen::Isometry3d& X) {
   if (path.size() >= kLongestPath) return false;
   ObjectCheck& from = check(path.back().X_WO);
   candidate_ = ObjectCheck(X);
-  std::vector<int> carried = eval_.carried(from, candidate_, path.back().held);
+  std::vector<int> carried = eval_.carried(from, candidate_, path.back().held());
   if (carried.empty()) return false;
   ObjectNode node;
   node.X_WO = X;
-  node.held = carried;
   node.carried = std::move(carried);
   path.push_back(std::move(node));
   std::swap(last_, candidate_);
@@ -117,13 +116,13 @@ bool ObjectSearch::descend(Path& path) {
 }
 
 // Stuck: if motion assignments that GL has lost hold the object here, GL becomes all of them.
-bool ObjectSearch::resetGl(Path& path, const std::vector<Eigen::Isometry3d>&) {
+bool ObjectSearch::resetGl(Path& path) {
   ObjectNode& node = path.back();
-  if (node.reset) return false;
-  node.reset = true;
+  if (node.reset_tried) return false;
+  node.reset_tried = true;
   std::vector<int> all = eval_.holding(check(node.X_WO), false);
-  if (all.size() <= node.held.size()) return false;
-  node.held = std::move(all);
+  if (all.size() <= node.held().size()) return false;
+  node.reset = std::move(all);
   ++result_.resets;
   return true;
 }
@@ -137,7 +136,7 @@ void ObjectSearch::gradient(Path& path) {
     while (!atGoal(path) && descend(path)) moved = true;
     if (atGoal(path)) return;
     if (!moved) {
-      if (resetGl(path, {})) continue;
+      if (resetGl(path)) continue;
       return;
     }
     if (u_(path.back().X_WO) >= u_start - 1e-9) return;
@@ -195,22 +194,24 @@ ObjectSearchResult ObjectSearch::run() {
   ObjectCheck start(cell.initial.config.object), goal(goal_);
   ObjectNode first;
   first.X_WO = start.X_WO;
-  first.held = eval_.holding(start, false);
-  if (first.held.empty()) {
+  first.reset = eval_.holding(start, false);
+  if (first.reset.empty()) {
     result_.status = ObjectSearchStatus::NoGraspAtStart;
     result_.reason = "no motion grasp assignment holds the object at its initial configuration";
     return result_;
   }
   if (stuck(start.X_WO)) {
     result_.status = ObjectSearchStatus::NoGraspAtStart;
-    result_.reason = "the object cannot leave its initial configuration: none of its twelve grid neighbours is free of "
-                     "the obstacles (does it sink into its support?)";
+    result_.reason =
+        "the object cannot leave its initial configuration: none of its twelve grid neighbours is free of "
+        "the obstacles (does it sink into its support?)";
     return result_;
   }
   if (stuck(goal_)) {
     result_.status = ObjectSearchStatus::NoGraspAtGoal;
-    result_.reason = "the object cannot reach its goal configuration: none of the goal's twelve grid neighbours is free "
-                     "of the obstacles (does it sink into its support?)";
+    result_.reason =
+        "the object cannot reach its goal configuration: none of the goal's twelve grid neighbours is free "
+        "of the obstacles (does it sink into its support?)";
     return result_;
   }
   if (eval_.holding(goal, false).empty()) {

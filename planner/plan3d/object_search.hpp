@@ -20,9 +20,11 @@ namespace planner::plan3d {
 
 struct ObjectNode {
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
-  std::vector<int> held;     ///< FS: motion assignments holding here that may carry it on (GL)
-  std::vector<int> carried;  ///< those that carried the object in from the previous node
-  bool reset = false;        ///< GL was reset here (a regrasp point)
+  std::vector<int> carried;  ///< motion assignments that carried the object in from the previous node
+  std::vector<int> reset;    ///< GL reset here (a regrasp point; the start): every motion assignment holding
+  bool reset_tried = false;  ///< a reset was considered here
+  /// FS: the assignments that may carry the object on from here (GL).
+  const std::vector<int>& held() const { return reset.empty() ? carried : reset; }
 };
 
 enum class ObjectSearchStatus { Found, NoGraspAtStart, NoGraspAtGoal, NotFound, Stopped };
@@ -36,8 +38,8 @@ class ObjectSearch {
  public:
   /// `initial_walk`: random steps before the first gradient motion (a restart's way of
   /// finding another object path).
-  ObjectSearch(GraspEvaluator& evaluator, const ObjectPotential& potential, std::uint64_t seed,
-               const Termination& stop, int initial_walk = 0);
+  ObjectSearch(GraspEvaluator& evaluator, const ObjectPotential& potential, std::uint64_t seed, const Termination& stop,
+               int initial_walk = 0);
   ObjectSearchResult run();
 
  private:
@@ -45,7 +47,7 @@ class ObjectSearch {
   bool step(Path& path, const Eigen::Isometry3d& X);
   bool lineStep(Path& path, std::size_t point);
   bool descend(Path& path);
-  bool resetGl(Path& path, const std::vector<Eigen::Isometry3d>& tried);
+  bool resetGl(Path& path);
   void gradient(Path& path);
   void randomWalk(Path& path, int steps);
   bool escape(Path& path, std::vector<Path>& walks);

@@ -23,7 +23,8 @@ struct Dense {
 
 double distance(const SystemConfig& a, const SystemConfig& b, const std::vector<int>& arms) {
   double d = 0;
-  for (int m : arms) d = std::max(d, (a.arms[static_cast<std::size_t>(m)] - b.arms[static_cast<std::size_t>(m)]).cwiseAbs().maxCoeff());
+  for (int m : arms)
+    d = std::max(d, (a.arms[static_cast<std::size_t>(m)] - b.arms[static_cast<std::size_t>(m)]).cwiseAbs().maxCoeff());
   return d;
 }
 
@@ -47,7 +48,8 @@ Dense densify(const PathSegment& seg, const std::vector<int>& arms, double step)
 ArmPath armPath(const Workcell& cell, int m, const Dense& d) {
   const WorkcellArm& arm = cell.arms[static_cast<std::size_t>(m)];
   Eigen::MatrixXd values(static_cast<Eigen::Index>(d.q.size()), arm.model->nq());
-  for (std::size_t k = 0; k < d.q.size(); ++k) values.row(static_cast<Eigen::Index>(k)) = d.q[k].arms[static_cast<std::size_t>(m)].transpose();
+  for (std::size_t k = 0; k < d.q.size(); ++k)
+    values.row(static_cast<Eigen::Index>(k)) = d.q[k].arms[static_cast<std::size_t>(m)].transpose();
   const Eigen::VectorXd knots = Eigen::Map<const Eigen::VectorXd>(d.s.data(), static_cast<Eigen::Index>(d.s.size()));
   const auto ends = d.q.size() >= 4 ? timing::SplineEnds::NotAKnot : timing::SplineEnds::Natural;
   return ArmPath{arm.name, arm.model, arm.X_WB, timing::CubicSpline(knots, values, ends)};
@@ -90,9 +92,11 @@ std::unique_ptr<PathDynamics> closedChain(const Workcell& cell, const std::vecto
 }
 
 std::unique_ptr<PathDynamics> moving(const Workcell& cell, const std::vector<int>& arms, const Dense& d) {
-  if (arms.size() == 1) return std::make_unique<timing::OpenChainPath>(armPath(cell, arms[0], d), std::nullopt, cell.gravity);
+  if (arms.size() == 1)
+    return std::make_unique<timing::OpenChainPath>(armPath(cell, arms[0], d), std::nullopt, cell.gravity);
   std::vector<std::shared_ptr<const timing::OpenChainPath>> parts;
-  for (int m : arms) parts.push_back(std::make_shared<timing::OpenChainPath>(armPath(cell, m, d), std::nullopt, cell.gravity));
+  for (int m : arms)
+    parts.push_back(std::make_shared<timing::OpenChainPath>(armPath(cell, m, d), std::nullopt, cell.gravity));
   return std::make_unique<timing::StackedPath>(std::move(parts));
 }
 
@@ -147,8 +151,7 @@ PathTimingResult timePath(const Workcell& cell, ManipulationPath& path, const Pa
       st.dynamics = "open chain" + std::string(arms.size() > 1 ? "s" : "") + " of " + std::to_string(arms.size()) +
                     " arm" + (arms.size() > 1 ? "s" : "");
     }
-    const int intervals =
-        std::clamp(static_cast<int>(d.q.size()) * options.grid_per_knot, 20, options.max_grid);
+    const int intervals = std::clamp(static_cast<int>(d.q.size()) * options.grid_per_knot, 20, options.max_grid);
     const std::vector<double> grid = timing::uniformGrid(dyn->begin(), dyn->end(), intervals);
     timing::TimingLimits limits;
     limits.velocity = dyn->velocityLimits();

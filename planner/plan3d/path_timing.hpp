@@ -23,9 +23,9 @@ namespace planner::plan3d {
 
 struct PathTimingOptions {
   timing::FrictionModel friction{0.6, 0.0, 120.0};  ///< a gripper's grip on the object (mu, alpha, N)
-  bool no_slip = true;                               ///< one-arm transfers keep the friction bounds
-  double knot_step = 0.05;                           ///< rad between the spline's knots
-  int grid_per_knot = 3;                             ///< solver grid points per knot interval
+  bool no_slip = true;                              ///< one-arm transfers keep the friction bounds
+  double knot_step = 0.05;                          ///< rad between the spline's knots
+  int grid_per_knot = 3;                            ///< solver grid points per knot interval
   int max_grid = 600;
 };
 

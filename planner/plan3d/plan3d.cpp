@@ -46,14 +46,15 @@ std::string problemWith(const Plan3dProblem& p) {
   if (!cell.goal.grasps.empty() || cell.goal.resting_on.empty())
     return "the 3D planner ends with the object resting on a support, no arm holding it (goal: resting_on)";
   if (p.grasps.size() == 0)
-    return p.too_weak > 0 ? "the grasp set is empty: every one of its " + std::to_string(p.too_weak) +
-                                " assignments is too weak for the object's " + kg(cell.object.mass) + " (plan3d payload)"
-                          : "the grasp set is empty (plan3d grasp_classes and grasp_assignments make none)";
+    return p.too_weak > 0
+               ? "the grasp set is empty: every one of its " + std::to_string(p.too_weak) +
+                     " assignments is too weak for the object's " + kg(cell.object.mass) + " (plan3d payload)"
+               : "the grasp set is empty (plan3d grasp_classes and grasp_assignments make none)";
   bool motion = false;
   for (GraspKind k : p.grasps.kinds) motion = motion || k == GraspKind::Motion;
   if (!motion)
-    return "no motion grasp assignment: none of the " + std::to_string(p.grasps.size()) +
-           " can carry the object's " + kg(cell.object.mass) + " (plan3d payload, acceleration_ratio)";
+    return "no motion grasp assignment: none of the " + std::to_string(p.grasps.size()) + " can carry the object's " +
+           kg(cell.object.mass) + " (plan3d payload, acceleration_ratio)";
   return {};
 }
 
@@ -105,6 +106,7 @@ Outcome<PlanStatus> Plan3dPlanner::attempt(int k, const ObjectPotential& potenti
   result.stats["transfers"] = builder.stats().transfers;
   result.stats["regrasps"] = builder.stats().regrasps;
   result.stats["intermediate_grasps"] = builder.stats().intermediate;
+  add(result.stats, "layer_candidates_tried", static_cast<double>(builder.stats().candidates_tried));
   return out;
 }
 
@@ -134,14 +136,15 @@ PlanResult Plan3dPlanner::solve(const Termination& stop) {
   if (!last.ok() || stop.stop()) {
     result.status = last.ok() ? (stop.cancelled() ? PlanStatus::Cancelled : PlanStatus::TimedOut) : last.status;
     if (stop.timedOut() && result.status != PlanStatus::InvalidProblem) result.status = PlanStatus::TimedOut;
-    result.reason = (result.status == PlanStatus::TimedOut ? "the time limit passed after " + std::to_string(k) +
-                                                                 " attempts; the last: "
-                                                           : std::string()) +
+    result.reason = (result.status == PlanStatus::TimedOut
+                         ? "the time limit passed after " + std::to_string(k) + " attempts; the last: "
+                         : std::string()) +
                     (last.reason.empty() ? "stopped" : last.reason);
     result.path.segments.clear();
     return result;
   }
-  if (options_.progress) options_.progress("manipulation path", std::to_string(result.path.segments.size()) + " segments");
+  if (options_.progress)
+    options_.progress("manipulation path", std::to_string(result.path.segments.size()) + " segments");
   result.path.planner = "plan3d";
   result.path.resting_on = cell.initial.resting_on;
   for (const auto& arm : cell.arms) result.path.arms.push_back(arm.name);

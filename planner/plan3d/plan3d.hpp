@@ -29,12 +29,12 @@ class Plan3dPlanner : public ManipulationPlanner {
   Plan3dPlanner(std::shared_ptr<const Plan3dProblem> problem, Plan3dOptions options = {});
   std::string name() const override { return "plan3d"; }
   /// Up to kAttempts object paths are tried, each restart from a random walk of the object,
-  /// until one yields a manipulation path or `stop` says so. Stats: attempts, seconds_potential, seconds_object_path, seconds_manipulation_path, ik_calls,
-  /// collision_checks (narrow-phase shape pairs), object_path_nodes, transfers, regrasps,
-  /// transit_tasks, transit_failures, resets, backtracks.
+  /// until one yields a manipulation path or `stop` says so. Stats: attempts, seconds_potential, seconds_object_path,
+  /// seconds_manipulation_path, ik_calls, collision_checks (narrow-phase shape pairs), object_path_nodes, transfers,
+  /// regrasps, transit_tasks, transit_failures, resets, backtracks.
   PlanResult solve(const Termination& stop = {}) override;
 
- static constexpr int kAttempts = 8;
+  static constexpr int kAttempts = 8;
 
  private:
   Outcome<PlanStatus> attempt(int k, const ObjectPotential& potential, GraspEvaluator& evaluator,

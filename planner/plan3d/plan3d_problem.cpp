@@ -33,16 +33,15 @@ ArmReach armReach(const WorkcellArm& arm) {
       q[i] = rng.uniform(lo, hi);
     }
     forwardKinematics(m, data, q, arm.X_WB);
-    reach.radius = std::max(reach.radius,
-                            (data.X_WL[static_cast<std::size_t>(arm.end_effector_link)].translation() - reach.centre).norm());
+    reach.radius = std::max(
+        reach.radius, (data.X_WL[static_cast<std::size_t>(arm.end_effector_link)].translation() - reach.centre).norm());
   }
   return reach;
 }
 
-Eigen::AlignedBox3d reachBox(const Workcell& cell) {
+Eigen::AlignedBox3d reachBox(const std::vector<ArmReach>& reaches) {
   Eigen::AlignedBox3d box;
-  for (const auto& arm : cell.arms) {
-    const ArmReach r = armReach(arm);
+  for (const ArmReach& r : reaches) {
     box.extend(r.centre - Eigen::Vector3d::Constant(r.radius));
     box.extend(r.centre + Eigen::Vector3d::Constant(r.radius));
   }

@@ -13,18 +13,26 @@
 
 namespace planner::plan3d {
 
+/// The sphere an arm's end effector reaches: centred on its second joint's origin at home (the
+/// shoulder), radius the farthest end-effector distance over 2000 seeded random configurations.
+struct ArmReach {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+};
+ArmReach armReach(const WorkcellArm& arm);
+
 struct Plan3dSettings {
   Eigen::AlignedBox3d workspace;  ///< where the object's reference point may go (m)
   int position_steps = 100;       ///< object grid: steps across the workspace's longest side
   int rotation_steps = 100;       ///< object grid: steps per turn about each axis
-  double arm_step = 0.25;         ///< largest joint change of a working arm between adjacent object configurations (rad)
-  double cell = 0.02;             ///< workspace bitmap of the potential (m)
-  double grow = -1.0;             ///< obstacle growth of the bitmap (m); < 0: half the object's smallest width
+  double arm_step = 0.25;  ///< largest joint change of a working arm between adjacent object configurations (rad)
+  double cell = 0.02;      ///< workspace bitmap of the potential (m)
+  double grow = -1.0;      ///< obstacle growth of the bitmap (m); < 0: half the object's smallest width
   std::vector<Eigen::Vector3d> control_points;  ///< on the object, in its frame
-  double approach = 0.03;         ///< the hand's straight approach to a grasp, along the grasp frame's -z (m)
-  double transit_step = 0.01;     ///< transit motions checked every this much joint motion (rad)
+  double approach = 0.03;      ///< the hand's straight approach to a grasp, along the grasp frame's -z (m)
+  double transit_step = 0.01;  ///< transit motions checked every this much joint motion (rad)
   std::string transit_planner = "rrt-connect";  ///< "rrt-connect" or "rpp"
-  int backtracks = 30;            ///< RPP*: failed escapes allowed before giving up
+  int backtracks = 30;                          ///< RPP*: failed escapes allowed before giving up
 
   double positionStep() const;
   double rotationStep() const;
@@ -35,7 +43,8 @@ struct Plan3dProblem {
   GraspSet grasps;
   std::vector<GraspClass> classes;
   PayloadRule payload;
-  std::size_t too_weak = 0;  ///< assignments the classes made that cannot hold the object
+  std::size_t too_weak = 0;       ///< assignments the classes made that cannot hold the object
+  std::vector<ArmReach> reaches;  ///< every arm's, in the scene's order
   Plan3dSettings settings;
 };
 
@@ -45,22 +54,10 @@ struct Plan3dProblem {
 Plan3dProblem loadPlan3dProblem(const SceneDocument& doc, std::shared_ptr<const Workcell> cell);
 Plan3dProblem loadPlan3dProblem(const std::string& scene_path);
 
-/// The default workspace: the box around every arm's reach, above the floor (z >= 0).
-Eigen::AlignedBox3d reachBox(const Workcell& cell);
+/// The default workspace: the box around the arms' reaches, above the floor (z >= 0).
+Eigen::AlignedBox3d reachBox(const std::vector<ArmReach>& reaches);
 /// The default control points: the object's bounding-box centre and the ends of its two
 /// longest half-axes.
 std::vector<Eigen::Vector3d> defaultControlPoints(const MovableObject& object);
-
-}  // namespace planner::plan3d
-
-namespace planner::plan3d {
-
-/// The sphere an arm's end effector reaches: centred on its second joint's origin at home (the
-/// shoulder), radius the farthest end-effector distance over 2000 seeded random configurations.
-struct ArmReach {
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  double radius = 0.0;
-};
-ArmReach armReach(const WorkcellArm& arm);
 
 }  // namespace planner::plan3d

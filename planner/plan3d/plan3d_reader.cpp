@@ -41,14 +41,15 @@ class SectionReader {
 };
 
 void SectionReader::read() {
-  p_.settings.workspace = reachBox(cell_);
+  for (const auto& arm : cell_.arms) p_.reaches.push_back(armReach(arm));
+  p_.settings.workspace = reachBox(p_.reaches);
   p_.settings.control_points = defaultControlPoints(cell_.object);
   p_.payload.payload.assign(cell_.arms.size(), std::numeric_limits<double>::infinity());
   p_.payload.mass = cell_.object.mass;
   if (s_ && !r_.map(s_, "plan3d",
                     {"workspace", "position_steps", "rotation_steps", "arm_step", "cell", "grow", "control_points",
-                     "approach", "transit_step", "transit_planner", "backtracks", "payload",
-                     "acceleration_ratio", "grasp_classes", "grasp_assignments"}))
+                     "approach", "transit_step", "transit_planner", "backtracks", "payload", "acceleration_ratio",
+                     "grasp_classes", "grasp_assignments"}))
     throwIfAny(r_.problems);
   if (s_) {
     readSettings();
@@ -288,8 +289,7 @@ void SectionReader::expand() {
   for (int a = 0; a < static_cast<int>(cell_.arms.size()); ++a) counts.push_back(branches(a));
   for (std::size_t i = 0; i < p_.classes.size(); ++i) {
     try {
-      expandGraspClass(p_.classes[i], static_cast<int>(i), counts, p_.payload, kMaxAssignments, p_.grasps,
-                       p_.too_weak);
+      expandGraspClass(p_.classes[i], static_cast<int>(i), counts, p_.payload, kMaxAssignments, p_.grasps, p_.too_weak);
     } catch (const Error& e) {
       const YAML::Node c = s_ && s_["grasp_classes"] ? s_["grasp_classes"][i] : YAML::Node();
       r_.error(c ? r_.place(c) : yaml::Place{}, std::string("plan3d: ") + e.what());

@@ -23,8 +23,7 @@ WorkspaceBitmap::WorkspaceBitmap(const Plan3dProblem& problem, const Eigen::Alig
   if (total > 60000000u) fail("plan3d: the workspace bitmap would have ", total, " cells; make plan3d cell larger");
   label_.assign(total, Free);
   reach_.assign(total, 0);
-  std::vector<ArmReach> reach;
-  for (const auto& arm : problem.cell->arms) reach.push_back(armReach(arm));
+  const std::vector<ArmReach>& reach = problem.reaches;
   for (int k = 0; k < n_[2]; ++k)
     for (int j = 0; j < n_[1]; ++j)
       for (int i = 0; i < n_[0]; ++i) {
@@ -52,8 +51,10 @@ void WorkspaceBitmap::markObstacles(const Plan3dProblem& problem, double grow) {
           for (int i = lo.x(); i <= hi.x(); ++i) {
             const double d = distanceToShape(placed.shape, X_SW * centre(i, j, k));
             std::uint8_t& l = label_[index(i, j, k)];
-            if (d <= 0) l = Occupied;
-            else if (d <= grow && l == Free) l = Grown;
+            if (d <= 0)
+              l = Occupied;
+            else if (d <= grow && l == Free)
+              l = Grown;
           }
     }
 }
@@ -146,11 +147,12 @@ double PointPotential::operator()(const Eigen::Vector3d& p) const {
 }
 
 ObjectPotential::ObjectPotential(const Plan3dProblem& problem, const Eigen::Isometry3d& goal)
-    : map_(problem, [&] {
-        const double r = shapesBounds(problem.cell->object.shapes).sizes().norm();
-        Eigen::AlignedBox3d b = problem.settings.workspace;
-        return Eigen::AlignedBox3d(b.min() - Eigen::Vector3d::Constant(r), b.max() + Eigen::Vector3d::Constant(r));
-      }()),
+    : map_(problem,
+           [&] {
+             const double r = shapesBounds(problem.cell->object.shapes).sizes().norm();
+             Eigen::AlignedBox3d b = problem.settings.workspace;
+             return Eigen::AlignedBox3d(b.min() - Eigen::Vector3d::Constant(r), b.max() + Eigen::Vector3d::Constant(r));
+           }()),
       points_(problem.settings.control_points) {
   for (const auto& a : points_) v_.emplace_back(map_, goal * a);
 }

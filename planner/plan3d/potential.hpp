@@ -33,7 +33,9 @@ class WorkspaceBitmap {
   const Eigen::Vector3d& origin() const { return origin_; }
   /// The cell holding p (clamped into the bitmap).
   Eigen::Vector3i cellOf(const Eigen::Vector3d& p) const;
-  Eigen::Vector3d centre(int i, int j, int k) const { return origin_ + cell_ * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5); }
+  Eigen::Vector3d centre(int i, int j, int k) const {
+    return origin_ + cell_ * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5);
+  }
   std::size_t count(std::uint8_t l) const;
 
  private:

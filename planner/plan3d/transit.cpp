@@ -12,7 +12,7 @@ namespace planner::plan3d {
 
 namespace {
 constexpr int kRrtIterations = 5000;
-constexpr double kRrtStep = 0.4;  // rad of composite joint motion per extension
+constexpr double kRrtStep = 0.4;   // rad of composite joint motion per extension
 constexpr double kRppStep = 0.05;  // the thesis's joint grid for transit paths (rad)
 constexpr int kRppSteps = 20000;
 }  // namespace
@@ -46,6 +46,22 @@ void TransitPlanner::bind(const TransitTask& task, const std::vector<int>& touch
   lower_ = Eigen::Map<Eigen::VectorXd>(lo.data(), static_cast<long>(lo.size()));
   upper_ = Eigen::Map<Eigen::VectorXd>(hi.data(), static_cast<long>(hi.size()));
   scratch_.assign(task.moving.size(), {});
+}
+
+Eigen::VectorXd TransitPlanner::stacked(const std::vector<Eigen::VectorXd>& arms) const {
+  Eigen::VectorXd x(lower_.size());
+  for (std::size_t k = 0; k < task_->moving.size(); ++k) {
+    const auto& q = arms[static_cast<std::size_t>(task_->moving[k])];
+    x.segment(offsets_[k], q.size()) = q;
+  }
+  return x;
+}
+
+void TransitPlanner::unstack(const Eigen::VectorXd& x, std::vector<Eigen::VectorXd>& arms) const {
+  for (std::size_t k = 0; k < task_->moving.size(); ++k) {
+    auto& q = arms[static_cast<std::size_t>(task_->moving[k])];
+    q = x.segment(offsets_[k], q.size());
+  }
 }
 
 bool TransitPlanner::free(const Eigen::VectorXd& x) {
@@ -95,12 +111,10 @@ std::optional<std::vector<Eigen::VectorXd>> TransitPlanner::plan(const TransitTa
   const auto t0 = std::chrono::steady_clock::now();
   bind(task);
   ++stats_.tasks;
-  Eigen::VectorXd a(lower_.size()), b(lower_.size());
-  for (std::size_t k = 0; k < task.moving.size(); ++k) {
-    const auto& q0 = task.start[static_cast<std::size_t>(task.moving[k])];
-    a.segment(offsets_[k], q0.size()) = q0;
-    b.segment(offsets_[k], q0.size()) = task.goal[k];
-  }
+  std::vector<Eigen::VectorXd> goal_arms = task.start;
+  for (std::size_t k = 0; k < task.moving.size(); ++k)
+    goal_arms[static_cast<std::size_t>(task.moving[k])] = task.goal[k];
+  const Eigen::VectorXd a = stacked(task.start), b = stacked(goal_arms);
   std::optional<std::vector<Eigen::VectorXd>> path;
   auto lap = [&](double& into, std::chrono::steady_clock::time_point& since) {
     const auto now = std::chrono::steady_clock::now();
@@ -233,7 +247,8 @@ std::optional<std::vector<Eigen::VectorXd>> TransitPlanner::rpp(const Eigen::Vec
     const int walk = 5 + static_cast<int>(rng.below(60));
     for (int s = 0; s < walk; ++s) {
       Eigen::VectorXd x = path.back();
-      x[static_cast<long>(rng.below(static_cast<std::uint64_t>(a.size())))] += (rng.uniform() < 0.5 ? -1 : 1) * kRppStep;
+      x[static_cast<long>(rng.below(static_cast<std::uint64_t>(a.size())))] +=
+          (rng.uniform() < 0.5 ? -1 : 1) * kRppStep;
       tryStep(x);
     }
   }

@@ -48,6 +48,10 @@ class TransitPlanner {
   /// Binds a task for free()/motionFree() without planning. `touching`: arms whose hands may
   /// touch the object (on their approach to a grasp).
   void bind(const TransitTask& task, const std::vector<int>& touching = {});
+  /// The bound task's moving arms' joints out of every arm's joint vector, stacked as the
+  /// composite configurations of plan() and motionFree() are; and back.
+  Eigen::VectorXd stacked(const std::vector<Eigen::VectorXd>& arms) const;
+  void unstack(const Eigen::VectorXd& x, std::vector<Eigen::VectorXd>& arms) const;
   const TransitStats& stats() const { return stats_; }
 
  private:

@@ -93,13 +93,6 @@ bool checkShape(Checker& k) {
   return true;
 }
 
-bool sameArmGrasps(const std::vector<ArmGrasp>& a, const std::vector<ArmGrasp>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (a[i].arm != b[i].arm || a[i].grasp != b[i].grasp) return false;
-  return true;
-}
-
 // Start, goal, alternation (a change of grasp in the air may take several transit paths in a
 // row, each with other holding arms) and meeting points.
 void checkEnds(Checker& k) {
@@ -114,7 +107,7 @@ void checkEnds(Checker& k) {
               static_cast<int>(segs.size()) - 1, static_cast<int>(segs.back().configs.size()) - 1);
   for (std::size_t si = 1; si < segs.size(); ++si) {
     const bool regrasp = segs[si].kind == PathSegment::Kind::Transit &&
-                         segs[si - 1].kind == PathSegment::Kind::Transit && !sameArmGrasps(segs[si].holding, segs[si - 1].holding);
+                         segs[si - 1].kind == PathSegment::Kind::Transit && !sameHolders(segs[si].holding, segs[si - 1].holding);
     if (segs[si].kind == segs[si - 1].kind && !regrasp)
       k.problem(Kind::Alternation,
                 "segments " + std::to_string(si - 1) + " and " + std::to_string(si) + " are both " +

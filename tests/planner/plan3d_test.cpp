@@ -1,6 +1,8 @@
 // The 3D planner (thesis chapter 4): grasp sets from classes, the plan3d section's errors, the
 // pairwise collision checker against the world's own check, the potential, and whole plans
 // checked by the independent validator.
+#include "planner/plan3d/plan3d.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,7 +11,6 @@
 
 #include "planner/collision/body_checker.hpp"
 #include "planner/core/random.hpp"
-#include "planner/plan3d/plan3d.hpp"
 #include "planner/plan3d/potential.hpp"
 #include "planner/validate/validator.hpp"
 #include "test_util.hpp"
@@ -91,13 +92,12 @@ TEST(GraspSet, PayloadRuleSaysStaticMotionOrTooWeak) {
 }
 
 TEST(Plan3dScene, ErrorsNameTheFileLineAndValue) {
-  EXPECT_NE(errorOf(withPlan3d("puma_handover", "plan3d:\n  payload: {lefty: 2}\n"))
-                .find("test.yaml:" ),
+  EXPECT_NE(errorOf(withPlan3d("puma_handover", "plan3d:\n  payload: {lefty: 2}\n")).find("test.yaml:"),
             std::string::npos);
   const std::string unknown_arm = errorOf(withPlan3d("puma_handover", "plan3d:\n  payload: {lefty: 2}\n"));
   EXPECT_NE(unknown_arm.find("no arm 'lefty' (the scene has left, right, far)"), std::string::npos) << unknown_arm;
-  const std::string bad_location = errorOf(withPlan3d(
-      "puma_handover", "plan3d:\n  grasp_classes:\n    - {working: 1, locations: [top, plus_y]}\n"));
+  const std::string bad_location =
+      errorOf(withPlan3d("puma_handover", "plan3d:\n  grasp_classes:\n    - {working: 1, locations: [top, plus_y]}\n"));
   EXPECT_NE(bad_location.find("no grasp location 'top' on the object"), std::string::npos) << bad_location;
   const std::string bad_working =
       errorOf(withPlan3d("puma_handover", "plan3d:\n  grasp_classes:\n    - {working: 4}\n"));
@@ -194,13 +194,15 @@ TEST(Plan3d, TooHeavyAnObjectIsRefusedWithTheReason) {
   auto problem = std::make_shared<Plan3dProblem>(problemOf(text));
   const PlanResult r = Plan3dPlanner(problem).solve(Termination::after(10));
   EXPECT_EQ(r.status, PlanStatus::InvalidProblem);
-  EXPECT_NE(r.reason.find("the grasp set is empty: every one of its 288 assignments is too weak for the object's 90 kg"),
-            std::string::npos)
+  EXPECT_NE(
+      r.reason.find("the grasp set is empty: every one of its 288 assignments is too weak for the object's 90 kg"),
+      std::string::npos)
       << r.reason;
 }
 
 TEST(Plan3d, AnEmptyGraspSetAndAGoalNoArmReachesAreRefusedWithTheirReasons) {
-  auto empty = std::make_shared<Plan3dProblem>(problemOf(withPlan3d("puma_handover", "plan3d:\n  grasp_classes: []\n")));
+  auto empty =
+      std::make_shared<Plan3dProblem>(problemOf(withPlan3d("puma_handover", "plan3d:\n  grasp_classes: []\n")));
   const PlanResult e = Plan3dPlanner(empty).solve(Termination::after(10));
   EXPECT_EQ(e.status, PlanStatus::InvalidProblem);
   EXPECT_NE(e.reason.find("the grasp set is empty"), std::string::npos) << e.reason;
