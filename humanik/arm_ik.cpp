@@ -1,5 +1,7 @@
 #include "humanik/arm_ik.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -593,6 +595,12 @@ IkResult ArmIk::run(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& base, 
   if (prev) previous = chain_.anglesOf(*prev);
   const ArmSolution s = solveArm(X_ST * X_HT_.inverse(), prev ? &previous : nullptr);
   return toResult(s, base, X_ST);
+}
+
+std::vector<int> ArmIk::movedJoints() const {
+  std::vector<int> q(chain_.q_index.begin(), chain_.q_index.end());
+  std::sort(q.begin(), q.end());
+  return q;
 }
 
 IkResult ArmIk::solve(const Eigen::Isometry3d& X_BT, int branch, const Eigen::VectorXd& rest) const {

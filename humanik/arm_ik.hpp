@@ -96,6 +96,8 @@ class ArmIk : public planner::IkSolver {
   /// on the same Euler branch, so the arm moves continuously along a path.
   planner::IkResult track(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q_prev) const override;
   std::string method() const override { return "humanik"; }
+  /// The seven arm joints (the chair's angle comes from `rest`).
+  std::vector<int> movedJoints() const override;
 
   /// The arm problem in the shoulder frame: pose of the hand link H in S. `previous` (may be
   /// null) asks for the solution continuing that posture.

@@ -27,18 +27,21 @@ planner::Workcell figureWorkcell(const planner::KinematicModelPtr& model, Side s
   arm.end_effector_link = model->linkIndex(arm.end_effector);
   arm.ik = std::make_shared<ArmIk>(model, arm.end_effector);
   arm.home = posture;
+  arm.manipulators = {0};
+  cell.manipulators.push_back({arm.name, 0, arm.end_effector, arm.end_effector_link, arm.ik, arm.ik->movedJoints()});
   cell.arms.push_back(std::move(arm));
   return cell;
 }
 
 planner::SystemConfig withHandsClosed(const planner::Workcell& cell, const planner::TaskState& state) {
   planner::SystemConfig config = state.config;
-  for (const auto& [arm_name, grasp_name] : state.grasps) {
-    const int a = cell.findArm(arm_name);
+  for (const auto& [name, grasp_name] : state.grasps) {
+    const int m = cell.findManipulator(name);
     const int g = cell.object.findGrasp(grasp_name);
-    if (a < 0 || g < 0) continue;
+    if (m < 0 || g < 0) continue;
+    const int a = cell.manipulator(m).arm;
     const auto& arm = cell.arms[static_cast<std::size_t>(a)];
-    const auto* ik = dynamic_cast<const ArmIk*>(arm.ik.get());
+    const auto* ik = dynamic_cast<const ArmIk*>(cell.manipulator(m).ik.get());
     const std::string& hand = cell.object.grasps[static_cast<std::size_t>(g)].hand;
     if (!ik || hand.empty()) continue;
     const Eigen::Isometry3d X_BO = arm.X_WB.inverse() * state.config.object;

@@ -1,5 +1,7 @@
 #include "planner/ik/ik_solver.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 
@@ -37,6 +39,12 @@ double wrapAngle(double angle) {
 IkSolver::IkSolver(KinematicModelPtr model, const std::string& frame) : model_(std::move(model)) {
   if (!model_) fail("IkSolver: no model");
   frame_ = model_->linkIndex(frame);
+}
+
+std::vector<int> IkSolver::movedJoints() const {
+  std::vector<int> q = model_->chainTo(frame_);
+  std::sort(q.begin(), q.end());
+  return q;
 }
 
 double IkSolver::poseError(const Eigen::VectorXd& q, const Eigen::Isometry3d& X_BT) const {

@@ -55,6 +55,10 @@ class IkSolver {
   /// A short name of the method ("planar3", "scara", "spherical-wrist", "ur", "numeric").
   virtual std::string method() const = 0;
 
+  /// The q indices this solver moves, ascending (every other joint keeps its `rest` value). The
+  /// default: the movable joints between the model's root and the frame.
+  virtual std::vector<int> movedJoints() const;
+
   const KinematicModel& model() const { return *model_; }
   const KinematicModelPtr& modelPtr() const { return model_; }
   int frame() const { return frame_; }

@@ -1,6 +1,7 @@
 #include "planner/ik/numeric_ik.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -29,6 +30,13 @@ double finiteOr(double value, double fallback) {
 NumericIk::NumericIk(KinematicModelPtr model, const std::string& frame, NumericIkOptions options)
     : IkSolver(std::move(model), frame), options_(options), chain_(model_->chainTo(frame_)) {
   if (chain_.empty()) fail("numeric IK: no movable joint between the root of '", model_->name(), "' and '", frame, "'");
+  if (!options_.joints.empty()) {
+    for (int i : options_.joints)
+      if (std::find(chain_.begin(), chain_.end(), i) == chain_.end())
+        fail("numeric IK: joint '", i >= 0 && i < model_->nq() ? model_->jointOfQ(i).name : std::to_string(i),
+             "' does not move frame '", frame, "' of '", model_->name(), "'");
+    chain_ = options_.joints;
+  }
   if (options_.branches < 1) fail("numeric IK: branches must be at least 1, got ", options_.branches);
 }
 
@@ -49,6 +57,12 @@ Eigen::VectorXd NumericIk::seed(int branch, const Eigen::VectorXd& rest, int att
       q[i] = lo + (hi - lo) * rng.uniform();
     }
   }
+  return q;
+}
+
+std::vector<int> NumericIk::movedJoints() const {
+  std::vector<int> q = chain_;
+  std::sort(q.begin(), q.end());
   return q;
 }
 

@@ -13,6 +13,9 @@ struct NumericIkOptions {
   int max_iterations = 300;
   double tolerance = 1e-12;  ///< stop when |dp| + |dtheta| (m + rad) is below this
   std::uint64_t seed = 1;    ///< seeds of branches >= 1 derive from this
+  /// The q indices the solver may move (empty: every movable joint between the root and the
+  /// frame); each must move the frame. Two end effectors of one model solve disjoint sets.
+  std::vector<int> joints;
 };
 
 class NumericIk final : public IkSolver {
@@ -22,6 +25,7 @@ class NumericIk final : public IkSolver {
   IkResult solve(const Eigen::Isometry3d& X_BT, int branch, const Eigen::VectorXd& rest = {}) const override;
   IkResult track(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q_prev) const override;
   std::string method() const override { return "numeric"; }
+  std::vector<int> movedJoints() const override;
 
   /// Runs the solver from q0 (dim nq).
   IkResult solveFrom(const Eigen::Isometry3d& X_BT, Eigen::VectorXd q0) const;

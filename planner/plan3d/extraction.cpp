@@ -117,36 +117,41 @@ std::vector<ArmGrasp> PathBuilder::armGrasps(const std::vector<ManipulatorGrasp>
   std::vector<ArmGrasp> out;
   const Workcell& cell = *problem_.cell;
   for (const auto& w : working)
-    out.push_back({cell.arms[static_cast<std::size_t>(w.manipulator)].name,
+    out.push_back({cell.manipulator(w.manipulator).name,
                    cell.object.grasps[static_cast<std::size_t>(w.location)].name,
                    "branch " + std::to_string(w.branch)});
   return out;
 }
 
-// The system configuration with g's working arms at their grasps of the object at X_WO and the
-// other arms as in `others`.
+// The system configuration with g's working manipulators at their grasps of the object at X_WO
+// and every other joint as in `others`.
 std::optional<SystemConfig> PathBuilder::configOf(int g, const Eigen::Isometry3d& X_WO, const SystemConfig& others,
                                                   const SystemConfig* near) {
   return configOf(problem_.grasps.assignments[static_cast<std::size_t>(g)], X_WO, others, near);
 }
 
-// Arms already at their grasp keep their joints (a holding arm does not move); the others get
-// IK, solved by branch or, with `near`, tracked from it (numeric solvers).
+// Manipulators already at their grasp keep their joints (a holding hand does not move); the
+// others get IK, solved by branch or, with `near`, tracked from it (numeric solvers). Every arm
+// they move must be free of the obstacles, itself and the object.
 std::optional<SystemConfig> PathBuilder::configOf(const GraspAssignment& g, const Eigen::Isometry3d& X_WO,
                                                   const SystemConfig& others, const SystemConfig* near) {
   const Workcell& cell = *problem_.cell;
   SystemConfig q = others;
   q.object = X_WO;
   ObjectCheck at(X_WO);
+  std::vector<int> moved;
   for (const auto& w : g.working) {
-    const auto m = static_cast<std::size_t>(w.manipulator);
-    const WorkcellArm& arm = cell.arms[m];
+    const Manipulator& man = cell.manipulator(w.manipulator);
+    const auto a = static_cast<std::size_t>(man.arm);
     const Eigen::Isometry3d target = cell.graspTarget(w.manipulator, w.location, X_WO);
-    if (samePose(linkPose(*arm.model, kin_[m], others.arms[m], arm.end_effector_link), target)) continue;
-    const ArmAtGrasp& a = eval_.arm(at, w, near ? &near->arms[m] : nullptr);
-    if (!a.ok) return std::nullopt;
-    q.arms[m] = a.q;
+    if (samePose(linkPose(*cell.arms[a].model, kin_[a], others.arms[a], man.link), target)) continue;
+    const ManipulatorIk& r = eval_.ik(at, w, near ? &near->arms[a] : nullptr);
+    if (!r.ok) return std::nullopt;
+    copyJoints(man.joints, r.q, q.arms[a]);
+    if (std::find(moved.begin(), moved.end(), man.arm) == moved.end()) moved.push_back(man.arm);
   }
+  for (int a : moved)
+    if (!eval_.armFree(a, q.arms[static_cast<std::size_t>(a)], X_WO, g)) return std::nullopt;
   return q;
 }
 
@@ -305,14 +310,50 @@ std::vector<int> PathBuilder::byRoom(const std::vector<int>& candidates, int pre
   return out;
 }
 
-std::optional<Eigen::VectorXd> PathBuilder::retreat(int arm, const Eigen::VectorXd& q) {
-  const WorkcellArm& a = problem_.cell->arms[static_cast<std::size_t>(arm)];
-  const Eigen::Isometry3d X_BE = linkPose(*a.model, kin_[static_cast<std::size_t>(arm)], q, a.end_effector_link);
+std::optional<Eigen::VectorXd> PathBuilder::retreat(int m, const Eigen::VectorXd& q) {
+  const Manipulator& man = problem_.cell->manipulator(m);
+  const WorkcellArm& a = problem_.cell->arms[static_cast<std::size_t>(man.arm)];
+  const Eigen::Isometry3d X_BE = linkPose(*a.model, kin_[static_cast<std::size_t>(man.arm)], q, man.link);
   for (double d : {problem_.settings.approach, 0.5 * problem_.settings.approach}) {
-    const IkResult r = a.ik->track(X_BE * Eigen::Translation3d(0, 0, -d), q);
-    if (r.ok() && (r.q - q).cwiseAbs().maxCoeff() <= kRetreatJump) return r.q;
+    const IkResult r = man.ik->track(X_BE * Eigen::Translation3d(0, 0, -d), q);
+    if (!r.ok() || (r.q - q).cwiseAbs().maxCoeff() > kRetreatJump) continue;
+    Eigen::VectorXd out = q;
+    copyJoints(man.joints, r.q, out);
+    return out;
   }
   return std::nullopt;
+}
+
+// The joints of arm a that differ between two of its configurations: every joint of a
+// manipulator with any joint that differs, and the other joints that differ.
+std::vector<int> PathBuilder::movingJoints(int a, const Eigen::VectorXd& x, const Eigen::VectorXd& y) const {
+  const Workcell& cell = *problem_.cell;
+  std::vector<bool> moves(static_cast<std::size_t>(x.size()), false);
+  for (int i = 0; i < x.size(); ++i) moves[static_cast<std::size_t>(i)] = x[i] != y[i];
+  for (int m : cell.arms[static_cast<std::size_t>(a)].manipulators) {
+    const auto& joints = cell.manipulator(m).joints;
+    const bool any = std::any_of(joints.begin(), joints.end(), [&](int j) { return moves[static_cast<std::size_t>(j)]; });
+    if (any)
+      for (int j : joints) moves[static_cast<std::size_t>(j)] = true;
+  }
+  std::vector<int> out;
+  for (int i = 0; i < x.size(); ++i)
+    if (moves[static_cast<std::size_t>(i)]) out.push_back(i);
+  return out;
+}
+
+// A transit task over the joints that differ between `from` and `to`.
+TransitTask PathBuilder::taskBetween(const SystemConfig& from, const SystemConfig& to) const {
+  TransitTask task{from.object, from.arms, {}, {}, {}};
+  for (int a = 0; a < static_cast<int>(from.arms.size()); ++a) {
+    std::vector<int> joints =
+        movingJoints(a, from.arms[static_cast<std::size_t>(a)], to.arms[static_cast<std::size_t>(a)]);
+    if (joints.empty()) continue;
+    task.moving.push_back(a);
+    task.goal.push_back(to.arms[static_cast<std::size_t>(a)]);
+    task.joints.push_back(std::move(joints));
+  }
+  return task;
 }
 
 // from -> to with the object still: releasing arms back off their grasps along the grasp
@@ -321,31 +362,31 @@ std::optional<std::vector<SystemConfig>> PathBuilder::connect(const SystemConfig
                                                               const std::vector<int>& releasing,
                                                               const std::vector<int>& grasping) {
   SystemConfig from_pre = from, to_pre = to;
-  for (int a : releasing)
-    if (auto r = retreat(a, from.arms[static_cast<std::size_t>(a)]))
-      from_pre.arms[static_cast<std::size_t>(a)] = *r;
+  const Workcell& cell = *problem_.cell;
+  for (int m : releasing) {
+    auto& q = from_pre.arms[static_cast<std::size_t>(cell.manipulator(m).arm)];
+    if (auto r = retreat(m, q))
+      q = *r;
     else
       return failure_ = "no retreat from a grasp", std::nullopt;
-  for (int a : grasping)
-    if (auto r = retreat(a, to.arms[static_cast<std::size_t>(a)]))
-      to_pre.arms[static_cast<std::size_t>(a)] = *r;
+  }
+  for (int m : grasping) {
+    auto& q = to_pre.arms[static_cast<std::size_t>(cell.manipulator(m).arm)];
+    if (auto r = retreat(m, q))
+      q = *r;
     else
       return failure_ = "no approach to a grasp", std::nullopt;
-  auto straight = [&](const SystemConfig& a, const SystemConfig& b, const std::vector<int>& arms) {
-    if (arms.empty()) return true;
-    TransitTask t{a.object, a.arms, arms, {}};
-    transit_.bind(t, arms);
+  }
+  auto straight = [&](const SystemConfig& a, const SystemConfig& b, const std::vector<int>& hands) {
+    if (hands.empty()) return true;
+    const TransitTask t = taskBetween(a, b);
+    if (t.moving.empty()) return true;
+    transit_.bind(t, hands);
     return transit_.motionFree(transit_.stacked(a.arms), transit_.stacked(b.arms), TransitPlanner::kFineStep);
   };
   if (!straight(from, from_pre, releasing)) return failure_ = "a retreat collides", std::nullopt;
   if (!straight(to_pre, to, grasping)) return failure_ = "an approach collides", std::nullopt;
-  TransitTask task{from.object, from_pre.arms, {}, {}};
-  for (int a = 0; a < static_cast<int>(from.arms.size()); ++a)
-    if ((from_pre.arms[static_cast<std::size_t>(a)] - to_pre.arms[static_cast<std::size_t>(a)]).cwiseAbs().maxCoeff() >
-        0) {
-      task.moving.push_back(a);
-      task.goal.push_back(to_pre.arms[static_cast<std::size_t>(a)]);
-    }
+  const TransitTask task = taskBetween(from_pre, to_pre);
   std::vector<SystemConfig> out{from};
   if (!releasing.empty()) out.push_back(from_pre);
   if (!task.moving.empty()) {
@@ -405,7 +446,7 @@ bool locationTaken(const GraspAssignment& s, int location) {
 std::vector<GraspAssignment> PathBuilder::changesFrom(const GraspAssignment& s, const GraspAssignment& goal,
                                                       bool resting, ObjectCheck& at) {
   std::vector<GraspAssignment> out;
-  const int arms = static_cast<int>(problem_.cell->arms.size());
+  const int arms = static_cast<int>(problem_.cell->manipulators.size());
   auto consider = [&](GraspAssignment n) {
     if ((!n.working.empty() || resting) && eval_.holds(at, n)) out.push_back(std::move(n));
   };
@@ -437,7 +478,7 @@ std::vector<GraspAssignment> PathBuilder::changesFrom(const GraspAssignment& s, 
 // The arm's IK branches the grasp set uses.
 const std::vector<int>& PathBuilder::branchesOf(int m) {
   if (branches_.empty()) {
-    branches_.resize(problem_.cell->arms.size());
+    branches_.resize(problem_.cell->manipulators.size());
     for (const auto& g : problem_.grasps.assignments)
       for (const auto& w : g.working) {
         auto& list = branches_[static_cast<std::size_t>(w.manipulator)];
@@ -456,7 +497,8 @@ std::vector<std::vector<GraspAssignment>> PathBuilder::changeSequences(int from,
   ObjectCheck at(now.object);
   // The arms holding now are where they are (a numeric solver's tracked solution is not its
   // branch's fresh one).
-  for (const auto& w : A.working) eval_.place(at, w, now.arms[static_cast<std::size_t>(w.manipulator)]);
+  for (const auto& w : A.working)
+    eval_.place(at, w, now.arms[static_cast<std::size_t>(problem_.cell->manipulator(w.manipulator).arm)]);
   const bool resting = eval_.supportAt(now.object) >= 0;
   std::vector<std::vector<GraspAssignment>> out;
   std::set<std::string> banned;
@@ -494,8 +536,11 @@ bool PathBuilder::changeStep(const GraspAssignment& A, const GraspAssignment& B,
   const std::vector<ManipulatorGrasp> keep = common(A, B);
   const std::vector<int> releasing = movers(A, keep), grasping = movers(B, keep);
   SystemConfig target = at;
-  for (int m : releasing)
-    target.arms[static_cast<std::size_t>(m)] = problem_.cell->arms[static_cast<std::size_t>(m)].home;
+  for (int m : releasing) {
+    const Manipulator& man = problem_.cell->manipulator(m);
+    copyJoints(man.joints, problem_.cell->arms[static_cast<std::size_t>(man.arm)].home,
+               target.arms[static_cast<std::size_t>(man.arm)]);
+  }
   const std::optional<SystemConfig> grasped = configOf(B, at.object, target);
   if (!grasped) return failure_ = "no IK for an intermediate grasp", false;
   auto way = connect(at, *grasped, releasing, grasping);

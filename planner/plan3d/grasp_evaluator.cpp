@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planner/core/error.hpp"
+
 namespace planner::plan3d {
 
 bool samePose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double tolerance) {
@@ -16,15 +18,51 @@ GraspEvaluator::GraspEvaluator(const Plan3dProblem& problem, CollisionWorldPtr w
       checker_(world),
       locations_(std::max<int>(1, static_cast<int>(problem.cell->object.grasps.size()))),
       arms_(static_cast<int>(problem.cell->arms.size())) {
+  const Workcell& cell = *problem.cell;
   branches_ = 1;
-  for (const auto& arm : problem.cell->arms) branches_ = std::max(branches_, arm.ik->numBranches());
-  for (int a = 0; a < arms_; ++a) {
-    LinkPoses poses;
-    checker_.armPoses(a, problem.cell->arms[static_cast<std::size_t>(a)].home, poses);
-    home_poses_.push_back(poses);
-    hands_.push_back(problem.cell->handContacts(*world, a));
-    numeric_.push_back(problem.cell->arms[static_cast<std::size_t>(a)].ik->method() == "numeric");
+  for (const auto& m : cell.manipulators) branches_ = std::max(branches_, m.ik->numBranches());
+  for (int m = 0; m < static_cast<int>(cell.manipulators.size()); ++m) {
+    hands_.push_back(cell.handContacts(*world, m));
+    numeric_.push_back(cell.manipulator(m).ik->method() == "numeric");
   }
+  // An arm's states: every manipulator free or at one of (locations x branches) grasps.
+  const double radix = static_cast<double>(locations_) * branches_ + 1;
+  double next = 0;
+  for (int a = 0; a < arms_; ++a) {
+    const auto& arm = cell.arms[static_cast<std::size_t>(a)];
+    state_offset_.push_back(static_cast<std::uint32_t>(next));
+    next += std::pow(radix, static_cast<double>(arm.manipulators.size()));
+    if (next >= 4294967296.0)
+      fail("3D planner: arm '", arm.name, "' has too many end effectors for ", locations_, " grasp locations x ",
+           branches_, " IK branches");
+    LinkPoses poses;
+    checker_.armPoses(a, arm.home, poses);
+    home_poses_.push_back(std::move(poses));
+  }
+}
+
+std::uint32_t GraspEvaluator::stateKey(int a, const GraspAssignment& g) const {
+  const std::uint32_t radix = static_cast<std::uint32_t>(locations_ * branches_ + 1);
+  std::uint32_t code = 0, scale = 1;
+  for (int m : problem_.cell->arms[static_cast<std::size_t>(a)].manipulators) {
+    if (const ManipulatorGrasp* w = g.of(m))
+      code += scale * static_cast<std::uint32_t>(w->location * branches_ + w->branch + 1);
+    scale *= radix;
+  }
+  return state_offset_[static_cast<std::size_t>(a)] + code;
+}
+
+bool GraspEvaluator::working(int a, const GraspAssignment& g) const {
+  for (int m : problem_.cell->arms[static_cast<std::size_t>(a)].manipulators)
+    if (g.of(m)) return true;
+  return false;
+}
+
+ContactAllowance GraspEvaluator::handsOf(int a, const GraspAssignment& g) const {
+  ContactAllowance out;
+  for (int m : problem_.cell->arms[static_cast<std::size_t>(a)].manipulators)
+    if (g.of(m)) out.insert(out.end(), hands_[static_cast<std::size_t>(m)].begin(), hands_[static_cast<std::size_t>(m)].end());
+  return out;
 }
 
 int GraspEvaluator::supportAt(const Eigen::Isometry3d& X_WO) const {
@@ -46,52 +84,63 @@ bool GraspEvaluator::objectFree(ObjectCheck& at) {
   return at.object_free == 1;
 }
 
-const ArmAtGrasp& GraspEvaluator::arm(ObjectCheck& at, const ManipulatorGrasp& w, const Eigen::VectorXd* near) {
-  auto [it, fresh] = at.arms.try_emplace(key(w));
-  ArmAtGrasp& s = it->second;
+const ManipulatorIk& GraspEvaluator::ik(ObjectCheck& at, const ManipulatorGrasp& w, const Eigen::VectorXd* near) {
+  auto [it, fresh] = at.ik.try_emplace(key(w));
+  ManipulatorIk& s = it->second;
   if (!fresh) return s;
   const Workcell& cell = *problem_.cell;
-  const WorkcellArm& arm = cell.arms[static_cast<std::size_t>(w.manipulator)];
+  const Manipulator& m = cell.manipulator(w.manipulator);
   ++stats_.ik_calls;
   // Numeric solvers follow the arm from the neighbouring configuration; closed forms keep the branch.
   const Eigen::Isometry3d target = cell.graspTarget(w.manipulator, w.location, at.X_WO);
   const IkResult r = near && numeric_[static_cast<std::size_t>(w.manipulator)]
-                         ? arm.ik->track(target, *near)
-                         : arm.ik->solve(target, w.branch, arm.home);
+                         ? m.ik->track(target, *near)
+                         : m.ik->solve(target, w.branch, cell.arms[static_cast<std::size_t>(m.arm)].home);
   if (!r.ok()) return s;
+  s.ok = true;
   s.q = r.q;
-  checker_.armPoses(w.manipulator, s.q, s.poses);
-  s.ok = checker_.armFree(w.manipulator, s.poses, &at.X_WO, hands_[static_cast<std::size_t>(w.manipulator)]);
+  return s;
+}
+
+const ArmState& GraspEvaluator::arm(ObjectCheck& at, int a, const GraspAssignment& g, const Eigen::VectorXd* near) {
+  auto [it, fresh] = at.states.try_emplace(stateKey(a, g));
+  ArmState& s = it->second;
+  if (!fresh) return s;
+  const Workcell& cell = *problem_.cell;
+  const WorkcellArm& wa = cell.arms[static_cast<std::size_t>(a)];
+  s.q = wa.home;
+  bool any = false;
+  for (int m : wa.manipulators)
+    if (const ManipulatorGrasp* w = g.of(m)) {
+      const ManipulatorIk& r = ik(at, *w, near);
+      if (!r.ok) return s;
+      copyJoints(cell.manipulator(m).joints, r.q, s.q);
+      any = true;
+    }
+  if (any)
+    checker_.armPoses(a, s.q, s.poses);
+  else
+    s.poses = home_poses_[static_cast<std::size_t>(a)];
+  s.ok = checker_.armFree(a, s.poses, &at.X_WO, handsOf(a, g));
   return s;
 }
 
 void GraspEvaluator::place(ObjectCheck& at, const ManipulatorGrasp& w, const Eigen::VectorXd& q) {
-  ArmAtGrasp& s = at.arms[key(w)];
+  ManipulatorIk& s = at.ik[key(w)];
+  s.ok = true;
   s.q = q;
-  checker_.armPoses(w.manipulator, q, s.poses);
-  s.ok = checker_.armFree(w.manipulator, s.poses, &at.X_WO, hands_[static_cast<std::size_t>(w.manipulator)]);
 }
 
-bool GraspEvaluator::pairFree(ObjectCheck& at, const ManipulatorGrasp& a, const ManipulatorGrasp& b) {
-  const std::uint64_t k = (static_cast<std::uint64_t>(key(a)) << 32) | static_cast<std::uint32_t>(key(b));
+bool GraspEvaluator::armFree(int a, const Eigen::VectorXd& q, const Eigen::Isometry3d& X_WO, const GraspAssignment& g) {
+  LinkPoses poses;
+  checker_.armPoses(a, q, poses);
+  return checker_.armFree(a, poses, &X_WO, handsOf(a, g));
+}
+
+bool GraspEvaluator::pairFree(ObjectCheck& at, int a, int b, const GraspAssignment& g) {
+  const std::uint64_t k = (static_cast<std::uint64_t>(stateKey(a, g)) << 32) | stateKey(b, g);
   auto [it, fresh] = at.pairs.try_emplace(k, false);
-  if (fresh) it->second = checker_.armsFree(a.manipulator, arm(at, a).poses, b.manipulator, arm(at, b).poses);
-  return it->second;
-}
-
-bool GraspEvaluator::homeFree(ObjectCheck& at, int free_arm) {
-  if (at.home_free.empty()) at.home_free.assign(static_cast<std::size_t>(arms_), -1);
-  std::int8_t& v = at.home_free[static_cast<std::size_t>(free_arm)];
-  if (v < 0) v = checker_.armFree(free_arm, homePoses(free_arm), &at.X_WO) ? 1 : 0;
-  return v == 1;
-}
-
-bool GraspEvaluator::freeArmFree(ObjectCheck& at, int free_arm, const ManipulatorGrasp& w) {
-  // Keyed as a pair with a pseudo-grasp: the free arm's own key space lies beyond the grasps'.
-  const int home_key = arms_ * locations_ * branches_ + free_arm;
-  const std::uint64_t k = (static_cast<std::uint64_t>(home_key) << 32) | static_cast<std::uint32_t>(key(w));
-  auto [it, fresh] = at.pairs.try_emplace(k, false);
-  if (fresh) it->second = checker_.armsFree(free_arm, homePoses(free_arm), w.manipulator, arm(at, w).poses);
+  if (fresh) it->second = checker_.armsFree(a, arm(at, a, g).poses, b, arm(at, b, g).poses);
   return it->second;
 }
 
@@ -103,28 +152,27 @@ bool GraspEvaluator::holds(ObjectCheck& at, const GraspAssignment& ga) {
   ++stats_.assignment_checks;
   if (!objectFree(at)) return false;
   for (const auto& w : ga.working)
-    if (!arm(at, w).ok) return false;
-  for (std::size_t i = 0; i < ga.working.size(); ++i)
-    for (std::size_t j = i + 1; j < ga.working.size(); ++j)
-      if (!pairFree(at, ga.working[i], ga.working[j])) return false;
-  for (int m = 0; m < arms_; ++m) {
-    if (ga.of(m)) continue;
-    if (!homeFree(at, m)) return false;
-    for (const auto& w : ga.working)
-      if (!freeArmFree(at, m, w)) return false;
-  }
+    if (!ik(at, w).ok) return false;
+  for (int a = 0; a < arms_; ++a)
+    if (working(a, ga) && !arm(at, a, ga).ok) return false;
+  for (int a = 0; a < arms_; ++a)
+    for (int b = a + 1; b < arms_; ++b)
+      if ((working(a, ga) || working(b, ga)) && !pairFree(at, a, b, ga)) return false;
+  for (int a = 0; a < arms_; ++a)
+    if (!working(a, ga) && !arm(at, a, ga).ok) return false;
   return true;
 }
 
 bool GraspEvaluator::carries(ObjectCheck& from, ObjectCheck& to, int g) {
   const GraspAssignment& ga = problem_.grasps.assignments[static_cast<std::size_t>(g)];
   for (const auto& w : ga.working) {
-    const ArmAtGrasp& a = arm(from, w);
-    if (!a.ok || !arm(to, w, &a.q).ok) return false;
+    const ManipulatorIk& a = ik(from, w);
+    if (!a.ok || !ik(to, w, &a.q).ok) return false;
   }
   if (!holds(to, g) || !holds(from, g)) return false;
-  for (const auto& w : ga.working) {
-    const double d = (arm(from, w).q - arm(to, w).q).cwiseAbs().maxCoeff();
+  for (int a = 0; a < arms_; ++a) {
+    if (!working(a, ga)) continue;
+    const double d = (arm(from, a, ga).q - arm(to, a, ga).q).cwiseAbs().maxCoeff();
     if (d > problem_.settings.arm_step) return false;
   }
   return true;

@@ -1,11 +1,13 @@
 #pragma once
 // Which grasp assignments hold the object at one of its configurations (thesis section 4.2's
-// feasibility rule): every working arm reaches its grasp with its IK branch, within its limits,
-// free of the obstacles, of itself and (except its hand) of the object; the arms free of each
-// other; the free arms, at home, free of the object and of the working arms; the object free of
-// the obstacles. And which of them carry it on from a neighbouring configuration: every working
+// feasibility rule): every working manipulator reaches its grasp with its IK branch, within its
+// limits; every arm, its working manipulators at their grasps and the others at home, free of
+// the obstacles, of itself and (except the working hands) of the object; the arms free of each
+// other; arms with no working manipulator, at home, free of the object; the object free of the
+// obstacles. And which of them carry it on from a neighbouring configuration: every working
 // arm's joints change by at most the arm step. The answers of one object configuration are kept
-// in its ObjectCheck, so assignments that share an arm's grasp share its IK and collision checks.
+// in its ObjectCheck: assignments that share a manipulator's grasp share its IK, and those that
+// share an arm's state (its manipulators' grasps) share its collision checks.
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -17,9 +19,16 @@
 
 namespace planner::plan3d {
 
-/// One arm at one grasp location with one IK branch, at one object configuration.
-struct ArmAtGrasp {
+/// One manipulator's IK at one grasp location with one IK branch: its arm's joints (the
+/// manipulator's from IK, the others as asked from).
+struct ManipulatorIk {
   bool ok = false;
+  Eigen::VectorXd q;
+};
+
+/// One arm in one state (its manipulators' grasps) at one object configuration.
+struct ArmState {
+  bool ok = false;  ///< every working manipulator's IK, and the arm free of the obstacles, itself, the object
   Eigen::VectorXd q;
   LinkPoses poses;
 };
@@ -29,9 +38,9 @@ struct ObjectCheck {
   explicit ObjectCheck(const Eigen::Isometry3d& X = Eigen::Isometry3d::Identity()) : X_WO(X) {}
   Eigen::Isometry3d X_WO;
   std::int8_t object_free = -1;
-  std::vector<std::int8_t> home_free;  ///< per arm: at home, free of the object
-  std::unordered_map<int, ArmAtGrasp> arms;
-  std::unordered_map<std::uint64_t, bool> pairs;
+  std::unordered_map<int, ManipulatorIk> ik;            ///< by manipulator grasp
+  std::unordered_map<std::uint32_t, ArmState> states;  ///< by arm state
+  std::unordered_map<std::uint64_t, bool> pairs;       ///< by the two arm states
 };
 
 struct EvaluatorStats {
@@ -57,13 +66,19 @@ class GraspEvaluator {
   /// The object free of the obstacles on the straight motion a -> b, every kSweepStep (m, rad).
   bool sweptFree(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
   static constexpr double kSweepStep = 0.0025;
-  /// Arm m at its grasp: IK (numeric solvers: tracking from `near` when given) and its own
-  /// collisions, kept in `at` (the first answer for a grasp stays).
-  const ArmAtGrasp& arm(ObjectCheck& at, const ManipulatorGrasp& w, const Eigen::VectorXd* near = nullptr);
+  /// Manipulator w.manipulator at its grasp: IK (numeric solvers: tracking from `near`, its
+  /// arm's joints, when given), kept in `at` (the first answer for a grasp stays).
+  const ManipulatorIk& ik(ObjectCheck& at, const ManipulatorGrasp& w, const Eigen::VectorXd* near = nullptr);
+  /// Arm `arm` with g's manipulators of that arm at their grasps (the others at home), checked
+  /// against the obstacles, itself and the object; `near` as for ik().
+  const ArmState& arm(ObjectCheck& at, int arm, const GraspAssignment& g, const Eigen::VectorXd* near = nullptr);
 
-  /// Puts arm w.manipulator at q for grasp w in `at` (an arm that already holds there).
+  /// Puts manipulator w.manipulator at its arm's joints q for grasp w in `at` (a hand that
+  /// already holds there); before any arm state that uses it is asked for.
   void place(ObjectCheck& at, const ManipulatorGrasp& w, const Eigen::VectorXd& q);
-  const LinkPoses& homePoses(int arm) const { return home_poses_[static_cast<std::size_t>(arm)]; }
+  /// Whether the arm at q is free of the obstacles, itself and the object at X_WO, the hands of
+  /// g's manipulators on it allowed to touch the object.
+  bool armFree(int arm, const Eigen::VectorXd& q, const Eigen::Isometry3d& X_WO, const GraspAssignment& g);
   BodyChecker& checker() { return checker_; }
   const EvaluatorStats& stats() const { return stats_; }
   const Plan3dProblem& problem() const { return problem_; }
@@ -72,17 +87,19 @@ class GraspEvaluator {
 
  private:
   int key(const ManipulatorGrasp& w) const { return (w.manipulator * locations_ + w.location) * branches_ + w.branch; }
-  bool pairFree(ObjectCheck& at, const ManipulatorGrasp& a, const ManipulatorGrasp& b);
-  bool freeArmFree(ObjectCheck& at, int free_arm, const ManipulatorGrasp& w);
-  bool homeFree(ObjectCheck& at, int free_arm);
+  std::uint32_t stateKey(int arm, const GraspAssignment& g) const;
+  bool working(int arm, const GraspAssignment& g) const;
+  ContactAllowance handsOf(int arm, const GraspAssignment& g) const;
+  bool pairFree(ObjectCheck& at, int a, int b, const GraspAssignment& g);
 
   const Plan3dProblem& problem_;
   CollisionWorldPtr world_;
   BodyChecker checker_;
   int locations_, branches_, arms_;
+  std::vector<std::uint32_t> state_offset_;  ///< per arm: where its states' keys begin
   std::vector<LinkPoses> home_poses_;
-  std::vector<ContactAllowance> hands_;
-  std::vector<bool> numeric_;
+  std::vector<ContactAllowance> hands_;  ///< per manipulator
+  std::vector<bool> numeric_;            ///< per manipulator
   EvaluatorStats stats_;
 };
 

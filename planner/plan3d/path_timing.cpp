@@ -59,20 +59,20 @@ timing::Contact contactOf(const std::string& name, const PathTimingOptions& o, b
   return timing::Contact{name, o.friction, no_slip};
 }
 
-// One arm carrying the object: the payload in the grasp frame G (the end effector's frame).
+// One manipulator m carrying the object: the payload in the grasp frame G (m's frame), on m's arm.
 std::unique_ptr<PathDynamics> carrying(const Workcell& cell, int m, int g, const Dense& d, const PathTimingOptions& o) {
-  const WorkcellArm& arm = cell.arms[static_cast<std::size_t>(m)];
+  const Manipulator& man = cell.manipulator(m);
   const Eigen::Isometry3d& X_OG = cell.object.grasps[static_cast<std::size_t>(g)].X_OG;
   timing::HeldPayload p;
-  p.link = arm.end_effector_link;
+  p.link = man.link;
   p.mass = cell.object.mass;
   p.p_GC = X_OG.inverse() * cell.object.p_OC;
   p.I_C = X_OG.linear().transpose() * cell.object.I_C * X_OG.linear();
-  p.contact = contactOf(arm.name, o, o.no_slip);
-  return std::make_unique<timing::OpenChainPath>(armPath(cell, m, d), p, cell.gravity);
+  p.contact = contactOf(man.name, o, o.no_slip);
+  return std::make_unique<timing::OpenChainPath>(armPath(cell, man.arm, d), p, cell.gravity);
 }
 
-// Several arms holding the object: the closed chain, object frame at its centre of mass.
+// Several manipulators holding the object: the closed chain, object frame at its centre of mass.
 std::unique_ptr<PathDynamics> closedChain(const Workcell& cell, const std::vector<std::pair<int, int>>& working,
                                           const Dense& d, const PathTimingOptions& o) {
   std::vector<ArmPath> arms;
@@ -80,10 +80,10 @@ std::unique_ptr<PathDynamics> closedChain(const Workcell& cell, const std::vecto
   std::vector<Eigen::Vector3d> p_OG;
   const Eigen::Isometry3d X_CO(Eigen::Translation3d(-cell.object.p_OC));
   for (const auto& [m, g] : working) {
-    arms.push_back(armPath(cell, m, d));
+    const Manipulator& man = cell.manipulator(m);
+    arms.push_back(armPath(cell, man.arm, d));
     const Eigen::Isometry3d X_CG = X_CO * cell.object.grasps[static_cast<std::size_t>(g)].X_OG;
-    grasps.push_back({cell.arms[static_cast<std::size_t>(m)].end_effector_link, Eigen::Isometry3d::Identity(), X_CG,
-                      contactOf(cell.arms[static_cast<std::size_t>(m)].name, o, false)});
+    grasps.push_back({man.link, Eigen::Isometry3d::Identity(), X_CG, contactOf(man.name, o, false)});
     p_OG.push_back(X_CG.translation());
   }
   const timing::HeldObject object{cell.object.mass, cell.object.I_C};
@@ -109,6 +109,13 @@ std::vector<int> movingArms(const PathSegment& seg) {
         break;
       }
   return out;
+}
+
+bool sharesAnArm(const Workcell& cell, const std::vector<std::pair<int, int>>& working) {
+  for (std::size_t i = 0; i < working.size(); ++i)
+    for (std::size_t j = i + 1; j < working.size(); ++j)
+      if (cell.manipulator(working[i].first).arm == cell.manipulator(working[j].first).arm) return true;
+  return false;
 }
 
 // t at s from the solver's grid times, linear within an interval.
@@ -139,7 +146,14 @@ PathTimingResult timePath(const Workcell& cell, ManipulationPath& path, const Pa
     const Dense d = densify(seg, arms, options.knot_step);
     std::unique_ptr<PathDynamics> dyn;
     std::vector<std::pair<int, int>> working;
-    for (const auto& g : seg.grasps) working.emplace_back(cell.findArm(g.arm), cell.object.findGrasp(g.grasp));
+    for (const auto& g : seg.grasps) working.emplace_back(cell.findManipulator(g.arm), cell.object.findGrasp(g.grasp));
+    if (seg.kind == PathSegment::Kind::Transfer && sharesAnArm(cell, working)) {
+      result.status = timing::TimingStatus::Infeasible;
+      result.reason = "segment " + std::to_string(si) +
+                      ": two end effectors of one arm hold the object together; the closed-chain timing takes one "
+                      "grasp per arm";
+      return result;
+    }
     if (seg.kind == PathSegment::Kind::Transfer && working.size() == 1) {
       dyn = carrying(cell, working[0].first, working[0].second, d, options);
       st.dynamics = seg.grasps[0].arm + std::string(" with payload") + (options.no_slip ? ", no-slip" : "");

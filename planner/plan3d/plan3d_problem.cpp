@@ -17,13 +17,14 @@ double Plan3dSettings::rotationStep() const {
   return 2.0 * M_PI / rotation_steps;
 }
 
-ArmReach armReach(const WorkcellArm& arm) {
+ArmReach armReach(const WorkcellArm& arm, int link) {
   const KinematicModel& m = *arm.model;
   KinematicData data(m);
   forwardKinematics(m, data, arm.home, arm.X_WB);
   ArmReach reach;
   reach.centre = arm.X_WB.translation();
-  if (m.nq() >= 2) reach.centre = data.origin_W[static_cast<std::size_t>(*m.findJoint(m.jointOfQ(1).name))];
+  const std::vector<int> chain = m.chainTo(link);
+  if (chain.size() >= 2) reach.centre = data.origin_W[static_cast<std::size_t>(*m.findJoint(m.jointOfQ(chain[1]).name))];
   Rng rng(7);
   Eigen::VectorXd q(m.nq());
   for (int s = 0; s < 2000; ++s) {
@@ -34,7 +35,7 @@ ArmReach armReach(const WorkcellArm& arm) {
     }
     forwardKinematics(m, data, q, arm.X_WB);
     reach.radius = std::max(
-        reach.radius, (data.X_WL[static_cast<std::size_t>(arm.end_effector_link)].translation() - reach.centre).norm());
+        reach.radius, (data.X_WL[static_cast<std::size_t>(link)].translation() - reach.centre).norm());
   }
   return reach;
 }

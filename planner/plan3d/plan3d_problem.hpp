@@ -13,13 +13,14 @@
 
 namespace planner::plan3d {
 
-/// The sphere an arm's end effector reaches: centred on its second joint's origin at home (the
-/// shoulder), radius the farthest end-effector distance over 2000 seeded random configurations.
+/// The sphere a manipulator's frame (link `link` of `arm`) reaches: centred on the origin of the
+/// second joint on its chain at home (the shoulder), radius the farthest distance of the frame
+/// over 2000 seeded random configurations.
 struct ArmReach {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   double radius = 0.0;
 };
-ArmReach armReach(const WorkcellArm& arm);
+ArmReach armReach(const WorkcellArm& arm, int link);
 
 struct Plan3dSettings {
   Eigen::AlignedBox3d workspace;  ///< where the object's reference point may go (m)
@@ -44,7 +45,7 @@ struct Plan3dProblem {
   std::vector<GraspClass> classes;
   PayloadRule payload;
   std::size_t too_weak = 0;       ///< assignments the classes made that cannot hold the object
-  std::vector<ArmReach> reaches;  ///< every arm's, in the scene's order
+  std::vector<ArmReach> reaches;  ///< every manipulator's, in the scene's order
   Plan3dSettings settings;
 };
 

@@ -24,15 +24,15 @@ class SectionReader {
   void readWorkspace();
   void readControlPoints();
   void readPayload();
-  int arm(const YAML::Node& node, const std::string& what);
+  int manipulator(const YAML::Node& node, const std::string& what);
   int location(const YAML::Node& node, const std::string& what);
   std::optional<GraspKind> kind(const YAML::Node& node, const std::string& what, bool& ok);
-  std::vector<int> list(const YAML::Node& node, const std::string& what, int count, bool names_arms);
+  std::vector<int> list(const YAML::Node& node, const std::string& what, int count, bool names_manipulators);
   void readClass(const YAML::Node& node, std::size_t i);
   void readAssignment(const YAML::Node& node, std::size_t i);
   void defaultClasses();
   void expand();
-  int branches(int a) const { return cell_.arms[static_cast<std::size_t>(a)].ik->numBranches(); }
+  int branches(int m) const { return cell_.manipulator(m).ik->numBranches(); }
 
   yaml::Reader r_;
   const YAML::Node s_;
@@ -41,10 +41,11 @@ class SectionReader {
 };
 
 void SectionReader::read() {
-  for (const auto& arm : cell_.arms) p_.reaches.push_back(armReach(arm));
+  for (const auto& m : cell_.manipulators)
+    p_.reaches.push_back(armReach(cell_.arms[static_cast<std::size_t>(m.arm)], m.link));
   p_.settings.workspace = reachBox(p_.reaches);
   p_.settings.control_points = defaultControlPoints(cell_.object);
-  p_.payload.payload.assign(cell_.arms.size(), std::numeric_limits<double>::infinity());
+  p_.payload.payload.assign(cell_.manipulators.size(), std::numeric_limits<double>::infinity());
   p_.payload.mass = cell_.object.mass;
   if (s_ && !r_.map(s_, "plan3d",
                     {"workspace", "position_steps", "rotation_steps", "arm_step", "cell", "grow", "control_points",
@@ -143,11 +144,11 @@ void SectionReader::readPayload() {
   const YAML::Node pl = s_["payload"];
   if (!pl) return;
   if (!pl.IsMap()) {
-    r_.error(pl, "plan3d payload: expected a map from arm names to rated payloads (kg)");
+    r_.error(pl, "plan3d payload: expected a map from arm (or end effector) names to rated payloads (kg)");
     return;
   }
   for (const auto& kv : pl) {
-    const int a = arm(kv.first, "plan3d payload");
+    const int a = manipulator(kv.first, "plan3d payload");
     if (a < 0) continue;
     if (auto v = r_.number(kv.second, "plan3d payload of '" + kv.first.Scalar() + "'")) {
       if (*v < 0)
@@ -158,15 +159,16 @@ void SectionReader::readPayload() {
   }
 }
 
-int SectionReader::arm(const YAML::Node& node, const std::string& what) {
+// An arm's one manipulator by the arm's name, or one of several as "arm.end_effector".
+int SectionReader::manipulator(const YAML::Node& node, const std::string& what) {
   const std::string name = node.IsScalar() ? node.Scalar() : "";
-  const int a = cell_.findArm(name);
-  if (a < 0) {
+  const int m = cell_.findManipulator(name);
+  if (m < 0) {
     std::vector<std::string> names;
-    for (const auto& x : cell_.arms) names.push_back(x.name);
-    r_.error(node, what + ": no arm '" + name + "' (the scene has " + yaml::join(names) + ")");
+    for (const auto& x : cell_.manipulators) names.push_back(x.name);
+    r_.error(node, what + ": no arm or end effector '" + name + "' (the scene has " + yaml::join(names) + ")");
   }
-  return a;
+  return m;
 }
 
 int SectionReader::location(const YAML::Node& node, const std::string& what) {
@@ -194,7 +196,7 @@ std::optional<GraspKind> SectionReader::kind(const YAML::Node& node, const std::
 }
 
 // "all" (every index below `count`) or a list of names (arms or locations) or numbers.
-std::vector<int> SectionReader::list(const YAML::Node& node, const std::string& what, int count, bool names_arms) {
+std::vector<int> SectionReader::list(const YAML::Node& node, const std::string& what, int count, bool names_manipulators) {
   std::vector<int> out;
   if (!node || (node.IsScalar() && node.Scalar() == "all")) {
     for (int i = 0; i < count; ++i) out.push_back(i);
@@ -205,7 +207,7 @@ std::vector<int> SectionReader::list(const YAML::Node& node, const std::string& 
     return out;
   }
   for (std::size_t i = 0; i < node.size(); ++i) {
-    const int v = names_arms ? arm(node[i], what) : location(node[i], what);
+    const int v = names_manipulators ? manipulator(node[i], what) : location(node[i], what);
     if (v >= 0) out.push_back(v);
   }
   return out;
@@ -216,7 +218,7 @@ void SectionReader::readClass(const YAML::Node& node, std::size_t i) {
   if (!r_.map(node, w, {"name", "manipulators", "working", "locations", "branches", "kind"}, {"working"})) return;
   GraspClass c;
   c.name = node["name"] && node["name"].IsScalar() ? node["name"].Scalar() : "class " + std::to_string(i + 1);
-  c.manipulators = list(node["manipulators"], w + " manipulators", static_cast<int>(cell_.arms.size()), true);
+  c.manipulators = list(node["manipulators"], w + " manipulators", static_cast<int>(cell_.manipulators.size()), true);
   c.locations = list(node["locations"], w + " locations", static_cast<int>(cell_.object.grasps.size()), false);
   if (auto n = r_.number(node["working"], w + " working")) {
     if (*n != std::floor(*n) || *n < 1 || *n > static_cast<double>(c.manipulators.size()))
@@ -243,18 +245,18 @@ void SectionReader::readAssignment(const YAML::Node& node, std::size_t i) {
   const std::string w = "plan3d grasp_assignments[" + std::to_string(i) + "]";
   if (!r_.map(node, w, {"grasps", "branches", "kind"}, {"grasps"})) return;
   if (!node["grasps"].IsMap() || node["grasps"].size() == 0) {
-    r_.error(node["grasps"], w + " grasps: expected a map from arm names to grasp locations");
+    r_.error(node["grasps"], w + " grasps: expected a map from arm (or end effector) names to grasp locations");
     return;
   }
   GraspAssignment g;
   for (const auto& kv : node["grasps"]) {
-    const int a = arm(kv.first, w + " grasps");
+    const int a = manipulator(kv.first, w + " grasps");
     const int loc = location(kv.second, w + " grasps");
     int branch = 0;
     if (node["branches"] && node["branches"][kv.first.Scalar()])
       if (auto b = r_.number(node["branches"][kv.first.Scalar()], w + " branches")) branch = static_cast<int>(*b);
     if (a >= 0 && (branch < 0 || branch >= branches(a)))
-      r_.error(node["branches"], w + ": arm '" + kv.first.Scalar() + "' has IK branches 0 .. " +
+      r_.error(node["branches"], w + ": '" + kv.first.Scalar() + "' has IK branches 0 .. " +
                                      std::to_string(branches(a) - 1) + ", got " + std::to_string(branch));
     if (a >= 0 && loc >= 0) g.working.push_back({a, loc, branch});
   }
@@ -271,9 +273,9 @@ void SectionReader::readAssignment(const YAML::Node& node, std::size_t i) {
   if (ok && g.working.size() == node["grasps"].size()) p_.grasps.add(g, *k, -1);
 }
 
-// Without classes: one and two working arms, every location and branch, kinds by payload.
+// Without classes: one and two working manipulators, every location and branch, kinds by payload.
 void SectionReader::defaultClasses() {
-  const int n = static_cast<int>(cell_.arms.size());
+  const int n = static_cast<int>(cell_.manipulators.size());
   for (int k = 1; k <= std::min(n, 2); ++k) {
     GraspClass c;
     c.name = std::to_string(k) + " arm" + (k > 1 ? "s" : "");
@@ -286,7 +288,7 @@ void SectionReader::defaultClasses() {
 
 void SectionReader::expand() {
   std::vector<int> counts;
-  for (int a = 0; a < static_cast<int>(cell_.arms.size()); ++a) counts.push_back(branches(a));
+  for (int m = 0; m < static_cast<int>(cell_.manipulators.size()); ++m) counts.push_back(branches(m));
   for (std::size_t i = 0; i < p_.classes.size(); ++i) {
     try {
       expandGraspClass(p_.classes[i], static_cast<int>(i), counts, p_.payload, kMaxAssignments, p_.grasps, p_.too_weak);

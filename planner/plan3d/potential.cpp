@@ -17,7 +17,7 @@ double smallestWidth(const MovableObject& o) {
 }  // namespace
 
 WorkspaceBitmap::WorkspaceBitmap(const Plan3dProblem& problem, const Eigen::AlignedBox3d& box)
-    : origin_(box.min()), cell_(problem.settings.cell), arms_(static_cast<int>(problem.cell->arms.size())) {
+    : origin_(box.min()), cell_(problem.settings.cell), arms_(static_cast<int>(problem.reaches.size())) {
   for (int a = 0; a < 3; ++a) n_[a] = std::max(4, static_cast<int>(std::ceil(box.sizes()[a] / cell_)));
   const std::size_t total = static_cast<std::size_t>(n_[0]) * n_[1] * n_[2];
   if (total > 60000000u) fail("plan3d: the workspace bitmap would have ", total, " cells; make plan3d cell larger");

@@ -17,6 +17,15 @@ constexpr double kRppStep = 0.05;  // the thesis's joint grid for transit paths 
 constexpr int kRppSteps = 20000;
 }  // namespace
 
+namespace {
+// Whether none of manipulator m's joints is among the moving ones.
+bool still(const Manipulator& m, const std::vector<int>& moving) {
+  for (int j : m.joints)
+    if (std::find(moving.begin(), moving.end(), j) != moving.end()) return false;
+  return true;
+}
+}  // namespace
+
 TransitPlanner::TransitPlanner(const Plan3dProblem& problem, BodyChecker& checker)
     : problem_(problem), checker_(checker) {}
 
@@ -29,19 +38,35 @@ void TransitPlanner::bind(const TransitTask& task, const std::vector<int>& touch
     if (std::find(task.moving.begin(), task.moving.end(), a) == task.moving.end())
       checker_.armPoses(a, task.start[static_cast<std::size_t>(a)], fixed_poses_[static_cast<std::size_t>(a)]);
   offsets_.clear();
+  joints_.clear();
   allowance_.clear();
+  arm_q_.clear();
   int total = 0;
   std::vector<double> lo, hi;
-  for (int a : task.moving) {
+  for (std::size_t k = 0; k < task.moving.size(); ++k) {
+    const int a = task.moving[k];
+    const WorkcellArm& arm = cell.arms[static_cast<std::size_t>(a)];
+    const KinematicModel& m = *arm.model;
+    std::vector<int> joints = k < task.joints.size() ? task.joints[k] : std::vector<int>{};
+    if (joints.empty())
+      for (int i = 0; i < m.nq(); ++i) joints.push_back(i);
     offsets_.push_back(total);
-    const KinematicModel& m = *cell.arms[static_cast<std::size_t>(a)].model;
-    total += m.nq();
-    for (int i = 0; i < m.nq(); ++i) {
+    total += static_cast<int>(joints.size());
+    for (int i : joints) {
       lo.push_back(std::max(m.jointOfQ(i).limits.lower, -M_PI));
       hi.push_back(std::min(m.jointOfQ(i).limits.upper, M_PI));
     }
-    const bool touch = std::find(touching.begin(), touching.end(), a) != touching.end();
-    allowance_.push_back(touch ? cell.handContacts(checker_.world(), a) : ContactAllowance{});
+    // The hands that may touch the object: those approaching it, and those of the arm that do
+    // not move here (a hand holding the object while the arm's other hand changes its grasp).
+    ContactAllowance allowed;
+    for (int man : arm.manipulators)
+      if (std::find(touching.begin(), touching.end(), man) != touching.end() || still(cell.manipulator(man), joints)) {
+        const ContactAllowance h = cell.handContacts(checker_.world(), man);
+        allowed.insert(allowed.end(), h.begin(), h.end());
+      }
+    allowance_.push_back(std::move(allowed));
+    joints_.push_back(std::move(joints));
+    arm_q_.push_back(task.start[static_cast<std::size_t>(a)]);
   }
   lower_ = Eigen::Map<Eigen::VectorXd>(lo.data(), static_cast<long>(lo.size()));
   upper_ = Eigen::Map<Eigen::VectorXd>(hi.data(), static_cast<long>(hi.size()));
@@ -52,7 +77,7 @@ Eigen::VectorXd TransitPlanner::stacked(const std::vector<Eigen::VectorXd>& arms
   Eigen::VectorXd x(lower_.size());
   for (std::size_t k = 0; k < task_->moving.size(); ++k) {
     const auto& q = arms[static_cast<std::size_t>(task_->moving[k])];
-    x.segment(offsets_[k], q.size()) = q;
+    for (std::size_t j = 0; j < joints_[k].size(); ++j) x[offsets_[k] + static_cast<int>(j)] = q[joints_[k][j]];
   }
   return x;
 }
@@ -60,7 +85,7 @@ Eigen::VectorXd TransitPlanner::stacked(const std::vector<Eigen::VectorXd>& arms
 void TransitPlanner::unstack(const Eigen::VectorXd& x, std::vector<Eigen::VectorXd>& arms) const {
   for (std::size_t k = 0; k < task_->moving.size(); ++k) {
     auto& q = arms[static_cast<std::size_t>(task_->moving[k])];
-    q = x.segment(offsets_[k], q.size());
+    for (std::size_t j = 0; j < joints_[k].size(); ++j) q[joints_[k][j]] = x[offsets_[k] + static_cast<int>(j)];
   }
 }
 
@@ -69,8 +94,8 @@ bool TransitPlanner::free(const Eigen::VectorXd& x) {
   const Workcell& cell = *problem_.cell;
   for (std::size_t k = 0; k < task_->moving.size(); ++k) {
     const int a = task_->moving[k];
-    const int nq = cell.arms[static_cast<std::size_t>(a)].model->nq();
-    checker_.armPoses(a, x.segment(offsets_[k], nq), scratch_[k]);
+    for (std::size_t j = 0; j < joints_[k].size(); ++j) arm_q_[k][joints_[k][j]] = x[offsets_[k] + static_cast<int>(j)];
+    checker_.armPoses(a, arm_q_[k], scratch_[k]);
     if (!checker_.armFree(a, scratch_[k], &task_->X_WO, allowance_[k])) return false;
     for (int f = 0; f < static_cast<int>(cell.arms.size()); ++f)
       if (!fixed_poses_[static_cast<std::size_t>(f)].empty() &&

@@ -18,12 +18,16 @@
 
 namespace planner::plan3d {
 
-/// One transit task: where every arm starts, which arms move and where to.
+/// One transit task: where every arm starts, which arms (and which of their joints) move and
+/// where to.
 struct TransitTask {
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
   std::vector<Eigen::VectorXd> start;  ///< every arm's configuration; the fixed arms keep theirs
   std::vector<int> moving;             ///< arms that move
-  std::vector<Eigen::VectorXd> goal;   ///< per moving arm
+  std::vector<Eigen::VectorXd> goal;   ///< per moving arm (its joints that do not move as at the start)
+  /// Per moving arm, the q indices that move (a hand of the arm that holds keeps its joints);
+  /// empty, or shorter than `moving`: every joint of the arm.
+  std::vector<std::vector<int>> joints;
 };
 
 struct TransitStats {
@@ -45,11 +49,11 @@ class TransitPlanner {
   bool motionFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double step = 0);
   /// Every motion of a finished path is checked again at this step (rad), half the validator's.
   static constexpr double kFineStep = 0.0025;
-  /// Binds a task for free()/motionFree() without planning. `touching`: arms whose hands may
-  /// touch the object (on their approach to a grasp).
+  /// Binds a task for free()/motionFree() without planning. `touching`: manipulators whose
+  /// hands may touch the object (on their approach to a grasp).
   void bind(const TransitTask& task, const std::vector<int>& touching = {});
-  /// The bound task's moving arms' joints out of every arm's joint vector, stacked as the
-  /// composite configurations of plan() and motionFree() are; and back.
+  /// The bound task's moving joints out of every arm's joint vector, stacked as the composite
+  /// configurations of plan() and motionFree() are; and back.
   Eigen::VectorXd stacked(const std::vector<Eigen::VectorXd>& arms) const;
   void unstack(const Eigen::VectorXd& x, std::vector<Eigen::VectorXd>& arms) const;
   const TransitStats& stats() const { return stats_; }
@@ -68,7 +72,9 @@ class TransitPlanner {
   const TransitTask* task_ = nullptr;
   std::vector<LinkPoses> fixed_poses_;
   std::vector<int> offsets_;
+  std::vector<std::vector<int>> joints_;  ///< per moving arm: the q indices that move
   std::vector<ContactAllowance> allowance_;
+  std::vector<Eigen::VectorXd> arm_q_;  ///< per moving arm: scratch joint vector
   Eigen::VectorXd lower_, upper_;
   TransitStats stats_;
   std::vector<LinkPoses> scratch_;

@@ -46,10 +46,16 @@ void checkStateCollisions(Checker& k, const TaskState& state, const std::string&
 // Every arm's home must be collision-free with the object where it starts and ends (home is
 // where idle arms wait, thesis 4.1). Only collisions of that arm count here; the others are
 // reported with the states.
+bool holdsInState(const Workcell& cell, const TaskState& state, std::size_t a) {
+  for (int m : cell.arms[a].manipulators)
+    if (state.grasps.count(cell.manipulator(m).name)) return true;
+  return false;
+}
+
 void checkHomes(Checker& k) {
   for (std::size_t a = 0; a < k.cell.arms.size(); ++a) {
     for (const auto* state : {&k.cell.initial, &k.cell.goal}) {
-      if (state->grasps.count(k.cell.arms[a].name)) continue;
+      if (holdsInState(k.cell, *state, a)) continue;
       TaskState s = *state;
       s.config.arms[a] = k.cell.arms[a].home;
       const CollisionReport report =
@@ -64,20 +70,23 @@ void checkHomes(Checker& k) {
   }
 }
 
-// How many grasp locations arm `a` reaches collision-free with the object at `state`.
-int reachableGrasps(Checker& k, const TaskState& state, std::size_t a) {
+// How many grasp locations manipulator `m` reaches collision-free with the object at `state`
+// (the other arms at home).
+int reachableGrasps(Checker& k, const TaskState& state, std::size_t m) {
+  const Manipulator& man = k.cell.manipulators[m];
+  const auto a = static_cast<std::size_t>(man.arm);
   const auto& arm = k.cell.arms[a];
   int reachable = 0;
   for (std::size_t g = 0; g < k.cell.object.grasps.size(); ++g) {
     const IkResult ik =
-        arm.ik->track(k.cell.graspTarget(static_cast<int>(a), static_cast<int>(g), state.config.object), arm.home);
+        man.ik->track(k.cell.graspTarget(static_cast<int>(m), static_cast<int>(g), state.config.object), arm.home);
     if (!ik.ok()) continue;
     TaskState held;
     held.config = state.config;
     for (std::size_t b = 0; b < k.cell.arms.size(); ++b) held.config.arms[b] = k.cell.arms[b].home;
-    held.config.arms[a] = ik.q;
+    copyJoints(man.joints, ik.q, held.config.arms[a]);
     held.resting_on = state.resting_on;
-    held.grasps[arm.name] = k.cell.object.grasps[g].name;
+    held.grasps[man.name] = k.cell.object.grasps[g].name;
     if (!k.armPairs(k.context.check(held.config, k.cell.allowedContacts(*k.world, held), true), a).collision)
       ++reachable;
   }
@@ -89,10 +98,10 @@ int reachableGrasps(Checker& k, const TaskState& state, std::size_t a) {
 void checkReach(Checker& k, const TaskState& state, const std::string& what) {
   std::string summary;
   int total = 0;
-  for (std::size_t a = 0; a < k.cell.arms.size(); ++a) {
-    const int reachable = reachableGrasps(k, state, a);
+  for (std::size_t m = 0; m < k.cell.manipulators.size(); ++m) {
+    const int reachable = reachableGrasps(k, state, m);
     total += reachable;
-    summary += (summary.empty() ? "" : ", ") + k.cell.arms[a].name + " " + std::to_string(reachable) + "/" +
+    summary += (summary.empty() ? "" : ", ") + k.cell.manipulators[m].name + " " + std::to_string(reachable) + "/" +
                std::to_string(k.cell.object.grasps.size());
   }
   if (k.cell.object.grasps.empty()) return;
@@ -116,10 +125,10 @@ SceneCheck checkWorkcell(const Workcell& cell, const ScenePlaces* places) {
   checkHomes(k);
   checkReach(k, cell.initial, "initial");
   checkReach(k, cell.goal, "goal");
-  for (const auto& [arm_name, grasp_name] : cell.initial.grasps)
-    out.notes.push_back("initial: arm '" + arm_name + "' reaches grasp '" + grasp_name + "'");
-  for (const auto& [arm_name, grasp_name] : cell.goal.grasps)
-    out.notes.push_back("goal: arm '" + arm_name + "' reaches grasp '" + grasp_name + "'");
+  for (const auto& [name, grasp_name] : cell.initial.grasps)
+    out.notes.push_back("initial: " + cell.describeManipulator(name) + " reaches grasp '" + grasp_name + "'");
+  for (const auto& [name, grasp_name] : cell.goal.grasps)
+    out.notes.push_back("goal: " + cell.describeManipulator(name) + " reaches grasp '" + grasp_name + "'");
   return out;
 }
 

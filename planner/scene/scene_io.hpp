@@ -39,7 +39,7 @@ SceneDocument parseSceneDocument(const std::string& text, const std::string& nam
 /// Where a task state's parts were written.
 struct StatePlaces {
   SourcePlace state, object, resting_on;
-  std::map<std::string, SourcePlace> grasps;   ///< arm -> its grasp entry
+  std::map<std::string, SourcePlace> grasps;   ///< manipulator -> its grasp entry
   std::map<std::string, SourcePlace> configs;  ///< arm -> its configuration entry
   std::set<std::string> from_grasp;            ///< arms whose configuration is "grasp" (solved by IK)
 };
@@ -48,6 +48,7 @@ struct StatePlaces {
 struct ScenePlaces {
   std::string file;
   std::map<std::string, SourcePlace> arms;    ///< arm name -> its entry
+  std::map<std::string, SourcePlace> manipulators;  ///< manipulator name -> its arm's entry
   std::map<std::string, SourcePlace> grasps;  ///< grasp location name -> its entry
   StatePlaces initial, goal;
 };

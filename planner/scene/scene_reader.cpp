@@ -6,6 +6,7 @@
 
 #include "planner/core/error.hpp"
 #include "planner/core/format.hpp"
+#include "planner/ik/numeric_ik.hpp"
 #include "planner/model/kinematics.hpp"
 #include "planner/scene/detail/yaml_reader.hpp"
 #include "planner/scene/scene_io.hpp"
@@ -49,42 +50,137 @@ bool readArmModel(Context& c, const YAML::Node& a, const std::string& what, Work
     c.r.error(a["urdf"], what + ": " + e.what());
     return false;
   }
-  const auto ee = c.r.text(a["end_effector"], what + " end_effector");
-  if (!ee) return false;
-  arm.end_effector = *ee;
-  if (auto link = arm.model->findLink(*ee)) {
-    arm.end_effector_link = *link;
+  return true;
+}
+
+// The link of a frame named in an arm entry; false after reporting why not.
+bool readFrame(Context& c, const YAML::Node& node, const std::string& what, const std::string& urdf,
+               const WorkcellArm& arm, Manipulator& m) {
+  const auto frame = c.r.text(node, what + " frame");
+  if (!frame) return false;
+  m.frame = *frame;
+  if (auto link = arm.model->findLink(*frame)) {
+    m.link = *link;
     return true;
   }
   std::vector<std::string> names;
   for (int l = 0; l < arm.model->numLinks(); ++l) names.push_back(arm.model->link(l).name);
-  c.r.error(a["end_effector"], what + ": no frame '" + *ee + "' in " + *urdf + " (it has: " + join(names) + ")");
+  c.r.error(node, what + ": no frame '" + *frame + "' in " + urdf + " (it has: " + join(names) + ")");
   return false;
 }
 
-// The arm's IK solver and home configuration; false after reporting why not.
-bool readArmIkAndHome(Context& c, const YAML::Node& a, const std::string& what, const IkFactory& ik_factory,
-                      WorkcellArm& arm) {
-  std::string ik_kind = "auto";
-  if (a["ik"])
-    if (auto k = c.r.text(a["ik"], what + " ik")) ik_kind = *k;
+std::string jointNames(const KinematicModel& model, const std::vector<int>& q) {
+  std::vector<std::string> names;
+  for (int i : q) names.push_back(model.jointOfQ(i).name);
+  return join(names);
+}
+
+// The manipulator's IK from its kind; with `joints` (node not null) a numeric solver moves only
+// those, and any other solver must move exactly them. False after reporting why not.
+bool readManipulatorIk(Context& c, const YAML::Node& at, const YAML::Node* joints, const std::string& what,
+                       const std::string& kind, const IkFactory& ik_factory, const WorkcellArm& arm, Manipulator& m) {
   try {
-    arm.ik = ik_factory ? ik_factory(ik_kind, arm.model, arm.end_effector)
-                        : makeIkSolver(ik_kind, arm.model, arm.end_effector);
+    m.ik = ik_factory ? ik_factory(kind, arm.model, m.frame) : makeIkSolver(kind, arm.model, m.frame);
+    m.joints = m.ik->movedJoints();
+    if (!joints) return true;
+    const auto listed = c.r.jointList(*joints, *arm.model, what + " joints");
+    if (!listed) return false;
+    if (m.ik->method() == "numeric" && *listed != m.joints) {
+      NumericIkOptions options;
+      options.joints = *listed;
+      m.ik = std::make_shared<NumericIk>(arm.model, m.frame, options);
+      m.joints = m.ik->movedJoints();
+    } else if (*listed != m.joints) {
+      c.r.error(*joints, what + ": its " + m.ik->method() + " IK moves " + jointNames(*arm.model, m.joints) +
+                            ", not the joints listed (" + jointNames(*arm.model, *listed) + ")");
+      return false;
+    }
   } catch (const Error& e) {
-    c.r.error(a["ik"] ? a["ik"] : a, what + ": " + e.what());
+    c.r.error(at, what + ": " + e.what());
     return false;
   }
-  auto home = c.r.joints(a["home"], *arm.model, what + " home");
-  if (!home) return false;
-  arm.home = *home;
   return true;
+}
+
+// Two manipulators of one arm move joints of their own, and neither's frame moves with the
+// other's joints (so each one's IK holds whatever the other does).
+bool disjointJoints(Context& c, const YAML::Node& at, const std::string& arm_name, const KinematicModel& model,
+                    const std::vector<Manipulator>& ms) {
+  auto has = [](const std::vector<int>& list, int q) { return std::find(list.begin(), list.end(), q) != list.end(); };
+  for (std::size_t i = 0; i < ms.size(); ++i)
+    for (std::size_t j = 0; j < ms.size(); ++j) {
+      if (i == j) continue;
+      for (int q : ms[i].joints)
+        if (i < j && has(ms[j].joints, q)) {
+          c.r.error(at, "arm '" + arm_name + "': end effectors '" + ms[i].name + "' and '" + ms[j].name +
+                            "' both move joint '" + model.jointOfQ(q).name +
+                            "' (list each one's own joints with `joints:`)");
+          return false;
+        }
+      for (int q : model.chainTo(ms[i].link))
+        if (has(ms[j].joints, q)) {
+          c.r.error(at, "arm '" + arm_name + "': the frame of end effector '" + ms[i].name + "' moves with joint '" +
+                            model.jointOfQ(q).name + "', which end effector '" + ms[j].name + "' moves");
+          return false;
+        }
+    }
+  return true;
+}
+
+// The arm's manipulators: one `end_effector` (named after the arm) or a list `end_effectors`.
+bool readEndEffectors(Context& c, const YAML::Node& a, const std::string& what, const IkFactory& ik_factory,
+                      const WorkcellArm& arm, std::vector<Manipulator>& out) {
+  std::string arm_ik = "auto";
+  if (a["ik"])
+    if (auto k = c.r.text(a["ik"], what + " ik")) arm_ik = *k;
+  if (a["end_effector"] && a["end_effectors"]) {
+    c.r.error(a["end_effectors"], what + ": give either end_effector or end_effectors, not both");
+    return false;
+  }
+  if (!a["end_effector"] && !a["end_effectors"]) {
+    c.r.error(a, what + ": missing key 'end_effector' (or a list 'end_effectors')");
+    return false;
+  }
+  if (a["end_effector"]) {
+    Manipulator m;
+    m.name = arm.name;
+    if (!readFrame(c, a["end_effector"], what, a["urdf"].Scalar(), arm, m)) return false;
+    if (!readManipulatorIk(c, a["ik"] ? a["ik"] : a, nullptr, what, arm_ik, ik_factory, arm, m)) return false;
+    out.push_back(std::move(m));
+    return true;
+  }
+  const YAML::Node list = a["end_effectors"];
+  if (!list.IsSequence() || list.size() == 0) {
+    c.r.error(list, what + " end_effectors: expected a list of {name, frame, ik, joints}");
+    return false;
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node e = list[i];
+    const std::string w = what + " end effector " + std::to_string(i + 1);
+    if (!c.r.map(e, w, {"name", "frame", "ik", "joints"}, {"name", "frame"})) return false;
+    auto n = c.r.text(e["name"], w + " name");
+    if (!n) return false;
+    Manipulator m;
+    m.name = arm.name + "." + *n;
+    for (const auto& other : out)
+      if (other.name == m.name) return c.r.error(e["name"], w + ": the name '" + *n + "' is used twice"), false;
+    std::string kind = arm_ik;
+    if (e["ik"])
+      if (auto k = c.r.text(e["ik"], w + " ik")) kind = *k;
+    const std::string ew = what + " end effector '" + *n + "'";
+    const YAML::Node joints = e["joints"];
+    if (!readFrame(c, e["frame"], ew, a["urdf"].Scalar(), arm, m) ||
+        !readManipulatorIk(c, e["ik"] ? e["ik"] : e, joints ? &joints : nullptr, ew, kind, ik_factory, arm, m))
+      return false;
+    out.push_back(std::move(m));
+  }
+  return disjointJoints(c, list, arm.name, *arm.model, out);
 }
 
 void readArm(Context& c, const YAML::Node& a, std::size_t i, const IkFactory& ik_factory) {
   const std::string fallback = "arm " + std::to_string(i + 1);
-  if (!c.r.map(a, fallback, {"name", "urdf", "base", "end_effector", "ik", "home"},
-               {"name", "urdf", "end_effector", "home"}))
+  if (!c.r.map(a, fallback, {"name", "urdf", "base", "end_effector", "end_effectors", "ik", "home"},
+               {"name", "urdf", "home"}))
     return;
   WorkcellArm arm;
   const auto name = c.r.text(a["name"], fallback + " name");
@@ -98,7 +194,21 @@ void readArm(Context& c, const YAML::Node& a, std::size_t i, const IkFactory& ik
   c.places.arms[arm.name] = c.r.place(a);
   if (a["base"])
     if (auto X = c.r.pose(a["base"], what + " base")) arm.X_WB = *X;
-  if (!readArmModel(c, a, what, arm) || !readArmIkAndHome(c, a, what, ik_factory, arm)) return;
+  std::vector<Manipulator> ms;
+  if (!readArmModel(c, a, what, arm) || !readEndEffectors(c, a, what, ik_factory, arm, ms)) return;
+  auto home = c.r.joints(a["home"], *arm.model, what + " home");
+  if (!home) return;
+  arm.home = *home;
+  arm.end_effector = ms.front().frame;
+  arm.end_effector_link = ms.front().link;
+  arm.ik = ms.front().ik;
+  const int index = static_cast<int>(c.cell.arms.size());
+  for (auto& m : ms) {
+    m.arm = index;
+    arm.manipulators.push_back(static_cast<int>(c.cell.manipulators.size()));
+    c.places.manipulators[m.name] = c.r.place(a);
+    c.cell.manipulators.push_back(std::move(m));
+  }
   c.cell.arms.push_back(std::move(arm));
 }
 
@@ -239,21 +349,27 @@ void readRestingOn(Context& c, const YAML::Node& node, const std::string& what, 
   c.r.error(node, what + ": no obstacle '" + *s + "' to rest on (obstacles: " + join(names) + ")");
 }
 
+std::vector<std::string> manipulatorNames(const ScenePlaces& places) {
+  std::vector<std::string> names;
+  for (const auto& [n, p] : places.manipulators) names.push_back(n);
+  return names;
+}
+
 void readStateGrasps(Context& c, const YAML::Node& g, const std::string& what, TaskState& state, StatePlaces& sp) {
-  if (!c.r.map(g, what + " grasps", armNames(c.places))) return;
+  if (!c.r.map(g, what + " grasps", manipulatorNames(c.places))) return;
   for (const auto& kv : g) {
-    const std::string arm = kv.first.as<std::string>();
-    auto grasp = c.r.text(kv.second, what + " grasp of arm '" + arm + "'");
+    const std::string name = kv.first.as<std::string>();
+    auto grasp = c.r.text(kv.second, what + " grasp of " + c.cell.describeManipulator(name));
     if (!grasp) continue;
     if (c.cell.object.findGrasp(*grasp) < 0) {
       std::vector<std::string> names;
       for (const auto& gl : c.cell.object.grasps) names.push_back(gl.name);
       c.r.error(kv.second,
-                what + ": arm '" + arm + "' holds unknown grasp '" + *grasp + "' (grasps: " + join(names) + ")");
+                what + ": " + c.cell.describeManipulator(name) + " holds unknown grasp '" + *grasp + "' (grasps: " + join(names) + ")");
       continue;
     }
-    state.grasps[arm] = *grasp;
-    sp.grasps[arm] = c.r.place(kv.second);
+    state.grasps[name] = *grasp;
+    sp.grasps[name] = c.r.place(kv.second);
   }
 }
 
@@ -295,55 +411,62 @@ void readState(Context& c, const YAML::Node& node, const std::string& what, Task
 
 // ---- grasps of the states ------------------------------------------------------------------
 
-std::string ikTally(const WorkcellArm& arm, const Eigen::Isometry3d& target) {
+std::string ikTally(const Manipulator& m, const Eigen::VectorXd& home, const Eigen::Isometry3d& target) {
   // Every branch's verdict, and the target as it would be written in a scene file.
   std::map<std::string, int> verdicts;
-  for (int b = 0; b < arm.ik->numBranches(); ++b) ++verdicts[toString(arm.ik->solve(target, b, arm.home).status)];
+  for (int b = 0; b < m.ik->numBranches(); ++b) ++verdicts[toString(m.ik->solve(target, b, home).status)];
   std::string tally;
   for (const auto& [status, count] : verdicts)
     tally += (tally.empty() ? "" : ", ") + std::to_string(count) + " " + status;
   return tally;
 }
 
-// An arm that holds a grasp: "grasp" takes the IK solution nearest to home; given joint values
-// must put the end effector at the grasp.
+// A manipulator that holds a grasp: an arm set to "grasp" takes the IK solution nearest to its
+// configuration so far (home, or its other manipulators' grasps); given joint values must put
+// the manipulator's frame at the grasp.
 void resolveGrasp(Context& c, TaskState& state, const StatePlaces& sp, const std::string& what,
-                  const std::string& arm_name, const std::string& grasp_name) {
-  const int ai = c.cell.findArm(arm_name);
+                  const std::string& name, const std::string& grasp_name) {
+  const int mi = c.cell.findManipulator(name);
   const int gi = c.cell.object.findGrasp(grasp_name);
-  const auto& arm = c.cell.arms[static_cast<std::size_t>(ai)];
-  const Eigen::Isometry3d target = c.cell.graspTarget(ai, gi, state.config.object);
-  const IkResult ik = arm.ik->track(target, arm.home);
-  const SourcePlace at = sp.grasps.at(arm_name);
+  const Manipulator& m = c.cell.manipulator(mi);
+  const WorkcellArm& arm = c.cell.arms[static_cast<std::size_t>(m.arm)];
+  Eigen::VectorXd& q = state.config.arms[static_cast<std::size_t>(m.arm)];
+  const Eigen::Isometry3d target = c.cell.graspTarget(mi, gi, state.config.object);
+  const bool solve = sp.from_grasp.count(arm.name) > 0;
+  const IkResult ik = m.ik->track(target, solve ? q : arm.home);
+  const SourcePlace at = sp.grasps.at(name);
   if (!ik.ok()) {
-    c.r.error(at, what + ": arm '" + arm_name + "' cannot reach grasp '" + grasp_name + "' (" + arm.ik->method() +
-                      " IK, " + std::to_string(arm.ik->numBranches()) + " branches: " + ikTally(arm, target) +
+    c.r.error(at, what + ": " + c.cell.describeManipulator(name) + " cannot reach grasp '" + grasp_name + "' (" + m.ik->method() +
+                      " IK, " + std::to_string(m.ik->numBranches()) + " branches: " + ikTally(m, arm.home, target) +
                       "; target in the arm's base frame " + formatPose(target) + ")");
     return;
   }
-  if (sp.from_grasp.count(arm_name)) {
-    state.config.arms[static_cast<std::size_t>(ai)] = ik.q;
-  } else if (sp.configs.count(arm_name)) {
+  if (solve) {
+    copyJoints(m.joints, ik.q, q);
+  } else if (sp.configs.count(arm.name)) {
     KinematicData data(*arm.model);
-    const Eigen::Isometry3d X =
-        linkPose(*arm.model, data, state.config.arms[static_cast<std::size_t>(ai)], arm.end_effector_link);
+    const Eigen::Isometry3d X = linkPose(*arm.model, data, q, m.link);
     const double dp = (X.translation() - target.translation()).norm();
     const double dr = Eigen::AngleAxisd(X.linear().transpose() * target.linear()).angle();
     if (dp > 1e-3 || dr > 1e-2)
-      c.r.error(sp.configs.at(arm_name), what + ": arm '" + arm_name + "' holds grasp '" + grasp_name +
+      c.r.error(sp.configs.at(arm.name), what + ": " + c.cell.describeManipulator(name) + " holds grasp '" + grasp_name +
                                              "' but its joints put the end effector " + formatNumber(dp) + " m and " +
                                              formatNumber(dr / kDeg) + " deg away from it");
   } else {
-    c.r.error(at, what + ": arm '" + arm_name + "' holds grasp '" + grasp_name +
-                      "': set its configuration to 'grasp' (solved by IK) or to joint values at the grasp");
+    c.r.error(at, what + ": " + c.cell.describeManipulator(name) + " holds grasp '" + grasp_name + "': set arm '" + arm.name +
+                      "' to 'grasp' (solved by IK) or to joint values at the grasp");
   }
 }
 
 void resolveGrasps(Context& c, TaskState& state, const StatePlaces& sp, const std::string& what) {
-  for (const auto& [arm_name, grasp_name] : state.grasps) resolveGrasp(c, state, sp, what, arm_name, grasp_name);
-  for (const auto& arm_name : sp.from_grasp)
-    if (!state.grasps.count(arm_name))
+  for (const auto& [name, grasp_name] : state.grasps) resolveGrasp(c, state, sp, what, name, grasp_name);
+  for (const auto& arm_name : sp.from_grasp) {
+    bool holds = false;
+    for (int m : c.cell.arms[static_cast<std::size_t>(c.cell.findArm(arm_name))].manipulators)
+      holds = holds || state.grasps.count(c.cell.manipulator(m).name) > 0;
+    if (!holds)
       c.r.error(sp.configs.at(arm_name), what + ": arm '" + arm_name + "' is set to 'grasp' but holds no grasp");
+  }
 }
 
 }  // namespace

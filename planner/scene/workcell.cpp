@@ -21,6 +21,20 @@ int Workcell::findArm(const std::string& arm) const {
   return -1;
 }
 
+int Workcell::findManipulator(const std::string& name) const {
+  for (std::size_t i = 0; i < manipulators.size(); ++i)
+    if (manipulators[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+std::string Workcell::describeManipulator(const std::string& name) const {
+  return findArm(name) >= 0 ? "arm '" + name + "'" : "end effector '" + name + "'";
+}
+
+void copyJoints(const std::vector<int>& joints, const Eigen::VectorXd& from, Eigen::VectorXd& into) {
+  for (int j : joints) into[j] = from[j];
+}
+
 int Workcell::findObstacle(const std::string& obstacle) const {
   for (std::size_t i = 0; i < obstacles.size(); ++i)
     if (obstacles[i].name == obstacle) return static_cast<int>(i);
@@ -48,24 +62,24 @@ ContactAllowance Workcell::allowedContacts(const CollisionWorld& world, const Ta
   if (object_body < 0) return allowed;
   if (!state.resting_on.empty())
     if (auto support = world.findBody(state.resting_on)) allowed.emplace_back(object_body, *support);
-  for (const auto& [arm_name, grasp] : state.grasps) {
-    const int a = findArm(arm_name);
-    if (a < 0) continue;
-    const ContactAllowance hand = handContacts(world, a);
+  for (const auto& [name, grasp] : state.grasps) {
+    const int m = findManipulator(name);
+    if (m < 0) continue;
+    const ContactAllowance hand = handContacts(world, m);
     allowed.insert(allowed.end(), hand.begin(), hand.end());
   }
   return allowed;
 }
 
-ContactAllowance Workcell::handContacts(const CollisionWorld& world, int a) const {
+ContactAllowance Workcell::handContacts(const CollisionWorld& world, int m) const {
   ContactAllowance allowed;
   const int object_body = world.objectBody();
   if (object_body < 0) return allowed;
-  const auto& arm = arms.at(static_cast<std::size_t>(a));
-  const auto& model = *arm.model;
+  const int a = manipulator(m).arm;
+  const auto& model = *arms.at(static_cast<std::size_t>(a)).model;
   // The hand: the links rigidly attached to the end effector, up to the last movable joint,
   // and the link just before it (the fingers' palm may sit there).
-  int l = arm.end_effector_link;
+  int l = manipulator(m).link;
   while (l > 0 && model.joint(model.link(l).parent_joint).type == JointType::Fixed) l = model.link(l).parent_link;
   for (int k = 0; k < model.numLinks(); ++k) {
     if (!model.isAncestorOrSelf(l, k)) continue;
@@ -75,8 +89,8 @@ ContactAllowance Workcell::handContacts(const CollisionWorld& world, int a) cons
   return allowed;
 }
 
-Eigen::Isometry3d Workcell::graspTarget(int arm, int grasp, const Eigen::Isometry3d& X_WO) const {
-  return arms.at(static_cast<std::size_t>(arm)).X_WB.inverse() * X_WO *
+Eigen::Isometry3d Workcell::graspTarget(int m, int grasp, const Eigen::Isometry3d& X_WO) const {
+  return armOf(m).X_WB.inverse() * X_WO *
          object.grasps.at(static_cast<std::size_t>(grasp)).X_OG;
 }
 

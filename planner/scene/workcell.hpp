@@ -1,7 +1,8 @@
 #pragma once
-// A workcell (thesis section 2.1): arms with their IK, one movable object with grasp locations
-// and stable placements, static obstacles, and the initial and goal system configurations.
-// Loaded from the YAML scene format of docs/formats.md.
+// A workcell (thesis section 2.1): arms, each offering one or more manipulators (an end-effector
+// frame with its IK), one movable object with grasp locations and stable placements, static
+// obstacles, and the initial and goal system configurations. Loaded from the YAML scene format
+// of docs/formats.md.
 
 #include <Eigen/Geometry>
 #include <map>
@@ -22,11 +23,31 @@ struct WorkcellArm {
   KinematicModelPtr model;
   std::string urdf_path;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< the arm's base in the world
-  std::string end_effector;                                ///< frame that grasps
+  /// The first manipulator's frame, link and IK, for tools that use one end effector per arm
+  /// (the 2D planner, reach studies, timing).
+  std::string end_effector;
   int end_effector_link = -1;
   IkSolverPtr ik;
-  Eigen::VectorXd home;  ///< the non-obstructive configuration q_home (thesis 4.1)
+  Eigen::VectorXd home;            ///< the non-obstructive configuration q_home (thesis 4.1)
+  std::vector<int> manipulators;   ///< indices into Workcell::manipulators, in the scene's order
 };
+
+/// A manipulator (thesis 4.1): a frame of an arm that grasps, the IK that places it and the
+/// joints that IK moves (a robot's tool; one of a person's two palms). An arm written with one
+/// `end_effector` offers one manipulator named after the arm; `end_effectors:` offers several,
+/// named "arm.end_effector". Two manipulators of one arm move disjoint joints; the joints none
+/// of them moves stay where the arm's configuration has them (home, unless a state says).
+struct Manipulator {
+  std::string name;
+  int arm = -1;
+  std::string frame;
+  int link = -1;
+  IkSolverPtr ik;
+  std::vector<int> joints;  ///< q indices of the arm's model that `ik` moves, ascending
+};
+
+/// Copies the entries `joints` of `from` into `into` (both an arm's configuration).
+void copyJoints(const std::vector<int>& joints, const Eigen::VectorXd& from, Eigen::VectorXd& into);
 
 /// A grasp location: the pose X_OG of the end-effector frame G in the object frame O.
 struct GraspLocation {
@@ -68,7 +89,7 @@ struct Obstacle {
 /// The initial or goal state of the task.
 struct TaskState {
   SystemConfig config;
-  std::map<std::string, std::string> grasps;  ///< arm name -> grasp location holding the object
+  std::map<std::string, std::string> grasps;  ///< manipulator name -> grasp location holding the object
   std::string resting_on;                     ///< obstacle the object rests on ("" if held or free)
 };
 
@@ -77,12 +98,20 @@ struct Workcell {
   std::string source;  ///< the scene file
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);
   std::vector<WorkcellArm> arms;
+  std::vector<Manipulator> manipulators;  ///< every arm's, arm by arm
   MovableObject object;
   std::vector<Obstacle> obstacles;
   TaskState initial;
   TaskState goal;
 
   int findArm(const std::string& name) const;
+  int findManipulator(const std::string& name) const;
+  /// For messages: "arm 'left'" (an arm's one manipulator) or "end effector 'person.right_palm'".
+  std::string describeManipulator(const std::string& name) const;
+  const Manipulator& manipulator(int index) const { return manipulators.at(static_cast<std::size_t>(index)); }
+  const WorkcellArm& armOf(int manipulator_index) const {
+    return arms.at(static_cast<std::size_t>(manipulator(manipulator_index).arm));
+  }
   int findObstacle(const std::string& name) const;
   /// Degrees of freedom of the composite C-space: every arm's plus the object's six.
   int dof() const;
@@ -92,12 +121,12 @@ struct Workcell {
   /// Contacts a state allows: the grasping arms' hands against the object, and the object on
   /// its support.
   ContactAllowance allowedContacts(const CollisionWorld& world, const TaskState& state) const;
-  /// The pairs (object, hand link) of arm `arm`: its end effector's links up to the last
-  /// movable joint and beyond (fingers), which may touch the object it grasps.
-  ContactAllowance handContacts(const CollisionWorld& world, int arm) const;
-  /// X_BG: where arm `arm` must put its end effector, in its base frame, to hold the object at
-  /// X_WO with grasp location `grasp`.
-  Eigen::Isometry3d graspTarget(int arm, int grasp, const Eigen::Isometry3d& X_WO) const;
+  /// The pairs (object, hand link) of manipulator `m`: its frame's links up to the last movable
+  /// joint and beyond (fingers), which may touch the object it grasps.
+  ContactAllowance handContacts(const CollisionWorld& world, int m) const;
+  /// X_BG: where manipulator `m` must put its frame, in its arm's base frame, to hold the object
+  /// at X_WO with grasp location `grasp`.
+  Eigen::Isometry3d graspTarget(int m, int grasp, const Eigen::Isometry3d& X_WO) const;
 };
 
 struct SceneCheck {

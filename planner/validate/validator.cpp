@@ -123,7 +123,7 @@ void checkEnds(Checker& k) {
   }
 }
 
-// The working arms of a segment: (arm, grasp location), with the state they make.
+// The working manipulators of a segment: (manipulator, grasp location), with the state they make.
 std::vector<std::pair<int, int>> segmentHolders(Checker& k, std::size_t si, TaskState& state) {
   const PathSegment& seg = k.path.segments[si];
   std::vector<std::pair<int, int>> holders;
@@ -132,11 +132,11 @@ std::vector<std::pair<int, int>> segmentHolders(Checker& k, std::size_t si, Task
     if (seg.grasps.empty())
       k.problem(Kind::Grasps, "segment " + std::to_string(si) + ": a transfer path without working arms", s);
     for (const auto& g : seg.grasps) {
-      const int a = k.cell.findArm(g.arm), gi = k.cell.object.findGrasp(g.grasp);
+      const int a = k.cell.findManipulator(g.arm), gi = k.cell.object.findGrasp(g.grasp);
       if (a < 0 || gi < 0) {
         k.problem(
             Kind::Grasps,
-            "segment " + std::to_string(si) + ": unknown " + (a < 0 ? "arm '" + g.arm : "grasp '" + g.grasp) + "'", s);
+            "segment " + std::to_string(si) + ": unknown " + (a < 0 ? "arm or end effector '" + g.arm : "grasp '" + g.grasp) + "'", s);
         continue;
       }
       holders.emplace_back(a, gi);
@@ -146,10 +146,10 @@ std::vector<std::pair<int, int>> segmentHolders(Checker& k, std::size_t si, Task
     k.problem(Kind::Grasps, "segment " + std::to_string(si) + ": a transit path lists grasps", s);
   }
   for (const auto& g : seg.holding) {
-    const int a = k.cell.findArm(g.arm), gi = k.cell.object.findGrasp(g.grasp);
+    const int a = k.cell.findManipulator(g.arm), gi = k.cell.object.findGrasp(g.grasp);
     if (a < 0 || gi < 0) {
       k.problem(Kind::Grasps,
-                "segment " + std::to_string(si) + ": unknown " + (a < 0 ? "arm '" + g.arm : "grasp '" + g.grasp) +
+                "segment " + std::to_string(si) + ": unknown " + (a < 0 ? "arm or end effector '" + g.arm : "grasp '" + g.grasp) +
                     "' among the holding arms",
                 s);
       continue;
@@ -169,7 +169,7 @@ std::vector<std::pair<int, int>> nearbyGrasps(const Checker& k, std::size_t si) 
     if (n >= segs.size()) continue;
     for (const auto* list : {&segs[n].grasps, &segs[n].holding})
       for (const auto& g : *list) {
-        const int a = k.cell.findArm(g.arm), gi = k.cell.object.findGrasp(g.grasp);
+        const int a = k.cell.findManipulator(g.arm), gi = k.cell.object.findGrasp(g.grasp);
         if (a >= 0 && gi >= 0) out.emplace_back(a, gi);
       }
   }
@@ -184,9 +184,12 @@ struct SegmentChecks {
   CollisionContext& context;
   std::vector<KinematicData>& kin;
 
-  Eigen::Isometry3d endEffector(int a, const Eigen::VectorXd& q) {
-    const WorkcellArm& arm = k.cell.arms[static_cast<std::size_t>(a)];
-    return linkPose(*arm.model, kin[static_cast<std::size_t>(a)], q, arm.end_effector_link, arm.X_WB);
+  // Where manipulator m's frame is at configuration q.
+  Eigen::Isometry3d endEffector(int m, const SystemConfig& q) {
+    const Manipulator& man = k.cell.manipulator(m);
+    const WorkcellArm& arm = k.cell.arms[static_cast<std::size_t>(man.arm)];
+    return linkPose(*arm.model, kin[static_cast<std::size_t>(man.arm)], q.arms[static_cast<std::size_t>(man.arm)],
+                    man.link, arm.X_WB);
   }
 
   // Halfway to this configuration the arms and the object are interpolated separately: how far
@@ -197,31 +200,32 @@ struct SegmentChecks {
                const std::vector<std::pair<int, int>>& holders) {
     const SystemConfig mid = interpolate(prev, q, 0.5);
     for (const auto& [a, gi] : holders) {
-      const Eigen::Isometry3d X_WE = endEffector(a, mid.arms[static_cast<std::size_t>(a)]);
+      const Eigen::Isometry3d X_WE = endEffector(a, mid);
       const Eigen::Isometry3d X_WG = mid.object * k.cell.object.grasps[static_cast<std::size_t>(gi)].X_OG;
       const double e = (X_WE.translation() - X_WG.translation()).norm();
       k.report.worst_midstep_error = std::max(k.report.worst_midstep_error, e);
       if (e > k.options.midstep_tolerance)
         k.problemAt(Kind::GraspLost, si, ci,
-                    "arm '" + k.cell.arms[static_cast<std::size_t>(a)].name + "' is " + number(e) +
+                    k.cell.describeManipulator(k.cell.manipulator(a).name) + " is " + number(e) +
                         " m off its grasp halfway from the previous configuration (it lets go in between)",
-                    {k.cell.arms[static_cast<std::size_t>(a)].name});
+                    {k.cell.armOf(a).name});
     }
   }
 
   void grasps(std::size_t si, std::size_t ci, const SystemConfig& q, const std::vector<std::pair<int, int>>& holders) {
     for (const auto& [a, gi] : holders) {
-      const WorkcellArm& arm = k.cell.arms[static_cast<std::size_t>(a)];
-      const Eigen::Isometry3d X_WE = endEffector(a, q.arms[static_cast<std::size_t>(a)]);
+      const std::string& arm = k.cell.armOf(a).name;
+      const Eigen::Isometry3d X_WE = endEffector(a, q);
       const Eigen::Isometry3d X_WG = q.object * k.cell.object.grasps[static_cast<std::size_t>(gi)].X_OG;
       const double dp = (X_WE.translation() - X_WG.translation()).norm();
       const double dr = Eigen::AngleAxisd(X_WE.linear().transpose() * X_WG.linear()).angle();
       k.report.worst_grasp_error = std::max({k.report.worst_grasp_error, dp, dr});
       if (dp > k.options.fk_tolerance || dr > k.options.fk_tolerance)
         k.problemAt(Kind::GraspLost, si, ci,
-                    "arm '" + arm.name + "' is " + number(dp) + " m and " + number(dr) + " rad away from grasp '" +
-                        k.cell.object.grasps[static_cast<std::size_t>(gi)].name + "' on the object it carries",
-                    {arm.name});
+                    k.cell.describeManipulator(k.cell.manipulator(a).name) + " is " + number(dp) + " m and " +
+                        number(dr) + " rad away from grasp '" + k.cell.object.grasps[static_cast<std::size_t>(gi)].name +
+                        "' on the object it carries",
+                    {arm});
     }
   }
 
@@ -232,7 +236,7 @@ struct SegmentChecks {
                                const std::vector<std::pair<int, int>>& nearby) {
     ContactAllowance out = base;
     for (const auto& [a, gi] : nearby) {
-      const Eigen::Isometry3d X_WE = endEffector(a, q.arms[static_cast<std::size_t>(a)]);
+      const Eigen::Isometry3d X_WE = endEffector(a, q);
       const Eigen::Isometry3d X_WG = q.object * k.cell.object.grasps[static_cast<std::size_t>(gi)].X_OG;
       if ((X_WE.translation() - X_WG.translation()).norm() <= k.options.approach_distance &&
           Eigen::AngleAxisd(X_WE.linear().transpose() * X_WG.linear()).angle() <= k.options.approach_angle) {

@@ -95,7 +95,7 @@ TEST(Plan3dScene, ErrorsNameTheFileLineAndValue) {
   EXPECT_NE(errorOf(withPlan3d("puma_handover", "plan3d:\n  payload: {lefty: 2}\n")).find("test.yaml:"),
             std::string::npos);
   const std::string unknown_arm = errorOf(withPlan3d("puma_handover", "plan3d:\n  payload: {lefty: 2}\n"));
-  EXPECT_NE(unknown_arm.find("no arm 'lefty' (the scene has left, right, far)"), std::string::npos) << unknown_arm;
+  EXPECT_NE(unknown_arm.find("no arm or end effector 'lefty' (the scene has left, right, far)"), std::string::npos) << unknown_arm;
   const std::string bad_location =
       errorOf(withPlan3d("puma_handover", "plan3d:\n  grasp_classes:\n    - {working: 1, locations: [top, plus_y]}\n"));
   EXPECT_NE(bad_location.find("no grasp location 'top' on the object"), std::string::npos) << bad_location;

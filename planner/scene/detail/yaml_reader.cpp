@@ -143,6 +143,26 @@ std::optional<Eigen::Isometry3d> Reader::inlinePose(const YAML::Node& node, cons
 
 // The q index of a joint a scene names, or nothing after saying why (a mimic joint, an unknown
 // or fixed one).
+std::optional<std::vector<int>> Reader::jointList(const YAML::Node& node, const KinematicModel& model,
+                                                  const std::string& what) {
+  if (!node.IsSequence() || node.size() == 0) {
+    error(node, what + ": expected a list of joint names");
+    return std::nullopt;
+  }
+  std::vector<int> out;
+  for (const auto& item : node) {
+    const auto qi = namedJoint(item, model, what);
+    if (!qi) return std::nullopt;
+    if (std::find(out.begin(), out.end(), *qi) != out.end()) {
+      error(item, what + ": joint '" + item.Scalar() + "' is named twice");
+      return std::nullopt;
+    }
+    out.push_back(*qi);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 std::optional<int> Reader::namedJoint(const YAML::Node& key, const KinematicModel& model, const std::string& what) {
   const std::string name = key.IsScalar() ? key.Scalar() : std::string("?");
   const auto j = model.findJoint(name);

@@ -62,6 +62,9 @@ class Reader {
   /// order, or a map from joint names to values where unnamed joints are at zero (handy for
   /// figures with dozens of joints). Mimic joints are named by their leader.
   std::optional<Eigen::VectorXd> joints(const YAML::Node& node, const KinematicModel& model, const std::string& what);
+  /// A list of joint names: their q indices, ascending (each named once; no mimic followers).
+  std::optional<std::vector<int>> jointList(const YAML::Node& node, const KinematicModel& model,
+                                            const std::string& what);
 
  private:
   std::optional<Shape> shapeGeometry(const YAML::Node& s, const std::string& w, bool& ok);
