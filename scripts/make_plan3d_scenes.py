@@ -12,6 +12,9 @@ z axis into the face, each point also turned a quarter turn about the approach):
 - general6r_bar.yaml: a long bar turned half a turn and set down again (the swap of figure 4.2:
   the arms' grasp locations exchange ends).
 - general6r_tee.yaml: a T-shaped object passed from one arm to another across the cell.
+- general6r_wheel.yaml: a giant wheel on an axle turned one and a quarter turns by all three
+  arms, letting go and taking new handles on the way (the wheel stays put on its axle: the
+  thesis's static grasp assignment with no arms).
 
 The scenes are deterministic text; the numbers below are this project's own layout, not the
 thesis's (which does not give its cells' dimensions).
@@ -217,7 +220,51 @@ def tee():
         view_block((2.4, -2.0, 1.8), (0.2, 0.0, 0.6), "Three general 6R arms pass a T-shaped object from one to another")])
 
 
+def wheel():
+    arms = [("a", (-0.5, -0.65, 0), 90), ("b", (0.0, -0.8, 0), 90), ("c", (0.5, -0.65, 0), 90)]
+    names = [a[0] for a in arms]
+    radius, rim, handle = 0.3, 0.24, (0.04, 0.04, 0.08)
+    red, grey = (0.75, 0.20, 0.18), (0.35, 0.35, 0.38)
+    # Object frame: z along the axle (out of the front face, toward the arms); handles on the front.
+    spots = [(rim, 0), (0, rim), (-rim, 0), (0, -rim)]
+    obj = ["object:", "  name: wheel", "  mass: 10", "  shapes:",
+           f"    - {{cylinder: {{radius: {fmt(radius)}, length: 0.04}}, color: {vec(red)}}}"]
+    for x, y in spots:
+        obj.append(f"    - {{box: {vec(handle)}, xyz: {vec((x, y, 0.06))}, color: {vec(grey)}}}")
+    obj += ["  # 4 grasp locations: the tool frame (z = approach, into the handle's tip) in the wheel's frame.",
+            "  grasps:"]
+    for k, (x, y) in enumerate(spots):
+        obj.append(f"    - {{name: handle{k}, xyz: {vec((x, y, 0.10))}, rpy: [180, 0, {90 * k}]}}")
+    obj += ["  # On its axle: it only turns about its own z axis, and stays put when no arm holds it.",
+            "  mounted: {on: axle, axis: [0, 0, 1]}"]
+    centre = (0.0, -0.15, 0.8)
+    axle = ["  - name: axle", "    shapes:",
+            f"      - {{cylinder: {{radius: 0.025, length: 0.34}}, xyz: {vec((0, centre[1] + 0.17, centre[2]))}, "
+            f"rpy: [90, 0, 0], color: {vec(grey)}}}",
+            f"      - {{box: [0.1, 0.1, {fmt(centre[2] + 0.05)}], xyz: {vec((0, centre[1] + 0.36, (centre[2] + 0.05) / 2))}, "
+            f"color: {vec(grey)}}}"]
+    obstacles = ["obstacles:"] + axle + obstacles_block([FLOOR])[1:]
+    start = ["initial:", f"  object: {{xyz: {vec(centre)}, rpy: [90, 0, 0]}}", "  resting_on: axle",
+             "  arms: {" + ", ".join(f"{a}: home" for a in names) + "}"]
+    goal = ["goal:", "  turned: 450     # one and a quarter turns about the axle; the goal pose follows",
+            "  resting_on: axle", "  arms: {" + ", ".join(f"{a}: home" for a in names) + "}"]
+    plan = ["plan3d:", "  workspace: {min: [-0.6, -0.6, 0.3], max: [0.6, 0.3, 1.3]}",
+            "  grasp_classes:",
+            "    # The wheel needs all three arms to turn it (the thesis's class); the axle bears its weight.",
+            "    - {name: three arms, manipulators: [a, b, c], working: 3, branches: [0, 1], kind: motion}"]
+    write("general6r_wheel.yaml", [
+        "# Three general 6R arms (thesis section 4.6.1, figure 4.5): a giant wheel on its axle turned one",
+        "# and a quarter turns. All three arms turn it; no arm can follow it all the way round, so on the",
+        "# way they let go and take other handles while the axle holds the wheel (a static grasp with no",
+        "# arms). Written by scripts/make_plan3d_scenes.py. Format: docs/formats.md. Lengths in metres,",
+        "# angles in degrees.",
+        "name: general6r_wheel"], [
+        arms_block(arms), obj, obstacles, start, goal, plan,
+        view_block((1.6, -2.8, 1.9), (0.0, -0.2, 0.7), "Three general 6R arms turn a giant wheel one and a quarter turns")])
+
+
 if __name__ == "__main__":
     window()
     bar()
     tee()
+    wheel()

@@ -19,8 +19,8 @@ namespace taskanim::cli {
 namespace {
 
 const char* kPlanHelp =
-    "usage: taskanim plan SCENE.yaml -o RESULT.json [--seed N] [--time-limit S] [--timing] [--video OUT.mp4]\n"
-    "                     [--sheet OUT.png]\n\n"
+    "usage: taskanim plan SCENE.yaml -o RESULT.json [--seed N] [--time-limit S] [--threads N] [--timing]\n"
+    "                     [--video OUT.mp4] [--sheet OUT.png]\n\n"
     "Plans a manipulation path for any number of arms with IK and one movable object in 3D (thesis\n"
     "chapter 4): RPP* finds the object's path over its configuration grid such that motion grasp\n"
     "assignments can carry it, the transfer paths are extracted into a layered graph, and transit paths\n"
@@ -31,6 +31,8 @@ const char* kPlanHelp =
     "  -o, --output FILE   the manipulation path (JSON, docs/formats.md \"Manipulation paths\")\n"
     "  --seed N            seed of every random choice (default 1); same scene and seed, same bytes\n"
     "  --time-limit S      give up after S seconds (default 60)\n"
+    "  --threads N         object path attempts run at once (default 1); the result is the same on any\n"
+    "                      number of threads (the lowest attempt that succeeds wins)\n"
     "  --timing            time-optimal times for every configuration (torque limits; one-arm transfers\n"
     "                      keep the object from slipping; several arms: the closed chain), played at\n"
     "                      real speed by --video and taskanim render --path\n"
@@ -98,6 +100,12 @@ std::optional<int> readPlanArgs(const Args& args, PlanArgs& a) {
     const auto s = toDouble(v);
     if (!s || *s <= 0 || *s > 86400) return "--time-limit '" + v + "': expected seconds in (0, 86400]";
     a.time_limit = *s;
+    return std::string();
+  });
+  table.value("--threads", [&](const std::string& v) {
+    const auto n = toInt(v);
+    if (!n || *n < 1 || *n > 64) return "--threads '" + v + "': expected a whole number in 1..64";
+    a.options.threads = *n;
     return std::string();
   });
   addPlaybackOptions(table, a.play);

@@ -13,7 +13,10 @@ Termination Termination::after(double seconds) {
 }
 
 Termination& Termination::orWhen(std::function<bool()> cancelled) {
-  cancelled_ = std::move(cancelled);
+  if (cancelled_)
+    cancelled_ = [before = std::move(cancelled_), also = std::move(cancelled)] { return before() || also(); };
+  else
+    cancelled_ = std::move(cancelled);
   return *this;
 }
 

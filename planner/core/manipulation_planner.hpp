@@ -22,7 +22,8 @@ class Termination {
   Termination() = default;
   /// Stops `seconds` after now (from the moment this object is made).
   static Termination after(double seconds);
-  /// Also stops once `cancelled` returns true (called from the planning thread).
+  /// Also stops once `cancelled` returns true (called from the planning threads; on top of any
+  /// earlier condition).
   Termination& orWhen(std::function<bool()> cancelled);
 
   bool timedOut() const;

@@ -18,7 +18,8 @@ constexpr int kChangeDepth = 6;
 // Changes of grasp tried per object path before the planner gives it up for another: the
 // depth-first walk over layers grows as (candidates x change points) ^ layers otherwise.
 constexpr int kChangeBudget = 20;
-constexpr double kRetreatJump = 0.5;  // rad: a retreat farther than this in joint space is refused
+constexpr double kRetreatJump = 0.5;
+constexpr double kLongestTurn = 0.75 * M_PI;  // rad: a mounted object's longest straight turn  // rad: a retreat farther than this in joint space is refused
 
 // Steps of at most dp (m) and dr (rad) for the straight object motion a -> b; at least one.
 int stepsBetween(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double dp, double dr) {
@@ -403,12 +404,13 @@ std::optional<std::vector<SystemConfig>> PathBuilder::connect(const SystemConfig
   return out;
 }
 
-// The arms of `s` other than m hold the object still (by payload), or it rests on its support.
+// The object rests on its support, or the arms of `s` other than m hold it still (by payload).
 bool PathBuilder::restHolds(const GraspAssignment& s, int m, bool resting) const {
+  if (resting) return true;  // the support holds it whoever lets go
   GraspAssignment rest;
   for (const auto& w : s.working)
     if (w.manipulator != m) rest.working.push_back(w);
-  if (rest.working.empty()) return resting;
+  if (rest.working.empty()) return false;
   return problem_.payload.classify(rest).has_value();
 }
 
@@ -440,7 +442,8 @@ bool locationTaken(const GraspAssignment& s, int location) {
 }  // namespace
 
 // The changes of grasp one step from `s` toward `goal`, one arm at a time, while the others
-// hold the object (or it rests): a working arm moves to its grasp in `goal` or lets go; a free
+// hold the object (or it rests): a working arm moves to its grasp in `goal` or, when `goal`
+// does not use it or its grasp there is taken, lets go; a free
 // arm takes its grasp in `goal`, or, if `goal` does not use it, any free location as a helper
 // (the third arm that holds while two rearrange, figure 4.2).
 std::vector<GraspAssignment> PathBuilder::changesFrom(const GraspAssignment& s, const GraspAssignment& goal,
@@ -459,8 +462,10 @@ std::vector<GraspAssignment> PathBuilder::changesFrom(const GraspAssignment& s, 
     if (now && target && *now == *target) continue;
     if (now) {
       if (!restHolds(s, m, resting)) continue;
-      if (target && !locationTaken(s, target->location)) consider(with(s, m, target));
-      if (!target) consider(with(s, m, nullptr));
+      if (target && !locationTaken(s, target->location))
+        consider(with(s, m, target));
+      else  // not wanted in `goal`, or its place there is taken: it lets go (and comes back later)
+        consider(with(s, m, nullptr));
     } else if (target) {
       if (!locationTaken(s, target->location)) consider(with(s, m, target));
     } else if (!someone_may_let_go) {
@@ -575,6 +580,10 @@ bool PathBuilder::changeGrasp(int from, int to, SystemConfig& at) {
 
 // Whether g carries the object along the straight motion a -> b, checked at grid steps.
 bool PathBuilder::carriedAlong(int g, const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  // A mounted object's straight motion is the shorter turn: a shortcut over half a turn or more
+  // would turn it back the other way.
+  if (problem_.cell->object.mount.mounted() && Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle() > kLongestTurn)
+    return false;
   const int n = stepsBetween(a, b, problem_.settings.positionStep(), problem_.settings.rotationStep());
   ObjectCheck prev(a);
   for (int k = 1; k <= n; ++k) {

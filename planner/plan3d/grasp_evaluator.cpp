@@ -67,6 +67,8 @@ ContactAllowance GraspEvaluator::handsOf(int a, const GraspAssignment& g) const 
 
 int GraspEvaluator::supportAt(const Eigen::Isometry3d& X_WO) const {
   const Workcell& cell = *problem_.cell;
+  if (cell.object.mount.mounted())  // held by its mount wherever it has turned to
+    if (auto b = world_->findBody(cell.object.mount.on)) return *b;
   for (const TaskState* s : {&cell.initial, &cell.goal})
     if (!s->resting_on.empty() && samePose(X_WO, s->config.object))
       if (auto b = world_->findBody(s->resting_on)) return *b;
@@ -188,7 +190,10 @@ bool GraspEvaluator::sweptFree(const Eigen::Isometry3d& a, const Eigen::Isometry
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
     X.linear() = qa.slerp(t, qb).toRotationMatrix();
     X.translation() = (1 - t) * a.translation() + t * b.translation();
-    if (!checker_.objectFree(X)) return false;  // between grid configurations it touches nothing
+    // Between grid configurations it touches nothing (but a mounted object its mount).
+    ContactAllowance allowed;
+    if (const int support = supportAt(X); support >= 0) allowed.emplace_back(world_->objectBody(), support);
+    if (!checker_.objectFree(X, allowed)) return false;
   }
   return true;
 }

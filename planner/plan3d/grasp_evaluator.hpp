@@ -82,7 +82,8 @@ class GraspEvaluator {
   BodyChecker& checker() { return checker_; }
   const EvaluatorStats& stats() const { return stats_; }
   const Plan3dProblem& problem() const { return problem_; }
-  /// The support the object may touch at X_WO (the scene's start or goal), or -1.
+  /// The support the object may touch at X_WO, or -1: the scene's start or goal support there;
+  /// a mounted object's mount everywhere (it rests on it wherever it has turned to).
   int supportAt(const Eigen::Isometry3d& X_WO) const;
 
  private:

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 namespace planner::plan3d {
@@ -189,8 +190,62 @@ void ObjectSearch::backtrack(Path& path, const std::vector<Path>& walks) {
   gradient(path);
 }
 
+// A mounted object turns about its axis only, so its path is the turn from the initial pose to
+// the goal (by the goal's `turned`, else the shorter way) in grid steps. Where GL carries it no
+// further, GL is reset there (a regrasp: the mount holds the object meanwhile); where a reset
+// adds nothing, the search steps back a node for a reset there (each a backtrack).
+ObjectSearchResult ObjectSearch::turn() {
+  const Workcell& cell = *eval_.problem().cell;
+  const Mount& mount = cell.object.mount;
+  const Eigen::Isometry3d X0 = cell.initial.config.object;
+  const double total = std::isnan(cell.goal.turned) ? mount.turnBetween(X0, goal_).value_or(0.0) : cell.goal.turned;
+  const int n = std::max(1, static_cast<int>(std::ceil(std::abs(total) / dr_ - 1e-9)));
+  auto pose = [&](std::size_t k) {
+    return static_cast<int>(k) >= n ? goal_
+                                    : Eigen::Isometry3d(X0 * Eigen::AngleAxisd(total * static_cast<double>(k) / n, mount.axis));
+  };
+  Path path(1);
+  path[0].X_WO = X0;
+  path[0].reset = eval_.holding(check(X0), false);
+  if (path[0].reset.empty()) {
+    result_.status = ObjectSearchStatus::NoGraspAtStart;
+    result_.reason = "no motion grasp assignment holds the object at its initial configuration";
+    return result_;
+  }
+  while (static_cast<int>(path.size()) <= n && !stop_.stop()) {
+    if (step(path, pose(path.size()))) {
+      ++result_.gradient_steps;
+      continue;
+    }
+    bool reset = resetGl(path);
+    while (!reset && path.size() > 1 &&
+           ++result_.backtracks <= static_cast<std::size_t>(eval_.problem().settings.backtracks)) {
+      path.pop_back();
+      have_last_ = false;
+      reset = resetGl(path);
+    }
+    if (!reset) break;
+  }
+  const double reached = total * static_cast<double>(path.size() - 1) / n;
+  if (static_cast<int>(path.size()) > n) {
+    result_.status = ObjectSearchStatus::Found;
+    result_.path = std::move(path);
+  } else if (stop_.stop()) {
+    result_.status = ObjectSearchStatus::Stopped;
+    result_.reason = "stopped before the object reached its goal";
+  } else {
+    char text[160];
+    std::snprintf(text, sizeof text, "no motion grasp assignment turns the object on from %.1f deg of the %.1f deg to go, "
+                  "even after regrasps", reached * 180 / M_PI, total * 180 / M_PI);
+    result_.status = ObjectSearchStatus::NotFound;
+    result_.reason = text;
+  }
+  return result_;
+}
+
 ObjectSearchResult ObjectSearch::run() {
   const Workcell& cell = *eval_.problem().cell;
+  if (cell.object.mount.mounted()) return turn();
   ObjectCheck start(cell.initial.config.object), goal(goal_);
   ObjectNode first;
   first.X_WO = start.X_WO;

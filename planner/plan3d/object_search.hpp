@@ -6,7 +6,9 @@
 // neighbours. A neighbour is adjacent when some assignment of the grasp assignment list GL
 // carries the object to it; GL narrows as the object moves. Stuck for want of assignments, GL is
 // reset at q_best to every motion assignment holding there (a regrasp); stuck in a local minimum,
-// random walks escape it, and after K failed escapes the search backtracks.
+// random walks escape it, and after K failed escapes the search backtracks. A mounted object
+// (a wheel on its axle) only turns: its path is the turn to the goal in grid steps, with resets
+// where GL runs out and steps back to earlier nodes for a reset there.
 
 #include <Eigen/Geometry>
 #include <vector>
@@ -43,6 +45,7 @@ class ObjectSearch {
   ObjectSearchResult run();
 
  private:
+  ObjectSearchResult turn();
   using Path = std::vector<ObjectNode>;
   bool step(Path& path, const Eigen::Isometry3d& X);
   bool lineStep(Path& path, std::size_t point);

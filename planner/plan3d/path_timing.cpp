@@ -55,6 +55,12 @@ ArmPath armPath(const Workcell& cell, int m, const Dense& d) {
   return ArmPath{arm.name, arm.model, arm.X_WB, timing::CubicSpline(knots, values, ends)};
 }
 
+// The mass the arms carry: none of a mounted object's, whose mount bears its weight (the arms
+// turn it against its inertia only; a balanced wheel is assumed).
+double carriedMass(const Workcell& cell) {
+  return cell.object.mount.mounted() ? 0.0 : cell.object.mass;
+}
+
 timing::Contact contactOf(const std::string& name, const PathTimingOptions& o, bool no_slip) {
   return timing::Contact{name, o.friction, no_slip};
 }
@@ -65,7 +71,7 @@ std::unique_ptr<PathDynamics> carrying(const Workcell& cell, int m, int g, const
   const Eigen::Isometry3d& X_OG = cell.object.grasps[static_cast<std::size_t>(g)].X_OG;
   timing::HeldPayload p;
   p.link = man.link;
-  p.mass = cell.object.mass;
+  p.mass = carriedMass(cell);
   p.p_GC = X_OG.inverse() * cell.object.p_OC;
   p.I_C = X_OG.linear().transpose() * cell.object.I_C * X_OG.linear();
   p.contact = contactOf(man.name, o, o.no_slip);
@@ -86,7 +92,7 @@ std::unique_ptr<PathDynamics> closedChain(const Workcell& cell, const std::vecto
     grasps.push_back({man.link, Eigen::Isometry3d::Identity(), X_CG, contactOf(man.name, o, false)});
     p_OG.push_back(X_CG.translation());
   }
-  const timing::HeldObject object{cell.object.mass, cell.object.I_C};
+  const timing::HeldObject object{carriedMass(cell), cell.object.I_C};
   return std::make_unique<timing::ClosedChainPath>(std::move(arms), object, std::move(grasps),
                                                    timing::virtualLinkagePartition(p_OG), cell.gravity);
 }

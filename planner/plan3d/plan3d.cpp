@@ -1,7 +1,9 @@
 #include "planner/plan3d/plan3d.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <thread>
 
 #include "planner/core/error.hpp"
 #include "planner/plan3d/extraction.hpp"
@@ -73,41 +75,77 @@ void add(std::map<std::string, double>& stats, const std::string& key, double v)
 
 }  // namespace
 
-// One attempt: RPP* from `seed` (after a random walk on restarts), then the extraction.
+void Plan3dPlanner::report(const std::string& stage, const std::string& detail) const {
+  if (!options_.progress) return;
+  const std::lock_guard<std::mutex> lock(progress_mutex_);
+  options_.progress(stage, detail);
+}
+
+// One attempt: RPP* from `seed` (after a random walk on restarts), then the extraction. Its
+// counts go to run.sums (added over attempts) and run.lasts (the attempt's own).
 Outcome<PlanStatus> Plan3dPlanner::attempt(int k, const ObjectPotential& potential, GraspEvaluator& evaluator,
-                                           const Termination& stop, PlanResult& result) {
+                                           const Termination& stop, AttemptRun& run) const {
   auto t0 = std::chrono::steady_clock::now();
   const std::uint64_t seed = options_.seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(k);
   Rng walk(seed ^ 0xD1B54A32D192ED03ULL);
   ObjectSearch search(evaluator, potential, seed, stop, k == 0 ? 0 : 10 + static_cast<int>(walk.below(40)));
   const ObjectSearchResult found = search.run();
-  add(result.stats, "seconds_object_path", since(t0));
-  add(result.stats, "resets", static_cast<double>(found.resets));
-  add(result.stats, "backtracks", static_cast<double>(found.backtracks));
-  add(result.stats, "object_steps_tried", static_cast<double>(found.steps_tried));
-  result.stats["object_path_nodes"] = static_cast<double>(found.path.size());
+  add(run.sums, "seconds_object_path", since(t0));
+  add(run.sums, "resets", static_cast<double>(found.resets));
+  add(run.sums, "backtracks", static_cast<double>(found.backtracks));
+  add(run.sums, "object_steps_tried", static_cast<double>(found.steps_tried));
+  run.lasts["object_path_nodes"] = static_cast<double>(found.path.size());
   Outcome<PlanStatus> out;
   if (!found.ok()) {
     out.status = statusOf(found.status, stop);
     out.reason = found.reason;
     return out;
   }
-  if (options_.progress)
-    options_.progress("object path", "attempt " + std::to_string(k + 1) + ": " + std::to_string(found.path.size()) +
-                                         " configurations");
+  report("object path", "attempt " + std::to_string(k + 1) + ": " + std::to_string(found.path.size()) + " configurations");
   t0 = std::chrono::steady_clock::now();
   TransitPlanner transit(*problem_, evaluator.checker());
   Rng rng(seed * 0x9E3779B97F4A7C15ULL + 1);
   PathBuilder builder(evaluator, transit, found.path, rng, stop);
-  out = builder.build(result.path.segments);
-  add(result.stats, "seconds_manipulation_path", since(t0));
-  add(result.stats, "transit_tasks", static_cast<double>(transit.stats().tasks));
-  add(result.stats, "transit_failures", static_cast<double>(transit.stats().failures));
-  result.stats["transfers"] = builder.stats().transfers;
-  result.stats["regrasps"] = builder.stats().regrasps;
-  result.stats["intermediate_grasps"] = builder.stats().intermediate;
-  add(result.stats, "layer_candidates_tried", static_cast<double>(builder.stats().candidates_tried));
+  out = builder.build(run.segments);
+  add(run.sums, "seconds_manipulation_path", since(t0));
+  add(run.sums, "transit_tasks", static_cast<double>(transit.stats().tasks));
+  add(run.sums, "transit_failures", static_cast<double>(transit.stats().failures));
+  run.lasts["transfers"] = builder.stats().transfers;
+  run.lasts["regrasps"] = builder.stats().regrasps;
+  run.lasts["intermediate_grasps"] = builder.stats().intermediate;
+  add(run.sums, "layer_candidates_tried", static_cast<double>(builder.stats().candidates_tried));
   return out;
+}
+
+// The attempts on `threads` threads, each with its own evaluator and checker. Attempt k's result
+// depends on k alone, and the lowest attempt that succeeds wins (those above it are stopped), so
+// the answer and its counts are those of attempts 0..k run one after another, on any number of
+// threads.
+std::vector<Plan3dPlanner::AttemptRun> Plan3dPlanner::attempts(const ObjectPotential& potential,
+                                                               const CollisionWorldPtr& world,
+                                                               const Termination& stop) const {
+  std::vector<AttemptRun> runs(kAttempts);
+  std::atomic<int> next{0}, won{kAttempts};
+  auto work = [&] {
+    for (int k = next++; k < kAttempts && k < won.load() && !stop.stop(); k = next++) {
+      Termination mine = stop;
+      mine.orWhen([&won, k] { return won.load() < k; });
+      GraspEvaluator evaluator(*problem_, world);
+      AttemptRun& run = runs[static_cast<std::size_t>(k)];
+      run.out = attempt(k, potential, evaluator, mine, run);
+      add(run.sums, "ik_calls", static_cast<double>(evaluator.stats().ik_calls));
+      add(run.sums, "collision_checks", static_cast<double>(evaluator.checker().narrowChecks()));
+      run.done = !(won.load() < k);
+      if (run.out.ok() || run.out.status == PlanStatus::InvalidProblem)
+        for (int w = won.load(); k < w && !won.compare_exchange_weak(w, k);) {
+        }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::max(1, options_.threads); ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  return runs;
 }
 
 PlanResult Plan3dPlanner::solve(const Termination& stop) {
@@ -121,18 +159,22 @@ PlanResult Plan3dPlanner::solve(const Termination& stop) {
   const auto t0 = std::chrono::steady_clock::now();
   const ObjectPotential potential(*problem_, cell.goal.config.object);
   result.stats["seconds_potential"] = since(t0);
-  if (options_.progress) options_.progress("potential", "done");
-  GraspEvaluator evaluator(*problem_, cell.buildCollisionWorld());
+  report("potential", "done");
+  std::vector<AttemptRun> runs = attempts(potential, cell.buildCollisionWorld(), stop);
+  // The attempts in order up to the first that succeeds, as if run one after another.
   Outcome<PlanStatus> last;
   int k = 0;
-  for (; k < kAttempts && !stop.stop(); ++k) {
-    result.path.segments.clear();
-    last = attempt(k, potential, evaluator, stop, result);
-    if (last.ok() || last.status == PlanStatus::InvalidProblem) break;
+  for (; k < kAttempts && runs[static_cast<std::size_t>(k)].done; ++k) {
+    AttemptRun& run = runs[static_cast<std::size_t>(k)];
+    for (const auto& [key, v] : run.sums) add(result.stats, key, v);
+    for (const auto& [key, v] : run.lasts) result.stats[key] = v;
+    last = run.out;
+    if (last.ok() || last.status == PlanStatus::InvalidProblem) {
+      result.path.segments = std::move(run.segments);
+      break;
+    }
   }
   result.stats["attempts"] = k + (k < kAttempts && last.ok() ? 1 : 0);
-  result.stats["ik_calls"] = static_cast<double>(evaluator.stats().ik_calls);
-  result.stats["collision_checks"] = static_cast<double>(evaluator.checker().narrowChecks());
   if (!last.ok() || stop.stop()) {
     result.status = last.ok() ? (stop.cancelled() ? PlanStatus::Cancelled : PlanStatus::TimedOut) : last.status;
     if (stop.timedOut() && result.status != PlanStatus::InvalidProblem) result.status = PlanStatus::TimedOut;
@@ -143,14 +185,13 @@ PlanResult Plan3dPlanner::solve(const Termination& stop) {
     result.path.segments.clear();
     return result;
   }
-  if (options_.progress)
-    options_.progress("manipulation path", std::to_string(result.path.segments.size()) + " segments");
+  report("manipulation path", std::to_string(result.path.segments.size()) + " segments");
   result.path.planner = "plan3d";
   result.path.resting_on = cell.initial.resting_on;
   for (const auto& arm : cell.arms) result.path.arms.push_back(arm.name);
   // The file keeps the counts, not the times: same scene and seed, same bytes.
-  for (const auto& [k, v] : result.stats)
-    if (k.rfind("seconds_", 0) != 0) result.path.stats[k] = v;
+  for (const auto& [key, v] : result.stats)
+    if (key.rfind("seconds_", 0) != 0) result.path.stats[key] = v;
   return result;
 }
 

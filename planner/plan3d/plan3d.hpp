@@ -8,8 +8,11 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <vector>
 
 #include "planner/core/manipulation_planner.hpp"
 #include "planner/plan3d/grasp_evaluator.hpp"
@@ -20,6 +23,9 @@ namespace planner::plan3d {
 
 struct Plan3dOptions {
   std::uint64_t seed = 1;
+  /// Attempts run at once (each its own object path; the lowest that succeeds wins, so the
+  /// result is the same on any number of threads). Progress may then come from any of them.
+  int threads = 1;
   /// The stage ("potential", "object path", "manipulation path") and what it has done so far.
   std::function<void(const std::string& stage, const std::string& detail)> progress;
 };
@@ -37,10 +43,22 @@ class Plan3dPlanner : public ManipulationPlanner {
   static constexpr int kAttempts = 8;
 
  private:
+  /// What one attempt found, and its counts.
+  struct AttemptRun {
+    Outcome<PlanStatus> out;
+    std::vector<PathSegment> segments;
+    std::map<std::string, double> sums;   ///< added over the attempts
+    std::map<std::string, double> lasts;  ///< the last attempt's stand
+    bool done = false;                    ///< ran to its end (not stopped because a lower one won)
+  };
   Outcome<PlanStatus> attempt(int k, const ObjectPotential& potential, GraspEvaluator& evaluator,
-                              const Termination& stop, PlanResult& result);
+                              const Termination& stop, AttemptRun& run) const;
+  std::vector<AttemptRun> attempts(const ObjectPotential& potential, const CollisionWorldPtr& world,
+                                   const Termination& stop) const;
+  void report(const std::string& stage, const std::string& detail) const;
   std::shared_ptr<const Plan3dProblem> problem_;
   Plan3dOptions options_;
+  mutable std::mutex progress_mutex_;
 };
 
 }  // namespace planner::plan3d

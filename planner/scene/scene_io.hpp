@@ -42,6 +42,7 @@ struct StatePlaces {
   std::map<std::string, SourcePlace> grasps;   ///< manipulator -> its grasp entry
   std::map<std::string, SourcePlace> configs;  ///< arm -> its configuration entry
   std::set<std::string> from_grasp;            ///< arms whose configuration is "grasp" (solved by IK)
+  bool has_pose = false;                       ///< the state gives the object's pose (a mounted goal may not)
 };
 
 /// Where a scene's entries were written, for messages about them.
@@ -50,6 +51,7 @@ struct ScenePlaces {
   std::map<std::string, SourcePlace> arms;    ///< arm name -> its entry
   std::map<std::string, SourcePlace> manipulators;  ///< manipulator name -> its arm's entry
   std::map<std::string, SourcePlace> grasps;  ///< grasp location name -> its entry
+  SourcePlace mount;                          ///< the object's `mounted: on:` entry
   StatePlaces initial, goal;
 };
 

@@ -2,7 +2,9 @@
 // every problem with its file, line and column. Each step reads one part of the format.
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <tuple>
 
 #include "planner/core/error.hpp"
 #include "planner/core/format.hpp"
@@ -278,8 +280,24 @@ void readPlacements(Context& c, const YAML::Node& p, MovableObject& o) {
   }
 }
 
+// `mounted: {on: OBSTACLE, axis: [x, y, z]}`; the obstacle is checked once they are read.
+void readMount(Context& c, const YAML::Node& node, MovableObject& o) {
+  if (!c.r.map(node, "object mounted", {"on", "axis"}, {"on", "axis"})) return;
+  auto on = c.r.text(node["on"], "object mounted on");
+  auto axis = c.r.numbers(node["axis"], "object mounted axis", 3);
+  if (!on || !axis) return;
+  if (axis->norm() < 1e-9) {
+    c.r.error(node["axis"], "object mounted axis: must not be zero");
+    return;
+  }
+  o.mount.on = *on;
+  o.mount.axis = axis->normalized();
+  c.places.mount = c.r.place(node["on"]);
+}
+
 void readObject(Context& c, const YAML::Node& obj) {
-  if (!c.r.map(obj, "object", {"name", "shapes", "mass", "center_of_mass", "inertia", "grasps", "placements"},
+  if (!c.r.map(obj, "object",
+               {"name", "shapes", "mass", "center_of_mass", "inertia", "grasps", "placements", "mounted"},
                {"name", "shapes", "mass"}))
     return;
   MovableObject& o = c.cell.object;
@@ -302,6 +320,7 @@ void readObject(Context& c, const YAML::Node& obj) {
     for (std::size_t i = 0; g.IsSequence() && i < g.size(); ++i) readGrasp(c, g[i], i, o);
   }
   if (obj["placements"]) readPlacements(c, obj["placements"], o);
+  if (obj["mounted"]) readMount(c, obj["mounted"], o);
 }
 
 // ---- obstacles -----------------------------------------------------------------------------
@@ -399,9 +418,22 @@ void readStateArms(Context& c, const YAML::Node& a, const std::string& what, Tas
 
 void readState(Context& c, const YAML::Node& node, const std::string& what, TaskState& state, StatePlaces& sp) {
   sp.state = c.r.place(node);
-  if (!c.r.map(node, what, {"object", "resting_on", "grasps", "arms"}, {"object"})) return;
-  sp.object = c.r.place(node["object"]);
-  if (auto X = c.r.pose(node["object"], what + " object")) state.config.object = *X;
+  const bool goal = what == "goal";
+  // A mounted object's goal may say how far it turns instead of (or as well as) its pose.
+  const bool turns = goal && c.cell.object.mount.mounted() && node.IsMap() && node["turned"];
+  if (!c.r.map(node, what, {"object", "resting_on", "grasps", "arms", "turned"},
+               turns ? std::vector<std::string>{} : std::vector<std::string>{"object"}))
+    return;
+  if (node["turned"] && !turns) {
+    c.r.error(node["turned"], what + " turned: only a mounted object's goal says how far it turns (object mounted)");
+    return;
+  }
+  if (turns)
+    if (auto t = c.r.number(node["turned"], what + " turned (deg)")) state.turned = *t * kDeg;
+  sp.object = c.r.place(node["object"] ? node["object"] : node["turned"]);
+  sp.has_pose = static_cast<bool>(node["object"]);
+  if (node["object"])
+    if (auto X = c.r.pose(node["object"], what + " object")) state.config.object = *X;
   if (node["resting_on"]) readRestingOn(c, node["resting_on"], what, state, sp);
   if (node["grasps"]) readStateGrasps(c, node["grasps"], what, state, sp);
   state.config.arms.clear();
@@ -469,6 +501,42 @@ void resolveGrasps(Context& c, TaskState& state, const StatePlaces& sp, const st
   }
 }
 
+// A mounted object: its obstacle exists; it rests on it in both states; the goal pose is the
+// initial one turned about the axis (by `turned` when the goal says so).
+void resolveMount(Context& c) {
+  MovableObject& o = c.cell.object;
+  if (!o.mount.mounted()) return;
+  if (c.cell.findObstacle(o.mount.on) < 0) {
+    std::vector<std::string> names;
+    for (const auto& x : c.cell.obstacles) names.push_back(x.name);
+    c.r.error(c.places.mount, "object mounted: no obstacle '" + o.mount.on + "' (obstacles: " + join(names) + ")");
+    return;
+  }
+  for (auto [state, sp, what] : {std::tuple{&c.cell.initial, &c.places.initial, "initial"},
+                                 std::tuple{&c.cell.goal, &c.places.goal, "goal"}}) {
+    if (state->resting_on.empty()) state->resting_on = o.mount.on;
+    if (state->resting_on != o.mount.on)
+      c.r.error(sp->resting_on, std::string(what) + ": a mounted object rests on its mount '" + o.mount.on + "', not on '" +
+                                    state->resting_on + "'");
+  }
+  const Eigen::Isometry3d& X0 = c.cell.initial.config.object;
+  TaskState& goal = c.cell.goal;
+  if (std::isnan(goal.turned)) {
+    if (!o.mount.turnBetween(X0, goal.config.object))
+      c.r.error(c.places.goal.object, "goal: the mounted object only turns about its axis, and its goal pose " +
+                                          formatPose(goal.config.object) + " is not its initial pose turned so");
+    return;
+  }
+  const Eigen::Isometry3d turned = X0 * Eigen::AngleAxisd(goal.turned, o.mount.axis);
+  if (!c.places.goal.has_pose) {
+    goal.config.object = turned;
+  } else if ((turned.translation() - goal.config.object.translation()).norm() > 1e-6 ||
+             Eigen::AngleAxisd(turned.linear().transpose() * goal.config.object.linear()).angle() > 1e-6) {
+    c.r.error(c.places.goal.object, "goal: the object turned by " + formatNumber(goal.turned / kDeg) + " deg is at " +
+                                        formatPose(turned) + ", not at the goal pose " + formatPose(goal.config.object));
+  }
+}
+
 }  // namespace
 
 SceneRead readWorkcell(const SceneDocument& doc, const IkFactory& ik_factory) {
@@ -498,6 +566,7 @@ SceneRead readWorkcell(const SceneDocument& doc, const IkFactory& ik_factory) {
   readState(c, root["goal"], "goal", cell->goal, result.places.goal);
   // Semantic steps, possible once the parts loaded.
   const bool arms_complete = root["arms"].IsSequence() && cell->arms.size() == root["arms"].size();
+  if (r.problems.empty()) resolveMount(c);
   if (r.problems.empty() && arms_complete) {
     resolveGrasps(c, cell->initial, result.places.initial, "initial");
     resolveGrasps(c, cell->goal, result.places.goal, "goal");

@@ -1,12 +1,24 @@
 #include "planner/scene/workcell.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace planner {
 
 const std::vector<std::string>& handShapes() {
   static const std::vector<std::string> shapes = {"power", "pinch", "two-finger", "flat-palm"};
   return shapes;
+}
+
+std::optional<double> Mount::turnBetween(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
+                                         double tolerance) const {
+  const Eigen::Isometry3d d = a.inverse() * b;
+  if (d.translation().norm() > tolerance) return std::nullopt;
+  const Eigen::AngleAxisd aa(d.linear());
+  if (aa.angle() <= tolerance) return aa.angle() * (aa.axis().dot(axis) < 0 ? -1.0 : 1.0);
+  const double along = aa.axis().dot(axis);
+  if (aa.angle() * std::sqrt(std::max(0.0, 1.0 - along * along)) > tolerance) return std::nullopt;
+  return along > 0 ? aa.angle() : -aa.angle();
 }
 
 int MovableObject::findGrasp(const std::string& grasp) const {

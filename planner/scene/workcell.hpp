@@ -5,8 +5,10 @@
 // of docs/formats.md.
 
 #include <Eigen/Geometry>
+#include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -68,8 +70,22 @@ struct Placement {
   Eigen::Matrix3d R_WO = Eigen::Matrix3d::Identity();
 };
 
+/// An object mounted on an obstacle (a wheel on its axle): it turns only about `axis` (its own
+/// frame's, through its origin) and stays where it is without any arm holding it: the thesis's
+/// static grasp assignment with no arms (section 4.6.1).
+struct Mount {
+  std::string on;                                     ///< the obstacle it is mounted on ("": not mounted)
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();    ///< unit, in the object frame
+  bool mounted() const { return !on.empty(); }
+  /// The signed turn about the axis that takes pose a to pose b, when b is a so turned about its
+  /// own origin (within `tolerance` m and rad); nothing otherwise.
+  std::optional<double> turnBetween(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
+                                    double tolerance = 1e-6) const;
+};
+
 struct MovableObject {
   std::string name;
+  Mount mount;
   std::vector<PlacedShape> shapes;
   double mass = 0.0;                               ///< kg
   Eigen::Vector3d p_OC = Eigen::Vector3d::Zero();  ///< centre of mass in the object frame
@@ -91,6 +107,9 @@ struct TaskState {
   SystemConfig config;
   std::map<std::string, std::string> grasps;  ///< manipulator name -> grasp location holding the object
   std::string resting_on;                     ///< obstacle the object rests on ("" if held or free)
+  /// A mounted object's goal: how far it turns from its initial pose about its axis (rad, signed,
+  /// may exceed a turn); NaN when the goal pose alone says (the shortest turn to it).
+  double turned = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct Workcell {

@@ -251,6 +251,7 @@ struct SegmentChecks {
 
   // The support of the scene's start or goal when the object is there, else "".
   std::string restingOn(const Eigen::Isometry3d& X_WO) const {
+    if (k.cell.object.mount.mounted()) return k.cell.object.mount.on;  // held by its mount everywhere
     for (const TaskState* st : {&k.cell.initial, &k.cell.goal})
       if (!st->resting_on.empty() && objectDifference(X_WO, st->config.object) <= k.options.meet_tolerance)
         return st->resting_on;
@@ -323,11 +324,38 @@ const char* toString(ValidationProblem::Kind kind) {
   return "?";
 }
 
+// A mounted object only turns about its axis, and turns as far as the goal says (`turned`):
+// the turns between consecutive configurations (the shorter way, as the motion between them
+// goes) add up to it.
+void checkMount(Checker& k) {
+  const Mount& mount = k.cell.object.mount;
+  if (!mount.mounted()) return;
+  const Eigen::Isometry3d& X0 = k.cell.initial.config.object;
+  double turned = 0.0;
+  const Eigen::Isometry3d* prev = &X0;
+  for (std::size_t si = 0; si < k.path.segments.size(); ++si)
+    for (std::size_t ci = 0; ci < k.path.segments[si].configs.size(); ++ci) {
+      const Eigen::Isometry3d& X = k.path.segments[si].configs[ci].object;
+      if (!mount.turnBetween(X0, X, k.options.meet_tolerance)) {
+        k.problemAt(Kind::ObjectMoves, si, ci,
+                    "the object leaves its mount '" + mount.on + "': it only turns about its axis, and this pose " +
+                        "is not its initial one so turned");
+        return;
+      }
+      turned += mount.turnBetween(*prev, X, k.options.meet_tolerance).value_or(0.0);
+      prev = &X;
+    }
+  if (!std::isnan(k.cell.goal.turned) && std::abs(turned - k.cell.goal.turned) > 1e-3)
+    k.problem(Kind::Endpoints, "the object turns by " + number(turned * 180 / M_PI) + " deg in all; the goal says " +
+                                   number(k.cell.goal.turned * 180 / M_PI) + " deg");
+}
+
 ValidationReport validatePath(const Workcell& cell, const ManipulationPath& path, const ValidationOptions& options,
                               const ValidationProgress& progress) {
   Checker k{cell, path, options, {}};
   if (!checkShape(k)) return k.report;
   checkEnds(k);
+  checkMount(k);
   const CollisionWorldPtr world = cell.buildCollisionWorld();
   CollisionContext context(world);
   std::vector<KinematicData> kin;

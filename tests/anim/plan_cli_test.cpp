@@ -67,6 +67,10 @@ TEST(PlanCli, FailuresSayWhyExitOneAndWriteNothing) {
   const CliRun usage = run("plan " + testutil::sourcePath("assets/scenes/puma_handover.yaml") + " --seed x");
   EXPECT_EQ(usage.status, 2);
   EXPECT_NE(usage.out.find("--seed 'x': expected a whole number >= 0"), std::string::npos) << usage.out;
+  const CliRun threads = run("plan " + testutil::sourcePath("assets/scenes/puma_handover.yaml") + " -o " + out +
+                             " --threads 0");
+  EXPECT_EQ(threads.status, 2);
+  EXPECT_NE(threads.out.find("--threads '0': expected a whole number in 1..64"), std::string::npos) << threads.out;
   const CliRun missing = run("plan /nonexistent/scene.yaml -o " + out);
   EXPECT_EQ(missing.status, 1);
   EXPECT_NE(missing.out.find("/nonexistent/scene.yaml"), std::string::npos) << missing.out;

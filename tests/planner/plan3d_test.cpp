@@ -188,6 +188,26 @@ TEST(Plan3d, SameSceneAndSeedGiveTheSameBytes) {
   EXPECT_EQ(a.path.stats.count("seconds_object_path"), 0u);  // times stay out of the file
 }
 
+TEST(Plan3d, OneOrTwoThreadsGiveTheSameBytesWhenSeveralAttemptsAreNeeded) {
+  // Seed 3 of the window needs five object paths: on two threads attempts run side by side and
+  // the lowest that succeeds wins, counts included.
+  auto problem = std::make_shared<Plan3dProblem>(loadPlan3dProblem(scenePath("general6r_window")));
+  std::string json[2];
+  for (int threads : {1, 2}) {
+    Plan3dOptions options;
+    options.seed = 3;
+    options.threads = threads;
+    std::vector<std::string> stages;
+    options.progress = [&](const std::string& stage, const std::string&) { stages.push_back(stage); };
+    const PlanResult r = Plan3dPlanner(problem, options).solve(Termination::after(120));
+    ASSERT_TRUE(r.ok()) << r.reason;
+    EXPECT_GT(r.stats.at("attempts"), 1);
+    EXPECT_EQ(stages.back(), "manipulation path");
+    json[threads - 1] = toJson(r.path);
+  }
+  EXPECT_EQ(json[0], json[1]);
+}
+
 TEST(Plan3d, TooHeavyAnObjectIsRefusedWithTheReason) {
   std::string text = shippedText("puma_handover");
   text.replace(text.find("mass: 1.0"), 9, "mass: 90");
