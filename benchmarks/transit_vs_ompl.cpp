@@ -47,7 +47,8 @@ struct Task {
   TransitTask task;
 };
 
-// The free part of every transit segment of a plan: moving arms are those that change.
+// The free part of every transit segment of a plan, over the joints that change (as the planner
+// makes its tasks: a hand that holds keeps its joints).
 std::vector<Task> tasksOf(const std::string& name) {
   auto problem = std::make_shared<Plan3dProblem>(
       loadPlan3dProblem(std::string(TASKANIM_SOURCE_DIR) + "/assets/scenes/" + name + ".yaml"));
@@ -56,15 +57,8 @@ std::vector<Task> tasksOf(const std::string& name) {
   if (!r.ok()) return out;
   for (const auto& seg : r.path.segments) {
     if (seg.kind != PathSegment::Kind::Transit || seg.configs.size() < 4) continue;
-    const SystemConfig& a = seg.configs[1];
-    const SystemConfig& b = seg.configs[seg.configs.size() - 2];
-    TransitTask t{a.object, a.arms, {}, {}};
-    for (std::size_t m = 0; m < a.arms.size(); ++m)
-      if ((a.arms[m] - b.arms[m]).cwiseAbs().maxCoeff() > 1e-9) {
-        t.moving.push_back(static_cast<int>(m));
-        t.goal.push_back(b.arms[m]);
-      }
-    if (!t.moving.empty()) out.push_back({name, problem, t});
+    TransitTask t = transitTaskBetween(*problem->cell, seg.configs[1], seg.configs[seg.configs.size() - 2]);
+    if (!t.moving.empty()) out.push_back({name, problem, std::move(t)});
   }
   return out;
 }
@@ -91,28 +85,17 @@ class SameMotions : public ob::MotionValidator {
 // OMPL's RRTConnect on the task; seconds, or a negative number when it failed within the limit.
 double solveWithOmpl(const Task& t, TransitPlanner& planner, double limit, unsigned seed) {
   planner.bind(t.task);
-  const Workcell& cell = *t.problem->cell;
-  int n = 0;
-  std::vector<double> lo, hi;
-  for (int m : t.task.moving) {
-    const auto& model = *cell.arms[static_cast<std::size_t>(m)].model;
-    for (int i = 0; i < model.nq(); ++i, ++n) {
-      lo.push_back(std::max(model.jointOfQ(i).limits.lower, -M_PI));
-      hi.push_back(std::min(model.jointOfQ(i).limits.upper, M_PI));
-    }
-  }
+  std::vector<Eigen::VectorXd> goal_arms = t.task.start;
+  for (std::size_t j = 0; j < t.task.moving.size(); ++j)
+    goal_arms[static_cast<std::size_t>(t.task.moving[j])] = t.task.goal[j];
+  const Eigen::VectorXd a = planner.stacked(t.task.start), b = planner.stacked(goal_arms);
+  const int n = static_cast<int>(a.size());
   auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(n));
   ob::RealVectorBounds bounds(static_cast<unsigned>(n));
-  int at = 0;
-  for (std::size_t j = 0; j < t.task.moving.size(); ++j) {  // the bounds hold start and goal
-    const auto& q0 = t.task.start[static_cast<std::size_t>(t.task.moving[j])];
-    for (int i = 0; i < q0.size(); ++i, ++at) {
-      lo[static_cast<std::size_t>(at)] = std::min({lo[static_cast<std::size_t>(at)], q0[i], t.task.goal[j][i]});
-      hi[static_cast<std::size_t>(at)] = std::max({hi[static_cast<std::size_t>(at)], q0[i], t.task.goal[j][i]});
-    }
+  for (int i = 0; i < n; ++i) {  // the bounds hold start and goal
+    bounds.setLow(i, std::min({planner.lower()[i], a[i], b[i]}));
+    bounds.setHigh(i, std::max({planner.upper()[i], a[i], b[i]}));
   }
-  for (int i = 0; i < n; ++i)
-    bounds.setLow(i, lo[static_cast<std::size_t>(i)]), bounds.setHigh(i, hi[static_cast<std::size_t>(i)]);
   space->setBounds(bounds);
   og::SimpleSetup ss(space);
   auto si = ss.getSpaceInformation();
@@ -120,12 +103,7 @@ double solveWithOmpl(const Task& t, TransitPlanner& planner, double limit, unsig
   ss.setStateValidityChecker([&](const ob::State* s) { return planner.free(motions->vec(s)); });
   si->setMotionValidator(motions);
   ob::ScopedState<> start(space), goal(space);
-  int k = 0;
-  for (std::size_t j = 0; j < t.task.moving.size(); ++j) {
-    const auto& q0 = t.task.start[static_cast<std::size_t>(t.task.moving[j])];
-    for (int i = 0; i < q0.size(); ++i, ++k)
-      start[static_cast<unsigned>(k)] = q0[i], goal[static_cast<unsigned>(k)] = t.task.goal[j][i];
-  }
+  for (int i = 0; i < n; ++i) start[static_cast<unsigned>(i)] = a[i], goal[static_cast<unsigned>(i)] = b[i];
   ss.setStartAndGoalStates(start, goal);
   auto rrt = std::make_shared<og::RRTConnect>(si);
   rrt->setRange(0.4);  // TaskAnim's extension step
@@ -155,7 +133,7 @@ int main(int argc, char** argv) {
   }
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   std::vector<Task> tasks;
-  for (const char* s : {"general6r_window", "general6r_bar", "general6r_tee", "puma_handover", "three_puma_box", "dual_puma_handover"})
+  for (const char* s : {"general6r_window", "general6r_bar", "general6r_tee", "general6r_wheel", "puma_handover", "three_puma_box", "dual_puma_handover"})
     for (auto& t : tasksOf(s)) tasks.push_back(std::move(t));
   std::vector<double> ours, theirs;
   double search = 0, smooth = 0, verify = 0;

@@ -325,38 +325,6 @@ std::optional<Eigen::VectorXd> PathBuilder::retreat(int m, const Eigen::VectorXd
   return std::nullopt;
 }
 
-// The joints of arm a that differ between two of its configurations: every joint of a
-// manipulator with any joint that differs, and the other joints that differ.
-std::vector<int> PathBuilder::movingJoints(int a, const Eigen::VectorXd& x, const Eigen::VectorXd& y) const {
-  const Workcell& cell = *problem_.cell;
-  std::vector<bool> moves(static_cast<std::size_t>(x.size()), false);
-  for (int i = 0; i < x.size(); ++i) moves[static_cast<std::size_t>(i)] = x[i] != y[i];
-  for (int m : cell.arms[static_cast<std::size_t>(a)].manipulators) {
-    const auto& joints = cell.manipulator(m).joints;
-    const bool any = std::any_of(joints.begin(), joints.end(), [&](int j) { return moves[static_cast<std::size_t>(j)]; });
-    if (any)
-      for (int j : joints) moves[static_cast<std::size_t>(j)] = true;
-  }
-  std::vector<int> out;
-  for (int i = 0; i < x.size(); ++i)
-    if (moves[static_cast<std::size_t>(i)]) out.push_back(i);
-  return out;
-}
-
-// A transit task over the joints that differ between `from` and `to`.
-TransitTask PathBuilder::taskBetween(const SystemConfig& from, const SystemConfig& to) const {
-  TransitTask task{from.object, from.arms, {}, {}, {}};
-  for (int a = 0; a < static_cast<int>(from.arms.size()); ++a) {
-    std::vector<int> joints =
-        movingJoints(a, from.arms[static_cast<std::size_t>(a)], to.arms[static_cast<std::size_t>(a)]);
-    if (joints.empty()) continue;
-    task.moving.push_back(a);
-    task.goal.push_back(to.arms[static_cast<std::size_t>(a)]);
-    task.joints.push_back(std::move(joints));
-  }
-  return task;
-}
-
 // from -> to with the object still: releasing arms back off their grasps along the grasp
 // frame's -z, the moving arms go by the transit planner, grasping arms come in along +z.
 std::optional<std::vector<SystemConfig>> PathBuilder::connect(const SystemConfig& from, const SystemConfig& to,
@@ -380,14 +348,14 @@ std::optional<std::vector<SystemConfig>> PathBuilder::connect(const SystemConfig
   }
   auto straight = [&](const SystemConfig& a, const SystemConfig& b, const std::vector<int>& hands) {
     if (hands.empty()) return true;
-    const TransitTask t = taskBetween(a, b);
+    const TransitTask t = transitTaskBetween(*problem_.cell, a, b);
     if (t.moving.empty()) return true;
     transit_.bind(t, hands);
     return transit_.motionFree(transit_.stacked(a.arms), transit_.stacked(b.arms), TransitPlanner::kFineStep);
   };
   if (!straight(from, from_pre, releasing)) return failure_ = "a retreat collides", std::nullopt;
   if (!straight(to_pre, to, grasping)) return failure_ = "an approach collides", std::nullopt;
-  const TransitTask task = taskBetween(from_pre, to_pre);
+  const TransitTask task = transitTaskBetween(*problem_.cell, from_pre, to_pre);
   std::vector<SystemConfig> out{from};
   if (!releasing.empty()) out.push_back(from_pre);
   if (!task.moving.empty()) {

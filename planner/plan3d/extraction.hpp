@@ -56,8 +56,6 @@ class PathBuilder {
   std::optional<std::vector<SystemConfig>> connect(const SystemConfig& from, const SystemConfig& to,
                                                    const std::vector<int>& releasing, const std::vector<int>& grasping);
   std::optional<Eigen::VectorXd> retreat(int manipulator, const Eigen::VectorXd& q);
-  std::vector<int> movingJoints(int arm, const Eigen::VectorXd& x, const Eigen::VectorXd& y) const;
-  TransitTask taskBetween(const SystemConfig& from, const SystemConfig& to) const;
   std::vector<int> byRoom(const std::vector<int>& candidates, int previous) const;
   bool changeGrasp(int from, int to, SystemConfig& at);
   bool changeStep(const GraspAssignment& from, const GraspAssignment& to, SystemConfig& at);

@@ -26,6 +26,34 @@ bool still(const Manipulator& m, const std::vector<int>& moving) {
 }
 }  // namespace
 
+std::vector<int> movingJoints(const Workcell& cell, int a, const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
+  std::vector<bool> moves(static_cast<std::size_t>(x.size()), false);
+  for (int i = 0; i < x.size(); ++i) moves[static_cast<std::size_t>(i)] = x[i] != y[i];
+  for (int m : cell.arms[static_cast<std::size_t>(a)].manipulators) {
+    const auto& joints = cell.manipulator(m).joints;
+    const bool any = std::any_of(joints.begin(), joints.end(), [&](int j) { return moves[static_cast<std::size_t>(j)]; });
+    if (any)
+      for (int j : joints) moves[static_cast<std::size_t>(j)] = true;
+  }
+  std::vector<int> out;
+  for (int i = 0; i < x.size(); ++i)
+    if (moves[static_cast<std::size_t>(i)]) out.push_back(i);
+  return out;
+}
+
+TransitTask transitTaskBetween(const Workcell& cell, const SystemConfig& from, const SystemConfig& to) {
+  TransitTask task{from.object, from.arms, {}, {}, {}};
+  for (int a = 0; a < static_cast<int>(from.arms.size()); ++a) {
+    std::vector<int> joints =
+        movingJoints(cell, a, from.arms[static_cast<std::size_t>(a)], to.arms[static_cast<std::size_t>(a)]);
+    if (joints.empty()) continue;
+    task.moving.push_back(a);
+    task.goal.push_back(to.arms[static_cast<std::size_t>(a)]);
+    task.joints.push_back(std::move(joints));
+  }
+  return task;
+}
+
 TransitPlanner::TransitPlanner(const Plan3dProblem& problem, BodyChecker& checker)
     : problem_(problem), checker_(checker) {}
 

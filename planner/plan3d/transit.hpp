@@ -30,6 +30,13 @@ struct TransitTask {
   std::vector<std::vector<int>> joints;
 };
 
+/// The joints of arm `arm` that differ between two of its configurations x and y: every joint of
+/// a manipulator with any joint that differs (a hand moves as a whole, one that holds not at
+/// all), and the arm's other joints that differ.
+std::vector<int> movingJoints(const Workcell& cell, int arm, const Eigen::VectorXd& x, const Eigen::VectorXd& y);
+/// The transit task from `from` to `to` (the object where `from` has it) over the joints that differ.
+TransitTask transitTaskBetween(const Workcell& cell, const SystemConfig& from, const SystemConfig& to);
+
 struct TransitStats {
   std::size_t tasks = 0, failures = 0, nodes = 0, edge_checks = 0, configuration_checks = 0;
   double seconds = 0.0;
@@ -57,6 +64,9 @@ class TransitPlanner {
   Eigen::VectorXd stacked(const std::vector<Eigen::VectorXd>& arms) const;
   void unstack(const Eigen::VectorXd& x, std::vector<Eigen::VectorXd>& arms) const;
   const TransitStats& stats() const { return stats_; }
+  /// The bound task's joint limits, stacked as its composite configurations (within +-pi).
+  const Eigen::VectorXd& lower() const { return lower_; }
+  const Eigen::VectorXd& upper() const { return upper_; }
 
  private:
   std::optional<std::vector<Eigen::VectorXd>> rrtConnect(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Rng& rng,
