@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "planner/core/error.hpp"
 
@@ -12,7 +13,38 @@ namespace {
 constexpr int kRoundSegments = 32;
 constexpr int kSphereRings = 16;
 
+// The lowest world z of one shape placed at X (its own frame in the world).
+double lowestOf(const Shape& shape, const Eigen::Isometry3d& X) {
+  const Eigen::Vector3d c = X.translation();
+  switch (shape.type) {
+    case ShapeType::Sphere:
+      return c.z() - shape.radius;
+    case ShapeType::Cylinder: {
+      const Eigen::Vector3d axis = X.linear().col(2);
+      const double rim = shape.radius * std::sqrt(std::max(0.0, 1.0 - axis.z() * axis.z()));
+      return c.z() - 0.5 * shape.length * std::abs(axis.z()) - rim;
+    }
+    case ShapeType::Box: {
+      const Eigen::Vector3d h = 0.5 * shape.size;
+      return c.z() - (X.linear().row(2).cwiseAbs() * h)(0);
+    }
+    case ShapeType::Mesh: {
+      double low = std::numeric_limits<double>::infinity();
+      if (shape.mesh)
+        for (const auto& v : shape.mesh->vertices) low = std::min(low, (X * v).z());
+      return low;
+    }
+  }
+  return c.z();
+}
+
 }  // namespace
+
+double lowestPoint(const std::vector<PlacedShape>& shapes, const Eigen::Isometry3d& X_W) {
+  double low = std::numeric_limits<double>::infinity();
+  for (const auto& s : shapes) low = std::min(low, lowestOf(s.shape, X_W * s.X_BS));
+  return low;
+}
 
 Shape Shape::box(const Eigen::Vector3d& size) {
   Shape s;

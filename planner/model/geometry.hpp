@@ -67,6 +67,10 @@ struct PlacedShape {
 /// spheres and cylinders; for meshes the distance to their bounding box (a lower bound).
 double distanceToShape(const Shape& shape, const Eigen::Vector3d& p);
 
+/// The lowest height (world z) of placed shapes whose common frame is at X_W: exact for boxes
+/// (corners), spheres, cylinders (their rims) and meshes (vertices). +inf for no shapes.
+double lowestPoint(const std::vector<PlacedShape>& shapes, const Eigen::Isometry3d& X_W);
+
 /// Axis-aligned bounds of placed shapes in their common frame.
 Eigen::AlignedBox3d shapesBounds(const std::vector<PlacedShape>& shapes);
 

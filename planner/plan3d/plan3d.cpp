@@ -8,6 +8,7 @@
 #include "planner/core/error.hpp"
 #include "planner/plan3d/extraction.hpp"
 #include "planner/plan3d/object_search.hpp"
+#include "planner/plan3d/placement.hpp"
 #include "planner/plan3d/potential.hpp"
 #include "planner/plan3d/transit.hpp"
 
@@ -149,6 +150,59 @@ std::vector<Plan3dPlanner::AttemptRun> Plan3dPlanner::attempts(const ObjectPoten
 }
 
 PlanResult Plan3dPlanner::solve(const Termination& stop) {
+  PlanResult direct = solveDirect(stop);
+  if (direct.ok() || direct.status != PlanStatus::NoPath || stop.stop() || !options_.placements ||
+      problem_->cell->supports.empty())
+    return direct;
+  return throughPlacement(direct, stop);
+}
+
+// No change of grasp in the air linked the object's path: put it down on a support and take it
+// up again, each leg planned on its own (the nearest placements first).
+PlanResult Plan3dPlanner::throughPlacement(const PlanResult& direct, const Termination& stop) const {
+  GraspEvaluator evaluator(*problem_, problem_->cell->buildCollisionWorld());
+  const std::vector<PlacementPose> poses = placementPoses(evaluator, kPlacementPoses);
+  PlanResult out = direct;
+  std::string last;
+  std::size_t tried = 0;
+  for (const PlacementPose& pose : poses) {
+    if (stop.stop()) break;
+    ++tried;
+    report("placement", "put down " + pose.name);
+    PlanResult legs[2];
+    for (int leg = 0; leg < 2; ++leg) {
+      auto sub = std::make_shared<Plan3dProblem>(*problem_);
+      sub->cell = std::make_shared<const Workcell>(withObjectPutDown(*problem_->cell, pose, leg == 0));
+      Plan3dOptions o = options_;
+      o.placements = false;
+      legs[leg] = Plan3dPlanner(sub, o).solve(stop);
+      for (const auto& [k, v] : legs[leg].stats) out.stats[k] += v;
+      if (!legs[leg].ok()) {
+        last = (leg == 0 ? "to " : "from ") + pose.name + ": " + legs[leg].reason;
+        break;
+      }
+    }
+    if (!legs[0].ok() || !legs[1].ok()) continue;
+    out.status = PlanStatus::Solved;
+    out.reason.clear();
+    out.path = joinPaths(std::move(legs[0].path), legs[1].path);
+    out.path.scene = direct.path.scene;
+    out.path.resting_on = problem_->cell->initial.resting_on;
+    // The counts of the whole path: both legs' transfers, their changes of grasp and the put-down.
+    out.stats["transfers"] = out.path.stats["transfers"] = out.path.transferCount();
+    out.stats["regrasps"] = out.path.stats["regrasps"] = legs[0].stats["regrasps"] + legs[1].stats["regrasps"] + 1;
+    out.stats["placements"] = out.path.stats["placements"] = 1;
+    out.stats["placement_poses_tried"] = out.path.stats["placement_poses_tried"] = static_cast<double>(tried);
+    return out;
+  }
+  out.status = stop.stop() ? (stop.cancelled() ? PlanStatus::Cancelled : PlanStatus::TimedOut) : PlanStatus::NoPath;
+  out.reason = direct.reason + "; nor through a placement: " +
+               (poses.empty() ? std::string("no support surface offers one that a motion grasp assignment holds")
+                              : std::to_string(tried) + " of the nearest tried (last: " + last + ")");
+  return out;
+}
+
+PlanResult Plan3dPlanner::solveDirect(const Termination& stop) const {
   PlanResult result;
   if (std::string why = problemWith(*problem_); !why.empty()) {
     result.status = PlanStatus::InvalidProblem;

@@ -26,6 +26,9 @@ struct Plan3dOptions {
   /// Attempts run at once (each its own object path; the lowest that succeeds wins, so the
   /// result is the same on any number of threads). Progress may then come from any of them.
   int threads = 1;
+  /// When no change of grasp in the air links the object's path, put the object down on one of
+  /// the scene's `supports` in a stable placement and take it up again (placement.hpp).
+  bool placements = true;
   /// The stage ("potential", "object path", "manipulation path") and what it has done so far.
   std::function<void(const std::string& stage, const std::string& detail)> progress;
 };
@@ -41,6 +44,8 @@ class Plan3dPlanner : public ManipulationPlanner {
   PlanResult solve(const Termination& stop = {}) override;
 
   static constexpr int kAttempts = 8;
+  /// Placements tried (nearest first) when the direct plan fails.
+  static constexpr std::size_t kPlacementPoses = 6;
 
  private:
   /// What one attempt found, and its counts.
@@ -56,6 +61,8 @@ class Plan3dPlanner : public ManipulationPlanner {
   std::vector<AttemptRun> attempts(const ObjectPotential& potential, const CollisionWorldPtr& world,
                                    const Termination& stop) const;
   void report(const std::string& stage, const std::string& detail) const;
+  PlanResult solveDirect(const Termination& stop) const;
+  PlanResult throughPlacement(const PlanResult& direct, const Termination& stop) const;
   std::shared_ptr<const Plan3dProblem> problem_;
   Plan3dOptions options_;
   mutable std::mutex progress_mutex_;

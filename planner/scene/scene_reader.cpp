@@ -347,6 +347,56 @@ void readObstacles(Context& c, const YAML::Node& obs) {
   }
 }
 
+// ---- supports -------------------------------------------------------------------------------
+
+// The top face of a box placed at X, if one of its axes is vertical.
+std::optional<SupportSurface> topFace(const Shape& box, const Eigen::Isometry3d& X) {
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d axis = X.linear().col(k);
+    if (std::abs(std::abs(axis.z()) - 1.0) > 1e-9) continue;
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    SupportSurface f;
+    f.X_WF.translation() = X.translation() + Eigen::Vector3d(0, 0, 0.5 * box.size[k]);
+    Eigen::Matrix3d R;
+    R.col(0) = X.linear().col(i);
+    R.col(2) = Eigen::Vector3d::UnitZ();
+    R.col(1) = R.col(2).cross(R.col(0));
+    f.X_WF.linear() = R;
+    f.half = Eigen::Vector2d(0.5 * box.size[i], 0.5 * box.size[j]);
+    return f;
+  }
+  return std::nullopt;
+}
+
+// `supports: [OBSTACLE, ...]`: the top faces of those obstacles' boxes.
+void readSupports(Context& c, const YAML::Node& node) {
+  if (!node.IsSequence()) {
+    c.r.error(node, "supports: expected a list of obstacle names");
+    return;
+  }
+  for (const auto& item : node) {
+    auto name = c.r.text(item, "supports");
+    if (!name) continue;
+    const int o = c.cell.findObstacle(*name);
+    if (o < 0) {
+      std::vector<std::string> names;
+      for (const auto& x : c.cell.obstacles) names.push_back(x.name);
+      c.r.error(item, "supports: no obstacle '" + *name + "' (obstacles: " + join(names) + ")");
+      continue;
+    }
+    const Obstacle& obstacle = c.cell.obstacles[static_cast<std::size_t>(o)];
+    std::size_t before = c.cell.supports.size();
+    for (const auto& shape : obstacle.shapes)
+      if (shape.shape.type == ShapeType::Box)
+        if (auto f = topFace(shape.shape, obstacle.X_WO * shape.X_BS)) {
+          f->obstacle = o;
+          c.cell.supports.push_back(*f);
+        }
+    if (c.cell.supports.size() == before)
+      c.r.error(item, "supports: obstacle '" + *name + "' has no box with a horizontal top face to put things on");
+  }
+}
+
 // ---- initial and goal states ---------------------------------------------------------------
 
 std::vector<std::string> armNames(const ScenePlaces& places) {
@@ -551,7 +601,8 @@ SceneRead readWorkcell(const SceneDocument& doc, const IkFactory& ik_factory) {
   cell->source = doc.file;
   Context c{r, *cell, result.places};
   const YAML::Node& root = doc.root;
-  if (!r.map(root, "scene", {"name", "gravity", "arms", "object", "obstacles", "initial", "goal", "view", "plan2d", "plan3d"},
+  if (!r.map(root, "scene",
+             {"name", "gravity", "arms", "object", "obstacles", "supports", "initial", "goal", "view", "plan2d", "plan3d"},
              {"name", "arms", "object", "initial", "goal"})) {
     result.problems = r.problems;
     return result;
@@ -562,6 +613,7 @@ SceneRead readWorkcell(const SceneDocument& doc, const IkFactory& ik_factory) {
   readArms(c, root["arms"], ik_factory);
   readObject(c, root["object"]);
   if (root["obstacles"]) readObstacles(c, root["obstacles"]);
+  if (root["supports"]) readSupports(c, root["supports"]);
   readState(c, root["initial"], "initial", cell->initial, result.places.initial);
   readState(c, root["goal"], "goal", cell->goal, result.places.goal);
   // Semantic steps, possible once the parts loaded.

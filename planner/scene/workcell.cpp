@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planner/model/geometry.hpp"
+
 namespace planner {
 
 const std::vector<std::string>& handShapes() {
@@ -50,6 +52,24 @@ void copyJoints(const std::vector<int>& joints, const Eigen::VectorXd& from, Eig
 int Workcell::findObstacle(const std::string& obstacle) const {
   for (std::size_t i = 0; i < obstacles.size(); ++i)
     if (obstacles[i].name == obstacle) return static_cast<int>(i);
+  return -1;
+}
+
+int Workcell::restingSurface(const Eigen::Isometry3d& X_WO, double height, double angle) const {
+  const Eigen::Vector3d up = X_WO.linear().transpose() * Eigen::Vector3d::UnitZ();  // world up, object frame
+  bool placed = false;
+  for (const auto& p : object.placements)
+    placed = placed || std::acos(std::clamp(up.dot(p.R_WO.transpose() * Eigen::Vector3d::UnitZ()), -1.0, 1.0)) <= angle;
+  if (!placed) return -1;
+  const double low = lowestPoint(object.shapes, X_WO);
+  const Eigen::Vector3d com = X_WO * object.p_OC;
+  for (std::size_t i = 0; i < supports.size(); ++i) {
+    const SupportSurface& f = supports[i];
+    const Eigen::Vector3d c = f.X_WF.inverse() * com;
+    if (std::abs(low - f.X_WF.translation().z()) <= height && std::abs(c.x()) <= f.half.x() &&
+        std::abs(c.y()) <= f.half.y())
+      return static_cast<int>(i);
+  }
   return -1;
 }
 

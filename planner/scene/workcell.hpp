@@ -102,6 +102,13 @@ struct Obstacle {
   std::vector<PlacedShape> shapes;
 };
 
+/// A horizontal surface objects may be put down on (a `supports:` obstacle's box top face).
+struct SupportSurface {
+  int obstacle = -1;
+  Eigen::Isometry3d X_WF = Eigen::Isometry3d::Identity();  ///< the face's centre, z up
+  Eigen::Vector2d half = Eigen::Vector2d::Zero();           ///< half extents along the face frame's x, y
+};
+
 /// The initial or goal state of the task.
 struct TaskState {
   SystemConfig config;
@@ -120,6 +127,7 @@ struct Workcell {
   std::vector<Manipulator> manipulators;  ///< every arm's, arm by arm
   MovableObject object;
   std::vector<Obstacle> obstacles;
+  std::vector<SupportSurface> supports;  ///< where the object may be put down (`supports:`)
   TaskState initial;
   TaskState goal;
 
@@ -132,6 +140,10 @@ struct Workcell {
     return arms.at(static_cast<std::size_t>(manipulator(manipulator_index).arm));
   }
   int findObstacle(const std::string& name) const;
+  /// The support surface the object rests on at X_WO, or -1: its orientation one of its
+  /// placements turned about the vertical (to `angle` rad), its lowest point on the surface (to
+  /// `height` m), its centre of mass above the face.
+  int restingSurface(const Eigen::Isometry3d& X_WO, double height = 1e-3, double angle = 1e-3) const;
   /// Degrees of freedom of the composite C-space: every arm's plus the object's six.
   int dof() const;
   /// The collision world of the cell (arms, object, obstacles; adjacency and always-colliding

@@ -252,6 +252,8 @@ struct SegmentChecks {
   // The support of the scene's start or goal when the object is there, else "".
   std::string restingOn(const Eigen::Isometry3d& X_WO) const {
     if (k.cell.object.mount.mounted()) return k.cell.object.mount.on;  // held by its mount everywhere
+    if (const int f = k.cell.restingSurface(X_WO); f >= 0)  // put down on a support, in a placement
+      return k.cell.obstacles[static_cast<std::size_t>(k.cell.supports[static_cast<std::size_t>(f)].obstacle)].name;
     for (const TaskState* st : {&k.cell.initial, &k.cell.goal})
       if (!st->resting_on.empty() && objectDifference(X_WO, st->config.object) <= k.options.meet_tolerance)
         return st->resting_on;
@@ -275,7 +277,8 @@ struct SegmentChecks {
                     "the object moves (by " + number(moved) + ") in a transit path, where no arm carries it");
       if (holders.empty() && restingOn(q.object).empty() && k.path.planner == "plan3d")
         k.problemAt(Kind::Unsupported, si, ci,
-                    "the object is unsupported: no arm holds it and it is not resting where the scene starts or ends");
+                    "the object is unsupported: no arm holds it and it is not resting where the scene starts or "
+                    "ends, nor on a support in one of its placements");
     }
     if (ci > 0 && !holders.empty()) midstep(si, ci, seg.configs[ci - 1], q, holders);
     grasps(si, ci, q, holders);
