@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
     }
   }
   if (scenes.empty())
-    for (const char* s : {"general6r_window", "general6r_bar", "general6r_tee", "general6r_wheel", "puma_handover", "three_puma_box", "dual_puma_handover", "puma_table_handover"})
+    for (const char* s : {"general6r_window", "general6r_bar", "general6r_tee", "general6r_slide", "general6r_wheel", "puma_handover", "three_puma_box", "dual_puma_handover", "puma_table_handover"})
       scenes.push_back(std::string(TASKANIM_SOURCE_DIR) + "/assets/scenes/" + s + ".yaml");
   std::printf(
       "| scene | median s | min s | max s | valid | object path s (median) | manipulation path s (median) | IK calls | "

@@ -133,7 +133,7 @@ int main(int argc, char** argv) {
   }
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   std::vector<Task> tasks;
-  for (const char* s : {"general6r_window", "general6r_bar", "general6r_tee", "general6r_wheel", "puma_handover", "three_puma_box", "dual_puma_handover", "puma_table_handover"})
+  for (const char* s : {"general6r_window", "general6r_bar", "general6r_tee", "general6r_slide", "general6r_wheel", "puma_handover", "three_puma_box", "dual_puma_handover", "puma_table_handover"})
     for (auto& t : tasksOf(s)) tasks.push_back(std::move(t));
   std::vector<double> ours, theirs;
   double search = 0, smooth = 0, verify = 0;

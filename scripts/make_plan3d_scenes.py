@@ -12,6 +12,8 @@ z axis into the face, each point also turned a quarter turn about the approach):
 - general6r_bar.yaml: a long bar turned half a turn and set down again (the swap of figure 4.2:
   the arms' grasp locations exchange ends).
 - general6r_tee.yaml: a T-shaped object passed from one arm to another across the cell.
+- general6r_slide.yaml: two arms carry a long bar along its length, farther than fixed grasps
+  allow; one hand slides along the bar on the way (sliding grasps, thesis section 4.4).
 - general6r_wheel.yaml: a giant wheel on an axle turned one and a quarter turns by all three
   arms, letting go and taking new handles on the way (the wheel stays put on its axle: the
   thesis's static grasp assignment with no arms).
@@ -220,6 +222,35 @@ def tee():
         view_block((2.4, -2.0, 1.8), (0.2, 0.0, 0.6), "Three general 6R arms pass a T-shaped object from one to another")])
 
 
+def slide():
+    arms = [("a", (0.0, -0.75, 0), 90), ("b", (0.0, 0.75, 0), -90)]
+    names = [a[0] for a in arms]
+    size = (0.07, 0.62, 0.07)
+    # 13 grasp locations along the top, 4.5 cm apart, the gripper across the bar.
+    grasps = [(f"top{k}", (0, -0.27 + 0.045 * k, 0.035), (180, 0, 90)) for k in range(13)]
+    top = 0.5
+    stands = table("stand_a", 0.25, -0.2, top, 0.2, 0.2)[1] + table("stand_b", 0.25, 0.2, top, 0.2, 0.2)[1]
+    obstacles = [("stands", stands), FLOOR]
+    z = top + 0.035
+    plan = plan3d_block((-0.5, -0.7, 0.3), (0.9, 0.7, 1.3), 3.2, "one arm holds the 3 kg bar still, two move it",
+                        "name: two arms, manipulators: [a, b], working: 2, branches: [0]")
+    plan[2] = "  payload: {a: 3.2, b: 3.2}   # one arm holds the 3 kg bar still, two move it"
+    plan.insert(1, "  sliding: {distance: 0.05, angle: 1}   # a hand may slide to the next location along the bar")
+    write("general6r_slide.yaml", [
+        "# Two general 6R arms carry a long bar 40 cm along its length, farther than either can follow",
+        "# it holding one place: on the way arm a's hand slides along the bar to the next grasp location",
+        "# while b holds it still (sliding grasps, thesis section 4.4). Written by",
+        "# scripts/make_plan3d_scenes.py. Format: docs/formats.md. Lengths in metres, angles in degrees.",
+        "name: general6r_slide"], [
+        arms_block(arms),
+        object_block("bar", 3.0, [(size, (0, 0, 0), (0.85, 0.75, 0.2))], grasps, [("flat", (0, 0, 0))]),
+        obstacles_block(obstacles),
+        state("initial", (0.25, -0.15, z), (0, 0, 0), "stands", names),
+        state("goal", (0.25, 0.25, z), (0, 0, 0), "stands", names),
+        plan,
+        view_block((2.4, -1.8, 1.9), (0.2, 0.0, 0.7), "Two general 6R arms carry a bar along its length, one hand sliding")])
+
+
 def wheel():
     arms = [("a", (-0.5, -0.65, 0), 90), ("b", (0.0, -0.8, 0), 90), ("c", (0.5, -0.65, 0), 90)]
     names = [a[0] for a in arms]
@@ -267,4 +298,5 @@ if __name__ == "__main__":
     window()
     bar()
     tee()
+    slide()
     wheel()

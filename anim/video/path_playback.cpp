@@ -44,9 +44,12 @@ std::string describe(const std::vector<planner::ArmGrasp>& grasps) {
   return out;
 }
 
-// "transit", "change of grasp, held by left top_back" (3D plans' transits in the air), or the
-// working arms' grasps.
+// "transit", "change of grasp, held by left top_back" (3D plans' transits in the air), "a slides
+// from top2 to top1, held by b top9" (sliding grasps), or the working arms' grasps.
 std::string describe(const planner::PathSegment& s) {
+  if (s.kind == planner::PathSegment::Kind::Transit && !s.slide.arm.empty())
+    return s.slide.arm + " slides from " + s.slide.from + " to " + s.slide.to +
+           (s.holding.empty() ? std::string() : ", held by " + describe(s.holding));
   if (s.kind == planner::PathSegment::Kind::Transit)
     return s.holding.empty() ? "transit" : "change of grasp, held by " + describe(s.holding);
   return describe(s.grasps);

@@ -77,10 +77,11 @@ bool sameHolders(const std::vector<ArmGrasp>& a, const std::vector<ArmGrasp>& b)
 std::string toJson(const ManipulationPath& path) {
   // Written by hand (not through json::dump) to keep one configuration per line: the files are
   // large and people read them.
-  // Version 2 adds transit segments' "holding" arms and configurations' times "t"; files
+  // Version 2 adds transit segments' "holding" arms and "slide", and configurations' times "t"; files
   // without them stay version 1.
   bool holding = false;
-  for (const auto& s : path.segments) holding = holding || !s.holding.empty() || !s.times.empty();
+  for (const auto& s : path.segments)
+    holding = holding || !s.holding.empty() || !s.times.empty() || !s.slide.arm.empty();
   std::string out = "{\n  \"format\": \"taskanim-manipulation-path\",\n  \"version\": ";
   out += holding ? "2,\n" : "1,\n";
   out += "  \"planner\": " + quoted(path.planner) + ",\n";
@@ -105,6 +106,9 @@ std::string toJson(const ManipulationPath& path) {
       out += ", \"holding\": ";
       graspList(out, s.holding);
     }
+    if (!s.slide.arm.empty())
+      out += ", \"slide\": {\"arm\": " + quoted(s.slide.arm) + ", \"from\": " + quoted(s.slide.from) +
+             ", \"to\": " + quoted(s.slide.to) + "}";
     out += ",\n     \"configurations\": [";
     for (std::size_t c = 0; c < s.configs.size(); ++c) {
       const SystemConfig& q = s.configs[c];
@@ -230,6 +234,13 @@ ManipulationPath readManipulationPath(const std::string& file) {
       r.bad(w + ".kind", "expected \"transit\" or \"transfer\", got \"" + kind + "\"");
     s.grasps = readGrasps(r, r.key(segs[si], w, "grasps"), w + ".grasps");
     if (segs[si].contains("holding")) s.holding = readGrasps(r, segs[si]["holding"], w + ".holding");
+    if (segs[si].contains("slide")) {
+      const json& sl = segs[si]["slide"];
+      s.slide = {r.text(r.key(sl, w + ".slide", "arm"), w + ".slide.arm"),
+                 r.text(r.key(sl, w + ".slide", "from"), w + ".slide.from"),
+                 r.text(r.key(sl, w + ".slide", "to"), w + ".slide.to")};
+      if (s.kind != PathSegment::Kind::Transit) r.bad(w + ".slide", "only a transit path has a sliding hand");
+    }
     const json& configs = r.array(r.key(segs[si], w, "configurations"), w + ".configurations");
     for (std::size_t c = 0; c < configs.size(); ++c) {
       const std::string wc = w + ".configurations[" + std::to_string(c) + "]";

@@ -23,6 +23,14 @@ struct ArmGrasp {
 /// branches aside): the same holders.
 bool sameHolders(const std::vector<ArmGrasp>& a, const std::vector<ArmGrasp>& b);
 
+/// A hand sliding along the object from one grasp location to another while the others hold it
+/// still (thesis 4.4, sliding grasps): the hand's frame follows the straight line (and the
+/// shorter turn) between the two locations' frames on the object.
+struct Slide {
+  std::string arm;        ///< the manipulator that slides
+  std::string from, to;   ///< grasp locations
+};
+
 struct PathSegment {
   enum class Kind { Transit, Transfer };
   Kind kind = Kind::Transit;
@@ -30,6 +38,9 @@ struct PathSegment {
   /// Transit only: arms that hold the object still while the others move (a change of grasp
   /// in the air, thesis figure 4.2); empty when the object rests on its support.
   std::vector<ArmGrasp> holding;
+  /// Transit only (version 2): a hand sliding along the object while `holding` hold it; its arm
+  /// is the only one that moves. Empty `arm` when there is none.
+  Slide slide;
   std::vector<SystemConfig> configs;  ///< consecutive configurations, straight segments between
   /// When timed (taskanim plan --timing): the time of every configuration, seconds from the
   /// start of the path; empty otherwise.

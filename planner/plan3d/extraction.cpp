@@ -19,7 +19,8 @@ constexpr int kChangeDepth = 6;
 // depth-first walk over layers grows as (candidates x change points) ^ layers otherwise.
 constexpr int kChangeBudget = 20;
 constexpr double kRetreatJump = 0.5;
-constexpr double kLongestTurn = 0.75 * M_PI;  // rad: a mounted object's longest straight turn  // rad: a retreat farther than this in joint space is refused
+constexpr double kLongestTurn = 0.75 * M_PI;  // rad: a mounted object's longest straight turn
+constexpr double kSlideStep = 0.005;          // m (and 0.05 rad): a sliding hand's steps on the object  // rad: a retreat farther than this in joint space is refused
 
 // Steps of at most dp (m) and dr (rad) for the straight object motion a -> b; at least one.
 int stepsBetween(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double dp, double dr) {
@@ -270,7 +271,9 @@ bool PathBuilder::walk(std::size_t li, int carrying, std::size_t since, const Sy
       if (!carry) continue;
       SystemConfig here = carry->back();
       pushTransfer(carrying, std::move(*carry));
-      if (changeGrasp(carrying, g, here)) {
+      const auto& slides = problem_.slides[static_cast<std::size_t>(carrying)];
+      const bool slides_to = std::binary_search(slides.begin(), slides.end(), g);
+      if (slides_to ? slide(carrying, g, here) : changeGrasp(carrying, g, here)) {
         if (walk(li + 1, g, c, here)) return true;
         changes_.pop_back();
       }
@@ -282,8 +285,9 @@ bool PathBuilder::walk(std::size_t li, int carrying, std::size_t since, const Sy
 
 // Where the hand backs off a grasp to: along the grasp frame's -z by the approach distance, or
 // by half of it where the arm cannot reach that far (at the edge of its workspace).
-// A layer's candidates for taking over from `previous`: those that keep its grasps first (fewer
-// arms move), then those whose new grasps lie farthest from the ones let go (room for the hands).
+// A layer's candidates for taking over from `previous`: its sliding neighbours first, then those
+// that keep its grasps (fewer arms move), then those whose new grasps lie farthest from the ones
+// let go (room for the hands).
 std::vector<int> PathBuilder::byRoom(const std::vector<int>& candidates, int previous) const {
   const auto& G = problem_.grasps.assignments;
   const auto& grasps = problem_.cell->object.grasps;
@@ -303,6 +307,9 @@ std::vector<int> PathBuilder::byRoom(const std::vector<int>& candidates, int pre
                                grasps[static_cast<std::size_t>(x.location)].X_OG.translation())
                                   .norm());
     }
+    // A sliding neighbour first: its hand need not leave the object (thesis 4.4 glues the two).
+    const auto& slides = problem_.slides[static_cast<std::size_t>(previous)];
+    if (std::binary_search(slides.begin(), slides.end(), g)) kept = static_cast<int>(B.working.size()) + 1;
     keyed.push_back({{-kept, -room}, g});
   }
   std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -544,6 +551,59 @@ bool PathBuilder::changeGrasp(int from, int to, SystemConfig& at) {
   }
   if (failure_.empty()) failure_ = "no change of grasp";
   return false;
+}
+
+// A sliding grasp (thesis 4.4): from `from` to its neighbour `to` at the object's pose in `at`,
+// the one hand that differs slides along the object, its frame on the straight line (and the
+// shorter turn) between the two locations in 5 mm / 0.05 rad steps, solved by tracking IK; the
+// others hold still. Checked motion by motion at the fine step, the hands allowed on the object.
+bool PathBuilder::slide(int from, int to, SystemConfig& at) {
+  const Workcell& cell = *problem_.cell;
+  const GraspAssignment& A = problem_.grasps.assignments[static_cast<std::size_t>(from)];
+  const GraspAssignment& B = problem_.grasps.assignments[static_cast<std::size_t>(to)];
+  const int m = problem_.slider(from, to);
+  const Manipulator& man = cell.manipulator(m);
+  const auto a = static_cast<std::size_t>(man.arm);
+  const Eigen::Isometry3d& X1 = cell.object.grasps[static_cast<std::size_t>(A.of(m)->location)].X_OG;
+  const Eigen::Isometry3d& X2 = cell.object.grasps[static_cast<std::size_t>(B.of(m)->location)].X_OG;
+  const int n = stepsBetween(X1, X2, kSlideStep, 10 * kSlideStep);
+  std::vector<SystemConfig> out{at};
+  for (int k = 1; k <= n; ++k) {
+    const Eigen::Isometry3d X_OG = between(X1, X2, static_cast<double>(k) / n);
+    const IkResult r = man.ik->track(cell.armOf(m).X_WB.inverse() * at.object * X_OG, out.back().arms[a]);
+    if (!r.ok()) return failure_ = "IK fails along a slide", false;
+    SystemConfig q = out.back();
+    copyJoints(man.joints, r.q, q.arms[a]);
+    if ((q.arms[a] - out.back().arms[a]).cwiseAbs().maxCoeff() > problem_.settings.arm_step)
+      return failure_ = "an arm jumps along a slide", false;
+    out.push_back(std::move(q));
+  }
+  GraspAssignment both = A;
+  for (const auto& w : B.working)
+    if (!A.of(w.manipulator)) both.working.push_back(w);
+  if (!slideFree(both, out)) return failure_ = "a slide collides", false;
+  pushSegment(PathSegment::Kind::Transit, {}, armGrasps(common(A, B)), out);
+  segments_.back().slide = {man.name, cell.object.grasps[static_cast<std::size_t>(A.of(m)->location)].name,
+                            cell.object.grasps[static_cast<std::size_t>(B.of(m)->location)].name};
+  changes_.push_back(0);
+  ++stats_.slides;
+  at = out.back();
+  return true;
+}
+
+// Every motion of a slide at the fine step: the hands of `g` may touch the object, the object
+// its support where it rests.
+bool PathBuilder::slideFree(const GraspAssignment& g, const std::vector<SystemConfig>& configs) {
+  const CollisionWorld& world = eval_.checker().world();
+  ContactAllowance allowed;
+  for (const auto& w : g.working) {
+    const ContactAllowance h = problem_.cell->handContacts(world, w.manipulator);
+    allowed.insert(allowed.end(), h.begin(), h.end());
+  }
+  if (const int s = eval_.supportAt(configs.front().object); s >= 0) allowed.emplace_back(world.objectBody(), s);
+  for (std::size_t i = 1; i < configs.size(); ++i)
+    if (context_->checkSegment(configs[i - 1], configs[i], TransitPlanner::kFineStep, allowed).collision) return false;
+  return true;
 }
 
 // Whether g carries the object along the straight motion a -> b, checked at grid steps.

@@ -28,7 +28,7 @@ struct Layer {
 std::optional<std::vector<Layer>> layersOf(const std::vector<ObjectNode>& path, const GraspSet& grasps);
 
 struct ExtractionStats {
-  int transfers = 0, regrasps = 0, intermediate = 0;
+  int transfers = 0, regrasps = 0, intermediate = 0, slides = 0;
   std::size_t candidates_tried = 0;
 };
 
@@ -58,6 +58,8 @@ class PathBuilder {
   std::optional<Eigen::VectorXd> retreat(int manipulator, const Eigen::VectorXd& q);
   std::vector<int> byRoom(const std::vector<int>& candidates, int previous) const;
   bool changeGrasp(int from, int to, SystemConfig& at);
+  bool slide(int from, int to, SystemConfig& at);
+  bool slideFree(const GraspAssignment& g, const std::vector<SystemConfig>& configs);
   bool changeStep(const GraspAssignment& from, const GraspAssignment& to, SystemConfig& at);
   std::vector<std::vector<GraspAssignment>> changeSequences(int from, int to, const SystemConfig& now);
   std::vector<GraspAssignment> changesFrom(const GraspAssignment& s, const GraspAssignment& goal, bool resting,

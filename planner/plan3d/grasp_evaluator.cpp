@@ -180,6 +180,14 @@ bool GraspEvaluator::carries(ObjectCheck& from, ObjectCheck& to, int g) {
   return true;
 }
 
+double GraspEvaluator::armChange(ObjectCheck& at, const GraspAssignment& a, const GraspAssignment& b) {
+  double d = 0.0;
+  for (int arm_index = 0; arm_index < arms_; ++arm_index)
+    if (working(arm_index, a) || working(arm_index, b))
+      d = std::max(d, (arm(at, arm_index, a).q - arm(at, arm_index, b).q).cwiseAbs().maxCoeff());
+  return d;
+}
+
 bool GraspEvaluator::sweptFree(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   const double length = std::max((b.translation() - a.translation()).norm(),
                                  Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle());

@@ -73,6 +73,8 @@ class GraspEvaluator {
   /// against the obstacles, itself and the object; `near` as for ik().
   const ArmState& arm(ObjectCheck& at, int arm, const GraspAssignment& g, const Eigen::VectorXd* near = nullptr);
 
+  /// The largest joint change between the arms of assignments a and b at `at` (both holding).
+  double armChange(ObjectCheck& at, const GraspAssignment& a, const GraspAssignment& b);
   /// Puts manipulator w.manipulator at its arm's joints q for grasp w in `at` (a hand that
   /// already holds there); before any arm state that uses it is asked for.
   void place(ObjectCheck& at, const ManipulatorGrasp& w, const Eigen::VectorXd& q);

@@ -55,12 +55,33 @@ bool ObjectSearch::step(Path& path, const Eigen::Isometry3d& X) {
   candidate_ = ObjectCheck(X);
   std::vector<int> carried = eval_.carried(from, candidate_, path.back().held());
   if (carried.empty()) return false;
+  slideIn(candidate_, carried);
   ObjectNode node;
   node.X_WO = X;
   node.carried = std::move(carried);
   path.push_back(std::move(node));
   std::swap(last_, candidate_);
   return true;
+}
+
+// Sliding grasps (thesis 4.4): GL at the new configuration also gets the sliding neighbours of
+// the assignments that carried the object there, those that hold it there with the sliding arm
+// within `sliding.step` of its neighbour's configuration.
+void ObjectSearch::slideIn(ObjectCheck& at, std::vector<int>& carried) {
+  const Plan3dProblem& p = eval_.problem();
+  if (!p.settings.sliding.enabled) return;
+  std::vector<int> extra;
+  for (int g2 : carried)
+    for (int g1 : p.slides[static_cast<std::size_t>(g2)]) {
+      if (std::binary_search(carried.begin(), carried.end(), g1) ||
+          std::find(extra.begin(), extra.end(), g1) != extra.end() || !eval_.holds(at, g1))
+        continue;
+      if (eval_.armChange(at, p.grasps.assignments[static_cast<std::size_t>(g2)],
+                          p.grasps.assignments[static_cast<std::size_t>(g1)]) <= p.settings.sliding.step)
+        extra.push_back(g1);
+    }
+  carried.insert(carried.end(), extra.begin(), extra.end());
+  std::sort(carried.begin(), carried.end());
 }
 
 // No grid neighbour of X is free of the obstacles (the object alone).

@@ -48,6 +48,7 @@ class ObjectSearch {
   ObjectSearchResult turn();
   using Path = std::vector<ObjectNode>;
   bool step(Path& path, const Eigen::Isometry3d& X);
+  void slideIn(ObjectCheck& at, std::vector<int>& carried);
   bool lineStep(Path& path, std::size_t point);
   bool descend(Path& path);
   bool resetGl(Path& path);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <string>
 
 #include "planner/core/random.hpp"
 #include "planner/model/geometry.hpp"
@@ -38,6 +40,60 @@ ArmReach armReach(const WorkcellArm& arm, int link) {
         reach.radius, (data.X_WL[static_cast<std::size_t>(link)].translation() - reach.centre).norm());
   }
   return reach;
+}
+
+int Plan3dProblem::slider(int a, int b) const {
+  const GraspAssignment& A = grasps.assignments[static_cast<std::size_t>(a)];
+  const GraspAssignment& B = grasps.assignments[static_cast<std::size_t>(b)];
+  if (A.working.size() != B.working.size()) return -1;
+  int m = -1;
+  for (std::size_t i = 0; i < A.working.size(); ++i) {
+    if (A.working[i] == B.working[i]) continue;
+    if (m >= 0 || A.working[i].manipulator != B.working[i].manipulator) return -1;
+    m = A.working[i].manipulator;
+  }
+  return m;
+}
+
+namespace {
+
+// Whether a hand may slide from location a to location b.
+bool closeLocations(const MovableObject& o, int a, int b, const Plan3dSettings::Sliding& s) {
+  const Eigen::Isometry3d& A = o.grasps[static_cast<std::size_t>(a)].X_OG;
+  const Eigen::Isometry3d& B = o.grasps[static_cast<std::size_t>(b)].X_OG;
+  return (A.translation() - B.translation()).norm() <= s.distance &&
+         Eigen::AngleAxisd(A.linear().transpose() * B.linear()).angle() <= s.angle;
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> slidingNeighbours(const Plan3dProblem& p) {
+  std::vector<std::vector<int>> out(p.grasps.size());
+  if (!p.settings.sliding.enabled) return out;
+  // Assignments grouped by everything but one working manipulator's location.
+  std::map<std::string, std::vector<std::pair<int, int>>> groups;  // key -> (assignment, location)
+  for (int g = 0; g < static_cast<int>(p.grasps.size()); ++g) {
+    const GraspAssignment& A = p.grasps.assignments[static_cast<std::size_t>(g)];
+    if (p.grasps.kinds[static_cast<std::size_t>(g)] != GraspKind::Motion || A.working.size() < 2) continue;
+    for (std::size_t i = 0; i < A.working.size(); ++i) {
+      GraspAssignment rest;
+      std::string key = std::to_string(i) + ":" + std::to_string(A.working[i].manipulator) + "/" +
+                        std::to_string(A.working[i].branch) + "|";
+      for (std::size_t j = 0; j < A.working.size(); ++j)
+        if (j != i) {
+          rest.working.push_back(A.working[j]);
+          key += std::to_string(A.working[j].manipulator) + "@" + std::to_string(A.working[j].location) + "/" +
+                 std::to_string(A.working[j].branch) + " ";
+        }
+      if (p.payload.classify(rest)) groups[key].emplace_back(g, A.working[i].location);
+    }
+  }
+  for (const auto& [key, members] : groups)
+    for (const auto& [a, la] : members)
+      for (const auto& [b, lb] : members)
+        if (a != b && closeLocations(p.cell->object, la, lb, p.settings.sliding)) out[static_cast<std::size_t>(a)].push_back(b);
+  for (auto& list : out) std::sort(list.begin(), list.end());
+  return out;
 }
 
 Eigen::AlignedBox3d reachBox(const std::vector<ArmReach>& reaches) {

@@ -34,6 +34,13 @@ struct Plan3dSettings {
   double transit_step = 0.01;  ///< transit motions checked every this much joint motion (rad)
   std::string transit_planner = "rrt-connect";  ///< "rrt-connect" or "rpp"
   int backtracks = 30;                          ///< RPP*: failed escapes allowed before giving up
+  /// Sliding grasps (thesis 4.4): off unless the scene's `sliding:` turns them on.
+  struct Sliding {
+    bool enabled = false;
+    double distance = 0.06;  ///< farthest a hand slides between two grasp locations (m)
+    double angle = 0.35;     ///< and turns (rad)
+    double step = 0.5;       ///< largest joint change of the sliding arm between the two grasps (rad)
+  } sliding;
 
   double positionStep() const;
   double rotationStep() const;
@@ -46,6 +53,10 @@ struct Plan3dProblem {
   PayloadRule payload;
   std::size_t too_weak = 0;       ///< assignments the classes made that cannot hold the object
   std::vector<ArmReach> reaches;  ///< every manipulator's, in the scene's order
+  /// Per assignment: its sliding neighbours (definition 4.7), empty without sliding.
+  std::vector<std::vector<int>> slides;
+  /// The manipulator whose hand slides from assignment a to its neighbour b, or -1.
+  int slider(int a, int b) const;
   Plan3dSettings settings;
 };
 
@@ -54,6 +65,13 @@ struct Plan3dProblem {
 /// per number of working arms (1 .. all), every location and branch, classified by payload.
 Plan3dProblem loadPlan3dProblem(const SceneDocument& doc, std::shared_ptr<const Workcell> cell);
 Plan3dProblem loadPlan3dProblem(const std::string& scene_path);
+
+/// Sliding neighbours (definition 4.7, as docs/plan3d.md reads it): two motion assignments of
+/// the same manipulators with two or more working that differ in one manipulator's grasp
+/// location only (same branch), the two locations within `sliding.distance` and `sliding.angle`,
+/// and the others able to hold the object still while that hand slides (the payload rule:
+/// static), so the slide needs no net torque from the sliding hand.
+std::vector<std::vector<int>> slidingNeighbours(const Plan3dProblem& problem);
 
 /// The default workspace: the box around the arms' reaches, above the floor (z >= 0).
 Eigen::AlignedBox3d reachBox(const std::vector<ArmReach>& reaches);

@@ -50,7 +50,7 @@ void SectionReader::read() {
   if (s_ && !r_.map(s_, "plan3d",
                     {"workspace", "position_steps", "rotation_steps", "arm_step", "cell", "grow", "control_points",
                      "approach", "transit_step", "transit_planner", "backtracks", "payload", "acceleration_ratio",
-                     "grasp_classes", "grasp_assignments"}))
+                     "grasp_classes", "grasp_assignments", "sliding"}))
     throwIfAny(r_.problems);
   if (s_) {
     readSettings();
@@ -97,6 +97,18 @@ void SectionReader::readSettings() {
   length("grow", st.grow, 1.0);
   length("approach", st.approach, 1.0);
   length("transit_step", st.transit_step, yaml::kDeg);
+  if (const YAML::Node sl = s_["sliding"]) {
+    // sliding: {distance: m, angle: deg, step: deg}; any of them, or {} for the defaults.
+    if (r_.map(sl, "plan3d sliding", {"distance", "angle", "step"})) {
+      st.sliding.enabled = true;
+      if (sl["distance"])
+        if (auto v = r_.positive(sl["distance"], "plan3d sliding distance (m)")) st.sliding.distance = *v;
+      if (sl["angle"])
+        if (auto v = r_.number(sl["angle"], "plan3d sliding angle (deg)")) st.sliding.angle = std::max(0.0, *v) * yaml::kDeg;
+      if (sl["step"])
+        if (auto v = r_.positive(sl["step"], "plan3d sliding step (deg)")) st.sliding.step = *v * yaml::kDeg;
+    }
+  }
   if (s_["transit_planner"])
     if (auto t = r_.text(s_["transit_planner"], "plan3d transit_planner")) {
       if (*t != "rrt-connect" && *t != "rpp")
@@ -308,6 +320,7 @@ Plan3dProblem loadPlan3dProblem(const SceneDocument& doc, std::shared_ptr<const 
   Plan3dProblem p;
   p.cell = std::move(cell);
   SectionReader(doc, p).read();
+  p.slides = slidingNeighbours(p);
   return p;
 }
 

@@ -1,5 +1,6 @@
 #include "planner/validate/validator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -176,6 +177,22 @@ std::vector<std::pair<int, int>> nearbyGrasps(const Checker& k, std::size_t si) 
   return out;
 }
 
+// The manipulator that slides along the object in transit segment si, or -1 (none, or a slide
+// that names unknown hands or grasps: reported).
+int slidingHand(Checker& k, std::size_t si) {
+  const PathSegment& seg = k.path.segments[si];
+  if (seg.slide.arm.empty()) return -1;
+  const int m = k.cell.findManipulator(seg.slide.arm);
+  if (m < 0 || k.cell.object.findGrasp(seg.slide.from) < 0 || k.cell.object.findGrasp(seg.slide.to) < 0) {
+    k.problem(Kind::Grasps,
+              "segment " + std::to_string(si) + ": the slide of '" + seg.slide.arm + "' from '" + seg.slide.from +
+                  "' to '" + seg.slide.to + "' names an unknown arm or grasp",
+              static_cast<int>(si));
+    return -1;
+  }
+  return m;
+}
+
 // The per-configuration checks of one segment: limits, the object at rest in transit, the
 // grasps held, collisions of the configuration and of the motion to it.
 struct SegmentChecks {
@@ -210,6 +227,32 @@ struct SegmentChecks {
                         " m off its grasp halfway from the previous configuration (it lets go in between)",
                     {k.cell.armOf(a).name});
     }
+  }
+
+  // A sliding hand stays on the object: its frame on the straight line between its two grasp
+  // frames, turned in proportion (to fk_tolerance x 1000: 1 mm).
+  void sliding(std::size_t si, std::size_t ci, int m) {
+    const PathSegment& seg = k.path.segments[si];
+    const SystemConfig& q = seg.configs[ci];
+    const Eigen::Isometry3d& A = k.cell.object.grasps[static_cast<std::size_t>(k.cell.object.findGrasp(seg.slide.from))].X_OG;
+    const Eigen::Isometry3d& B = k.cell.object.grasps[static_cast<std::size_t>(k.cell.object.findGrasp(seg.slide.to))].X_OG;
+    const Eigen::Isometry3d X_OE = q.object.inverse() * endEffector(m, q);
+    const Eigen::Vector3d d = B.translation() - A.translation();
+    const Eigen::AngleAxisd turn(A.linear().transpose() * B.linear());
+    // Where along the slide the hand is: by its position, or by its turn for a slide in place.
+    double t = d.squaredNorm() > 1e-12 ? (X_OE.translation() - A.translation()).dot(d) / d.squaredNorm()
+               : turn.angle() > 1e-9
+                   ? Eigen::AngleAxisd(A.linear().transpose() * X_OE.linear()).angle() / turn.angle()
+                   : 0.0;
+    t = std::clamp(t, 0.0, 1.0);
+    const Eigen::Vector3d p = A.translation() + t * d;
+    const Eigen::Matrix3d R = A.linear() * Eigen::AngleAxisd(t * turn.angle(), turn.axis()).toRotationMatrix();
+    const double e = (X_OE.translation() - p).norm() + Eigen::AngleAxisd(R.transpose() * X_OE.linear()).angle();
+    if (e > 1000 * k.options.fk_tolerance)
+      k.problemAt(Kind::GraspLost, si, ci,
+                  k.cell.describeManipulator(seg.slide.arm) + " leaves the object while sliding from '" +
+                      seg.slide.from + "' to '" + seg.slide.to + "' (" + number(e) + " off its line)",
+                  {k.cell.armOf(m).name});
   }
 
   void grasps(std::size_t si, std::size_t ci, const SystemConfig& q, const std::vector<std::pair<int, int>>& holders) {
@@ -371,11 +414,17 @@ ValidationReport validatePath(const Workcell& cell, const ManipulationPath& path
     TaskState state;
     state.resting_on = path.resting_on;
     const std::vector<std::pair<int, int>> holders = segmentHolders(k, si, state);
-    const ContactAllowance allowed = cell.allowedContacts(*world, state);
+    ContactAllowance allowed = cell.allowedContacts(*world, state);
+    const int slider = slidingHand(k, si);
+    if (slider >= 0) {  // the sliding hand touches the object all along (checked to stay on its line)
+      const ContactAllowance hand = cell.handContacts(*world, slider);
+      allowed.insert(allowed.end(), hand.begin(), hand.end());
+    }
     const std::vector<std::pair<int, int>> nearby =
         path.segments[si].kind == PathSegment::Kind::Transit ? nearbyGrasps(k, si) : std::vector<std::pair<int, int>>{};
     for (std::size_t ci = 0; ci < path.segments[si].configs.size(); ++ci) {
       checks.configuration(si, ci, holders, allowed, nearby);
+      if (slider >= 0) checks.sliding(si, ci, slider);
       ++done;
       if (progress && (done % 64 == 0 || done == total)) progress(done, total);
     }
