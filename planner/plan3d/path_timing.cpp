@@ -79,21 +79,29 @@ std::unique_ptr<PathDynamics> carrying(const Workcell& cell, int m, int g, const
 }
 
 // Several manipulators holding the object: the closed chain, object frame at its centre of mass.
+// Two hands of one arm (a figure's palms) share its path: its torques take both grasps' wrenches.
 std::unique_ptr<PathDynamics> closedChain(const Workcell& cell, const std::vector<std::pair<int, int>>& working,
                                           const Dense& d, const PathTimingOptions& o) {
   std::vector<ArmPath> arms;
+  std::vector<int> arm_index, grasp_arm;  // workcell arm of each path; path of each grasp
   std::vector<timing::ObjectGrasp> grasps;
   std::vector<Eigen::Vector3d> p_OG;
   const Eigen::Isometry3d X_CO(Eigen::Translation3d(-cell.object.p_OC));
   for (const auto& [m, g] : working) {
     const Manipulator& man = cell.manipulator(m);
-    arms.push_back(armPath(cell, man.arm, d));
+    auto at = std::find(arm_index.begin(), arm_index.end(), man.arm);
+    if (at == arm_index.end()) {
+      arms.push_back(armPath(cell, man.arm, d));
+      arm_index.push_back(man.arm);
+      at = arm_index.end() - 1;
+    }
+    grasp_arm.push_back(static_cast<int>(at - arm_index.begin()));
     const Eigen::Isometry3d X_CG = X_CO * cell.object.grasps[static_cast<std::size_t>(g)].X_OG;
     grasps.push_back({man.link, Eigen::Isometry3d::Identity(), X_CG, contactOf(man.name, o, false)});
     p_OG.push_back(X_CG.translation());
   }
   const timing::HeldObject object{carriedMass(cell), cell.object.I_C};
-  return std::make_unique<timing::ClosedChainPath>(std::move(arms), object, std::move(grasps),
+  return std::make_unique<timing::ClosedChainPath>(std::move(arms), object, std::move(grasps), std::move(grasp_arm),
                                                    timing::virtualLinkagePartition(p_OG), cell.gravity);
 }
 
@@ -115,13 +123,6 @@ std::vector<int> movingArms(const PathSegment& seg) {
         break;
       }
   return out;
-}
-
-bool sharesAnArm(const Workcell& cell, const std::vector<std::pair<int, int>>& working) {
-  for (std::size_t i = 0; i < working.size(); ++i)
-    for (std::size_t j = i + 1; j < working.size(); ++j)
-      if (cell.manipulator(working[i].first).arm == cell.manipulator(working[j].first).arm) return true;
-  return false;
 }
 
 // t at s from the solver's grid times, linear within an interval.
@@ -153,13 +154,6 @@ PathTimingResult timePath(const Workcell& cell, ManipulationPath& path, const Pa
     std::unique_ptr<PathDynamics> dyn;
     std::vector<std::pair<int, int>> working;
     for (const auto& g : seg.grasps) working.emplace_back(cell.findManipulator(g.arm), cell.object.findGrasp(g.grasp));
-    if (seg.kind == PathSegment::Kind::Transfer && sharesAnArm(cell, working)) {
-      result.status = timing::TimingStatus::Infeasible;
-      result.reason = "segment " + std::to_string(si) +
-                      ": two end effectors of one arm hold the object together; the closed-chain timing takes one "
-                      "grasp per arm";
-      return result;
-    }
     if (seg.kind == PathSegment::Kind::Transfer && working.size() == 1) {
       dyn = carrying(cell, working[0].first, working[0].second, d, options);
       st.dynamics = seg.grasps[0].arm + std::string(" with payload") + (options.no_slip ? ", no-slip" : "");

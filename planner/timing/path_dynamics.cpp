@@ -150,27 +150,51 @@ Eigen::MatrixXd partitionFromGraspMatrix(const Eigen::MatrixXd& G) {
   return lu.inverse().leftCols(6);
 }
 
+namespace {
+
+std::vector<int> oneGraspEach(std::size_t n) {
+  std::vector<int> out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<int>(i);
+  return out;
+}
+
+}  // namespace
+
 ClosedChainPath::ClosedChainPath(std::vector<ArmPath> arms, HeldObject object, std::vector<ObjectGrasp> grasps,
                                  Eigen::MatrixXd partition, const Eigen::Vector3d& gravity)
+    : ClosedChainPath(std::move(arms), object, grasps, oneGraspEach(grasps.size()), std::move(partition), gravity) {}
+
+ClosedChainPath::ClosedChainPath(std::vector<ArmPath> arms, HeldObject object, std::vector<ObjectGrasp> grasps,
+                                 std::vector<int> grasp_arm, Eigen::MatrixXd partition, const Eigen::Vector3d& gravity)
     : arms_(std::move(arms)),
       object_(object),
       grasps_(std::move(grasps)),
+      grasp_arm_(std::move(grasp_arm)),
       partition_(std::move(partition)),
       gravity_(gravity) {
-  const int r = static_cast<int>(arms_.size());
-  if (r < 2) fail("closed chain: needs at least 2 arms, got ", r);
-  if (static_cast<int>(grasps_.size()) != r) fail("closed chain: ", r, " arms but ", grasps_.size(), " grasps");
+  const int r = static_cast<int>(grasps_.size());
+  const int n_arms = static_cast<int>(arms_.size());
+  if (r < 2) fail("closed chain: needs at least 2 grasps, got ", r);
+  if (static_cast<int>(grasp_arm_.size()) != r) fail("closed chain: ", r, " grasps but ", grasp_arm_.size(), " grasp arms");
   if (partition_.rows() != 6 * r || partition_.cols() != 6)
     fail("closed chain: the partition must be ", 6 * r, " x 6, got ", partition_.rows(), " x ", partition_.cols());
-  std::vector<std::string> names;
-  std::vector<double> lo, hi, vel;
+  if (grasp_arm_[0] != 0) fail("closed chain: grasp 0 must be arm 0's (it carries the object's path)");
+  std::vector<int> held(static_cast<std::size_t>(n_arms), 0);
   for (int i = 0; i < r; ++i) {
-    offset_.push_back(static_cast<int>(names.size()));
-    appendArm(arms_[static_cast<std::size_t>(i)], true, names, lo, hi, vel);
+    const int a = grasp_arm_[static_cast<std::size_t>(i)];
+    if (a < 0 || a >= n_arms) fail("closed chain: grasp ", i, " names arm ", a, " of ", n_arms);
+    ++held[static_cast<std::size_t>(a)];
     const auto& g = grasps_[static_cast<std::size_t>(i)];
-    if (g.link < 0 || g.link >= arms_[static_cast<std::size_t>(i)].model->numLinks())
+    if (g.link < 0 || g.link >= arms_[static_cast<std::size_t>(a)].model->numLinks())
       fail("closed chain: grasp ", i, " names link index ", g.link);
     contacts_.push_back(g.contact);
+  }
+  std::vector<std::string> names;
+  std::vector<double> lo, hi, vel;
+  for (int i = 0; i < n_arms; ++i) {
+    if (held[static_cast<std::size_t>(i)] == 0) fail("closed chain: arm '", arms_[static_cast<std::size_t>(i)].name, "' holds no grasp");
+    offset_.push_back(static_cast<int>(names.size()));
+    appendArm(arms_[static_cast<std::size_t>(i)], true, names, lo, hi, vel);
   }
   offset_.push_back(static_cast<int>(names.size()));
   joint_names_ = names;
@@ -179,7 +203,7 @@ ClosedChainPath::ClosedChainPath(std::vector<ArmPath> arms, HeldObject object, s
   vel_ = toVector(vel);
   begin_ = arms_[0].path.begin();
   end_ = arms_[0].path.end();
-  for (int i = 1; i < r; ++i)
+  for (int i = 1; i < n_arms; ++i)
     if (arms_[static_cast<std::size_t>(i)].path.begin() != begin_ ||
         arms_[static_cast<std::size_t>(i)].path.end() != end_)
       fail("closed chain: arm '", arms_[static_cast<std::size_t>(i)].name, "' path spans s in [",
@@ -203,7 +227,7 @@ std::unique_ptr<PathScratch> ClosedChainPath::makeScratch() const {
 
 void ClosedChainPath::evaluate(double s, PathPoint& out, PathScratch& scratch) const {
   ClosedChainScratch& k = scratchOf<ClosedChainScratch>(scratch);
-  const int r = static_cast<int>(arms_.size());
+  const int r = static_cast<int>(grasps_.size());
   const int nj = numJoints();
   out.s = s;
   out.q.resize(nj);
@@ -211,7 +235,8 @@ void ClosedChainPath::evaluate(double s, PathPoint& out, PathScratch& scratch) c
   out.ddq.resize(nj);
   out.tau.resize(nj, 3);
   out.wrench.resize(6 * r, 3);
-  for (int i = 0; i < r; ++i) {
+  const int arms = static_cast<int>(arms_.size());
+  for (int i = 0; i < arms; ++i) {
     const int o = offset_[static_cast<std::size_t>(i)], n = offset_[static_cast<std::size_t>(i) + 1] - o;
     Eigen::VectorXd q(n), dq(n), ddq(n);
     arms_[static_cast<std::size_t>(i)].path.evaluate(s, q, dq, ddq);
@@ -232,21 +257,27 @@ void ClosedChainPath::evaluate(double s, PathPoint& out, PathScratch& scratch) c
       k.kin[0].X_WL[static_cast<std::size_t>(grasps_[0].link)] * grasps_[0].X_LG * grasps_[0].X_OG.inverse();
   const Eigen::Matrix3d R_WO = X_WO.linear();
   const Eigen::MatrixXd shares = partition_ * eta;  // 6r x 3: [f_i; m_i] in object axes, about grasp i
-  for (int i = 0; i < r; ++i) {
-    const auto I = static_cast<std::size_t>(i);
-    const int o = offset_[I], n = offset_[I + 1] - o;
+  // Every arm's own torques, then each grasp's wrench through its arm's Jacobian.
+  for (int a = 0; a < arms; ++a) {
+    const auto A = static_cast<std::size_t>(a);
+    const int o = offset_[A], n = offset_[A + 1] - o;
     const Eigen::VectorXd q = out.q.segment(o, n), dq = out.dq.segment(o, n), ddq = out.ddq.segment(o, n);
     Eigen::MatrixXd own(n, 3);
-    k.rnea[I].pathCoefficients(q, dq, ddq, own);
-    forwardKinematics(*arms_[I].model, k.kin[I], q, arms_[I].X_WB);
+    k.rnea[A].pathCoefficients(q, dq, ddq, own);
+    forwardKinematics(*arms_[A].model, k.kin[A], q, arms_[A].X_WB);
+    out.tau.block(o, 0, n, 3) = own;
+  }
+  for (int i = 0; i < r; ++i) {
+    const auto I = static_cast<std::size_t>(i);
+    const auto A = static_cast<std::size_t>(grasp_arm_[I]);
+    const int o = offset_[A], n = offset_[A + 1] - o;
     const ObjectGrasp& g = grasps_[I];
-    const Eigen::Isometry3d X_WG = k.kin[I].X_WL[static_cast<std::size_t>(g.link)] * g.X_LG;
-    const Matrix6Xd J = frameJacobian(*arms_[I].model, k.kin[I], g.link, g.X_LG.translation());
-    Eigen::Matrix<double, 6, 3> wW;  // arm i's wrench on the object, world axes, about its grasp point
+    const Eigen::Isometry3d X_WG = k.kin[A].X_WL[static_cast<std::size_t>(g.link)] * g.X_LG;
+    const Matrix6Xd J = frameJacobian(*arms_[A].model, k.kin[A], g.link, g.X_LG.translation());
+    Eigen::Matrix<double, 6, 3> wW;  // grasp i's wrench on the object, world axes, about its grasp point
     wW.topRows<3>() = R_WO * shares.block(6 * i, 0, 3, 3);
     wW.bottomRows<3>() = R_WO * shares.block(6 * i + 3, 0, 3, 3);
-    const Eigen::MatrixXd tauW = J.transpose() * wW;  // n x 3
-    out.tau.block(o, 0, n, 3) = own + tauW;
+    out.tau.block(o, 0, n, 3) += J.transpose() * wW;
     const Eigen::Matrix3d R_GW = X_WG.linear().transpose();
     out.wrench.block(6 * i, 0, 3, 3) = R_GW * wW.topRows<3>();
     out.wrench.block(6 * i + 3, 0, 3, 3) = R_GW * wW.bottomRows<3>();
@@ -255,17 +286,18 @@ void ClosedChainPath::evaluate(double s, PathPoint& out, PathScratch& scratch) c
 
 std::pair<double, double> ClosedChainPath::closureError(int samples) const {
   double dp = 0.0, dr = 0.0;
-  const int r = static_cast<int>(arms_.size());
+  const int r = static_cast<int>(grasps_.size());
   std::vector<KinematicData> kin;
   for (const auto& arm : arms_) kin.emplace_back(*arm.model);
   for (int k = 0; k <= samples; ++k) {
     const double s = begin_ + (end_ - begin_) * k / std::max(1, samples);
+    for (std::size_t a = 0; a < arms_.size(); ++a)
+      forwardKinematics(*arms_[a].model, kin[a], arms_[a].path.value(s), arms_[a].X_WB);
     std::vector<Eigen::Isometry3d> X_WO(static_cast<std::size_t>(r));
     for (int i = 0; i < r; ++i) {
       const auto I = static_cast<std::size_t>(i);
-      const Eigen::VectorXd q = arms_[I].path.value(s);
-      forwardKinematics(*arms_[I].model, kin[I], q, arms_[I].X_WB);
-      X_WO[I] = kin[I].X_WL[static_cast<std::size_t>(grasps_[I].link)] * grasps_[I].X_LG * grasps_[I].X_OG.inverse();
+      const auto A = static_cast<std::size_t>(grasp_arm_[I]);
+      X_WO[I] = kin[A].X_WL[static_cast<std::size_t>(grasps_[I].link)] * grasps_[I].X_LG * grasps_[I].X_OG.inverse();
     }
     for (int i = 1; i < r; ++i) {
       const auto I = static_cast<std::size_t>(i);

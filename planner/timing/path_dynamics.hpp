@@ -141,6 +141,12 @@ class ClosedChainPath : public PathDynamics {
   /// arms[i] holds grasps[i]; the object's path is that of arm 0's grasp. partition: 6r x 6.
   ClosedChainPath(std::vector<ArmPath> arms, HeldObject object, std::vector<ObjectGrasp> grasps,
                   Eigen::MatrixXd partition, const Eigen::Vector3d& gravity = Eigen::Vector3d(0, 0, -9.81));
+  /// The same with grasps[i] held by arms[grasp_arm[i]]: an arm may hold several grasps (a figure's
+  /// two hands on one model), its torques then taking every one of its grasps' wrenches. grasp_arm[0]
+  /// must be 0; every arm holds at least one grasp.
+  ClosedChainPath(std::vector<ArmPath> arms, HeldObject object, std::vector<ObjectGrasp> grasps,
+                  std::vector<int> grasp_arm, Eigen::MatrixXd partition,
+                  const Eigen::Vector3d& gravity = Eigen::Vector3d(0, 0, -9.81));
   std::unique_ptr<PathScratch> makeScratch() const override;
   void evaluate(double s, PathPoint& out, PathScratch& scratch) const override;
   /// The largest distance between where arm i's grasp is and where the object (carried by arm 0)
@@ -151,6 +157,7 @@ class ClosedChainPath : public PathDynamics {
   std::vector<ArmPath> arms_;
   HeldObject object_;
   std::vector<ObjectGrasp> grasps_;
+  std::vector<int> grasp_arm_;  ///< the arm of every grasp
   Eigen::MatrixXd partition_;
   Eigen::Vector3d gravity_;
   AttachedBody probe_body_;  ///< the object attached to arm 0 at O: its Newton-Euler wrench

@@ -12,6 +12,7 @@
 #include "planner/model/kinematics.hpp"
 #include "planner/plan3d/plan3d.hpp"
 #include "planner/plan3d/path_timing.hpp"
+#include "planner/timing/path_dynamics.hpp"
 #include "planner/validate/validator.hpp"
 #include "test_util.hpp"
 
@@ -176,5 +177,72 @@ TEST(Manipulators, ARobotHandsTheBoxFromOneOfItsHandsToTheOtherAndTheValidatorAg
   const plan3d::PathTimingResult t = plan3d::timePath(cell, r.path);
   EXPECT_TRUE(t.ok()) << t.reason;
   EXPECT_GT(t.duration, 0.5);
+  EXPECT_TRUE(validatePath(cell, r.path).ok());
+}
+
+TEST(Manipulators, TwoHandsOfOneModelInAClosedChainHaveTheTorquesOfTwoSeparateArms) {
+  // The dual robot's closed chain (one model, two grasps) against the same two PUMA 560 arms as
+  // two models on the pedestal's mounts (the landed two-arm closed chain): same joint paths, same
+  // object, same grasps; every joint torque coefficient must agree.
+  const auto dual = testutil::robot("dual_puma");
+  const auto puma = testutil::robot("puma560");
+  Rng rng(testutil::seed(3));
+  const int K = 6;
+  Eigen::VectorXd knots(K);
+  Eigen::MatrixXd values(K, 12);
+  for (int k = 0; k < K; ++k) {
+    knots[k] = k;
+    for (int j = 0; j < 12; ++j) values(k, j) = rng.uniform(-1.0, 1.0);
+  }
+  const Eigen::Isometry3d X_WL(Eigen::Translation3d(0, -0.5, 0)), X_WR(Eigen::Translation3d(0, 0.5, 0));
+  timing::ObjectGrasp gl{dual->linkIndex("left_tool"), Eigen::Isometry3d::Identity(),
+                         Eigen::Isometry3d(Eigen::Translation3d(0, -0.06, 0)), timing::Contact{"l", timing::FrictionModel{0.6, 0.0, 120.0}, false}};
+  timing::ObjectGrasp gr{dual->linkIndex("right_tool"), Eigen::Isometry3d::Identity(),
+                         Eigen::Isometry3d(Eigen::Translation3d(0, 0.06, 0)), timing::Contact{"r", timing::FrictionModel{0.6, 0.0, 120.0}, false}};
+  const timing::HeldObject box{1.0, Eigen::Vector3d(0.003, 0.004, 0.005).asDiagonal()};
+  const Eigen::MatrixXd partition =
+      timing::virtualLinkagePartition({gl.X_OG.translation(), gr.X_OG.translation()});
+  const timing::ClosedChainPath one({timing::ArmPath{"dual", dual, Eigen::Isometry3d::Identity(),
+                                                      timing::CubicSpline(knots, values)}},
+                                    box, {gl, gr}, {0, 0}, partition);
+  timing::ObjectGrasp pl = gl, pr = gr;
+  pl.link = pr.link = puma->linkIndex("tool");
+  const timing::ClosedChainPath two(
+      {timing::ArmPath{"left", puma, X_WL, timing::CubicSpline(knots, values.leftCols(6))},
+       timing::ArmPath{"right", puma, X_WR, timing::CubicSpline(knots, values.rightCols(6))}},
+      box, {pl, pr}, partition);
+  auto a = one.makeScratch(), b = two.makeScratch();
+  for (double s : {0.0, 0.7, 2.5, 4.9}) {
+    timing::PathPoint p, q;
+    one.evaluate(s, p, *a);
+    two.evaluate(s, q, *b);
+    EXPECT_LT((p.tau - q.tau).cwiseAbs().maxCoeff(), 1e-9) << "s = " << s;
+    EXPECT_LT((p.wrench - q.wrench).cwiseAbs().maxCoeff(), 1e-9) << "s = " << s;
+  }
+  EXPECT_THROW(timing::ClosedChainPath({timing::ArmPath{"dual", dual, Eigen::Isometry3d::Identity(),
+                                                        timing::CubicSpline(knots, values)}},
+                                       box, {gl, gr}, {0, 1}, partition),
+               Error);  // a grasp on an arm that is not there
+}
+
+TEST(Manipulators, TwoHandsOfOneRobotCarryTogetherAndAreTimedAsOneClosedChain) {
+  const std::string path = testutil::sourcePath("tests/data/scenes/dual_two_hands.yaml");
+  auto problem = std::make_shared<plan3d::Plan3dProblem>(plan3d::loadPlan3dProblem(path));
+  plan3d::Plan3dOptions options;
+  options.seed = 1;
+  PlanResult r = plan3d::Plan3dPlanner(problem, options).solve(Termination::after(60));
+  ASSERT_TRUE(r.ok()) << r.reason;
+  const Workcell& cell = *problem->cell;
+  bool together = false;
+  for (const auto& s : r.path.segments)
+    together = together || (s.kind == PathSegment::Kind::Transfer && s.grasps.size() == 2 &&
+                            cell.armOf(cell.findManipulator(s.grasps[0].arm)).name ==
+                                cell.armOf(cell.findManipulator(s.grasps[1].arm)).name);
+  EXPECT_TRUE(together);
+  const plan3d::PathTimingResult t = plan3d::timePath(cell, r.path);
+  ASSERT_TRUE(t.ok()) << t.reason;
+  bool chain = false;
+  for (const auto& s : t.segments) chain = chain || s.dynamics == "closed chain of 2 arms";
+  EXPECT_TRUE(chain);
   EXPECT_TRUE(validatePath(cell, r.path).ok());
 }
