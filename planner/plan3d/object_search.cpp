@@ -248,18 +248,25 @@ ObjectSearchResult ObjectSearch::turn() {
     if (!reset) break;
   }
   const double reached = total * static_cast<double>(path.size() - 1) / n;
-  if (static_cast<int>(path.size()) > n) {
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "no motion grasp assignment turns the object on from %.1f deg of the %.1f deg to go, even after "
+                "regrasps",
+                reached * 180 / M_PI, total * 180 / M_PI);
+  return finish(path, static_cast<int>(path.size()) > n, text);
+}
+
+// The search's end: the path when found, else why not (stopped, or `not_found`).
+ObjectSearchResult ObjectSearch::finish(Path& path, bool found, const std::string& not_found) {
+  if (found) {
     result_.status = ObjectSearchStatus::Found;
     result_.path = std::move(path);
   } else if (stop_.stop()) {
     result_.status = ObjectSearchStatus::Stopped;
     result_.reason = "stopped before the object reached its goal";
   } else {
-    char text[160];
-    std::snprintf(text, sizeof text, "no motion grasp assignment turns the object on from %.1f deg of the %.1f deg to go, "
-                  "even after regrasps", reached * 180 / M_PI, total * 180 / M_PI);
     result_.status = ObjectSearchStatus::NotFound;
-    result_.reason = text;
+    result_.reason = not_found;
   }
   return result_;
 }
@@ -304,18 +311,10 @@ ObjectSearchResult ObjectSearch::run() {
     if (++result_.backtracks > static_cast<std::size_t>(eval_.problem().settings.backtracks)) break;
     backtrack(path, walks);
   }
-  if (atGoal(path)) {
-    result_.status = ObjectSearchStatus::Found;
-    result_.path = std::move(path);
-  } else if (stop_.stop()) {
-    result_.status = ObjectSearchStatus::Stopped;
-    result_.reason = "stopped before the object reached its goal";
-  } else {
-    result_.status = ObjectSearchStatus::NotFound;
-    result_.reason = "RPP* found no object path along which motion grasp assignments carry the object to its goal (" +
-                     std::to_string(result_.backtracks - 1) + " backtracks)";
-  }
-  return result_;
+  const bool found = atGoal(path);
+  return finish(path, found,
+                "RPP* found no object path along which motion grasp assignments carry the object to its goal (" +
+                    std::to_string(result_.backtracks - 1) + " backtracks)");
 }
 
 }  // namespace planner::plan3d

@@ -11,6 +11,7 @@
 // where GL runs out and steps back to earlier nodes for a reset there.
 
 #include <Eigen/Geometry>
+#include <string>
 #include <vector>
 
 #include "planner/core/manipulation_planner.hpp"
@@ -45,8 +46,9 @@ class ObjectSearch {
   ObjectSearchResult run();
 
  private:
-  ObjectSearchResult turn();
   using Path = std::vector<ObjectNode>;
+  ObjectSearchResult turn();
+  ObjectSearchResult finish(Path& path, bool found, const std::string& not_found);
   bool step(Path& path, const Eigen::Isometry3d& X);
   void slideIn(ObjectCheck& at, std::vector<int>& carried);
   bool lineStep(Path& path, std::size_t point);
