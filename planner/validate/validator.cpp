@@ -366,8 +366,51 @@ const char* toString(ValidationProblem::Kind kind) {
       return "motion collision";
     case Kind::Unsupported:
       return "unsupported";
+    case Kind::Timing:
+      return "timing";
   }
   return "?";
+}
+
+// Between two timed configurations dt apart.
+void speeds(Checker& k, std::size_t si, std::size_t ci, const SystemConfig& a, const SystemConfig& b, double dt) {
+  for (std::size_t arm = 0; arm < k.cell.arms.size(); ++arm) {
+    const KinematicModel& m = *k.cell.arms[arm].model;
+    const Eigen::VectorXd limit = m.velocityLimits();
+    for (int j = 0; j < m.nq(); ++j) {
+      const double dq = std::abs(b.arms[arm][j] - a.arms[arm][j]);
+      if (dq == 0.0 || limit[j] <= 0.0) continue;
+      if (dt <= 0.0 || dq / dt > limit[j] * (1 + k.options.speed_tolerance)) {
+        k.problemAt(Kind::Timing, si, ci,
+                    "arm '" + k.cell.arms[arm].name + "' joint '" + m.jointOfQ(j).name + "' moves " + number(dq) +
+                        (dt <= 0.0 ? " in no time" : " in " + number(dt) + " s (" + number(dq / dt) + "/s, over its " +
+                                                          number(limit[j]) + "/s limit)") +
+                        " from the previous configuration",
+                    {k.cell.arms[arm].name});
+        return;
+      }
+    }
+  }
+}
+
+// A timed path (`t` on its configurations): time never runs backwards, and every joint's mean
+// speed between consecutive configurations stays within its URDF velocity limit. The mean over
+// the straight chord is at most the speed along any curve between the two (the timing's spline),
+// so this holds for every correctly timed path; it needs neither the timing's law nor its code.
+void checkTimes(Checker& k) {
+  const SystemConfig* prev = nullptr;
+  double t_prev = 0.0;
+  for (std::size_t si = 0; si < k.path.segments.size(); ++si) {
+    const PathSegment& seg = k.path.segments[si];
+    if (seg.times.empty()) return;  // untimed (times are all or none per segment; the reader says so)
+    for (std::size_t ci = 0; ci < seg.configs.size(); ++ci) {
+      const SystemConfig& q = seg.configs[ci];
+      const double t = seg.times[ci];
+      if (prev) speeds(k, si, ci, *prev, q, t - t_prev);
+      prev = &q;
+      t_prev = t;
+    }
+  }
 }
 
 // A mounted object only turns about its axis, and turns as far as the goal says (`turned`):
@@ -402,6 +445,7 @@ ValidationReport validatePath(const Workcell& cell, const ManipulationPath& path
   if (!checkShape(k)) return k.report;
   checkEnds(k);
   checkMount(k);
+  checkTimes(k);
   const CollisionWorldPtr world = cell.buildCollisionWorld();
   CollisionContext context(world);
   std::vector<KinematicData> kin;

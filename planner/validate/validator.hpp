@@ -34,6 +34,10 @@ struct ValidationOptions {
   /// interpolated apart) the end effector may be this far off its grasp (m).
   double midstep_tolerance = 0.005;
   double approach_angle = 0.1;
+  /// Timed paths: a joint's mean speed between consecutive configurations may exceed its URDF
+  /// velocity limit by this fraction (the times in a file are the timing law's, interpolated on
+  /// its grid: up to 0.34 % over on the shipped examples).
+  double speed_tolerance = 0.01;
 };
 
 /// One thing wrong with a path, with where it is: the interpreter points at the command that
@@ -50,6 +54,7 @@ struct ValidationProblem {
     Collision,        ///< a configuration collides
     MotionCollision,  ///< the motion between two configurations collides
     Unsupported,      ///< 3D plans: in a transit path no arm holds the object and it is not resting
+    Timing,           ///< timed paths: time runs backwards, or a joint outruns its velocity limit
   };
   Kind kind = Kind::Shape;
   std::string message;              ///< the whole sentence, with its place ("segment 1, configuration 3: ...")

@@ -11,6 +11,7 @@
 
 #include "planner/collision/body_checker.hpp"
 #include "planner/core/random.hpp"
+#include "planner/plan3d/path_timing.hpp"
 #include "planner/plan3d/potential.hpp"
 #include "planner/validate/validator.hpp"
 #include "test_util.hpp"
@@ -267,6 +268,30 @@ TEST(Validator3d, AnObjectLeftInTheAirAndAnArmThatLetsGoAreCaught) {
   bool lost = false;
   for (const auto& p : j.problems) lost = lost || p.kind == ValidationProblem::Kind::GraspLost;
   EXPECT_TRUE(lost);
+}
+
+TEST(Validator3d, ATimedPathFasterThanTheJointsGoIsCaught) {
+  PlanResult r = planScene("puma_handover", 1);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  const auto cell = loadScene(scenePath("puma_handover"));
+  const PathTimingResult t = timePath(*cell, r.path);
+  ASSERT_TRUE(t.ok()) << t.reason;
+  EXPECT_TRUE(validatePath(*cell, r.path).ok());  // as timed: within the velocity limits
+  // The same motion in half the time.
+  ManipulationPath fast = r.path;
+  for (auto& s : fast.segments)
+    for (double& x : s.times) x *= 0.5;
+  const ValidationReport f = validatePath(*cell, fast);
+  ASSERT_FALSE(f.ok());
+  EXPECT_EQ(f.problems.front().kind, ValidationProblem::Kind::Timing);
+  EXPECT_NE(f.problems.front().message.find("/s limit) from the previous configuration"), std::string::npos)
+      << f.problems.front().message;
+  // A moving configuration at the same instant as the one before.
+  ManipulationPath frozen = r.path;
+  frozen.segments[1].times[1] = frozen.segments[1].times[0];
+  const ValidationReport z = validatePath(*cell, frozen);
+  ASSERT_FALSE(z.ok());
+  EXPECT_NE(z.problems.front().message.find("in no time"), std::string::npos) << z.problems.front().message;
 }
 
 TEST(Plan3d, TheThesissRandomizedPotentialPlannerLinksTheHeavyBoxToo) {
