@@ -50,9 +50,14 @@ void printSummary(const std::string& scene, const planner::PlanResult& r, const 
     const auto it = r.stats.find(k);
     return it == r.stats.end() ? 0.0 : it->second;
   };
-  std::printf("%s: %d transfer paths, %d regrasps (%d intermediate grasp assignments), %zu configurations -> %s\n",
+  // Slides and put-downs only when the plan has them (sliding grasps, supports).
+  std::string extra;
+  if (const int n = static_cast<int>(stat("slides"))) extra += ", " + std::to_string(n) + (n == 1 ? " slide" : " slides");
+  if (const int n = static_cast<int>(stat("placements")))
+    extra += ", " + std::to_string(n) + (n == 1 ? " put-down" : " put-downs");
+  std::printf("%s: %d transfer paths, %d regrasps (%d intermediate grasp assignments%s), %zu configurations -> %s\n",
               scene.c_str(), static_cast<int>(stat("transfers")), static_cast<int>(stat("regrasps")),
-              static_cast<int>(stat("intermediate_grasps")), r.path.configCount(), output.c_str());
+              static_cast<int>(stat("intermediate_grasps")), extra.c_str(), r.path.configCount(), output.c_str());
   std::printf(
       "times: potential %.3f s, object path %.3f s, manipulation path %.3f s; IK calls %.0f, collision "
       "checks %.0f, transit tasks %.0f (%.0f failed)\n",

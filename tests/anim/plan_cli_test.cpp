@@ -75,3 +75,17 @@ TEST(PlanCli, FailuresSayWhyExitOneAndWriteNothing) {
   EXPECT_EQ(missing.status, 1);
   EXPECT_NE(missing.out.find("/nonexistent/scene.yaml"), std::string::npos) << missing.out;
 }
+
+TEST(PlanCli, TheSummarySaysWhenAHandSlidesOrTheObjectIsPutDown) {
+  const std::string out = temp("summary.json");
+  const CliRun slide = run("plan " + testutil::sourcePath("assets/scenes/general6r_slide.yaml") + " -o " + out + " --quiet");
+  ASSERT_EQ(slide.status, 0) << slide.out;
+  EXPECT_NE(slide.out.find("(0 intermediate grasp assignments, 1 slide)"), std::string::npos) << slide.out;
+  const CliRun table =
+      run("plan " + testutil::sourcePath("assets/scenes/puma_table_handover.yaml") + " -o " + out + " --quiet");
+  ASSERT_EQ(table.status, 0) << table.out;
+  EXPECT_NE(table.out.find("1 put-down)"), std::string::npos) << table.out;
+  const CliRun plain = run("plan " + testutil::sourcePath("assets/scenes/puma_handover.yaml") + " -o " + out + " --quiet");
+  EXPECT_EQ(plain.out.find("slide"), std::string::npos) << plain.out;
+  std::filesystem::remove(out);
+}
