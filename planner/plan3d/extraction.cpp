@@ -97,12 +97,12 @@ PathBuilder::PathBuilder(GraspEvaluator& evaluator, TransitPlanner& transit, con
 
 PathBuilder::~PathBuilder() = default;
 
-// Every motion of a transfer path checked at the fine step, as the validator will: the working
-// arms' hands may touch the object, the object its support where the scene starts or ends.
-bool PathBuilder::transferFree(int g, const std::vector<SystemConfig>& configs) {
+// Every motion of a transfer path or a slide checked at the fine step, as the validator will:
+// g's working hands may touch the object, the object its support where it rests.
+bool PathBuilder::motionsFree(const GraspAssignment& g, const std::vector<SystemConfig>& configs) {
   const CollisionWorld& world = eval_.checker().world();
   ContactAllowance hands;
-  for (const auto& w : problem_.grasps.assignments[static_cast<std::size_t>(g)].working) {
+  for (const auto& w : g.working) {
     const ContactAllowance h = problem_.cell->handContacts(world, w.manipulator);
     hands.insert(hands.end(), h.begin(), h.end());
   }
@@ -332,27 +332,25 @@ std::optional<Eigen::VectorXd> PathBuilder::retreat(int m, const Eigen::VectorXd
   return std::nullopt;
 }
 
+// Every hand of `hands` backed off its grasp in q (retreat()); false when one cannot.
+bool PathBuilder::backOff(const std::vector<int>& hands, SystemConfig& q) {
+  for (int m : hands) {
+    auto& arm = q.arms[static_cast<std::size_t>(problem_.cell->manipulator(m).arm)];
+    auto r = retreat(m, arm);
+    if (!r) return false;
+    arm = *r;
+  }
+  return true;
+}
+
 // from -> to with the object still: releasing arms back off their grasps along the grasp
 // frame's -z, the moving arms go by the transit planner, grasping arms come in along +z.
 std::optional<std::vector<SystemConfig>> PathBuilder::connect(const SystemConfig& from, const SystemConfig& to,
                                                               const std::vector<int>& releasing,
                                                               const std::vector<int>& grasping) {
   SystemConfig from_pre = from, to_pre = to;
-  const Workcell& cell = *problem_.cell;
-  for (int m : releasing) {
-    auto& q = from_pre.arms[static_cast<std::size_t>(cell.manipulator(m).arm)];
-    if (auto r = retreat(m, q))
-      q = *r;
-    else
-      return failure_ = "no retreat from a grasp", std::nullopt;
-  }
-  for (int m : grasping) {
-    auto& q = to_pre.arms[static_cast<std::size_t>(cell.manipulator(m).arm)];
-    if (auto r = retreat(m, q))
-      q = *r;
-    else
-      return failure_ = "no approach to a grasp", std::nullopt;
-  }
+  if (!backOff(releasing, from_pre)) return failure_ = "no retreat from a grasp", std::nullopt;
+  if (!backOff(grasping, to_pre)) return failure_ = "no approach to a grasp", std::nullopt;
   auto straight = [&](const SystemConfig& a, const SystemConfig& b, const std::vector<int>& hands) {
     if (hands.empty()) return true;
     const TransitTask t = transitTaskBetween(*problem_.cell, a, b);
@@ -564,13 +562,13 @@ bool PathBuilder::slide(int from, int to, SystemConfig& at) {
   const int m = problem_.slider(from, to);
   const Manipulator& man = cell.manipulator(m);
   const auto a = static_cast<std::size_t>(man.arm);
-  const Eigen::Isometry3d& X1 = cell.object.grasps[static_cast<std::size_t>(A.of(m)->location)].X_OG;
-  const Eigen::Isometry3d& X2 = cell.object.grasps[static_cast<std::size_t>(B.of(m)->location)].X_OG;
-  const int n = stepsBetween(X1, X2, kSlideStep, 10 * kSlideStep);
+  const GraspLocation& g1 = cell.object.grasps[static_cast<std::size_t>(A.of(m)->location)];
+  const GraspLocation& g2 = cell.object.grasps[static_cast<std::size_t>(B.of(m)->location)];
+  const int n = stepsBetween(g1.X_OG, g2.X_OG, kSlideStep, 10 * kSlideStep);
   std::vector<SystemConfig> out{at};
   for (int k = 1; k <= n; ++k) {
-    const Eigen::Isometry3d X_OG = between(X1, X2, static_cast<double>(k) / n);
-    const IkResult r = man.ik->track(cell.armOf(m).X_WB.inverse() * at.object * X_OG, out.back().arms[a]);
+    const Eigen::Isometry3d X_OG = between(g1.X_OG, g2.X_OG, static_cast<double>(k) / n);
+    const IkResult r = man.ik->track(cell.handTarget(m, at.object, X_OG), out.back().arms[a]);
     if (!r.ok()) return failure_ = "IK fails along a slide", false;
     SystemConfig q = out.back();
     copyJoints(man.joints, r.q, q.arms[a]);
@@ -578,31 +576,15 @@ bool PathBuilder::slide(int from, int to, SystemConfig& at) {
       return failure_ = "an arm jumps along a slide", false;
     out.push_back(std::move(q));
   }
-  GraspAssignment both = A;
+  GraspAssignment both = A;  // the sliding hand touches the object at both ends and between
   for (const auto& w : B.working)
     if (!A.of(w.manipulator)) both.working.push_back(w);
-  if (!slideFree(both, out)) return failure_ = "a slide collides", false;
+  if (!motionsFree(both, out)) return failure_ = "a slide collides", false;
   pushSegment(PathSegment::Kind::Transit, {}, armGrasps(common(A, B)), out);
-  segments_.back().slide = {man.name, cell.object.grasps[static_cast<std::size_t>(A.of(m)->location)].name,
-                            cell.object.grasps[static_cast<std::size_t>(B.of(m)->location)].name};
+  segments_.back().slide = {man.name, g1.name, g2.name};
   changes_.push_back(0);
   ++stats_.slides;
   at = out.back();
-  return true;
-}
-
-// Every motion of a slide at the fine step: the hands of `g` may touch the object, the object
-// its support where it rests.
-bool PathBuilder::slideFree(const GraspAssignment& g, const std::vector<SystemConfig>& configs) {
-  const CollisionWorld& world = eval_.checker().world();
-  ContactAllowance allowed;
-  for (const auto& w : g.working) {
-    const ContactAllowance h = problem_.cell->handContacts(world, w.manipulator);
-    allowed.insert(allowed.end(), h.begin(), h.end());
-  }
-  if (const int s = eval_.supportAt(configs.front().object); s >= 0) allowed.emplace_back(world.objectBody(), s);
-  for (std::size_t i = 1; i < configs.size(); ++i)
-    if (context_->checkSegment(configs[i - 1], configs[i], TransitPlanner::kFineStep, allowed).collision) return false;
   return true;
 }
 
@@ -643,7 +625,7 @@ std::optional<std::vector<SystemConfig>> PathBuilder::transfer(int g, std::size_
       out.push_back(std::move(*q));
     }
   }
-  if (!transferFree(g, out)) return failure_ = "a transfer motion collides between its configurations", std::nullopt;
+  if (!motionsFree(problem_.grasps.assignments[static_cast<std::size_t>(g)], out)) return failure_ = "a transfer motion collides between its configurations", std::nullopt;
   return out;
 }
 

@@ -56,10 +56,10 @@ class PathBuilder {
   std::optional<std::vector<SystemConfig>> connect(const SystemConfig& from, const SystemConfig& to,
                                                    const std::vector<int>& releasing, const std::vector<int>& grasping);
   std::optional<Eigen::VectorXd> retreat(int manipulator, const Eigen::VectorXd& q);
+  bool backOff(const std::vector<int>& hands, SystemConfig& q);
   std::vector<int> byRoom(const std::vector<int>& candidates, int previous) const;
   bool changeGrasp(int from, int to, SystemConfig& at);
   bool slide(int from, int to, SystemConfig& at);
-  bool slideFree(const GraspAssignment& g, const std::vector<SystemConfig>& configs);
   bool changeStep(const GraspAssignment& from, const GraspAssignment& to, SystemConfig& at);
   std::vector<std::vector<GraspAssignment>> changeSequences(int from, int to, const SystemConfig& now);
   std::vector<GraspAssignment> changesFrom(const GraspAssignment& s, const GraspAssignment& goal, bool resting,
@@ -67,7 +67,7 @@ class PathBuilder {
   const std::vector<int>& branchesOf(int manipulator);
   bool restHolds(const GraspAssignment& s, int manipulator, bool resting) const;
   std::optional<std::vector<SystemConfig>> transfer(int g, std::size_t from, std::size_t to, const SystemConfig& at);
-  bool transferFree(int g, const std::vector<SystemConfig>& configs);
+  bool motionsFree(const GraspAssignment& g, const std::vector<SystemConfig>& configs);
   bool carriedAlong(int g, const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
   std::vector<ArmGrasp> armGrasps(const std::vector<ManipulatorGrasp>& working) const;
 

@@ -19,6 +19,8 @@ GraspEvaluator::GraspEvaluator(const Plan3dProblem& problem, CollisionWorldPtr w
       locations_(std::max<int>(1, static_cast<int>(problem.cell->object.grasps.size()))),
       arms_(static_cast<int>(problem.cell->arms.size())) {
   const Workcell& cell = *problem.cell;
+  if (arms_ > 64) fail("3D planner: at most 64 arms, the scene has ", arms_);
+  for (const auto& o : cell.obstacles) obstacle_body_.push_back(world->findBody(o.name).value_or(-1));
   branches_ = 1;
   for (const auto& m : cell.manipulators) branches_ = std::max(branches_, m.ik->numBranches());
   for (int m = 0; m < static_cast<int>(cell.manipulators.size()); ++m) {
@@ -52,10 +54,10 @@ std::uint32_t GraspEvaluator::stateKey(int a, const GraspAssignment& g) const {
   return state_offset_[static_cast<std::size_t>(a)] + code;
 }
 
-bool GraspEvaluator::working(int a, const GraspAssignment& g) const {
-  for (int m : problem_.cell->arms[static_cast<std::size_t>(a)].manipulators)
-    if (g.of(m)) return true;
-  return false;
+std::uint64_t GraspEvaluator::workingArms(const GraspAssignment& g) const {
+  std::uint64_t mask = 0;
+  for (const auto& w : g.working) mask |= std::uint64_t{1} << problem_.cell->manipulator(w.manipulator).arm;
+  return mask;
 }
 
 ContactAllowance GraspEvaluator::handsOf(int a, const GraspAssignment& g) const {
@@ -66,13 +68,8 @@ ContactAllowance GraspEvaluator::handsOf(int a, const GraspAssignment& g) const 
 }
 
 int GraspEvaluator::supportAt(const Eigen::Isometry3d& X_WO) const {
-  const Workcell& cell = *problem_.cell;
-  if (cell.object.mount.mounted())  // held by its mount wherever it has turned to
-    if (auto b = world_->findBody(cell.object.mount.on)) return *b;
-  for (const TaskState* s : {&cell.initial, &cell.goal})
-    if (!s->resting_on.empty() && samePose(X_WO, s->config.object))
-      if (auto b = world_->findBody(s->resting_on)) return *b;
-  return -1;
+  const int o = problem_.cell->stateSupport(X_WO, 1e-9);
+  return o < 0 ? -1 : obstacle_body_[static_cast<std::size_t>(o)];
 }
 
 bool GraspEvaluator::objectFree(ObjectCheck& at) {
@@ -155,13 +152,15 @@ bool GraspEvaluator::holds(ObjectCheck& at, const GraspAssignment& ga) {
   if (!objectFree(at)) return false;
   for (const auto& w : ga.working)
     if (!ik(at, w).ok) return false;
+  const std::uint64_t working = workingArms(ga);
+  auto works = [working](int a) { return (working >> a) & 1; };
   for (int a = 0; a < arms_; ++a)
-    if (working(a, ga) && !arm(at, a, ga).ok) return false;
+    if (works(a) && !arm(at, a, ga).ok) return false;
   for (int a = 0; a < arms_; ++a)
     for (int b = a + 1; b < arms_; ++b)
-      if ((working(a, ga) || working(b, ga)) && !pairFree(at, a, b, ga)) return false;
+      if ((works(a) || works(b)) && !pairFree(at, a, b, ga)) return false;
   for (int a = 0; a < arms_; ++a)
-    if (!working(a, ga) && !arm(at, a, ga).ok) return false;
+    if (!works(a) && !arm(at, a, ga).ok) return false;
   return true;
 }
 
@@ -172,8 +171,9 @@ bool GraspEvaluator::carries(ObjectCheck& from, ObjectCheck& to, int g) {
     if (!a.ok || !ik(to, w, &a.q).ok) return false;
   }
   if (!holds(to, g) || !holds(from, g)) return false;
+  const std::uint64_t working = workingArms(ga);
   for (int a = 0; a < arms_; ++a) {
-    if (!working(a, ga)) continue;
+    if (!((working >> a) & 1)) continue;
     const double d = (arm(from, a, ga).q - arm(to, a, ga).q).cwiseAbs().maxCoeff();
     if (d > problem_.settings.arm_step) return false;
   }
@@ -182,8 +182,9 @@ bool GraspEvaluator::carries(ObjectCheck& from, ObjectCheck& to, int g) {
 
 double GraspEvaluator::armChange(ObjectCheck& at, const GraspAssignment& a, const GraspAssignment& b) {
   double d = 0.0;
+  const std::uint64_t working = workingArms(a) | workingArms(b);
   for (int arm_index = 0; arm_index < arms_; ++arm_index)
-    if (working(arm_index, a) || working(arm_index, b))
+    if ((working >> arm_index) & 1)
       d = std::max(d, (arm(at, arm_index, a).q - arm(at, arm_index, b).q).cwiseAbs().maxCoeff());
   return d;
 }

@@ -91,7 +91,8 @@ class GraspEvaluator {
  private:
   int key(const ManipulatorGrasp& w) const { return (w.manipulator * locations_ + w.location) * branches_ + w.branch; }
   std::uint32_t stateKey(int arm, const GraspAssignment& g) const;
-  bool working(int arm, const GraspAssignment& g) const;
+  /// Bit a set when arm a has a working manipulator in g.
+  std::uint64_t workingArms(const GraspAssignment& g) const;
   ContactAllowance handsOf(int arm, const GraspAssignment& g) const;
   bool pairFree(ObjectCheck& at, int a, int b, const GraspAssignment& g);
 
@@ -101,6 +102,7 @@ class GraspEvaluator {
   int locations_, branches_, arms_;
   std::vector<std::uint32_t> state_offset_;  ///< per arm: where its states' keys begin
   std::vector<LinkPoses> home_poses_;
+  std::vector<int> obstacle_body_;       ///< per obstacle: its collision body
   std::vector<ContactAllowance> hands_;  ///< per manipulator
   std::vector<bool> numeric_;            ///< per manipulator
   EvaluatorStats stats_;

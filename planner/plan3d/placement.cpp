@@ -11,6 +11,11 @@ namespace planner::plan3d {
 
 namespace {
 
+// The obstacle whose face support surface f is.
+const std::string& supportName(const Workcell& cell, int f) {
+  return cell.obstacles[static_cast<std::size_t>(cell.supports[static_cast<std::size_t>(f)].obstacle)].name;
+}
+
 // The object's pose with orientation R whose lowest point touches the surface above (x, y).
 Eigen::Isometry3d restingPose(const MovableObject& object, const Eigen::Matrix3d& R, const Eigen::Vector3d& above,
                               double height) {
@@ -24,7 +29,7 @@ Eigen::Isometry3d restingPose(const MovableObject& object, const Eigen::Matrix3d
 // Every candidate pose on surface f: placements x quarter turns x a grid over the face.
 std::vector<PlacementPose> surfacePoses(const Workcell& cell, int f, double step) {
   const SupportSurface& s = cell.supports[static_cast<std::size_t>(f)];
-  const std::string& support = cell.obstacles[static_cast<std::size_t>(s.obstacle)].name;
+  const std::string& support = supportName(cell, f);
   const int nx = std::max(0, static_cast<int>(std::floor(s.half.x() / step)));
   const int ny = std::max(0, static_cast<int>(std::floor(s.half.y() / step)));
   std::vector<PlacementPose> out;
@@ -35,9 +40,11 @@ std::vector<PlacementPose> surfacePoses(const Workcell& cell, int f, double step
         for (int j = -ny; j <= ny; ++j) {
           const Eigen::Vector3d above = s.X_WF * Eigen::Vector3d(i * step, j * step, 0.0);
           // Put the centre of mass (not the frame origin) above the grid point.
+          // The height depends on the orientation alone: the centre of mass goes over the point
+          // by a horizontal shift.
           Eigen::Isometry3d X = restingPose(cell.object, R, above, s.X_WF.translation().z());
           const Eigen::Vector3d shift = above - X * cell.object.p_OC;
-          X = restingPose(cell.object, R, X.translation() + Eigen::Vector3d(shift.x(), shift.y(), 0), s.X_WF.translation().z());
+          X.translation() += Eigen::Vector3d(shift.x(), shift.y(), 0);
           if (cell.restingSurface(X) != f) continue;
           char name[160];
           std::snprintf(name, sizeof name, "%s turned %d deg on %s at (%.2f, %.2f)", p.name.c_str(), 90 * turn,
@@ -64,7 +71,7 @@ std::vector<PlacementPose> placementPoses(GraspEvaluator& evaluator, std::size_t
   std::vector<PlacementPose> out;
   for (auto& [cost, pose] : ranked) {
     if (out.size() >= limit) break;
-    const auto support = world.findBody(cell.obstacles[static_cast<std::size_t>(cell.supports[static_cast<std::size_t>(pose.surface)].obstacle)].name);
+    const auto support = world.findBody(supportName(cell, pose.surface));
     ContactAllowance allowed;
     if (support) allowed.emplace_back(world.objectBody(), *support);
     if (!evaluator.checker().objectFree(pose.X_WO, allowed)) continue;
@@ -83,7 +90,7 @@ Workcell withObjectPutDown(const Workcell& cell, const PlacementPose& pose, bool
   TaskState state;
   state.config.object = pose.X_WO;
   for (const auto& arm : cell.arms) state.config.arms.push_back(arm.home);
-  state.resting_on = cell.obstacles[static_cast<std::size_t>(cell.supports[static_cast<std::size_t>(pose.surface)].obstacle)].name;
+  state.resting_on = supportName(cell, pose.surface);
   (as_goal ? out.goal : out.initial) = std::move(state);
   return out;
 }

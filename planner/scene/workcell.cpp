@@ -55,6 +55,18 @@ int Workcell::findObstacle(const std::string& obstacle) const {
   return -1;
 }
 
+int Workcell::stateSupport(const Eigen::Isometry3d& X_WO, double tolerance) const {
+  if (object.mount.mounted()) return findObstacle(object.mount.on);
+  for (const TaskState* s : {&initial, &goal}) {
+    if (s->resting_on.empty()) continue;
+    const Eigen::Isometry3d& X = s->config.object;
+    if ((X.translation() - X_WO.translation()).norm() <= tolerance &&
+        Eigen::AngleAxisd(X.linear().transpose() * X_WO.linear()).angle() <= tolerance)
+      return findObstacle(s->resting_on);
+  }
+  return -1;
+}
+
 int Workcell::restingSurface(const Eigen::Isometry3d& X_WO, double height, double angle) const {
   const Eigen::Vector3d up = X_WO.linear().transpose() * Eigen::Vector3d::UnitZ();  // world up, object frame
   bool placed = false;
@@ -122,8 +134,11 @@ ContactAllowance Workcell::handContacts(const CollisionWorld& world, int m) cons
 }
 
 Eigen::Isometry3d Workcell::graspTarget(int m, int grasp, const Eigen::Isometry3d& X_WO) const {
-  return armOf(m).X_WB.inverse() * X_WO *
-         object.grasps.at(static_cast<std::size_t>(grasp)).X_OG;
+  return handTarget(m, X_WO, object.grasps.at(static_cast<std::size_t>(grasp)).X_OG);
+}
+
+Eigen::Isometry3d Workcell::handTarget(int m, const Eigen::Isometry3d& X_WO, const Eigen::Isometry3d& X_OG) const {
+  return armOf(m).X_WB.inverse() * X_WO * X_OG;
 }
 
 }  // namespace planner

@@ -140,6 +140,10 @@ struct Workcell {
     return arms.at(static_cast<std::size_t>(manipulator(manipulator_index).arm));
   }
   int findObstacle(const std::string& name) const;
+  /// The obstacle the object rests on at X_WO by the scene's own states: its mount (wherever it
+  /// has turned to), or the support of the initial or goal state when the object is there (to
+  /// `tolerance` m and rad); its index, or -1.
+  int stateSupport(const Eigen::Isometry3d& X_WO, double tolerance) const;
   /// The support surface the object rests on at X_WO, or -1: its orientation one of its
   /// placements turned about the vertical (to `angle` rad), its lowest point on the surface (to
   /// `height` m), its centre of mass above the face.
@@ -158,6 +162,8 @@ struct Workcell {
   /// X_BG: where manipulator `m` must put its frame, in its arm's base frame, to hold the object
   /// at X_WO with grasp location `grasp`.
   Eigen::Isometry3d graspTarget(int m, int grasp, const Eigen::Isometry3d& X_WO) const;
+  /// The same for any frame X_OG on the object (a hand sliding between two grasp locations).
+  Eigen::Isometry3d handTarget(int m, const Eigen::Isometry3d& X_WO, const Eigen::Isometry3d& X_OG) const;
 };
 
 struct SceneCheck {

@@ -292,15 +292,13 @@ struct SegmentChecks {
     return out;
   }
 
-  // The support of the scene's start or goal when the object is there, else "".
+  // What the object rests on at X_WO: its mount, the start's or goal's support when it is there,
+  // or a support face it was put down on in a placement; "" when nothing.
   std::string restingOn(const Eigen::Isometry3d& X_WO) const {
-    if (k.cell.object.mount.mounted()) return k.cell.object.mount.on;  // held by its mount everywhere
-    if (const int f = k.cell.restingSurface(X_WO); f >= 0)  // put down on a support, in a placement
-      return k.cell.obstacles[static_cast<std::size_t>(k.cell.supports[static_cast<std::size_t>(f)].obstacle)].name;
-    for (const TaskState* st : {&k.cell.initial, &k.cell.goal})
-      if (!st->resting_on.empty() && objectDifference(X_WO, st->config.object) <= k.options.meet_tolerance)
-        return st->resting_on;
-    return {};
+    int o = k.cell.stateSupport(X_WO, k.options.meet_tolerance);
+    if (o < 0)
+      if (const int f = k.cell.restingSurface(X_WO); f >= 0) o = k.cell.supports[static_cast<std::size_t>(f)].obstacle;
+    return o < 0 ? std::string() : k.cell.obstacles[static_cast<std::size_t>(o)].name;
   }
 
   void configuration(std::size_t si, std::size_t ci, const std::vector<std::pair<int, int>>& holders,
@@ -372,11 +370,12 @@ const char* toString(ValidationProblem::Kind kind) {
   return "?";
 }
 
-// Between two timed configurations dt apart.
-void speeds(Checker& k, std::size_t si, std::size_t ci, const SystemConfig& a, const SystemConfig& b, double dt) {
+// Between two timed configurations dt apart; `limits` per arm, its joints' velocity limits.
+void speeds(Checker& k, std::size_t si, std::size_t ci, const SystemConfig& a, const SystemConfig& b, double dt,
+            const std::vector<Eigen::VectorXd>& limits) {
   for (std::size_t arm = 0; arm < k.cell.arms.size(); ++arm) {
     const KinematicModel& m = *k.cell.arms[arm].model;
-    const Eigen::VectorXd limit = m.velocityLimits();
+    const Eigen::VectorXd& limit = limits[arm];
     for (int j = 0; j < m.nq(); ++j) {
       const double dq = std::abs(b.arms[arm][j] - a.arms[arm][j]);
       if (dq == 0.0 || limit[j] <= 0.0) continue;
@@ -398,6 +397,8 @@ void speeds(Checker& k, std::size_t si, std::size_t ci, const SystemConfig& a, c
 // the straight chord is at most the speed along any curve between the two (the timing's spline),
 // so this holds for every correctly timed path; it needs neither the timing's law nor its code.
 void checkTimes(Checker& k) {
+  std::vector<Eigen::VectorXd> limits;
+  for (const auto& arm : k.cell.arms) limits.push_back(arm.model->velocityLimits());
   const SystemConfig* prev = nullptr;
   double t_prev = 0.0;
   for (std::size_t si = 0; si < k.path.segments.size(); ++si) {
@@ -406,7 +407,7 @@ void checkTimes(Checker& k) {
     for (std::size_t ci = 0; ci < seg.configs.size(); ++ci) {
       const SystemConfig& q = seg.configs[ci];
       const double t = seg.times[ci];
-      if (prev) speeds(k, si, ci, *prev, q, t - t_prev);
+      if (prev) speeds(k, si, ci, *prev, q, t - t_prev, limits);
       prev = &q;
       t_prev = t;
     }

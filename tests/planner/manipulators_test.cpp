@@ -4,8 +4,6 @@
 // agrees.
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
 
 #include "planner/core/random.hpp"
 #include "planner/ik/numeric_ik.hpp"
@@ -14,6 +12,7 @@
 #include "planner/plan3d/path_timing.hpp"
 #include "planner/timing/path_dynamics.hpp"
 #include "planner/validate/validator.hpp"
+#include "scene_text.hpp"
 #include "test_util.hpp"
 
 using namespace planner;
@@ -23,10 +22,7 @@ namespace {
 const std::string kDual = "assets/scenes/dual_puma_handover.yaml";
 
 std::string dualText() {
-  std::ifstream in(testutil::sourcePath(kDual));
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return testutil::shippedScene("dual_puma_handover");
 }
 
 // The dual scene with its arm entry's end effector block replaced by `block`.
@@ -37,20 +33,8 @@ std::string withEndEffectors(const std::string& block) {
   return text.substr(0, at) + block + text.substr(end);
 }
 
-std::string problemsOf(const std::string& text) {
-  const SceneDocument doc = parseSceneDocument(text, "test.yaml", testutil::sourcePath("assets/scenes"));
-  const SceneRead read = readWorkcell(doc);
-  std::string out;
-  for (const auto& p : read.problems) out += p.toString() + "\n";
-  return out;
-}
-
-// Whether the problems of `text` include `expected`; prints them when not.
-::testing::AssertionResult hasProblem(const std::string& text, const std::string& expected) {
-  const std::string problems = problemsOf(text);
-  if (problems.find(expected) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "no '" << expected << "' among:\n" << problems;
-}
+using testutil::hasProblem;
+using testutil::sceneProblems;
 
 }  // namespace
 
@@ -75,7 +59,7 @@ TEST(Manipulators, OneArmOffersTwoEndEffectorsWithTheirOwnJoints) {
 TEST(Manipulators, ClashingOrMislistedEndEffectorsNameTheFileLineAndJoint) {
   // Both sides solved numerically over every joint from the root: each moves only its own arm's
   // chain, so they do not clash...
-  EXPECT_EQ(problemsOf(withEndEffectors("    end_effectors:\n"
+  EXPECT_EQ(sceneProblems(withEndEffectors("    end_effectors:\n"
                                         "      - {name: left, frame: left_tool, ik: numeric}\n"
                                         "      - {name: right, frame: right_tool, ik: numeric}\n")),
             "");
@@ -86,7 +70,7 @@ TEST(Manipulators, ClashingOrMislistedEndEffectorsNameTheFileLineAndJoint) {
                          "test.yaml:15:7: error: arm 'dual': end effectors 'dual.a' and 'dual.b' both move joint "
                          "'left_joint_1'"));
   // A closed form moves its whole chain: listing fewer joints is an error, with both lists.
-  const std::string fewer = problemsOf(withEndEffectors("    end_effectors:\n"
+  const std::string fewer = sceneProblems(withEndEffectors("    end_effectors:\n"
                                                         "      - name: left\n"
                                                         "        frame: left_tool\n"
                                                         "        joints: [left_joint_1, left_joint_2]\n"));
@@ -99,17 +83,17 @@ TEST(Manipulators, ClashingOrMislistedEndEffectorsNameTheFileLineAndJoint) {
   EXPECT_TRUE(hasProblem(withEndEffectors("    end_effectors:\n"
                                           "      - {name: left, frame: left_tool, joints: [elbow]}\n"),
                          "test.yaml:15:49: error: arm 'dual' end effector 'left' joints: no movable joint 'elbow' in dual_puma"));
-  EXPECT_NE(problemsOf(withEndEffectors("    end_effectors:\n"
+  EXPECT_NE(sceneProblems(withEndEffectors("    end_effectors:\n"
                                         "      - {name: left, frame: claw}\n"))
                 .find("test.yaml:15:29: error: arm 'dual' end effector 'left': no frame 'claw' in "
                       "../robots/dual_puma.urdf (it has: pedestal, left_base_link"),
             std::string::npos);
-  EXPECT_NE(problemsOf(withEndEffectors("    end_effector: left_tool\n"
+  EXPECT_NE(sceneProblems(withEndEffectors("    end_effector: left_tool\n"
                                         "    end_effectors:\n"
                                         "      - {name: left, frame: left_tool}\n"))
                 .find("error: arm 'dual': give either end_effector or end_effectors, not both"),
             std::string::npos);
-  EXPECT_NE(problemsOf(withEndEffectors("")).find("error: arm 'dual': missing key 'end_effector' (or a list "
+  EXPECT_NE(sceneProblems(withEndEffectors("")).find("error: arm 'dual': missing key 'end_effector' (or a list "
                                                   "'end_effectors')"),
             std::string::npos);
   // States name the manipulators, not the arm.

@@ -5,11 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "planner/plan3d/plan3d.hpp"
 #include "planner/validate/validator.hpp"
+#include "scene_text.hpp"
 #include "test_util.hpp"
 
 using namespace planner;
@@ -19,27 +18,11 @@ namespace {
 const std::string kWheel = "assets/scenes/general6r_wheel.yaml";
 
 std::string wheelText() {
-  std::ifstream in(testutil::sourcePath(kWheel));
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return testutil::shippedScene("general6r_wheel");
 }
 
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
-
-::testing::AssertionResult hasProblem(const std::string& text, const std::string& expected) {
-  const SceneDocument doc = parseSceneDocument(text, "test.yaml", testutil::sourcePath("assets/scenes"));
-  const SceneRead read = readWorkcell(doc);
-  std::string problems;
-  for (const auto& p : read.problems) problems += p.toString() + "\n";
-  if (problems.find(expected) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "no '" << expected << "' among:\n" << problems;
-}
+using testutil::hasProblem;
+using testutil::replaced;
 
 }  // namespace
 
@@ -91,7 +74,9 @@ TEST(Mounted, ThreeArmsTurnTheWheelOneAndAQuarterTurnsRegraspingWhileTheAxleHold
   EXPECT_GE(r.path.transferCount(), 2);
   bool fewer = false;
   for (const auto& s : r.path.segments) {
-    if (s.kind == PathSegment::Kind::Transfer) EXPECT_EQ(s.grasps.size(), 3u);
+    if (s.kind == PathSegment::Kind::Transfer) {
+      EXPECT_EQ(s.grasps.size(), 3u);
+    }
     if (s.kind == PathSegment::Kind::Transit && &s != &r.path.segments.front() && &s != &r.path.segments.back())
       fewer = fewer || s.holding.size() < 3;
   }

@@ -5,14 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "planner/core/random.hpp"
 #include "planner/model/geometry.hpp"
 #include "planner/plan3d/placement.hpp"
 #include "planner/plan3d/plan3d.hpp"
 #include "planner/validate/validator.hpp"
+#include "scene_text.hpp"
 #include "test_util.hpp"
 
 using namespace planner;
@@ -22,18 +21,10 @@ namespace {
 const std::string kTable = "assets/scenes/puma_table_handover.yaml";
 
 std::string tableText() {
-  std::ifstream in(testutil::sourcePath(kTable));
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return testutil::shippedScene("puma_table_handover");
 }
 
-std::string problemsOf(const std::string& text) {
-  const SceneDocument doc = parseSceneDocument(text, "test.yaml", testutil::sourcePath("assets/scenes"));
-  std::string out;
-  for (const auto& p : readWorkcell(doc).problems) out += p.toString() + "\n";
-  return out;
-}
+using testutil::sceneProblems;
 
 // The lowest z of a shape found by sampling its surface densely (boxes: corners; cylinders:
 // rim points; spheres: the sphere).
@@ -102,16 +93,16 @@ TEST(Placement, SupportsThatAreNotThereOrHaveNoTopSayWhich) {
   std::string text = tableText();
   const std::string line = "supports: [middle_table]";
   text.replace(text.find(line), line.size(), "supports: [middle_table, shelf]");
-  EXPECT_NE(problemsOf(text).find("error: supports: no obstacle 'shelf' (obstacles: left_table, middle_table, "
+  EXPECT_NE(sceneProblems(text).find("error: supports: no obstacle 'shelf' (obstacles: left_table, middle_table, "
                                   "right_table, floor)"),
             std::string::npos)
-      << problemsOf(text);
+      << sceneProblems(text);
   text = tableText();
   text.replace(text.find(line), line.size(), "supports: [ball]");
   text.replace(text.find("obstacles:\n"), 11, "obstacles:\n  - name: ball\n    shapes:\n      - {sphere: 0.1, xyz: [1, 1, 0.1]}\n");
-  EXPECT_NE(problemsOf(text).find("error: supports: obstacle 'ball' has no box with a horizontal top face"),
+  EXPECT_NE(sceneProblems(text).find("error: supports: obstacle 'ball' has no box with a horizontal top face"),
             std::string::npos)
-      << problemsOf(text);
+      << sceneProblems(text);
 }
 
 TEST(Placement, NoHandOverInTheAirSoTheBoxGoesThroughTheMiddleTable) {

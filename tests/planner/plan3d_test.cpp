@@ -6,14 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "planner/collision/body_checker.hpp"
 #include "planner/core/random.hpp"
 #include "planner/plan3d/path_timing.hpp"
 #include "planner/plan3d/potential.hpp"
 #include "planner/validate/validator.hpp"
+#include "scene_text.hpp"
 #include "test_util.hpp"
 
 using namespace planner;
@@ -21,33 +20,17 @@ using namespace planner::plan3d;
 
 namespace {
 
-std::string scenePath(const std::string& name) {
-  return testutil::sourcePath("assets/scenes/" + name + ".yaml");
-}
-
-// A scene from text beside the shipped ones (its URDF paths resolve as theirs do).
-SceneDocument sceneText(const std::string& text) {
-  return parseSceneDocument(text, "test.yaml", testutil::sourcePath("assets/scenes"));
-}
-
-std::string shippedText(const std::string& name) {
-  std::ifstream in(scenePath(name));
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testutil::plan3dError;
+using testutil::plan3dProblem;
+using testutil::scenePath;
+using testutil::shippedScene;
 
 // The shipped scene with its plan3d section replaced.
 std::string withPlan3d(const std::string& name, const std::string& section) {
-  std::string text = shippedText(name);
+  std::string text = shippedScene(name);
   const auto at = text.find("\nplan3d:");
   const auto end = text.find("\nview:", at);
   return text.substr(0, at) + "\n" + section + (end == std::string::npos ? "" : text.substr(end));
-}
-
-Plan3dProblem problemOf(const std::string& text) {
-  const SceneDocument doc = sceneText(text);
-  return loadPlan3dProblem(doc, loadSceneDocument(doc));
 }
 
 PlanResult planScene(const std::string& name, std::uint64_t seed) {
@@ -55,15 +38,6 @@ PlanResult planScene(const std::string& name, std::uint64_t seed) {
   Plan3dOptions options;
   options.seed = seed;
   return Plan3dPlanner(problem, options).solve(Termination::after(60));
-}
-
-std::string errorOf(const std::string& text) {
-  try {
-    problemOf(text);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
 }
 
 }  // namespace
@@ -93,17 +67,17 @@ TEST(GraspSet, PayloadRuleSaysStaticMotionOrTooWeak) {
 }
 
 TEST(Plan3dScene, ErrorsNameTheFileLineAndValue) {
-  EXPECT_NE(errorOf(withPlan3d("puma_handover", "plan3d:\n  payload: {lefty: 2}\n")).find("test.yaml:"),
+  EXPECT_NE(plan3dError(withPlan3d("puma_handover", "plan3d:\n  payload: {lefty: 2}\n")).find("test.yaml:"),
             std::string::npos);
-  const std::string unknown_arm = errorOf(withPlan3d("puma_handover", "plan3d:\n  payload: {lefty: 2}\n"));
+  const std::string unknown_arm = plan3dError(withPlan3d("puma_handover", "plan3d:\n  payload: {lefty: 2}\n"));
   EXPECT_NE(unknown_arm.find("no arm or end effector 'lefty' (the scene has left, right, far)"), std::string::npos) << unknown_arm;
   const std::string bad_location =
-      errorOf(withPlan3d("puma_handover", "plan3d:\n  grasp_classes:\n    - {working: 1, locations: [top, plus_y]}\n"));
+      plan3dError(withPlan3d("puma_handover", "plan3d:\n  grasp_classes:\n    - {working: 1, locations: [top, plus_y]}\n"));
   EXPECT_NE(bad_location.find("no grasp location 'top' on the object"), std::string::npos) << bad_location;
   const std::string bad_working =
-      errorOf(withPlan3d("puma_handover", "plan3d:\n  grasp_classes:\n    - {working: 4}\n"));
+      plan3dError(withPlan3d("puma_handover", "plan3d:\n  grasp_classes:\n    - {working: 4}\n"));
   EXPECT_NE(bad_working.find("working: expected 1 .. 3, got 4"), std::string::npos) << bad_working;
-  const std::string bad_key = errorOf(withPlan3d("puma_handover", "plan3d:\n  arm_stepp: 3\n"));
+  const std::string bad_key = plan3dError(withPlan3d("puma_handover", "plan3d:\n  arm_stepp: 3\n"));
   EXPECT_NE(bad_key.find("arm_stepp"), std::string::npos) << bad_key;
 }
 
@@ -210,9 +184,9 @@ TEST(Plan3d, OneOrTwoThreadsGiveTheSameBytesWhenSeveralAttemptsAreNeeded) {
 }
 
 TEST(Plan3d, TooHeavyAnObjectIsRefusedWithTheReason) {
-  std::string text = shippedText("puma_handover");
+  std::string text = shippedScene("puma_handover");
   text.replace(text.find("mass: 1.0"), 9, "mass: 90");
-  auto problem = std::make_shared<Plan3dProblem>(problemOf(text));
+  auto problem = std::make_shared<Plan3dProblem>(plan3dProblem(text));
   const PlanResult r = Plan3dPlanner(problem).solve(Termination::after(10));
   EXPECT_EQ(r.status, PlanStatus::InvalidProblem);
   EXPECT_NE(
@@ -223,19 +197,19 @@ TEST(Plan3d, TooHeavyAnObjectIsRefusedWithTheReason) {
 
 TEST(Plan3d, AnEmptyGraspSetAndAGoalNoArmReachesAreRefusedWithTheirReasons) {
   auto empty =
-      std::make_shared<Plan3dProblem>(problemOf(withPlan3d("puma_handover", "plan3d:\n  grasp_classes: []\n")));
+      std::make_shared<Plan3dProblem>(plan3dProblem(withPlan3d("puma_handover", "plan3d:\n  grasp_classes: []\n")));
   const PlanResult e = Plan3dPlanner(empty).solve(Termination::after(10));
   EXPECT_EQ(e.status, PlanStatus::InvalidProblem);
   EXPECT_NE(e.reason.find("the grasp set is empty"), std::string::npos) << e.reason;
 
-  std::string text = shippedText("puma_handover");
+  std::string text = shippedScene("puma_handover");
   const std::string goal_text = "goal:\n  object: {xyz: [0.35, 0.55, 0.46]}";
   const auto at = text.find(goal_text);
   ASSERT_NE(at, std::string::npos);
   text.replace(at, goal_text.size(), "goal:\n  object: {xyz: [1.90, 1.90, 0.06]}");
   text.replace(text.find("resting_on: right_table"), 23, "resting_on: floor");
   // The scene's own check refuses a goal no arm can take hold of, naming its line.
-  const std::string far = errorOf(text);
+  const std::string far = plan3dError(text);
   EXPECT_NE(far.find("test.yaml:"), std::string::npos) << far;
   EXPECT_NE(far.find("goal: no arm reaches any grasp location of 'box' without collision here"), std::string::npos)
       << far;
@@ -300,7 +274,7 @@ TEST(Plan3d, TheThesissRandomizedPotentialPlannerLinksTheHeavyBoxToo) {
                                       "  payload: {left: 2.5, right: 2.5, far: 2.5}\n  transit_planner: rpp\n"
                                       "  grasp_classes:\n    - {manipulators: [left, right, far], working: 2, "
                                       "branches: [0, 1, 2, 3]}\n");
-  auto problem = std::make_shared<Plan3dProblem>(problemOf(text));
+  auto problem = std::make_shared<Plan3dProblem>(plan3dProblem(text));
   EXPECT_EQ(problem->settings.transit_planner, "rpp");
   const PlanResult r = Plan3dPlanner(problem).solve(Termination::after(60));
   ASSERT_TRUE(r.ok()) << r.reason;
@@ -308,10 +282,10 @@ TEST(Plan3d, TheThesissRandomizedPotentialPlannerLinksTheHeavyBoxToo) {
 }
 
 TEST(Plan3d, AnObjectSunkIntoItsSupportIsRefusedWithTheReason) {
-  std::string text = shippedText("puma_handover");
+  std::string text = shippedScene("puma_handover");
   const std::string start = "object: {xyz: [0.35, -0.55, 0.46]}";
   text.replace(text.find(start), start.size(), "object: {xyz: [0.35, -0.55, 0.40]}");
-  auto problem = std::make_shared<Plan3dProblem>(problemOf(text));
+  auto problem = std::make_shared<Plan3dProblem>(plan3dProblem(text));
   const PlanResult r = Plan3dPlanner(problem).solve(Termination::after(10));
   EXPECT_EQ(r.status, PlanStatus::InvalidProblem);
   EXPECT_NE(r.reason.find("the object cannot leave its initial configuration"), std::string::npos) << r.reason;

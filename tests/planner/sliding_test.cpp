@@ -5,11 +5,11 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "planner/model/kinematics.hpp"
 #include "planner/plan3d/plan3d.hpp"
 #include "planner/validate/validator.hpp"
+#include "scene_text.hpp"
 #include "test_util.hpp"
 
 using namespace planner;
@@ -18,25 +18,13 @@ using namespace planner::plan3d;
 namespace {
 
 std::string scene(const std::string& name) {
-  return testutil::sourcePath("assets/scenes/" + name + ".yaml");
+  return testutil::scenePath(name);
 }
 
-std::string sceneText(const std::string& name) {
-  std::ifstream in(scene(name));
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string plan3dError(std::string text, const std::string& from, const std::string& to) {
-  text.replace(text.find(from), from.size(), to);
-  const SceneDocument doc = parseSceneDocument(text, "test.yaml", testutil::sourcePath("assets/scenes"));
-  try {
-    loadPlan3dProblem(doc, loadSceneDocument(doc));
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+// The slide scene with its `sliding:` setting replaced, and the error reading it gives.
+std::string slidingError(const std::string& setting) {
+  return testutil::plan3dError(
+      testutil::replaced(testutil::shippedScene("general6r_slide"), "sliding: {distance: 0.05, angle: 1}", setting));
 }
 
 }  // namespace
@@ -63,12 +51,8 @@ TEST(Sliding, NeighboursDifferInOneHandsNearbyLocationAndTheOtherHoldsStill) {
   const Plan3dProblem bar = loadPlan3dProblem(scene("general6r_bar"));
   for (const auto& list : bar.slides) EXPECT_TRUE(list.empty());
   // Its settings are checked.
-  EXPECT_NE(plan3dError(sceneText("general6r_slide"), "sliding: {distance: 0.05, angle: 1}", "sliding: {distance: -1}")
-                .find("plan3d sliding distance (m)"),
-            std::string::npos);
-  EXPECT_NE(plan3dError(sceneText("general6r_slide"), "sliding: {distance: 0.05, angle: 1}", "sliding: {far: 1}")
-                .find("plan3d sliding: unknown key 'far'"),
-            std::string::npos);
+  EXPECT_NE(slidingError("sliding: {distance: -1}").find("plan3d sliding distance (m)"), std::string::npos);
+  EXPECT_NE(slidingError("sliding: {far: 1}").find("plan3d sliding: unknown key 'far'"), std::string::npos);
 }
 
 TEST(Sliding, OneHandSlidesAlongTheBarWhileTheOtherHoldsItAndTheValidatorAgrees) {
@@ -93,7 +77,9 @@ TEST(Sliding, OneHandSlidesAlongTheBarWhileTheOtherHoldsItAndTheValidatorAgrees)
   KinematicData data(*cell.arms[a].model);
   for (const auto& q : slide->configs)
     for (std::size_t other = 0; other < q.arms.size(); ++other)
-      if (other != a) EXPECT_EQ(q.arms[other], slide->configs.front().arms[other]);
+      if (other != a) {
+        EXPECT_EQ(q.arms[other], slide->configs.front().arms[other]);
+      }
   for (const auto& [config, grasp] : {std::pair{&slide->configs.front(), slide->slide.from},
                                       std::pair{&slide->configs.back(), slide->slide.to}}) {
     const Eigen::Isometry3d X_WE =
