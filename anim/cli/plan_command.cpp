@@ -13,6 +13,7 @@
 #include "planner/core/error.hpp"
 #include "planner/core/format.hpp"
 #include "planner/plan3d/path_timing.hpp"
+#include "planner/plan3d/object_sequence.hpp"
 #include "planner/plan3d/plan3d.hpp"
 
 namespace taskanim::cli {
@@ -55,8 +56,12 @@ void printSummary(const std::string& scene, const planner::PlanResult& r, const 
   if (const int n = static_cast<int>(stat("slides"))) extra += ", " + std::to_string(n) + (n == 1 ? " slide" : " slides");
   if (const int n = static_cast<int>(stat("placements")))
     extra += ", " + std::to_string(n) + (n == 1 ? " put-down" : " put-downs");
-  std::printf("%s: %d transfer paths, %d regrasps (%d intermediate grasp assignments%s), %zu configurations -> %s\n",
-              scene.c_str(), static_cast<int>(stat("transfers")), static_cast<int>(stat("regrasps")),
+  // Several objects: how many tasks, and how many objects were put aside to free a goal.
+  std::string tasks;
+  if (const int n = static_cast<int>(stat("tasks")))
+    tasks = std::to_string(n) + " object tasks (" + std::to_string(static_cast<int>(stat("parked"))) + " parked), ";
+  std::printf("%s: %s%d transfer paths, %d regrasps (%d intermediate grasp assignments%s), %zu configurations -> %s\n",
+              scene.c_str(), tasks.c_str(), static_cast<int>(stat("transfers")), static_cast<int>(stat("regrasps")),
               static_cast<int>(stat("intermediate_grasps")), extra.c_str(), r.path.configCount(), output.c_str());
   std::printf(
       "times: potential %.3f s, object path %.3f s, manipulation path %.3f s; IK calls %.0f, collision "
@@ -81,6 +86,34 @@ bool timePlannedPath(const planner::Workcell& cell, planner::ManipulationPath& p
       std::fprintf(stderr, "  segment %zu: %6.2f s  %s\n", i, t.segments[i].duration, t.segments[i].dynamics.c_str());
   }
   return true;
+}
+
+// The planner for the scene: the 3D planner for one object, the task sequence for several
+// (object_sequence.hpp). Throws planner::Error for a bad plan3d: section. Says what it plans
+// unless `quiet`.
+std::unique_ptr<planner::ManipulationPlanner> makePlanner(const planner::SceneDocument& doc,
+                                                          const std::shared_ptr<const planner::Workcell>& cell,
+                                                          const planner::plan3d::Plan3dOptions& options, bool quiet,
+                                                          const std::string& scene_path) {
+  if (!cell->others.empty()) {
+    // Every task's plan3d problem is read as it comes; read the first now, so that a bad
+    // section is reported before any planning.
+    planner::plan3d::loadPlan3dProblem(doc, cell);
+    if (!quiet)
+      std::fprintf(stderr, "plan: %s: %zu arms, %d movable objects, one moved per task\n", scene_path.c_str(),
+                   cell->arms.size(), cell->objectCount());
+    return std::make_unique<planner::plan3d::ObjectSequencePlanner>(doc, cell, options);
+  }
+  auto problem = std::make_shared<planner::plan3d::Plan3dProblem>(planner::plan3d::loadPlan3dProblem(doc, cell));
+  const auto& st = problem->settings;
+  if (!quiet)
+    std::fprintf(stderr,
+                 "plan: %s: %zu arms, %zu grasp assignments (%zu classes), object grid %.1f mm / %.2f deg, arm "
+                 "step %.1f deg, transit %s\n",
+                 scene_path.c_str(), cell->arms.size(), problem->grasps.size(), problem->classes.size(),
+                 1000 * st.positionStep(), st.rotationStep() * 180 / M_PI, st.arm_step * 180 / M_PI,
+                 st.transit_planner.c_str());
+  return std::make_unique<planner::plan3d::Plan3dPlanner>(problem, options);
 }
 
 struct PlanArgs {
@@ -138,29 +171,21 @@ int runPlan(const Args& args) {
   video::PathPlaybackOptions& ro = a.play.options;
 
   const planner::SceneDocument doc = planner::readSceneDocument(scene_path);
-  std::shared_ptr<planner::plan3d::Plan3dProblem> problem;
-  try {
-    problem = std::make_shared<planner::plan3d::Plan3dProblem>(
-        planner::plan3d::loadPlan3dProblem(doc, planner::loadSceneDocument(doc)));
-  } catch (const planner::Error& e) {
-    std::fprintf(stderr, "%s\n%s: not planned\n", e.what(), scene_path.c_str());
-    return 1;
-  }
-  const auto& st = problem->settings;
-  if (!quiet)
-    std::fprintf(stderr,
-                 "plan: %s: %zu arms, %zu grasp assignments (%zu classes), object grid %.1f mm / %.2f deg, arm "
-                 "step %.1f deg, transit %s\n",
-                 scene_path.c_str(), problem->cell->arms.size(), problem->grasps.size(), problem->classes.size(),
-                 1000 * st.positionStep(), st.rotationStep() * 180 / M_PI, st.arm_step * 180 / M_PI,
-                 st.transit_planner.c_str());
+  std::shared_ptr<const planner::Workcell> cell;
+  std::unique_ptr<planner::ManipulationPlanner> planner3d;
   StatusLine status(quiet);
   if (!quiet)
     options.progress = [&](const std::string& stage, const std::string& detail) {
       status.show("  " + stage + ": " + detail + " (" + std::to_string(status.elapsed()).substr(0, 5) + " s)", true);
     };
-  planner::plan3d::Plan3dPlanner planner3d(problem, options);
-  planner::PlanResult res = planner3d.solve(planner::Termination::after(a.time_limit));
+  try {
+    cell = planner::loadSceneDocument(doc);
+    planner3d = makePlanner(doc, cell, options, quiet, scene_path);
+  } catch (const planner::Error& e) {
+    std::fprintf(stderr, "%s\n%s: not planned\n", e.what(), scene_path.c_str());
+    return 1;
+  }
+  planner::PlanResult res = planner3d->solve(planner::Termination::after(a.time_limit));
   if (!res.ok()) {
     if (!quiet) {
       std::string counts;
@@ -175,15 +200,15 @@ int runPlan(const Args& args) {
                  res.reason.c_str());
     return 1;
   }
-  if (a.timed && !timePlannedPath(*problem->cell, res.path, quiet)) return 1;
+  if (a.timed && !timePlannedPath(*cell, res.path, quiet)) return 1;
   res.path.scene = absolutePath(scene_path);
   writeAtomically(a.output, "manipulation path", [&](std::ostream& out) { out << planner::toJson(res.path); });
   printSummary(scene_path, res, a.output);
   std::fflush(stdout);
-  ro.caption = problem->cell->name;
+  ro.caption = cell->name;
   if (!a.play.video.empty() || !a.play.sheet.empty()) ro.view = render::readViewSettings(doc);
-  if (!a.play.video.empty()) playPath(*problem->cell, res.path, a.play.video, ro, quiet);
-  if (!a.play.sheet.empty()) playPath(*problem->cell, res.path, a.play.sheet, ro, quiet);
+  if (!a.play.video.empty()) playPath(*cell, res.path, a.play.video, ro, quiet);
+  if (!a.play.sheet.empty()) playPath(*cell, res.path, a.play.sheet, ro, quiet);
   return 0;
 }
 

@@ -96,7 +96,10 @@ WorkcellView::WorkcellView(const planner::Workcell& cell, Renderer& renderer, Ge
     }
     kinematics_.emplace_back(model);
   }
-  for (const auto& s : cell.object.shapes) object_.push_back(add(s));
+  for (int k = 0; k < cell.objectCount(); ++k) {
+    auto& pieces = objects_.emplace_back();
+    for (const auto& s : cell.movable(k).shapes) pieces.push_back(add(s));
+  }
   for (const auto& o : cell.obstacles)
     for (const auto& s : o.shapes) {
       const Piece p = add(s);
@@ -132,6 +135,15 @@ WorkcellView::WorkcellView(const planner::Workcell& cell, Renderer& renderer, Ge
 }
 
 FrameContent WorkcellView::frame(const planner::SystemConfig& config) {
+  std::vector<Eigen::Isometry3d> poses{config.object};
+  for (const auto& o : cell_.others) poses.push_back(o.initial.X_WO);
+  return frame(config, poses);
+}
+
+FrameContent WorkcellView::frame(const planner::SystemConfig& config, const std::vector<Eigen::Isometry3d>& poses) {
+  if (poses.size() != objects_.size())
+    planner::fail("render: ", poses.size(), " object poses, the workcell '", cell_.name, "' has ", objects_.size(),
+                  " movable objects");
   if (config.arms.size() != cell_.arms.size())
     planner::fail("render: configuration has ", config.arms.size(), " arms, the workcell '", cell_.name, "' has ",
                   cell_.arms.size());
@@ -148,7 +160,8 @@ FrameContent WorkcellView::frame(const planner::SystemConfig& config) {
       for (const auto& p : arm_links_[a][l])
         f.items.push_back(DrawItem{p.mesh, kinematics_[a].X_WL[l] * p.X_BS, p.material, p.casts_shadow, true});
   }
-  for (const auto& p : object_) f.items.push_back(DrawItem{p.mesh, config.object * p.X_BS, p.material, true, true});
+  for (std::size_t k = 0; k < objects_.size(); ++k)
+    for (const auto& p : objects_[k]) f.items.push_back(DrawItem{p.mesh, poses[k] * p.X_BS, p.material, true, true});
   return f;
 }
 

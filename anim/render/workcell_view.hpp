@@ -28,8 +28,12 @@ class WorkcellView {
   /// collision shapes when a model has no visuals at all), or as `shown` says.
   WorkcellView(const planner::Workcell& cell, Renderer& renderer, GeometryShown shown = GeometryShown::Visual);
 
-  /// The frame for a system configuration (arm joints and object pose).
+  /// The frame for a system configuration (arm joints and object pose); a scene's other movable
+  /// objects (`objects:`) where they start.
   FrameContent frame(const planner::SystemConfig& config);
+  /// The same with every movable object at `poses` (Workcell::movable order; the configuration's
+  /// object pose is not used).
+  FrameContent frame(const planner::SystemConfig& config, const std::vector<Eigen::Isometry3d>& poses);
   /// Triangles drawn per frame.
   std::size_t triangleCount() const { return triangles_; }
   /// What could not be drawn as the files say (a texture that could not be read, say), one
@@ -46,7 +50,7 @@ class WorkcellView {
   const planner::Workcell& cell_;
   std::vector<std::vector<std::vector<Piece>>> arm_links_;  ///< [arm][link] -> pieces
   std::vector<planner::KinematicData> kinematics_;
-  std::vector<Piece> object_;
+  std::vector<std::vector<Piece>> objects_;  ///< per movable object
   std::vector<DrawItem> obstacles_;
   Eigen::AlignedBox2d floor_;  ///< footprint of the floor slabs' top faces
   std::size_t triangles_ = 0;

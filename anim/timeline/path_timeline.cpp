@@ -58,10 +58,12 @@ int PathTimeline::segmentAt(double t) const {
 
 std::vector<Eigen::Vector3d> PathTimeline::objectTrace(double t) const {
   std::vector<Eigen::Vector3d> out;
+  // Several objects: the trace of the one playing now.
+  const std::string& object = path_.segments[static_cast<std::size_t>(segmentAt(t))].object;
   for (std::size_t k = 0; k < keys_.size() && times_[k] <= t; ++k) {
-    const Eigen::Vector3d p = path_.segments[static_cast<std::size_t>(keys_[k].segment)]
-                                  .configs[static_cast<std::size_t>(keys_[k].config)]
-                                  .object.translation();
+    const auto& seg = path_.segments[static_cast<std::size_t>(keys_[k].segment)];
+    if (seg.object != object) continue;
+    const Eigen::Vector3d p = seg.configs[static_cast<std::size_t>(keys_[k].config)].object.translation();
     if (out.empty() || (out.back() - p).norm() > 1e-9) out.push_back(p);
   }
   if (t > 0 && t < duration()) out.push_back(at(t).object.translation());

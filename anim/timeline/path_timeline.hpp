@@ -30,7 +30,8 @@ class PathTimeline {
   int segmentAt(double t) const;
   /// When segment i starts.
   double segmentStart(int i) const { return starts_.at(static_cast<std::size_t>(i)); }
-  /// Object positions from the start up to time t, one per configuration passed (for traces).
+  /// Object positions from the start up to time t, one per configuration passed (for traces);
+  /// with several objects, those of the object playing at t.
   std::vector<Eigen::Vector3d> objectTrace(double t) const;
 
  private:

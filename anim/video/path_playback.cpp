@@ -9,14 +9,42 @@
 #include "anim/render/text.hpp"
 #include "anim/timeline/path_timeline.hpp"
 #include "anim/video/video_writer.hpp"
+#include "planner/scene/object_tasks.hpp"
 
 namespace taskanim::video {
 
 namespace {
 
+// Where every movable object is while each segment plays: the rests of its run (several
+// objects, scene/object_tasks.hpp), the segment's own object where the configuration has it.
+class ObjectPoses {
+ public:
+  ObjectPoses(const planner::Workcell& cell, const planner::ManipulationPath& path) {
+    for (const planner::ObjectRun& run : planner::objectRuns(cell, path))
+      for (std::size_t si = run.first; si < run.end; ++si) runs_.push_back(run);
+  }
+  std::vector<Eigen::Isometry3d> at(int segment, const planner::SystemConfig& q) const {
+    const planner::ObjectRun& run = runs_.at(static_cast<std::size_t>(segment));
+    std::vector<Eigen::Isometry3d> poses;
+    for (const auto& r : run.rests) poses.push_back(r.X_WO);
+    poses[static_cast<std::size_t>(run.object)] = q.object;
+    return poses;
+  }
+
+ private:
+  std::vector<planner::ObjectRun> runs_;  ///< per segment
+};
+
+render::FrameContent frameOf(render::WorkcellView& view, const timeline::PathTimeline& tl, const ObjectPoses& poses,
+                             double t) {
+  const planner::SystemConfig q = tl.at(t);
+  return view.frame(q, poses.at(tl.segmentAt(t), q));
+}
+
 // The frame at time t with the object's path so far traced a little above the floor.
-render::FrameContent frameAt(render::WorkcellView& view, const timeline::PathTimeline& tl, double t) {
-  render::FrameContent frame = view.frame(tl.at(t));
+render::FrameContent frameAt(render::WorkcellView& view, const timeline::PathTimeline& tl, const ObjectPoses& poses,
+                             double t) {
+  render::FrameContent frame = frameOf(view, tl, poses, t);
   render::Trace trace;
   for (Eigen::Vector3d p : tl.objectTrace(t)) {
     p.z() = 0.004;
@@ -30,11 +58,11 @@ render::FrameContent frameAt(render::WorkcellView& view, const timeline::PathTim
 
 // Bounds of the whole motion: the frames where segments start and the end.
 Eigen::AlignedBox3d motionBounds(render::Renderer& renderer, render::WorkcellView& view,
-                                 const timeline::PathTimeline& tl, std::size_t segments) {
+                                 const timeline::PathTimeline& tl, const ObjectPoses& poses, std::size_t segments) {
   Eigen::AlignedBox3d box;
   for (std::size_t i = 0; i < segments; ++i)
-    box.extend(renderer.bounds(view.frame(tl.at(tl.segmentStart(static_cast<int>(i)))), true));
-  box.extend(renderer.bounds(view.frame(tl.at(tl.duration())), true));
+    box.extend(renderer.bounds(frameOf(view, tl, poses, tl.segmentStart(static_cast<int>(i))), true));
+  box.extend(renderer.bounds(frameOf(view, tl, poses, tl.duration()), true));
   return box;
 }
 
@@ -46,13 +74,18 @@ std::string describe(const std::vector<planner::ArmGrasp>& grasps) {
 
 // "transit", "change of grasp, held by left top_back" (3D plans' transits in the air), "a slides
 // from top2 to top1, held by b top9" (sliding grasps), or the working arms' grasps.
-std::string describe(const planner::PathSegment& s) {
+std::string describeMotion(const planner::PathSegment& s) {
   if (s.kind == planner::PathSegment::Kind::Transit && !s.slide.arm.empty())
     return s.slide.arm + " slides from " + s.slide.from + " to " + s.slide.to +
            (s.holding.empty() ? std::string() : ", held by " + describe(s.holding));
   if (s.kind == planner::PathSegment::Kind::Transit)
     return s.holding.empty() ? "transit" : "change of grasp, held by " + describe(s.holding);
   return describe(s.grasps);
+}
+
+// The same, after the object's name when the scene has several ("box_a: transit").
+std::string describe(const planner::PathSegment& s) {
+  return s.object.empty() ? describeMotion(s) : s.object + ": " + describeMotion(s);
 }
 
 void reportWarnings(const render::WorkcellView& view, const PathPlaybackOptions& options) {
@@ -72,6 +105,7 @@ std::vector<std::pair<double, std::string>> sheetMoments(const planner::Manipula
       const double end = si + 1 < static_cast<int>(path.segments.size()) ? tl.segmentStart(si + 1) : tl.duration();
       moments.push_back({0.5 * (tl.segmentStart(si) + end), describe(path.segments[i])});
     }
+    if (i > 0 && path.segments[i].object != path.segments[i - 1].object) regrasp = 0;  // the next object's task
     if (path.segments[i].kind != planner::PathSegment::Kind::Transfer) continue;
     const std::string what = regrasp == 0 ? "grasp" : "regrasp " + std::to_string(regrasp);
     moments.push_back({tl.segmentStart(static_cast<int>(i)), what + ": " + describe(path.segments[i])});
@@ -99,8 +133,9 @@ PathVideoStats renderPathVideo(const planner::Workcell& cell, const planner::Man
   render::Renderer renderer(ro);
   render::WorkcellView view(cell, renderer, options.shown);
   reportWarnings(view, options);
+  const ObjectPoses poses(cell, path);
   const double aspect = double(options.width) / options.height;
-  const render::Camera camera = spec.resolve(motionBounds(renderer, view, tl, path.segments.size()), aspect);
+  const render::Camera camera = spec.resolve(motionBounds(renderer, view, tl, poses, path.segments.size()), aspect);
   const render::OverlayFonts fonts;
   VideoOptions vo;
   vo.width = options.width;
@@ -114,7 +149,7 @@ PathVideoStats renderPathVideo(const planner::Workcell& cell, const planner::Man
   VideoWriter writer(output, vo);
   const PipelineTimes times = renderVideo(
       frames,
-      [&](int i, render::Image& image) { renderer.render(frameAt(view, tl, double(i) / options.fps), camera, image); },
+      [&](int i, render::Image& image) { renderer.render(frameAt(view, tl, poses, double(i) / options.fps), camera, image); },
       writer,
       [&](const FrameProgress& p) {
         if (options.on_frame) options.on_frame(p);
@@ -139,13 +174,14 @@ std::size_t renderPathSheet(const planner::Workcell& cell, const planner::Manipu
   render::Renderer renderer(ro);
   render::WorkcellView view(cell, renderer, options.shown);
   reportWarnings(view, options);
+  const ObjectPoses poses(cell, path);
   const render::Camera camera =
-      spec.resolve(motionBounds(renderer, view, tl, path.segments.size()), double(ro.width) / ro.height);
+      spec.resolve(motionBounds(renderer, view, tl, poses, path.segments.size()), double(ro.width) / ro.height);
   const render::OverlayFonts fonts;
   std::vector<render::Image> panels(moments.size());
   std::vector<std::string> captions;
   for (std::size_t i = 0; i < moments.size(); ++i) {
-    renderer.render(frameAt(view, tl, moments[i].first), camera, panels[i]);
+    renderer.render(frameAt(view, tl, poses, moments[i].first), camera, panels[i]);
     render::drawOverlay(panels[i], {render::panelLabel(static_cast<int>(i)), moments[i].first, ""}, fonts);
     captions.push_back(moments[i].second);
     if (options.on_panel) options.on_panel(i + 1, moments.size());

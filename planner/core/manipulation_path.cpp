@@ -1,5 +1,6 @@
 #include "planner/core/manipulation_path.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -77,13 +78,16 @@ bool sameHolders(const std::vector<ArmGrasp>& a, const std::vector<ArmGrasp>& b)
 std::string toJson(const ManipulationPath& path) {
   // Written by hand (not through json::dump) to keep one configuration per line: the files are
   // large and people read them.
-  // Version 2 adds transit segments' "holding" arms and "slide", and configurations' times "t"; files
-  // without them stay version 1.
-  bool holding = false;
-  for (const auto& s : path.segments)
-    holding = holding || !s.holding.empty() || !s.times.empty() || !s.slide.arm.empty();
+  // Version 2 adds transit segments' "holding" arms and "slide", and configurations' times "t";
+  // version 3 segments' "object" (several objects). A file is written in the lowest version that
+  // holds it.
+  int version = 1;
+  for (const auto& s : path.segments) {
+    if (!s.holding.empty() || !s.times.empty() || !s.slide.arm.empty()) version = std::max(version, 2);
+    if (!s.object.empty()) version = 3;
+  }
   std::string out = "{\n  \"format\": \"taskanim-manipulation-path\",\n  \"version\": ";
-  out += holding ? "2,\n" : "1,\n";
+  out += std::to_string(version) + ",\n";
   out += "  \"planner\": " + quoted(path.planner) + ",\n";
   out += "  \"scene\": " + quoted(path.scene) + ",\n";
   out += "  \"resting_on\": " + quoted(path.resting_on) + ",\n";
@@ -100,7 +104,9 @@ std::string toJson(const ManipulationPath& path) {
   for (std::size_t si = 0; si < path.segments.size(); ++si) {
     const PathSegment& s = path.segments[si];
     out += si ? ",\n    {" : "\n    {";
-    out += "\"kind\": " + quoted(toString(s.kind)) + ", \"grasps\": ";
+    out += "\"kind\": " + quoted(toString(s.kind));
+    if (!s.object.empty()) out += ", \"object\": " + quoted(s.object);
+    out += ", \"grasps\": ";
     graspList(out, s.grasps);
     if (!s.holding.empty()) {
       out += ", \"holding\": ";
@@ -211,8 +217,8 @@ ManipulationPath readManipulationPath(const std::string& file) {
   if (format != "taskanim-manipulation-path")
     r.bad("format", "expected \"taskanim-manipulation-path\", got \"" + format + "\"");
   const double version = r.num(r.key(root, "top level", "version"), "version");
-  if (version != 1 && version != 2)
-    r.bad("version", "this TaskAnim reads versions 1 and 2, the file is version " + std::to_string(version));
+  if (version != 1 && version != 2 && version != 3)
+    r.bad("version", "this TaskAnim reads versions 1 to 3, the file is version " + std::to_string(version));
   path.planner = r.text(r.key(root, "top level", "planner"), "planner");
   path.scene = r.text(r.key(root, "top level", "scene"), "scene");
   if (root.contains("resting_on")) path.resting_on = r.text(root["resting_on"], "resting_on");
@@ -232,6 +238,7 @@ ManipulationPath readManipulationPath(const std::string& file) {
       s.kind = PathSegment::Kind::Transfer;
     else
       r.bad(w + ".kind", "expected \"transit\" or \"transfer\", got \"" + kind + "\"");
+    if (segs[si].contains("object")) s.object = r.text(segs[si]["object"], w + ".object");
     s.grasps = readGrasps(r, r.key(segs[si], w, "grasps"), w + ".grasps");
     if (segs[si].contains("holding")) s.holding = readGrasps(r, segs[si]["holding"], w + ".holding");
     if (segs[si].contains("slide")) {

@@ -34,6 +34,10 @@ struct Slide {
 struct PathSegment {
   enum class Kind { Transit, Transfer };
   Kind kind = Kind::Transit;
+  /// Version 3, scenes with several movable objects (`objects:`): the object this segment is
+  /// about (the one that moves, or is taken or let go); the others rest where they were last
+  /// put. Empty: the scene's (first) object.
+  std::string object;
   std::vector<ArmGrasp> grasps;       ///< transfer: the working arms; transit: empty
   /// Transit only: arms that hold the object still while the others move (a change of grasp
   /// in the air, thesis figure 4.2); empty when the object rests on its support.

@@ -137,11 +137,33 @@ double timeAt(const std::vector<double>& grid, const std::vector<double>& t, dou
 
 }  // namespace
 
-PathTimingResult timePath(const Workcell& cell, ManipulationPath& path, const PathTimingOptions& options) {
+namespace {
+
+// The workcell whose object segment `seg` is about: the scene's, or for another of its objects
+// (`objects:`) a copy with that one as its object (made once per object, in `cells`).
+const Workcell& objectCell(const Workcell& scene, const PathSegment& seg, std::vector<std::unique_ptr<Workcell>>& cells) {
+  const int k = seg.object.empty() ? 0 : scene.findObject(seg.object);
+  if (k < 0) fail("timePath: the scene has no movable object '", seg.object, "'");
+  if (k == 0) return scene;
+  cells.resize(static_cast<std::size_t>(scene.objectCount()));
+  auto& c = cells[static_cast<std::size_t>(k)];
+  if (!c) {
+    c = std::make_unique<Workcell>(scene);
+    c->object = scene.movable(k);
+    c->others.clear();
+  }
+  return *c;
+}
+
+}  // namespace
+
+PathTimingResult timePath(const Workcell& scene, ManipulationPath& path, const PathTimingOptions& options) {
   PathTimingResult result;
   double offset = 0.0;
+  std::vector<std::unique_ptr<Workcell>> cells;
   for (std::size_t si = 0; si < path.segments.size(); ++si) {
     PathSegment& seg = path.segments[si];
+    const Workcell& cell = objectCell(scene, seg, cells);
     const std::vector<int> arms = movingArms(seg);
     SegmentTiming st;
     seg.times.assign(seg.configs.size(), offset);

@@ -1,5 +1,8 @@
 // Checks a workcell as a whole: configurations collision-free, homes free, grasps reachable.
 
+#include <algorithm>
+
+#include "planner/scene/object_tasks.hpp"
 #include "planner/scene/scene_io.hpp"
 
 namespace planner {
@@ -52,9 +55,9 @@ bool holdsInState(const Workcell& cell, const TaskState& state, std::size_t a) {
   return false;
 }
 
-void checkHomes(Checker& k) {
+void checkHomes(Checker& k, const std::vector<const TaskState*>& states) {
   for (std::size_t a = 0; a < k.cell.arms.size(); ++a) {
-    for (const auto* state : {&k.cell.initial, &k.cell.goal}) {
+    for (const auto* state : states) {
       if (holdsInState(k.cell, *state, a)) continue;
       TaskState s = *state;
       s.config.arms[a] = k.cell.arms[a].home;
@@ -113,16 +116,48 @@ void checkReach(Checker& k, const TaskState& state, const std::string& what) {
     k.out.notes.push_back(what + " object pose: grasps reachable collision-free: " + summary);
 }
 
+// Several objects: each object's start and goal checked in the workcell of a task that moves it
+// (the others obstacles where they rest then), the messages said once.
+SceneCheck checkObjects(const Workcell& cell, const ScenePlaces* places) {
+  SceneCheck out;
+  const std::vector<ObjectRest> rests[2] = {initialRests(cell), goalRests(cell)};
+  for (int o = 0; o < cell.objectCount(); ++o)
+    for (int end = 0; end < 2; ++end) {
+      const TaskState& state = end ? cell.goal : cell.initial;
+      const Workcell task = taskCell(cell, o, rests[end], rests[end][static_cast<std::size_t>(o)], state.config.arms,
+                                     state.config.arms);
+      ScenePlaces at = places ? *places : ScenePlaces{};
+      for (StatePlaces* sp : {&at.initial, &at.goal})
+        if (sp->objects.count(task.object.name)) sp->object = sp->objects.at(task.object.name);
+      const auto world = task.buildCollisionWorld();
+      SceneCheck sub;
+      Checker k{task, places ? &at : nullptr, world, CollisionContext(world), sub};
+      const TaskState& s = end ? task.goal : task.initial;
+      const std::string what = std::string(end ? "goal" : "initial") + " (" + task.object.name + ")";
+      checkStateCollisions(k, s, what);
+      checkHomes(k, {&s});
+      checkReach(k, s, what);
+      for (auto& p : sub.problems)
+        if (std::none_of(out.problems.begin(), out.problems.end(),
+                         [&](const Diagnostic& q) { return q.toString() == p.toString(); }))
+          out.problems.push_back(p);
+      out.notes.insert(out.notes.end(), sub.notes.begin(), sub.notes.end());
+    }
+  out.world = cell.buildCollisionWorld();
+  return out;
+}
+
 }  // namespace
 
 SceneCheck checkWorkcell(const Workcell& cell, const ScenePlaces* places) {
+  if (!cell.others.empty()) return checkObjects(cell, places);
   SceneCheck out;
   const auto world = cell.buildCollisionWorld();
   out.world = world;
   Checker k{cell, places, world, CollisionContext(world), out};
   checkStateCollisions(k, cell.initial, "initial");
   checkStateCollisions(k, cell.goal, "goal");
-  checkHomes(k);
+  checkHomes(k, {&cell.initial, &cell.goal});
   checkReach(k, cell.initial, "initial");
   checkReach(k, cell.goal, "goal");
   for (const auto& [name, grasp_name] : cell.initial.grasps)

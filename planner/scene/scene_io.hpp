@@ -41,6 +41,7 @@ struct StatePlaces {
   SourcePlace state, object, resting_on;
   std::map<std::string, SourcePlace> grasps;   ///< manipulator -> its grasp entry
   std::map<std::string, SourcePlace> configs;  ///< arm -> its configuration entry
+  std::map<std::string, SourcePlace> objects;  ///< several objects: object -> its `objects:` entry
   std::set<std::string> from_grasp;            ///< arms whose configuration is "grasp" (solved by IK)
   bool has_pose = false;                       ///< the state gives the object's pose (a mounted goal may not)
 };

@@ -25,6 +25,7 @@ struct Context {
   Reader& r;
   Workcell& cell;
   ScenePlaces& places;
+  bool objects_list = false;  ///< the scene lists `objects:` (states then say where each rests)
 };
 
 Eigen::Matrix3d boxInertia(double mass, const Eigen::Vector3d& size) {
@@ -295,12 +296,12 @@ void readMount(Context& c, const YAML::Node& node, MovableObject& o) {
   c.places.mount = c.r.place(node["on"]);
 }
 
-void readObject(Context& c, const YAML::Node& obj) {
-  if (!c.r.map(obj, "object",
+// One object entry (the scene's `object`, or an entry of `objects`) into `o`.
+void readObject(Context& c, const YAML::Node& obj, const std::string& what, MovableObject& o) {
+  if (!c.r.map(obj, what,
                {"name", "shapes", "mass", "center_of_mass", "inertia", "grasps", "placements", "mounted"},
                {"name", "shapes", "mass"}))
     return;
-  MovableObject& o = c.cell.object;
   if (auto n = c.r.text(obj["name"], "object name")) o.name = *n;
   if (auto s = c.r.shapes(obj["shapes"], "object '" + o.name + "'")) o.shapes = *s;
   if (auto m = c.r.positive(obj["mass"], "object mass (kg)")) o.mass = *m;
@@ -323,6 +324,30 @@ void readObject(Context& c, const YAML::Node& obj) {
   if (obj["mounted"]) readMount(c, obj["mounted"], o);
 }
 
+// `objects:` (several movable objects): the first becomes the workcell's object, the others
+// its `others`; names unique, none mounted (a mounted object is a scene's only one).
+void readObjects(Context& c, const YAML::Node& list) {
+  if (!list.IsSequence() || list.size() == 0) {
+    c.r.error(list, "objects: expected a list of one or more objects");
+    return;
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    MovableObject o;
+    readObject(c, list[i], "object " + std::to_string(i + 1), o);
+    if (o.name.empty()) continue;
+    if (i > 0 && c.cell.findObject(o.name) >= 0) {
+      c.r.error(list[i]["name"], "objects: the name '" + o.name + "' is used twice");
+      continue;
+    }
+    if (o.mount.mounted() && list.size() > 1)
+      c.r.error(list[i]["mounted"], "object '" + o.name + "': a mounted object must be the scene's only movable object");
+    if (i == 0)
+      c.cell.object = std::move(o);
+    else
+      c.cell.others.push_back({std::move(o), {}, {}});
+  }
+}
+
 // ---- obstacles -----------------------------------------------------------------------------
 
 void readObstacles(Context& c, const YAML::Node& obs) {
@@ -334,7 +359,7 @@ void readObstacles(Context& c, const YAML::Node& obs) {
     auto n = c.r.text(obs[i]["name"], w + " name");
     if (!n) continue;
     o.name = *n;
-    if (c.cell.findObstacle(o.name) >= 0 || o.name == c.cell.object.name || c.places.arms.count(o.name)) {
+    if (c.cell.findObstacle(o.name) >= 0 || c.cell.findObject(o.name) >= 0 || c.places.arms.count(o.name)) {
       c.r.error(obs[i]["name"], "obstacle '" + o.name + "': the name is used twice");
       continue;
     }
@@ -466,7 +491,55 @@ void readStateArms(Context& c, const YAML::Node& a, const std::string& what, Tas
   }
 }
 
+// One entry of a state's `objects:`: {xyz, rpy, resting_on} of object k.
+void readObjectRest(Context& c, const YAML::Node& entry, const std::string& what, int k, TaskState& state,
+                    StatePlaces& sp) {
+  const std::string name = c.cell.movable(k).name;
+  const std::string w = what + " object '" + name + "'";
+  sp.objects[name] = c.r.place(entry);
+  if (!c.r.map(entry, w, {"xyz", "rpy", "resting_on"}, {"resting_on"})) return;
+  const auto X = c.r.inlinePose(entry, w);
+  TaskState rest;
+  readRestingOn(c, entry["resting_on"], w, rest, sp);
+  if (!X || rest.resting_on.empty()) return;
+  if (k == 0) {
+    state.config.object = *X;
+    state.resting_on = rest.resting_on;
+    sp.object = sp.objects[name];
+    sp.has_pose = true;
+    return;
+  }
+  OtherObject& o = c.cell.others[static_cast<std::size_t>(k - 1)];
+  (what == "goal" ? o.goal : o.initial) = {*X, rest.resting_on};
+}
+
+// A state's `objects:` (scenes with several objects): where each rests; the initial state names
+// every object, the goal those that move (the others stay where they start).
+void readObjectRests(Context& c, const YAML::Node& node, const std::string& what, TaskState& state, StatePlaces& sp) {
+  const bool goal = what == "goal";
+  std::vector<std::string> names;
+  for (int k = 0; k < c.cell.objectCount(); ++k) names.push_back(c.cell.movable(k).name);
+  if (goal) {
+    state.config.object = c.cell.initial.config.object;
+    state.resting_on = c.cell.initial.resting_on;
+    for (auto& o : c.cell.others) o.goal = o.initial;
+  }
+  if (!c.r.map(node, what + " objects", names, goal ? std::vector<std::string>{} : names)) return;
+  for (const auto& kv : node) readObjectRest(c, kv.second, what, c.cell.findObject(kv.first.as<std::string>()), state, sp);
+}
+
+// A state of a scene with several objects: `objects:` and `arms:` only (no grasps).
+void readObjectsState(Context& c, const YAML::Node& node, const std::string& what, TaskState& state, StatePlaces& sp) {
+  sp.state = c.r.place(node);
+  if (!c.r.map(node, what, {"objects", "arms"}, {"objects"})) return;
+  readObjectRests(c, node["objects"], what, state, sp);
+  state.config.arms.clear();
+  for (const auto& arm : c.cell.arms) state.config.arms.push_back(arm.home);
+  if (node["arms"]) readStateArms(c, node["arms"], what, state, sp);
+}
+
 void readState(Context& c, const YAML::Node& node, const std::string& what, TaskState& state, StatePlaces& sp) {
+  if (c.objects_list) return readObjectsState(c, node, what, state, sp);
   sp.state = c.r.place(node);
   const bool goal = what == "goal";
   // A mounted object's goal may say how far it turns instead of (or as well as) its pose.
@@ -602,16 +675,26 @@ SceneRead readWorkcell(const SceneDocument& doc, const IkFactory& ik_factory) {
   Context c{r, *cell, result.places};
   const YAML::Node& root = doc.root;
   if (!r.map(root, "scene",
-             {"name", "gravity", "arms", "object", "obstacles", "supports", "initial", "goal", "view", "plan2d", "plan3d"},
-             {"name", "arms", "object", "initial", "goal"})) {
+             {"name", "gravity", "arms", "object", "objects", "obstacles", "supports", "initial", "goal", "view", "plan2d",
+              "plan3d"},
+             {"name", "arms", "initial", "goal"})) {
     result.problems = r.problems;
     return result;
   }
+  if (static_cast<bool>(root["object"]) == static_cast<bool>(root["objects"])) {
+    r.error(root, "scene: expected one of 'object' (one movable object) or 'objects' (a list of them)");
+    result.problems = r.problems;
+    return result;
+  }
+  c.objects_list = static_cast<bool>(root["objects"]);
   if (auto name = r.text(root["name"], "scene name")) cell->name = *name;
   if (root["gravity"])
     if (auto g = r.numbers(root["gravity"], "gravity", 3)) cell->gravity = *g;
   readArms(c, root["arms"], ik_factory);
-  readObject(c, root["object"]);
+  if (c.objects_list)
+    readObjects(c, root["objects"]);
+  else
+    readObject(c, root["object"], "object", cell->object);
   if (root["obstacles"]) readObstacles(c, root["obstacles"]);
   if (root["supports"]) readSupports(c, root["supports"]);
   readState(c, root["initial"], "initial", cell->initial, result.places.initial);

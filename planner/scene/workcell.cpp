@@ -55,6 +55,12 @@ int Workcell::findObstacle(const std::string& obstacle) const {
   return -1;
 }
 
+int Workcell::findObject(const std::string& name) const {
+  for (int k = 0; k < objectCount(); ++k)
+    if (movable(k).name == name) return k;
+  return -1;
+}
+
 int Workcell::stateSupport(const Eigen::Isometry3d& X_WO, double tolerance) const {
   if (object.mount.mounted()) return findObstacle(object.mount.on);
   for (const TaskState* s : {&initial, &goal}) {

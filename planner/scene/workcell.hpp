@@ -109,6 +109,20 @@ struct SupportSurface {
   Eigen::Vector2d half = Eigen::Vector2d::Zero();           ///< half extents along the face frame's x, y
 };
 
+/// Where a movable object rests: its pose and the obstacle under it ("" when none is named).
+struct ObjectRest {
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  std::string on;
+};
+
+/// A movable object of a scene with several (`objects:`) other than the one a task moves: where
+/// it rests at the start and at the goal. While another object moves it is an obstacle where it
+/// rests (object_tasks.hpp).
+struct OtherObject {
+  MovableObject object;
+  ObjectRest initial, goal;
+};
+
 /// The initial or goal state of the task.
 struct TaskState {
   SystemConfig config;
@@ -125,7 +139,10 @@ struct Workcell {
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);
   std::vector<WorkcellArm> arms;
   std::vector<Manipulator> manipulators;  ///< every arm's, arm by arm
-  MovableObject object;
+  MovableObject object;  ///< the object the task moves (a scene's `object`, or the first of its `objects`)
+  /// A scene's other movable objects (`objects:` after the first), empty for one object. A
+  /// workcell of one task (taskCell) has none: they are obstacles there.
+  std::vector<OtherObject> others;
   std::vector<Obstacle> obstacles;
   std::vector<SupportSurface> supports;  ///< where the object may be put down (`supports:`)
   TaskState initial;
@@ -140,6 +157,11 @@ struct Workcell {
     return arms.at(static_cast<std::size_t>(manipulator(manipulator_index).arm));
   }
   int findObstacle(const std::string& name) const;
+  /// Movable objects, 0 the one the task moves and k > 0 others[k - 1]: their count, the k-th,
+  /// its index by name (-1 when none is so named).
+  int objectCount() const { return 1 + static_cast<int>(others.size()); }
+  const MovableObject& movable(int k) const { return k == 0 ? object : others.at(static_cast<std::size_t>(k - 1)).object; }
+  int findObject(const std::string& name) const;
   /// The obstacle the object rests on at X_WO by the scene's own states: its mount (wherever it
   /// has turned to), or the support of the initial or goal state when the object is there (to
   /// `tolerance` m and rad); its index, or -1.

@@ -5,6 +5,8 @@
 #include <cstdio>
 
 #include "planner/collision/collision_world.hpp"
+#include "planner/core/error.hpp"
+#include "planner/scene/object_tasks.hpp"
 #include "planner/model/kinematics.hpp"
 
 namespace planner {
@@ -43,15 +45,19 @@ struct Checker {
   const ManipulationPath& path;
   const ValidationOptions& options;
   ValidationReport report;
+  std::size_t first = 0;  ///< the index of this path's first segment in the file (a run of several objects)
 
+  /// Segment si's number in the file.
+  std::string seg(std::size_t si) const { return std::to_string(si + first); }
   void problem(Kind kind, const std::string& text, int segment = -1, int configuration = -1,
                std::vector<std::string> bodies = {}, double t = -1.0) {
     if (report.problems.size() < options.max_problems)
-      report.problems.push_back({kind, text, segment, configuration, std::move(bodies), t});
+      report.problems.push_back({kind, text, segment < 0 ? segment : segment + static_cast<int>(first), configuration,
+                                 std::move(bodies), t});
   }
   void problemAt(Kind kind, std::size_t si, std::size_t ci, const std::string& text,
                  std::vector<std::string> bodies = {}, double t = -1.0) {
-    problem(kind, at(si, ci) + ": " + text, static_cast<int>(si), static_cast<int>(ci), std::move(bodies), t);
+    problem(kind, at(si + first, ci) + ": " + text, static_cast<int>(si), static_cast<int>(ci), std::move(bodies), t);
   }
 };
 
@@ -111,14 +117,14 @@ void checkEnds(Checker& k) {
                          segs[si - 1].kind == PathSegment::Kind::Transit && !sameHolders(segs[si].holding, segs[si - 1].holding);
     if (segs[si].kind == segs[si - 1].kind && !regrasp)
       k.problem(Kind::Alternation,
-                "segments " + std::to_string(si - 1) + " and " + std::to_string(si) + " are both " +
+                "segments " + k.seg(si - 1) + " and " + k.seg(si) + " are both " +
                     toString(segs[si].kind) + " paths; transit and transfer paths alternate (transit paths in a "
                     "row only with different holding arms)",
                 static_cast<int>(si));
     const double d = difference(segs[si - 1].configs.back(), segs[si].configs.front());
     if (d > k.options.meet_tolerance)
       k.problem(Kind::Alternation,
-                "segment " + std::to_string(si) + " does not start where segment " + std::to_string(si - 1) +
+                "segment " + k.seg(si) + " does not start where segment " + k.seg(si - 1) +
                     " ends (off by " + number(d) + ")",
                 static_cast<int>(si), 0);
   }
@@ -131,26 +137,26 @@ std::vector<std::pair<int, int>> segmentHolders(Checker& k, std::size_t si, Task
   const int s = static_cast<int>(si);
   if (seg.kind == PathSegment::Kind::Transfer) {
     if (seg.grasps.empty())
-      k.problem(Kind::Grasps, "segment " + std::to_string(si) + ": a transfer path without working arms", s);
+      k.problem(Kind::Grasps, "segment " + k.seg(si) + ": a transfer path without working arms", s);
     for (const auto& g : seg.grasps) {
       const int a = k.cell.findManipulator(g.arm), gi = k.cell.object.findGrasp(g.grasp);
       if (a < 0 || gi < 0) {
         k.problem(
             Kind::Grasps,
-            "segment " + std::to_string(si) + ": unknown " + (a < 0 ? "arm or end effector '" + g.arm : "grasp '" + g.grasp) + "'", s);
+            "segment " + k.seg(si) + ": unknown " + (a < 0 ? "arm or end effector '" + g.arm : "grasp '" + g.grasp) + "'", s);
         continue;
       }
       holders.emplace_back(a, gi);
       state.grasps[g.arm] = g.grasp;
     }
   } else if (!seg.grasps.empty()) {
-    k.problem(Kind::Grasps, "segment " + std::to_string(si) + ": a transit path lists grasps", s);
+    k.problem(Kind::Grasps, "segment " + k.seg(si) + ": a transit path lists grasps", s);
   }
   for (const auto& g : seg.holding) {
     const int a = k.cell.findManipulator(g.arm), gi = k.cell.object.findGrasp(g.grasp);
     if (a < 0 || gi < 0) {
       k.problem(Kind::Grasps,
-                "segment " + std::to_string(si) + ": unknown " + (a < 0 ? "arm or end effector '" + g.arm : "grasp '" + g.grasp) +
+                "segment " + k.seg(si) + ": unknown " + (a < 0 ? "arm or end effector '" + g.arm : "grasp '" + g.grasp) +
                     "' among the holding arms",
                 s);
       continue;
@@ -185,7 +191,7 @@ int slidingHand(Checker& k, std::size_t si) {
   const int m = k.cell.findManipulator(seg.slide.arm);
   if (m < 0 || k.cell.object.findGrasp(seg.slide.from) < 0 || k.cell.object.findGrasp(seg.slide.to) < 0) {
     k.problem(Kind::Grasps,
-              "segment " + std::to_string(si) + ": the slide of '" + seg.slide.arm + "' from '" + seg.slide.from +
+              "segment " + k.seg(si) + ": the slide of '" + seg.slide.arm + "' from '" + seg.slide.from +
                   "' to '" + seg.slide.to + "' names an unknown arm or grasp",
               static_cast<int>(si));
     return -1;
@@ -440,9 +446,12 @@ void checkMount(Checker& k) {
                                    number(k.cell.goal.turned * 180 / M_PI) + " deg");
 }
 
-ValidationReport validatePath(const Workcell& cell, const ManipulationPath& path, const ValidationOptions& options,
-                              const ValidationProgress& progress) {
-  Checker k{cell, path, options, {}};
+namespace {
+
+// A path over a workcell with one movable object; `first`: its first segment's index in the file.
+ValidationReport validateOne(const Workcell& cell, const ManipulationPath& path, const ValidationOptions& options,
+                             const ValidationProgress& progress, std::size_t first) {
+  Checker k{cell, path, options, {}, first};
   if (!checkShape(k)) return k.report;
   checkEnds(k);
   checkMount(k);
@@ -475,6 +484,80 @@ ValidationReport validatePath(const Workcell& cell, const ManipulationPath& path
     }
   }
   return k.report;
+}
+
+void merge(ValidationReport& into, const ValidationReport& part, std::size_t max_problems) {
+  for (const auto& p : part.problems)
+    if (into.problems.size() < max_problems) into.problems.push_back(p);
+  into.configurations += part.configurations;
+  into.segments += part.segments;
+  into.samples += part.samples;
+  into.worst_grasp_error = std::max(into.worst_grasp_error, part.worst_grasp_error);
+  into.worst_midstep_error = std::max(into.worst_midstep_error, part.worst_midstep_error);
+}
+
+// Every object ends where the goal has it; times run on from one run to the next.
+void checkRunEnds(const Workcell& cell, const ManipulationPath& path, const std::vector<ObjectRun>& runs,
+                  const ValidationOptions& options, ValidationReport& out) {
+  Checker k{cell, path, options, {}};
+  std::vector<ObjectRest> rests = runs.back().rests;
+  rests[static_cast<std::size_t>(runs.back().object)].X_WO = path.segments.back().configs.back().object;
+  const std::vector<ObjectRest> goal = goalRests(cell);
+  for (int o = 0; o < cell.objectCount(); ++o) {
+    const double d = objectDifference(rests[static_cast<std::size_t>(o)].X_WO, goal[static_cast<std::size_t>(o)].X_WO);
+    if (d > options.meet_tolerance)
+      k.problem(Kind::Endpoints, "object '" + cell.movable(o).name + "' ends " + number(d) +
+                                     " away from where the scene's goal has it");
+  }
+  for (std::size_t r = 1; r < runs.size(); ++r) {
+    const PathSegment& a = path.segments[runs[r].first - 1];
+    const PathSegment& b = path.segments[runs[r].first];
+    if (!a.times.empty() && !b.times.empty() && b.times.front() < a.times.back())
+      k.problemAt(Kind::Timing, runs[r].first, 0, "time runs backwards from the previous segment");
+  }
+  merge(out, k.report, options.max_problems);
+}
+
+// Several objects: each run of segments about one object checked in the workcell of its task
+// (the others obstacles where they rest), from where the previous run left the arms.
+ValidationReport validateRuns(const Workcell& cell, const ManipulationPath& path, const ValidationOptions& options,
+                              const ValidationProgress& progress) {
+  ValidationReport out;
+  std::vector<ObjectRun> runs;
+  try {
+    runs = objectRuns(cell, path);
+  } catch (const Error& e) {
+    out.problems.push_back({Kind::Shape, e.what()});
+    return out;
+  }
+  if (runs.empty() || path.arms.size() != cell.arms.size())
+    return validateOne(cell, path, options, progress, 0);  // reports the shape
+  std::size_t total = path.configCount(), done = 0;
+  std::vector<Eigen::VectorXd> arms = cell.initial.config.arms;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const ObjectRun& run = runs[r];
+    const SystemConfig& last = path.segments[run.end - 1].configs.back();
+    const std::vector<Eigen::VectorXd> to = r + 1 == runs.size() ? cell.goal.config.arms : last.arms;
+    const Workcell task = taskCell(cell, run.object, run.rests, restAt(cell, run.object, last.object), arms, to);
+    ManipulationPath part = runPath(path, run);
+    part.resting_on = run.rests[static_cast<std::size_t>(run.object)].on;
+    const ValidationProgress step = [&](std::size_t d, std::size_t) {
+      if (progress) progress(done + d, total);
+    };
+    merge(out, validateOne(task, part, options, step, run.first), options.max_problems);
+    done += part.configCount();
+    arms = last.arms;
+  }
+  checkRunEnds(cell, path, runs, options, out);
+  return out;
+}
+
+}  // namespace
+
+ValidationReport validatePath(const Workcell& cell, const ManipulationPath& path, const ValidationOptions& options,
+                              const ValidationProgress& progress) {
+  if (!cell.others.empty()) return validateRuns(cell, path, options, progress);
+  return validateOne(cell, path, options, progress, 0);
 }
 
 }  // namespace planner
