@@ -7,7 +7,10 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <string>
+#include <unistd.h>
 
 #include "planner/core/error.hpp"
 #include "planner/dynamics/rnea.hpp"
@@ -33,6 +36,18 @@ inline int cases(int default_count) {
 inline std::uint64_t seed(std::uint64_t default_seed) {
   const char* shift = std::getenv("TASKANIM_TEST_SEED");
   return shift ? default_seed + std::strtoull(shift, nullptr, 10) : default_seed;
+}
+
+/// A fresh folder for one test's files: TMPDIR/taskanim_NAME_PID (emptied if it was there).
+inline std::string tempDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("taskanim_" + name + "_" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+inline void writeFile(const std::string& path, const std::string& text) {
+  std::ofstream(path) << text;
 }
 
 /// The taskanim binary run as a user would: exit status and stdout + stderr together.

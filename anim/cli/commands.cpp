@@ -98,11 +98,13 @@ int runCheck(const Args& args) {
                 arm.end_effector.c_str(), p.x(), p.y(), p.z());
   }
   std::printf("  dof        %d (arms %d + object 6)\n", cell.dof(), arm_dof);
-  const auto& o = cell.object;
-  std::printf("  object     %s: %zu shape%s, %.3g kg, %zu grasp%s, %zu placement%s, inertia %s\n", o.name.c_str(),
-              o.shapes.size(), o.shapes.size() == 1 ? "" : "s", o.mass, o.grasps.size(),
-              o.grasps.size() == 1 ? "" : "s", o.placements.size(), o.placements.size() == 1 ? "" : "s",
-              o.inertia_from_bounds ? "from its bounding box" : "given");
+  for (int k = 0; k < cell.objectCount(); ++k) {
+    const auto& o = cell.movable(k);
+    std::printf("  %-10s %s: %zu shape%s, %.3g kg, %zu grasp%s, %zu placement%s, inertia %s\n", k ? "" : "object",
+                o.name.c_str(), o.shapes.size(), o.shapes.size() == 1 ? "" : "s", o.mass, o.grasps.size(),
+                o.grasps.size() == 1 ? "" : "s", o.placements.size(), o.placements.size() == 1 ? "" : "s",
+                o.inertia_from_bounds ? "from its bounding box" : "given");
+  }
   std::printf("  obstacles  %zu\n", cell.obstacles.size());
   for (const auto& ob : cell.obstacles)
     std::printf("    %s (%zu shape%s)\n", ob.name.c_str(), ob.shapes.size(), ob.shapes.size() == 1 ? "" : "s");

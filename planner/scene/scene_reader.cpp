@@ -525,7 +525,8 @@ void readObjectRests(Context& c, const YAML::Node& node, const std::string& what
     for (auto& o : c.cell.others) o.goal = o.initial;
   }
   if (!c.r.map(node, what + " objects", names, goal ? std::vector<std::string>{} : names)) return;
-  for (const auto& kv : node) readObjectRest(c, kv.second, what, c.cell.findObject(kv.first.as<std::string>()), state, sp);
+  for (const auto& kv : node)
+    if (const int k = c.cell.findObject(kv.first.as<std::string>()); k >= 0) readObjectRest(c, kv.second, what, k, state, sp);
 }
 
 // A state of a scene with several objects: `objects:` and `arms:` only (no grasps).

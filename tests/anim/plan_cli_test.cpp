@@ -89,3 +89,21 @@ TEST(PlanCli, TheSummarySaysWhenAHandSlidesOrTheObjectIsPutDown) {
   EXPECT_EQ(plain.out.find("slide"), std::string::npos) << plain.out;
   std::filesystem::remove(out);
 }
+
+TEST(PlanCli, TwoBoxesSwapTablesTimedValidatedAndDrawnTaskByTask) {
+  const std::string out = temp("swap.json"), sheet = temp("swap.png");
+  const std::string scene = testutil::sourcePath("assets/scenes/puma_box_swap.yaml");
+  const CliRun r = run("plan " + scene + " -o " + out + " --seed 3 --timing --sheet " + sheet);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("2 movable objects, one moved per task"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("task 1: 'red_box' out of the way, onto"), std::string::npos) << r.out;  // progress per task
+  EXPECT_NE(r.out.find(": 3 object tasks (1 parked), "), std::string::npos) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(sheet));
+  const CliRun v = run("validate " + out);
+  EXPECT_EQ(v.status, 0) << v.out;
+  EXPECT_NE(slurp(out).find("\"object\": \"blue_box\""), std::string::npos);
+  const CliRun check = run("check " + scene);
+  EXPECT_NE(check.out.find("blue_box: 1 shape, 1 kg, 4 grasps"), std::string::npos) << check.out;
+  std::filesystem::remove(out);
+  std::filesystem::remove(sheet);
+}
