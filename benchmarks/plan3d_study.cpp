@@ -4,17 +4,18 @@
 //
 //   taskanim_plan3d_study [SCENE.yaml ...] [--seeds N] [--time-limit S]
 //
-// Prints one markdown table row per scene: median, min and max of the two stages' sum, the
-// success rate (planned and valid), and the median stage times and counts.
+// Prints one markdown table row per scene: median, min and max of the planner's wall time (solve),
+// the success rate (planned and valid), and the median stage times and counts.
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "planner/core/error.hpp"
-#include "planner/plan3d/plan3d.hpp"
+#include "planner/plan3d/object_sequence.hpp"
 #include "planner/validate/validator.hpp"
 
 using namespace planner;
@@ -39,14 +40,20 @@ double stat(const PlanResult& r, const char* key) {
 }
 
 Runs study(const std::string& scene, int seeds, double limit) {
-  auto problem = std::make_shared<Plan3dProblem>(loadPlan3dProblem(scene));
+  const SceneDocument doc = readSceneDocument(scene);
+  const std::shared_ptr<const Workcell> cell = loadSceneDocument(doc);
   Runs runs;
   for (int seed = 1; seed <= seeds; ++seed) {
     Plan3dOptions options;
     options.seed = static_cast<std::uint64_t>(seed);
-    const PlanResult r = Plan3dPlanner(problem, options).solve(Termination::after(limit));
+    // Made for every seed (the grasp set read again), timed from solve(): for a scene with
+    // several objects that includes reading each task's problem.
+    const auto planner = scenePlanner(doc, cell, options);
+    const auto t0 = std::chrono::steady_clock::now();
+    const PlanResult r = planner->solve(Termination::after(limit));
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double obj = stat(r, "seconds_object_path"), man = stat(r, "seconds_manipulation_path");
-    runs.total.push_back(stat(r, "seconds_potential") + obj + man);
+    runs.total.push_back(wall);
     runs.object.push_back(stat(r, "seconds_potential") + obj);
     runs.manipulation.push_back(man);
     runs.ik.push_back(stat(r, "ik_calls"));
@@ -56,7 +63,7 @@ Runs study(const std::string& scene, int seeds, double limit) {
       continue;
     }
     ++runs.planned;
-    const ValidationReport v = validatePath(*problem->cell, r.path);
+    const ValidationReport v = validatePath(*cell, r.path);
     if (v.ok())
       ++runs.ok;
     else
@@ -85,7 +92,7 @@ int main(int argc, char** argv) {
     }
   }
   if (scenes.empty())
-    for (const char* s : {"general6r_window", "general6r_bar", "general6r_tee", "general6r_slide", "general6r_wheel", "puma_handover", "three_puma_box", "dual_puma_handover", "puma_table_handover"})
+    for (const char* s : {"general6r_window", "general6r_bar", "general6r_tee", "general6r_slide", "general6r_wheel", "puma_handover", "three_puma_box", "dual_puma_handover", "puma_table_handover", "puma_box_swap"})
       scenes.push_back(std::string(TASKANIM_SOURCE_DIR) + "/assets/scenes/" + s + ".yaml");
   std::printf(
       "| scene | median s | min s | max s | valid | object path s (median) | manipulation path s (median) | IK calls | "

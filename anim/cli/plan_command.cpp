@@ -88,32 +88,22 @@ bool timePlannedPath(const planner::Workcell& cell, planner::ManipulationPath& p
   return true;
 }
 
-// The planner for the scene: the 3D planner for one object, the task sequence for several
-// (object_sequence.hpp). Throws planner::Error for a bad plan3d: section. Says what it plans
-// unless `quiet`.
-std::unique_ptr<planner::ManipulationPlanner> makePlanner(const planner::SceneDocument& doc,
-                                                          const std::shared_ptr<const planner::Workcell>& cell,
-                                                          const planner::plan3d::Plan3dOptions& options, bool quiet,
-                                                          const std::string& scene_path) {
-  if (!cell->others.empty()) {
-    // Every task's plan3d problem is read as it comes; read the first now, so that a bad
-    // section is reported before any planning.
-    planner::plan3d::loadPlan3dProblem(doc, cell);
-    if (!quiet)
-      std::fprintf(stderr, "plan: %s: %zu arms, %d movable objects, one moved per task\n", scene_path.c_str(),
-                   cell->arms.size(), cell->objectCount());
-    return std::make_unique<planner::plan3d::ObjectSequencePlanner>(doc, cell, options);
+// Says what is about to be planned: the grasp set and resolutions of one object's problem, or
+// the objects of a scene with several (their problems are read task by task).
+void printHeader(const std::string& scene_path, const planner::Workcell& cell,
+                 const planner::plan3d::Plan3dProblem* problem) {
+  if (!problem) {
+    std::fprintf(stderr, "plan: %s: %zu arms, %d movable objects, one moved per task\n", scene_path.c_str(),
+                 cell.arms.size(), cell.objectCount());
+    return;
   }
-  auto problem = std::make_shared<planner::plan3d::Plan3dProblem>(planner::plan3d::loadPlan3dProblem(doc, cell));
   const auto& st = problem->settings;
-  if (!quiet)
-    std::fprintf(stderr,
-                 "plan: %s: %zu arms, %zu grasp assignments (%zu classes), object grid %.1f mm / %.2f deg, arm "
-                 "step %.1f deg, transit %s\n",
-                 scene_path.c_str(), cell->arms.size(), problem->grasps.size(), problem->classes.size(),
-                 1000 * st.positionStep(), st.rotationStep() * 180 / M_PI, st.arm_step * 180 / M_PI,
-                 st.transit_planner.c_str());
-  return std::make_unique<planner::plan3d::Plan3dPlanner>(problem, options);
+  std::fprintf(stderr,
+               "plan: %s: %zu arms, %zu grasp assignments (%zu classes), object grid %.1f mm / %.2f deg, arm "
+               "step %.1f deg, transit %s\n",
+               scene_path.c_str(), cell.arms.size(), problem->grasps.size(), problem->classes.size(),
+               1000 * st.positionStep(), st.rotationStep() * 180 / M_PI, st.arm_step * 180 / M_PI,
+               st.transit_planner.c_str());
 }
 
 struct PlanArgs {
@@ -180,7 +170,9 @@ int runPlan(const Args& args) {
     };
   try {
     cell = planner::loadSceneDocument(doc);
-    planner3d = makePlanner(doc, cell, options, quiet, scene_path);
+    std::shared_ptr<const planner::plan3d::Plan3dProblem> problem;
+    planner3d = planner::plan3d::scenePlanner(doc, cell, options, &problem);
+    if (!quiet) printHeader(scene_path, *cell, problem.get());
   } catch (const planner::Error& e) {
     std::fprintf(stderr, "%s\n%s: not planned\n", e.what(), scene_path.c_str());
     return 1;

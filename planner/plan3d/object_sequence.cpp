@@ -191,4 +191,13 @@ PlanResult ObjectSequencePlanner::solve(const Termination& stop) {
   return out;
 }
 
+std::unique_ptr<ManipulationPlanner> scenePlanner(const SceneDocument& doc, const std::shared_ptr<const Workcell>& cell,
+                                                  const Plan3dOptions& options,
+                                                  std::shared_ptr<const Plan3dProblem>* problem) {
+  auto first = std::make_shared<const Plan3dProblem>(loadPlan3dProblem(doc, cell));
+  if (problem) *problem = cell->others.empty() ? first : nullptr;
+  if (!cell->others.empty()) return std::make_unique<ObjectSequencePlanner>(doc, cell, options);
+  return std::make_unique<Plan3dPlanner>(first, options);
+}
+
 }  // namespace planner::plan3d

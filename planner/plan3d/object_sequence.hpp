@@ -53,4 +53,12 @@ class ObjectSequencePlanner : public ManipulationPlanner {
   Plan3dOptions options_;
 };
 
+/// The planner for a scene: Plan3dPlanner for one movable object, ObjectSequencePlanner for
+/// several (whose first task's problem is read now, so that a bad `plan3d:` section is reported
+/// before any planning). `problem`, when given, receives the one-object problem (null for
+/// several). Throws planner::Error for a bad `plan3d:` section.
+std::unique_ptr<ManipulationPlanner> scenePlanner(const SceneDocument& doc, const std::shared_ptr<const Workcell>& cell,
+                                                  const Plan3dOptions& options,
+                                                  std::shared_ptr<const Plan3dProblem>* problem = nullptr);
+
 }  // namespace planner::plan3d
