@@ -83,7 +83,8 @@ bool timePlannedPath(const planner::Workcell& cell, planner::ManipulationPath& p
     std::fprintf(stderr, "timing: %.2f s of motion in %zu segments (%.2f s to compute)\n", t.duration,
                  t.segments.size(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     for (std::size_t i = 0; i < t.segments.size(); ++i)
-      std::fprintf(stderr, "  segment %zu: %6.2f s  %s\n", i, t.segments[i].duration, t.segments[i].dynamics.c_str());
+      std::fprintf(stderr, "  segment %zu: %6.2f s  %s%s\n", i, t.segments[i].duration, t.segments[i].dynamics.c_str(),
+                   t.segments[i].stops > 0 ? (", stops at " + std::to_string(t.segments[i].stops) + " corners").c_str() : "");
   }
   return true;
 }

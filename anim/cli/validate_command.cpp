@@ -77,6 +77,10 @@ int runValidate(const Args& args) {
       "(step %g); grasps held to %.1e (halfway between configurations: %.1f mm)\n",
       file.c_str(), path.segments.size(), path.transferCount(), report.configurations, report.segments, report.samples,
       options.resolution, report.worst_grasp_error, 1000 * report.worst_midstep_error);
+  if (report.dynamics_checked > 0)
+    std::printf("%s: timed: torques (Simbody) at most %.0f %% of their limits, no-slip grips at most %.0f %% of their "
+                "friction, at %zu configurations\n",
+                file.c_str(), 100 * report.worst_torque, 100 * report.worst_friction, report.dynamics_checked);
   return 0;
 }
 

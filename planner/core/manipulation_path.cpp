@@ -54,6 +54,16 @@ void numbers(std::string& out, const double* v, long n) {
   out += ']';
 }
 
+// One joint vector per arm: [[...], [...]].
+void jointLists(std::string& out, const std::vector<Eigen::VectorXd>& arms) {
+  out += '[';
+  for (std::size_t a = 0; a < arms.size(); ++a) {
+    if (a) out += ", ";
+    numbers(out, arms[a].data(), arms[a].size());
+  }
+  out += ']';
+}
+
 std::string quoted(const std::string& s) {
   return json(s).dump();
 }
@@ -93,7 +103,17 @@ std::string toJson(const ManipulationPath& path) {
   out += "  \"resting_on\": " + quoted(path.resting_on) + ",\n";
   out += "  \"arms\": [";
   for (std::size_t i = 0; i < path.arms.size(); ++i) out += (i ? ", " : "") + quoted(path.arms[i]);
-  out += "],\n  \"stats\": {";
+  out += "],\n";
+  if (path.friction.given) {
+    out += "  \"friction\": {\"mu\": ";
+    number(out, path.friction.mu);
+    out += ", \"alpha\": ";
+    number(out, path.friction.alpha);
+    out += ", \"grip_force\": ";
+    number(out, path.friction.grip_force);
+    out += std::string(", \"no_slip\": ") + (path.friction.no_slip ? "true" : "false") + "},\n";
+  }
+  out += "  \"stats\": {";
   bool first = true;
   for (const auto& [k, v] : path.stats) {
     out += (first ? "" : ", ") + quoted(k) + ": ";
@@ -118,11 +138,8 @@ std::string toJson(const ManipulationPath& path) {
     out += ",\n     \"configurations\": [";
     for (std::size_t c = 0; c < s.configs.size(); ++c) {
       const SystemConfig& q = s.configs[c];
-      out += c ? ",\n       {\"q\": [" : "\n       {\"q\": [";
-      for (std::size_t a = 0; a < q.arms.size(); ++a) {
-        if (a) out += ", ";
-        numbers(out, q.arms[a].data(), q.arms[a].size());
-      }
+      out += c ? ",\n       {\"q\": " : "\n       {\"q\": ";
+      jointLists(out, q.arms);
       const Eigen::Quaterniond r(q.object.linear());
       const double pose[7] = {q.object.translation().x(),
                               q.object.translation().y(),
@@ -131,11 +148,17 @@ std::string toJson(const ManipulationPath& path) {
                               r.x(),
                               r.y(),
                               r.z()};
-      out += "], \"object\": ";
+      out += ", \"object\": ";
       numbers(out, pose, 7);
       if (!s.times.empty()) {
         out += ", \"t\": ";
         number(out, s.times[c]);
+      }
+      if (!s.velocities.empty()) {
+        out += ", \"qd\": ";
+        jointLists(out, s.velocities[c]);
+        out += ", \"qdd\": ";
+        jointLists(out, s.accelerations[c]);
       }
       out += '}';
     }
@@ -188,6 +211,22 @@ std::vector<ArmGrasp> readGrasps(const Reading& r, const json& list, const std::
   return out;
 }
 
+// One joint vector per arm (`arms` of them), as "q", "qd" and "qdd" are written.
+std::vector<Eigen::VectorXd> readJointLists(const Reading& r, const json& node, const std::string& w, std::size_t arms) {
+  const json& lists = r.array(node, w);
+  if (lists.size() != arms)
+    r.bad(w, "expected " + std::to_string(arms) + " joint vectors (one per arm), got " + std::to_string(lists.size()));
+  std::vector<Eigen::VectorXd> out;
+  for (std::size_t a = 0; a < lists.size(); ++a) {
+    const std::string wa = w + "[" + std::to_string(a) + "]";
+    const json& v = r.array(lists[a], wa);
+    Eigen::VectorXd x(static_cast<Eigen::Index>(v.size()));
+    for (std::size_t k = 0; k < v.size(); ++k) x[static_cast<Eigen::Index>(k)] = r.num(v[k], wa + "[" + std::to_string(k) + "]");
+    out.push_back(x);
+  }
+  return out;
+}
+
 }  // namespace
 
 ManipulationPath readManipulationPath(const std::string& file) {
@@ -223,6 +262,16 @@ ManipulationPath readManipulationPath(const std::string& file) {
   path.scene = r.text(r.key(root, "top level", "scene"), "scene");
   if (root.contains("resting_on")) path.resting_on = r.text(root["resting_on"], "resting_on");
   for (const auto& a : r.array(r.key(root, "top level", "arms"), "arms")) path.arms.push_back(r.text(a, "arms"));
+  if (root.contains("friction")) {
+    const json& f = root["friction"];
+    path.friction.given = true;
+    path.friction.mu = r.num(r.key(f, "friction", "mu"), "friction.mu");
+    path.friction.alpha = r.num(r.key(f, "friction", "alpha"), "friction.alpha");
+    path.friction.grip_force = r.num(r.key(f, "friction", "grip_force"), "friction.grip_force");
+    const json& slip = r.key(f, "friction", "no_slip");
+    if (!slip.is_boolean()) r.bad("friction.no_slip", "expected true or false");
+    path.friction.no_slip = slip.get<bool>();
+  }
   if (root.contains("stats")) {
     if (!root["stats"].is_object()) r.bad("stats", "expected an object");
     for (const auto& [k, v] : root["stats"].items()) path.stats[k] = r.num(v, "stats." + k);
@@ -252,18 +301,7 @@ ManipulationPath readManipulationPath(const std::string& file) {
     for (std::size_t c = 0; c < configs.size(); ++c) {
       const std::string wc = w + ".configurations[" + std::to_string(c) + "]";
       SystemConfig q;
-      const json& arms = r.array(r.key(configs[c], wc, "q"), wc + ".q");
-      if (arms.size() != path.arms.size())
-        r.bad(wc + ".q", "expected " + std::to_string(path.arms.size()) + " joint vectors (one per arm), got " +
-                             std::to_string(arms.size()));
-      for (std::size_t a = 0; a < arms.size(); ++a) {
-        const std::string wa = wc + ".q[" + std::to_string(a) + "]";
-        const json& v = r.array(arms[a], wa);
-        Eigen::VectorXd x(static_cast<Eigen::Index>(v.size()));
-        for (std::size_t k = 0; k < v.size(); ++k)
-          x[static_cast<Eigen::Index>(k)] = r.num(v[k], wa + "[" + std::to_string(k) + "]");
-        q.arms.push_back(x);
-      }
+      q.arms = readJointLists(r, r.key(configs[c], wc, "q"), wc + ".q", path.arms.size());
       const json& pose = r.array(r.key(configs[c], wc, "object"), wc + ".object");
       if (pose.size() != 7) r.bad(wc + ".object", "expected [x, y, z, qw, qx, qy, qz]");
       double p[7];
@@ -276,7 +314,17 @@ ManipulationPath readManipulationPath(const std::string& file) {
       q.object.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
       s.configs.push_back(std::move(q));
       if (configs[c].contains("t")) s.times.push_back(r.num(configs[c]["t"], wc + ".t"));
+      if (configs[c].contains("qd") || configs[c].contains("qdd")) {
+        s.velocities.push_back(readJointLists(r, r.key(configs[c], wc, "qd"), wc + ".qd", path.arms.size()));
+        s.accelerations.push_back(readJointLists(r, r.key(configs[c], wc, "qdd"), wc + ".qdd", path.arms.size()));
+        for (std::size_t a = 0; a < path.arms.size(); ++a)
+          if (s.velocities.back()[a].size() != s.configs.back().arms[a].size() ||
+              s.accelerations.back()[a].size() != s.configs.back().arms[a].size())
+            r.bad(wc, "qd and qdd of arm " + std::to_string(a) + " must have as many values as its q");
+      }
     }
+    if (!s.velocities.empty() && (s.velocities.size() != s.configs.size() || s.times.size() != s.configs.size()))
+      r.bad(w + ".configurations", "some configurations have velocities \"qd\" and some not, or no time: all or none");
     if (!s.times.empty() && s.times.size() != s.configs.size())
       r.bad(w + ".configurations", "some configurations have a time \"t\" and some not: all or none");
     for (std::size_t c = 1; c < s.times.size(); ++c)

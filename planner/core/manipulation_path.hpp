@@ -49,6 +49,19 @@ struct PathSegment {
   /// When timed (taskanim plan --timing): the time of every configuration, seconds from the
   /// start of the path; empty otherwise.
   std::vector<double> times;
+  /// When timed: every configuration's joint velocities and accelerations along the timed motion
+  /// (per configuration, one vector per arm, as SystemConfig::arms); empty otherwise, or all or
+  /// none of a segment's. The validator recomputes torques and grasp friction from them.
+  std::vector<std::vector<Eigen::VectorXd>> velocities, accelerations;
+};
+
+/// What a timed path assumed of the grasps (taskanim plan --timing): the soft-finger friction of
+/// every hand on the object (thesis eq. 5.5: mu, alpha, the grip's normal force) and whether a
+/// one-arm carry keeps it from slipping. The validator checks the carries' wrenches against it.
+struct GraspFriction {
+  bool given = false;
+  double mu = 0.0, alpha = 0.0, grip_force = 0.0;  ///< -, m, N
+  bool no_slip = true;
 };
 
 struct ManipulationPath {
@@ -58,6 +71,7 @@ struct ManipulationPath {
   std::vector<std::string> arms;  ///< arm names, in the order of SystemConfig::arms
   std::vector<PathSegment> segments;
   std::map<std::string, double> stats;  ///< what the planner measured (times, counts)
+  GraspFriction friction;               ///< timed paths: the grasps' friction the timing assumed
 
   int transferCount() const;
   std::size_t configCount() const;

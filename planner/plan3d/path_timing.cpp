@@ -38,7 +38,8 @@ Dense densify(const PathSegment& seg, const std::vector<int>& arms, double step)
     const int n = static_cast<int>(std::ceil(length / step));
     for (int k = 1; k <= n; ++k) {
       d.s.push_back(d.s.back() + length / n);
-      d.q.push_back(interpolate(seg.configs[i - 1], seg.configs[i], static_cast<double>(k) / n));
+      // The chord's end is the configuration itself (not interpolated at 1, which rounds).
+      d.q.push_back(k == n ? seg.configs[i] : interpolate(seg.configs[i - 1], seg.configs[i], static_cast<double>(k) / n));
     }
     d.at.push_back(d.q.size() - 1);
   }
@@ -80,10 +81,11 @@ std::unique_ptr<PathDynamics> carrying(const Workcell& cell, int m, int g, const
 
 // Several manipulators holding the object: the closed chain, object frame at its centre of mass.
 // Two hands of one arm (a figure's palms) share its path: its torques take both grasps' wrenches.
+// `arm_index`: the workcell arm of each of its paths, in the order its joints stack.
 std::unique_ptr<PathDynamics> closedChain(const Workcell& cell, const std::vector<std::pair<int, int>>& working,
-                                          const Dense& d, const PathTimingOptions& o) {
+                                          const Dense& d, const PathTimingOptions& o, std::vector<int>& arm_index) {
   std::vector<ArmPath> arms;
-  std::vector<int> arm_index, grasp_arm;  // workcell arm of each path; path of each grasp
+  std::vector<int> grasp_arm;  // path of each grasp
   std::vector<timing::ObjectGrasp> grasps;
   std::vector<Eigen::Vector3d> p_OG;
   const Eigen::Isometry3d X_CO(Eigen::Translation3d(-cell.object.p_OC));
@@ -125,15 +127,6 @@ std::vector<int> movingArms(const PathSegment& seg) {
   return out;
 }
 
-// t at s from the solver's grid times, linear within an interval.
-double timeAt(const std::vector<double>& grid, const std::vector<double>& t, double s) {
-  const auto it = std::upper_bound(grid.begin(), grid.end(), s);
-  if (it == grid.begin()) return t.front();
-  if (it == grid.end()) return t.back();
-  const std::size_t k = static_cast<std::size_t>(it - grid.begin());
-  const double f = (s - grid[k - 1]) / (grid[k] - grid[k - 1]);
-  return t[k - 1] + f * (t[k] - t[k - 1]);
-}
 
 }  // namespace
 
@@ -157,52 +150,203 @@ const Workcell& objectCell(const Workcell& scene, const PathSegment& seg, std::v
 
 }  // namespace
 
+namespace {
+
+// A segment's dynamics, the workcell arms whose joints it stacks (in order), and what it is.
+struct SegmentDynamics {
+  std::unique_ptr<PathDynamics> dyn;
+  std::vector<int> arms;
+  std::string name;
+};
+
+SegmentDynamics segmentDynamics(const Workcell& cell, const PathSegment& seg, const std::vector<int>& movers,
+                                const Dense& d, const PathTimingOptions& options) {
+  SegmentDynamics out;
+  std::vector<std::pair<int, int>> working;
+  for (const auto& g : seg.grasps) working.emplace_back(cell.findManipulator(g.arm), cell.object.findGrasp(g.grasp));
+  if (seg.kind == PathSegment::Kind::Transfer && working.size() == 1) {
+    out.dyn = carrying(cell, working[0].first, working[0].second, d, options);
+    out.arms = {cell.manipulator(working[0].first).arm};
+    out.name = seg.grasps[0].arm + std::string(" with payload") + (options.no_slip ? ", no-slip" : "");
+  } else if (seg.kind == PathSegment::Kind::Transfer) {
+    out.dyn = closedChain(cell, working, d, options, out.arms);
+    out.name = "closed chain of " + std::to_string(working.size()) + " arms";
+  } else {
+    out.dyn = moving(cell, movers, d);
+    out.arms = movers;
+    out.name = "open chain" + std::string(movers.size() > 1 ? "s" : "") + " of " + std::to_string(movers.size()) +
+               " arm" + (movers.size() > 1 ? "s" : "");
+  }
+  return out;
+}
+
+// The solver's grid: every knot of the spline (so the bounds hold exactly at every configuration,
+// where the path's corners bend the spline most) and `grid_per_knot` points in each knot
+// interval, fewer when that would pass `max_grid` (never fewer than the knots).
+std::vector<double> knotGrid(const Dense& d, const PathTimingOptions& options) {
+  const int knots = static_cast<int>(d.s.size()) - 1;
+  const int per = std::max(1, std::min(options.grid_per_knot, options.max_grid / std::max(1, knots)));
+  std::vector<double> grid{d.s.front()};
+  for (int k = 0; k < knots; ++k)
+    for (int i = 1; i <= per; ++i)
+      grid.push_back(d.s[static_cast<std::size_t>(k)] + (d.s[static_cast<std::size_t>(k) + 1] - d.s[static_cast<std::size_t>(k)]) * i / per);
+  if (grid.size() < 21) grid = timing::uniformGrid(d.s.front(), d.s.back(), 20);  // short segments: enough points
+  return grid;
+}
+
+// A transit path is written at the spline's knots: they lie on its straight motions (the object
+// resting or held still), so the path is the same, and the file then samples the timed motion
+// every knot_step, as closely as its velocities and torques vary along it.
+void writeKnots(Dense& d, PathSegment& seg) {
+  seg.configs = d.q;
+  d.at.resize(d.q.size());
+  for (std::size_t i = 0; i < d.at.size(); ++i) d.at[i] = i;
+  seg.times.assign(seg.configs.size(), seg.times.front());
+}
+
+// Zero velocities and accelerations for every configuration of `seg` (its arms still).
+void stillDerivatives(PathSegment& seg) {
+  std::vector<Eigen::VectorXd> zero;
+  for (const auto& q : seg.configs.front().arms) zero.push_back(Eigen::VectorXd::Zero(q.size()));
+  seg.velocities.assign(seg.configs.size(), zero);
+  seg.accelerations.assign(seg.configs.size(), zero);
+}
+
+// Every configuration's time, joint velocities and accelerations on the solved profile, exactly
+// at its path parameter: within a grid interval the path acceleration u is constant, so
+// sd^2 = x_j + 2 u (s - s_j) and t = t_j + 2 (s - s_j) / (sd_j + sd).
+void sampleConfigurations(const SegmentDynamics& sd, const timing::TimingSolution& sol, const Dense& d, double offset,
+                          PathSegment& seg) {
+  const timing::Profile& p = sol.profile;
+  const std::vector<double> t = timing::gridTimes(p);
+  const auto scratch = sd.dyn->makeScratch();
+  timing::PathPoint pt;
+  stillDerivatives(seg);
+  for (std::size_t i = 0; i < seg.configs.size(); ++i) {
+    const double s = d.s[d.at[i]];
+    // The grid point at or before s (a knot is a grid point: its own u and x, the last one's too).
+    const auto up = std::upper_bound(p.s.begin(), p.s.end(), s + 1e-12);
+    const std::size_t j = up == p.s.begin() ? 0 : static_cast<std::size_t>(up - p.s.begin()) - 1;
+    const double u = p.u[j], x = std::max(0.0, p.x[j] + 2.0 * u * (s - p.s[j])), v = std::sqrt(x);
+    const double speeds = std::sqrt(p.x[j]) + v;
+    seg.times[i] = offset + t[j] + (speeds > 0.0 ? 2.0 * (s - p.s[j]) / speeds : 0.0);
+    sd.dyn->evaluate(s, pt, *scratch);
+    const Eigen::VectorXd qd = pt.dq * v, qdd = pt.dq * u + pt.ddq * x;
+    Eigen::Index at = 0;
+    for (int a : sd.arms) {
+      const Eigen::Index n = seg.velocities[i][static_cast<std::size_t>(a)].size();
+      seg.velocities[i][static_cast<std::size_t>(a)] = qd.segment(at, n);
+      seg.accelerations[i][static_cast<std::size_t>(a)] = qdd.segment(at, n);
+      at += n;
+    }
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// The configurations where a path turns by more than `angle` (rad) in the joint space of its
+// moving arms: there the arms stop, and each run between them is timed on its own, so the timed
+// motion keeps to the file's straight motions (a C2 spline through such a corner, or through an
+// object path that steps back, swings far off them and back).
+std::vector<std::size_t> corners(const PathSegment& seg, const std::vector<int>& arms, double angle) {
+  std::vector<std::size_t> out{0};
+  auto step = [&](std::size_t i) {
+    Eigen::VectorXd d(0);
+    for (int a : arms) {
+      const Eigen::VectorXd di = seg.configs[i].arms[static_cast<std::size_t>(a)] - seg.configs[i - 1].arms[static_cast<std::size_t>(a)];
+      Eigen::VectorXd joined(d.size() + di.size());
+      joined << d, di;
+      d = joined;
+    }
+    return d;
+  };
+  for (std::size_t i = 1; i + 1 < seg.configs.size(); ++i) {
+    const Eigen::VectorXd a = step(i), b = step(i + 1);
+    if (a.norm() < 1e-12 || b.norm() < 1e-12) continue;
+    if (std::acos(std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0)) > angle) out.push_back(i);
+  }
+  out.push_back(seg.configs.size() - 1);
+  return out;
+}
+
+// Configurations [first, last] of `seg` as a segment of their own (its kind and grasps).
+PathSegment piece(const PathSegment& seg, std::size_t first, std::size_t last) {
+  PathSegment p = seg;
+  p.configs.assign(seg.configs.begin() + static_cast<std::ptrdiff_t>(first),
+                   seg.configs.begin() + static_cast<std::ptrdiff_t>(last) + 1);
+  return p;
+}
+
+// One straight run (or a whole transfer) timed from rest to rest, starting at `offset`; its
+// configurations get their times and derivatives (a transit's are written at the knots).
+Outcome<timing::TimingStatus> timePiece(const Workcell& cell, PathSegment& seg, const std::vector<int>& arms,
+                                        const PathTimingOptions& options, double offset, SegmentTiming& st) {
+  Dense d = densify(seg, arms, options.knot_step);
+  if (seg.kind == PathSegment::Kind::Transit) writeKnots(d, seg);
+  const SegmentDynamics sd = segmentDynamics(cell, seg, arms, d, options);
+  st.dynamics = sd.name;
+  timing::TimingLimits limits;
+  limits.velocity = sd.dyn->velocityLimits();
+  const timing::TimingSolution sol = timing::solveTiming(*sd.dyn, knotGrid(d, options), limits);
+  if (!sol.ok()) return sol;
+  seg.times.assign(seg.configs.size(), offset);
+  sampleConfigurations(sd, sol, d, offset, seg);
+  st.duration += timing::gridTimes(sol.profile).back();
+  return {};
+}
+
+// A segment's pieces timed one after another and joined back into it.
+Outcome<timing::TimingStatus> timeSegment(const Workcell& cell, PathSegment& seg, const std::vector<int>& arms,
+                                          const PathTimingOptions& options, double offset, SegmentTiming& st) {
+  const std::vector<std::size_t> at = corners(seg, arms, options.corner_angle);
+  st.stops = static_cast<int>(at.size()) - 2;
+  PathSegment joined = piece(seg, 0, 0);
+  joined.times = {offset};
+  joined.velocities.resize(1);
+  joined.accelerations.resize(1);
+  stillDerivatives(joined);
+  for (std::size_t k = 0; k + 1 < at.size(); ++k) {
+    PathSegment p = piece(seg, at[k], at[k + 1]);
+    const auto out = timePiece(cell, p, arms, options, offset + st.duration, st);
+    if (!out.ok()) return out;
+    joined.configs.insert(joined.configs.end(), p.configs.begin() + 1, p.configs.end());
+    joined.times.insert(joined.times.end(), p.times.begin() + 1, p.times.end());
+    joined.velocities.insert(joined.velocities.end(), p.velocities.begin() + 1, p.velocities.end());
+    joined.accelerations.insert(joined.accelerations.end(), p.accelerations.begin() + 1, p.accelerations.end());
+  }
+  seg = std::move(joined);
+  return {};
+}
+
+}  // namespace
+
 PathTimingResult timePath(const Workcell& scene, ManipulationPath& path, const PathTimingOptions& options) {
   PathTimingResult result;
   double offset = 0.0;
   std::vector<std::unique_ptr<Workcell>> cells;
+  path.friction = {true, options.friction.mu, options.friction.alpha, options.friction.grip_force, options.no_slip};
   for (std::size_t si = 0; si < path.segments.size(); ++si) {
     PathSegment& seg = path.segments[si];
-    const Workcell& cell = objectCell(scene, seg, cells);
     const std::vector<int> arms = movingArms(seg);
     SegmentTiming st;
     seg.times.assign(seg.configs.size(), offset);
+    stillDerivatives(seg);
     if (arms.empty() || seg.configs.size() < 2) {
       st.dynamics = "still";
       result.segments.push_back(st);
       continue;
     }
-    const Dense d = densify(seg, arms, options.knot_step);
-    std::unique_ptr<PathDynamics> dyn;
-    std::vector<std::pair<int, int>> working;
-    for (const auto& g : seg.grasps) working.emplace_back(cell.findManipulator(g.arm), cell.object.findGrasp(g.grasp));
-    if (seg.kind == PathSegment::Kind::Transfer && working.size() == 1) {
-      dyn = carrying(cell, working[0].first, working[0].second, d, options);
-      st.dynamics = seg.grasps[0].arm + std::string(" with payload") + (options.no_slip ? ", no-slip" : "");
-    } else if (seg.kind == PathSegment::Kind::Transfer) {
-      dyn = closedChain(cell, working, d, options);
-      st.dynamics = "closed chain of " + std::to_string(working.size()) + " arms";
-    } else {
-      dyn = moving(cell, arms, d);
-      st.dynamics = "open chain" + std::string(arms.size() > 1 ? "s" : "") + " of " + std::to_string(arms.size()) +
-                    " arm" + (arms.size() > 1 ? "s" : "");
-    }
-    const int intervals = std::clamp(static_cast<int>(d.q.size()) * options.grid_per_knot, 20, options.max_grid);
-    const std::vector<double> grid = timing::uniformGrid(dyn->begin(), dyn->end(), intervals);
-    timing::TimingLimits limits;
-    limits.velocity = dyn->velocityLimits();
-    const timing::TimingSolution sol = timing::solveTiming(*dyn, grid, limits);
-    if (!sol.ok()) {
-      result.status = sol.status;
-      result.reason = "segment " + std::to_string(si) + " (" + st.dynamics + "): " + sol.reason;
+    const auto out = timeSegment(objectCell(scene, seg, cells), seg, arms, options, offset, st);
+    if (!out.ok()) {
+      result.status = out.status;
+      result.reason = "segment " + std::to_string(si) + " (" + st.dynamics + "): " + out.reason;
       result.place = OutcomePlace{};
       result.place->segment = static_cast<int>(si);
       return result;
     }
-    const std::vector<double> t = timing::gridTimes(sol.profile);
-    for (std::size_t i = 0; i < seg.configs.size(); ++i) seg.times[i] = offset + timeAt(grid, t, d.s[d.at[i]]);
-    st.duration = t.back();
-    offset += t.back();
+    offset += st.duration;
     result.segments.push_back(st);
   }
   result.duration = offset;

@@ -26,11 +26,15 @@ struct PathTimingOptions {
   bool no_slip = true;                              ///< one-arm transfers keep the friction bounds
   double knot_step = 0.05;                          ///< rad between the spline's knots
   int grid_per_knot = 3;                            ///< solver grid points per knot interval
-  int max_grid = 600;
+  int max_grid = 600;                               ///< per timed piece, unless it has more knots
+  /// A path stops where it turns by more than this (rad, in its moving arms' joint
+  /// space) and each straight run is timed on its own.
+  double corner_angle = 0.35;
 };
 
 struct SegmentTiming {
   double duration = 0.0;
+  int stops = 0;  ///< corners inside the segment where the arms stop (PathTimingOptions::corner_angle)
   std::string dynamics;  ///< "open chain (left)", "left with payload, no-slip", "closed chain of 2 arms", "still"
 };
 

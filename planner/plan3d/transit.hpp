@@ -54,8 +54,10 @@ class TransitPlanner {
   /// Whether the straight motion a -> b is free, checked every `step` of joint motion (<= 0: the
   /// problem's transit step).
   bool motionFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double step = 0);
-  /// Every motion of a finished path is checked again at this step (rad), half the validator's.
-  static constexpr double kFineStep = 0.0025;
+  /// Every motion of a finished path is checked again at this step (rad), a fifth of the
+  /// validator's: sampled checks miss grazes narrower than their step, and the validator samples
+  /// other points (a timed transit is written at its spline's knots).
+  static constexpr double kFineStep = 0.001;
   /// Binds a task for free()/motionFree() without planning. `touching`: manipulators whose
   /// hands may touch the object (on their approach to a grasp).
   void bind(const TransitTask& task, const std::vector<int>& touching = {});

@@ -7,6 +7,7 @@
 #include "planner/collision/collision_world.hpp"
 #include "planner/core/error.hpp"
 #include "planner/scene/object_tasks.hpp"
+#include "planner/validate/detail/timed_dynamics.hpp"
 #include "planner/model/kinematics.hpp"
 
 namespace planner {
@@ -372,6 +373,10 @@ const char* toString(ValidationProblem::Kind kind) {
       return "unsupported";
     case Kind::Timing:
       return "timing";
+    case Kind::Torque:
+      return "torque";
+    case Kind::Friction:
+      return "friction";
   }
   return "?";
 }
@@ -420,6 +425,15 @@ void checkTimes(Checker& k) {
   }
 }
 
+// A timed path's torques and grasp friction, recomputed (detail/timed_dynamics.hpp).
+void checkDynamics(Checker& k) {
+  const detail::TimedDynamics d = detail::checkTimedDynamics(k.cell, k.path, k.options);
+  for (const auto& f : d.findings) k.problemAt(f.kind, f.segment, f.configuration, f.text, f.bodies);
+  k.report.worst_torque = std::max(k.report.worst_torque, d.worst_torque);
+  k.report.worst_friction = std::max(k.report.worst_friction, d.worst_friction);
+  k.report.dynamics_checked += d.configurations;
+}
+
 // A mounted object only turns about its axis, and turns as far as the goal says (`turned`):
 // the turns between consecutive configurations (the shorter way, as the motion between them
 // goes) add up to it.
@@ -456,6 +470,7 @@ ValidationReport validateOne(const Workcell& cell, const ManipulationPath& path,
   checkEnds(k);
   checkMount(k);
   checkTimes(k);
+  checkDynamics(k);
   const CollisionWorldPtr world = cell.buildCollisionWorld();
   CollisionContext context(world);
   std::vector<KinematicData> kin;
@@ -494,6 +509,9 @@ void merge(ValidationReport& into, const ValidationReport& part, std::size_t max
   into.samples += part.samples;
   into.worst_grasp_error = std::max(into.worst_grasp_error, part.worst_grasp_error);
   into.worst_midstep_error = std::max(into.worst_midstep_error, part.worst_midstep_error);
+  into.worst_torque = std::max(into.worst_torque, part.worst_torque);
+  into.worst_friction = std::max(into.worst_friction, part.worst_friction);
+  into.dynamics_checked += part.dynamics_checked;
 }
 
 // Every object ends where the goal has it; times run on from one run to the next.

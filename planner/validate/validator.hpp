@@ -38,6 +38,17 @@ struct ValidationOptions {
   /// velocity limit by this fraction (the times in a file are the timing law's, interpolated on
   /// its grid: up to 0.34 % over on the shipped examples).
   double speed_tolerance = 0.01;
+  /// Timed paths with velocities: a joint's torque (recomputed by Simbody) may exceed its URDF
+  /// effort limit, and a no-slip grip's wrench its friction bound, by these fractions (the law
+  /// keeps its bounds at the solver's grid points; configurations lie between them).
+  double torque_tolerance = 0.02;
+  double friction_tolerance = 0.02;
+  /// The stored velocities integrated over a segment (trapezoids between configurations) give
+  /// each joint's displacement to within this fraction of its travel: a coarse guard against
+  /// velocities that belong to another motion (the law's acceleration switches on the timing's
+  /// grid, finer than the configurations, so the trapezoids are only approximate: up to a third
+  /// of the travel off on the shipped examples).
+  double velocity_tolerance = 0.5;
 };
 
 /// One thing wrong with a path, with where it is: the interpreter points at the command that
@@ -54,7 +65,9 @@ struct ValidationProblem {
     Collision,        ///< a configuration collides
     MotionCollision,  ///< the motion between two configurations collides
     Unsupported,      ///< 3D plans: in a transit path no arm holds the object and it is not resting
-    Timing,           ///< timed paths: time runs backwards, or a joint outruns its velocity limit
+    Timing,           ///< timed paths: time runs backwards, a joint outruns its velocity limit, or the stored velocities disagree with the motion
+    Torque,           ///< timed paths: a joint needs more torque than its limit (Simbody)
+    Friction,         ///< timed paths: a one-arm carry's grip would slip
   };
   Kind kind = Kind::Shape;
   std::string message;              ///< the whole sentence, with its place ("segment 1, configuration 3: ...")
@@ -73,6 +86,10 @@ struct ValidationReport {
   /// The same (m) halfway between consecutive configurations, where joints and object are
   /// interpolated separately: how dense the path is, not a failure.
   double worst_midstep_error = 0.0;
+  /// Timed paths with velocities: the largest torque over its effort limit, and the largest
+  /// friction use of a no-slip grip (1: at the bound), and how many configurations were checked.
+  double worst_torque = 0.0, worst_friction = 0.0;
+  std::size_t dynamics_checked = 0;
   bool ok() const { return problems.empty(); }
 };
 
