@@ -13,7 +13,7 @@ DEB_PACKAGES := g++ cmake make pkg-config \
   libosmesa6-dev libavcodec-dev libavformat-dev libavutil-dev libfreetype-dev libpng-dev libjpeg-dev fonts-dejavu-core \
   ffmpeg libglpk-dev gnuplot-nox nlohmann-json3-dev libcli11-dev
 
-.PHONY: all deps build test test-unit test-sanitize demo bench format clean
+.PHONY: all deps build test test-unit test-sanitize demo bench sweep format clean
 
 all: build
 
@@ -79,6 +79,12 @@ bench: deps
 	cmake --build $(BENCH_BUILD) -j $(JOBS) --target taskanim_bench taskanim_topp_study taskanim_plan2d_study taskanim_plan3d_study
 	-cmake --build $(BENCH_BUILD) -j $(JOBS) --target taskanim_transit_vs_ompl 2>/dev/null || echo "bench: OMPL (libompl-dev) not installed: no transit comparison"
 	$(BENCH_BUILD)/benchmarks/taskanim_bench
+
+# Every 3D example, seeds 1-10, planned and validated as a user would, without and with timing
+# (a few minutes; not part of make test).
+sweep: build
+	scripts/plan3d_sweep.sh -b $(BUILD)/taskanim
+	scripts/plan3d_sweep.sh -b $(BUILD)/taskanim -- --timing
 
 format:
 	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i

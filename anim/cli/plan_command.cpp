@@ -82,9 +82,12 @@ bool timePlannedPath(const planner::Workcell& cell, planner::ManipulationPath& p
   if (!quiet) {
     std::fprintf(stderr, "timing: %.2f s of motion in %zu segments (%.2f s to compute)\n", t.duration,
                  t.segments.size(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    for (std::size_t i = 0; i < t.segments.size(); ++i)
+    for (std::size_t i = 0; i < t.segments.size(); ++i) {
+      const int n = t.segments[i].stops;
+      const std::string stops = n > 0 ? ", stops at " + std::to_string(n) + (n == 1 ? " corner" : " corners") : "";
       std::fprintf(stderr, "  segment %zu: %6.2f s  %s%s\n", i, t.segments[i].duration, t.segments[i].dynamics.c_str(),
-                   t.segments[i].stops > 0 ? (", stops at " + std::to_string(t.segments[i].stops) + " corners").c_str() : "");
+                   stops.c_str());
+    }
   }
   return true;
 }

@@ -1,0 +1,38 @@
+#!/bin/sh
+# Plans every shipped 3D example for seeds 1..N with `taskanim plan` and checks each result with
+# `taskanim validate`, as a user would (docs/benchmarks.md): one line per run, then the tally.
+#   scripts/plan3d_sweep.sh [-n SEEDS] [-b TASKANIM] [-o DIR] [-- PLAN OPTIONS, e.g. --timing]
+# Exit status 0 when every run planned and validated.
+set -u
+seeds=10
+taskanim=build/taskanim
+out=$(mktemp -d)
+while [ $# -gt 0 ]; do
+  case "$1" in
+    -n) seeds=$2; shift 2 ;;
+    -b) taskanim=$2; shift 2 ;;
+    -o) out=$2; mkdir -p "$out"; shift 2 ;;
+    --) shift; break ;;
+    *) echo "usage: $0 [-n SEEDS] [-b TASKANIM] [-o DIR] [-- PLAN OPTIONS]" >&2; exit 2 ;;
+  esac
+done
+here=$(dirname "$0")/..
+runs=0
+good=0
+for scene in general6r_window general6r_bar general6r_tee general6r_slide general6r_wheel \
+             puma_handover three_puma_box dual_puma_handover puma_table_handover puma_box_swap; do
+  k=1
+  while [ "$k" -le "$seeds" ]; do
+    result="$out/${scene}_$k.json"
+    if "$taskanim" plan "$here/assets/scenes/$scene.yaml" -o "$result" --seed "$k" --quiet "$@" > "$out/${scene}_$k.plan" 2>&1 &&
+       "$taskanim" validate "$result" --quiet > "$out/${scene}_$k.validate" 2>&1; then
+      good=$((good + 1)); echo "$scene seed $k: planned, valid"
+    else
+      echo "$scene seed $k: FAILED (see $out/${scene}_$k.plan, .validate)"
+    fi
+    runs=$((runs + 1))
+    k=$((k + 1))
+  done
+done
+echo "$good of $runs runs planned and valid (files in $out)"
+[ "$good" -eq "$runs" ]
