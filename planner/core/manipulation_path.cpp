@@ -85,6 +85,63 @@ bool sameHolders(const std::vector<ArmGrasp>& a, const std::vector<ArmGrasp>& b)
   return true;
 }
 
+namespace {
+
+// Configuration c of segment s: {"q": ..., "object": ..., "t": ..., "qd": ..., "qdd": ...}.
+void configurationJson(std::string& out, const PathSegment& s, std::size_t c) {
+  const SystemConfig& q = s.configs[c];
+  out += "{\"q\": ";
+  jointLists(out, q.arms);
+  const Eigen::Quaterniond r(q.object.linear());
+  const double pose[7] = {q.object.translation().x(), q.object.translation().y(), q.object.translation().z(), r.w(),
+                          r.x(), r.y(), r.z()};
+  out += ", \"object\": ";
+  numbers(out, pose, 7);
+  if (!s.times.empty()) {
+    out += ", \"t\": ";
+    number(out, s.times[c]);
+  }
+  if (!s.velocities.empty()) {
+    out += ", \"qd\": ";
+    jointLists(out, s.velocities[c]);
+    out += ", \"qdd\": ";
+    jointLists(out, s.accelerations[c]);
+  }
+  out += '}';
+}
+
+void segmentJson(std::string& out, const PathSegment& s) {
+  out += "{\"kind\": " + quoted(toString(s.kind));
+  if (!s.object.empty()) out += ", \"object\": " + quoted(s.object);
+  out += ", \"grasps\": ";
+  graspList(out, s.grasps);
+  if (!s.holding.empty()) {
+    out += ", \"holding\": ";
+    graspList(out, s.holding);
+  }
+  if (!s.slide.arm.empty())
+    out += ", \"slide\": {\"arm\": " + quoted(s.slide.arm) + ", \"from\": " + quoted(s.slide.from) +
+           ", \"to\": " + quoted(s.slide.to) + "}";
+  out += ",\n     \"configurations\": [";
+  for (std::size_t c = 0; c < s.configs.size(); ++c) {
+    out += c ? ",\n       " : "\n       ";
+    configurationJson(out, s, c);
+  }
+  out += "]}";
+}
+
+void frictionJson(std::string& out, const GraspFriction& f) {
+  out += "  \"friction\": {\"mu\": ";
+  number(out, f.mu);
+  out += ", \"alpha\": ";
+  number(out, f.alpha);
+  out += ", \"grip_force\": ";
+  number(out, f.grip_force);
+  out += std::string(", \"no_slip\": ") + (f.no_slip ? "true" : "false") + "},\n";
+}
+
+}  // namespace
+
 std::string toJson(const ManipulationPath& path) {
   // Written by hand (not through json::dump) to keep one configuration per line: the files are
   // large and people read them.
@@ -104,15 +161,7 @@ std::string toJson(const ManipulationPath& path) {
   out += "  \"arms\": [";
   for (std::size_t i = 0; i < path.arms.size(); ++i) out += (i ? ", " : "") + quoted(path.arms[i]);
   out += "],\n";
-  if (path.friction.given) {
-    out += "  \"friction\": {\"mu\": ";
-    number(out, path.friction.mu);
-    out += ", \"alpha\": ";
-    number(out, path.friction.alpha);
-    out += ", \"grip_force\": ";
-    number(out, path.friction.grip_force);
-    out += std::string(", \"no_slip\": ") + (path.friction.no_slip ? "true" : "false") + "},\n";
-  }
+  if (path.friction.given) frictionJson(out, path.friction);
   out += "  \"stats\": {";
   bool first = true;
   for (const auto& [k, v] : path.stats) {
@@ -122,47 +171,8 @@ std::string toJson(const ManipulationPath& path) {
   }
   out += "},\n  \"segments\": [";
   for (std::size_t si = 0; si < path.segments.size(); ++si) {
-    const PathSegment& s = path.segments[si];
-    out += si ? ",\n    {" : "\n    {";
-    out += "\"kind\": " + quoted(toString(s.kind));
-    if (!s.object.empty()) out += ", \"object\": " + quoted(s.object);
-    out += ", \"grasps\": ";
-    graspList(out, s.grasps);
-    if (!s.holding.empty()) {
-      out += ", \"holding\": ";
-      graspList(out, s.holding);
-    }
-    if (!s.slide.arm.empty())
-      out += ", \"slide\": {\"arm\": " + quoted(s.slide.arm) + ", \"from\": " + quoted(s.slide.from) +
-             ", \"to\": " + quoted(s.slide.to) + "}";
-    out += ",\n     \"configurations\": [";
-    for (std::size_t c = 0; c < s.configs.size(); ++c) {
-      const SystemConfig& q = s.configs[c];
-      out += c ? ",\n       {\"q\": " : "\n       {\"q\": ";
-      jointLists(out, q.arms);
-      const Eigen::Quaterniond r(q.object.linear());
-      const double pose[7] = {q.object.translation().x(),
-                              q.object.translation().y(),
-                              q.object.translation().z(),
-                              r.w(),
-                              r.x(),
-                              r.y(),
-                              r.z()};
-      out += ", \"object\": ";
-      numbers(out, pose, 7);
-      if (!s.times.empty()) {
-        out += ", \"t\": ";
-        number(out, s.times[c]);
-      }
-      if (!s.velocities.empty()) {
-        out += ", \"qd\": ";
-        jointLists(out, s.velocities[c]);
-        out += ", \"qdd\": ";
-        jointLists(out, s.accelerations[c]);
-      }
-      out += '}';
-    }
-    out += "]}";
+    out += si ? ",\n    " : "\n    ";
+    segmentJson(out, path.segments[si]);
   }
   out += "\n  ]\n}\n";
   return out;
@@ -227,6 +237,71 @@ std::vector<Eigen::VectorXd> readJointLists(const Reading& r, const json& node, 
   return out;
 }
 
+// Configuration `c` of a segment into s (its q, object pose, and time and derivatives if any).
+void readConfiguration(const Reading& r, const json& c, const std::string& wc, std::size_t arms, PathSegment& s) {
+  SystemConfig q;
+  q.arms = readJointLists(r, r.key(c, wc, "q"), wc + ".q", arms);
+  const json& pose = r.array(r.key(c, wc, "object"), wc + ".object");
+  if (pose.size() != 7) r.bad(wc + ".object", "expected [x, y, z, qw, qx, qy, qz]");
+  double p[7];
+  for (int k = 0; k < 7; ++k) p[k] = r.num(pose[static_cast<std::size_t>(k)], wc + ".object");
+  Eigen::Quaterniond rot(p[3], p[4], p[5], p[6]);
+  if (std::abs(rot.norm() - 1.0) > 1e-6)
+    r.bad(wc + ".object", "the orientation quaternion is not of unit length (" + std::to_string(rot.norm()) + ")");
+  q.object = Eigen::Isometry3d::Identity();
+  q.object.linear() = rot.normalized().toRotationMatrix();
+  q.object.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+  s.configs.push_back(std::move(q));
+  if (c.contains("t")) s.times.push_back(r.num(c["t"], wc + ".t"));
+  if (c.contains("qd") || c.contains("qdd")) {
+    s.velocities.push_back(readJointLists(r, r.key(c, wc, "qd"), wc + ".qd", arms));
+    s.accelerations.push_back(readJointLists(r, r.key(c, wc, "qdd"), wc + ".qdd", arms));
+    for (std::size_t a = 0; a < arms; ++a)
+      if (s.velocities.back()[a].size() != s.configs.back().arms[a].size() ||
+          s.accelerations.back()[a].size() != s.configs.back().arms[a].size())
+        r.bad(wc, "qd and qdd of arm " + std::to_string(a) + " must have as many values as its q");
+  }
+}
+
+// A segment's kind, object, grasps, holding arms and slide (w: where, for messages).
+PathSegment readSegmentHeader(const Reading& r, const json& seg, const std::string& w) {
+  PathSegment s;
+  const std::string kind = r.text(r.key(seg, w, "kind"), w + ".kind");
+  if (kind == "transit")
+    s.kind = PathSegment::Kind::Transit;
+  else if (kind == "transfer")
+    s.kind = PathSegment::Kind::Transfer;
+  else
+    r.bad(w + ".kind", "expected \"transit\" or \"transfer\", got \"" + kind + "\"");
+  if (seg.contains("object")) s.object = r.text(seg["object"], w + ".object");
+  s.grasps = readGrasps(r, r.key(seg, w, "grasps"), w + ".grasps");
+  if (seg.contains("holding")) s.holding = readGrasps(r, seg["holding"], w + ".holding");
+  if (seg.contains("slide")) {
+    const json& sl = seg["slide"];
+    s.slide = {r.text(r.key(sl, w + ".slide", "arm"), w + ".slide.arm"),
+               r.text(r.key(sl, w + ".slide", "from"), w + ".slide.from"),
+               r.text(r.key(sl, w + ".slide", "to"), w + ".slide.to")};
+    if (s.kind != PathSegment::Kind::Transit) r.bad(w + ".slide", "only a transit path has a sliding hand");
+  }
+  return s;
+}
+
+PathSegment readSegment(const Reading& r, const json& seg, const std::string& w, std::size_t arms) {
+  PathSegment s = readSegmentHeader(r, seg, w);
+  const json& configs = r.array(r.key(seg, w, "configurations"), w + ".configurations");
+  for (std::size_t c = 0; c < configs.size(); ++c)
+    readConfiguration(r, configs[c], w + ".configurations[" + std::to_string(c) + "]", arms, s);
+  if (!s.velocities.empty() && (s.velocities.size() != s.configs.size() || s.times.size() != s.configs.size()))
+    r.bad(w + ".configurations", "some configurations have velocities \"qd\" and some not, or no time: all or none");
+  if (!s.times.empty() && s.times.size() != s.configs.size())
+    r.bad(w + ".configurations", "some configurations have a time \"t\" and some not: all or none");
+  for (std::size_t c = 1; c < s.times.size(); ++c)
+    if (s.times[c] < s.times[c - 1])
+      r.bad(w + ".configurations[" + std::to_string(c) + "].t", "times must not decrease");
+  if (s.configs.empty()) r.bad(w + ".configurations", "a segment needs at least one configuration");
+  return s;
+}
+
 }  // namespace
 
 ManipulationPath readManipulationPath(const std::string& file) {
@@ -277,62 +352,8 @@ ManipulationPath readManipulationPath(const std::string& file) {
     for (const auto& [k, v] : root["stats"].items()) path.stats[k] = r.num(v, "stats." + k);
   }
   const json& segs = r.array(r.key(root, "top level", "segments"), "segments");
-  for (std::size_t si = 0; si < segs.size(); ++si) {
-    const std::string w = "segments[" + std::to_string(si) + "]";
-    PathSegment s;
-    const std::string kind = r.text(r.key(segs[si], w, "kind"), w + ".kind");
-    if (kind == "transit")
-      s.kind = PathSegment::Kind::Transit;
-    else if (kind == "transfer")
-      s.kind = PathSegment::Kind::Transfer;
-    else
-      r.bad(w + ".kind", "expected \"transit\" or \"transfer\", got \"" + kind + "\"");
-    if (segs[si].contains("object")) s.object = r.text(segs[si]["object"], w + ".object");
-    s.grasps = readGrasps(r, r.key(segs[si], w, "grasps"), w + ".grasps");
-    if (segs[si].contains("holding")) s.holding = readGrasps(r, segs[si]["holding"], w + ".holding");
-    if (segs[si].contains("slide")) {
-      const json& sl = segs[si]["slide"];
-      s.slide = {r.text(r.key(sl, w + ".slide", "arm"), w + ".slide.arm"),
-                 r.text(r.key(sl, w + ".slide", "from"), w + ".slide.from"),
-                 r.text(r.key(sl, w + ".slide", "to"), w + ".slide.to")};
-      if (s.kind != PathSegment::Kind::Transit) r.bad(w + ".slide", "only a transit path has a sliding hand");
-    }
-    const json& configs = r.array(r.key(segs[si], w, "configurations"), w + ".configurations");
-    for (std::size_t c = 0; c < configs.size(); ++c) {
-      const std::string wc = w + ".configurations[" + std::to_string(c) + "]";
-      SystemConfig q;
-      q.arms = readJointLists(r, r.key(configs[c], wc, "q"), wc + ".q", path.arms.size());
-      const json& pose = r.array(r.key(configs[c], wc, "object"), wc + ".object");
-      if (pose.size() != 7) r.bad(wc + ".object", "expected [x, y, z, qw, qx, qy, qz]");
-      double p[7];
-      for (int k = 0; k < 7; ++k) p[k] = r.num(pose[static_cast<std::size_t>(k)], wc + ".object");
-      Eigen::Quaterniond rot(p[3], p[4], p[5], p[6]);
-      if (std::abs(rot.norm() - 1.0) > 1e-6)
-        r.bad(wc + ".object", "the orientation quaternion is not of unit length (" + std::to_string(rot.norm()) + ")");
-      q.object = Eigen::Isometry3d::Identity();
-      q.object.linear() = rot.normalized().toRotationMatrix();
-      q.object.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
-      s.configs.push_back(std::move(q));
-      if (configs[c].contains("t")) s.times.push_back(r.num(configs[c]["t"], wc + ".t"));
-      if (configs[c].contains("qd") || configs[c].contains("qdd")) {
-        s.velocities.push_back(readJointLists(r, r.key(configs[c], wc, "qd"), wc + ".qd", path.arms.size()));
-        s.accelerations.push_back(readJointLists(r, r.key(configs[c], wc, "qdd"), wc + ".qdd", path.arms.size()));
-        for (std::size_t a = 0; a < path.arms.size(); ++a)
-          if (s.velocities.back()[a].size() != s.configs.back().arms[a].size() ||
-              s.accelerations.back()[a].size() != s.configs.back().arms[a].size())
-            r.bad(wc, "qd and qdd of arm " + std::to_string(a) + " must have as many values as its q");
-      }
-    }
-    if (!s.velocities.empty() && (s.velocities.size() != s.configs.size() || s.times.size() != s.configs.size()))
-      r.bad(w + ".configurations", "some configurations have velocities \"qd\" and some not, or no time: all or none");
-    if (!s.times.empty() && s.times.size() != s.configs.size())
-      r.bad(w + ".configurations", "some configurations have a time \"t\" and some not: all or none");
-    for (std::size_t c = 1; c < s.times.size(); ++c)
-      if (s.times[c] < s.times[c - 1])
-        r.bad(w + ".configurations[" + std::to_string(c) + "].t", "times must not decrease");
-    if (s.configs.empty()) r.bad(w + ".configurations", "a segment needs at least one configuration");
-    path.segments.push_back(std::move(s));
-  }
+  for (std::size_t si = 0; si < segs.size(); ++si)
+    path.segments.push_back(readSegment(r, segs[si], "segments[" + std::to_string(si) + "]", path.arms.size()));
   return path;
 }
 

@@ -182,15 +182,15 @@ SegmentDynamics segmentDynamics(const Workcell& cell, const PathSegment& seg, co
 
 // The solver's grid: every knot of the spline (so the bounds hold exactly at every configuration,
 // where the path's corners bend the spline most) and `grid_per_knot` points in each knot
-// interval, fewer when that would pass `max_grid` (never fewer than the knots).
+// interval, fewer when that would pass `max_grid` (never fewer than the knots), more in a piece of
+// few knots (20 intervals at least).
 std::vector<double> knotGrid(const Dense& d, const PathTimingOptions& options) {
-  const int knots = static_cast<int>(d.s.size()) - 1;
-  const int per = std::max(1, std::min(options.grid_per_knot, options.max_grid / std::max(1, knots)));
+  const int knots = std::max(1, static_cast<int>(d.s.size()) - 1);
+  // At least 20 intervals in all (a short piece), at most max_grid unless the knots are more.
+  const int per = std::max({1, (20 + knots - 1) / knots, std::min(options.grid_per_knot, options.max_grid / knots)});
   std::vector<double> grid{d.s.front()};
-  for (int k = 0; k < knots; ++k)
-    for (int i = 1; i <= per; ++i)
-      grid.push_back(d.s[static_cast<std::size_t>(k)] + (d.s[static_cast<std::size_t>(k) + 1] - d.s[static_cast<std::size_t>(k)]) * i / per);
-  if (grid.size() < 21) grid = timing::uniformGrid(d.s.front(), d.s.back(), 20);  // short segments: enough points
+  for (std::size_t k = 0; k + 1 < d.s.size(); ++k)
+    for (int i = 1; i <= per; ++i) grid.push_back(d.s[k] + (d.s[k + 1] - d.s[k]) * i / per);
   return grid;
 }
 
@@ -284,6 +284,11 @@ PathSegment piece(const PathSegment& seg, std::size_t first, std::size_t last) {
 Outcome<timing::TimingStatus> timePiece(const Workcell& cell, PathSegment& seg, const std::vector<int>& arms,
                                         const PathTimingOptions& options, double offset, SegmentTiming& st) {
   Dense d = densify(seg, arms, options.knot_step);
+  if (d.s.back() <= 0.0) {  // the arms do not move in this piece: it takes no time
+    seg.times.assign(seg.configs.size(), offset);
+    stillDerivatives(seg);
+    return {};
+  }
   if (seg.kind == PathSegment::Kind::Transit) writeKnots(d, seg);
   const SegmentDynamics sd = segmentDynamics(cell, seg, arms, d, options);
   st.dynamics = sd.name;

@@ -92,12 +92,7 @@ std::vector<ObjectRun> objectRuns(const Workcell& scene, const ManipulationPath&
 }
 
 ManipulationPath runPath(const ManipulationPath& path, const ObjectRun& run) {
-  ManipulationPath out;
-  out.scene = path.scene;
-  out.planner = path.planner;
-  out.resting_on = path.resting_on;
-  out.arms = path.arms;
-  out.stats = path.stats;
+  ManipulationPath out = path;  // the header (friction, stats, ...) as it is
   out.segments.assign(path.segments.begin() + static_cast<std::ptrdiff_t>(run.first),
                       path.segments.begin() + static_cast<std::ptrdiff_t>(run.end));
   return out;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "planner/core/manipulation_path.hpp"
+#include "planner/plan3d/path_timing.hpp"
 #include "planner/plan3d/object_sequence.hpp"
 #include "planner/scene/object_tasks.hpp"
 #include "planner/validate/validator.hpp"
@@ -182,4 +183,21 @@ TEST(Objects, WithoutRoomToSetABoxAsideTheSwapEndsWithAReason) {
             std::string::npos)
       << r.reason;
   EXPECT_TRUE(r.path.segments.empty());
+}
+
+TEST(Objects, TheSwapTimedBoxByBoxHasItsTorquesAndGripsChecked) {
+  const std::string text = swapText();
+  PlanResult r = planSwap(text, 4);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  const auto cell = swapCell(text);
+  const plan3d::PathTimingResult t = plan3d::timePath(*cell, r.path);
+  ASSERT_TRUE(t.ok()) << t.reason;
+  // Times run on across the tasks.
+  for (std::size_t s = 1; s < r.path.segments.size(); ++s)
+    EXPECT_GE(r.path.segments[s].times.front(), r.path.segments[s - 1].times.back());
+  const ValidationReport v = validatePath(*cell, r.path);
+  EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front().message);
+  EXPECT_EQ(v.dynamics_checked, r.path.configCount());
+  EXPECT_GT(v.worst_friction, 0.0);  // each box carried by one hand somewhere, its grip checked
+  EXPECT_LT(v.worst_torque, 1.0 + 1e-3);
 }
