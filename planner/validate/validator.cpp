@@ -545,7 +545,10 @@ ValidationReport validateRuns(const Workcell& cell, const ManipulationPath& path
   try {
     runs = objectRuns(cell, path);
   } catch (const Error& e) {
-    out.problems.push_back({Kind::Shape, e.what()});
+    ValidationProblem p;
+    p.kind = Kind::Shape;
+    p.message = e.what();
+    out.problems.push_back(std::move(p));
     return out;
   }
   if (runs.empty() || path.arms.size() != cell.arms.size())

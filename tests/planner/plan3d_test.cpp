@@ -174,7 +174,9 @@ TEST(Plan3d, OneOrTwoThreadsGiveTheSameBytesWhenSeveralAttemptsAreNeeded) {
     options.threads = threads;
     std::vector<std::string> stages;
     options.progress = [&](const std::string& stage, const std::string&) { stages.push_back(stage); };
-    const PlanResult r = Plan3dPlanner(problem, options).solve(Termination::after(120));
+    // No time limit: the planner ends after its attempts, and a limit would make the answer
+    // depend on the machine's speed (the sanitizer build runs this about 25 times slower).
+    const PlanResult r = Plan3dPlanner(problem, options).solve();
     ASSERT_TRUE(r.ok()) << r.reason;
     EXPECT_GT(r.stats.at("attempts"), 1);
     EXPECT_EQ(stages.back(), "manipulation path");
