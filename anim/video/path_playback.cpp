@@ -19,12 +19,12 @@ namespace {
 // objects, scene/object_tasks.hpp), the segment's own object where the configuration has it.
 class ObjectPoses {
  public:
-  ObjectPoses(const planner::Workcell& cell, const planner::ManipulationPath& path) {
-    for (const planner::ObjectRun& run : planner::objectRuns(cell, path))
-      for (std::size_t si = run.first; si < run.end; ++si) runs_.push_back(run);
+  ObjectPoses(const planner::Workcell& cell, const planner::ManipulationPath& path)
+      : runs_(planner::objectRuns(cell, path)) {
+    for (std::size_t r = 0; r < runs_.size(); ++r) run_of_.insert(run_of_.end(), runs_[r].end - runs_[r].first, r);
   }
   std::vector<Eigen::Isometry3d> at(int segment, const planner::SystemConfig& q) const {
-    const planner::ObjectRun& run = runs_.at(static_cast<std::size_t>(segment));
+    const planner::ObjectRun& run = runs_[run_of_.at(static_cast<std::size_t>(segment))];
     std::vector<Eigen::Isometry3d> poses;
     for (const auto& r : run.rests) poses.push_back(r.X_WO);
     poses[static_cast<std::size_t>(run.object)] = q.object;
@@ -32,7 +32,8 @@ class ObjectPoses {
   }
 
  private:
-  std::vector<planner::ObjectRun> runs_;  ///< per segment
+  std::vector<planner::ObjectRun> runs_;
+  std::vector<std::size_t> run_of_;  ///< per segment, its run
 };
 
 render::FrameContent frameOf(render::WorkcellView& view, const timeline::PathTimeline& tl, const ObjectPoses& poses,

@@ -1,9 +1,16 @@
 #include "planner/core/format.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace planner {
+
+std::string formatNumber(double v, int significant) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.*g", significant, v);
+  return text;
+}
 
 std::string formatVector(const Eigen::VectorXd& v) {
   std::ostringstream out;

@@ -11,6 +11,9 @@ namespace planner {
 /// syntax of scene files.
 std::string formatPose(const Eigen::Isometry3d& X);
 
+/// A number with up to `significant` significant digits (printf's %g): "0.0196", "97.6", "1e-06".
+std::string formatNumber(double v, int significant);
+
 /// "[a, b, c]" with up to 10 significant digits.
 std::string formatVector(const Eigen::VectorXd& v);
 

@@ -78,6 +78,17 @@ void graspList(std::string& out, const std::vector<ArmGrasp>& grasps) {
 
 }  // namespace
 
+std::vector<int> movingArms(const PathSegment& seg) {
+  std::vector<int> out;
+  for (std::size_t m = 0; m < seg.configs.front().arms.size(); ++m)
+    for (const auto& q : seg.configs)
+      if ((q.arms[m] - seg.configs.front().arms[m]).cwiseAbs().maxCoeff() > 1e-12) {
+        out.push_back(static_cast<int>(m));
+        break;
+      }
+  return out;
+}
+
 bool sameHolders(const std::vector<ArmGrasp>& a, const std::vector<ArmGrasp>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i)

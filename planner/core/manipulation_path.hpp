@@ -79,6 +79,9 @@ struct ManipulationPath {
 
 const char* toString(PathSegment::Kind kind);
 
+/// The arms (indices into SystemConfig::arms) whose joints move somewhere in the segment.
+std::vector<int> movingArms(const PathSegment& seg);
+
 /// The scene file a path read from `path_file` names: absolute, or relative to its folder.
 std::string sceneFileOf(const ManipulationPath& path, const std::string& path_file);
 

@@ -1,5 +1,7 @@
 #include "planner/core/system_config.hpp"
 
+#include <algorithm>
+
 #include "planner/core/error.hpp"
 
 namespace planner {
@@ -25,14 +27,17 @@ SystemConfig interpolate(const SystemConfig& a, const SystemConfig& b, double t)
   return c;
 }
 
+double poseDifference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return std::max((a.translation() - b.translation()).norm(),
+                  Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle());
+}
+
 double maxStep(const SystemConfig& a, const SystemConfig& b) {
   requireSameShape(a, b);
   double m = 0.0;
   for (std::size_t i = 0; i < a.arms.size(); ++i)
     if (a.arms[i].size() > 0) m = std::max(m, (b.arms[i] - a.arms[i]).cwiseAbs().maxCoeff());
-  m = std::max(m, (b.object.translation() - a.object.translation()).norm());
-  m = std::max(m, Eigen::AngleAxisd(a.object.linear().transpose() * b.object.linear()).angle());
-  return m;
+  return std::max(m, poseDifference(a.object, b.object));
 }
 
 }  // namespace planner

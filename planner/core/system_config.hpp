@@ -16,6 +16,13 @@ struct SystemConfig {
 /// Throws planner::Error when a and b do not have the same shape.
 SystemConfig interpolate(const SystemConfig& a, const SystemConfig& b, double t);
 
+/// How far apart two poses are: the translation (m) or the rotation (rad), whichever is larger.
+double poseDifference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
+/// Whether two poses are the same to `tolerance` (m and rad).
+inline bool samePose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double tolerance = 1e-9) {
+  return poseDifference(a, b) <= tolerance;
+}
+
 /// The largest joint change between a and b (rad or m), and the object's translation (m) and
 /// rotation (rad), whichever is largest: the step measure of segment checks.
 double maxStep(const SystemConfig& a, const SystemConfig& b);

@@ -7,11 +7,6 @@
 
 namespace planner::plan3d {
 
-bool samePose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double tolerance) {
-  return (a.translation() - b.translation()).norm() <= tolerance &&
-         Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle() <= tolerance;
-}
-
 GraspEvaluator::GraspEvaluator(const Plan3dProblem& problem, CollisionWorldPtr world)
     : problem_(problem),
       world_(world),

@@ -108,7 +108,4 @@ class GraspEvaluator {
   EvaluatorStats stats_;
 };
 
-/// Whether two object poses are the same (1e-9 m and rad).
-bool samePose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double tolerance = 1e-9);
-
 }  // namespace planner::plan3d

@@ -8,11 +8,6 @@ namespace planner::plan3d {
 
 namespace {
 
-bool samePlace(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
-  return (a.translation() - b.translation()).norm() <= 1e-9 &&
-         Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle() <= 1e-9;
-}
-
 std::string names(const std::vector<std::string>& list) {
   std::string out;
   for (const auto& n : list) out += (out.empty() ? "'" : ", '") + n + "'";
@@ -35,22 +30,28 @@ void ObjectSequencePlanner::report(const std::string& stage, const std::string& 
   if (options_.progress) options_.progress(stage, detail);
 }
 
-Workcell ObjectSequencePlanner::cellFor(const State& s, int k, const ObjectRest& to) const {
-  return taskCell(*scene_, k, s.rests, to, s.arms, scene_->goal.config.arms);
+Workcell ObjectSequencePlanner::cellFor(const std::vector<ObjectRest>& rests, const std::vector<Eigen::VectorXd>& arms,
+                                        int k, const ObjectRest& to) const {
+  return taskCell(*scene_, k, rests, to, arms, scene_->goal.config.arms);
 }
 
 // The other objects whose rests overlap object k's goal.
-std::vector<std::string> ObjectSequencePlanner::blockers(const State& s, int k) const {
-  const Workcell cell = cellFor(s, k, goalRests(*scene_)[static_cast<std::size_t>(k)]);
+std::set<int> ObjectSequencePlanner::blockers(const State& s, int k) const {
+  const Workcell cell = cellFor(s.rests, s.arms, k, goalRests(*scene_)[static_cast<std::size_t>(k)]);
   const CollisionWorldPtr world = cell.buildCollisionWorld();
   CollisionContext context(world);
   const CollisionReport r = context.check(cell.goal.config, cell.allowedContacts(*world, cell.goal), true);
-  std::vector<std::string> out;
+  std::set<int> out;
   for (const auto& [a, b] : r.pairs) {
     if (a != world->objectBody() && b != world->objectBody()) continue;
-    const std::string& other = world->body(a == world->objectBody() ? b : a).name;
-    if (scene_->findObject(other) >= 0) out.push_back(other);
+    if (const int o = scene_->findObject(world->body(a == world->objectBody() ? b : a).name); o >= 0) out.insert(o);
   }
+  return out;
+}
+
+ObjectSequencePlanner::Blocked ObjectSequencePlanner::blocked(const State& s) const {
+  Blocked out;
+  for (int k : s.pending) out[k] = blockers(s, k);
   return out;
 }
 
@@ -61,7 +62,7 @@ bool ObjectSequencePlanner::runTask(State& s, int k, const ObjectRest& to, const
   const std::string& name = scene_->movable(k).name;
   report("task " + std::to_string(s.tasks + 1), "'" + name + "' " + why);
   auto problem = std::make_shared<Plan3dProblem>(
-      loadPlan3dProblem(doc_, std::make_shared<const Workcell>(cellFor(s, k, to))));
+      loadPlan3dProblem(doc_, std::make_shared<const Workcell>(cellFor(s.rests, s.arms, k, to))));
   Plan3dOptions o = options_;
   o.seed = options_.seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(s.tasks + 1);
   PlanResult res = Plan3dPlanner(problem, o).solve(stop);
@@ -83,11 +84,11 @@ bool ObjectSequencePlanner::runTask(State& s, int k, const ObjectRest& to, const
 }
 
 // An object whose goal is free, moved there.
-bool ObjectSequencePlanner::moveOne(State& s, const Termination& stop) const {
+bool ObjectSequencePlanner::moveOne(State& s, const Blocked& blocked, const Termination& stop) const {
   const std::vector<ObjectRest> goal = goalRests(*scene_);
   for (int k : s.pending) {
     if (stop.stop()) return false;
-    if (!blockers(s, k).empty()) continue;
+    if (!blocked.at(k).empty()) continue;
     if (runTask(s, k, goal[static_cast<std::size_t>(k)], "to its goal", stop)) {
       s.pending.erase(k);
       return true;
@@ -100,15 +101,15 @@ bool ObjectSequencePlanner::moveOne(State& s, const Termination& stop) const {
 // where it rests to its goal first), clear of the other remaining objects' goals.
 std::vector<ObjectRest> ObjectSequencePlanner::parkPoses(const State& s, int k) const {
   const std::vector<ObjectRest> goal = goalRests(*scene_);
-  auto cell = std::make_shared<const Workcell>(cellFor(s, k, goal[static_cast<std::size_t>(k)]));
+  auto cell = std::make_shared<const Workcell>(cellFor(s.rests, s.arms, k, goal[static_cast<std::size_t>(k)]));
   const Plan3dProblem problem = loadPlan3dProblem(doc_, cell);
   GraspEvaluator evaluator(problem, cell->buildCollisionWorld());
   const std::vector<PlacementPose> poses = placementPoses(evaluator, 8 * kParkPoses);
   // The others that still move stand at their goals here: a parked object must not take one.
-  State ghost = s;
+  std::vector<ObjectRest> ghost = s.rests;
   for (int j : s.pending)
-    if (j != k) ghost.rests[static_cast<std::size_t>(j)] = goal[static_cast<std::size_t>(j)];
-  const Workcell clear = cellFor(ghost, k, goal[static_cast<std::size_t>(k)]);
+    if (j != k) ghost[static_cast<std::size_t>(j)] = goal[static_cast<std::size_t>(j)];
+  const Workcell clear = cellFor(ghost, s.arms, k, goal[static_cast<std::size_t>(k)]);
   const CollisionWorldPtr world = clear.buildCollisionWorld();
   BodyChecker checker(world);
   std::vector<ObjectRest> out;
@@ -124,13 +125,11 @@ std::vector<ObjectRest> ObjectSequencePlanner::parkPoses(const State& s, int k) 
 }
 
 // Every remaining goal is taken: an object in the way of another's goal put aside.
-bool ObjectSequencePlanner::parkOne(State& s, const Termination& stop) const {
+bool ObjectSequencePlanner::parkOne(State& s, const Blocked& blocked, const Termination& stop) const {
   for (int k : s.pending) {
     if (s.parked.count(k)) continue;
     bool in_way = false;
-    for (int j : s.pending)
-      for (const auto& b : j == k ? std::vector<std::string>{} : blockers(s, j))
-        in_way = in_way || b == scene_->movable(k).name;
+    for (const auto& [j, by] : blocked) in_way = in_way || (j != k && by.count(k));
     if (!in_way) continue;
     for (const ObjectRest& park : parkPoses(s, k)) {
       if (stop.stop()) return false;
@@ -149,7 +148,7 @@ PlanResult ObjectSequencePlanner::solve(const Termination& stop) {
   s.arms = scene_->initial.config.arms;
   const std::vector<ObjectRest> goal = goalRests(*scene_);
   for (int k = 0; k < scene_->objectCount(); ++k)
-    if (!samePlace(s.rests[static_cast<std::size_t>(k)].X_WO, goal[static_cast<std::size_t>(k)].X_WO))
+    if (!samePose(s.rests[static_cast<std::size_t>(k)].X_WO, goal[static_cast<std::size_t>(k)].X_WO))
       s.pending.insert(k);
   PlanResult& out = s.out;
   if (s.pending.empty()) {
@@ -159,7 +158,8 @@ PlanResult ObjectSequencePlanner::solve(const Termination& stop) {
   }
   try {
     while (!s.pending.empty()) {
-      if (moveOne(s, stop) || parkOne(s, stop)) continue;
+      const Blocked now = blocked(s);
+      if (moveOne(s, now, stop) || parkOne(s, now, stop)) continue;
       if (stop.stop()) {
         out.status = stopStatus(stop);
         out.reason = "the time limit passed after " + std::to_string(s.tasks) + " tasks";

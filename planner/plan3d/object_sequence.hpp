@@ -7,6 +7,7 @@
 // stable placement clear of the remaining goals, and moved on later. Each object is parked at
 // most once, so the sequence ends. Between tasks the arms return to the goal's configuration.
 
+#include <map>
 #include <memory>
 #include <set>
 #include <string>
@@ -40,11 +41,15 @@ class ObjectSequencePlanner : public ManipulationPlanner {
     int tasks = 0;
     std::string last_failure;
   };
-  Workcell cellFor(const State& s, int k, const ObjectRest& to) const;
-  std::vector<std::string> blockers(const State& s, int k) const;
+  /// Per remaining object, the other objects whose rests take its goal.
+  using Blocked = std::map<int, std::set<int>>;
+  Workcell cellFor(const std::vector<ObjectRest>& rests, const std::vector<Eigen::VectorXd>& arms, int k,
+                   const ObjectRest& to) const;
+  std::set<int> blockers(const State& s, int k) const;
+  Blocked blocked(const State& s) const;
   bool runTask(State& s, int k, const ObjectRest& to, const std::string& why, const Termination& stop) const;
-  bool moveOne(State& s, const Termination& stop) const;
-  bool parkOne(State& s, const Termination& stop) const;
+  bool moveOne(State& s, const Blocked& blocked, const Termination& stop) const;
+  bool parkOne(State& s, const Blocked& blocked, const Termination& stop) const;
   std::vector<ObjectRest> parkPoses(const State& s, int k) const;
   void report(const std::string& stage, const std::string& detail) const;
 

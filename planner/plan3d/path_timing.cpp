@@ -116,17 +116,6 @@ std::unique_ptr<PathDynamics> moving(const Workcell& cell, const std::vector<int
   return std::make_unique<timing::StackedPath>(std::move(parts));
 }
 
-std::vector<int> movingArms(const PathSegment& seg) {
-  std::vector<int> out;
-  for (std::size_t m = 0; m < seg.configs.front().arms.size(); ++m)
-    for (const auto& q : seg.configs)
-      if ((q.arms[m] - seg.configs.front().arms[m]).cwiseAbs().maxCoeff() > 1e-12) {
-        out.push_back(static_cast<int>(m));
-        break;
-      }
-  return out;
-}
-
 
 }  // namespace
 
@@ -201,11 +190,12 @@ void writeKnots(Dense& d, PathSegment& seg) {
   seg.configs = d.q;
   d.at.resize(d.q.size());
   for (std::size_t i = 0; i < d.at.size(); ++i) d.at[i] = i;
-  seg.times.assign(seg.configs.size(), seg.times.front());
 }
 
-// Zero velocities and accelerations for every configuration of `seg` (its arms still).
-void stillDerivatives(PathSegment& seg) {
+// Every configuration of `seg` at time `offset`, with zero velocities and accelerations (its arms
+// still; a moving piece then overwrites what moves).
+void still(PathSegment& seg, double offset) {
+  seg.times.assign(seg.configs.size(), offset);
   std::vector<Eigen::VectorXd> zero;
   for (const auto& q : seg.configs.front().arms) zero.push_back(Eigen::VectorXd::Zero(q.size()));
   seg.velocities.assign(seg.configs.size(), zero);
@@ -221,7 +211,7 @@ void sampleConfigurations(const SegmentDynamics& sd, const timing::TimingSolutio
   const std::vector<double> t = timing::gridTimes(p);
   const auto scratch = sd.dyn->makeScratch();
   timing::PathPoint pt;
-  stillDerivatives(seg);
+  still(seg, offset);
   for (std::size_t i = 0; i < seg.configs.size(); ++i) {
     const double s = d.s[d.at[i]];
     // The grid point at or before s (a knot is a grid point: its own u and x, the last one's too).
@@ -252,20 +242,19 @@ namespace {
 // object path that steps back, swings far off them and back).
 std::vector<std::size_t> corners(const PathSegment& seg, const std::vector<int>& arms, double angle) {
   std::vector<std::size_t> out{0};
-  auto step = [&](std::size_t i) {
-    Eigen::VectorXd d(0);
-    for (int a : arms) {
-      const Eigen::VectorXd di = seg.configs[i].arms[static_cast<std::size_t>(a)] - seg.configs[i - 1].arms[static_cast<std::size_t>(a)];
-      Eigen::VectorXd joined(d.size() + di.size());
-      joined << d, di;
-      d = joined;
-    }
-    return d;
+  auto step = [&](std::size_t i, int a) {
+    return seg.configs[i].arms[static_cast<std::size_t>(a)] - seg.configs[i - 1].arms[static_cast<std::size_t>(a)];
   };
   for (std::size_t i = 1; i + 1 < seg.configs.size(); ++i) {
-    const Eigen::VectorXd a = step(i), b = step(i + 1);
-    if (a.norm() < 1e-12 || b.norm() < 1e-12) continue;
-    if (std::acos(std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0)) > angle) out.push_back(i);
+    double ab = 0.0, aa = 0.0, bb = 0.0;  // over the moving arms' joints together
+    for (int m : arms) {
+      const Eigen::VectorXd a = step(i, m), b = step(i + 1, m);
+      ab += a.dot(b);
+      aa += a.squaredNorm();
+      bb += b.squaredNorm();
+    }
+    if (aa < 1e-24 || bb < 1e-24) continue;
+    if (std::acos(std::clamp(ab / std::sqrt(aa * bb), -1.0, 1.0)) > angle) out.push_back(i);
   }
   out.push_back(seg.configs.size() - 1);
   return out;
@@ -285,8 +274,7 @@ Outcome<timing::TimingStatus> timePiece(const Workcell& cell, PathSegment& seg, 
                                         const PathTimingOptions& options, double offset, SegmentTiming& st) {
   Dense d = densify(seg, arms, options.knot_step);
   if (d.s.back() <= 0.0) {  // the arms do not move in this piece: it takes no time
-    seg.times.assign(seg.configs.size(), offset);
-    stillDerivatives(seg);
+    still(seg, offset);
     return {};
   }
   if (seg.kind == PathSegment::Kind::Transit) writeKnots(d, seg);
@@ -296,7 +284,6 @@ Outcome<timing::TimingStatus> timePiece(const Workcell& cell, PathSegment& seg, 
   limits.velocity = sd.dyn->velocityLimits();
   const timing::TimingSolution sol = timing::solveTiming(*sd.dyn, knotGrid(d, options), limits);
   if (!sol.ok()) return sol;
-  seg.times.assign(seg.configs.size(), offset);
   sampleConfigurations(sd, sol, d, offset, seg);
   st.duration += timing::gridTimes(sol.profile).back();
   return {};
@@ -308,10 +295,7 @@ Outcome<timing::TimingStatus> timeSegment(const Workcell& cell, PathSegment& seg
   const std::vector<std::size_t> at = corners(seg, arms, options.corner_angle);
   st.stops = static_cast<int>(at.size()) - 2;
   PathSegment joined = piece(seg, 0, 0);
-  joined.times = {offset};
-  joined.velocities.resize(1);
-  joined.accelerations.resize(1);
-  stillDerivatives(joined);
+  still(joined, offset);
   for (std::size_t k = 0; k + 1 < at.size(); ++k) {
     PathSegment p = piece(seg, at[k], at[k + 1]);
     const auto out = timePiece(cell, p, arms, options, offset + st.duration, st);
@@ -336,9 +320,8 @@ PathTimingResult timePath(const Workcell& scene, ManipulationPath& path, const P
     PathSegment& seg = path.segments[si];
     const std::vector<int> arms = movingArms(seg);
     SegmentTiming st;
-    seg.times.assign(seg.configs.size(), offset);
-    stillDerivatives(seg);
     if (arms.empty() || seg.configs.size() < 2) {
+      still(seg, offset);
       st.dynamics = "still";
       result.segments.push_back(st);
       continue;

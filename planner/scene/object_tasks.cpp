@@ -6,11 +6,6 @@ namespace planner {
 
 namespace {
 
-bool samePose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double tolerance) {
-  return (a.translation() - b.translation()).norm() <= tolerance &&
-         Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle() <= tolerance;
-}
-
 // An object where it rests, as an obstacle of another task's workcell.
 Obstacle asObstacle(const MovableObject& object, const Eigen::Isometry3d& X_WO) {
   Obstacle o;
@@ -28,18 +23,30 @@ TaskState restState(const ObjectRest& rest, const std::vector<Eigen::VectorXd>& 
   return s;
 }
 
-}  // namespace
+// Object k's rest at the scene's start or goal.
+ObjectRest sceneRest(const Workcell& scene, int k, bool goal) {
+  if (k > 0) {
+    const OtherObject& o = scene.others.at(static_cast<std::size_t>(k - 1));
+    return goal ? o.goal : o.initial;
+  }
+  const TaskState& s = goal ? scene.goal : scene.initial;
+  return {s.config.object, s.resting_on};
+}
 
-std::vector<ObjectRest> initialRests(const Workcell& scene) {
-  std::vector<ObjectRest> out{{scene.initial.config.object, scene.initial.resting_on}};
-  for (const auto& o : scene.others) out.push_back(o.initial);
+std::vector<ObjectRest> sceneRests(const Workcell& scene, bool goal) {
+  std::vector<ObjectRest> out;
+  for (int k = 0; k < scene.objectCount(); ++k) out.push_back(sceneRest(scene, k, goal));
   return out;
 }
 
+}  // namespace
+
+std::vector<ObjectRest> initialRests(const Workcell& scene) {
+  return sceneRests(scene, false);
+}
+
 std::vector<ObjectRest> goalRests(const Workcell& scene) {
-  std::vector<ObjectRest> out{{scene.goal.config.object, scene.goal.resting_on}};
-  for (const auto& o : scene.others) out.push_back(o.goal);
-  return out;
+  return sceneRests(scene, true);
 }
 
 Workcell taskCell(const Workcell& scene, int k, const std::vector<ObjectRest>& rests, const ObjectRest& to,
@@ -58,14 +65,9 @@ Workcell taskCell(const Workcell& scene, int k, const std::vector<ObjectRest>& r
 }
 
 ObjectRest restAt(const Workcell& scene, int k, const Eigen::Isometry3d& X_WO) {
-  const ObjectRest start = initialRests(scene)[static_cast<std::size_t>(k)];
-  const ObjectRest end = goalRests(scene)[static_cast<std::size_t>(k)];
-  for (const ObjectRest* r : {&start, &end})
-    if (!r->on.empty() && samePose(r->X_WO, X_WO, 1e-6)) return {X_WO, r->on};
-  // The support surfaces judge the object's own placements and shapes.
-  Workcell cell = scene;
-  cell.object = scene.movable(k);
-  const int f = cell.restingSurface(X_WO);
+  for (const bool goal : {false, true})
+    if (const ObjectRest r = sceneRest(scene, k, goal); !r.on.empty() && samePose(r.X_WO, X_WO, 1e-6)) return {X_WO, r.on};
+  const int f = scene.restingSurface(scene.movable(k), X_WO);
   if (f < 0) return {X_WO, ""};
   return {X_WO, scene.obstacles[static_cast<std::size_t>(scene.supports[static_cast<std::size_t>(f)].obstacle)].name};
 }

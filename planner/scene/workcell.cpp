@@ -65,15 +65,13 @@ int Workcell::stateSupport(const Eigen::Isometry3d& X_WO, double tolerance) cons
   if (object.mount.mounted()) return findObstacle(object.mount.on);
   for (const TaskState* s : {&initial, &goal}) {
     if (s->resting_on.empty()) continue;
-    const Eigen::Isometry3d& X = s->config.object;
-    if ((X.translation() - X_WO.translation()).norm() <= tolerance &&
-        Eigen::AngleAxisd(X.linear().transpose() * X_WO.linear()).angle() <= tolerance)
-      return findObstacle(s->resting_on);
+    if (samePose(s->config.object, X_WO, tolerance)) return findObstacle(s->resting_on);
   }
   return -1;
 }
 
-int Workcell::restingSurface(const Eigen::Isometry3d& X_WO, double height, double angle) const {
+int Workcell::restingSurface(const MovableObject& object, const Eigen::Isometry3d& X_WO, double height,
+                             double angle) const {
   const Eigen::Vector3d up = X_WO.linear().transpose() * Eigen::Vector3d::UnitZ();  // world up, object frame
   bool placed = false;
   for (const auto& p : object.placements)

@@ -169,7 +169,12 @@ struct Workcell {
   /// The support surface the object rests on at X_WO, or -1: its orientation one of its
   /// placements turned about the vertical (to `angle` rad), its lowest point on the surface (to
   /// `height` m), its centre of mass above the face.
-  int restingSurface(const Eigen::Isometry3d& X_WO, double height = 1e-3, double angle = 1e-3) const;
+  int restingSurface(const Eigen::Isometry3d& X_WO, double height = 1e-3, double angle = 1e-3) const {
+    return restingSurface(object, X_WO, height, angle);
+  }
+  /// The same for any of the scene's movable objects (`objects:`).
+  int restingSurface(const MovableObject& o, const Eigen::Isometry3d& X_WO, double height = 1e-3,
+                     double angle = 1e-3) const;
   /// Degrees of freedom of the composite C-space: every arm's plus the object's six.
   int dof() const;
   /// The collision world of the cell (arms, object, obstacles; adjacency and always-colliding

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <memory>
 
 #include "planner/core/error.hpp"
+#include "planner/core/format.hpp"
 #include "planner/dynamics/dynamics.hpp"
 #include "planner/model/kinematics.hpp"
 #include "planner/timing/constraint_rows.hpp"
@@ -19,21 +19,7 @@ using Kind = ValidationProblem::Kind;
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
 std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", v);
-  return text;
-}
-
-// The arms whose joints move somewhere in the segment.
-std::vector<std::size_t> movingArms(const PathSegment& seg) {
-  std::vector<std::size_t> out;
-  for (std::size_t a = 0; a < seg.configs.front().arms.size(); ++a)
-    for (const auto& q : seg.configs)
-      if ((q.arms[a] - seg.configs.front().arms[a]).cwiseAbs().maxCoeff() > 1e-12) {
-        out.push_back(a);
-        break;
-      }
-  return out;
+  return formatNumber(v, 4);
 }
 
 class TimedCheck {
@@ -53,7 +39,7 @@ class TimedCheck {
       const PathSegment& seg = path_.segments[si];
       if (seg.velocities.empty() || seg.configs.size() < 2) continue;
       consistency(si);
-      const std::vector<std::size_t> arms = movingArms(seg);
+      const std::vector<int> arms = movingArms(seg);
       if (arms.empty()) continue;
       std::vector<std::pair<int, int>> holders;  // (manipulator, grasp) carrying the object
       if (seg.kind == PathSegment::Kind::Transfer)
@@ -177,14 +163,16 @@ class TimedCheck {
     }
   }
 
-  void configuration(std::size_t si, std::size_t ci, const std::vector<std::size_t>& arms,
+  void configuration(std::size_t si, std::size_t ci, const std::vector<int>& arms,
                      const std::vector<std::pair<int, int>>& holders) {
     const PathSegment& seg = path_.segments[si];
     ++out_.configurations;
     speeds(si, ci);
     std::vector<Eigen::VectorXd> tau(cell_.arms.size());
-    for (std::size_t a : arms)
+    for (const int m : arms) {
+      const auto a = static_cast<std::size_t>(m);
       tau[a] = dynamics_[a]->inverseDynamics(seg.configs[ci].arms[a], seg.velocities[ci][a], seg.accelerations[ci][a]);
+    }
     if (!holders.empty()) {
       const std::vector<Vector6d> w = holderWrenches(si, ci, holders);
       for (std::size_t i = 0; i < holders.size(); ++i) {

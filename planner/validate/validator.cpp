@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "planner/collision/collision_world.hpp"
 #include "planner/core/error.hpp"
+#include "planner/core/format.hpp"
 #include "planner/scene/object_tasks.hpp"
 #include "planner/validate/detail/timed_dynamics.hpp"
 #include "planner/model/kinematics.hpp"
@@ -19,20 +19,12 @@ std::string at(std::size_t segment, std::size_t config) {
 }
 
 std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", v);
-  return text;
-}
-
-// How far apart two object poses are: translation (m) or rotation (rad), the larger.
-double objectDifference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
-  return std::max((a.translation() - b.translation()).norm(),
-                  Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle());
+  return formatNumber(v, 3);
 }
 
 // The largest difference between two system configurations: joints and the object's pose.
 double difference(const SystemConfig& a, const SystemConfig& b) {
-  double d = objectDifference(a.object, b.object);
+  double d = poseDifference(a.object, b.object);
   for (std::size_t i = 0; i < a.arms.size() && i < b.arms.size(); ++i)
     if (a.arms[i].size() == b.arms[i].size()) d = std::max(d, (a.arms[i] - b.arms[i]).cwiseAbs().maxCoeff());
   return d;
@@ -319,7 +311,7 @@ struct SegmentChecks {
         k.problemAt(Kind::JointLimits, si, ci, "arm '" + k.cell.arms[a].name + "' is outside its joint limits",
                     {k.cell.arms[a].name});
     if (seg.kind == PathSegment::Kind::Transit) {
-      const double moved = objectDifference(seg.configs.front().object, q.object);
+      const double moved = poseDifference(seg.configs.front().object, q.object);
       if (moved > k.options.meet_tolerance)
         k.problemAt(Kind::ObjectMoves, si, ci,
                     "the object moves (by " + number(moved) + ") in a transit path, where no arm carries it");
@@ -522,7 +514,7 @@ void checkRunEnds(const Workcell& cell, const ManipulationPath& path, const std:
   rests[static_cast<std::size_t>(runs.back().object)].X_WO = path.segments.back().configs.back().object;
   const std::vector<ObjectRest> goal = goalRests(cell);
   for (int o = 0; o < cell.objectCount(); ++o) {
-    const double d = objectDifference(rests[static_cast<std::size_t>(o)].X_WO, goal[static_cast<std::size_t>(o)].X_WO);
+    const double d = poseDifference(rests[static_cast<std::size_t>(o)].X_WO, goal[static_cast<std::size_t>(o)].X_WO);
     if (d > options.meet_tolerance)
       k.problem(Kind::Endpoints, "object '" + cell.movable(o).name + "' ends " + number(d) +
                                      " away from where the scene's goal has it");
