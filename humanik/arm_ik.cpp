@@ -1,5 +1,7 @@
 #include "humanik/arm_ik.hpp"
 
+#include "humanik/posture.hpp"
+
 #include <algorithm>
 
 #include <cmath>
@@ -145,9 +147,9 @@ ArmChain::ArmChain(const planner::KinematicModel& model, Side side_) : side(side
   }
   hand_link = model.joint(joint_index[6]).child_link;
   const std::vector<int> chain = model.chainTo(hand_link);
-  if (chain.size() < 7 || chain.size() > 8)
+  if (chain.size() < 7)
     planner::fail("humanik: the ", toString(side), " hand of ", model.source(), " is moved by ", chain.size(),
-                  " joints; expected the 7 arm joints and at most one chair joint before them");
+                  " joints; expected the 7 arm joints (and the chair's and trunk's before them)");
   const std::size_t off = chain.size() - 7;
   for (int k = 0; k < 7; ++k)
     if (chain[off + static_cast<std::size_t>(k)] != q_index[static_cast<std::size_t>(k)])
@@ -159,18 +161,22 @@ ArmChain::ArmChain(const planner::KinematicModel& model, Side side_) : side(side
   planner::forwardKinematics(model, data, Eigen::VectorXd::Zero(model.nq()));
   const int shoulder_link = model.joint(joint_index[0]).child_link;
   const Eigen::Isometry3d X_BS = data.X_WL[static_cast<std::size_t>(shoulder_link)];
-  if (off == 1) {
-    chair_q = chain[0];
-    const planner::Joint& chair = model.jointOfQ(chair_q);
-    if (chair.type == planner::JointType::Prismatic)
-      planner::fail("humanik: joint '", chair.name, "' before the ", toString(side),
-                    " arm must be revolute (the chair)");
-    X_BJ = data.X_WL[static_cast<std::size_t>(chair.child_link)];
-    chair_axis = chair.axis;
-  } else {
-    X_BJ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_B_prev = Eigen::Isometry3d::Identity();
+  for (std::size_t k = 0; k < off; ++k) {
+    const planner::Joint& J = model.jointOfQ(chain[k]);
+    if (J.type != planner::JointType::Revolute)
+      planner::fail("humanik: joint '", J.name, "' before the ", toString(side), " arm is ",
+                    planner::toString(J.type), ", expected revolute (the chair, the trunk)");
+    const Eigen::Isometry3d X_BC = data.X_WL[static_cast<std::size_t>(J.child_link)];
+    body.push_back({chain[k], X_B_prev.inverse() * X_BC, J.axis});
+    X_B_prev = X_BC;
   }
-  X_JS = X_BJ.inverse() * X_BS;
+  if (!body.empty()) {
+    chair_q = body.front().q;
+    chair_axis = body.front().axis;
+    X_BJ = body.front().X_prev_child;
+  }
+  X_JS = X_B_prev.inverse() * X_BS;
 
   // Structure: axes and joint centres in S at zero.
   const Eigen::Matrix3d R_SB = X_BS.linear().transpose();
@@ -199,11 +205,20 @@ ArmChain::ArmChain(const planner::KinematicModel& model, Side side_) : side(side
                   " does not hang straight down at zero with the elbow, forearm axis and wrist centre on one line");
 }
 
+Eigen::Isometry3d ArmChain::shoulderPose(const Eigen::VectorXd& q) const {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  for (const BodyJoint& b : body) {
+    Eigen::Isometry3d R = Eigen::Isometry3d::Identity();
+    R.linear() = Eigen::AngleAxisd(q.size() > b.q ? q[b.q] : 0.0, b.axis).toRotationMatrix();
+    X = X * b.X_prev_child * R;
+  }
+  return X * X_JS;
+}
+
 Eigen::Isometry3d ArmChain::shoulderPose(double chair_angle) const {
-  if (chair_q < 0) return X_BJ * X_JS;
-  Eigen::Isometry3d R = Eigen::Isometry3d::Identity();
-  R.linear() = Eigen::AngleAxisd(chair_angle, chair_axis).toRotationMatrix();
-  return X_BJ * R * X_JS;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(body.empty() ? 0 : chair_q + 1);
+  if (chair_q >= 0) q[chair_q] = chair_angle;
+  return shoulderPose(q);
 }
 
 ArmAngles ArmChain::anglesOf(const Eigen::VectorXd& q) const {
@@ -428,6 +443,10 @@ ArmIk::ArmIk(planner::KinematicModelPtr model, const std::string& frame)
   if (!X_SH.linear().isIdentity(1e-9))
     planner::fail("humanik: the ", toString(chain_.side), " hand link of ", model_->source(),
                   " must have the shoulder frame's axes at zero");
+  // A whole figure (both arms, on a chair) turns, leans and looks as the object moves.
+  if (model_->findJoint("chair_swivel") && model_->findJoint("left_wrist_deviation") &&
+      model_->findJoint("right_wrist_deviation"))
+    posture_ = std::make_shared<FigurePosture>(model_);
 }
 
 double ArmIk::swivelOf(const ArmAngles& q) const {
@@ -589,8 +608,7 @@ IkResult ArmIk::toResult(const ArmSolution& s, const Eigen::VectorXd& base, cons
 }
 
 IkResult ArmIk::run(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& base, const Eigen::VectorXd* prev) const {
-  const double chair = chain_.chair_q >= 0 ? base[chain_.chair_q] : 0.0;
-  const Eigen::Isometry3d X_ST = chain_.shoulderPose(chair).inverse() * X_BT;
+  const Eigen::Isometry3d X_ST = chain_.shoulderPose(base).inverse() * X_BT;
   ArmAngles previous;
   if (prev) previous = chain_.anglesOf(*prev);
   const ArmSolution s = solveArm(X_ST * X_HT_.inverse(), prev ? &previous : nullptr);
@@ -615,6 +633,10 @@ IkResult ArmIk::track(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q_pr
   if (q_prev.size() != model_->nq())
     planner::fail("humanik: q_prev has ", q_prev.size(), " values, the model ", model_->nq());
   return run(X_BT, q_prev, &q_prev);
+}
+
+planner::BodyPosturePtr ArmIk::bodyPosture() const {
+  return posture_;
 }
 
 }  // namespace humanik

@@ -19,6 +19,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <string>
+#include <vector>
 
 #include "planner/ik/ik_solver.hpp"
 
@@ -39,16 +40,27 @@ struct ArmChain {
 
   Side side;
   std::array<int, 7> q_index{};  ///< indices of the seven joints in the model's q
-  int chair_q = -1;              ///< q index of the chair swivel (-1: no chair)
+  /// A joint between the root and the shoulder (the chair's swivel, the trunk's bends): its q
+  /// index, its child frame at zero in the previous one's (the root's for the first), its axis.
+  struct BodyJoint {
+    int q = -1;
+    Eigen::Isometry3d X_prev_child = Eigen::Isometry3d::Identity();
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  };
+  std::vector<BodyJoint> body;   ///< root to shoulder, in order
+  int chair_q = -1;              ///< q index of the first of them, the chair swivel (-1: none)
   Eigen::Vector3d chair_axis = Eigen::Vector3d::UnitZ();
   Eigen::Isometry3d X_BJ = Eigen::Isometry3d::Identity();  ///< chair joint frame in the root
-  Eigen::Isometry3d X_JS = Eigen::Isometry3d::Identity();  ///< shoulder frame in the chair frame
+  Eigen::Isometry3d X_JS = Eigen::Isometry3d::Identity();  ///< shoulder frame in the last body joint's frame
   double upper_arm = 0.0;                                  ///< shoulder to elbow, m
   double forearm = 0.0;                                    ///< elbow to wrist centre, m
   int hand_link = -1;                                      ///< the link after wrist deviation
   ArmAngles lower, upper;                                  ///< joint limits
 
-  /// The shoulder frame S in the model's root frame for a chair angle.
+  /// The shoulder frame S in the model's root frame for a configuration (its chair and trunk
+  /// joints; a shorter vector leaves the missing ones at zero).
+  Eigen::Isometry3d shoulderPose(const Eigen::VectorXd& q) const;
+  /// The same with the chair at an angle and the trunk upright.
   Eigen::Isometry3d shoulderPose(double chair_angle) const;
   /// Pose of the hand link in S (exact forward kinematics of the seven joints).
   Eigen::Isometry3d handPose(const ArmAngles& q) const;
@@ -96,6 +108,9 @@ class ArmIk : public planner::IkSolver {
   /// on the same Euler branch, so the arm moves continuously along a path.
   planner::IkResult track(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q_prev) const override;
   std::string method() const override { return "humanik"; }
+  /// The figure's chair, trunk and head following the object (posture.hpp), made on first use
+  /// and shared by the copies of this solver's answer.
+  planner::BodyPosturePtr bodyPosture() const override;
   /// The seven arm joints (the chair's angle comes from `rest`).
   std::vector<int> movedJoints() const override;
 
@@ -119,6 +134,7 @@ class ArmIk : public planner::IkSolver {
 
   ArmChain chain_;
   Eigen::Isometry3d X_HT_ = Eigen::Isometry3d::Identity();
+  planner::BodyPosturePtr posture_;
 };
 
 }  // namespace humanik

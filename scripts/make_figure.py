@@ -437,10 +437,16 @@ ROM = {
     "wrist_deviation": (-20, 30),       # radial 20, ulnar 30
     "mcp": (0, 90), "pip": (0, 100), "dip": (0, 90), "finger_abduction": (-10, 20),
     "thumb_cmc_abduction": (0, 70), "thumb_cmc_flexion": (-15, 45), "thumb_mcp": (0, 50), "thumb_ip": (-10, 80),
+    # Trunk and neck (AAOS 1965): thoracolumbar flexion 80, extension 25, lateral bending 35 each
+    # way; cervical flexion 45, extension 45, rotation 60 each way.
+    "trunk_flexion": (-25, 80), "trunk_lateral": (-35, 35),
+    "neck_rotation": (-60, 60), "neck_flexion": (-45, 45),
 }
 # Nominal actuator limits for dynamics (not from a source: round values of adult strength).
-EFFORT = {"shoulder": 60.0, "elbow": 50.0, "forearm": 8.0, "wrist": 10.0, "finger": 2.0, "chair": 20.0}
-VELOCITY = {"shoulder": 6.0, "elbow": 8.0, "forearm": 10.0, "wrist": 10.0, "finger": 10.0, "chair": 3.0}
+EFFORT = {"shoulder": 60.0, "elbow": 50.0, "forearm": 8.0, "wrist": 10.0, "finger": 2.0, "chair": 20.0,
+          "trunk": 150.0, "neck": 20.0}
+VELOCITY = {"shoulder": 6.0, "elbow": 8.0, "forearm": 10.0, "wrist": 10.0, "finger": 10.0, "chair": 3.0,
+            "trunk": 2.0, "neck": 4.0}
 
 SKIN = (0.87, 0.69, 0.58, 1)
 
@@ -579,7 +585,12 @@ def figure(variant, stature, body_mass, shirt, trousers, hair, note):
     torso_geom = mesh(torso, "torso")
     u.link("torso", torso_mass, [(torso_geom, "shirt"), (mesh(neck, "neck"), "skin")],
            [(torso_geom, [0, 0, 0], [0, 0, 0])])
-    u.joint("lumbar", "fixed", "pelvis", "torso", [0, 0, lt])
+    # The trunk bends at the lumbar spine (navel height): flexion (forward, about y), then lateral
+    # bending (to the right positive, about the bent frame's x).
+    trunk = lambda k: (ROM[k][0], ROM[k][1], VELOCITY["trunk"], EFFORT["trunk"])
+    u.link("lumbar_link", None)
+    u.joint("trunk_flexion", "revolute", "pelvis", "lumbar_link", [0, 0, lt], None, [0, 1, 0], trunk("trunk_flexion"))
+    u.joint("trunk_lateral", "revolute", "lumbar_link", "torso", [0, 0, 0], None, [1, 0, 0], trunk("trunk_lateral"))
     u.link("chest", None)
     u.joint("chest_frame", "fixed", "torso", "chest", [hd * 0.95, 0, mt + 0.5 * ut])
 
@@ -616,11 +627,16 @@ def figure(variant, stature, body_mass, shirt, trousers, hair, note):
             q[2] = limit + (q[2] - limit) * 0.08
         return q
     hair_m = ellipsoid(add(hc, [-0.006, 0, 0.006]), [0.101, 0.081, 0.121], 30, 20, deform=cap)
+    head_geom = mesh(head, "head")   # drawn and checked: worn glasses rest on its nose and ears
     u.link("head", (M["head"], [0.01, 0, hl * (1 - d["com"]["head"] / 100)], inertia_of("head")),
-           [(mesh(head, "head"), "skin"), (mesh(hair_m, "hair"), "hair"), (mesh(eyes, "eyes"), "eye")],
-           [(sphere_geom(0.095), hc, [0, 0, 0])])
-    neck_xyz = [0, 0, torso_len]
-    u.joint("neck", "fixed", "torso", "head", neck_xyz)
+           [(head_geom, "skin"), (mesh(hair_m, "hair"), "hair"), (mesh(eyes, "eyes"), "eye")],
+           [(head_geom, [0, 0, 0], [0, 0, 0])])
+    # The neck turns (rotation about z, to the left positive), then nods (flexion about the turned
+    # y, chin down positive), at the seventh cervical vertebra's height.
+    neck = lambda k: (ROM[k][0], ROM[k][1], VELOCITY["neck"], EFFORT["neck"])
+    u.link("neck_link", None)
+    u.joint("neck_rotation", "revolute", "torso", "neck_link", [0, 0, torso_len], None, [0, 0, 1], neck("neck_rotation"))
+    u.joint("neck_flexion", "revolute", "neck_link", "head", [0, 0, 0], None, [0, 1, 0], neck("neck_flexion"))
     for nm, p in (("eyes", mul(add(eye_pts["left"], eye_pts["right"]), 0.5)), ("left_eye", eye_pts["left"]),
                   ("right_eye", eye_pts["right"])):
         u.link(nm, None)
@@ -799,10 +815,18 @@ def props():
     for side in (1, -1):
         g.extend(torus([0, side * 0.032, 0], 0.024, 0.0025, Rf, 24, 5, sx=0.75, sy=1.0))
         g.extend(ellipsoid([0, side * 0.032, 0], [0.0012, 0.023, 0.0175], 14, 6))   # lens
-        g.extend(loft([-0.002, side * 0.056, 0.006], [-0.13, side * 0.062, 0.0], [(0, 0.0022, 0.003), (1, 0.002, 0.0025)],
+        # Hinge, then the temple: out past the temple of the head, back over the ear's root and
+        # down behind the ear (a 50th-percentile head: ears 0.16 m apart, 0.11 m behind the lenses).
+        g.extend(loft([0.0, side * 0.054, 0.006], [-0.006, side * 0.064, 0.006], [(0, 0.0022, 0.003), (1, 0.0022, 0.003)],
                       [0, 0, 1], 6, 2.0))
-        g.extend(loft([-0.125, side * 0.062, 0.001], [-0.145, side * 0.060, -0.025],
+        g.extend(loft([-0.006, side * 0.064, 0.006], [-0.100, side * 0.083, 0.018],
+                      [(0, 0.0022, 0.003), (1, 0.002, 0.0025)], [0, 0, 1], 6, 2.0))
+        g.extend(loft([-0.100, side * 0.083, 0.018], [-0.124, side * 0.083, 0.018],
                       [(0, 0.002, 0.0025), (1, 0.002, 0.0025)], [0, 0, 1], 6, 2.0))
+        g.extend(loft([-0.124, side * 0.083, 0.018], [-0.140, side * 0.080, 0.002],
+                      [(0, 0.002, 0.0025), (1, 0.002, 0.0025)], [0, 0, 1], 6, 2.0))
+        # Nose pad, where the glasses rest on the nose.
+        g.extend(ellipsoid([-0.006, side * 0.010, -0.006], [0.002, 0.0035, 0.005], 8, 6))
     g.extend(loft([0, -0.010, 0.008], [0, 0.010, 0.008], [(0, 0.002, 0.003), (1, 0.002, 0.003)], [0, 0, 1], 6, 2.0))
     g.write(os.path.join(PROPS, "glasses.obj"))
     # Chess pieces: surfaces of revolution, base on z = 0.

@@ -10,6 +10,7 @@
 #include "anim/cli/commands.hpp"
 #include "anim/cli/option_table.hpp"
 #include "anim/cli/playback_options.hpp"
+#include "humanik/figure.hpp"
 #include "planner/core/error.hpp"
 #include "planner/core/format.hpp"
 #include "planner/plan3d/path_timing.hpp"
@@ -173,7 +174,7 @@ int runPlan(const Args& args) {
       status.show("  " + stage + ": " + detail + " (" + std::to_string(status.elapsed()).substr(0, 5) + " s)", true);
     };
   try {
-    cell = planner::loadSceneDocument(doc);
+    cell = planner::loadSceneDocument(doc, humanik::makeIkSolver);
     std::shared_ptr<const planner::plan3d::Plan3dProblem> problem;
     planner3d = planner::plan3d::scenePlanner(doc, cell, options, &problem);
     if (!quiet) printHeader(scene_path, *cell, problem.get());

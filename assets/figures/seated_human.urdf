@@ -177,10 +177,20 @@
       <geometry><mesh filename="meshes/m_torso.obj"/></geometry>
     </collision>
   </link>
-  <joint name="lumbar" type="fixed">
+  <link name="lumbar_link"/>
+  <joint name="trunk_flexion" type="revolute">
     <parent link="pelvis"/>
-    <child link="torso"/>
+    <child link="lumbar_link"/>
     <origin xyz="0 0 0.146453" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="-0.436332" upper="1.396263" effort="150" velocity="2"/>
+  </joint>
+  <joint name="trunk_lateral" type="revolute">
+    <parent link="lumbar_link"/>
+    <child link="torso"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+    <axis xyz="1 0 0"/>
+    <limit lower="-0.610865" upper="0.610865" effort="150" velocity="2"/>
   </joint>
   <link name="chest"/>
   <joint name="chest_frame" type="fixed">
@@ -210,14 +220,24 @@
       <material name="eye"/>
     </visual>
     <collision>
-      <origin xyz="0.02 0 0.134286" rpy="0 0 0"/>
-      <geometry><sphere radius="0.095"/></geometry>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/m_head.obj"/></geometry>
     </collision>
   </link>
-  <joint name="neck" type="fixed">
+  <link name="neck_link"/>
+  <joint name="neck_rotation" type="revolute">
     <parent link="torso"/>
-    <child link="head"/>
+    <child link="neck_link"/>
     <origin xyz="0 0 0.459966" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-1.047198" upper="1.047198" effort="20" velocity="4"/>
+  </joint>
+  <joint name="neck_flexion" type="revolute">
+    <parent link="neck_link"/>
+    <child link="head"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="-0.785398" upper="0.785398" effort="20" velocity="4"/>
   </joint>
   <link name="eyes"/>
   <joint name="eyes_frame" type="fixed">

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "planner/core/result.hpp"
+#include "planner/ik/body_posture.hpp"
 #include "planner/model/kinematic_model.hpp"
 
 namespace planner {
@@ -58,6 +59,10 @@ class IkSolver {
   /// The q indices this solver moves, ascending (every other joint keeps its `rest` value). The
   /// default: the movable joints between the model's root and the frame.
   virtual std::vector<int> movedJoints() const;
+
+  /// The joints that follow the object when this solver's frame works on it (a person's chair,
+  /// trunk and head: body_posture.hpp), or null (the default: they stay where they are).
+  virtual BodyPosturePtr bodyPosture() const { return nullptr; }
 
   const KinematicModel& model() const { return *model_; }
   const KinematicModelPtr& modelPtr() const { return model_; }

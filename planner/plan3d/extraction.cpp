@@ -149,8 +149,11 @@ std::optional<SystemConfig> PathBuilder::configOf(const GraspAssignment& g, cons
     if (samePose(linkPose(*cell.arms[a].model, kin_[a], others.arms[a], man.link), target)) continue;
     const ManipulatorIk& r = eval_.ik(at, w, near ? &near->arms[a] : nullptr);
     if (!r.ok) return std::nullopt;
+    if (std::find(moved.begin(), moved.end(), man.arm) == moved.end()) {
+      q.arms[a] = cell.arms[a].posed(q.arms[a], X_WO);  // a person's chair, trunk and head follow
+      moved.push_back(man.arm);
+    }
     copyJoints(man.joints, r.q, q.arms[a]);
-    if (std::find(moved.begin(), moved.end(), man.arm) == moved.end()) moved.push_back(man.arm);
   }
   for (int a : moved)
     if (!eval_.armFree(a, q.arms[static_cast<std::size_t>(a)], X_WO, g)) return std::nullopt;

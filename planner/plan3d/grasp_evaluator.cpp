@@ -64,7 +64,12 @@ ContactAllowance GraspEvaluator::handsOf(int a, const GraspAssignment& g) const 
 
 int GraspEvaluator::supportAt(const Eigen::Isometry3d& X_WO) const {
   const int o = problem_.cell->stateSupport(X_WO, 1e-9);
-  return o < 0 ? -1 : obstacle_body_[static_cast<std::size_t>(o)];
+  if (o >= 0) return obstacle_body_[static_cast<std::size_t>(o)];
+  // A worn object rests on the figure's link (the glasses on the head).
+  const std::string body = problem_.cell->stateRestBody(X_WO, 1e-9);
+  if (body.empty()) return -1;
+  const auto b = world_->findBody(body);
+  return b ? *b : -1;
 }
 
 bool GraspEvaluator::objectFree(ObjectCheck& at) {
@@ -89,7 +94,7 @@ const ManipulatorIk& GraspEvaluator::ik(ObjectCheck& at, const ManipulatorGrasp&
   const Eigen::Isometry3d target = cell.graspTarget(w.manipulator, w.location, at.X_WO);
   const IkResult r = near && numeric_[static_cast<std::size_t>(w.manipulator)]
                          ? m.ik->track(target, *near)
-                         : m.ik->solve(target, w.branch, cell.arms[static_cast<std::size_t>(m.arm)].home);
+                         : m.ik->solve(target, w.branch, posedHome(m.arm, at.X_WO));
   if (!r.ok()) return s;
   s.ok = true;
   s.q = r.q;
@@ -108,6 +113,7 @@ const ArmState& GraspEvaluator::arm(ObjectCheck& at, int a, const GraspAssignmen
     if (const ManipulatorGrasp* w = g.of(m)) {
       const ManipulatorIk& r = ik(at, *w, near);
       if (!r.ok) return s;
+      if (!any) s.q = posedHome(a, at.X_WO);
       copyJoints(cell.manipulator(m).joints, r.q, s.q);
       any = true;
     }
@@ -117,6 +123,11 @@ const ArmState& GraspEvaluator::arm(ObjectCheck& at, int a, const GraspAssignmen
     s.poses = home_poses_[static_cast<std::size_t>(a)];
   s.ok = checker_.armFree(a, s.poses, &at.X_WO, handsOf(a, g));
   return s;
+}
+
+Eigen::VectorXd GraspEvaluator::posedHome(int a, const Eigen::Isometry3d& X_WO) const {
+  const WorkcellArm& wa = problem_.cell->arms[static_cast<std::size_t>(a)];
+  return wa.posed(wa.home, X_WO);
 }
 
 void GraspEvaluator::place(ObjectCheck& at, const ManipulatorGrasp& w, const Eigen::VectorXd& q) {

@@ -94,6 +94,8 @@ class GraspEvaluator {
   /// Bit a set when arm a has a working manipulator in g.
   std::uint64_t workingArms(const GraspAssignment& g) const;
   ContactAllowance handsOf(int arm, const GraspAssignment& g) const;
+  /// Arm a's home with its body posture (a person's chair, trunk, head) set for the object at X_WO.
+  Eigen::VectorXd posedHome(int a, const Eigen::Isometry3d& X_WO) const;
   bool pairFree(ObjectCheck& at, int a, int b, const GraspAssignment& g);
 
   const Plan3dProblem& problem_;

@@ -21,7 +21,7 @@ ObjectSearch::ObjectSearch(GraspEvaluator& evaluator, const ObjectPotential& pot
       u_(potential),
       rng_(seed),
       stop_(stop),
-      goal_(evaluator.problem().cell->goal.config.object),
+      goal_(evaluator.problem().cell->searchGoal()),
       dp_(evaluator.problem().settings.positionStep()),
       dr_(evaluator.problem().settings.rotationStep()) {}
 
@@ -312,9 +312,35 @@ ObjectSearchResult ObjectSearch::run() {
     backtrack(path, walks);
   }
   const bool found = atGoal(path);
+  if (found && !stop_.stop() && !approach(path))
+    return finish(path, false,
+                  "the object reached the start of its approach to the wearer, but no motion grasp assignment "
+                  "carries it along the approach to the worn pose");
   return finish(path, found,
                 "RPP* found no object path along which motion grasp assignments carry the object to its goal (" +
                     std::to_string(result_.backtracks - 1) + " backtracks)");
+}
+
+// A worn goal's last stretch: straight from the search's goal (the approach's start) to the worn
+// pose in grid steps; where GL runs out, it is reset to every motion assignment holding there
+// (a regrasp), once per node.
+bool ObjectSearch::approach(Path& path) {
+  const Eigen::Isometry3d& worn = eval_.problem().cell->goal.config.object;
+  const Eigen::Vector3d a = goal_.translation(), b = worn.translation();
+  if ((b - a).norm() < 1e-12) return true;
+  const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / dp_)));
+  for (int k = 1; k <= n; ++k) {
+    Eigen::Isometry3d X = worn;
+    X.translation() = a + (b - a) * (static_cast<double>(k) / n);
+    if (step(path, X)) continue;
+    ObjectNode& here = path.back();
+    if (!here.reset.empty()) return false;
+    here.reset = eval_.holding(check(here.X_WO), false);
+    here.reset_tried = true;
+    ++result_.resets;
+    if (here.reset.empty() || !step(path, X)) return false;
+  }
+  return true;
 }
 
 }  // namespace planner::plan3d

@@ -59,6 +59,7 @@ class ObjectSearch {
   bool escape(Path& path, std::vector<Path>& walks);
   void backtrack(Path& path, const std::vector<Path>& walks);
   bool atGoal(const Path& path) const;
+  bool approach(Path& path);
   bool stuck(const Eigen::Isometry3d& X);
   Eigen::Isometry3d move(const Eigen::Isometry3d& X, int m, const Eigen::Vector3d& centre) const;
   ObjectCheck& check(const Eigen::Isometry3d& X);

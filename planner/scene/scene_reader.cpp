@@ -205,6 +205,8 @@ void readArm(Context& c, const YAML::Node& a, std::size_t i, const IkFactory& ik
   arm.end_effector = ms.front().frame;
   arm.end_effector_link = ms.front().link;
   arm.ik = ms.front().ik;
+  for (const auto& m : ms)
+    if (!arm.posture) arm.posture = m.ik->bodyPosture();
   const int index = static_cast<int>(c.cell.arms.size());
   for (auto& m : ms) {
     m.arm = index;
@@ -539,22 +541,71 @@ void readObjectsState(Context& c, const YAML::Node& node, const std::string& wha
   if (node["arms"]) readStateArms(c, node["arms"], what, state, sp);
 }
 
+// The link a worn object rests on: the frame's own, or the nearest above it with collision shapes.
+int restingLink(const KinematicModel& model, int link) {
+  for (int l = link; l >= 0; l = model.link(l).parent_link)
+    if (!model.link(l).collisions.empty()) return l;
+  return -1;
+}
+
+// `worn: {arm, frame, xyz, rpy}`: the object fixed to a frame of an arm in this state's
+// configuration (glasses on the face), resting on that frame's link.
+void readWorn(Context& c, const YAML::Node& node, const std::string& what, TaskState& state, StatePlaces& sp) {
+  const std::string w = what + " worn";
+  if (!c.r.map(node, w, {"arm", "frame", "xyz", "rpy", "approach"}, {"arm", "frame"})) return;
+  Eigen::Vector3d approach = Eigen::Vector3d::Zero();
+  if (node["approach"]) {
+    const auto v = c.r.numbers(node["approach"], w + " approach", 3);
+    if (!v) return;
+    approach = *v;
+  }
+  sp.object = sp.resting_on = c.r.place(node);
+  sp.has_pose = true;
+  const auto arm_name = c.r.text(node["arm"], w + " arm");
+  const auto frame = c.r.text(node["frame"], w + " frame");
+  const auto X_FO = c.r.inlinePose(node, w);
+  if (!arm_name || !frame || !X_FO) return;
+  const int a = c.cell.findArm(*arm_name);
+  if (a < 0) {
+    c.r.error(node["arm"], w + ": no arm '" + *arm_name + "' (arms: " + join(armNames(c.places)) + ")");
+    return;
+  }
+  const WorkcellArm& arm = c.cell.arms[static_cast<std::size_t>(a)];
+  const auto link = arm.model->findLink(*frame);
+  const int body = link ? restingLink(*arm.model, *link) : -1;
+  if (!link || body < 0) {
+    c.r.error(node["frame"], w + ": " + (link ? "frame '" + *frame + "' of arm '" + *arm_name +
+                                                     "' is on no link with collision shapes to rest on"
+                                               : "no frame '" + *frame + "' in arm '" + *arm_name + "'"));
+    return;
+  }
+  KinematicData data(*arm.model);
+  state.config.object = arm.X_WB * linkPose(*arm.model, data, state.config.arms[static_cast<std::size_t>(a)], *link) * *X_FO;
+  state.worn = Worn{a, *frame, *link, *X_FO, body, approach};
+  state.resting_on = arm.name + "/" + arm.model->link(body).name;
+}
+
 void readState(Context& c, const YAML::Node& node, const std::string& what, TaskState& state, StatePlaces& sp) {
   if (c.objects_list) return readObjectsState(c, node, what, state, sp);
   sp.state = c.r.place(node);
   const bool goal = what == "goal";
   // A mounted object's goal may say how far it turns instead of (or as well as) its pose.
   const bool turns = goal && c.cell.object.mount.mounted() && node.IsMap() && node["turned"];
-  if (!c.r.map(node, what, {"object", "resting_on", "grasps", "arms", "turned"},
-               turns ? std::vector<std::string>{} : std::vector<std::string>{"object"}))
+  const bool worn = node.IsMap() && node["worn"];
+  if (!c.r.map(node, what, {"object", "resting_on", "grasps", "arms", "turned", "worn"},
+               turns || worn ? std::vector<std::string>{} : std::vector<std::string>{"object"}))
     return;
+  if (worn && (node["object"] || node["resting_on"])) {
+    c.r.error(node["worn"], what + ": a worn object's pose and support come from `worn`; give no `object` or `resting_on`");
+    return;
+  }
   if (node["turned"] && !turns) {
     c.r.error(node["turned"], what + " turned: only a mounted object's goal says how far it turns (object mounted)");
     return;
   }
   if (turns)
     if (auto t = c.r.number(node["turned"], what + " turned (deg)")) state.turned = *t * kDeg;
-  sp.object = c.r.place(node["object"] ? node["object"] : node["turned"]);
+  sp.object = c.r.place(node["object"] ? node["object"] : node["turned"] ? node["turned"] : node["worn"]);
   sp.has_pose = static_cast<bool>(node["object"]);
   if (node["object"])
     if (auto X = c.r.pose(node["object"], what + " object")) state.config.object = *X;
@@ -563,6 +614,7 @@ void readState(Context& c, const YAML::Node& node, const std::string& what, Task
   state.config.arms.clear();
   for (const auto& arm : c.cell.arms) state.config.arms.push_back(arm.home);
   if (node["arms"]) readStateArms(c, node["arms"], what, state, sp);
+  if (worn) readWorn(c, node["worn"], what, state, sp);
 }
 
 // ---- grasps of the states ------------------------------------------------------------------
@@ -589,7 +641,8 @@ void resolveGrasp(Context& c, TaskState& state, const StatePlaces& sp, const std
   Eigen::VectorXd& q = state.config.arms[static_cast<std::size_t>(m.arm)];
   const Eigen::Isometry3d target = c.cell.graspTarget(mi, gi, state.config.object);
   const bool solve = sp.from_grasp.count(arm.name) > 0;
-  const IkResult ik = m.ik->track(target, solve ? q : arm.home);
+  if (solve) q = arm.posed(q, state.config.object);
+  const IkResult ik = m.ik->track(target, solve ? q : arm.posed(arm.home, state.config.object));
   const SourcePlace at = sp.grasps.at(name);
   if (!ik.ok()) {
     c.r.error(at, what + ": " + c.cell.describeManipulator(name) + " cannot reach grasp '" + grasp_name + "' (" + m.ik->method() +

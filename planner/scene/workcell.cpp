@@ -29,6 +29,11 @@ int MovableObject::findGrasp(const std::string& grasp) const {
   return -1;
 }
 
+Eigen::VectorXd WorkcellArm::posed(Eigen::VectorXd q, const Eigen::Isometry3d& X_WO) const {
+  if (posture) posture->apply(q, X_WB.inverse() * X_WO.translation());
+  return q;
+}
+
 int Workcell::findArm(const std::string& arm) const {
   for (std::size_t i = 0; i < arms.size(); ++i)
     if (arms[i].name == arm) return static_cast<int>(i);
@@ -68,6 +73,21 @@ int Workcell::stateSupport(const Eigen::Isometry3d& X_WO, double tolerance) cons
     if (samePose(s->config.object, X_WO, tolerance)) return findObstacle(s->resting_on);
   }
   return -1;
+}
+
+Eigen::Isometry3d Workcell::searchGoal() const {
+  Eigen::Isometry3d X = goal.config.object;
+  if (!goal.worn) return X;
+  const Eigen::Matrix3d R_WF = X.linear() * goal.worn->X_FO.linear().transpose();
+  X.translation() += R_WF * goal.worn->approach;
+  return X;
+}
+
+std::string Workcell::stateRestBody(const Eigen::Isometry3d& X_WO, double tolerance) const {
+  if (const int o = stateSupport(X_WO, tolerance); o >= 0) return obstacles[static_cast<std::size_t>(o)].name;
+  for (const TaskState* s : {&initial, &goal})
+    if (s->worn && samePose(s->config.object, X_WO, tolerance)) return s->resting_on;
+  return {};
 }
 
 int Workcell::restingSurface(const MovableObject& object, const Eigen::Isometry3d& X_WO, double height,

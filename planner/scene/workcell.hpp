@@ -32,6 +32,11 @@ struct WorkcellArm {
   IkSolverPtr ik;
   Eigen::VectorXd home;            ///< the non-obstructive configuration q_home (thesis 4.1)
   std::vector<int> manipulators;   ///< indices into Workcell::manipulators, in the scene's order
+  /// Joints that follow the object while one of the arm's manipulators works on it (a person's
+  /// chair, trunk and head), from the first of its manipulators' IK that offers them; null: none.
+  BodyPosturePtr posture;
+  /// q with the posture joints set for the object at X_WO (q itself without a posture).
+  Eigen::VectorXd posed(Eigen::VectorXd q, const Eigen::Isometry3d& X_WO) const;
 };
 
 /// A manipulator (thesis 4.1): a frame of an arm that grasps, the IK that places it and the
@@ -123,11 +128,27 @@ struct OtherObject {
   ObjectRest initial, goal;
 };
 
+/// An object worn by a figure (glasses on a face): its pose is fixed to a frame of an arm's model
+/// in the state's configuration, and it rests on that frame's link.
+struct Worn {
+  int arm = -1;
+  std::string frame;                                     ///< the link named in the scene (nose_bridge)
+  int link = -1;                                         ///< its index
+  Eigen::Isometry3d X_FO = Eigen::Isometry3d::Identity();  ///< the object in that frame
+  int body_link = -1;  ///< the link it rests on: the frame's nearest link with collision shapes
+  /// The last straight stretch of the object's way onto the wearer, as the offset of where it
+  /// starts from the worn pose, in the frame's axes (m; glasses: in front and above the face).
+  Eigen::Vector3d approach = Eigen::Vector3d::Zero();
+};
+
 /// The initial or goal state of the task.
 struct TaskState {
   SystemConfig config;
   std::map<std::string, std::string> grasps;  ///< manipulator name -> grasp location holding the object
-  std::string resting_on;                     ///< obstacle the object rests on ("" if held or free)
+  /// What the object rests on ("" if held or free): an obstacle, or for a worn object the
+  /// collision body "ARM/LINK" of the figure's link it rests on.
+  std::string resting_on;
+  std::optional<Worn> worn;  ///< set when the object is worn (then resting_on is the arm's body)
   /// A mounted object's goal: how far it turns from its initial pose about its axis (rad, signed,
   /// may exceed a turn); NaN when the goal pose alone says (the shortest turn to it).
   double turned = std::numeric_limits<double>::quiet_NaN();
@@ -157,6 +178,9 @@ struct Workcell {
     return arms.at(static_cast<std::size_t>(manipulator(manipulator_index).arm));
   }
   int findObstacle(const std::string& name) const;
+  /// Where the object's own search must bring it: the goal pose, or for a worn goal the start of
+  /// its approach (the rest of the way is the straight approach).
+  Eigen::Isometry3d searchGoal() const;
   /// Movable objects, 0 the one the task moves and k > 0 others[k - 1]: their count, the k-th,
   /// its index by name (-1 when none is so named).
   int objectCount() const { return 1 + static_cast<int>(others.size()); }
@@ -166,6 +190,9 @@ struct Workcell {
   /// has turned to), or the support of the initial or goal state when the object is there (to
   /// `tolerance` m and rad); its index, or -1.
   int stateSupport(const Eigen::Isometry3d& X_WO, double tolerance) const;
+  /// The body the object rests on at X_WO by the scene's own states, by name: an obstacle's (as
+  /// stateSupport) or a worn object's link ("person/head"); "" when none.
+  std::string stateRestBody(const Eigen::Isometry3d& X_WO, double tolerance) const;
   /// The support surface the object rests on at X_WO, or -1: its orientation one of its
   /// placements turned about the vertical (to `angle` rad), its lowest point on the surface (to
   /// `height` m), its centre of mass above the face.

@@ -294,8 +294,8 @@ struct SegmentChecks {
   // What the object rests on at X_WO: its mount, the start's or goal's support when it is there,
   // or a support face it was put down on in a placement; "" when nothing.
   std::string restingOn(const Eigen::Isometry3d& X_WO) const {
-    int o = k.cell.stateSupport(X_WO, k.options.meet_tolerance);
-    if (o < 0)
+    if (std::string body = k.cell.stateRestBody(X_WO, k.options.meet_tolerance); !body.empty()) return body;
+    int o = -1;
       if (const int f = k.cell.restingSurface(X_WO); f >= 0) o = k.cell.supports[static_cast<std::size_t>(f)].obstacle;
     return o < 0 ? std::string() : k.cell.obstacles[static_cast<std::size_t>(o)].name;
   }

@@ -27,13 +27,13 @@ std::string readFile(const std::string& path) {
   return s.str();
 }
 
-// The glasses scene with one piece of text replaced, written beside the temp files with the
-// asset paths made absolute.
+// The held-glasses test scene with one piece of text replaced, written beside the temp files
+// with the asset paths made absolute.
 std::string variant(const std::string& name, const std::string& from, const std::string& to) {
-  std::string text = readFile(testutil::sourcePath("assets/scenes/human_glasses.yaml"));
-  for (const std::string dir : {"../figures/", "../props/"}) {
+  std::string text = readFile(testutil::sourcePath("tests/data/scenes/human_glasses_held.yaml"));
+  for (const std::string dir : {"../../../assets/figures/", "../../../assets/props/"}) {
     for (std::size_t at = text.find(dir); at != std::string::npos; at = text.find(dir, at + 1))
-      text.replace(at, dir.size(), testutil::sourcePath("assets/" + dir.substr(3)));
+      text.replace(at, dir.size(), testutil::sourcePath(dir.substr(9)));
   }
   const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
@@ -56,8 +56,11 @@ int lineOf(const std::string& path, const std::string& needle) {
 TEST(HumanikCli, TheGlassesSceneIsSoundAndRenders) {
   const CliRun c = run("check " + testutil::sourcePath("assets/scenes/human_glasses.yaml"));
   ASSERT_EQ(c.status, 0) << c.out;
-  EXPECT_NE(c.out.find("seated_human 53 dof, IK humanik"), std::string::npos) << c.out;
-  EXPECT_NE(c.out.find("goal: arm 'person' reaches grasp 'right_temple_up'"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("seated_human 57 dof, IK humanik"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("goal configuration: collision-free"), std::string::npos) << c.out;
+  const CliRun held = run("check " + testutil::sourcePath("tests/data/scenes/human_glasses_held.yaml"));
+  ASSERT_EQ(held.status, 0) << held.out;
+  EXPECT_NE(held.out.find("goal: arm 'person' reaches grasp 'right_temple_up'"), std::string::npos) << held.out;
   const std::string png = temp("h.png");
   const CliRun r = run("render " + testutil::sourcePath("assets/scenes/human_glasses.yaml") + " -o " + png +
                        " --size 320x180 --quiet");
@@ -65,7 +68,7 @@ TEST(HumanikCli, TheGlassesSceneIsSoundAndRenders) {
   EXPECT_GT(std::filesystem::file_size(png), 1000u);
   const CliRun info = run("info " + testutil::sourcePath("assets/figures/seated_human.urdf"));
   EXPECT_EQ(info.status, 0) << info.out;
-  EXPECT_NE(info.out.find("53 dof, 87.000 kg"), std::string::npos) << info.out;  // 73 kg person, 14 kg chair
+  EXPECT_NE(info.out.find("57 dof, 87.000 kg"), std::string::npos) << info.out;  // 73 kg person, 14 kg chair
   EXPECT_NE(info.out.find("IK for 'left_palm': humanik (upper arm 0.2832 m, forearm 0.2703 m, on the chair's swivel)"),
             std::string::npos)
       << info.out;

@@ -35,12 +35,14 @@ double poseDistance(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
 }
 
 // A random configuration of the whole figure: arm joints inside their limits (a margin off
-// them), the chair anywhere, fingers at rest.
+// them), the chair anywhere, the trunk bent anywhere in its range, fingers at rest.
 Eigen::VectorXd randomPosture(const planner::KinematicModel& model, const ArmChain& arm, planner::Rng& rng,
                               double margin = 0.02) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq());
   for (int k = 0; k < 7; ++k) q[arm.q_index[k]] = rng.uniform(arm.lower[k] + margin, arm.upper[k] - margin);
   if (arm.chair_q >= 0) q[arm.chair_q] = rng.uniform(-M_PI, M_PI);
+  for (const auto& b : arm.body)  // the trunk bent anywhere in its range
+    if (b.q != arm.chair_q) q[b.q] = rng.uniform(model.jointOfQ(b.q).limits.lower, model.jointOfQ(b.q).limits.upper);
   return q;
 }
 
@@ -56,7 +58,7 @@ bool nearGimbalLock(const ArmAngles& q) {
 TEST(Figure, StructureMassesAndFrames) {
   for (const char* name : {"seated_human", "seated_human_female"}) {
     const auto model = figure(name);
-    EXPECT_EQ(model->nq(), 1 + 2 * (7 + 19)) << name;
+    EXPECT_EQ(model->nq(), 1 + 4 + 2 * (7 + 19)) << name;  // chair, trunk (2), neck (2), arms and hands
     for (const Side side : {Side::Right, Side::Left}) {
       const HandChain hand(*model, side);
       EXPECT_EQ(hand.dof(), 19) << name;
@@ -85,7 +87,7 @@ TEST(ArmIk, AnalyticForwardKinematicsMatchesTheUrdf) {
       const Eigen::VectorXd q = randomPosture(*model, arm, rng, 0.0);
       planner::forwardKinematics(*model, data, q);
       const Eigen::Isometry3d X_BH = data.X_WL[static_cast<std::size_t>(arm.hand_link)];
-      const Eigen::Isometry3d X_SH = arm.shoulderPose(arm.chair_q >= 0 ? q[arm.chair_q] : 0.0).inverse() * X_BH;
+      const Eigen::Isometry3d X_SH = arm.shoulderPose(q).inverse() * X_BH;
       EXPECT_LT(poseDistance(arm.handPose(arm.anglesOf(q)), X_SH), 1e-12) << toString(side) << " trial " << t;
     }
   }
@@ -395,7 +397,7 @@ TEST(Hand, ClosingStopsEachFingerAtTheObject) {
 }
 
 TEST(Hand, SceneStatesCloseTheHoldingHandOntoTheObject) {
-  const auto cell = planner::loadScene(testutil::sourcePath("assets/scenes/human_glasses.yaml"), makeIkSolver);
+  const auto cell = planner::loadScene(testutil::sourcePath("tests/data/scenes/human_glasses_held.yaml"), makeIkSolver);
   const planner::SystemConfig closed = withHandsClosed(*cell, cell->goal);
   const auto& model = *cell->arms[0].model;
   const HandChain right(model, Side::Right), left(model, Side::Left);
@@ -421,7 +423,7 @@ TEST(Figure, InertiasArePhysicalAndDynamicsAgreeWithSimbody) {
       EXPECT_GT(d.minCoeff(), 0) << name << " " << model->link(l).name;
       EXPECT_GE(d[0] + d[1], d[2] * (1 - 1e-9)) << name << " " << model->link(l).name;  // triangle inequality
     }
-    // Our recursive Newton-Euler against Simbody on the 53-joint figure.
+    // Our recursive Newton-Euler against Simbody on the 57-joint figure.
     planner::Dynamics simbody(model);
     planner::Rnea rnea(model);
     planner::Rng rng(testutil::seed(31));

@@ -1,0 +1,100 @@
+#include "humanik/posture.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planner/model/kinematics.hpp"
+
+namespace humanik {
+
+FigurePosture::FigurePosture(planner::KinematicModelPtr model, PostureOptions options)
+    : model_(std::move(model)),
+      options_(options),
+      chair_(model_),
+      right_(*model_, Side::Right),
+      left_(*model_, Side::Left) {
+  flexion_ = qOf("trunk_flexion");
+  lateral_ = qOf("trunk_lateral");
+  neck_rotation_ = qOf("neck_rotation");
+  neck_flexion_ = qOf("neck_flexion");
+  if (auto l = model_->findLink("eyes")) eyes_ = *l;
+  if (auto l = model_->findLink("head")) head_ = *l;
+  reach_ = options_.reach >= 0 ? options_.reach : right_.upper_arm + right_.forearm;
+  for (int q : {chair_.qIndex(), flexion_, lateral_, neck_rotation_, neck_flexion_})
+    if (q >= 0) joints_.push_back(q);
+  std::sort(joints_.begin(), joints_.end());
+}
+
+int FigurePosture::qOf(const char* joint) const {
+  const auto j = model_->findJoint(joint);
+  return j ? model_->joint(*j).q_index : -1;
+}
+
+double FigurePosture::clampTo(int q_index, double value) const {
+  const auto& limits = model_->jointOfQ(q_index).limits;
+  return std::clamp(value, limits.lower, limits.upper);
+}
+
+void FigurePosture::apply(Eigen::VectorXd& q, const Eigen::Vector3d& p_B) const {
+  turnChair(q, p_B);
+  lean(q, p_B);
+  look(q, p_B);
+}
+
+void FigurePosture::turnChair(Eigen::VectorXd& q, const Eigen::Vector3d& p_B) const {
+  chair_.apply(q, p_B);
+}
+
+Eigen::Vector3d FigurePosture::shoulderMidpoint(const Eigen::VectorXd& q) const {
+  return 0.5 * (right_.shoulderPose(q).translation() + left_.shoulderPose(q).translation());
+}
+
+// The smallest lean, towards the object, that brings the shoulders' midpoint within reach of it:
+// flexion for the object's forward part, lateral bending for its sideways part (bisection on
+// the lean's size, 30 halvings: well under a millidegree).
+void FigurePosture::lean(Eigen::VectorXd& q, const Eigen::Vector3d& p_B) const {
+  if (flexion_ < 0) return;
+  q[flexion_] = 0.0;
+  if (lateral_ >= 0) q[lateral_] = 0.0;
+  if ((p_B - shoulderMidpoint(q)).norm() <= reach_) return;
+  // The object's direction in the seat's frame (the chair turned), horizontal.
+  const double chair = q[chair_.qIndex()];
+  const Eigen::Vector3d d = Eigen::AngleAxisd(-chair, Eigen::Vector3d::UnitZ()) * (p_B - shoulderMidpoint(q));
+  Eigen::Vector2d u(d.x(), d.y());
+  if (u.norm() < 1e-9) return;
+  u.normalize();
+  auto set = [&](double s) {
+    q[flexion_] = clampTo(flexion_, s * u.x());
+    if (lateral_ >= 0) q[lateral_] = clampTo(lateral_, -s * u.y());  // positive bends to the right
+  };
+  double lo = 0.0, hi = M_PI / 2;
+  set(hi);
+  if ((p_B - shoulderMidpoint(q)).norm() > reach_) return;  // leaning as far as it can
+  for (int k = 0; k < 30; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    set(mid);
+    ((p_B - shoulderMidpoint(q)).norm() > reach_ ? lo : hi) = mid;
+  }
+  set(hi);
+}
+
+// The head turns (neck rotation) and nods (neck flexion) to face the object from the eyes, within
+// the neck's range; nearer than look_far it turns back towards straight ahead.
+void FigurePosture::look(Eigen::VectorXd& q, const Eigen::Vector3d& p_B) const {
+  if (neck_rotation_ < 0 || neck_flexion_ < 0 || eyes_ < 0 || head_ < 0) return;
+  q[neck_rotation_] = q[neck_flexion_] = 0.0;
+  planner::KinematicData data(*model_);
+  planner::forwardKinematics(*model_, data, q);
+  const Eigen::Isometry3d& X_BH = data.X_WL[static_cast<std::size_t>(head_)];
+  const Eigen::Vector3d eyes = data.X_WL[static_cast<std::size_t>(eyes_)].translation();
+  const Eigen::Vector3d d = X_BH.linear().transpose() * (p_B - eyes);
+  const double range = d.norm();
+  const double w = std::clamp((range - options_.look_near) / (options_.look_far - options_.look_near), 0.0, 1.0);
+  if (w <= 0.0) return;
+  const double yaw = std::atan2(d.y(), d.x());
+  const double pitch = std::atan2(-d.z(), std::hypot(d.x(), d.y()));  // positive: looking down
+  q[neck_rotation_] = clampTo(neck_rotation_, w * yaw);
+  q[neck_flexion_] = clampTo(neck_flexion_, w * pitch);
+}
+
+}  // namespace humanik

@@ -1,0 +1,208 @@
+#!/usr/bin/env python3
+"""Writes the seated person's planning examples (thesis section 4.6.3) to assets/scenes/.
+
+Run from the repository root:  python3 scripts/make_human_scenes.py
+
+- human_glasses.yaml (figure 4.8): both hands bring the glasses from the table to the face and
+  put them on; the grasp set is made of many grasp locations along both temples, from above (on
+  the table) and from the side (at the face).
+
+The scenes are deterministic text. The figure's rest posture (hands on the thighs) was solved
+with humanik's arm IK for palm poses on the thighs and is checked collision-free by
+`taskanim check`.
+"""
+import math
+import os
+
+OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "assets", "scenes")
+
+
+def fmt(v):
+    s = f"{v:.4f}".rstrip("0").rstrip(".")
+    return "0" if s in ("-0", "") else s
+
+
+def vec(v):
+    return "[" + ", ".join(fmt(x) for x in v) + "]"
+
+
+def rot(axis, a):
+    c, s = math.cos(a), math.sin(a)
+    x, y, z = axis
+    return [[c + x * x * (1 - c), x * y * (1 - c) - z * s, x * z * (1 - c) + y * s],
+            [y * x * (1 - c) + z * s, c + y * y * (1 - c), y * z * (1 - c) - x * s],
+            [z * x * (1 - c) - y * s, z * y * (1 - c) + x * s, c + z * z * (1 - c)]]
+
+
+def matmul(a, b):
+    return [[sum(a[i][k] * b[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
+
+
+def apply(R, v):
+    return [sum(R[i][k] * v[k] for k in range(3)) for i in range(3)]
+
+
+def rpy_matrix(rpy):
+    r, p, y = (math.radians(a) for a in rpy)
+    return matmul(rot([0, 0, 1], y), matmul(rot([0, 1, 0], p), rot([1, 0, 0], r)))
+
+
+def rpy_of(R):
+    p = math.asin(max(-1.0, min(1.0, -R[2][0])))
+    if abs(math.cos(p)) < 1e-9:
+        r, y = math.atan2(-R[1][2], R[1][1]), 0.0
+    else:
+        r, y = math.atan2(R[2][1], R[2][2]), math.atan2(R[1][0], R[0][0])
+    return [math.degrees(r), math.degrees(p), math.degrees(y)]
+
+
+# --- The person: the 50th-percentile man on his swivel chair, hands resting on the thighs.
+REST = {  # degrees; fingers relaxed
+    "shoulder_flexion": 6.0, "shoulder_abduction": 5.2, "shoulder_rotation": 29.2, "elbow": 50.7,
+    "forearm_rotation": 79.5, "wrist_flexion": -24.3, "wrist_deviation": 2.9,
+    "index_mcp": 10, "index_pip": 15, "middle_mcp": 12, "middle_pip": 18, "ring_mcp": 14, "ring_pip": 20,
+    "little_mcp": 16, "little_pip": 22, "thumb_cmc_abduction": 20,
+}
+SIDE_POSTURE = {"shoulder_abduction": 80, "elbow": 20, "shoulder_rotation": -20}  # thesis 4.6.3
+
+
+def posture_lines(values, indent):
+    out = []
+    for side in ("right", "left"):
+        for k, v in values.items():
+            out.append(f"{indent}{side}_{k}: {fmt(v)}")
+    return "\n".join(out)
+
+
+def person(home_comment="hands resting on the thighs"):
+    return f"""  - name: person
+    urdf: ../figures/seated_human.urdf
+    base: {{xyz: [0, 0, 0]}}
+    # Both palms are manipulators (person.right, person.left), each arm solved by humanik; the
+    # chair, trunk and head follow the object (docs/humanik.md).
+    ik: humanik
+    end_effectors:
+      - {{name: right, frame: right_palm}}
+      - {{name: left, frame: left_palm}}
+    # Rest ({home_comment}). The thesis's non-obstructive posture, arms out to the side, is
+    #   right_shoulder_abduction: 80, right_elbow: 20, right_shoulder_rotation: -20 (and left_).
+    home:
+{posture_lines(REST, "      ")}
+"""
+
+
+TABLE = """  - name: table
+    shapes:
+      - {box: [0.80, 1.20, 0.04], xyz: [0.70, 0, 0.70], color: [0.55, 0.40, 0.27]}
+      - {box: [0.05, 0.05, 0.68], xyz: [0.35, 0.55, 0.34], color: [0.35, 0.27, 0.20]}
+      - {box: [0.05, 0.05, 0.68], xyz: [0.35, -0.55, 0.34], color: [0.35, 0.27, 0.20]}
+      - {box: [0.05, 0.05, 0.68], xyz: [1.05, 0.55, 0.34], color: [0.35, 0.27, 0.20]}
+      - {box: [0.05, 0.05, 0.68], xyz: [1.05, -0.55, 0.34], color: [0.35, 0.27, 0.20]}
+"""
+FLOOR = """  - name: floor
+    shapes:
+      - {box: [4, 4, 0.02], xyz: [0.5, 0, -0.011], color: [0.78, 0.76, 0.72]}
+"""
+
+
+# --- Glasses (assets/props/glasses.obj, made by make_figure.py): frame x forward (through the
+# lenses), y to the wearer's left, z up; the temples run back from hinges at y = +-0.064.
+def temple_point(side, x):
+    """The temple's centre line at x (m, glasses frame) on side +1 (left) or -1 (right)."""
+    t = (-0.006 - x) / 0.094
+    return [x, side * (0.064 + 0.019 * t), 0.006 + 0.012 * t]
+
+
+def temple_grasps():
+    """Grasp locations along both temples: from above (the glasses unfolded on the table) and
+    from the side (fingers up, to put them on), each turned a little either way about the
+    temple. The palm frame: z out of the palm (towards the temple), x along the fingers."""
+    # Palm poses relative to the temple point, for the right side: from above, the palm 5 cm
+    # over the temple, fingers forward and in; from the side, the palm outside the temple,
+    # fingers up and forward.
+    above = ([-0.002, -0.004, 0.05], rpy_matrix([180, 15, 30]))
+    side = ([0.002, -0.03, 0.018], rpy_matrix([-90, -75, 30]))
+    out = []
+    for s, sname in ((-1, "right"), (1, "left")):
+        slant = math.atan2(0.019, 0.094) * -s   # the temple turns outwards as it runs back
+        for kind, (offset, R0) in (("top", above), ("side", side)):
+            for i, x in enumerate([-0.02, -0.035, -0.05, -0.065, -0.08]):
+                for turn in (-20, 0, 20):
+                    off = offset if s < 0 else [offset[0], -offset[1], offset[2]]
+                    R = R0 if s < 0 else mirror(R0)
+                    Rt = rot([0, 0, 1], slant + math.radians(turn) * (1 if kind == "top" else 0))
+                    Rx = rot([1, 0, 0], math.radians(turn) * s) if kind == "side" else [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
+                    p = temple_point(s, x)
+                    pos = [p[k] + apply(Rt, off)[k] for k in range(3)]
+                    Rg = matmul(Rt, matmul(Rx, R))
+                    hand = "pinch" if kind == "top" else "two-finger"
+                    out.append((f"{sname}_{kind}_{i}{'' if turn == 0 else ('p' if turn > 0 else 'm')}", pos, rpy_of(Rg), hand))
+    return out
+
+
+def mirror(R):
+    """The mirror image (y -> -y) of a hand orientation: conjugate by diag(1, -1, 1) and flip
+    the palm's y axis so that the frame stays right-handed (a left palm)."""
+    M = [[1, 0, 0], [0, -1, 0], [0, 0, 1]]
+    return matmul(matmul(M, R), M)
+
+
+def glasses():
+    grasps = temple_grasps()
+    lines = "\n".join(f"    - {{name: {n}, xyz: {vec(p)}, rpy: {vec(r)}, hand: {h}}}" for n, p, r, h in grasps)
+    return f"""# The seated person puts on a pair of glasses (thesis section 4.6.3, figure 4.8): both hands bring
+# them from the table to the face, changing grasp on the way (one hand always holding), set them
+# on the nose and ears, and go back to rest on the thighs.
+# Written by scripts/make_human_scenes.py. Format: docs/formats.md. Lengths in metres, angles in degrees.
+name: human_glasses
+
+arms:
+{person()}
+object:
+  name: glasses
+  mass: 0.03
+  shapes:
+    - {{mesh: ../props/glasses.obj, color: [0.12, 0.12, 0.14]}}
+  # {len(grasps)} grasp locations along the temples (5 points per temple, from above and from the
+  # side, each turned -20, 0 and 20 deg); `hand` says how the fingers close (docs/humanik.md).
+  grasps:
+{lines}
+  placements:
+    - {{name: unfolded, rpy: [0, 0, 0]}}
+
+obstacles:
+{TABLE}{FLOOR}
+initial:
+  object: {{xyz: [0.42, 0.0, 0.7475]}}
+  resting_on: table
+
+# Worn: the lenses 15 mm in front of the eyes, the nose pads on the nose, the temples over the
+# ears; the hands back at rest. The glasses come in from 8 cm in front and 4.5 cm above, so that
+# the temples pass over the ears.
+goal:
+  worn: {{arm: person, frame: nose_bridge, xyz: {vec(WORN)}, approach: [0.08, 0, 0.045]}}
+
+plan3d:
+  workspace: {{min: [-0.1, -0.6, 0.6], max: [0.8, 0.6, 1.5]}}
+  payload: {{person.right: 3.0, person.left: 3.0}}
+  grasp_classes:
+    - {{name: one hand, manipulators: [person.right, person.left], working: 1}}
+    - {{name: two hands, manipulators: [person.right, person.left], working: 2}}
+
+view:
+  eye: [1.75, -1.20, 1.55]
+  target: [0.25, 0.0, 0.95]
+  caption: "The seated person puts the glasses on"
+"""
+
+
+WORN = [0.0105, 0.0, 0.0]
+
+
+def main():
+    with open(os.path.join(OUT, "human_glasses.yaml"), "w") as fh:
+        fh.write(glasses())
+
+
+if __name__ == "__main__":
+    main()
