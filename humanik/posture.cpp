@@ -19,7 +19,7 @@ FigurePosture::FigurePosture(planner::KinematicModelPtr model, PostureOptions op
   neck_flexion_ = qOf("neck_flexion");
   if (auto l = model_->findLink("eyes")) eyes_ = *l;
   if (auto l = model_->findLink("head")) head_ = *l;
-  reach_ = options_.reach >= 0 ? options_.reach : right_.upper_arm + right_.forearm;
+  reach_ = options_.reach >= 0 ? options_.reach : right_.upper_arm + right_.forearm + 0.1;
   for (int q : {chair_.qIndex(), flexion_, lateral_, neck_rotation_, neck_flexion_})
     if (q >= 0) joints_.push_back(q);
   std::sort(joints_.begin(), joints_.end());

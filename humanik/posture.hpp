@@ -18,7 +18,7 @@ namespace humanik {
 
 struct PostureOptions {
   /// Distance from the midpoint between the shoulders within which the object is reached
-  /// without leaning (m); < 0: the upper arm plus the forearm of the model.
+  /// without leaning (m); < 0: the upper arm plus the forearm of the model plus 0.1 m (a hand).
   double reach = -1.0;
   /// The head looks at objects farther than `look_far` from the eyes, straight ahead at those
   /// nearer than `look_near` (the glasses at the face), blended between (m).

@@ -91,13 +91,15 @@ def person(home_comment="hands resting on the thighs"):
 """
 
 
+# The table's near edge 0.38 m in front of the swivel axis: the hands resting on the thighs are
+# clear of its underside and can rise past its edge.
 TABLE = """  - name: table
     shapes:
-      - {box: [0.80, 1.20, 0.04], xyz: [0.70, 0, 0.70], color: [0.55, 0.40, 0.27]}
-      - {box: [0.05, 0.05, 0.68], xyz: [0.35, 0.55, 0.34], color: [0.35, 0.27, 0.20]}
-      - {box: [0.05, 0.05, 0.68], xyz: [0.35, -0.55, 0.34], color: [0.35, 0.27, 0.20]}
-      - {box: [0.05, 0.05, 0.68], xyz: [1.05, 0.55, 0.34], color: [0.35, 0.27, 0.20]}
-      - {box: [0.05, 0.05, 0.68], xyz: [1.05, -0.55, 0.34], color: [0.35, 0.27, 0.20]}
+      - {box: [0.80, 1.20, 0.04], xyz: [0.78, 0, 0.70], color: [0.55, 0.40, 0.27]}
+      - {box: [0.05, 0.05, 0.68], xyz: [0.43, 0.55, 0.34], color: [0.35, 0.27, 0.20]}
+      - {box: [0.05, 0.05, 0.68], xyz: [0.43, -0.55, 0.34], color: [0.35, 0.27, 0.20]}
+      - {box: [0.05, 0.05, 0.68], xyz: [1.13, 0.55, 0.34], color: [0.35, 0.27, 0.20]}
+      - {box: [0.05, 0.05, 0.68], xyz: [1.13, -0.55, 0.34], color: [0.35, 0.27, 0.20]}
 """
 FLOOR = """  - name: floor
     shapes:
@@ -173,7 +175,7 @@ object:
 obstacles:
 {TABLE}{FLOOR}
 initial:
-  object: {{xyz: [0.42, 0.0, 0.7475]}}
+  object: {{xyz: [0.48, 0.0, 0.7475]}}
   resting_on: table
 
 # Worn: the lenses 15 mm in front of the eyes, the nose pads on the nose, the temples over the

@@ -7,6 +7,8 @@
 #include "humanik/chair.hpp"
 #include "humanik/figure.hpp"
 #include "humanik/hand.hpp"
+#include "humanik/posture.hpp"
+#include "planner/plan3d/reach_motion.hpp"
 #include "humanik/reach.hpp"
 #include "planner/collision/collision_world.hpp"
 #include "planner/core/random.hpp"
@@ -448,4 +450,52 @@ TEST(Figure, InertiasArePhysicalAndDynamicsAgreeWithSimbody) {
     const double lever = 0.5 * (arm.upper_arm + arm.forearm) * std::sin(80 * kDeg);
     EXPECT_NEAR(torque, arm_mass * 9.81 * lever, 0.25 * arm_mass * 9.81 * lever) << name;
   }
+}
+
+// The figure in the planner: both palms are manipulators of one arm whose body follows the
+// object, and a person's reach goes straight (reach_motion.hpp).
+TEST(FigurePlanning, BodyFollowsTheObjectAndTheHandReachesStraight) {
+  const auto cell = planner::loadScene(testutil::sourcePath("assets/scenes/human_glasses.yaml"), makeIkSolver);
+  ASSERT_EQ(cell->manipulators.size(), 2u);
+  const planner::WorkcellArm& arm = cell->arms[0];
+  ASSERT_TRUE(arm.posture);
+  const auto& model = *arm.model;
+  const int chair = model.joint(*model.findJoint("chair_swivel")).q_index;
+  const int flexion = model.joint(*model.findJoint("trunk_flexion")).q_index;
+  const int nod = model.joint(*model.findJoint("neck_flexion")).q_index;
+  // An object to the left on the table: the chair turns to it, the head looks down at it, the
+  // trunk stays upright; far across the table the trunk leans forward.
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(0.45, 0.25, 0.75);
+  const Eigen::VectorXd near = arm.posed(arm.home, X);
+  EXPECT_NEAR(near[chair], std::atan2(0.25, 0.45), 0.05);
+  EXPECT_GT(near[nod], 0.3);
+  EXPECT_EQ(near[flexion], 0.0);
+  X.translation() = Eigen::Vector3d(0.85, 0.0, 0.75);
+  const Eigen::VectorXd far = arm.posed(arm.home, X);
+  EXPECT_GT(far[flexion], 0.1);
+  const humanik::FigurePosture& posture = dynamic_cast<const humanik::FigurePosture&>(*arm.posture);
+  EXPECT_NEAR((X.translation() - posture.shoulderMidpoint(far)).norm(), posture.reach(), 1e-6);
+  // The right hand from rest to a point above the table: straight, no joint turning back.
+  planner::SystemConfig a = cell->initial.config, b = a;
+  const auto& right = cell->manipulators[0];
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(0.40, -0.15, 0.95);
+  const planner::IkResult r = right.ik->solve(T, 0, a.arms[0]);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  planner::copyJoints(right.joints, r.q, b.arms[0]);
+  const auto reach = planner::plan3d::straightReach(*cell, a, b);
+  ASSERT_TRUE(reach);
+  EXPECT_EQ(reach->back().arms[0], b.arms[0]);
+  const auto measures = planner::plan3d::measureHands(*cell, *reach);
+  ASSERT_EQ(measures.size(), 1u);
+  EXPECT_LT(measures[0].ratio(), 1.05);
+  EXPECT_LE(measures[0].reversals, 1);
+  // An arc over the table's edge is longer, still gentle.
+  const auto arc = planner::plan3d::straightReach(*cell, a, b, 0.1);
+  ASSERT_TRUE(arc);
+  const double ratio = planner::plan3d::measureHands(*cell, *arc)[0].ratio();
+  EXPECT_GT(ratio, measures[0].ratio());
+  EXPECT_LT(ratio, 1.5);
 }
