@@ -171,11 +171,7 @@ ArmChain::ArmChain(const planner::KinematicModel& model, Side side_) : side(side
     body.push_back({chain[k], X_B_prev.inverse() * X_BC, J.axis});
     X_B_prev = X_BC;
   }
-  if (!body.empty()) {
-    chair_q = body.front().q;
-    chair_axis = body.front().axis;
-    X_BJ = body.front().X_prev_child;
-  }
+  if (!body.empty()) chair_q = body.front().q;
   X_JS = X_B_prev.inverse() * X_BS;
 
   // Structure: axes and joint centres in S at zero.

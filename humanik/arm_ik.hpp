@@ -49,8 +49,6 @@ struct ArmChain {
   };
   std::vector<BodyJoint> body;   ///< root to shoulder, in order
   int chair_q = -1;              ///< q index of the first of them, the chair swivel (-1: none)
-  Eigen::Vector3d chair_axis = Eigen::Vector3d::UnitZ();
-  Eigen::Isometry3d X_BJ = Eigen::Isometry3d::Identity();  ///< chair joint frame in the root
   Eigen::Isometry3d X_JS = Eigen::Isometry3d::Identity();  ///< shoulder frame in the last body joint's frame
   double upper_arm = 0.0;                                  ///< shoulder to elbow, m
   double forearm = 0.0;                                    ///< elbow to wrist centre, m
@@ -108,8 +106,8 @@ class ArmIk : public planner::IkSolver {
   /// on the same Euler branch, so the arm moves continuously along a path.
   planner::IkResult track(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q_prev) const override;
   std::string method() const override { return "humanik"; }
-  /// The figure's chair, trunk and head following the object (posture.hpp), made on first use
-  /// and shared by the copies of this solver's answer.
+  /// The figure's chair, trunk and head following the object (posture.hpp) when the model is a
+  /// whole figure (both arms on a chair); null otherwise.
   planner::BodyPosturePtr bodyPosture() const override;
   /// The seven arm joints (the chair's angle comes from `rest`).
   std::vector<int> movedJoints() const override;

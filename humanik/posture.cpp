@@ -56,10 +56,10 @@ void FigurePosture::lean(Eigen::VectorXd& q, const Eigen::Vector3d& p_B) const {
   if (flexion_ < 0) return;
   q[flexion_] = 0.0;
   if (lateral_ >= 0) q[lateral_] = 0.0;
-  if ((p_B - shoulderMidpoint(q)).norm() <= reach_) return;
+  const Eigen::Vector3d upright = p_B - shoulderMidpoint(q);
+  if (upright.norm() <= reach_) return;
   // The object's direction in the seat's frame (the chair turned), horizontal.
-  const double chair = q[chair_.qIndex()];
-  const Eigen::Vector3d d = Eigen::AngleAxisd(-chair, Eigen::Vector3d::UnitZ()) * (p_B - shoulderMidpoint(q));
+  const Eigen::Vector3d d = Eigen::AngleAxisd(-q[chair_.qIndex()], Eigen::Vector3d::UnitZ()) * upright;
   Eigen::Vector2d u(d.x(), d.y());
   if (u.norm() < 1e-9) return;
   u.normalize();

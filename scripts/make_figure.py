@@ -451,6 +451,12 @@ VELOCITY = {"shoulder": 6.0, "elbow": 8.0, "forearm": 10.0, "wrist": 10.0, "fing
 SKIN = (0.87, 0.69, 0.58, 1)
 
 
+def lim(key, kind):
+    """A joint's URDF limits: its range of motion (ROM, degrees) and its kind's speed and effort."""
+    lo, hi = ROM[key]
+    return (lo, hi, VELOCITY[kind], EFFORT[kind])
+
+
 def figure(variant, stature, body_mass, shirt, trousers, hair, note):
     d = DELEVA[variant]
     s = stature / (d["stature"] / 1000.0)   # metres per de Leva millimetre-metre
@@ -587,10 +593,9 @@ def figure(variant, stature, body_mass, shirt, trousers, hair, note):
            [(torso_geom, [0, 0, 0], [0, 0, 0])])
     # The trunk bends at the lumbar spine (navel height): flexion (forward, about y), then lateral
     # bending (to the right positive, about the bent frame's x).
-    trunk = lambda k: (ROM[k][0], ROM[k][1], VELOCITY["trunk"], EFFORT["trunk"])
     u.link("lumbar_link", None)
-    u.joint("trunk_flexion", "revolute", "pelvis", "lumbar_link", [0, 0, lt], None, [0, 1, 0], trunk("trunk_flexion"))
-    u.joint("trunk_lateral", "revolute", "lumbar_link", "torso", [0, 0, 0], None, [1, 0, 0], trunk("trunk_lateral"))
+    u.joint("trunk_flexion", "revolute", "pelvis", "lumbar_link", [0, 0, lt], None, [0, 1, 0], lim("trunk_flexion", "trunk"))
+    u.joint("trunk_lateral", "revolute", "lumbar_link", "torso", [0, 0, 0], None, [1, 0, 0], lim("trunk_lateral", "trunk"))
     u.link("chest", None)
     u.joint("chest_frame", "fixed", "torso", "chest", [hd * 0.95, 0, mt + 0.5 * ut])
 
@@ -633,10 +638,9 @@ def figure(variant, stature, body_mass, shirt, trousers, hair, note):
            [(head_geom, [0, 0, 0], [0, 0, 0])])
     # The neck turns (rotation about z, to the left positive), then nods (flexion about the turned
     # y, chin down positive), at the seventh cervical vertebra's height.
-    neck = lambda k: (ROM[k][0], ROM[k][1], VELOCITY["neck"], EFFORT["neck"])
     u.link("neck_link", None)
-    u.joint("neck_rotation", "revolute", "torso", "neck_link", [0, 0, torso_len], None, [0, 0, 1], neck("neck_rotation"))
-    u.joint("neck_flexion", "revolute", "neck_link", "head", [0, 0, 0], None, [0, 1, 0], neck("neck_flexion"))
+    u.joint("neck_rotation", "revolute", "torso", "neck_link", [0, 0, torso_len], None, [0, 0, 1], lim("neck_rotation", "neck"))
+    u.joint("neck_flexion", "revolute", "neck_link", "head", [0, 0, 0], None, [0, 1, 0], lim("neck_flexion", "neck"))
     for nm, p in (("eyes", mul(add(eye_pts["left"], eye_pts["right"]), 0.5)), ("left_eye", eye_pts["left"]),
                   ("right_eye", eye_pts["right"])):
         u.link(nm, None)
@@ -688,9 +692,6 @@ def figure(variant, stature, body_mass, shirt, trousers, hair, note):
                     out.append((geom, xyz, rpy))
             return out
 
-        def lim(key, kind):
-            lo, hi = ROM[key]
-            return (lo, hi, VELOCITY[kind], EFFORT[kind])
         n = side
         sh = [sjc[0], -sjc_y, sjc[2]]
         u.link(f"{n}_shoulder_flexion_link", None)

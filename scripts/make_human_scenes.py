@@ -14,46 +14,20 @@ with humanik's arm IK for palm poses on the thighs and is checked collision-free
 import math
 import os
 
+from make_figure import matmul, matvec, mirror_rot, rot_axis, rpy_of
+from make_plan3d_scenes import fmt, vec
+
 OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "assets", "scenes")
 
 
-def fmt(v):
-    s = f"{v:.4f}".rstrip("0").rstrip(".")
-    return "0" if s in ("-0", "") else s
-
-
-def vec(v):
-    return "[" + ", ".join(fmt(x) for x in v) + "]"
-
-
-def rot(axis, a):
-    c, s = math.cos(a), math.sin(a)
-    x, y, z = axis
-    return [[c + x * x * (1 - c), x * y * (1 - c) - z * s, x * z * (1 - c) + y * s],
-            [y * x * (1 - c) + z * s, c + y * y * (1 - c), y * z * (1 - c) - x * s],
-            [z * x * (1 - c) - y * s, z * y * (1 - c) + x * s, c + z * z * (1 - c)]]
-
-
-def matmul(a, b):
-    return [[sum(a[i][k] * b[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
-
-
-def apply(R, v):
-    return [sum(R[i][k] * v[k] for k in range(3)) for i in range(3)]
-
-
 def rpy_matrix(rpy):
+    """URDF's R = Rz(yaw) Ry(pitch) Rx(roll), from degrees."""
     r, p, y = (math.radians(a) for a in rpy)
-    return matmul(rot([0, 0, 1], y), matmul(rot([0, 1, 0], p), rot([1, 0, 0], r)))
+    return matmul(rot_axis([0, 0, 1], y), matmul(rot_axis([0, 1, 0], p), rot_axis([1, 0, 0], r)))
 
 
-def rpy_of(R):
-    p = math.asin(max(-1.0, min(1.0, -R[2][0])))
-    if abs(math.cos(p)) < 1e-9:
-        r, y = math.atan2(-R[1][2], R[1][1]), 0.0
-    else:
-        r, y = math.atan2(R[2][1], R[2][2]), math.atan2(R[1][0], R[0][0])
-    return [math.degrees(r), math.degrees(p), math.degrees(y)]
+def rpy_degrees(R):
+    return [math.degrees(a) for a in rpy_of(R)]
 
 
 # --- The person: the 50th-percentile man on his swivel chair, hands resting on the thighs.
@@ -131,22 +105,15 @@ def temple_grasps():
             for i, x in enumerate([-0.02, -0.035, -0.05, -0.065, -0.08]):
                 for turn in (-20, 0, 20):
                     off = offset if s < 0 else [offset[0], -offset[1], offset[2]]
-                    R = R0 if s < 0 else mirror(R0)
-                    Rt = rot([0, 0, 1], slant + math.radians(turn) * (1 if kind == "top" else 0))
-                    Rx = rot([1, 0, 0], math.radians(turn) * s) if kind == "side" else [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
+                    R = R0 if s < 0 else mirror_rot(R0)
+                    Rt = rot_axis([0, 0, 1], slant + math.radians(turn) * (1 if kind == "top" else 0))
+                    Rx = rot_axis([1, 0, 0], math.radians(turn) * s) if kind == "side" else [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
                     p = temple_point(s, x)
-                    pos = [p[k] + apply(Rt, off)[k] for k in range(3)]
+                    pos = [p[k] + matvec(Rt, off)[k] for k in range(3)]
                     Rg = matmul(Rt, matmul(Rx, R))
                     hand = "pinch" if kind == "top" else "two-finger"
-                    out.append((f"{sname}_{kind}_{i}{'' if turn == 0 else ('p' if turn > 0 else 'm')}", pos, rpy_of(Rg), hand))
+                    out.append((f"{sname}_{kind}_{i}{'' if turn == 0 else ('p' if turn > 0 else 'm')}", pos, rpy_degrees(Rg), hand))
     return out
-
-
-def mirror(R):
-    """The mirror image (y -> -y) of a hand orientation: conjugate by diag(1, -1, 1) and flip
-    the palm's y axis so that the frame stays right-handed (a left palm)."""
-    M = [[1, 0, 0], [0, -1, 0], [0, 0, 1]]
-    return matmul(matmul(M, R), M)
 
 
 def glasses():

@@ -16,6 +16,9 @@ GraspEvaluator::GraspEvaluator(const Plan3dProblem& problem, CollisionWorldPtr w
   const Workcell& cell = *problem.cell;
   if (arms_ > 64) fail("3D planner: at most 64 arms, the scene has ", arms_);
   for (const auto& o : cell.obstacles) obstacle_body_.push_back(world->findBody(o.name).value_or(-1));
+  for (const TaskState* state : {&cell.initial, &cell.goal})  // a worn object rests on the wearer's link
+    if (state->worn)
+      if (auto body = world->findBody(state->resting_on)) worn_rests_.emplace_back(state->config.object, *body);
   branches_ = 1;
   for (const auto& m : cell.manipulators) branches_ = std::max(branches_, m.ik->numBranches());
   for (int m = 0; m < static_cast<int>(cell.manipulators.size()); ++m) {
@@ -65,11 +68,9 @@ ContactAllowance GraspEvaluator::handsOf(int a, const GraspAssignment& g) const 
 int GraspEvaluator::supportAt(const Eigen::Isometry3d& X_WO) const {
   const int o = problem_.cell->stateSupport(X_WO, 1e-9);
   if (o >= 0) return obstacle_body_[static_cast<std::size_t>(o)];
-  // A worn object rests on the figure's link (the glasses on the head).
-  const std::string body = problem_.cell->stateRestBody(X_WO, 1e-9);
-  if (body.empty()) return -1;
-  const auto b = world_->findBody(body);
-  return b ? *b : -1;
+  for (const auto& [X, body] : worn_rests_)
+    if (samePose(X, X_WO, 1e-9)) return body;
+  return -1;
 }
 
 bool GraspEvaluator::objectFree(ObjectCheck& at) {
@@ -94,7 +95,7 @@ const ManipulatorIk& GraspEvaluator::ik(ObjectCheck& at, const ManipulatorGrasp&
   const Eigen::Isometry3d target = cell.graspTarget(w.manipulator, w.location, at.X_WO);
   const IkResult r = near && numeric_[static_cast<std::size_t>(w.manipulator)]
                          ? m.ik->track(target, *near)
-                         : m.ik->solve(target, w.branch, posedHome(m.arm, at.X_WO));
+                         : m.ik->solve(target, w.branch, posedHome(at, m.arm));
   if (!r.ok()) return s;
   s.ok = true;
   s.q = r.q;
@@ -113,7 +114,7 @@ const ArmState& GraspEvaluator::arm(ObjectCheck& at, int a, const GraspAssignmen
     if (const ManipulatorGrasp* w = g.of(m)) {
       const ManipulatorIk& r = ik(at, *w, near);
       if (!r.ok) return s;
-      if (!any) s.q = posedHome(a, at.X_WO);
+      if (!any) s.q = posedHome(at, a);
       copyJoints(cell.manipulator(m).joints, r.q, s.q);
       any = true;
     }
@@ -125,9 +126,12 @@ const ArmState& GraspEvaluator::arm(ObjectCheck& at, int a, const GraspAssignmen
   return s;
 }
 
-Eigen::VectorXd GraspEvaluator::posedHome(int a, const Eigen::Isometry3d& X_WO) const {
+const Eigen::VectorXd& GraspEvaluator::posedHome(ObjectCheck& at, int a) const {
   const WorkcellArm& wa = problem_.cell->arms[static_cast<std::size_t>(a)];
-  return wa.posed(wa.home, X_WO);
+  if (!wa.posture) return wa.home;
+  auto [it, fresh] = at.posed.try_emplace(a);
+  if (fresh) it->second = wa.posed(wa.home, at.X_WO);
+  return it->second;
 }
 
 void GraspEvaluator::place(ObjectCheck& at, const ManipulatorGrasp& w, const Eigen::VectorXd& q) {

@@ -41,6 +41,7 @@ struct ObjectCheck {
   std::unordered_map<int, ManipulatorIk> ik;            ///< by manipulator grasp
   std::unordered_map<std::uint32_t, ArmState> states;  ///< by arm state
   std::unordered_map<std::uint64_t, bool> pairs;       ///< by the two arm states
+  std::unordered_map<int, Eigen::VectorXd> posed;      ///< by arm: home with the body posture here (figures)
 };
 
 struct EvaluatorStats {
@@ -94,8 +95,9 @@ class GraspEvaluator {
   /// Bit a set when arm a has a working manipulator in g.
   std::uint64_t workingArms(const GraspAssignment& g) const;
   ContactAllowance handsOf(int arm, const GraspAssignment& g) const;
-  /// Arm a's home with its body posture (a person's chair, trunk, head) set for the object at X_WO.
-  Eigen::VectorXd posedHome(int a, const Eigen::Isometry3d& X_WO) const;
+  /// Arm a's home with its body posture (a person's chair, trunk, head) set for the object at
+  /// `at` (its home itself for an arm without one), computed once per object configuration.
+  const Eigen::VectorXd& posedHome(ObjectCheck& at, int a) const;
   bool pairFree(ObjectCheck& at, int a, int b, const GraspAssignment& g);
 
   const Plan3dProblem& problem_;
@@ -105,6 +107,8 @@ class GraspEvaluator {
   std::vector<std::uint32_t> state_offset_;  ///< per arm: where its states' keys begin
   std::vector<LinkPoses> home_poses_;
   std::vector<int> obstacle_body_;       ///< per obstacle: its collision body
+  /// The scene's worn rests: the object's pose and the wearer's collision body.
+  std::vector<std::pair<Eigen::Isometry3d, int>> worn_rests_;
   std::vector<ContactAllowance> hands_;  ///< per manipulator
   std::vector<bool> numeric_;            ///< per manipulator
   EvaluatorStats stats_;

@@ -59,13 +59,12 @@ std::optional<std::vector<SystemConfig>> straightReach(const Workcell& cell, con
     for (std::size_t arm = 0; arm < q.arms.size(); ++arm) q.arms[arm] = (1 - s) * a.arms[arm] + s * b.arms[arm];
     for (const auto& h : hands) {
       const Manipulator& man = cell.manipulators[static_cast<std::size_t>(h.m)];
-      Eigen::VectorXd seed = out.back().arms[static_cast<std::size_t>(h.arm)];
-      for (std::size_t i = 0; i < static_cast<std::size_t>(seed.size()); ++i)  // the body as interpolated
-        if (std::find(man.joints.begin(), man.joints.end(), static_cast<int>(i)) == man.joints.end())
-          seed[static_cast<Eigen::Index>(i)] = q.arms[static_cast<std::size_t>(h.arm)][static_cast<Eigen::Index>(i)];
+      Eigen::VectorXd& arm = q.arms[static_cast<std::size_t>(h.arm)];
+      Eigen::VectorXd seed = arm;  // the body as interpolated, the hand's joints from the step before
+      copyJoints(man.joints, out.back().arms[static_cast<std::size_t>(h.arm)], seed);
       const IkResult r = man.ik->track(between(h.from, h.to, s, lift), seed);
       if (!r.ok()) return std::nullopt;
-      copyJoints(man.joints, r.q, q.arms[static_cast<std::size_t>(h.arm)]);
+      copyJoints(man.joints, r.q, arm);
     }
     out.push_back(std::move(q));
   }

@@ -605,8 +605,10 @@ void readState(Context& c, const YAML::Node& node, const std::string& what, Task
   }
   if (turns)
     if (auto t = c.r.number(node["turned"], what + " turned (deg)")) state.turned = *t * kDeg;
-  sp.object = c.r.place(node["object"] ? node["object"] : node["turned"] ? node["turned"] : node["worn"]);
-  sp.has_pose = static_cast<bool>(node["object"]);
+  if (!worn) {  // readWorn places a worn object
+    sp.object = c.r.place(node["object"] ? node["object"] : node["turned"]);
+    sp.has_pose = static_cast<bool>(node["object"]);
+  }
   if (node["object"])
     if (auto X = c.r.pose(node["object"], what + " object")) state.config.object = *X;
   if (node["resting_on"]) readRestingOn(c, node["resting_on"], what, state, sp);

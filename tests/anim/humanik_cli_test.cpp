@@ -29,11 +29,13 @@ std::string readFile(const std::string& path) {
 
 // The held-glasses test scene with one piece of text replaced, written beside the temp files
 // with the asset paths made absolute.
-std::string variant(const std::string& name, const std::string& from, const std::string& to) {
-  std::string text = readFile(testutil::sourcePath("tests/data/scenes/human_glasses_held.yaml"));
-  for (const std::string dir : {"../../../assets/figures/", "../../../assets/props/"}) {
+std::string variant(const std::string& name, const std::string& from, const std::string& to,
+                    const std::string& scene = "tests/data/scenes/human_glasses_held.yaml") {
+  std::string text = readFile(testutil::sourcePath(scene));
+  const std::string up = scene.rfind("assets/", 0) == 0 ? "../" : "../../../assets/";
+  for (const std::string& dir : {up + "figures/", up + "props/"}) {
     for (std::size_t at = text.find(dir); at != std::string::npos; at = text.find(dir, at + 1))
-      text.replace(at, dir.size(), testutil::sourcePath(dir.substr(9)));
+      text.replace(at, dir.size(), testutil::sourcePath("assets/" + dir.substr(up.size())));
   }
   const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
@@ -168,4 +170,22 @@ TEST(HumanikCli, HandsCloseOntoTheTestObjects) {
   EXPECT_NE(r.out.find("pinch, 24 mm ball            2 fingers touch: thumb, index"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("flat-palm support, tray      0 fingers touch"), std::string::npos) << r.out;
   EXPECT_TRUE(std::filesystem::exists(png));
+}
+
+TEST(HumanikCli, WornGoalErrorsNameThePlace) {
+  const std::string scene = "assets/scenes/human_glasses.yaml";
+  const std::string worn = "worn: {arm: person, frame: nose_bridge";
+  std::string path = variant("worn_arm.yaml", worn, "worn: {arm: persona, frame: nose_bridge", scene);
+  CliRun r = run("check " + path);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find(":" + std::to_string(lineOf(path, "arm: persona")) + ":"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("goal worn: no arm 'persona' (arms: person)"), std::string::npos) << r.out;
+  path = variant("worn_frame.yaml", worn, "worn: {arm: person, frame: nose", scene);
+  r = run("check " + path);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("goal worn: no frame 'nose' in arm 'person'"), std::string::npos) << r.out;
+  path = variant("worn_object.yaml", "goal:\n  worn:", "goal:\n  object: {xyz: [0.3, 0, 1.3]}\n  worn:", scene);
+  r = run("check " + path);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("goal: a worn object's pose and support come from `worn`"), std::string::npos) << r.out;
 }
