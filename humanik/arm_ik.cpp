@@ -416,7 +416,7 @@ struct Problem {
 
 }  // namespace
 
-ArmIk::ArmIk(planner::KinematicModelPtr model, const std::string& frame)
+ArmIk::ArmIk(planner::KinematicModelPtr model, const std::string& frame, bool posture)
     : IkSolver(model, frame), chain_(*model, [&] {
         // The side whose hand carries the frame.
         for (const Side side : {Side::Right, Side::Left}) {
@@ -440,7 +440,7 @@ ArmIk::ArmIk(planner::KinematicModelPtr model, const std::string& frame)
     planner::fail("humanik: the ", toString(chain_.side), " hand link of ", model_->source(),
                   " must have the shoulder frame's axes at zero");
   // A whole figure (both arms, on a chair) turns, leans and looks as the object moves.
-  if (model_->findJoint("chair_swivel") && model_->findJoint("left_wrist_deviation") &&
+  if (posture && model_->findJoint("chair_swivel") && model_->findJoint("left_wrist_deviation") &&
       model_->findJoint("right_wrist_deviation"))
     posture_ = std::make_shared<FigurePosture>(model_);
 }

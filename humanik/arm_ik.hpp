@@ -95,8 +95,9 @@ struct ArmSolution : planner::Outcome<planner::IkStatus> {
 class ArmIk : public planner::IkSolver {
  public:
   /// `frame` must be rigidly attached to the arm's hand (the palm frame `right_palm`, say); the
-  /// side is the one whose hand carries it.
-  ArmIk(planner::KinematicModelPtr model, const std::string& frame);
+  /// side is the one whose hand carries it. `posture`: offer the figure's body posture (below);
+  /// false for the posture's own solvers.
+  ArmIk(planner::KinematicModelPtr model, const std::string& frame, bool posture = true);
 
   int numBranches() const override { return 1; }
   /// The chair angle is taken from `rest` (zero when empty); every joint but the seven arm

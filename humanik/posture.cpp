@@ -18,8 +18,13 @@ FigurePosture::FigurePosture(planner::KinematicModelPtr model, PostureOptions op
   neck_rotation_ = qOf("neck_rotation");
   neck_flexion_ = qOf("neck_flexion");
   if (auto l = model_->findLink("eyes")) eyes_ = *l;
+  if (flexion_ >= 0) {
+    seat_ = model_->joint(*model_->findJoint("trunk_flexion")).parent_link;
+    right_ik_ = std::make_shared<ArmIk>(model_, model_->link(right_.hand_link).name, false);
+    left_ik_ = std::make_shared<ArmIk>(model_, model_->link(left_.hand_link).name, false);
+  }
   if (auto l = model_->findLink("head")) head_ = *l;
-  reach_ = options_.reach >= 0 ? options_.reach : right_.upper_arm + right_.forearm + 0.1;
+  reach_ = options_.reach >= 0 ? options_.reach : right_.upper_arm + right_.forearm;
   for (int q : {chair_.qIndex(), flexion_, lateral_, neck_rotation_, neck_flexion_})
     if (q >= 0) joints_.push_back(q);
   std::sort(joints_.begin(), joints_.end());
@@ -36,9 +41,28 @@ double FigurePosture::clampTo(int q_index, double value) const {
 }
 
 void FigurePosture::apply(Eigen::VectorXd& q, const Eigen::Vector3d& p_B) const {
+  const Eigen::VectorXd before = q;
   turnChair(q, p_B);
   lean(q, p_B);
   look(q, p_B);
+  keepHands(before, q);
+}
+
+void FigurePosture::keepHands(const Eigen::VectorXd& before, Eigen::VectorXd& q) const {
+  if (seat_ < 0) return;
+  if (q[flexion_] == before[flexion_] && (lateral_ < 0 || q[lateral_] == before[lateral_])) return;
+  planner::KinematicData was(*model_), now(*model_);
+  planner::forwardKinematics(*model_, was, before);
+  planner::forwardKinematics(*model_, now, q);
+  const Eigen::Isometry3d& X_BP0 = was.X_WL[static_cast<std::size_t>(seat_)];
+  const Eigen::Isometry3d& X_BP = now.X_WL[static_cast<std::size_t>(seat_)];
+  for (const auto* arm : {right_ik_.get(), left_ik_.get()}) {
+    const auto hand = static_cast<std::size_t>(arm->chain().hand_link);
+    const Eigen::Isometry3d target = X_BP * X_BP0.inverse() * was.X_WL[hand];
+    const planner::IkResult r = arm->track(target, q);
+    if (r.ok())
+      for (int j : arm->movedJoints()) q[j] = r.q[j];
+  }
 }
 
 void FigurePosture::turnChair(Eigen::VectorXd& q, const Eigen::Vector3d& p_B) const {

@@ -8,6 +8,7 @@
 // Thread safety: apply() is const and keeps no state.
 
 #include <Eigen/Geometry>
+#include <memory>
 #include <vector>
 
 #include "humanik/arm_ik.hpp"
@@ -38,6 +39,11 @@ class FigurePosture : public planner::BodyPosture {
   void turnChair(Eigen::VectorXd& q, const Eigen::Vector3d& p_B) const;
   void lean(Eigen::VectorXd& q, const Eigen::Vector3d& p_B) const;
   void look(Eigen::VectorXd& q, const Eigen::Vector3d& p_B) const;
+  /// After the trunk moved from its angles in `before` to those in q: each arm re-solved so that
+  /// its hand stays where it was on the seat (a hand resting on the thigh stays there as the
+  /// trunk leans); an arm whose hand cannot stay keeps its joints. The hands of a working arm
+  /// are placed again by the planner's IK afterwards.
+  void keepHands(const Eigen::VectorXd& before, Eigen::VectorXd& q) const;
   /// The midpoint between the two shoulder centres for q (root frame).
   Eigen::Vector3d shoulderMidpoint(const Eigen::VectorXd& q) const;
 
@@ -49,6 +55,8 @@ class FigurePosture : public planner::BodyPosture {
   PostureOptions options_;
   SwivelChair chair_;
   ArmChain right_, left_;
+  std::shared_ptr<const ArmIk> right_ik_, left_ik_;  ///< at the hand links, without a posture
+  int seat_ = -1;  ///< the link the trunk joints turn against (the pelvis)
   int flexion_ = -1, lateral_ = -1, neck_rotation_ = -1, neck_flexion_ = -1;
   int eyes_ = -1, head_ = -1;
   double reach_ = 0.0;

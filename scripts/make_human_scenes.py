@@ -168,9 +168,161 @@ view:
 WORN = [0.0105, 0.0, 0.0]
 
 
+# --- Palm and gripper grasps on boxes (object frame: x forward, y left, z up).
+def columns(x, y, z):
+    return [[x[0], y[0], z[0]], [x[1], y[1], z[1]], [x[2], y[2], z[2]]]
+
+
+def cross(a, b):
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def palm_on_face(side, n, centre, droop, gap=0.02):
+    """A flat palm on the box face with outward normal n at `centre`, the thumb up and the
+    fingers `droop` degrees below the horizontal. Palm frame: z into the face, x along the
+    fingers; the right thumb lies along -y, the left along +y, so level fingers run along z x n
+    (right hand) or n x z (left)."""
+    z = [-c for c in n]
+    up = [0.0, 0.0, 1.0]
+    x = cross(up, n) if side == "right" else cross(n, up)
+    y = cross(z, x)
+    s = math.radians(droop) * (1 if side == "right" else -1)  # about z; the left is mirrored
+    x, y = ([math.cos(s) * x[k] + math.sin(s) * y[k] for k in range(3)],
+            [-math.sin(s) * x[k] + math.cos(s) * y[k] for k in range(3)])
+    pos = [centre[k] + gap * n[k] for k in range(3)]
+    return pos, rpy_degrees(columns(x, y, z))
+
+
+FACES = (("front", [1, 0, 0]), ("back", [-1, 0, 0]), ("left", [0, 1, 0]), ("right", [0, -1, 0]))
+
+
+def palm_grasps(half, height, along, droop, hand):
+    """Each hand's grasp locations: on every side face of a box with half sizes `half`, at
+    `height` above its centre and at each offset in `along` (along the face)."""
+    out = {"right": [], "left": []}
+    for side in out:
+        for fname, n in FACES:
+            # along the face, horizontal; the left hand's offsets mirror the right's
+            t = cross([0, 0, 1], n) if side == "right" else cross(n, [0, 0, 1])
+            for i, a in enumerate(along):
+                c = [n[k] * half[k] + t[k] * a for k in range(2)] + [height]
+                pos, rpy = palm_on_face(side, n, c, droop)
+                out[side].append((f"{side}_palm_{fname}_{i}", pos, rpy, hand))
+    return out
+
+
+def gripper_top(top, points, yaws, prefix="robot_top"):
+    """The gripper's tool frame over the top face (z down), at each point and turn about z."""
+    out = []
+    for i, (x, y) in enumerate(points):
+        for yaw in yaws:
+            out.append((f"{prefix}_{i}_{yaw}", [x, y, top], [180, 0, yaw], None))
+    return out
+
+
+def grasp_lines(grasps):
+    def one(n, p, r, h):
+        return f"    - {{name: {n}, xyz: {vec(p)}, rpy: {vec(r)}" + (f", hand: {h}" if h else "") + "}"
+    return "\n".join(one(*g) for g in grasps)
+
+
+def names(grasps):
+    return "[" + ", ".join(g[0] for g in grasps) + "]"
+
+
+ROBOT = """  - name: robot
+    urdf: ../robots/puma560_gripper.urdf
+    base: {{xyz: [{x}, {y}, 0.25], rpy: [0, 0, 180]}}
+    end_effector: tool
+    ik: puma560
+    home: [0, -90, 90, 0, 0, 0, 0, 0, 0]   # standing vertical, fingers open
+"""
+PEDESTAL = """  - name: pedestal
+    shapes:
+      - {{cylinder: {{radius: 0.14, length: 0.25}}, xyz: [{x}, {y}, 0.125], color: [0.30, 0.31, 0.34]}}
+"""
+TABLE_TOP = 0.72
+
+
+def chess_box():
+    half = [0.18, 0.12, 0.05]
+    palms = palm_grasps(half, 0.035, [-0.10, -0.04, 0.02], 10, "flat-palm")
+    robot = gripper_top(half[2] + 0.005, [(0, 0), (0.07, 0), (-0.07, 0), (0, 0.07), (0, -0.07)], [0, 45, 90])
+    robot += gripper_top(half[2] + 0.005, [(0, 0)], [135], prefix="robot_top_c")
+    grasps = palms["right"] + palms["left"] + robot
+    z = TABLE_TOP + half[2]
+    return f"""# The seated person and a PUMA 560 carry the chess box together (thesis section 4.6.3, figure 4.9):
+# it is too heavy for the person's two hands to move (they could hold it still while the robot
+# changed its grip), so the three arms lift it, carry it 0.3 m to the person's right, turning it
+# with the swivel chair, and set it down; then the hands go back to rest and the robot stands up.
+# Written by scripts/make_human_scenes.py. Format: docs/formats.md. Lengths in metres, angles in degrees.
+name: human_chess_box
+
+arms:
+{person()}{ROBOT.format(x=1.30, y=0.0)}
+object:
+  name: chess_box
+  mass: 4.4
+  shapes:
+    - {{box: {vec([2 * h for h in half])}, color: [0.45, 0.28, 0.14]}}
+    - {{box: [0.362, 0.242, 0.004], xyz: [0, 0, {fmt(half[2] + 0.001)}], color: [0.85, 0.80, 0.68]}}
+  # {len(grasps)} grasp locations: each palm flat on the four sides (three places per side, thumb
+  # up), the robot's gripper from above (six places and turns).
+  grasps:
+{grasp_lines(grasps)}
+  placements:
+    - {{name: flat, rpy: [0, 0, 0]}}
+
+obstacles:
+{TABLE}  - name: pieces
+    xyz: [0.92, 0.38, {fmt(TABLE_TOP)}]
+    shapes:
+      - {{mesh: ../props/king.obj, xyz: [0.0, 0.0, 0], color: [0.92, 0.90, 0.84]}}
+      - {{mesh: ../props/pawn.obj, xyz: [0.06, 0.02, 0], color: [0.92, 0.90, 0.84]}}
+      - {{mesh: ../props/pawn.obj, xyz: [0.03, 0.07, 0], color: [0.12, 0.10, 0.09]}}
+      - {{mesh: ../props/king.obj, xyz: [-0.05, 0.08, 0], color: [0.12, 0.10, 0.09]}}
+{PEDESTAL.format(x=1.30, y=0.0)}{FLOOR}
+initial:
+  object: {{xyz: [0.56, 0.0, {fmt(z)}]}}
+  resting_on: table
+
+goal:
+  object: {{xyz: [0.55, -0.30, {fmt(z)}], rpy: [0, 0, -30]}}
+  resting_on: table
+
+plan3d:
+  workspace: {{min: [0.3, -0.5, {fmt(z - 0.01)}], max: [0.9, 0.5, 1.1]}}
+  # Each hand 2.5 kg: two hold the 4.4 kg box still (static) but cannot move it (the payload
+  # rule asks 4.4 x 1.25 = 5.5 kg); with the robot's 2.5 kg the three can.
+  payload: {{person.right: 2.5, person.left: 2.5, robot: 2.5}}
+  sliding: {{}}
+  grasp_classes:
+    - name: three arms
+      manipulators: [person.right, person.left, robot]
+      working: 3
+      branches: [0, 2]
+      locations:
+        person.right: {names(palms["right"])}
+        person.left: {names(palms["left"])}
+        robot: {names(robot)}
+    - name: two hands
+      manipulators: [person.right, person.left]
+      working: 2
+      locations:
+        person.right: {names(palms["right"])}
+        person.left: {names(palms["left"])}
+
+view:
+  eye: [1.2, -2.6, 1.9]
+  target: [0.6, 0.0, 0.85]
+  caption: "The person and the robot carry the chess box"
+"""
+
+
 def main():
-    with open(os.path.join(OUT, "human_glasses.yaml"), "w") as fh:
-        fh.write(glasses())
+    for name, text in (("human_glasses", glasses()), ("human_chess_box", chess_box())):
+        with open(os.path.join(OUT, name + ".yaml"), "w") as fh:
+            fh.write(text)
 
 
 if __name__ == "__main__":

@@ -60,13 +60,21 @@ BodyChecker::BodyChecker(CollisionWorldPtr world) : world_(std::move(world)) {
       probe.computeAABB();
       const auto& box = probe.getAABB();
       const Eigen::Vector3d lo = box.min_, hi = box.max_;
-      ShapeRef ref{b, s, 0.5 * (lo + hi), 0.5 * (hi - lo), {}};
+      ShapeRef ref{b, s, 0.5 * (lo + hi), 0.5 * (hi - lo), {}, world_->body(b).shapes[s].shape.localBounds()};
       for (const auto& [p, r] : coveringBalls(ref.centre, ref.half)) ref.balls.push_back({p, r});
       shapes_[static_cast<std::size_t>(b)].push_back(std::move(ref));
     }
     if (world_->body(b).kind == BodyKind::Obstacle) obstacles_.push_back(b);
   }
-  for (int a = 0; a < world_->numArms(); ++a) kin_.emplace_back(*world_->arm(a).model);
+  for (int a = 0; a < world_->numArms(); ++a) {
+    kin_.emplace_back(*world_->arm(a).model);
+    const auto& links = world_->arm(a).link_body;
+    auto& pairs = self_pairs_.emplace_back();
+    for (std::size_t l = 0; l < links.size(); ++l)
+      for (std::size_t k = l + 1; k < links.size(); ++k)
+        if (links[l] >= 0 && links[k] >= 0 && !skip(links[l], links[k], {}))
+          pairs.emplace_back(static_cast<int>(l), static_cast<int>(k));
+  }
   fixed_boxes_.resize(shapes_.size());
   for (int o : obstacles_) {
     WorldBoxes scratch;
@@ -99,7 +107,7 @@ bool BodyChecker::ballsApart(const ShapeRef& a, const Eigen::Isometry3d& X_WA, c
   const Shape& shape = world_->body(b.body).shapes[b.shape].shape;
   const Eigen::Isometry3d X_SA = (X_WB * gb.X_BS).inverse() * X_WA;
   for (const Ball& ball : a.balls)
-    if (distanceToShape(shape, X_SA * ball.centre) <= ball.radius) return false;
+    if (distanceToShape(shape, b.local, X_SA * ball.centre) <= ball.radius) return false;
   return true;
 }
 
@@ -144,7 +152,7 @@ bool BodyChecker::bodiesCollide(int a, const Eigen::Isometry3d& X_WA, const Worl
       fcl::CollisionRequestd request;
       fcl::CollisionResultd result;
       ++narrow_;
-      fcl::collide(ga.geometry.get(), fcl::Transform3d(Ta.matrix()), gb.geometry.get(), fcl::Transform3d(Tb.matrix()),
+      fcl::collide(ga.narrow.get(), fcl::Transform3d(Ta.matrix()), gb.narrow.get(), fcl::Transform3d(Tb.matrix()),
                    request, result);
       if (result.isCollision()) return true;
     }
@@ -161,14 +169,15 @@ void BodyChecker::linkBoxes(int arm, const LinkPoses& X_WL, std::vector<WorldBox
 }
 
 bool BodyChecker::armFree(int arm, const LinkPoses& X_WL, const Eigen::Isometry3d* X_WO,
-                          const ContactAllowance& allowed) {
+                          const ContactAllowance& allowed, const PairPart& part) {
   const CollisionArm& A = world_->arm(arm);
   const int object = world_->objectBody();
+  auto moves = [&](int l) { return part.a && (*part.a)[static_cast<std::size_t>(l)]; };
   linkBoxes(arm, X_WL, boxes_a_);
   if (X_WO && object >= 0) boxesOf(object, *X_WO, object_boxes_);
   for (std::size_t l = 0; l < A.link_body.size(); ++l) {
     const int b = A.link_body[l];
-    if (b < 0) continue;
+    if (b < 0 || !part.takes(moves(static_cast<int>(l)), false)) continue;
     const WorldBoxes& L = boxes_a_[l];
     for (int o : obstacles_)
       if (!skip(b, o, allowed) &&
@@ -176,17 +185,21 @@ bool BodyChecker::armFree(int arm, const LinkPoses& X_WL, const Eigen::Isometry3
         return false;
     if (X_WO && object >= 0 && !skip(b, object, allowed) && bodiesCollide(b, X_WL[l], L, object, *X_WO, object_boxes_))
       return false;
-    for (std::size_t k = l + 1; k < A.link_body.size(); ++k) {
-      const int c = A.link_body[k];
-      if (c >= 0 && !skip(b, c, allowed) && bodiesCollide(b, X_WL[l], L, c, X_WL[k], boxes_a_[k])) return false;
-    }
+  }
+  for (const auto& [l, k] : self_pairs_[static_cast<std::size_t>(arm)]) {
+    if (!part.takes(moves(l), moves(k))) continue;
+    const int b = A.link_body[static_cast<std::size_t>(l)], c = A.link_body[static_cast<std::size_t>(k)];
+    if (!skip(b, c, allowed) && bodiesCollide(b, X_WL[static_cast<std::size_t>(l)], boxes_a_[static_cast<std::size_t>(l)],
+                                              c, X_WL[static_cast<std::size_t>(k)], boxes_a_[static_cast<std::size_t>(k)]))
+      return false;
   }
   return true;
 }
 
-bool BodyChecker::armsFree(int a, const LinkPoses& A, int b, const LinkPoses& B) {
+bool BodyChecker::armsFree(int a, const LinkPoses& A, int b, const LinkPoses& B, const PairPart& part) {
   const CollisionArm& arm_a = world_->arm(a);
   const CollisionArm& arm_b = world_->arm(b);
+  auto moves = [](const std::vector<char>* mask, std::size_t l) { return mask && (*mask)[l]; };
   linkBoxes(a, A, boxes_a_);
   linkBoxes(b, B, boxes_b_);
   for (std::size_t i = 0; i < arm_a.link_body.size(); ++i) {
@@ -194,10 +207,24 @@ bool BodyChecker::armsFree(int a, const LinkPoses& A, int b, const LinkPoses& B)
     if (x < 0) continue;
     for (std::size_t j = 0; j < arm_b.link_body.size(); ++j) {
       const int y = arm_b.link_body[j];
-      if (y >= 0 && !skip(x, y, {}) && bodiesCollide(x, A[i], boxes_a_[i], y, B[j], boxes_b_[j])) return false;
+      if (y >= 0 && part.takes(moves(part.a, i), moves(part.b, j)) && !skip(x, y, {}) &&
+          bodiesCollide(x, A[i], boxes_a_[i], y, B[j], boxes_b_[j]))
+        return false;
     }
   }
   return true;
+}
+
+std::vector<char> linksMovedBy(const KinematicModel& model, const std::vector<int>& joints) {
+  std::vector<char> moved(static_cast<std::size_t>(model.numLinks()), 0);
+  // Joints come parent before child, as forward kinematics visits them.
+  for (int j = 0; j < model.numJoints(); ++j) {
+    const Joint& joint = model.joint(j);
+    moved[static_cast<std::size_t>(joint.child_link)] =
+        moved[static_cast<std::size_t>(joint.parent_link)] ||
+        (joint.q_index >= 0 && std::find(joints.begin(), joints.end(), joint.q_index) != joints.end());
+  }
+  return moved;
 }
 
 bool BodyChecker::objectFree(const Eigen::Isometry3d& X_WO, const ContactAllowance& allowed) {

@@ -23,6 +23,20 @@ namespace planner {
 /// The world poses of one arm's links (as KinematicData::X_WL).
 using LinkPoses = std::vector<Eigen::Isometry3d>;
 
+/// A part of the pairs a check asks about, for motions that move some links of an arm and keep
+/// the rest: `a` (and `b`, the other arm of armsFree) mark the moving links, per link of the
+/// arm's model; `still` false takes the pairs in which a link moves, true those in which none
+/// does (they keep their answer along such a motion). No marks: every pair.
+struct PairPart {
+  const std::vector<char>* a = nullptr;
+  const std::vector<char>* b = nullptr;
+  bool still = false;
+  bool takes(bool a_moves, bool b_moves) const { return (!a && !b) || (a_moves || b_moves) != still; }
+};
+
+/// Per link of an arm's model, whether q[i] for some i in `joints` moves it.
+std::vector<char> linksMovedBy(const KinematicModel& model, const std::vector<int>& joints);
+
 class BodyChecker {
  public:
   explicit BodyChecker(CollisionWorldPtr world);
@@ -31,9 +45,10 @@ class BodyChecker {
   void armPoses(int arm, const Eigen::VectorXd& q, LinkPoses& out);
   /// Arm `arm` against itself, the obstacles and (X_WO non-null) the object, except the world's
   /// allowed pairs and `allowed`.
-  bool armFree(int arm, const LinkPoses& X_WL, const Eigen::Isometry3d* X_WO, const ContactAllowance& allowed = {});
+  bool armFree(int arm, const LinkPoses& X_WL, const Eigen::Isometry3d* X_WO, const ContactAllowance& allowed = {},
+               const PairPart& part = {});
   /// Two arms against each other.
-  bool armsFree(int a, const LinkPoses& A, int b, const LinkPoses& B);
+  bool armsFree(int a, const LinkPoses& A, int b, const LinkPoses& B, const PairPart& part = {});
   /// The object at X_WO against the obstacles, except `allowed` (its support).
   bool objectFree(const Eigen::Isometry3d& X_WO, const ContactAllowance& allowed = {});
 
@@ -56,6 +71,7 @@ class BodyChecker {
     std::size_t shape;
     Eigen::Vector3d centre, half;  ///< box of the shape in its body's frame
     std::vector<Ball> balls;       ///< covering that box
+    Eigen::AlignedBox3d local;     ///< the shape's bounds in its own frame
   };
   struct WorldBoxes {
     std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> shapes;  ///< (lo, hi) per shape
@@ -72,6 +88,8 @@ class BodyChecker {
   CollisionWorldPtr world_;
   std::vector<std::vector<ShapeRef>> shapes_;  ///< per body
   std::vector<int> obstacles_;
+  /// Per arm: its pairs of links (l, k), l < k, that are bodies and not always allowed.
+  std::vector<std::vector<std::pair<int, int>>> self_pairs_;
   std::vector<WorldBoxes> fixed_boxes_;        ///< per body; filled for the obstacles only
   std::vector<WorldBoxes> boxes_a_, boxes_b_;  ///< per link, for the call in progress
   WorldBoxes object_boxes_;

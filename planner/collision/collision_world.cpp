@@ -16,31 +16,41 @@ namespace planner {
 
 namespace {
 
-std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(const Shape& shape, const std::string& where) {
+// A mesh's bounding-volume hierarchy of boxes of type BV.
+template <typename BV>
+std::shared_ptr<fcl::CollisionGeometryd> meshModel(const TriangleMesh& mesh) {
+  auto model = std::make_shared<fcl::BVHModel<BV>>();
+  std::vector<fcl::Triangle> triangles;
+  triangles.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles)
+    triangles.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2]));
+  model->beginModel();
+  model->addSubModel(mesh.vertices, triangles);
+  model->endModel();
+  model->computeLocalAABB();
+  return model;
+}
+
+// The FCL geometry of a shape: for a mesh, an OBBRSS hierarchy (distance queries need it) and
+// an OBB one for BodyChecker's collision tests (FCL fits an OBBRSS to a primitive on every test
+// against an OBBRSS mesh, a box to an OBB directly).
+detail::FclShape makeGeometry(const Shape& shape, const Eigen::Isometry3d& X_BS, const std::string& where) {
   switch (shape.type) {
     case ShapeType::Box:
       if ((shape.size.array() <= 0).any()) fail(where, ": box size must be positive, got ", shape.size.transpose());
-      return std::make_shared<fcl::Boxd>(shape.size.x(), shape.size.y(), shape.size.z());
+      return detail::FclShape(std::make_shared<fcl::Boxd>(shape.size.x(), shape.size.y(), shape.size.z()), X_BS);
     case ShapeType::Sphere:
       if (shape.radius <= 0) fail(where, ": sphere radius must be positive, got ", shape.radius);
-      return std::make_shared<fcl::Sphered>(shape.radius);
+      return detail::FclShape(std::make_shared<fcl::Sphered>(shape.radius), X_BS);
     case ShapeType::Cylinder:
       if (shape.radius <= 0 || shape.length <= 0)
         fail(where, ": cylinder radius and length must be positive, got ", shape.radius, " and ", shape.length);
-      return std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
+      return detail::FclShape(std::make_shared<fcl::Cylinderd>(shape.radius, shape.length), X_BS);
     case ShapeType::Mesh: {
       if (!shape.mesh || shape.mesh->triangles.empty()) fail(where, ": empty mesh '", shape.mesh_path, "'");
-      auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-      std::vector<fcl::Triangle> triangles;
-      triangles.reserve(shape.mesh->triangles.size());
-      for (const auto& t : shape.mesh->triangles)
-        triangles.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]),
-                               static_cast<std::size_t>(t[2]));
-      model->beginModel();
-      model->addSubModel(shape.mesh->vertices, triangles);
-      model->endModel();
-      model->computeLocalAABB();
-      return model;
+      detail::FclShape out(meshModel<fcl::OBBRSSd>(*shape.mesh), X_BS);
+      out.narrow = meshModel<fcl::OBBd>(*shape.mesh);
+      return out;
     }
   }
   fail(where, ": unknown shape");
@@ -61,8 +71,8 @@ int CollisionWorld::addBody(CollisionBody body) {
   const int index = numBodies();
   std::vector<detail::FclShape> shapes;
   for (std::size_t i = 0; i < body.shapes.size(); ++i)
-    shapes.push_back({makeGeometry(body.shapes[i].shape, "body '" + body.name + "' shape " + std::to_string(i)),
-                      body.shapes[i].X_BS});
+    shapes.push_back(makeGeometry(body.shapes[i].shape, body.shapes[i].X_BS,
+                                  "body '" + body.name + "' shape " + std::to_string(i)));
   geometry_->bodies.push_back(std::move(shapes));
   bodies_.push_back(std::move(body));
   for (auto& row : allowed_) row.push_back(false);

@@ -63,7 +63,7 @@ struct Expander {
     std::vector<int> branches = klass.branches;
     if (branches.empty())
       for (int b = 0; b < branch_counts.at(static_cast<std::size_t>(m)); ++b) branches.push_back(b);
-    for (int loc : klass.locations) {
+    for (int loc : klass.locationsFor(m)) {
       bool taken = false;
       for (const auto& w : current.working) taken = taken || w.location == loc;
       if (taken) continue;

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <map>
+
 #include "planner/grasp/grasp_assignment.hpp"
 
 namespace planner {
@@ -24,6 +26,13 @@ struct GraspClass {
   std::vector<int> manipulators;  ///< those that may work, in order
   int working = 1;                ///< how many work at once
   std::vector<int> locations;     ///< grasp locations they may take (two never share one)
+  /// Per manipulator, the locations it may take instead (a hand's own side of an object, a
+  /// gripper's top grasps); the others take `locations`.
+  std::map<int, std::vector<int>> locations_of;
+  const std::vector<int>& locationsFor(int manipulator) const {
+    const auto it = locations_of.find(manipulator);
+    return it == locations_of.end() ? locations : it->second;
+  }
   std::vector<int> branches;      ///< IK branches; empty: every branch of each manipulator
   std::optional<GraspKind> kind;  ///< given; else classified by payload
 };

@@ -134,6 +134,10 @@ Eigen::AlignedBox3d shapesBounds(const std::vector<PlacedShape>& shapes) {
 }
 
 double distanceToShape(const Shape& s, const Eigen::Vector3d& p) {
+  return distanceToShape(s, s.type == ShapeType::Mesh || s.type == ShapeType::Box ? s.localBounds() : Eigen::AlignedBox3d(), p);
+}
+
+double distanceToShape(const Shape& s, const Eigen::AlignedBox3d& b, const Eigen::Vector3d& p) {
   switch (s.type) {
     case ShapeType::Sphere:
       return p.norm() - s.radius;
@@ -143,7 +147,6 @@ double distanceToShape(const Shape& s, const Eigen::Vector3d& p) {
     }
     case ShapeType::Box:
     case ShapeType::Mesh: {
-      const Eigen::AlignedBox3d b = s.localBounds();
       const Eigen::Vector3d d = (p - b.center()).cwiseAbs() - 0.5 * b.sizes();
       return d.cwiseMax(0.0).norm() + std::min(d.maxCoeff(), 0.0);
     }

@@ -66,6 +66,8 @@ struct PlacedShape {
 /// Distance from p (in the shape's own frame) to the shape, <= 0 inside: exact for boxes,
 /// spheres and cylinders; for meshes the distance to their bounding box (a lower bound).
 double distanceToShape(const Shape& shape, const Eigen::Vector3d& p);
+/// The same with the shape's localBounds() given (a mesh's bounds are a pass over its vertices).
+double distanceToShape(const Shape& shape, const Eigen::AlignedBox3d& local, const Eigen::Vector3d& p);
 
 /// The lowest height (world z) of placed shapes whose common frame is at X_W: exact for boxes
 /// (corners), spheres, cylinders (their rims) and meshes (vertices). +inf for no shapes.

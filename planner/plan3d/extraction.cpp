@@ -591,13 +591,14 @@ bool PathBuilder::slide(int from, int to, SystemConfig& at) {
   return true;
 }
 
-// Whether g carries the object along the straight motion a -> b, checked at grid steps.
+// Whether g carries the object along the straight motion a -> b, checked at the steps transfer()
+// samples (a shortcut checked at coarser steps cuts corners its samples then find blocked).
 bool PathBuilder::carriedAlong(int g, const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   // A mounted object's straight motion is the shorter turn: a shortcut over half a turn or more
   // would turn it back the other way.
   if (problem_.cell->object.mount.mounted() && Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle() > kLongestTurn)
     return false;
-  const int n = stepsBetween(a, b, problem_.settings.positionStep(), problem_.settings.rotationStep());
+  const int n = stepsBetween(a, b, 0.5 * problem_.settings.positionStep(), 0.5 * problem_.settings.rotationStep());
   ObjectCheck prev(a);
   for (int k = 1; k <= n; ++k) {
     ObjectCheck next(between(a, b, static_cast<double>(k) / n));

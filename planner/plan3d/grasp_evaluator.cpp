@@ -91,10 +91,12 @@ const ManipulatorIk& GraspEvaluator::ik(ObjectCheck& at, const ManipulatorGrasp&
   const Workcell& cell = *problem_.cell;
   const Manipulator& m = cell.manipulator(w.manipulator);
   ++stats_.ik_calls;
-  // Numeric solvers follow the arm from the neighbouring configuration; closed forms keep the branch.
+  // Numeric solvers follow the arm from the neighbouring configuration (a person's body posed
+  // for this object configuration: the arm is solved from the shoulder where it is here);
+  // closed forms keep the branch.
   const Eigen::Isometry3d target = cell.graspTarget(w.manipulator, w.location, at.X_WO);
   const IkResult r = near && numeric_[static_cast<std::size_t>(w.manipulator)]
-                         ? m.ik->track(target, *near)
+                         ? m.ik->track(target, cell.arms[static_cast<std::size_t>(m.arm)].posed(*near, at.X_WO))
                          : m.ik->solve(target, w.branch, posedHome(at, m.arm));
   if (!r.ok()) return s;
   s.ok = true;

@@ -108,6 +108,7 @@ Outcome<PlanStatus> Plan3dPlanner::attempt(int k, const ObjectPotential& potenti
   Rng rng(seed * 0x9E3779B97F4A7C15ULL + 1);
   PathBuilder builder(evaluator, transit, found.path, rng, stop);
   out = builder.build(run.segments);
+  if (!out.ok() && !stop.stop()) report("manipulation path", "attempt " + std::to_string(k + 1) + ": " + out.reason);
   add(run.sums, "seconds_manipulation_path", since(t0));
   add(run.sums, "transit_tasks", static_cast<double>(transit.stats().tasks));
   add(run.sums, "transit_failures", static_cast<double>(transit.stats().failures));

@@ -28,6 +28,7 @@ class SectionReader {
   int location(const YAML::Node& node, const std::string& what);
   std::optional<GraspKind> kind(const YAML::Node& node, const std::string& what, bool& ok);
   std::vector<int> list(const YAML::Node& node, const std::string& what, int count, bool names_manipulators);
+  void readLocations(const YAML::Node& node, const std::string& w, GraspClass& c);
   void readClass(const YAML::Node& node, std::size_t i);
   void readAssignment(const YAML::Node& node, std::size_t i);
   void defaultClasses();
@@ -225,13 +226,31 @@ std::vector<int> SectionReader::list(const YAML::Node& node, const std::string& 
   return out;
 }
 
+// A class's `locations`: all, a list, or {MANIPULATOR: all | [locations]} (each listed
+// manipulator's own; the others take every location).
+void SectionReader::readLocations(const YAML::Node& node, const std::string& w, GraspClass& c) {
+  const int n_locations = static_cast<int>(cell_.object.grasps.size());
+  if (!node || !node.IsMap()) {
+    c.locations = list(node, w + " locations", n_locations, false);
+    return;
+  }
+  for (int g = 0; g < n_locations; ++g) c.locations.push_back(g);
+  for (const auto& kv : node) {
+    const int m = manipulator(kv.first, w + " locations");
+    if (m >= 0 && std::find(c.manipulators.begin(), c.manipulators.end(), m) == c.manipulators.end())
+      r_.error(kv.first, w + " locations: '" + kv.first.Scalar() + "' is not among the class's manipulators");
+    else if (m >= 0)
+      c.locations_of[m] = list(kv.second, w + " locations " + kv.first.Scalar(), n_locations, false);
+  }
+}
+
 void SectionReader::readClass(const YAML::Node& node, std::size_t i) {
   const std::string w = "plan3d grasp_classes[" + std::to_string(i) + "]";
   if (!r_.map(node, w, {"name", "manipulators", "working", "locations", "branches", "kind"}, {"working"})) return;
   GraspClass c;
   c.name = node["name"] && node["name"].IsScalar() ? node["name"].Scalar() : "class " + std::to_string(i + 1);
   c.manipulators = list(node["manipulators"], w + " manipulators", static_cast<int>(cell_.manipulators.size()), true);
-  c.locations = list(node["locations"], w + " locations", static_cast<int>(cell_.object.grasps.size()), false);
+  readLocations(node["locations"], w, c);
   if (auto n = r_.number(node["working"], w + " working")) {
     if (*n != std::floor(*n) || *n < 1 || *n > static_cast<double>(c.manipulators.size()))
       r_.error(node["working"], w + " working: expected 1 .. " + std::to_string(c.manipulators.size()) + ", got " +

@@ -49,7 +49,7 @@ void WorkspaceBitmap::markObstacles(const Plan3dProblem& problem, double grow) {
       for (int k = lo.z(); k <= hi.z(); ++k)
         for (int j = lo.y(); j <= hi.y(); ++j)
           for (int i = lo.x(); i <= hi.x(); ++i) {
-            const double d = distanceToShape(placed.shape, X_SW * centre(i, j, k));
+            const double d = distanceToShape(placed.shape, lb, X_SW * centre(i, j, k));
             std::uint8_t& l = label_[index(i, j, k)];
             if (d <= 0)
               l = Occupied;

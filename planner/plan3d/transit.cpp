@@ -69,6 +69,8 @@ void TransitPlanner::bind(const TransitTask& task, const std::vector<int>& touch
   joints_.clear();
   allowance_.clear();
   arm_q_.clear();
+  moved_links_.clear();
+  still_free_ = -1;
   int total = 0;
   std::vector<double> lo, hi;
   for (std::size_t k = 0; k < task.moving.size(); ++k) {
@@ -93,6 +95,7 @@ void TransitPlanner::bind(const TransitTask& task, const std::vector<int>& touch
         allowed.insert(allowed.end(), h.begin(), h.end());
       }
     allowance_.push_back(std::move(allowed));
+    moved_links_.push_back(linksMovedBy(m, joints));
     joints_.push_back(std::move(joints));
     arm_q_.push_back(task.start[static_cast<std::size_t>(a)]);
   }
@@ -119,18 +122,30 @@ void TransitPlanner::unstack(const Eigen::VectorXd& x, std::vector<Eigen::Vector
 
 bool TransitPlanner::free(const Eigen::VectorXd& x) {
   ++stats_.configuration_checks;
+  for (std::size_t k = 0; k < task_->moving.size(); ++k) {
+    for (std::size_t j = 0; j < joints_[k].size(); ++j) arm_q_[k][joints_[k][j]] = x[offsets_[k] + static_cast<int>(j)];
+    checker_.armPoses(task_->moving[k], arm_q_[k], scratch_[k]);
+  }
+  if (still_free_ < 0) still_free_ = partFree(true) ? 1 : 0;
+  return still_free_ == 1 && partFree(false);
+}
+
+// The moving arms at the configuration in scratch_, over the pairs in which a link moves (still
+// false) or those the task's motions keep as they are (still true: links no moving joint moves,
+// against everything else that stays; the same in every configuration of the task).
+bool TransitPlanner::partFree(bool still) {
   const Workcell& cell = *problem_.cell;
   for (std::size_t k = 0; k < task_->moving.size(); ++k) {
     const int a = task_->moving[k];
-    for (std::size_t j = 0; j < joints_[k].size(); ++j) arm_q_[k][joints_[k][j]] = x[offsets_[k] + static_cast<int>(j)];
-    checker_.armPoses(a, arm_q_[k], scratch_[k]);
-    if (!checker_.armFree(a, scratch_[k], &task_->X_WO, allowance_[k])) return false;
+    const PairPart part{&moved_links_[k], nullptr, still};
+    if (!checker_.armFree(a, scratch_[k], &task_->X_WO, allowance_[k], part)) return false;
     for (int f = 0; f < static_cast<int>(cell.arms.size()); ++f)
       if (!fixed_poses_[static_cast<std::size_t>(f)].empty() &&
-          !checker_.armsFree(a, scratch_[k], f, fixed_poses_[static_cast<std::size_t>(f)]))
+          !checker_.armsFree(a, scratch_[k], f, fixed_poses_[static_cast<std::size_t>(f)], part))
         return false;
     for (std::size_t j = 0; j < k; ++j)
-      if (!checker_.armsFree(a, scratch_[k], task_->moving[j], scratch_[j])) return false;
+      if (!checker_.armsFree(a, scratch_[k], task_->moving[j], scratch_[j], {&moved_links_[k], &moved_links_[j], still}))
+        return false;
   }
   return true;
 }

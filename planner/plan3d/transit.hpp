@@ -77,6 +77,7 @@ class TransitPlanner {
                                                   const Termination& stop);
   Eigen::VectorXd sample(Rng& rng) const;
   bool fineFree(const std::vector<Eigen::VectorXd>& path);
+  bool partFree(bool still);
 
   const Plan3dProblem& problem_;
   BodyChecker& checker_;
@@ -87,6 +88,9 @@ class TransitPlanner {
   std::vector<std::vector<int>> joints_;  ///< per moving arm: the q indices that move
   std::vector<ContactAllowance> allowance_;
   std::vector<Eigen::VectorXd> arm_q_;  ///< per moving arm: scratch joint vector
+  std::vector<std::vector<char>> moved_links_;  ///< per moving arm: the links its moving joints move
+  /// Whether the pairs that no moving joint changes are free (-1: not asked yet).
+  int still_free_ = -1;
   Eigen::VectorXd lower_, upper_;
   TransitStats stats_;
   std::vector<LinkPoses> scratch_;

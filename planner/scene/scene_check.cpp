@@ -79,14 +79,17 @@ int reachableGrasps(Checker& k, const TaskState& state, std::size_t m) {
   const Manipulator& man = k.cell.manipulators[m];
   const auto a = static_cast<std::size_t>(man.arm);
   const auto& arm = k.cell.arms[a];
+  // A person's body turned and leant to the object, as the planner poses it.
+  const Eigen::VectorXd posed = arm.posed(arm.home, state.config.object);
   int reachable = 0;
   for (std::size_t g = 0; g < k.cell.object.grasps.size(); ++g) {
     const IkResult ik =
-        man.ik->track(k.cell.graspTarget(static_cast<int>(m), static_cast<int>(g), state.config.object), arm.home);
+        man.ik->track(k.cell.graspTarget(static_cast<int>(m), static_cast<int>(g), state.config.object), posed);
     if (!ik.ok()) continue;
     TaskState held;
     held.config = state.config;
     for (std::size_t b = 0; b < k.cell.arms.size(); ++b) held.config.arms[b] = k.cell.arms[b].home;
+    held.config.arms[a] = posed;
     copyJoints(man.joints, ik.q, held.config.arms[a]);
     held.resting_on = state.resting_on;
     held.grasps[man.name] = k.cell.object.grasps[g].name;

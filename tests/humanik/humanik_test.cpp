@@ -8,7 +8,10 @@
 #include "humanik/figure.hpp"
 #include "humanik/hand.hpp"
 #include "humanik/posture.hpp"
+#include "planner/plan3d/object_sequence.hpp"
 #include "planner/plan3d/reach_motion.hpp"
+#include "planner/scene/scene_io.hpp"
+#include "planner/validate/validator.hpp"
 #include "humanik/reach.hpp"
 #include "planner/collision/collision_world.hpp"
 #include "planner/core/random.hpp"
@@ -466,9 +469,9 @@ TEST(FigurePlanning, BodyFollowsTheObjectAndTheHandReachesStraight) {
   // An object to the left on the table: the chair turns to it, the head looks down at it, the
   // trunk stays upright; far across the table the trunk leans forward.
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(0.45, 0.25, 0.75);
+  X.translation() = Eigen::Vector3d(0.38, 0.22, 0.85);
   const Eigen::VectorXd near = arm.posed(arm.home, X);
-  EXPECT_NEAR(near[chair], std::atan2(0.25, 0.45), 0.05);
+  EXPECT_NEAR(near[chair], std::atan2(0.22, 0.38), 0.05);
   EXPECT_GT(near[nod], 0.3);
   EXPECT_EQ(near[flexion], 0.0);
   X.translation() = Eigen::Vector3d(0.85, 0.0, 0.75);
@@ -498,4 +501,57 @@ TEST(FigurePlanning, BodyFollowsTheObjectAndTheHandReachesStraight) {
   const double ratio = planner::plan3d::measureHands(*cell, *arc)[0].ratio();
   EXPECT_GT(ratio, measures[0].ratio());
   EXPECT_LT(ratio, 1.5);
+}
+
+// As the trunk leans for an object across the table, a hand resting on the thigh stays on
+// it (the arm re-solved), instead of swinging forward with the shoulders into the legs.
+TEST(FigurePlanning, RestingHandsStayOnTheThighsAsTheTrunkLeans) {
+  const auto cell = planner::loadScene(testutil::sourcePath("assets/scenes/human_glasses.yaml"), makeIkSolver);
+  const planner::WorkcellArm& arm = cell->arms[0];
+  const auto& model = *arm.model;
+  const int flexion = model.joint(*model.findJoint("trunk_flexion")).q_index;
+  const int pelvis = model.linkIndex("pelvis");
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(0.62, 0.0, 0.8);  // the chess box's place, a 17 deg lean
+  const Eigen::VectorXd leant = arm.posed(arm.home, X);
+  ASSERT_GT(leant[flexion], 0.1);
+  planner::KinematicData home(model), now(model);
+  planner::forwardKinematics(model, home, arm.home);
+  planner::forwardKinematics(model, now, leant);
+  for (const char* hand : {"right_hand", "left_hand"}) {
+    const int h = model.linkIndex(hand);
+    const Eigen::Isometry3d before = home.X_WL[pelvis].inverse() * home.X_WL[h];
+    const Eigen::Isometry3d after = now.X_WL[pelvis].inverse() * now.X_WL[h];
+    EXPECT_LT((before.translation() - after.translation()).norm(), 1e-6) << hand;
+    EXPECT_LT(Eigen::AngleAxisd(before.linear().transpose() * after.linear()).angle(), 1e-6) << hand;
+  }
+  const planner::CollisionWorldPtr world = cell->buildCollisionWorld();
+  planner::CollisionContext context(world);
+  planner::SystemConfig q = cell->initial.config;
+  q.arms[0] = leant;
+  EXPECT_FALSE(context.check(q).collision) << context.check(q, {}, true).describe(*world);
+}
+
+// Figure 4.9: the person's two hands and the robot carry the chess box (a three-arm class that
+// moves it, a two-hand one that can only hold it still), and the plan passes the validator.
+TEST(FigurePlanning, PersonAndRobotCarryTheChessBox) {
+  const std::string path = testutil::sourcePath("assets/scenes/human_chess_box.yaml");
+  const planner::SceneDocument doc = planner::readSceneDocument(path);
+  const auto cell = planner::loadSceneDocument(doc, makeIkSolver);
+  planner::plan3d::Plan3dOptions options;
+  options.seed = 1;
+  std::shared_ptr<const planner::plan3d::Plan3dProblem> problem;
+  const auto planner3d = planner::plan3d::scenePlanner(doc, cell, options, &problem);
+  ASSERT_TRUE(problem);
+  std::size_t three = 0;
+  for (const auto& g : problem->grasps.assignments) three += g.working.size() == 3 ? 1 : 0;
+  EXPECT_GT(three, 0u);
+  const planner::PlanResult r = planner3d->solve();
+  ASSERT_TRUE(r.ok()) << r.reason;
+  bool carried_by_three = false;
+  for (const auto& s : r.path.segments)
+    carried_by_three = carried_by_three || (s.kind == planner::PathSegment::Kind::Transfer && s.grasps.size() == 3);
+  EXPECT_TRUE(carried_by_three);
+  const planner::ValidationReport v = planner::validatePath(*cell, r.path);
+  EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front().message);
 }

@@ -81,6 +81,56 @@ TEST(Plan3dScene, ErrorsNameTheFileLineAndValue) {
   EXPECT_NE(bad_key.find("arm_stepp"), std::string::npos) << bad_key;
 }
 
+TEST(GraspSet, EachManipulatorMayHaveItsOwnLocations) {
+  const Plan3dProblem p = plan3dProblem(withPlan3d(
+      "puma_handover",
+      "plan3d:\n  grasp_classes:\n    - {manipulators: [left, right], working: 2, branches: [0],\n"
+      "       locations: {left: [top_back, top_front]}}\n"));
+  const Workcell& cell = *p.cell;
+  const int left = cell.findManipulator("left");
+  const int end = cell.object.findGrasp("top_back"), middle = cell.object.findGrasp("top_front");
+  const std::size_t n = cell.object.grasps.size();
+  // left at one of its two, right at any other location: 2 x (n - 1).
+  EXPECT_EQ(p.grasps.size(), 2 * (n - 1));
+  for (const auto& g : p.grasps.assignments)
+    for (const auto& w : g.working)
+      if (w.manipulator == left) EXPECT_TRUE(w.location == end || w.location == middle);
+  const std::string outsider = plan3dError(withPlan3d(
+      "puma_handover", "plan3d:\n  grasp_classes:\n    - {manipulators: [left], working: 1, locations: {far: all}}\n"));
+  EXPECT_NE(outsider.find("locations: 'far' is not among the class's manipulators"), std::string::npos) << outsider;
+}
+
+// A transit that moves some of an arm's joints checks the pairs in which a link moves at every
+// configuration and the rest once: the two parts together give the full answer.
+TEST(BodyChecker, MovingAndStillPartsMakeTheWholeCheck) {
+  const auto cell = loadScene(scenePath("three_puma_box"));
+  const CollisionWorldPtr world = cell->buildCollisionWorld();
+  BodyChecker checker(world);
+  Rng rng(testutil::seed(12));
+  const KinematicModel& model = *cell->arms[0].model;
+  const std::vector<int> wrist = {3, 4, 5};
+  const std::vector<char> moved = linksMovedBy(model, wrist);
+  EXPECT_FALSE(moved[0]);
+  EXPECT_TRUE(moved.back());
+  int colliding = 0;
+  for (int s = 0; s < testutil::cases(300); ++s) {
+    SystemConfig q = cell->initial.config;
+    for (auto& arm_q : q.arms)
+      for (int i = 0; i < arm_q.size(); ++i) arm_q[i] = rng.uniform(-2.5, 2.5);
+    std::vector<LinkPoses> poses(q.arms.size());
+    for (std::size_t a = 0; a < q.arms.size(); ++a) checker.armPoses(static_cast<int>(a), q.arms[a], poses[a]);
+    const bool whole = checker.armFree(0, poses[0], &q.object) && checker.armsFree(0, poses[0], 1, poses[1]);
+    const PairPart moving{&moved, nullptr, false}, still{&moved, nullptr, true};
+    const bool parts = checker.armFree(0, poses[0], &q.object, {}, moving) &&
+                       checker.armFree(0, poses[0], &q.object, {}, still) &&
+                       checker.armsFree(0, poses[0], 1, poses[1], moving) &&
+                       checker.armsFree(0, poses[0], 1, poses[1], still);
+    EXPECT_EQ(whole, parts) << "sample " << s;
+    colliding += whole ? 0 : 1;
+  }
+  EXPECT_GT(colliding, 0);
+}
+
 TEST(BodyChecker, AgreesWithTheWorldsOwnCheckOnRandomConfigurations) {
   const auto cell = loadScene(scenePath("three_puma_box"));
   const CollisionWorldPtr world = cell->buildCollisionWorld();
@@ -164,13 +214,13 @@ TEST(Plan3d, SameSceneAndSeedGiveTheSameBytes) {
 }
 
 TEST(Plan3d, OneOrTwoThreadsGiveTheSameBytesWhenSeveralAttemptsAreNeeded) {
-  // Seed 3 of the window needs five object paths: on two threads attempts run side by side and
-  // the lowest that succeeds wins, counts included.
-  auto problem = std::make_shared<Plan3dProblem>(loadPlan3dProblem(scenePath("general6r_window")));
+  // Seed 1 of the table hand-over needs two attempts: on two threads attempts run side by side
+  // and the lowest that succeeds wins, counts included.
+  auto problem = std::make_shared<Plan3dProblem>(loadPlan3dProblem(scenePath("puma_table_handover")));
   std::string json[2];
   for (int threads : {1, 2}) {
     Plan3dOptions options;
-    options.seed = 3;
+    options.seed = 1;
     options.threads = threads;
     std::vector<std::string> stages;
     options.progress = [&](const std::string& stage, const std::string&) { stages.push_back(stage); };

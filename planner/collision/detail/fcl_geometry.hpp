@@ -11,7 +11,9 @@
 namespace planner::detail {
 
 struct FclShape {
-  std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  FclShape(std::shared_ptr<fcl::CollisionGeometryd> g, const Eigen::Isometry3d& X) : geometry(g), narrow(g), X_BS(X) {}
+  std::shared_ptr<fcl::CollisionGeometryd> geometry;  ///< for collision objects and distances
+  std::shared_ptr<fcl::CollisionGeometryd> narrow;    ///< the same shape for pairwise collision tests
   Eigen::Isometry3d X_BS;
 };
 
