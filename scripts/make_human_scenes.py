@@ -230,6 +230,36 @@ def names(grasps):
     return "[" + ", ".join(g[0] for g in grasps) + "]"
 
 
+def grasp_class(name, working, palms, robot=None, branches=None):
+    """A grasp class of the person's two hands (and the robot), each with its own locations."""
+    lines = [f"    - name: {name}",
+             "      manipulators: [person.right, person.left" + (", robot]" if robot else "]"),
+             f"      working: {working}"]
+    if branches:
+        lines.append(f"      branches: {branches}")
+    lines += ["      locations:", f"        person.right: {names(palms['right'])}",
+              f"        person.left: {names(palms['left'])}"]
+    if robot:
+        lines.append(f"        robot: {names(robot)}")
+    return "\n".join(lines)
+
+
+def with_robot(comment, name, obj, mass, shape):
+    """The head of a scene of the person and the robot: its comment, name, arms and the object's
+    name, mass and first shape line."""
+    return f"""{comment}# Written by scripts/make_human_scenes.py. Format: docs/formats.md. Lengths in metres, angles in degrees.
+name: {name}
+
+arms:
+{person()}{ROBOT.format(x=1.30, y=0.0)}
+object:
+  name: {obj}
+  mass: {mass}
+  shapes:
+    - {shape}
+"""
+
+
 ROBOT = """  - name: robot
     urdf: ../robots/puma560_gripper.urdf
     base: {{xyz: [{x}, {y}, 0.25], rpy: [0, 0, 180]}}
@@ -251,21 +281,12 @@ def chess_box():
     robot += gripper_top(half[2] + 0.005, [(0, 0)], [135], prefix="robot_top_c")
     grasps = palms["right"] + palms["left"] + robot
     z = TABLE_TOP + half[2]
-    return f"""# The seated person and a PUMA 560 carry the chess box together (thesis section 4.6.3, figure 4.9):
+    head = with_robot("""# The seated person and a PUMA 560 carry the chess box together (thesis section 4.6.3, figure 4.9):
 # it is too heavy for the person's two hands to move (they could hold it still while the robot
 # changed its grip), so the three arms lift it, carry it 0.3 m to the person's right, turning it
 # with the swivel chair, and set it down; then the hands go back to rest and the robot stands up.
-# Written by scripts/make_human_scenes.py. Format: docs/formats.md. Lengths in metres, angles in degrees.
-name: human_chess_box
-
-arms:
-{person()}{ROBOT.format(x=1.30, y=0.0)}
-object:
-  name: chess_box
-  mass: 4.4
-  shapes:
-    - {{box: {vec([2 * h for h in half])}, color: [0.45, 0.28, 0.14]}}
-    - {{box: [0.362, 0.242, 0.004], xyz: [0, 0, {fmt(half[2] + 0.001)}], color: [0.85, 0.80, 0.68]}}
+""", "human_chess_box", "chess_box", 4.4, f"{{box: {vec([2 * h for h in half])}, color: [0.45, 0.28, 0.14]}}")
+    return head + f"""    - {{box: [0.362, 0.242, 0.004], xyz: [0, 0, {fmt(half[2] + 0.001)}], color: [0.85, 0.80, 0.68]}}
   # {len(grasps)} grasp locations: each palm flat on the four sides (three places per side, thumb
   # up), the robot's gripper from above (six places and turns).
   grasps:
@@ -297,20 +318,8 @@ plan3d:
   payload: {{person.right: 2.5, person.left: 2.5, robot: 2.5}}
   sliding: {{}}
   grasp_classes:
-    - name: three arms
-      manipulators: [person.right, person.left, robot]
-      working: 3
-      branches: [0, 2]
-      locations:
-        person.right: {names(palms["right"])}
-        person.left: {names(palms["left"])}
-        robot: {names(robot)}
-    - name: two hands
-      manipulators: [person.right, person.left]
-      working: 2
-      locations:
-        person.right: {names(palms["right"])}
-        person.left: {names(palms["left"])}
+{grasp_class("three arms", 3, palms, robot, "[0, 2]")}
+{grasp_class("two hands", 2, palms)}
 
 view:
   eye: [1.2, -2.6, 1.9]
@@ -319,8 +328,70 @@ view:
 """
 
 
+def side_grippers(half, height, prefix="robot_side"):
+    """The gripper's tool frame level with the object, closing on it from each side face."""
+    out = []
+    for fname, n in FACES:
+        z = [-c for c in n]
+        x = [0.0, 0.0, -1.0]
+        y = cross(z, x)
+        pos = [n[k] * (half[k] + 0.005) for k in range(2)] + [height]
+        out.append((f"{prefix}_{fname}", pos, rpy_degrees(columns(x, y, z)), None))
+    return out
+
+
+def hand_over():
+    half = [0.04, 0.04, 0.08]
+    palms = palm_grasps(half, -0.03, [0.0], 0, "power")
+    palms_high = palm_grasps(half, 0.01, [0.0], 0, "power")
+    for side in palms:
+        palms[side] += [(n.replace("_0", "_high"), p, r, h) for n, p, r, h in palms_high[side]]
+    robot = gripper_top(half[2] + 0.005, [(0, 0)], [0, 45, 90, 135])
+    for side in palms:  # a hand may also take it from above, where the gripper does
+        palms[side] += robot
+    grasps = palms["right"][:-len(robot)] + palms["left"][:-len(robot)] + robot
+    z = TABLE_TOP + half[2]
+    head = with_robot("""# The robot hands a parcel to the seated person (the robot-to-person exchange of the thesis's
+# clip, section 4.6.3): the parcel stands by the robot, out of the person's reach; the robot
+# picks it up and holds it out, the person takes it in one hand and sets it down on the table at
+# their left, out of the robot's reach; then both go back to rest.
+""", "human_hand_over", "parcel", 0.5, f"{{box: {vec([2 * h for h in half])}, color: [0.72, 0.56, 0.36]}}")
+    return head + f"""  # {len(grasps)} grasp locations: each hand around the four sides (low and high, power grip, thumb
+  # up); from above (four turns), the robot's gripper or a hand.
+  grasps:
+{grasp_lines(grasps)}
+  placements:
+    - {{name: upright, rpy: [0, 0, 0]}}
+
+obstacles:
+{TABLE}{PEDESTAL.format(x=1.30, y=0.0)}{FLOOR}
+initial:
+  object: {{xyz: [1.02, -0.42, {fmt(z)}]}}
+  resting_on: table
+
+goal:
+  object: {{xyz: [0.45, 0.35, {fmt(z)}]}}
+  resting_on: table
+
+plan3d:
+  workspace: {{min: [0.3, -0.5, {fmt(z - 0.01)}], max: [1.1, 0.5, 1.2]}}
+  payload: {{person.right: 2.5, person.left: 2.5, robot: 2.5}}
+  approach: 0.07  # the open hand's thumb reaches 5 cm past the palm
+  grasp_classes:
+    - {{name: robot, manipulators: [robot], working: 1, branches: [0, 1, 2, 3], locations: {names(robot)}}}
+{grasp_class("one hand", 1, palms)}
+{grasp_class("exchange", 2, palms, robot, "[0, 1, 2, 3]")}
+
+view:
+  eye: [1.0, -2.6, 1.8]
+  target: [0.7, 0.0, 0.9]
+  caption: "The robot hands the parcel to the person"
+"""
+
+
 def main():
-    for name, text in (("human_glasses", glasses()), ("human_chess_box", chess_box())):
+    for name, text in (("human_glasses", glasses()), ("human_chess_box", chess_box()),
+                       ("human_hand_over", hand_over())):
         with open(os.path.join(OUT, name + ".yaml"), "w") as fh:
             fh.write(text)
 

@@ -16,6 +16,7 @@
 #include "planner/plan3d/path_timing.hpp"
 #include "planner/plan3d/object_sequence.hpp"
 #include "planner/plan3d/plan3d.hpp"
+#include "planner/plan3d/reach_motion.hpp"
 
 namespace taskanim::cli {
 namespace {
@@ -69,6 +70,16 @@ void printSummary(const std::string& scene, const planner::PlanResult& r, const 
       "checks %.0f, transit tasks %.0f (%.0f failed)\n",
       stat("seconds_potential"), stat("seconds_object_path"), stat("seconds_manipulation_path"), stat("ik_calls"),
       stat("collision_checks"), stat("transit_tasks"), stat("transit_failures"));
+}
+
+// The figure's hand motions (reach_motion.hpp), for plans with a person in them.
+void printHumanMotion(const planner::Workcell& cell, const planner::ManipulationPath& path) {
+  const planner::plan3d::HumanMotionSummary h = planner::plan3d::summarizeHumanMotion(cell, path);
+  if (h.motions == 0) return;
+  std::printf(
+      "human motion: %d hand motions; hand path / straight distance median %.2f, worst %.2f (%d of %d within "
+      "1.3); joint reversals at most %d (%d of %d with at most one)\n",
+      h.motions, h.median_ratio, h.worst_ratio, h.straight, h.motions, h.worst_reversals, h.steady, h.motions);
 }
 
 // --timing: every segment's time law; a segment no law fits ends the command (nothing written).
@@ -201,6 +212,7 @@ int runPlan(const Args& args) {
   res.path.scene = absolutePath(scene_path);
   writeAtomically(a.output, "manipulation path", [&](std::ostream& out) { out << planner::toJson(res.path); });
   printSummary(scene_path, res, a.output);
+  printHumanMotion(*cell, res.path);
   std::fflush(stdout);
   ro.caption = cell->name;
   if (!a.play.video.empty() || !a.play.sheet.empty()) ro.view = render::readViewSettings(doc);

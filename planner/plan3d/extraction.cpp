@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "planner/plan3d/reach_motion.hpp"
 #include "planner/model/kinematics.hpp"
 #include "planner/search/shortcut.hpp"
 
@@ -366,7 +367,9 @@ std::optional<std::vector<SystemConfig>> PathBuilder::connect(const SystemConfig
   const TransitTask task = transitTaskBetween(*problem_.cell, from_pre, to_pre);
   std::vector<SystemConfig> out{from};
   if (!releasing.empty()) out.push_back(from_pre);
-  if (!task.moving.empty()) {
+  if (auto reach = task.moving.empty() ? std::nullopt : humanReach(task, from_pre, to_pre)) {
+    out.insert(out.end(), reach->begin() + 1, reach->end());
+  } else if (!task.moving.empty()) {
     auto way = transit_.plan(task, rng_, stop_);
     if (!way) return failure_ = "no transit path", std::nullopt;
     for (std::size_t i = 1; i < way->size(); ++i) {
@@ -378,6 +381,36 @@ std::optional<std::vector<SystemConfig>> PathBuilder::connect(const SystemConfig
   if (!grasping.empty()) out.push_back(to);
   out.back() = to;
   return out;
+}
+
+// A figure's hands move as a person reaches (reach_motion.hpp): the first of its straight, arced
+// and rising reaches whose every motion is free at the fine step; nothing when none is (or no
+// hand of a figure moves), and the random planner then finds the way.
+std::optional<std::vector<SystemConfig>> PathBuilder::humanReach(const TransitTask& task, const SystemConfig& a,
+                                                                 const SystemConfig& b) {
+  // The moving hands' fingers open on the way: the task moves them too.
+  TransitTask with_fingers = task;
+  for (std::size_t k = 0; k < task.moving.size() && k < task.joints.size(); ++k)
+    for (int m : problem_.cell->arms[static_cast<std::size_t>(task.moving[k])].manipulators) {
+      const Manipulator& man = problem_.cell->manipulator(m);
+      auto& joints = with_fingers.joints[k];
+      if (std::find(joints.begin(), joints.end(), man.joints.front()) == joints.end()) continue;
+      for (int f : fingerJoints(*problem_.cell, man))
+        if (std::find(joints.begin(), joints.end(), f) == joints.end()) joints.push_back(f);
+      std::sort(joints.begin(), joints.end());
+    }
+  for (auto& reach : humanReaches(*problem_.cell, a, b)) {
+    transit_.bind(with_fingers);
+    bool ok = true;
+    for (std::size_t i = 1; i < reach.size() && ok; ++i)
+      ok = transit_.motionFree(transit_.stacked(reach[i - 1].arms), transit_.stacked(reach[i].arms),
+                               TransitPlanner::kFineStep);
+    if (ok) {
+      ++stats_.reaches;
+      return std::move(reach);
+    }
+  }
+  return std::nullopt;
 }
 
 // The object rests on its support, or the arms of `s` other than m hold it still (by payload).

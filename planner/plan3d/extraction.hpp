@@ -29,6 +29,7 @@ std::optional<std::vector<Layer>> layersOf(const std::vector<ObjectNode>& path, 
 
 struct ExtractionStats {
   int transfers = 0, regrasps = 0, intermediate = 0, slides = 0;
+  int reaches = 0;  ///< transits that went as a person reaches (reach_motion.hpp)
   std::size_t candidates_tried = 0;
 };
 
@@ -56,6 +57,8 @@ class PathBuilder {
   std::optional<std::vector<SystemConfig>> connect(const SystemConfig& from, const SystemConfig& to,
                                                    const std::vector<int>& releasing, const std::vector<int>& grasping);
   std::optional<Eigen::VectorXd> retreat(int manipulator, const Eigen::VectorXd& q);
+  std::optional<std::vector<SystemConfig>> humanReach(const TransitTask& task, const SystemConfig& a,
+                                                      const SystemConfig& b);
   bool backOff(const std::vector<int>& hands, SystemConfig& q);
   std::vector<int> byRoom(const std::vector<int>& candidates, int previous) const;
   bool changeGrasp(int from, int to, SystemConfig& at);

@@ -116,6 +116,7 @@ Outcome<PlanStatus> Plan3dPlanner::attempt(int k, const ObjectPotential& potenti
   run.lasts["regrasps"] = builder.stats().regrasps;
   run.lasts["intermediate_grasps"] = builder.stats().intermediate;
   run.lasts["slides"] = builder.stats().slides;
+  run.lasts["human_reaches"] = builder.stats().reaches;
   add(run.sums, "layer_candidates_tried", static_cast<double>(builder.stats().candidates_tried));
   return out;
 }
@@ -247,7 +248,7 @@ PlanResult Plan3dPlanner::solveDirect(const Termination& stop) const {
   for (const auto& arm : cell.arms) result.path.arms.push_back(arm.name);
   // The file keeps the counts, not the times: same scene and seed, same bytes.
   for (const auto& [key, v] : result.stats)
-    if (key.rfind("seconds_", 0) != 0 && !(key == "slides" && v == 0)) result.path.stats[key] = v;
+    if (key.rfind("seconds_", 0) != 0 && !((key == "slides" || key == "human_reaches") && v == 0)) result.path.stats[key] = v;
   return result;
 }
 

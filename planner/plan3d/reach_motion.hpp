@@ -6,12 +6,13 @@
 // goal (position linearly, orientation by slerp), its arm solved at every step by the
 // manipulator's IK tracking from the step before (humanik: the sensorimotor model's elbow); the
 // arm's other joints that move (the chair, trunk and head, fingers) and any other arm that moves
-// go straight in joint space. Not yet used by the planner's transits (tried there, it seldom
-// found a free straight or arced reach on the glasses scene and made planning slower; docs/humanik.md).
+// go straight in joint space. The 3D planner tries these reaches for a figure's transits before
+// its random planner (extraction.cpp).
 
 #include <optional>
 #include <vector>
 
+#include "planner/core/manipulation_path.hpp"
 #include "planner/core/system_config.hpp"
 #include "planner/scene/workcell.hpp"
 
@@ -22,10 +23,35 @@ namespace planner::plan3d {
 /// own solution is spread along the way), or nothing when no arm moving is a figure's, an IK step
 /// fails, or tracking ends more than `tolerance` rad from b. With `lift` > 0 the hands go along a
 /// gentle arc instead, its middle `lift` m above the chord's (over a table's edge, say).
+/// The joints of manipulator `man`'s fingers: those moving links beyond the link its frame is
+/// fixed to (the hand) that do not carry the frame.
+std::vector<int> fingerJoints(const Workcell& cell, const Manipulator& man);
+
+/// The fingers open on the way (a reaching hand opens before it closes on what it takes): at s
+/// along it they are `1 - sin(pi (open.from + s (open.to - open.from)))` of their straight-line
+/// values, fully open where the phase passes 1/2; {0, 0}: they never open.
+struct FingerPhase {
+  double from = 0.0, to = 1.0;
+};
 std::optional<std::vector<SystemConfig>> straightReach(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
-                                                       double lift = 0.0, double step = 0.01, double tolerance = 0.1);
+                                                       double lift = 0.0, double step = 0.01, double tolerance = 0.1,
+                                                       FingerPhase open = {});
 /// The lifts the planner tries, straight first (m).
 inline constexpr double kReachLifts[] = {0.0, 0.06, 0.12, 0.2, 0.3};
+
+/// A reach that first rises (or ends by coming down): the hands go straight up `rise` m, and
+/// 0.1 m back towards the arm's first joint (the shoulder), from their lower end (a hand lifted
+/// off the lap, out from under a table's edge), keeping that end's orientation; then, with
+/// `standoff` > 0, to `standoff` m back along the upper end's frame -z (out to the side of what
+/// it will take); then straight to the upper end. Reaching up, the fingers open on the way and
+/// close as the hand arrives. Nothing when an IK step fails.
+std::optional<std::vector<SystemConfig>> riseAndReach(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
+                                                      double rise, double standoff = 0.0, double step = 0.01);
+/// The human reaches the planner tries for a transit of a figure's hands, in order: straight,
+/// gentle arcs (0.06, 0.12 m), then rising first by 0.1 and 0.2 m, without and with a 0.1 m
+/// standoff (each IK-solved; collisions are the planner's to check). Empty when no moving arm
+/// is a figure's.
+std::vector<std::vector<SystemConfig>> humanReaches(const Workcell& cell, const SystemConfig& a, const SystemConfig& b);
 
 /// How a hand moved along a motion (the measures of human-looking motion, docs/humanik.md):
 /// the hand path's length over the straight distance between its ends, and the most direction
@@ -38,5 +64,16 @@ struct HandMotionMeasure {
 };
 /// The measures of every manipulator of a figure whose hand moves more than 2 cm along `configs`.
 std::vector<HandMotionMeasure> measureHands(const Workcell& cell, const std::vector<SystemConfig>& configs);
+
+/// A plan's human motions: every hand of a figure that moves in a transit (a reach to a grasp,
+/// a return to rest, a regrasp) or carries the object in a transfer, measured over that segment.
+struct HumanMotionSummary {
+  int motions = 0;
+  int straight = 0;  ///< motions whose hand path is at most 1.3 x the straight distance
+  int steady = 0;    ///< motions in which no joint turns back more than once
+  double median_ratio = 0.0, worst_ratio = 0.0;
+  int worst_reversals = 0;
+};
+HumanMotionSummary summarizeHumanMotion(const Workcell& cell, const ManipulationPath& path);
 
 }  // namespace planner::plan3d

@@ -22,6 +22,18 @@ std::string number(double v) {
   return formatNumber(v, 3);
 }
 
+// The joints of q outside the model's limits: "elbow -0.347 (0 .. 2.62)", ...
+std::string outOfLimits(const KinematicModel& model, const Eigen::VectorXd& q) {
+  std::string out;
+  for (int i = 0; i < model.nq(); ++i) {
+    const Joint& j = model.jointOfQ(i);
+    if (q[i] >= j.limits.lower - 1e-9 && q[i] <= j.limits.upper + 1e-9) continue;
+    out += (out.empty() ? "" : ", ") + j.name + " " + formatNumber(q[i], 7) + " (" + formatNumber(j.limits.lower, 7) +
+           " .. " + formatNumber(j.limits.upper, 7) + ")";
+  }
+  return out;
+}
+
 // The largest difference between two system configurations: joints and the object's pose.
 double difference(const SystemConfig& a, const SystemConfig& b) {
   double d = poseDifference(a.object, b.object);
@@ -308,7 +320,9 @@ struct SegmentChecks {
     ++k.report.configurations;
     for (std::size_t a = 0; a < k.cell.arms.size(); ++a)
       if (!k.cell.arms[a].model->withinLimits(q.arms[a], 1e-9))
-        k.problemAt(Kind::JointLimits, si, ci, "arm '" + k.cell.arms[a].name + "' is outside its joint limits",
+        k.problemAt(Kind::JointLimits, si, ci,
+                    "arm '" + k.cell.arms[a].name + "' is outside its joint limits (" +
+                        outOfLimits(*k.cell.arms[a].model, q.arms[a]) + ")",
                     {k.cell.arms[a].name});
     if (seg.kind == PathSegment::Kind::Transit) {
       const double moved = poseDifference(seg.configs.front().object, q.object);

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -37,6 +38,7 @@ TEST(PlanCli, PlansTheHandOverValidatesAndReplaysIt) {
   EXPECT_NE(r.out.find("2 transfer paths, 1 regrasps"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("potential: done"), std::string::npos) << r.out;  // progress per stage
   EXPECT_NE(r.out.find("IK calls"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("human motion:"), std::string::npos) << r.out;  // robots only
   EXPECT_TRUE(std::filesystem::exists(sheet));
   const CliRun v = run("validate " + out + " --quiet");
   EXPECT_EQ(v.status, 0) << v.out;
@@ -106,4 +108,22 @@ TEST(PlanCli, TwoBoxesSwapTablesTimedValidatedAndDrawnTaskByTask) {
   EXPECT_NE(check.out.find("blue_box: 1 shape, 1 kg, 4 grasps"), std::string::npos) << check.out;
   std::filesystem::remove(out);
   std::filesystem::remove(sheet);
+}
+
+// With a person in the plan, the summary measures the hands' motions (docs/humanik.md).
+TEST(PlanCli, APersonsHandMotionsAreMeasured) {
+  const std::string out = temp("chess.json");
+  const CliRun r = run("plan " + testutil::sourcePath("assets/scenes/human_chess_box.yaml") + " -o " + out + " --seed 1");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto at = r.out.find("human motion: ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  int motions = 0;
+  double median = 0, worst = 0;
+  ASSERT_EQ(std::sscanf(r.out.c_str() + at, "human motion: %d hand motions; hand path / straight distance median %lf, worst %lf",
+                        &motions, &median, &worst),
+            3)
+      << r.out.substr(at);
+  EXPECT_GE(motions, 4);  // two hands reach, carry and go back to rest
+  EXPECT_GE(median, 1.0);
+  EXPECT_GE(worst, median);
 }

@@ -501,6 +501,34 @@ TEST(FigurePlanning, BodyFollowsTheObjectAndTheHandReachesStraight) {
   const double ratio = planner::plan3d::measureHands(*cell, *arc)[0].ratio();
   EXPECT_GT(ratio, measures[0].ratio());
   EXPECT_LT(ratio, 1.5);
+  // Rising first: the hand goes up and back from the lap, opening its fingers, then to b; the
+  // path's first leg is vertical-and-back, so it is longer than the chord but not wildly.
+  const auto rise = planner::plan3d::riseAndReach(*cell, a, b, 0.1);
+  ASSERT_TRUE(rise);
+  EXPECT_EQ(rise->back().arms[0], b.arms[0]);
+  const auto m = planner::plan3d::measureHands(*cell, *rise);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_GT(m[0].ratio(), measures[0].ratio());
+  EXPECT_LT(m[0].ratio(), 2.0);
+  const std::vector<int> fingers = planner::plan3d::fingerJoints(*cell, right);
+  ASSERT_FALSE(fingers.empty());
+  int bent = fingers.front();  // the finger joint most bent at rest
+  for (int f : fingers)
+    if (std::abs(b.arms[0][f]) > std::abs(b.arms[0][bent])) bent = f;
+  ASSERT_GT(std::abs(b.arms[0][bent]), 0.05);
+  double most_open = 1e9;
+  for (const auto& q : *rise) most_open = std::min(most_open, std::abs(q.arms[0][bent]));
+  EXPECT_LT(most_open, 0.02 * std::abs(b.arms[0][bent]));  // open on the way, back to the rest shape at b
+  // The plan's summary counts it once, with its measures.
+  planner::ManipulationPath path;
+  planner::PathSegment seg;
+  seg.kind = planner::PathSegment::Kind::Transit;
+  seg.configs = *reach;
+  path.segments = {seg};
+  const auto summary = planner::plan3d::summarizeHumanMotion(*cell, path);
+  EXPECT_EQ(summary.motions, 1);
+  EXPECT_EQ(summary.straight, 1);
+  EXPECT_NEAR(summary.worst_ratio, measures[0].ratio(), 1e-12);
 }
 
 // As the trunk leans for an object across the table, a hand resting on the thigh stays on
