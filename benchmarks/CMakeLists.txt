@@ -18,7 +18,7 @@ target_compile_definitions(taskanim_plan2d_study PRIVATE TASKANIM_SOURCE_DIR="${
 # The 3D planner's examples over seeds (and, with OMPL installed, its transits against OMPL's
 # RRTConnect with the same collision checker).
 add_executable(taskanim_plan3d_study plan3d_study.cpp)
-target_link_libraries(taskanim_plan3d_study PRIVATE taskanim_planner taskanim_warnings)
+target_link_libraries(taskanim_plan3d_study PRIVATE taskanim_humanik taskanim_planner taskanim_warnings)
 target_include_directories(taskanim_plan3d_study PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(taskanim_plan3d_study PRIVATE TASKANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

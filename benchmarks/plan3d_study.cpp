@@ -1,6 +1,7 @@
 // The 3D planner's study (docs/benchmarks.md): every shipped example over seeds 1..N, both
 // stages (object path, manipulation path) timed, every result checked by the validator, with
-// the IK calls and collision checks (narrow-phase shape pairs) of each run.
+// the IK calls and collision checks (narrow-phase shape pairs) of each run. Scenes are read as
+// taskanim plan reads them (humanik's IK for figures).
 //
 //   taskanim_plan3d_study [SCENE.yaml ...] [--seeds N] [--time-limit S]
 //
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "humanik/figure.hpp"
 #include "planner/core/error.hpp"
 #include "planner/plan3d/object_sequence.hpp"
 #include "planner/validate/validator.hpp"
@@ -41,7 +43,7 @@ double stat(const PlanResult& r, const char* key) {
 
 Runs study(const std::string& scene, int seeds, double limit) {
   const SceneDocument doc = readSceneDocument(scene);
-  const std::shared_ptr<const Workcell> cell = loadSceneDocument(doc);
+  const std::shared_ptr<const Workcell> cell = loadSceneDocument(doc, humanik::makeIkSolver);  // as taskanim plan
   Runs runs;
   for (int seed = 1; seed <= seeds; ++seed) {
     Plan3dOptions options;
@@ -92,7 +94,7 @@ int main(int argc, char** argv) {
     }
   }
   if (scenes.empty())
-    for (const char* s : {"general6r_window", "general6r_bar", "general6r_tee", "general6r_slide", "general6r_wheel", "puma_handover", "three_puma_box", "dual_puma_handover", "puma_table_handover", "puma_box_swap"})
+    for (const char* s : {"general6r_window", "general6r_bar", "general6r_tee", "general6r_slide", "general6r_wheel", "puma_handover", "three_puma_box", "dual_puma_handover", "puma_table_handover", "puma_box_swap", "human_glasses", "human_chess_box", "human_hand_over"})
       scenes.push_back(std::string(TASKANIM_SOURCE_DIR) + "/assets/scenes/" + s + ".yaml");
   std::printf(
       "| scene | median s | min s | max s | valid | object path s (median) | manipulation path s (median) | IK calls | "
