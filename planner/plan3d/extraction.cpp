@@ -326,8 +326,19 @@ std::optional<Eigen::VectorXd> PathBuilder::retreat(int m, const Eigen::VectorXd
   const Manipulator& man = problem_.cell->manipulator(m);
   const WorkcellArm& a = problem_.cell->arms[static_cast<std::size_t>(man.arm)];
   const Eigen::Isometry3d X_BE = linkPose(*a.model, kin_[static_cast<std::size_t>(man.arm)], q, man.link);
-  for (double d : {problem_.settings.approach, 0.5 * problem_.settings.approach}) {
-    const IkResult r = man.ik->track(X_BE * Eigen::Translation3d(0, 0, -d), q);
+  const double d = problem_.settings.approach;
+  // Back along the grasp frame's -z, by the whole approach or half of it; failing that (an arm at
+  // the edge of its reach), straight up off the object, or level towards the arm's base.
+  const Eigen::Vector3d up_B = a.X_WB.linear().transpose() * Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d home_B = -X_BE.translation();
+  home_B -= home_B.dot(up_B) * up_B;
+  if (home_B.norm() > 1e-9) home_B.normalize();
+  const Eigen::Vector3d moves[] = {-d * X_BE.linear().col(2), -0.5 * d * X_BE.linear().col(2), d * up_B, d * home_B,
+                                   0.5 * d * (up_B + home_B)};
+  for (const Eigen::Vector3d& move : moves) {
+    Eigen::Isometry3d target = X_BE;
+    target.translation() += move;
+    const IkResult r = man.ik->track(target, q);
     if (!r.ok() || (r.q - q).cwiseAbs().maxCoeff() > kRetreatJump) continue;
     Eigen::VectorXd out = q;
     copyJoints(man.joints, r.q, out);

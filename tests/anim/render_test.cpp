@@ -462,6 +462,14 @@ TEST(ContactSheet, LaysPanelsOutInAGridWithCaptions) {
   const int row_h = (sheet.height() - 10) / 2;
   EXPECT_EQ(sheet.at(10 + 110 + 50, 10 + row_h + 30)[0], 160);
   EXPECT_EQ(sheet.at(10 + 50, 10 + 30)[0], 0);
+  // A caption longer than its panel is wide stays within the panel's column (smaller, then cut):
+  // the gap between the first two columns stays paper-white under the captions.
+  const std::string long_caption(80, 'W');
+  const auto wide = render::composeSheet(panels, {long_caption, "b", "c", "d", "e"}, o, fonts);
+  const render::Rgba8 paper = o.paper;
+  for (int y = 10 + 60 + 2; y < row_h; ++y)
+    for (int x = 10 + 100 + 2; x < 10 + 110 - 2; ++x)
+      ASSERT_EQ(wide.at(x, y)[0], paper[0]) << "ink in the gap at " << x << "," << y;
   EXPECT_ERROR_CONTAINS(render::composeSheet({}, {}, o, fonts), "no panels");
   panels[2] = render::Image(50, 60);
   EXPECT_ERROR_CONTAINS(render::composeSheet(panels, {}, o, fonts), "panel 2 is 50x60, panel 0 is 100x60");

@@ -583,3 +583,32 @@ TEST(FigurePlanning, PersonAndRobotCarryTheChessBox) {
   const planner::ValidationReport v = planner::validatePath(*cell, r.path);
   EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front().message);
 }
+
+// The robot hands the parcel to the person: the robot carries it first, a person's hand last, and
+// in between both hold it at once (a transit in which the robot holds while the hand takes hold).
+TEST(FigurePlanning, TheRobotHandsTheParcelToThePerson) {
+  const std::string path = testutil::sourcePath("assets/scenes/human_hand_over.yaml");
+  const planner::SceneDocument doc = planner::readSceneDocument(path);
+  const auto cell = planner::loadSceneDocument(doc, makeIkSolver);
+  planner::plan3d::Plan3dOptions options;
+  options.seed = 1;
+  const planner::PlanResult r = planner::plan3d::scenePlanner(doc, cell, options)->solve();
+  ASSERT_TRUE(r.ok()) << r.reason;
+  std::vector<std::string> carriers;
+  bool robot_holds_for_the_hand = false;
+  for (std::size_t i = 0; i < r.path.segments.size(); ++i) {
+    const auto& s = r.path.segments[i];
+    if (s.kind == planner::PathSegment::Kind::Transfer && s.grasps.size() == 1) carriers.push_back(s.grasps[0].arm);
+    const bool next_held_by_hand = i + 1 < r.path.segments.size() && !r.path.segments[i + 1].holding.empty() &&
+                                   r.path.segments[i + 1].holding[0].arm.rfind("person.", 0) == 0;
+    if (s.kind == planner::PathSegment::Kind::Transit && s.holding.size() == 1 && s.holding[0].arm == "robot" &&
+        next_held_by_hand)
+      robot_holds_for_the_hand = true;
+  }
+  ASSERT_GE(carriers.size(), 2u);
+  EXPECT_EQ(carriers.front(), "robot");
+  EXPECT_EQ(carriers.back().rfind("person.", 0), 0u) << carriers.back();
+  EXPECT_TRUE(robot_holds_for_the_hand);
+  const planner::ValidationReport v = planner::validatePath(*cell, r.path);
+  EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front().message);
+}
