@@ -562,19 +562,35 @@ TEST(FigurePlanning, RestingHandsStayOnTheThighsAsTheTrunkLeans) {
 
 // Figure 4.9: the person's two hands and the robot carry the chess box (a three-arm class that
 // moves it, a two-hand one that can only hold it still), and the plan passes the validator.
-TEST(FigurePlanning, PersonAndRobotCarryTheChessBox) {
-  const std::string path = testutil::sourcePath("assets/scenes/human_chess_box.yaml");
-  const planner::SceneDocument doc = planner::readSceneDocument(path);
-  const auto cell = planner::loadSceneDocument(doc, makeIkSolver);
+namespace {
+
+// A shipped scene with a figure planned as taskanim plan does (humanik's IK), seed 1.
+struct FigurePlan {
+  std::shared_ptr<const planner::Workcell> cell;
+  std::shared_ptr<const planner::plan3d::Plan3dProblem> problem;
+  planner::PlanResult result;
+};
+
+FigurePlan planFigureScene(const std::string& name) {
+  const planner::SceneDocument doc = planner::readSceneDocument(testutil::sourcePath("assets/scenes/" + name + ".yaml"));
+  FigurePlan out;
+  out.cell = planner::loadSceneDocument(doc, makeIkSolver);
   planner::plan3d::Plan3dOptions options;
   options.seed = 1;
-  std::shared_ptr<const planner::plan3d::Plan3dProblem> problem;
-  const auto planner3d = planner::plan3d::scenePlanner(doc, cell, options, &problem);
-  ASSERT_TRUE(problem);
+  out.result = planner::plan3d::scenePlanner(doc, out.cell, options, &out.problem)->solve();
+  return out;
+}
+
+}  // namespace
+
+TEST(FigurePlanning, PersonAndRobotCarryTheChessBox) {
+  const FigurePlan plan = planFigureScene("human_chess_box");
+  const auto& cell = plan.cell;
+  ASSERT_TRUE(plan.problem);
   std::size_t three = 0;
-  for (const auto& g : problem->grasps.assignments) three += g.working.size() == 3 ? 1 : 0;
+  for (const auto& g : plan.problem->grasps.assignments) three += g.working.size() == 3 ? 1 : 0;
   EXPECT_GT(three, 0u);
-  const planner::PlanResult r = planner3d->solve();
+  const planner::PlanResult& r = plan.result;
   ASSERT_TRUE(r.ok()) << r.reason;
   bool carried_by_three = false;
   for (const auto& s : r.path.segments)
@@ -587,12 +603,9 @@ TEST(FigurePlanning, PersonAndRobotCarryTheChessBox) {
 // The robot hands the parcel to the person: the robot carries it first, a person's hand last, and
 // in between both hold it at once (a transit in which the robot holds while the hand takes hold).
 TEST(FigurePlanning, TheRobotHandsTheParcelToThePerson) {
-  const std::string path = testutil::sourcePath("assets/scenes/human_hand_over.yaml");
-  const planner::SceneDocument doc = planner::readSceneDocument(path);
-  const auto cell = planner::loadSceneDocument(doc, makeIkSolver);
-  planner::plan3d::Plan3dOptions options;
-  options.seed = 1;
-  const planner::PlanResult r = planner::plan3d::scenePlanner(doc, cell, options)->solve();
+  const FigurePlan plan = planFigureScene("human_hand_over");
+  const auto& cell = plan.cell;
+  const planner::PlanResult& r = plan.result;
   ASSERT_TRUE(r.ok()) << r.reason;
   std::vector<std::string> carriers;
   bool robot_holds_for_the_hand = false;
