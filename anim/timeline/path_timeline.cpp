@@ -7,6 +7,35 @@
 
 namespace taskanim::timeline {
 
+double minimumJerkPosition(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * u * (10 + u * (-15 + 6 * u));
+}
+
+double minimumJerkTime(double s) {
+  if (s <= 0) return 0.0;
+  if (s >= 1) return 1.0;
+  double lo = 0, hi = 1;  // the position is increasing on [0, 1]: bisection to 1e-12
+  for (int k = 0; k < 40; ++k) (minimumJerkPosition(0.5 * (lo + hi)) < s ? lo : hi) = 0.5 * (lo + hi);
+  return 0.5 * (lo + hi);
+}
+
+namespace {
+
+// Keys [from, to) of one segment timed at constant speed, retimed so that the motion starts and
+// stops smoothly: its progress follows the minimum-jerk profile over 1.875 x the time (the
+// profile's peak speed is 1.875 x its mean, so the fastest moment keeps the playback speed).
+void retimeMinimumJerk(std::vector<double>& times, std::size_t from, std::size_t to) {
+  if (to <= from + 1) return;
+  const double t0 = times[from], span = times[to - 1] - t0;
+  if (span <= 0) return;
+  for (std::size_t k = from; k < to; ++k) times[k] = t0 + kMinimumJerkStretch * span * minimumJerkTime((times[k] - t0) / span);
+  const double shift = (kMinimumJerkStretch - 1) * span;
+  for (std::size_t k = to; k < times.size(); ++k) times[k] += shift;
+}
+
+}  // namespace
+
 PathTimeline::PathTimeline(const planner::ManipulationPath& path, const PlaybackSpeeds& speeds) : path_(path) {
   if (path.segments.empty()) planner::fail("a manipulation path without segments cannot be played");
   bool timed = true;
@@ -16,6 +45,7 @@ PathTimeline::PathTimeline(const planner::ManipulationPath& path, const Playback
     const auto& seg = path.segments[si];
     if (si > 0) t += speeds.hold, hold += speeds.hold;
     starts_.push_back(t);
+    const std::size_t first = keys_.size();
     for (std::size_t ci = 0; ci < seg.configs.size(); ++ci) {
       if (timed) {
         t = seg.times[ci] + hold;  // the planner's time-optimal times, holds added between segments
@@ -32,6 +62,10 @@ PathTimeline::PathTimeline(const planner::ManipulationPath& path, const Playback
       }
       keys_.push_back({static_cast<int>(si), static_cast<int>(ci)});
       times_.push_back(t);
+    }
+    if (!timed && speeds.smooth) {
+      retimeMinimumJerk(times_, first, keys_.size());
+      t = times_.back();
     }
   }
 }

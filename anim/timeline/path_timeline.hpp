@@ -1,7 +1,10 @@
 #pragma once
 // A manipulation path played in time for display: every straight step between consecutive
 // configurations takes as long as its largest joint or object motion needs at the playback
-// speeds, with a short hold wherever a transit and a transfer path meet (grasp and ungrasp).
+// speeds, with a short hold wherever a transit and a transfer path meet (grasp and ungrasp);
+// then each segment is retimed so that it starts and stops smoothly, its progress along the
+// path following the minimum-jerk profile (Flash & Hogan 1985: the bell-shaped speed of human
+// reaching) with the same peak speed.
 // This is a display timing, not the time-optimal one of planner::timing; a path timed by the
 // planner (taskanim plan --timing: PathSegment::times) plays at its own times, holds added.
 
@@ -17,7 +20,14 @@ struct PlaybackSpeeds {
   double translate = 0.2;  ///< m/s of the object
   double rotate = 0.8;     ///< rad/s of the object
   double hold = 0.4;       ///< s at every grasp and ungrasp
+  bool smooth = true;      ///< each segment's progress along the minimum-jerk profile (else constant speed)
 };
+
+/// The minimum-jerk profile's position at u in [0, 1] (10u^3 - 15u^4 + 6u^5), and its inverse.
+double minimumJerkPosition(double u);
+double minimumJerkTime(double s);
+/// A minimum-jerk motion's duration over that of the same path at its peak speed.
+inline constexpr double kMinimumJerkStretch = 1.875;
 
 class PathTimeline {
  public:
