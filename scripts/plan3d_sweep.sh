@@ -20,7 +20,8 @@ here=$(dirname "$0")/..
 runs=0
 good=0
 for scene in general6r_window general6r_bar general6r_tee general6r_slide general6r_wheel \
-             puma_handover three_puma_box dual_puma_handover puma_table_handover puma_box_swap; do
+             puma_handover three_puma_box dual_puma_handover puma_table_handover puma_box_swap \
+             human_glasses human_chess_box human_hand_over; do
   k=1
   while [ "$k" -le "$seeds" ]; do
     result="$out/${scene}_$k.json"
