@@ -64,6 +64,10 @@ demo: build
 	$(BUILD)/taskanim render $(DEMO_SCENE) -o renders/three_puma_box_sheet.png --orbit 10 --sheet 8 --columns 4
 	$(BUILD)/taskanim topp assets/timing/closed_chain.yaml -o renders/closed_chain_timing.csv --plot renders/closed_chain_timing
 	$(BUILD)/taskanim check assets/scenes/human_glasses.yaml
+	$(BUILD)/taskanim plan assets/scenes/human_glasses.yaml -o renders/human_glasses_plan.json --seed 2 --video renders/human_glasses_plan.mp4 --sheet renders/human_glasses_plan_sheet.png
+	$(BUILD)/taskanim validate renders/human_glasses_plan.json
+	$(BUILD)/taskanim plan assets/scenes/human_chess_box.yaml -o renders/human_chess_box_plan.json --seed 1 --video renders/human_chess_box_plan.mp4 --sheet renders/human_chess_box_plan_sheet.png
+	$(BUILD)/taskanim validate renders/human_chess_box_plan.json
 	$(BUILD)/taskanim render assets/scenes/human_glasses.yaml -o renders/human_glasses.png --size 1280x720
 	$(BUILD)/taskanim render assets/scenes/human_glasses.yaml --state goal -o renders/human_glasses_goal.png --size 1280x720
 	$(BUILD)/taskanim render assets/scenes/human_robot_chess.yaml --state goal -o renders/human_robot_chess.png --size 1280x720
@@ -72,7 +76,7 @@ demo: build
 	$(BUILD)/taskanim info assets/robots/ur5_description/urdf/ur5_gripper.urdf
 	$(BUILD)/taskanim render assets/scenes/ur5_gripper.yaml -o renders/ur5_gripper_open.png --size 1280x720
 	$(BUILD)/taskanim render assets/scenes/ur5_gripper.yaml --state goal --show both -o renders/ur5_gripper_closed.png --size 1280x720
-	@echo "demo: renders/scara_2d.mp4, renders/scara_2d_sheet.png, renders/three_puma_box_plan.mp4, renders/three_puma_box_plan_sheet.png, renders/three_puma_box.png, renders/three_puma_box_orbit.mp4, renders/three_puma_box_sheet.png, renders/closed_chain_timing/, renders/human_glasses.png, renders/human_glasses_goal.png, renders/human_robot_chess.png, renders/reach_right.png, renders/hands.png, renders/ur5_gripper_open.png, renders/ur5_gripper_closed.png"
+	@echo "demo: renders/scara_2d.mp4, renders/scara_2d_sheet.png, renders/three_puma_box_plan.mp4, renders/three_puma_box_plan_sheet.png, renders/three_puma_box.png, renders/three_puma_box_orbit.mp4, renders/three_puma_box_sheet.png, renders/closed_chain_timing/, renders/human_glasses_plan.mp4, renders/human_chess_box_plan.mp4, renders/human_glasses.png, renders/human_glasses_goal.png, renders/human_robot_chess.png, renders/reach_right.png, renders/hands.png, renders/ur5_gripper_open.png, renders/ur5_gripper_closed.png"
 
 bench: deps
 	cmake -S . -B $(BENCH_BUILD) -DCMAKE_BUILD_TYPE=Release -DBUILD_BENCHMARKS=ON -DBUILD_TESTING=OFF $(CMAKE_ARGS)
