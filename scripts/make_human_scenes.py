@@ -347,9 +347,9 @@ def hand_over():
     for side in palms:
         palms[side] += [(n.replace("_0", "_high"), p, r, h) for n, p, r, h in palms_high[side]]
     robot = gripper_top(half[2] + 0.005, [(0, 0)], [0, 45, 90, 135])
+    grasps = palms["right"] + palms["left"] + robot
     for side in palms:  # a hand may also take it from above, where the gripper does
         palms[side] += robot
-    grasps = palms["right"][:-len(robot)] + palms["left"][:-len(robot)] + robot
     z = TABLE_TOP + half[2]
     head = with_robot("""# The robot hands a parcel to the seated person (the robot-to-person exchange of the thesis's
 # clip, section 4.6.3): the parcel stands by the robot, out of the person's reach; the robot

@@ -22,7 +22,7 @@ double minimumJerkTime(double s) {
 
 namespace {
 
-// Keys [from, to) of one segment timed at constant speed, retimed so that the motion starts and
+// The last keys [from, to = end) of one segment timed at constant speed, retimed so that the motion starts and
 // stops smoothly: its progress follows the minimum-jerk profile over 1.875 x the time (the
 // profile's peak speed is 1.875 x its mean, so the fastest moment keeps the playback speed).
 void retimeMinimumJerk(std::vector<double>& times, std::size_t from, std::size_t to) {
@@ -30,8 +30,6 @@ void retimeMinimumJerk(std::vector<double>& times, std::size_t from, std::size_t
   const double t0 = times[from], span = times[to - 1] - t0;
   if (span <= 0) return;
   for (std::size_t k = from; k < to; ++k) times[k] = t0 + kMinimumJerkStretch * span * minimumJerkTime((times[k] - t0) / span);
-  const double shift = (kMinimumJerkStretch - 1) * span;
-  for (std::size_t k = to; k < times.size(); ++k) times[k] += shift;
 }
 
 }  // namespace

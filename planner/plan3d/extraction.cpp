@@ -635,14 +635,20 @@ bool PathBuilder::slide(int from, int to, SystemConfig& at) {
   return true;
 }
 
-// Whether g carries the object along the straight motion a -> b, checked at the steps transfer()
-// samples (a shortcut checked at coarser steps cuts corners its samples then find blocked).
+// The steps a transfer's straight object motion a -> b is sampled at: half grid steps. Its
+// shortcuts are checked at the same steps (checked coarser, they cut corners the samples then
+// find blocked).
+int PathBuilder::transferSteps(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) const {
+  return stepsBetween(a, b, 0.5 * problem_.settings.positionStep(), 0.5 * problem_.settings.rotationStep());
+}
+
+// Whether g carries the object along the straight motion a -> b, checked at transferSteps.
 bool PathBuilder::carriedAlong(int g, const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   // A mounted object's straight motion is the shorter turn: a shortcut over half a turn or more
   // would turn it back the other way.
   if (problem_.cell->object.mount.mounted() && Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle() > kLongestTurn)
     return false;
-  const int n = stepsBetween(a, b, 0.5 * problem_.settings.positionStep(), 0.5 * problem_.settings.rotationStep());
+  const int n = transferSteps(a, b);
   ObjectCheck prev(a);
   for (int k = 1; k <= n; ++k) {
     ObjectCheck next(between(a, b, static_cast<double>(k) / n));
@@ -659,10 +665,9 @@ std::optional<std::vector<SystemConfig>> PathBuilder::transfer(int g, std::size_
   std::vector<Eigen::Isometry3d> poses;
   for (std::size_t i = from; i <= to; ++i) poses.push_back(path_[i].X_WO);
   shortcutPath(poses, [&](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) { return carriedAlong(g, a, b); });
-  const double dp = 0.5 * problem_.settings.positionStep(), dr = 0.5 * problem_.settings.rotationStep();
   std::vector<SystemConfig> out{at};
   for (std::size_t i = 1; i < poses.size(); ++i) {
-    const int n = stepsBetween(poses[i - 1], poses[i], dp, dr);
+    const int n = transferSteps(poses[i - 1], poses[i]);
     for (int k = 1; k <= n; ++k) {
       const SystemConfig prev = out.back();
       auto q = configOf(g, between(poses[i - 1], poses[i], static_cast<double>(k) / n), prev, &prev);

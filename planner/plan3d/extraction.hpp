@@ -57,6 +57,7 @@ class PathBuilder {
   std::optional<std::vector<SystemConfig>> connect(const SystemConfig& from, const SystemConfig& to,
                                                    const std::vector<int>& releasing, const std::vector<int>& grasping);
   std::optional<Eigen::VectorXd> retreat(int manipulator, const Eigen::VectorXd& q);
+  int transferSteps(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) const;
   std::optional<std::vector<SystemConfig>> humanReach(const TransitTask& task, const SystemConfig& a,
                                                       const SystemConfig& b);
   bool backOff(const std::vector<int>& hands, SystemConfig& q);

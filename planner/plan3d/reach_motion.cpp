@@ -13,10 +13,12 @@ namespace {
 constexpr double kTurnedBy = 0.6;  // of the way, where a reaching hand has its final orientation
 constexpr double kRiseBack = 0.1;  // m a rising hand also draws back towards the shoulder
 
-// A figure's hand that moves between a and b: its manipulator, arm and the two frame poses.
+// A figure's hand that moves between a and b: its manipulator, arm, the two frame poses and its
+// finger joints.
 struct MovingHand {
   int m = -1, arm = -1;
   Eigen::Isometry3d from, to;
+  std::vector<int> fingers;
 };
 
 std::vector<MovingHand> movingHands(const Workcell& cell, const SystemConfig& a, const SystemConfig& b) {
@@ -32,7 +34,7 @@ std::vector<MovingHand> movingHands(const Workcell& cell, const SystemConfig& a,
     if (!moves) continue;
     KinematicData data(*arm.model);
     out.push_back({static_cast<int>(m), man.arm, linkPose(*arm.model, data, qa, man.link),
-                   linkPose(*arm.model, data, qb, man.link)});
+                   linkPose(*arm.model, data, qb, man.link), fingerJoints(cell, man)});
   }
   return out;
 }
@@ -106,7 +108,7 @@ std::optional<std::vector<SystemConfig>> straightReach(const Workcell& cell, con
       if (!r.ok()) return std::nullopt;
       copyJoints(man.joints, r.q, arm);
       const double closed = 1.0 - std::sin(M_PI * (open.from + s * (open.to - open.from)));
-      for (int j : fingerJoints(cell, man)) arm[j] *= closed;
+      for (int j : h.fingers) arm[j] *= closed;
     }
     out.push_back(std::move(q));
   }
