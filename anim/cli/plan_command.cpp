@@ -16,7 +16,7 @@
 #include "planner/plan3d/path_timing.hpp"
 #include "planner/plan3d/object_sequence.hpp"
 #include "planner/plan3d/plan3d.hpp"
-#include "planner/plan3d/reach_motion.hpp"
+#include "planner/plan3d/human_motion.hpp"
 
 namespace taskanim::cli {
 namespace {
@@ -72,14 +72,17 @@ void printSummary(const std::string& scene, const planner::PlanResult& r, const 
       stat("collision_checks"), stat("transit_tasks"), stat("transit_failures"));
 }
 
-// The figure's hand motions (reach_motion.hpp), for plans with a person in them.
+// The figure's hand motions (human_motion.hpp), for plans with a person in them.
 void printHumanMotion(const planner::Workcell& cell, const planner::ManipulationPath& path) {
   const planner::plan3d::HumanMotionSummary h = planner::plan3d::summarizeHumanMotion(cell, path);
   if (h.motions == 0) return;
   std::printf(
       "human motion: %d hand motions; hand path / straight distance median %.2f, worst %.2f (%d of %d within "
-      "1.3); joint reversals at most %d (%d of %d with at most one)\n",
-      h.motions, h.median_ratio, h.worst_ratio, h.straight, h.motions, h.worst_reversals, h.steady, h.motions);
+      "%.1f); joint reversals at most %d (%d of %d with at most one); jerk / minimum-jerk median %.2f, worst %.2f "
+      "(%d of %d within %.0fx)\n",
+      h.motions, h.median_ratio, h.worst_ratio, h.straight, h.motions, planner::plan3d::kStraightRatio,
+      h.worst_reversals, h.steady, h.motions, h.median_jerk, h.worst_jerk, h.smooth, h.motions,
+      planner::plan3d::kSmoothJerk);
 }
 
 // --timing: every segment's time law; a segment no law fits ends the command (nothing written).

@@ -4,32 +4,33 @@
 #include <cmath>
 
 #include "planner/core/error.hpp"
+#include "planner/timing/minimum_jerk.hpp"
 
 namespace taskanim::timeline {
 
-double minimumJerkPosition(double u) {
-  u = std::clamp(u, 0.0, 1.0);
-  return u * u * u * (10 + u * (-15 + 6 * u));
-}
-
-double minimumJerkTime(double s) {
-  if (s <= 0) return 0.0;
-  if (s >= 1) return 1.0;
-  double lo = 0, hi = 1;  // the position is increasing on [0, 1]: bisection to 1e-12
-  for (int k = 0; k < 40; ++k) (minimumJerkPosition(0.5 * (lo + hi)) < s ? lo : hi) = 0.5 * (lo + hi);
-  return 0.5 * (lo + hi);
-}
-
 namespace {
 
-// The last keys [from, to = end) of one segment timed at constant speed, retimed so that the motion starts and
-// stops smoothly: its progress follows the minimum-jerk profile over 1.875 x the time (the
-// profile's peak speed is 1.875 x its mean, so the fastest moment keeps the playback speed).
-void retimeMinimumJerk(std::vector<double>& times, std::size_t from, std::size_t to) {
-  if (to <= from + 1) return;
-  const double t0 = times[from], span = times[to - 1] - t0;
-  if (span <= 0) return;
-  for (std::size_t k = from; k < to; ++k) times[k] = t0 + kMinimumJerkStretch * span * minimumJerkTime((times[k] - t0) / span);
+// The last keys [from, end) of one segment timed at constant speed, retimed so that each stroke
+// between the segment's rests (indices into its keys) starts and stops smoothly: its progress
+// follows the minimum-jerk profile over 1.875 x its time (the profile's peak speed is 1.875 x
+// its mean, so the fastest moment keeps the playback speed).
+void retimeMinimumJerk(std::vector<double>& times, std::size_t from, const std::vector<int>& rests) {
+  const std::vector<double> steady(times.begin() + static_cast<std::ptrdiff_t>(from), times.end());
+  if (steady.size() < 2) return;
+  std::vector<std::size_t> ends;
+  for (int r : rests) ends.push_back(static_cast<std::size_t>(r));
+  ends.push_back(steady.size() - 1);
+  double t = steady.front();
+  std::size_t start = 0;
+  for (std::size_t end : ends) {
+    const double span = steady[end] - steady[start];
+    for (std::size_t k = start; k <= end; ++k)
+      times[from + k] = span > 0 ? t + planner::timing::kMinimumJerkStretch * span *
+                                           planner::timing::minimumJerkTime((steady[k] - steady[start]) / span)
+                                 : t;
+    t = times[from + end];
+    start = end;
+  }
 }
 
 }  // namespace
@@ -62,7 +63,7 @@ PathTimeline::PathTimeline(const planner::ManipulationPath& path, const Playback
       times_.push_back(t);
     }
     if (!timed && speeds.smooth) {
-      retimeMinimumJerk(times_, first, keys_.size());
+      retimeMinimumJerk(times_, first, seg.rests);
       t = times_.back();
     }
   }

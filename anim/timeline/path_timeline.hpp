@@ -23,12 +23,6 @@ struct PlaybackSpeeds {
   bool smooth = true;      ///< each segment's progress along the minimum-jerk profile (else constant speed)
 };
 
-/// The minimum-jerk profile's position at u in [0, 1] (10u^3 - 15u^4 + 6u^5), and its inverse.
-double minimumJerkPosition(double u);
-double minimumJerkTime(double s);
-/// A minimum-jerk motion's duration over that of the same path at its peak speed.
-inline constexpr double kMinimumJerkStretch = 1.875;
-
 class PathTimeline {
  public:
   explicit PathTimeline(const planner::ManipulationPath& path, const PlaybackSpeeds& speeds = {});

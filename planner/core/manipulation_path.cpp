@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "planner/core/error.hpp"
+#include "planner/core/format.hpp"
 #include "planner/core/paths.hpp"
 
 namespace planner {
@@ -133,6 +134,11 @@ void segmentJson(std::string& out, const PathSegment& s) {
   if (!s.slide.arm.empty())
     out += ", \"slide\": {\"arm\": " + quoted(s.slide.arm) + ", \"from\": " + quoted(s.slide.from) +
            ", \"to\": " + quoted(s.slide.to) + "}";
+  if (!s.rests.empty()) {
+    out += ", \"rests\": [";
+    for (std::size_t k = 0; k < s.rests.size(); ++k) out += (k ? ", " : "") + std::to_string(s.rests[k]);
+    out += ']';
+  }
   out += ",\n     \"configurations\": [";
   for (std::size_t c = 0; c < s.configs.size(); ++c) {
     out += c ? ",\n       " : "\n       ";
@@ -157,12 +163,14 @@ std::string toJson(const ManipulationPath& path) {
   // Written by hand (not through json::dump) to keep one configuration per line: the files are
   // large and people read them.
   // Version 2 adds transit segments' "holding" arms and "slide", and configurations' times "t";
-  // version 3 segments' "object" (several objects). A file is written in the lowest version that
+  // version 3 segments' "object" (several objects); version 4 segments' "rests". A file is
+  // written in the lowest version that
   // holds it.
   int version = 1;
   for (const auto& s : path.segments) {
     if (!s.holding.empty() || !s.times.empty() || !s.slide.arm.empty()) version = std::max(version, 2);
-    if (!s.object.empty()) version = 3;
+    if (!s.object.empty()) version = std::max(version, 3);
+    if (!s.rests.empty()) version = 4;
   }
   std::string out = "{\n  \"format\": \"taskanim-manipulation-path\",\n  \"version\": ";
   out += std::to_string(version) + ",\n";
@@ -310,6 +318,18 @@ PathSegment readSegment(const Reading& r, const json& seg, const std::string& w,
     if (s.times[c] < s.times[c - 1])
       r.bad(w + ".configurations[" + std::to_string(c) + "].t", "times must not decrease");
   if (s.configs.empty()) r.bad(w + ".configurations", "a segment needs at least one configuration");
+  if (seg.contains("rests")) {
+    const json& rests = r.array(seg["rests"], w + ".rests");
+    for (std::size_t k = 0; k < rests.size(); ++k) {
+      const double c = r.num(rests[k], w + ".rests[" + std::to_string(k) + "]");
+      const int before = s.rests.empty() ? 0 : s.rests.back();
+      if (c != std::floor(c) || c <= before || c >= static_cast<double>(s.configs.size()) - 1)
+        r.bad(w + ".rests[" + std::to_string(k) + "]",
+              "a rest is the index of an inner configuration, after the one before it (1 to " +
+                  std::to_string(s.configs.size() - 2) + "), got " + formatNumber(c, 10));
+      s.rests.push_back(static_cast<int>(c));
+    }
+  }
   return s;
 }
 
@@ -342,8 +362,8 @@ ManipulationPath readManipulationPath(const std::string& file) {
   if (format != "taskanim-manipulation-path")
     r.bad("format", "expected \"taskanim-manipulation-path\", got \"" + format + "\"");
   const double version = r.num(r.key(root, "top level", "version"), "version");
-  if (version != 1 && version != 2 && version != 3)
-    r.bad("version", "this TaskAnim reads versions 1 to 3, the file is version " + std::to_string(version));
+  if (version != 1 && version != 2 && version != 3 && version != 4)
+    r.bad("version", "this TaskAnim reads versions 1 to 4, the file is version " + std::to_string(version));
   path.planner = r.text(r.key(root, "top level", "planner"), "planner");
   path.scene = r.text(r.key(root, "top level", "scene"), "scene");
   if (root.contains("resting_on")) path.resting_on = r.text(root["resting_on"], "resting_on");

@@ -46,6 +46,11 @@ struct PathSegment {
   /// is the only one that moves. Empty `arm` when there is none.
   Slide slide;
   std::vector<SystemConfig> configs;  ///< consecutive configurations, straight segments between
+  /// Version 4: configurations (indices, increasing, strictly inside the segment) where the motion
+  /// comes to rest: a person's hand pauses where its retreat from a grasp ends and where its
+  /// approach to the next begins. The playback and the measures of human motion take each
+  /// stroke between rests as one motion. Empty: the segment is one motion.
+  std::vector<int> rests;
   /// When timed (taskanim plan --timing): the time of every configuration, seconds from the
   /// start of the path; empty otherwise.
   std::vector<double> times;

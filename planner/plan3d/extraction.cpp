@@ -10,6 +10,7 @@
 #include "planner/model/kinematics.hpp"
 #include "planner/search/shortcut.hpp"
 
+
 namespace planner::plan3d {
 
 namespace {
@@ -201,7 +202,7 @@ bool PathBuilder::start() {
     for (const auto& x : problem_.grasps.assignments[static_cast<std::size_t>(g)].working)
       grasping.push_back(x.manipulator);
     if (auto first = grasp ? connect(at, *grasp, {}, grasping) : std::nullopt) {
-      pushSegment(PathSegment::Kind::Transit, {}, {}, std::move(*first));
+      pushSegment(PathSegment::Kind::Transit, {}, {}, std::move(first->configs), std::move(first->rests));
       if (walk(1, g, layer.from, *grasp)) return true;
     }
     segments_.resize(mark);
@@ -220,17 +221,18 @@ bool PathBuilder::finish(int carrying, std::size_t since, const SystemConfig& at
     releasing.push_back(x.manipulator);
   auto last = connect(end, problem_.cell->goal.config, releasing, {});
   if (!last) return false;
-  pushSegment(PathSegment::Kind::Transit, {}, {}, std::move(*last));
+  pushSegment(PathSegment::Kind::Transit, {}, {}, std::move(last->configs), std::move(last->rests));
   return true;
 }
 
 void PathBuilder::pushSegment(PathSegment::Kind kind, std::vector<ArmGrasp> grasps, std::vector<ArmGrasp> holding,
-                              std::vector<SystemConfig> configs) {
+                              std::vector<SystemConfig> configs, std::vector<int> rests) {
   PathSegment seg;
   seg.kind = kind;
   seg.grasps = std::move(grasps);
   seg.holding = std::move(holding);
   seg.configs = std::move(configs);
+  seg.rests = std::move(rests);
   segments_.push_back(std::move(seg));
 }
 
@@ -360,9 +362,9 @@ bool PathBuilder::backOff(const std::vector<int>& hands, SystemConfig& q) {
 
 // from -> to with the object still: releasing arms back off their grasps along the grasp
 // frame's -z, the moving arms go by the transit planner, grasping arms come in along +z.
-std::optional<std::vector<SystemConfig>> PathBuilder::connect(const SystemConfig& from, const SystemConfig& to,
-                                                              const std::vector<int>& releasing,
-                                                              const std::vector<int>& grasping) {
+std::optional<PathBuilder::Way> PathBuilder::connect(const SystemConfig& from, const SystemConfig& to,
+                                                     const std::vector<int>& releasing,
+                                                     const std::vector<int>& grasping) {
   SystemConfig from_pre = from, to_pre = to;
   if (!backOff(releasing, from_pre)) return failure_ = "no retreat from a grasp", std::nullopt;
   if (!backOff(grasping, to_pre)) return failure_ = "no approach to a grasp", std::nullopt;
@@ -376,21 +378,29 @@ std::optional<std::vector<SystemConfig>> PathBuilder::connect(const SystemConfig
   if (!straight(from, from_pre, releasing)) return failure_ = "a retreat collides", std::nullopt;
   if (!straight(to_pre, to, grasping)) return failure_ = "an approach collides", std::nullopt;
   const TransitTask task = transitTaskBetween(*problem_.cell, from_pre, to_pre);
-  std::vector<SystemConfig> out{from};
-  if (!releasing.empty()) out.push_back(from_pre);
+  Way out;
+  out.configs = {from};
+  if (!releasing.empty()) out.configs.push_back(from_pre), out.rests.push_back(1);  // the hands pause, clear of the object
   if (auto reach = task.moving.empty() ? std::nullopt : humanReach(task, from_pre, to_pre)) {
-    out.insert(out.end(), reach->begin() + 1, reach->end());
+    out.configs.insert(out.configs.end(), reach->begin() + 1, reach->end());
   } else if (!task.moving.empty()) {
     auto way = transit_.plan(task, rng_, stop_);
     if (!way) return failure_ = "no transit path", std::nullopt;
+    std::vector<SystemConfig> configs{from_pre};
     for (std::size_t i = 1; i < way->size(); ++i) {
       SystemConfig q = from_pre;
       transit_.unstack((*way)[i], q.arms);
-      out.push_back(std::move(q));
+      configs.push_back(std::move(q));
     }
+    if (auto smooth = smoothed(task, configs)) configs = std::move(*smooth);
+    out.configs.insert(out.configs.end(), configs.begin() + 1, configs.end());
   }
-  if (!grasping.empty()) out.push_back(to);
-  out.back() = to;
+  if (!grasping.empty()) {
+    const int before = static_cast<int>(out.configs.size()) - 1;  // to_pre: the hands pause before they take hold
+    if (before > 0 && (out.rests.empty() || out.rests.back() < before)) out.rests.push_back(before);
+    out.configs.push_back(to);
+  }
+  out.configs.back() = to;
   return out;
 }
 
@@ -411,6 +421,10 @@ std::optional<std::vector<SystemConfig>> PathBuilder::humanReach(const TransitTa
       std::sort(joints.begin(), joints.end());
     }
   for (auto& reach : humanReaches(*problem_.cell, a, b)) {
+    if (auto smooth = smoothed(with_fingers, reach)) {
+      ++stats_.reaches;
+      return smooth;
+    }
     transit_.bind(with_fingers);
     bool ok = true;
     for (std::size_t i = 1; i < reach.size() && ok; ++i)
@@ -420,6 +434,23 @@ std::optional<std::vector<SystemConfig>> PathBuilder::humanReach(const TransitTa
       ++stats_.reaches;
       return std::move(reach);
     }
+  }
+  return std::nullopt;
+}
+
+// A figure's stroke `way` made C2 (smoothStroke): the smoothest of its smoothings whose every
+// motion is free at the fine step; nothing when none is, or the hands of no figure move.
+std::optional<std::vector<SystemConfig>> PathBuilder::smoothed(const TransitTask& task, std::vector<SystemConfig> way) {
+  auto free = [&](const std::vector<SystemConfig>& w, double step) {
+    transit_.bind(task);
+    for (std::size_t i = 1; i < w.size(); ++i)
+      if (!transit_.motionFree(transit_.stacked(w[i - 1].arms), transit_.stacked(w[i].arms), step)) return false;
+    return true;
+  };
+  auto coarse = [&](const std::vector<SystemConfig>& w) { return free(w, 0.0); };
+  for (double tolerance : kStrokeTolerances) {
+    auto smooth = smoothStroke(*problem_.cell, way, tolerance, coarse);
+    if (smooth && free(*smooth, TransitPlanner::kFineStep)) return smooth;
   }
   return std::nullopt;
 }
@@ -572,10 +603,15 @@ bool PathBuilder::changeStep(const GraspAssignment& A, const GraspAssignment& B,
   if (!way) return false;
   std::vector<ArmGrasp> holding = armGrasps(keep);
   PathSegment* last = segments_.empty() ? nullptr : &segments_.back();
-  if (last && last->kind == PathSegment::Kind::Transit && sameHolders(last->holding, holding))
-    last->configs.insert(last->configs.end(), way->begin() + 1, way->end());  // the same arms hold on
-  else
-    pushSegment(PathSegment::Kind::Transit, {}, std::move(holding), std::move(*way));
+  if (last && last->kind == PathSegment::Kind::Transit && sameHolders(last->holding, holding)) {
+    // The same arms hold on: one segment, at rest where one change of grasp ends.
+    const int joint = static_cast<int>(last->configs.size()) - 1;
+    if (joint > 0) last->rests.push_back(joint);
+    for (int r : way->rests) last->rests.push_back(joint + r);
+    last->configs.insert(last->configs.end(), way->configs.begin() + 1, way->configs.end());
+  } else {
+    pushSegment(PathSegment::Kind::Transit, {}, std::move(holding), std::move(way->configs), std::move(way->rests));
+  }
   at = *grasped;
   return true;
 }

@@ -47,15 +47,21 @@ class PathBuilder {
   bool walk(std::size_t layer, int carrying, std::size_t since, const SystemConfig& at);
   bool finish(int carrying, std::size_t since, const SystemConfig& at);
   void pushSegment(PathSegment::Kind kind, std::vector<ArmGrasp> grasps, std::vector<ArmGrasp> holding,
-                   std::vector<SystemConfig> configs);
+                   std::vector<SystemConfig> configs, std::vector<int> rests = {});
   void pushTransfer(int g, std::vector<SystemConfig> configs);
   std::size_t carryBack(int g, std::size_t t, std::size_t limit);
   std::optional<SystemConfig> configOf(int g, const Eigen::Isometry3d& X_WO, const SystemConfig& others,
                                        const SystemConfig* near = nullptr);
   std::optional<SystemConfig> configOf(const GraspAssignment& g, const Eigen::Isometry3d& X_WO,
                                        const SystemConfig& others, const SystemConfig* near = nullptr);
-  std::optional<std::vector<SystemConfig>> connect(const SystemConfig& from, const SystemConfig& to,
-                                                   const std::vector<int>& releasing, const std::vector<int>& grasping);
+  /// A transit's configurations and where its motion rests (PathSegment::rests).
+  struct Way {
+    std::vector<SystemConfig> configs;
+    std::vector<int> rests;
+  };
+  std::optional<Way> connect(const SystemConfig& from, const SystemConfig& to, const std::vector<int>& releasing,
+                             const std::vector<int>& grasping);
+  std::optional<std::vector<SystemConfig>> smoothed(const TransitTask& task, std::vector<SystemConfig> way);
   std::optional<Eigen::VectorXd> retreat(int manipulator, const Eigen::VectorXd& q);
   int transferSteps(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) const;
   std::optional<std::vector<SystemConfig>> humanReach(const TransitTask& task, const SystemConfig& a,

@@ -19,6 +19,9 @@ struct MovingHand {
   int m = -1, arm = -1;
   Eigen::Isometry3d from, to;
   std::vector<int> fingers;
+  /// Its pose is the same at both ends (its joints differ: a resting hand kept on the thigh as
+  /// the trunk leans): it is held there all the way, neither lifted nor opened.
+  bool still = false;
 };
 
 std::vector<MovingHand> movingHands(const Workcell& cell, const SystemConfig& a, const SystemConfig& b) {
@@ -33,8 +36,10 @@ std::vector<MovingHand> movingHands(const Workcell& cell, const SystemConfig& a,
     for (int j : man.joints) moves = moves || std::abs(qa[j] - qb[j]) > 1e-12;
     if (!moves) continue;
     KinematicData data(*arm.model);
-    out.push_back({static_cast<int>(m), man.arm, linkPose(*arm.model, data, qa, man.link),
-                   linkPose(*arm.model, data, qb, man.link), fingerJoints(cell, man)});
+    MovingHand h{static_cast<int>(m), man.arm, linkPose(*arm.model, data, qa, man.link),
+                 linkPose(*arm.model, data, qb, man.link), fingerJoints(cell, man)};
+    h.still = poseDifference(h.from, h.to) < 1e-3;
+    out.push_back(std::move(h));
   }
   return out;
 }
@@ -85,6 +90,26 @@ Eigen::Isometry3d between(const Eigen::Isometry3d& x, const Eigen::Isometry3d& y
   return X;
 }
 
+// Spreads the difference between where IK tracking ended (out's last) and b's own solution
+// along `out` (out[0] stays), and ends it at b exactly; false when it is over `tolerance` rad.
+bool endAt(const Workcell& cell, const std::vector<MovingHand>& hands, const SystemConfig& b, double tolerance,
+           std::vector<SystemConfig>& out) {
+  const int n = static_cast<int>(out.size()) - 1;
+  for (const auto& h : hands) {
+    const auto arm = static_cast<std::size_t>(h.arm);
+    const Eigen::VectorXd drift = b.arms[arm] - out.back().arms[arm];
+    if (drift.cwiseAbs().maxCoeff() > tolerance) return false;
+    const KinematicModel& model = *cell.arms[arm].model;
+    const Eigen::VectorXd lower = model.lowerLimits(), upper = model.upperLimits();
+    for (int k = 1; k <= n; ++k) {
+      Eigen::VectorXd& q = out[static_cast<std::size_t>(k)].arms[arm];
+      q = (q + (static_cast<double>(k) / n) * drift).cwiseMax(lower).cwiseMin(upper);  // IK ends at limits
+    }
+  }
+  out.back() = b;
+  return true;
+}
+
 }  // namespace
 
 std::optional<std::vector<SystemConfig>> straightReach(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
@@ -104,27 +129,16 @@ std::optional<std::vector<SystemConfig>> straightReach(const Workcell& cell, con
       Eigen::VectorXd& arm = q.arms[static_cast<std::size_t>(h.arm)];
       Eigen::VectorXd seed = arm;  // the body as interpolated, the hand's joints from the step before
       copyJoints(man.joints, out.back().arms[static_cast<std::size_t>(h.arm)], seed);
-      const IkResult r = man.ik->track(between(h.from, h.to, s, lift), seed);
+      const IkResult r = man.ik->track(h.still ? h.from : between(h.from, h.to, s, lift), seed);
       if (!r.ok()) return std::nullopt;
       copyJoints(man.joints, r.q, arm);
+      if (h.still) continue;
       const double closed = 1.0 - std::sin(M_PI * (open.from + s * (open.to - open.from)));
       for (int j : h.fingers) arm[j] *= closed;
     }
     out.push_back(std::move(q));
   }
-  // Spread the difference between where tracking ended and b's own solution along the way.
-  for (const auto& h : hands) {
-    const auto arm = static_cast<std::size_t>(h.arm);
-    const Eigen::VectorXd drift = b.arms[arm] - out.back().arms[arm];
-    if (drift.cwiseAbs().maxCoeff() > tolerance) return std::nullopt;
-    const KinematicModel& model = *cell.arms[arm].model;
-    const Eigen::VectorXd lower = model.lowerLimits(), upper = model.upperLimits();
-    for (int k = 1; k <= n; ++k) {
-      Eigen::VectorXd& q = out[static_cast<std::size_t>(k)].arms[arm];
-      q = (q + (static_cast<double>(k) / n) * drift).cwiseMax(lower).cwiseMin(upper);  // IK ends at limits
-    }
-  }
-  out.back() = b;
+  if (!endAt(cell, hands, b, tolerance, out)) return std::nullopt;
   return out;
 }
 
@@ -149,10 +163,13 @@ std::optional<std::vector<SystemConfig>> riseAndReach(const Workcell& cell, cons
                                                       double rise, double standoff, double step) {
   const std::vector<MovingHand> hands = movingHands(cell, a, b);
   if (hands.empty()) return std::nullopt;
-  const bool a_lower = hands.front().from.translation().z() <= hands.front().to.translation().z();
+  const auto lead = std::find_if(hands.begin(), hands.end(), [](const MovingHand& h) { return !h.still; });
+  if (lead == hands.end()) return std::nullopt;  // no hand goes anywhere
+  const bool a_lower = lead->from.translation().z() <= lead->to.translation().z();
   // Up, and back towards the arm's first joint (the shoulder: out from under a table's edge).
   auto up = [&](const MovingHand& h) {
     Eigen::Isometry3d X = a_lower ? h.from : h.to;
+    if (h.still) return X;
     Eigen::Vector3d back = firstJoint(cell, cell.manipulators[static_cast<std::size_t>(h.m)], a_lower ? a : b) - X.translation();
     back.z() = 0.0;
     if (back.norm() > 1e-9) X.translation() += kRiseBack * back.normalized();
@@ -162,6 +179,7 @@ std::optional<std::vector<SystemConfig>> riseAndReach(const Workcell& cell, cons
   // The upper end drawn back along its frame's -z (the way a grasp is approached).
   auto off = [&](const MovingHand& h) {
     Eigen::Isometry3d X = a_lower ? h.to : h.from;
+    if (h.still) return X;
     X.translation() -= standoff * X.linear().col(2);
     return X;
   };
@@ -195,58 +213,217 @@ std::vector<std::vector<SystemConfig>> humanReaches(const Workcell& cell, const 
   return out;
 }
 
-std::vector<HandMotionMeasure> measureHands(const Workcell& cell, const std::vector<SystemConfig>& configs) {
-  std::vector<HandMotionMeasure> out;
-  if (configs.size() < 2) return out;
-  for (std::size_t m = 0; m < cell.manipulators.size(); ++m) {
-    const Manipulator& man = cell.manipulators[m];
-    const WorkcellArm& arm = cell.arms[static_cast<std::size_t>(man.arm)];
-    if (!arm.posture) continue;
-    KinematicData data(*arm.model);
-    HandMotionMeasure h;
-    h.manipulator = static_cast<int>(m);
-    std::vector<Eigen::Vector3d> p;
-    for (const auto& q : configs) p.push_back(linkPose(*arm.model, data, q.arms[static_cast<std::size_t>(man.arm)], man.link).translation());
-    for (std::size_t i = 1; i < p.size(); ++i) h.length += (p[i] - p[i - 1]).norm();
-    h.distance = (p.back() - p.front()).norm();
-    if (h.length < 0.02) continue;
-    for (int j : man.joints) {
-      int sign = 0, reversals = 0;
-      double since = 0.0;  // motion in the present direction, to ignore jitter under 0.5 deg
-      for (std::size_t i = 1; i < configs.size(); ++i) {
-        const double d = configs[i].arms[static_cast<std::size_t>(man.arm)][j] - configs[i - 1].arms[static_cast<std::size_t>(man.arm)][j];
-        if (std::abs(d) < 1e-12) continue;
-        const int s = d > 0 ? 1 : -1;
-        if (sign != 0 && s != sign) {
-          if (since > 0.5 * M_PI / 180) ++reversals;
-          since = 0.0;
-        }
-        sign = s;
-        since += std::abs(d);
-      }
-      h.reversals = std::max(h.reversals, reversals);
-    }
-    out.push_back(h);
+namespace {
+
+constexpr double kDenseStep = 0.01;  // m a hand moves at most between the configurations corners are found among
+
+// Every hand of `hands` at q (frame poses in its arm's base frame, as IK takes them).
+std::vector<Eigen::Isometry3d> handPoses(const Workcell& cell, const std::vector<MovingHand>& hands, const SystemConfig& q) {
+  std::vector<Eigen::Isometry3d> out;
+  for (const auto& h : hands) {
+    const KinematicModel& model = *cell.arms[static_cast<std::size_t>(h.arm)].model;
+    KinematicData data(model);
+    out.push_back(linkPose(model, data, q.arms[static_cast<std::size_t>(h.arm)], cell.manipulators[static_cast<std::size_t>(h.m)].link));
   }
   return out;
 }
 
-HumanMotionSummary summarizeHumanMotion(const Workcell& cell, const ManipulationPath& path) {
-  HumanMotionSummary out;
-  std::vector<double> ratios;
-  for (const auto& seg : path.segments)
-    for (const auto& h : measureHands(cell, seg.configs)) {
-      ++out.motions;
-      ratios.push_back(h.ratio());
-      out.straight += h.ratio() <= 1.3 ? 1 : 0;
-      out.steady += h.reversals <= 1 ? 1 : 0;
-      out.worst_ratio = std::max(out.worst_ratio, h.ratio());
-      out.worst_reversals = std::max(out.worst_reversals, h.reversals);
+// A stroke subdivided so that no hand moves more than kDenseStep between configurations, and the
+// hands' poses at every one.
+struct DenseStroke {
+  std::vector<SystemConfig> q;
+  std::vector<std::vector<Eigen::Isometry3d>> X;
+};
+DenseStroke densify(const Workcell& cell, const std::vector<MovingHand>& hands, const std::vector<SystemConfig>& way) {
+  DenseStroke out{{way.front()}, {handPoses(cell, hands, way.front())}};
+  for (std::size_t i = 1; i < way.size(); ++i) {
+    std::vector<Eigen::Isometry3d> next = handPoses(cell, hands, way[i]);
+    double chord = 0.0;
+    for (std::size_t h = 0; h < hands.size(); ++h)
+      chord = std::max(chord, (next[h].translation() - out.X.back()[h].translation()).norm());
+    const int n = static_cast<int>(std::ceil(chord / kDenseStep));
+    for (int k = 1; k < n; ++k) {
+      out.q.push_back(interpolate(way[i - 1], way[i], static_cast<double>(k) / n));
+      out.X.push_back(handPoses(cell, hands, out.q.back()));
     }
-  if (!ratios.empty()) {
-    std::sort(ratios.begin(), ratios.end());
-    out.median_ratio = ratios[ratios.size() / 2];
+    out.q.push_back(way[i]);
+    out.X.push_back(std::move(next));
   }
+  return out;
+}
+
+double segmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double t = ab.squaredNorm() > 1e-18 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm();
+}
+
+// Douglas-Peucker between configurations a and b: appends the corners strictly between them, in order.
+void corners(const DenseStroke& d, std::size_t a, std::size_t b, double tolerance, std::vector<std::size_t>& out) {
+  double worst = tolerance;
+  std::size_t at = a;
+  for (std::size_t k = a + 1; k < b; ++k)
+    for (std::size_t h = 0; h < d.X[k].size(); ++h) {
+      const double e = segmentDistance(d.X[k][h].translation(), d.X[a][h].translation(), d.X[b][h].translation());
+      if (e > worst) worst = e, at = k;
+    }
+  if (at == a) return;
+  corners(d, a, at, tolerance, out);
+  out.push_back(at);
+  corners(d, at, b, tolerance, out);
+}
+
+// Corners dropped where the straight-hand motion between the ones around them is free: from
+// each kept corner, on to the farthest one it reaches straight.
+std::vector<std::size_t> shortcut(const Workcell& cell, const DenseStroke& d, const std::vector<std::size_t>& keep,
+                                  const std::function<bool(const std::vector<SystemConfig>&)>& free) {
+  std::vector<std::size_t> out{keep.front()};
+  for (std::size_t i = 0; i + 1 < keep.size();) {
+    std::size_t j = keep.size() - 1;
+    for (; j > i + 1; --j) {
+      const auto leg = straightReach(cell, d.q[keep[i]], d.q[keep[j]], 0.0, kDenseStep, 0.1, FingerPhase{0.0, 0.0});
+      if (leg && free(*leg)) break;
+    }
+    out.push_back(keep[j]);
+    i = j;
+  }
+  return out;
+}
+
+// The weights of a clamped uniform cubic B-spline's `count` (>= 4) control points at u in [0, 1]
+// (Cox and de Boor).
+std::vector<double> bsplineWeights(int count, double u) {
+  const int spans = count - 3;
+  std::vector<double> t;  // knots: 0 four times, the inner ones, 1 four times
+  for (int k = 0; k < count + 4; ++k) t.push_back(std::clamp(static_cast<double>(k - 3) / spans, 0.0, 1.0));
+  u = std::clamp(u, 0.0, 1.0);
+  const int span = std::min(spans - 1, static_cast<int>(u * spans)) + 3;  // t[span] <= u < t[span + 1]
+  std::vector<double> N(static_cast<std::size_t>(count + 3), 0.0);
+  N[static_cast<std::size_t>(span)] = 1.0;
+  for (int d = 1; d <= 3; ++d)
+    for (int i = 0; i + d < count + 3; ++i) {
+      auto at = [&](int k) { return t[static_cast<std::size_t>(k)]; };
+      const double left = at(i + d) > at(i) ? (u - at(i)) / (at(i + d) - at(i)) * N[static_cast<std::size_t>(i)] : 0.0;
+      const double right = at(i + d + 1) > at(i + 1)
+                               ? (at(i + d + 1) - u) / (at(i + d + 1) - at(i + 1)) * N[static_cast<std::size_t>(i + 1)]
+                               : 0.0;
+      N[static_cast<std::size_t>(i)] = left + right;
+    }
+  N.resize(static_cast<std::size_t>(count));
+  return N;
+}
+
+// The control points of the hands' B-spline: configurations, and the hands' positions and
+// orientations (quaternions on one side of each other, so that their blend turns the short way).
+struct Control {
+  std::vector<SystemConfig> q;
+  std::vector<std::vector<Eigen::Vector3d>> p;     // per point, per hand
+  std::vector<std::vector<Eigen::Vector4d>> r;     // per point, per hand: (w, x, y, z)
+};
+Control controlPoints(const DenseStroke& d, std::vector<std::size_t> keep) {
+  Control c;
+  for (std::size_t k : keep) {
+    c.q.push_back(d.q[k]);
+    c.p.emplace_back();
+    c.r.emplace_back();
+    for (std::size_t h = 0; h < d.X[k].size(); ++h) {
+      c.p.back().push_back(d.X[k][h].translation());
+      const Eigen::Quaterniond r(d.X[k][h].linear());
+      Eigen::Vector4d v(r.w(), r.x(), r.y(), r.z());
+      if (c.r.size() > 1 && v.dot(c.r[c.r.size() - 2][h]) < 0) v = -v;
+      c.r.back().push_back(v);
+    }
+  }
+  return c;
+}
+
+// The B-spline's configuration blend, and hand h's pose, at weights w.
+SystemConfig blendConfig(const Control& c, const std::vector<double>& w) {
+  SystemConfig q = c.q.front();
+  for (std::size_t a = 0; a < q.arms.size(); ++a) {
+    q.arms[a].setZero();
+    for (std::size_t i = 0; i < w.size(); ++i) q.arms[a] += w[i] * c.q[i].arms[a];
+  }
+  return q;
+}
+Eigen::Isometry3d blendPose(const Control& c, const std::vector<double>& w, std::size_t h) {
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  Eigen::Vector4d r = Eigen::Vector4d::Zero();
+  for (std::size_t i = 0; i < w.size(); ++i) p += w[i] * c.p[i][h], r += w[i] * c.r[i][h];
+  r.normalize();
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Quaterniond(r[0], r[1], r[2], r[3]).toRotationMatrix();
+  X.translation() = p;
+  return X;
+}
+
+// The B-spline parameters of n + 1 points evenly spaced along the leading (longest) hand's curve.
+std::vector<double> evenly(const Control& c, double step) {
+  const int count = static_cast<int>(c.q.size()), samples = 64 * count;
+  std::vector<double> u{0.0};
+  std::vector<std::vector<double>> length(c.p.front().size(), std::vector<double>{0.0});
+  std::vector<Eigen::Vector3d> before = c.p.front();
+  for (int k = 1; k <= samples; ++k) {
+    u.push_back(static_cast<double>(k) / samples);
+    const std::vector<double> w = bsplineWeights(count, u.back());
+    for (std::size_t h = 0; h < before.size(); ++h) {
+      Eigen::Vector3d p = Eigen::Vector3d::Zero();
+      for (std::size_t i = 0; i < w.size(); ++i) p += w[i] * c.p[i][h];
+      length[h].push_back(length[h].back() + (p - before[h]).norm());
+      before[h] = p;
+    }
+  }
+  std::size_t lead = 0;
+  for (std::size_t h = 1; h < length.size(); ++h)
+    if (length[h].back() > length[lead].back()) lead = h;
+  const std::vector<double>& L = length[lead];
+  const int n = std::max(2, static_cast<int>(std::ceil(L.back() / step)));
+  std::vector<double> out;
+  for (int k = 0; k <= n; ++k) {
+    const double l = L.back() * k / n;
+    const auto j = static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, std::lower_bound(L.begin(), L.end(), l) - L.begin()));
+    const double span = L[std::min(j, L.size() - 1)] - L[j - 1];
+    const double f = span > 0 ? (l - L[j - 1]) / span : 0.0;
+    out.push_back(u[j - 1] + f * (u[std::min(j, u.size() - 1)] - u[j - 1]));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<std::vector<SystemConfig>> smoothStroke(const Workcell& cell, const std::vector<SystemConfig>& way,
+                                                      double tolerance,
+                                                      const std::function<bool(const std::vector<SystemConfig>&)>& free,
+                                                      double step) {
+  if (way.size() < 2) return std::nullopt;
+  const std::vector<MovingHand> hands = movingHands(cell, way.front(), way.back());
+  if (hands.empty()) return std::nullopt;
+  const DenseStroke d = densify(cell, hands, way);
+  std::vector<std::size_t> keep{0};
+  corners(d, 0, d.q.size() - 1, tolerance, keep);
+  keep.push_back(d.q.size() - 1);
+  if (keep.size() <= 2) return std::nullopt;
+  keep = shortcut(cell, d, keep, free);
+  if (keep.size() <= 2) return straightReach(cell, way.front(), way.back(), 0.0, step, 0.1, FingerPhase{0.0, 0.0});
+  if (keep.size() == 3) keep = {keep[0], (keep[0] + keep[1]) / 2, keep[1], (keep[1] + keep[2]) / 2, keep[2]};
+  const Control c = controlPoints(d, keep);
+  std::vector<SystemConfig> out{way.front()};
+  const std::vector<double> u = evenly(c, step);
+  for (std::size_t k = 1; k < u.size(); ++k) {
+    const std::vector<double> w = bsplineWeights(static_cast<int>(c.q.size()), u[k]);
+    SystemConfig q = blendConfig(c, w);
+    for (std::size_t h = 0; h < hands.size(); ++h) {
+      const Manipulator& man = cell.manipulators[static_cast<std::size_t>(hands[h].m)];
+      Eigen::VectorXd& arm = q.arms[static_cast<std::size_t>(hands[h].arm)];
+      Eigen::VectorXd seed = arm;  // the body as blended, the hand's joints from the step before
+      copyJoints(man.joints, out.back().arms[static_cast<std::size_t>(hands[h].arm)], seed);
+      const IkResult r = man.ik->track(blendPose(c, w, h), seed);
+      if (!r.ok()) return std::nullopt;
+      copyJoints(man.joints, r.q, arm);
+    }
+    out.push_back(std::move(q));
+  }
+  if (!endAt(cell, hands, way.back(), 0.1, out)) return std::nullopt;
   return out;
 }
 

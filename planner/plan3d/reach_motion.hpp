@@ -9,6 +9,7 @@
 // go straight in joint space. The 3D planner tries these reaches for a figure's transits before
 // its random planner (extraction.cpp).
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -53,27 +54,21 @@ std::optional<std::vector<SystemConfig>> riseAndReach(const Workcell& cell, cons
 /// is a figure's.
 std::vector<std::vector<SystemConfig>> humanReaches(const Workcell& cell, const SystemConfig& a, const SystemConfig& b);
 
-/// How a hand moved along a motion (the measures of human-looking motion, docs/humanik.md):
-/// the hand path's length over the straight distance between its ends, and the most direction
-/// reversals of any joint of its arm (changes of sign of a joint's motion larger than 0.5 deg).
-struct HandMotionMeasure {
-  int manipulator = -1;
-  double length = 0.0, distance = 0.0;
-  double ratio() const { return distance > 1e-9 ? length / distance : 1.0; }
-  int reversals = 0;
-};
-/// The measures of every manipulator of a figure whose hand moves more than 2 cm along `configs`.
-std::vector<HandMotionMeasure> measureHands(const Workcell& cell, const std::vector<SystemConfig>& configs);
-
-/// A plan's human motions: every hand of a figure that moves in a transit (a reach to a grasp,
-/// a return to rest, a regrasp) or carries the object in a transfer, measured over that segment.
-struct HumanMotionSummary {
-  int motions = 0;
-  int straight = 0;  ///< motions whose hand path is at most 1.3 x the straight distance
-  int steady = 0;    ///< motions in which no joint turns back more than once
-  double median_ratio = 0.0, worst_ratio = 0.0;
-  int worst_reversals = 0;
-};
-HumanMotionSummary summarizeHumanMotion(const Workcell& cell, const ManipulationPath& path);
+/// A figure's stroke (a motion from rest to rest: a reach with corners, or the random planner's
+/// detour) made C2, as a person's hand path is: the path's corners are found (the configurations
+/// where some moving hand of a figure strays more than `tolerance` m from the chord, Douglas and
+/// Peucker), corners are cut where `free` says the straight-hand motion between the corners
+/// around them is free (a shortcut in the hand's space), and the hands then follow the clamped
+/// cubic B-spline whose control points are the corners that remain (positions and orientations;
+/// every other joint follows the B-spline through the corners' joints), a configuration every
+/// `step` m of the leading hand, the arm solved by its IK from the step before. Both ends are
+/// kept exactly. Nothing when there is nothing to smooth (two corners: the path is straight)
+/// or an IK step fails; collisions along the result are the caller's to check.
+std::optional<std::vector<SystemConfig>> smoothStroke(const Workcell& cell, const std::vector<SystemConfig>& way,
+                                                      double tolerance,
+                                                      const std::function<bool(const std::vector<SystemConfig>&)>& free,
+                                                      double step = 0.01);
+/// The tolerances the planner tries, smoothest first (m).
+inline constexpr double kStrokeTolerances[] = {0.03, 0.01, 0.004};
 
 }  // namespace planner::plan3d

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "anim/timeline/path_timeline.hpp"
+#include "planner/timing/minimum_jerk.hpp"
 
 using namespace taskanim;
 
@@ -27,20 +28,12 @@ planner::ManipulationPath rampPath(double to, int n) {
 
 }  // namespace
 
-TEST(MinimumJerk, ProfileAndInverse) {
-  EXPECT_DOUBLE_EQ(timeline::minimumJerkPosition(0.0), 0.0);
-  EXPECT_DOUBLE_EQ(timeline::minimumJerkPosition(0.5), 0.5);
-  EXPECT_DOUBLE_EQ(timeline::minimumJerkPosition(1.0), 1.0);
-  for (double s : {0.01, 0.2, 0.5, 0.77, 0.999})
-    EXPECT_NEAR(timeline::minimumJerkPosition(timeline::minimumJerkTime(s)), s, 1e-10) << s;
-}
-
 TEST(PathTimeline, SegmentsStartAndStopSmoothlyWithTheirPeakAtThePlaybackSpeed) {
   const planner::ManipulationPath path = rampPath(1.2, 400);
   timeline::PlaybackSpeeds speeds;
   speeds.joint = 1.2;  // 1 s at constant speed
   const timeline::PathTimeline smooth(path, speeds);
-  EXPECT_NEAR(smooth.duration(), timeline::kMinimumJerkStretch, 1e-9);
+  EXPECT_NEAR(smooth.duration(), planner::timing::kMinimumJerkStretch, 1e-9);
   const double T = smooth.duration();
   auto q = [&](double t) { return smooth.at(t).arms[0][0]; };
   auto speed = [&](double t) { return (q(t + 1e-3) - q(t - 1e-3)) / 2e-3; };
@@ -48,7 +41,7 @@ TEST(PathTimeline, SegmentsStartAndStopSmoothlyWithTheirPeakAtThePlaybackSpeed) 
   EXPECT_NEAR(speed(0.5 * T), 1.2, 0.01);              // the peak: the playback speed
   EXPECT_LT(speed(0.05 * T), 0.1 * 1.2);               // slow at the start ...
   EXPECT_LT(speed(0.95 * T), 0.1 * 1.2);               // ... and at the end
-  EXPECT_NEAR(q(0.25 * T), 1.2 * timeline::minimumJerkPosition(0.25), 1e-3);
+  EXPECT_NEAR(q(0.25 * T), 1.2 * planner::timing::minimumJerkPosition(0.25), 1e-3);
   // Constant speed when asked.
   speeds.smooth = false;
   const timeline::PathTimeline steady(path, speeds);

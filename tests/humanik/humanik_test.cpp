@@ -9,6 +9,7 @@
 #include "humanik/hand.hpp"
 #include "humanik/posture.hpp"
 #include "planner/plan3d/object_sequence.hpp"
+#include "planner/plan3d/human_motion.hpp"
 #include "planner/plan3d/reach_motion.hpp"
 #include "planner/scene/scene_io.hpp"
 #include "planner/validate/validator.hpp"

@@ -1,0 +1,178 @@
+#include "planner/plan3d/human_motion.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planner/model/kinematics.hpp"
+#include "planner/timing/minimum_jerk.hpp"
+
+namespace planner::plan3d {
+
+namespace {
+
+constexpr double kSampleStep = 0.005;  // m a hand moves at most between samples
+constexpr double kTimeStep = 0.005;    // s between the samples the jerk is taken from
+
+// Every figure hand's frame position at q (world), into `out` (one per hand of `hands`).
+void handPoints(const Workcell& cell, const std::vector<int>& hands, std::vector<KinematicData>& data,
+                const SystemConfig& q, std::vector<Eigen::Vector3d>& out) {
+  out.clear();
+  for (std::size_t k = 0; k < hands.size(); ++k) {
+    const Manipulator& man = cell.manipulators[static_cast<std::size_t>(hands[k])];
+    const WorkcellArm& arm = cell.arms[static_cast<std::size_t>(man.arm)];
+    forwardKinematics(*arm.model, data[k], q.arms[static_cast<std::size_t>(man.arm)], arm.X_WB);
+    out.push_back(data[k].X_WL[static_cast<std::size_t>(man.link)].translation());
+  }
+}
+
+// The joint direction reversals of manipulator m's joints along `configs` (the most of any
+// joint; motion under 0.5 deg in one direction is jitter, not a reversal).
+int reversalsOf(const Workcell& cell, int m, const std::vector<SystemConfig>& configs) {
+  const Manipulator& man = cell.manipulators[static_cast<std::size_t>(m)];
+  const auto arm = static_cast<std::size_t>(man.arm);
+  int most = 0;
+  for (int j : man.joints) {
+    int sign = 0, reversals = 0;
+    double since = 0.0;  // motion in the present direction
+    for (std::size_t i = 1; i < configs.size(); ++i) {
+      const double d = configs[i].arms[arm][j] - configs[i - 1].arms[arm][j];
+      if (std::abs(d) < 1e-12) continue;
+      const int s = d > 0 ? 1 : -1;
+      if (sign != 0 && s != sign) {
+        if (since > 0.5 * M_PI / 180) ++reversals;
+        since = 0.0;
+      }
+      sign = s;
+      since += std::abs(d);
+    }
+    most = std::max(most, reversals);
+  }
+  return most;
+}
+
+// Hand k's positions every kTimeStep along the motion timed by the human law (`duration` s, the
+// leading hand's progress along the minimum-jerk profile).
+std::vector<Eigen::Vector3d> timedPoints(const HandTracks& t, std::size_t k, double duration) {
+  const std::vector<double>& lead = t.length[static_cast<std::size_t>(t.leading)];
+  const int n = std::max(1, static_cast<int>(std::lround(duration / kTimeStep)));
+  std::vector<Eigen::Vector3d> out;
+  for (int i = 0; i <= n; ++i) {
+    const double l = lead.back() * timing::minimumJerkPosition(static_cast<double>(i) / n);
+    const auto s = static_cast<std::size_t>(std::upper_bound(lead.begin(), lead.end(), l) - lead.begin());
+    if (s >= lead.size()) {
+      out.push_back(t.points[k].back());
+      continue;
+    }
+    const std::size_t r = std::max<std::size_t>(s, 1);
+    const double span = lead[r] - lead[r - 1], u = span > 0 ? (l - lead[r - 1]) / span : 1.0;
+    out.push_back((1 - u) * t.points[k][r - 1] + u * t.points[k][r]);
+  }
+  return out;
+}
+
+}  // namespace
+
+HandTracks trackHands(const Workcell& cell, const std::vector<SystemConfig>& configs) {
+  HandTracks out;
+  for (std::size_t m = 0; m < cell.manipulators.size(); ++m)
+    if (cell.arms[static_cast<std::size_t>(cell.manipulators[m].arm)].posture) out.hands.push_back(static_cast<int>(m));
+  if (out.hands.empty() || configs.empty()) return out;
+  std::vector<KinematicData> data;
+  for (int m : out.hands) data.emplace_back(*cell.arms[static_cast<std::size_t>(cell.manipulators[static_cast<std::size_t>(m)].arm)].model);
+  out.points.resize(out.hands.size());
+  out.length.resize(out.hands.size());
+  std::vector<Eigen::Vector3d> p, next;
+  auto add = [&](const std::vector<Eigen::Vector3d>& at) {
+    for (std::size_t k = 0; k < at.size(); ++k) {
+      const double before = out.length[k].empty() ? 0.0 : out.length[k].back() + (at[k] - out.points[k].back()).norm();
+      out.points[k].push_back(at[k]);
+      out.length[k].push_back(before);
+    }
+  };
+  handPoints(cell, out.hands, data, configs.front(), p);
+  out.config_sample.push_back(0);
+  add(p);
+  for (std::size_t i = 1; i < configs.size(); ++i) {
+    handPoints(cell, out.hands, data, configs[i], next);
+    double chord = 0.0;
+    for (std::size_t k = 0; k < p.size(); ++k) chord = std::max(chord, (next[k] - p[k]).norm());
+    const int n = std::max(1, static_cast<int>(std::ceil(chord / kSampleStep)));
+    std::vector<Eigen::Vector3d> mid;
+    for (int s = 1; s < n; ++s) {
+      handPoints(cell, out.hands, data, interpolate(configs[i - 1], configs[i], static_cast<double>(s) / n), mid);
+      add(mid);
+    }
+    add(next);
+    out.config_sample.push_back(out.points.front().size() - 1);
+    p = next;
+  }
+  double farthest = kStillHand;
+  for (std::size_t k = 0; k < out.hands.size(); ++k)
+    if (out.length[k].back() >= farthest) farthest = out.length[k].back(), out.leading = static_cast<int>(k);
+  return out;
+}
+
+std::vector<double> handProgress(const Workcell& cell, const std::vector<SystemConfig>& configs) {
+  const HandTracks t = trackHands(cell, configs);
+  std::vector<double> out;
+  if (t.leading < 0) return out;
+  for (std::size_t s : t.config_sample) out.push_back(t.length[static_cast<std::size_t>(t.leading)][s]);
+  return out;
+}
+
+std::vector<HandMotionMeasure> measureHands(const Workcell& cell, const std::vector<SystemConfig>& configs) {
+  std::vector<HandMotionMeasure> out;
+  const HandTracks t = trackHands(cell, configs);
+  if (t.leading < 0) return out;
+  const double duration = timing::kMinimumJerkStretch * t.length[static_cast<std::size_t>(t.leading)].back() / kHandSpeed;
+  for (std::size_t k = 0; k < t.hands.size(); ++k) {
+    HandMotionMeasure h;
+    h.manipulator = t.hands[k];
+    h.length = t.length[k].back();
+    if (h.length < kStillHand) continue;
+    h.distance = (t.points[k].back() - t.points[k].front()).norm();
+    h.reversals = reversalsOf(cell, h.manipulator, configs);
+    h.jerk = timing::jerkCost(timedPoints(t, k, duration), kTimeStep) /
+             timing::minimumJerkCost(h.length, duration, kTimeStep);
+    out.push_back(h);
+  }
+  return out;
+}
+
+std::vector<std::vector<SystemConfig>> strokesOf(const PathSegment& segment) {
+  std::vector<std::vector<SystemConfig>> out;
+  std::size_t from = 0;
+  for (std::size_t k = 0; k <= segment.rests.size(); ++k) {
+    const std::size_t to = k < segment.rests.size() ? static_cast<std::size_t>(segment.rests[k]) : segment.configs.size() - 1;
+    out.emplace_back(segment.configs.begin() + static_cast<std::ptrdiff_t>(from),
+                     segment.configs.begin() + static_cast<std::ptrdiff_t>(to) + 1);
+    from = to;
+  }
+  return out;
+}
+
+HumanMotionSummary summarizeHumanMotion(const Workcell& cell, const ManipulationPath& path) {
+  HumanMotionSummary out;
+  std::vector<double> ratios, jerks;
+  for (const auto& seg : path.segments)
+    for (const auto& stroke : strokesOf(seg))
+    for (const auto& h : measureHands(cell, stroke)) {
+      ++out.motions;
+      ratios.push_back(h.ratio());
+      jerks.push_back(h.jerk);
+      out.straight += h.ratio() <= kStraightRatio ? 1 : 0;
+      out.steady += h.reversals <= 1 ? 1 : 0;
+      out.smooth += h.jerk <= kSmoothJerk ? 1 : 0;
+      out.worst_reversals = std::max(out.worst_reversals, h.reversals);
+    }
+  if (ratios.empty()) return out;
+  std::sort(ratios.begin(), ratios.end());
+  std::sort(jerks.begin(), jerks.end());
+  out.median_ratio = ratios[ratios.size() / 2];
+  out.worst_ratio = ratios.back();
+  out.median_jerk = jerks[jerks.size() / 2];
+  out.worst_jerk = jerks.back();
+  return out;
+}
+
+}  // namespace planner::plan3d

@@ -1,0 +1,79 @@
+#pragma once
+// How a person's motion is timed and measured (docs/humanik.md, "Human-looking motion"). A
+// motion of a figure (a segment of a manipulation path in which a hand of an arm with a body
+// posture moves) is timed as people reach: its progress is the path length of the hand that
+// moves farthest (the leading hand), along the minimum-jerk profile (Flash & Hogan 1985). The
+// playback (anim/timeline) times it so, and the measures of human-looking motion are taken
+// along that timing: the hand path's length over the straight distance, joint reversals, and
+// the jerk cost over that of the minimum-jerk motion along a path of the same length.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "planner/core/manipulation_path.hpp"
+#include "planner/core/system_config.hpp"
+#include "planner/scene/workcell.hpp"
+
+namespace planner::plan3d {
+
+/// Hands that move less than this along a motion are not measured (m).
+inline constexpr double kStillHand = 0.02;
+/// The leading hand's peak speed in the human time law (m/s; people reach at about 1 m/s at
+/// the peak): a motion whose leading hand goes L m takes 1.875 L / kHandSpeed s.
+inline constexpr double kHandSpeed = 1.0;
+
+/// The figures' hands along a motion (configurations with straight joint steps between them),
+/// sampled so finely that no hand moves more than 5 mm between samples.
+struct HandTracks {
+  std::vector<int> hands;                            ///< manipulators of figures
+  std::vector<std::size_t> config_sample;            ///< per configuration, its sample
+  std::vector<std::vector<Eigen::Vector3d>> points;  ///< per hand, per sample: the frame's position (world)
+  std::vector<std::vector<double>> length;           ///< per hand, per sample: the path length so far (m)
+  /// The hand (index into `hands`) that moves farthest; -1 when none moves kStillHand.
+  int leading = -1;
+};
+HandTracks trackHands(const Workcell& cell, const std::vector<SystemConfig>& configs);
+
+/// The leading hand's path length up to every configuration of the motion (m): the progress the
+/// human time law follows. Empty when no hand of a figure moves kStillHand.
+std::vector<double> handProgress(const Workcell& cell, const std::vector<SystemConfig>& configs);
+
+/// How a hand moved along a motion timed by the human law.
+struct HandMotionMeasure {
+  int manipulator = -1;
+  double length = 0.0, distance = 0.0;  ///< the hand path's length and its ends' distance (m)
+  /// length over distance (over kStillHand when the ends are closer: a hand that goes out and
+  /// back has not moved straight).
+  double ratio() const { return length / std::max(distance, kStillHand); }
+  /// The most direction reversals of any joint of its arm (changes of sign of a joint's motion
+  /// larger than 0.5 deg).
+  int reversals = 0;
+  /// The hand's jerk cost (timing::jerkCost, the motion timed by the human law) over that of the
+  /// minimum-jerk motion of the same length in the same time: 1 for a straight minimum-jerk
+  /// reach; turns, corners above all, and changes of speed the leading hand does not share raise it.
+  double jerk = 1.0;
+};
+/// The measures of every hand of a figure that moves kStillHand along `configs`.
+std::vector<HandMotionMeasure> measureHands(const Workcell& cell, const std::vector<SystemConfig>& configs);
+
+/// A segment's strokes: its configurations cut at its rests (PathSegment::rests), each stroke a
+/// motion from rest to rest (the rest configurations end one and start the next).
+std::vector<std::vector<SystemConfig>> strokesOf(const PathSegment& segment);
+
+/// A plan's human motions: every hand of a figure that moves in a stroke of a transit (a retreat
+/// from a grasp, a reach to one, a return to rest, a regrasp) or carries the object in a
+/// transfer, measured over that stroke.
+struct HumanMotionSummary {
+  int motions = 0;
+  int straight = 0;  ///< motions whose hand path is at most kStraightRatio x the straight distance
+  int steady = 0;    ///< motions in which no joint turns back more than once
+  int smooth = 0;    ///< motions whose jerk cost is at most kSmoothJerk x the minimum-jerk one
+  double median_ratio = 0.0, worst_ratio = 0.0;
+  int worst_reversals = 0;
+  double median_jerk = 0.0, worst_jerk = 0.0;
+};
+inline constexpr double kStraightRatio = 1.3;
+inline constexpr double kSmoothJerk = 2.0;
+HumanMotionSummary summarizeHumanMotion(const Workcell& cell, const ManipulationPath& path);
+
+}  // namespace planner::plan3d
