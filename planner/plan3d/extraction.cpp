@@ -420,17 +420,21 @@ std::optional<std::vector<SystemConfig>> PathBuilder::humanReach(const TransitTa
         if (std::find(joints.begin(), joints.end(), f) == joints.end()) joints.push_back(f);
       std::sort(joints.begin(), joints.end());
     }
+  auto free = [&](const std::vector<SystemConfig>& w, double step) {
+    transit_.bind(with_fingers);
+    for (std::size_t i = 1; i < w.size(); ++i)
+      if (!transit_.motionFree(transit_.stacked(w[i - 1].arms), transit_.stacked(w[i].arms), step)) return false;
+    return true;
+  };
+  // A reach blocked at the transit step is passed over; one that is free is smoothed if it can be
+  // (its corners cut), else taken as it is if free at the fine step.
   for (auto& reach : humanReaches(*problem_.cell, a, b)) {
+    if (!free(reach, 0.0)) continue;
     if (auto smooth = smoothed(with_fingers, reach)) {
       ++stats_.reaches;
       return smooth;
     }
-    transit_.bind(with_fingers);
-    bool ok = true;
-    for (std::size_t i = 1; i < reach.size() && ok; ++i)
-      ok = transit_.motionFree(transit_.stacked(reach[i - 1].arms), transit_.stacked(reach[i].arms),
-                               TransitPlanner::kFineStep);
-    if (ok) {
+    if (free(reach, TransitPlanner::kFineStep)) {
       ++stats_.reaches;
       return std::move(reach);
     }

@@ -48,3 +48,18 @@ TEST(PathTimeline, SegmentsStartAndStopSmoothlyWithTheirPeakAtThePlaybackSpeed) 
   EXPECT_NEAR(steady.duration(), 1.0, 1e-9);
   EXPECT_NEAR(steady.at(0.25).arms[0][0], 0.3, 1e-9);
 }
+
+TEST(PathTimeline, AStrokeEndsAtEveryRest) {
+  planner::ManipulationPath path = rampPath(1.2, 400);
+  path.segments[0].rests = {100};  // at 0.3 rad
+  timeline::PlaybackSpeeds speeds;
+  speeds.joint = 1.2;
+  const timeline::PathTimeline tl(path, speeds);
+  // Two minimum-jerk strokes, of 0.25 s and 0.75 s at constant speed.
+  EXPECT_NEAR(tl.duration(), planner::timing::kMinimumJerkStretch, 1e-9);
+  const double t_rest = planner::timing::kMinimumJerkStretch * 0.25;
+  auto q = [&](double t) { return tl.at(t).arms[0][0]; };
+  EXPECT_NEAR(q(t_rest), 0.3, 1e-9);
+  EXPECT_LT((q(t_rest + 1e-3) - q(t_rest - 1e-3)) / 2e-3, 0.05 * 1.2);  // at rest there (to the keys' spacing)
+  EXPECT_NEAR(q(0.5 * t_rest), 0.15, 1e-3);                        // halfway through the first stroke
+}

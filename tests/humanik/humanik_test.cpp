@@ -496,6 +496,7 @@ TEST(FigurePlanning, BodyFollowsTheObjectAndTheHandReachesStraight) {
   ASSERT_EQ(measures.size(), 1u);
   EXPECT_LT(measures[0].ratio(), 1.05);
   EXPECT_LE(measures[0].reversals, 1);
+  EXPECT_LT(measures[0].jerk, 1.3);  // nearly the minimum-jerk profile's own
   // An arc over the table's edge is longer, still gentle.
   const auto arc = planner::plan3d::straightReach(*cell, a, b, 0.1);
   ASSERT_TRUE(arc);
@@ -530,6 +531,43 @@ TEST(FigurePlanning, BodyFollowsTheObjectAndTheHandReachesStraight) {
   EXPECT_EQ(summary.motions, 1);
   EXPECT_EQ(summary.straight, 1);
   EXPECT_NEAR(summary.worst_ratio, measures[0].ratio(), 1e-12);
+}
+
+// A stroke with corners (rising off the lap, then on to the grasp) made C2: both ends kept, the
+// corners' jerk gone, the hand's path no longer; a straight reach has nothing to smooth; where
+// every shortcut is free, the hand goes straight.
+TEST(FigurePlanning, AStrokeWithCornersIsSmoothedIntoOneCurve) {
+  const auto cell = planner::loadScene(testutil::sourcePath("assets/scenes/human_glasses.yaml"), makeIkSolver);
+  planner::SystemConfig a = cell->initial.config, b = a;
+  const auto& right = cell->manipulators[0];
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(0.40, -0.15, 0.95);
+  const planner::IkResult r = right.ik->solve(T, 0, a.arms[0]);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  planner::copyJoints(right.joints, r.q, b.arms[0]);
+  const auto rise = planner::plan3d::riseAndReach(*cell, a, b, 0.2, 0.1);
+  ASSERT_TRUE(rise);
+  const auto raw = planner::plan3d::measureHands(*cell, *rise);
+  ASSERT_EQ(raw.size(), 1u);
+  EXPECT_GT(raw[0].jerk, 10.0);  // the corners
+  auto never = [](const std::vector<planner::SystemConfig>&) { return false; };
+  const auto smooth = planner::plan3d::smoothStroke(*cell, *rise, 0.01, never);
+  ASSERT_TRUE(smooth);
+  EXPECT_EQ(smooth->front().arms[0], a.arms[0]);
+  EXPECT_EQ(smooth->back().arms[0], b.arms[0]);
+  const auto m = planner::plan3d::measureHands(*cell, *smooth);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_LT(m[0].jerk, 0.2 * raw[0].jerk);
+  EXPECT_LE(m[0].length, raw[0].length);
+  EXPECT_LE(m[0].reversals, raw[0].reversals);
+  const auto straight = planner::plan3d::straightReach(*cell, a, b);
+  ASSERT_TRUE(straight);
+  EXPECT_FALSE(planner::plan3d::smoothStroke(*cell, *straight, 0.01, never));
+  auto always = [](const std::vector<planner::SystemConfig>&) { return true; };
+  const auto cut = planner::plan3d::smoothStroke(*cell, *rise, 0.01, always);
+  ASSERT_TRUE(cut);
+  EXPECT_LT(planner::plan3d::measureHands(*cell, *cut)[0].ratio(), 1.05);
 }
 
 // As the trunk leans for an object across the table, a hand resting on the thigh stays on

@@ -519,4 +519,34 @@ TEST(ManipulationPathFile, BadFilesAreNamedWithTheirPlace) {
                 .find("segments[0].configurations[0].object: the orientation quaternion is not of unit length"),
             std::string::npos);
   EXPECT_NE(errorOfFile("empty.json", "").find("empty.json:1:1: error: JSON syntax"), std::string::npos);
+  // Rests are inner configurations, in order.
+  const std::string three = "{\"q\": [[0]], \"object\": [0,0,0,1,0,0,0]}, {\"q\": [[0.5]], \"object\": [0,0,0,1,0,0,0]}, "
+                            "{\"q\": [[1]], \"object\": [0,0,0,1,0,0,0]}]";
+  const std::string rested = head.substr(0, head.size() - std::string("\"configurations\": [").size());
+  EXPECT_NE(errorOfFile("rest.json", rested + "\"rests\": [2], \"configurations\": [" + three + "}]}")
+                .find("segments[0].rests[0]: a rest is the index of an inner configuration, after the one before it "
+                      "(1 to 1), got 2"),
+            std::string::npos)
+      << errorOfFile("rest.json", rested + "\"rests\": [2], \"configurations\": [" + three + "}]}");
+}
+
+TEST(ManipulationPathFile, RestsAreWrittenInVersion4AndReadBack) {
+  ManipulationPath path;
+  path.planner = "plan3d";
+  path.scene = "x.yaml";
+  path.arms = {"a"};
+  PathSegment seg;
+  for (double q : {0.0, 0.1, 0.5, 0.9, 1.0}) {
+    SystemConfig c;
+    c.arms = {Eigen::VectorXd::Constant(1, q)};
+    seg.configs.push_back(c);
+  }
+  path.segments = {seg};
+  EXPECT_NE(toJson(path).find("\"version\": 1"), std::string::npos);  // no rests: the lowest version
+  path.segments[0].rests = {1, 3};
+  const std::string text = toJson(path);
+  EXPECT_NE(text.find("\"version\": 4"), std::string::npos);
+  const std::string f = tempDir() + "/rests.json";
+  std::ofstream(f) << text;
+  EXPECT_EQ(readManipulationPath(f).segments[0].rests, (std::vector<int>{1, 3}));
 }
