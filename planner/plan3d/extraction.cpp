@@ -381,7 +381,7 @@ std::optional<PathBuilder::Way> PathBuilder::connect(const SystemConfig& from, c
   Way out;
   out.configs = {from};
   if (!releasing.empty()) out.configs.push_back(from_pre), out.rests.push_back(1);  // the hands pause, clear of the object
-  if (auto reach = task.moving.empty() ? std::nullopt : humanReach(task, from_pre, to_pre)) {
+  if (auto reach = task.moving.empty() ? std::nullopt : humanReach(task, from_pre, to_pre, {!releasing.empty(), !grasping.empty()})) {
     out.configs.insert(out.configs.end(), reach->begin() + 1, reach->end());
   } else if (!task.moving.empty()) {
     auto way = transit_.plan(task, rng_, stop_);
@@ -408,7 +408,7 @@ std::optional<PathBuilder::Way> PathBuilder::connect(const SystemConfig& from, c
 // and rising reaches whose every motion is free at the fine step; nothing when none is (or no
 // hand of a figure moves), and the random planner then finds the way.
 std::optional<std::vector<SystemConfig>> PathBuilder::humanReach(const TransitTask& task, const SystemConfig& a,
-                                                                 const SystemConfig& b) {
+                                                                 const SystemConfig& b, ReachEnds ends) {
   // The moving hands' fingers open on the way: the task moves them too.
   TransitTask with_fingers = task;
   for (std::size_t k = 0; k < task.moving.size() && k < task.joints.size(); ++k)
@@ -428,7 +428,7 @@ std::optional<std::vector<SystemConfig>> PathBuilder::humanReach(const TransitTa
   };
   // A reach blocked at the transit step is passed over; one that is free is smoothed if it can be
   // (its corners cut), else taken as it is if free at the fine step.
-  for (auto& reach : humanReaches(*problem_.cell, a, b)) {
+  for (auto& reach : humanReaches(*problem_.cell, a, b, ends)) {
     if (!free(reach, 0.0)) continue;
     if (auto smooth = smoothed(with_fingers, reach)) {
       ++stats_.reaches;

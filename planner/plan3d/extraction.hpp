@@ -14,6 +14,7 @@
 #include "planner/model/kinematics.hpp"
 #include "planner/plan3d/grasp_evaluator.hpp"
 #include "planner/plan3d/object_search.hpp"
+#include "planner/plan3d/reach_motion.hpp"
 #include "planner/plan3d/transit.hpp"
 
 namespace planner::plan3d {
@@ -65,7 +66,7 @@ class PathBuilder {
   std::optional<Eigen::VectorXd> retreat(int manipulator, const Eigen::VectorXd& q);
   int transferSteps(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) const;
   std::optional<std::vector<SystemConfig>> humanReach(const TransitTask& task, const SystemConfig& a,
-                                                      const SystemConfig& b);
+                                                      const SystemConfig& b, ReachEnds ends);
   bool backOff(const std::vector<int>& hands, SystemConfig& q);
   std::vector<int> byRoom(const std::vector<int>& candidates, int previous) const;
   bool changeGrasp(int from, int to, SystemConfig& at);

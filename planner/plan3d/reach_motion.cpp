@@ -10,7 +10,6 @@ namespace planner::plan3d {
 
 namespace {
 
-constexpr double kTurnedBy = 0.6;  // of the way, where a reaching hand has its final orientation
 constexpr double kRiseBack = 0.1;  // m a rising hand also draws back towards the shoulder
 
 // A figure's hand that moves between a and b: its manipulator, arm, the two frame poses and its
@@ -19,10 +18,28 @@ struct MovingHand {
   int m = -1, arm = -1;
   Eigen::Isometry3d from, to;
   std::vector<int> fingers;
-  /// Its pose is the same at both ends (its joints differ: a resting hand kept on the thigh as
-  /// the trunk leans): it is held there all the way, neither lifted nor opened.
+  /// Its pose on the seat (the link the figure's first joint turns: the chair) is the same at
+  /// both ends (its joints differ: a resting hand kept on the thigh as the trunk leans and the
+  /// chair turns): it is held there all the way, neither lifted nor opened.
   bool still = false;
+  int seat = -1;
+  Eigen::Isometry3d on_seat = Eigen::Isometry3d::Identity();
 };
+
+// The link the first moving joint on the way from the root to `link` turns (the chair's seat).
+int seatOf(const KinematicModel& model, int link) {
+  int seat = 0;
+  for (int l = link; model.link(l).parent_joint >= 0; l = model.link(l).parent_link)
+    if (model.joint(model.link(l).parent_joint).q_index >= 0) seat = l;
+  return seat;
+}
+
+// A still hand's pose with the body at q: where it sits on the seat.
+Eigen::Isometry3d stillPose(const Workcell& cell, const MovingHand& h, const SystemConfig& q) {
+  const KinematicModel& model = *cell.arms[static_cast<std::size_t>(h.arm)].model;
+  KinematicData data(model);
+  return linkPose(model, data, q.arms[static_cast<std::size_t>(h.arm)], h.seat) * h.on_seat;
+}
 
 std::vector<MovingHand> movingHands(const Workcell& cell, const SystemConfig& a, const SystemConfig& b) {
   std::vector<MovingHand> out;
@@ -38,7 +55,9 @@ std::vector<MovingHand> movingHands(const Workcell& cell, const SystemConfig& a,
     KinematicData data(*arm.model);
     MovingHand h{static_cast<int>(m), man.arm, linkPose(*arm.model, data, qa, man.link),
                  linkPose(*arm.model, data, qb, man.link), fingerJoints(cell, man)};
-    h.still = poseDifference(h.from, h.to) < 1e-3;
+    h.seat = seatOf(*arm.model, man.link);
+    h.on_seat = linkPose(*arm.model, data, qa, h.seat).inverse() * h.from;
+    h.still = poseDifference(h.on_seat, linkPose(*arm.model, data, qb, h.seat).inverse() * h.to) < 1e-3;
     out.push_back(std::move(h));
   }
   return out;
@@ -65,26 +84,29 @@ std::vector<int> fingerJoints(const Workcell& cell, const Manipulator& man) {
 
 namespace {
 
-// Where the first joint of manipulator `man` is at q (world).
+// Where the first joint of manipulator `man` is at q (in its arm's base frame, as the hands'
+// poses of MovingHand are).
 Eigen::Vector3d firstJoint(const Workcell& cell, const Manipulator& man, const SystemConfig& q) {
   const WorkcellArm& arm = cell.arms[static_cast<std::size_t>(man.arm)];
   const KinematicModel& model = *arm.model;
   KinematicData data(model);
-  forwardKinematics(model, data, q.arms[static_cast<std::size_t>(man.arm)], arm.X_WB);
+  forwardKinematics(model, data, q.arms[static_cast<std::size_t>(man.arm)]);
   const int first = *std::min_element(man.joints.begin(), man.joints.end());
   for (int j = 0; j < model.numJoints(); ++j)
     if (model.joint(j).q_index == first) return data.origin_W[static_cast<std::size_t>(j)];
-  return arm.X_WB.translation();
+  return Eigen::Vector3d::Zero();
 }
 
 // The hand's pose at s along its way: the position on the arc (a quadratic Bezier curve) through
 // the chord's midpoint raised by `lift` (0: the straight line); the orientation by slerp, turned
-// ahead of the position (done by kTurnedBy of the way, smoothly), as a hand shapes itself to the
+// ahead of the position (within `turn` of the way, smoothly), as a hand shapes itself to the
 // grasp before it arrives.
-Eigen::Isometry3d between(const Eigen::Isometry3d& x, const Eigen::Isometry3d& y, double s, double lift) {
+Eigen::Isometry3d between(const Eigen::Isometry3d& x, const Eigen::Isometry3d& y, double s, double lift,
+                          TurnPhase turn) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  const double u = std::min(1.0, s / kTurnedBy), turn = u * u * (3 - 2 * u);
-  X.linear() = Eigen::Quaterniond(x.linear()).slerp(turn, Eigen::Quaterniond(y.linear())).toRotationMatrix();
+  const double u = std::clamp((s - turn.from) / std::max(turn.to - turn.from, 1e-9), 0.0, 1.0);
+  const double turned = u * u * (3 - 2 * u);
+  X.linear() = Eigen::Quaterniond(x.linear()).slerp(turned, Eigen::Quaterniond(y.linear())).toRotationMatrix();
   const Eigen::Vector3d c = 0.5 * (x.translation() + y.translation()) + Eigen::Vector3d(0, 0, 2 * lift);
   X.translation() = (1 - s) * (1 - s) * x.translation() + 2 * s * (1 - s) * c + s * s * y.translation();
   return X;
@@ -113,7 +135,8 @@ bool endAt(const Workcell& cell, const std::vector<MovingHand>& hands, const Sys
 }  // namespace
 
 std::optional<std::vector<SystemConfig>> straightReach(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
-                                                       double lift, double step, double tolerance, FingerPhase open) {
+                                                       double lift, double step, double tolerance, FingerPhase open,
+                                                       TurnPhase turn) {
   const std::vector<MovingHand> hands = movingHands(cell, a, b);
   if (hands.empty()) return std::nullopt;
   double longest = 0.0;
@@ -129,7 +152,7 @@ std::optional<std::vector<SystemConfig>> straightReach(const Workcell& cell, con
       Eigen::VectorXd& arm = q.arms[static_cast<std::size_t>(h.arm)];
       Eigen::VectorXd seed = arm;  // the body as interpolated, the hand's joints from the step before
       copyJoints(man.joints, out.back().arms[static_cast<std::size_t>(h.arm)], seed);
-      const IkResult r = man.ik->track(h.still ? h.from : between(h.from, h.to, s, lift), seed);
+      const IkResult r = man.ik->track(h.still ? stillPose(cell, h, q) : between(h.from, h.to, s, lift, turn), seed);
       if (!r.ok()) return std::nullopt;
       copyJoints(man.joints, r.q, arm);
       if (h.still) continue;
@@ -144,13 +167,14 @@ std::optional<std::vector<SystemConfig>> straightReach(const Workcell& cell, con
 
 namespace {
 
-// q with every moving hand of `hands` at its pose `at(h)`, the arm solved by IK tracking from q.
+// q with every moving hand of `hands` at its pose `at(h)` (a still hand where it sits on the
+// seat), the arm solved by IK tracking from q.
 std::optional<SystemConfig> handsAt(const Workcell& cell, const std::vector<MovingHand>& hands, SystemConfig q,
                                     const std::function<Eigen::Isometry3d(const MovingHand&)>& at) {
   for (const auto& h : hands) {
     const Manipulator& man = cell.manipulators[static_cast<std::size_t>(h.m)];
     auto& arm = q.arms[static_cast<std::size_t>(h.arm)];
-    const IkResult r = man.ik->track(at(h), arm);
+    const IkResult r = man.ik->track(h.still ? stillPose(cell, h, q) : at(h), arm);
     if (!r.ok()) return std::nullopt;
     copyJoints(man.joints, r.q, arm);
   }
@@ -169,7 +193,6 @@ std::optional<std::vector<SystemConfig>> riseAndReach(const Workcell& cell, cons
   // Up, and back towards the arm's first joint (the shoulder: out from under a table's edge).
   auto up = [&](const MovingHand& h) {
     Eigen::Isometry3d X = a_lower ? h.from : h.to;
-    if (h.still) return X;
     Eigen::Vector3d back = firstJoint(cell, cell.manipulators[static_cast<std::size_t>(h.m)], a_lower ? a : b) - X.translation();
     back.z() = 0.0;
     if (back.norm() > 1e-9) X.translation() += kRiseBack * back.normalized();
@@ -179,7 +202,6 @@ std::optional<std::vector<SystemConfig>> riseAndReach(const Workcell& cell, cons
   // The upper end drawn back along its frame's -z (the way a grasp is approached).
   auto off = [&](const MovingHand& h) {
     Eigen::Isometry3d X = a_lower ? h.to : h.from;
-    if (h.still) return X;
     X.translation() -= standoff * X.linear().col(2);
     return X;
   };
@@ -203,15 +225,12 @@ std::optional<std::vector<SystemConfig>> riseAndReach(const Workcell& cell, cons
   return way;
 }
 
-std::vector<std::vector<SystemConfig>> humanReaches(const Workcell& cell, const SystemConfig& a, const SystemConfig& b) {
-  std::vector<std::vector<SystemConfig>> out;
-  for (double lift : {0.0, 0.06, 0.12})
-    if (auto r = straightReach(cell, a, b, lift)) out.push_back(std::move(*r));
-  for (double standoff : {0.0, 0.1})
-    for (double rise : {0.1, 0.2})
-      if (auto r = riseAndReach(cell, a, b, rise, standoff)) out.push_back(std::move(*r));
-  return out;
+TurnPhase turnPhase(ReachEnds ends) {
+  if (ends.to_grasp && !ends.from_grasp) return {0.0, 0.6};  // shaped for the grasp before it arrives
+  if (ends.from_grasp && !ends.to_grasp) return {0.4, 1.0};  // clear of what it let go before it turns
+  return {0.2, 0.8};
 }
+
 
 namespace {
 
@@ -389,6 +408,30 @@ std::vector<double> evenly(const Control& c, double step) {
   return out;
 }
 
+// The hands along the B-spline of control points c, a configuration every `step` m of the
+// leading hand, each arm solved by its IK from the step before; ending at `end` exactly.
+std::optional<std::vector<SystemConfig>> follow(const Workcell& cell, const std::vector<MovingHand>& hands,
+                                                const Control& c, double step, const SystemConfig& end) {
+  std::vector<SystemConfig> out{c.q.front()};
+  const std::vector<double> u = evenly(c, step);
+  for (std::size_t k = 1; k < u.size(); ++k) {
+    const std::vector<double> w = bsplineWeights(static_cast<int>(c.q.size()), u[k]);
+    SystemConfig q = blendConfig(c, w);
+    for (std::size_t h = 0; h < hands.size(); ++h) {
+      const Manipulator& man = cell.manipulators[static_cast<std::size_t>(hands[h].m)];
+      Eigen::VectorXd& arm = q.arms[static_cast<std::size_t>(hands[h].arm)];
+      Eigen::VectorXd seed = arm;  // the body as blended, the hand's joints from the step before
+      copyJoints(man.joints, out.back().arms[static_cast<std::size_t>(hands[h].arm)], seed);
+      const IkResult r = man.ik->track(hands[h].still ? stillPose(cell, hands[h], q) : blendPose(c, w, h), seed);
+      if (!r.ok()) return std::nullopt;
+      copyJoints(man.joints, r.q, arm);
+    }
+    out.push_back(std::move(q));
+  }
+  if (!endAt(cell, hands, end, 0.1, out)) return std::nullopt;
+  return out;
+}
+
 }  // namespace
 
 std::optional<std::vector<SystemConfig>> smoothStroke(const Workcell& cell, const std::vector<SystemConfig>& way,
@@ -406,25 +449,90 @@ std::optional<std::vector<SystemConfig>> smoothStroke(const Workcell& cell, cons
   keep = shortcut(cell, d, keep, free);
   if (keep.size() <= 2) return straightReach(cell, way.front(), way.back(), 0.0, step, 0.1, FingerPhase{0.0, 0.0});
   if (keep.size() == 3) keep = {keep[0], (keep[0] + keep[1]) / 2, keep[1], (keep[1] + keep[2]) / 2, keep[2]};
-  const Control c = controlPoints(d, keep);
-  std::vector<SystemConfig> out{way.front()};
-  const std::vector<double> u = evenly(c, step);
-  for (std::size_t k = 1; k < u.size(); ++k) {
-    const std::vector<double> w = bsplineWeights(static_cast<int>(c.q.size()), u[k]);
-    SystemConfig q = blendConfig(c, w);
-    for (std::size_t h = 0; h < hands.size(); ++h) {
-      const Manipulator& man = cell.manipulators[static_cast<std::size_t>(hands[h].m)];
-      Eigen::VectorXd& arm = q.arms[static_cast<std::size_t>(hands[h].arm)];
-      Eigen::VectorXd seed = arm;  // the body as blended, the hand's joints from the step before
-      copyJoints(man.joints, out.back().arms[static_cast<std::size_t>(hands[h].arm)], seed);
-      const IkResult r = man.ik->track(blendPose(c, w, h), seed);
-      if (!r.ok()) return std::nullopt;
-      copyJoints(man.joints, r.q, arm);
-    }
-    out.push_back(std::move(q));
+  return follow(cell, hands, controlPoints(d, keep), step, way.back());
+}
+
+std::optional<std::vector<SystemConfig>> viaReach(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
+                                                  ViaOffset offset, ReachEnds ends, bool corner, double step) {
+  const std::vector<MovingHand> hands = movingHands(cell, a, b);
+  if (std::none_of(hands.begin(), hands.end(), [](const MovingHand& h) { return !h.still; })) return std::nullopt;
+  // The via point lies near the end at an object: a hand withdraws from what it let go before it
+  // goes on, and comes up beside what it will take.
+  const double f = ends.from_grasp == ends.to_grasp ? 0.5 : ends.from_grasp ? 0.25 : 0.75;
+  const SystemConfig mid = interpolate(a, b, f);
+  const TurnPhase turn = turnPhase(ends);  // at the via point the hand has turned as far as this has it there
+  const double turned = std::clamp((f - turn.from) / (turn.to - turn.from), 0.0, 1.0);
+  auto via = [&](const MovingHand& h) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = Eigen::Quaterniond(h.from.linear()).slerp(turned, Eigen::Quaterniond(h.to.linear())).toRotationMatrix();
+    X.translation() = (1 - f) * h.from.translation() + f * h.to.translation();
+    Eigen::Vector3d toward = firstJoint(cell, cell.manipulators[static_cast<std::size_t>(h.m)], mid) - X.translation();
+    toward.z() = 0.0;
+    if (toward.norm() > 1e-9) X.translation() += offset.back * toward.normalized();
+    X.translation().z() += offset.up;
+    if (ends.from_grasp != ends.to_grasp) X.translation() -= offset.out * (ends.from_grasp ? h.from : h.to).linear().col(2);
+    return X;
+  };
+  const auto V = handsAt(cell, hands, mid, via);
+  if (!V) return std::nullopt;
+  if (corner) {  // two straight legs, the corner between them cut by smoothStroke
+    const TurnPhase even{0.0, 1.0};
+    auto first = straightReach(cell, a, *V, 0.0, step, 1e9, FingerPhase{0.0, 0.0}, even);
+    const auto second = straightReach(cell, *V, b, 0.0, step, 1e9, FingerPhase{0.0, 0.0}, even);
+    if (!first || !second) return std::nullopt;
+    first->insert(first->end(), second->begin() + 1, second->end());
+    auto never = [](const std::vector<SystemConfig>&) { return false; };
+    return smoothStroke(cell, *first, 0.01, never, step);
   }
-  if (!endAt(cell, hands, way.back(), 0.1, out)) return std::nullopt;
-  return out;
+  // One parabola per hand through the via point at its parameter's middle (its control point
+  // c = 2 v - (a + b) / 2), written as the cubic Bezier curve with inner points a + 2/3 (c - a)
+  // and b + 2/3 (c - b); the body's joints along the same curve through V's.
+  DenseStroke d{{a, *V, *V, b}, {handPoses(cell, hands, a), handPoses(cell, hands, *V), handPoses(cell, hands, *V),
+                                 handPoses(cell, hands, b)}};
+  for (std::size_t h = 0; h < hands.size(); ++h) {
+    const Eigen::Vector3d pa = d.X[0][h].translation(), pb = d.X[3][h].translation();
+    const Eigen::Vector3d c = 2 * d.X[1][h].translation() - 0.5 * (pa + pb);
+    d.X[1][h].translation() = pa + 2.0 / 3.0 * (c - pa);
+    d.X[2][h].translation() = pb + 2.0 / 3.0 * (c - pb);
+  }
+  return follow(cell, hands, controlPoints(d, {0, 1, 2, 3}), step, b);
+}
+
+std::vector<std::vector<SystemConfig>> humanReaches(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
+                                                    ReachEnds ends) {
+  std::vector<std::vector<SystemConfig>> out;
+  const FingerPhase open = ends.to_grasp ? FingerPhase{} : FingerPhase{0.0, 0.0};
+  for (double lift : {0.0, 0.06, 0.12})
+    if (auto r = straightReach(cell, a, b, lift, 0.01, 0.1, open, turnPhase(ends))) out.push_back(std::move(*r));
+  for (double standoff : {0.0, 0.1})
+    for (double rise : {0.1, 0.2})
+      if (auto r = riseAndReach(cell, a, b, rise, standoff)) out.push_back(std::move(*r));
+  for (const ViaOffset& offset : kViaOffsets) {
+    if (offset.out > 0 && ends.from_grasp == ends.to_grasp) continue;  // no one end at an object
+    for (bool corner : {false, true})
+      if (auto r = viaReach(cell, a, b, offset, ends, corner)) out.push_back(std::move(*r));
+  }
+  // Shortest first: the least detour a person would make.
+  const std::vector<MovingHand> hands = movingHands(cell, a, b);
+  std::vector<std::pair<double, std::size_t>> order;
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    double longest = 0.0;
+    std::vector<Eigen::Isometry3d> before = handPoses(cell, hands, out[k].front());
+    std::vector<double> length(hands.size(), 0.0);
+    for (std::size_t i = 1; i < out[k].size(); ++i) {
+      std::vector<Eigen::Isometry3d> now = handPoses(cell, hands, out[k][i]);
+      for (std::size_t h = 0; h < hands.size(); ++h) {
+        length[h] += (now[h].translation() - before[h].translation()).norm();
+        longest = std::max(longest, length[h]);
+      }
+      before = std::move(now);
+    }
+    order.emplace_back(longest, k);
+  }
+  std::stable_sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<std::vector<SystemConfig>> sorted;
+  for (const auto& o : order) sorted.push_back(std::move(out[o.second]));
+  return sorted;
 }
 
 }  // namespace planner::plan3d

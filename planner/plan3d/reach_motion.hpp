@@ -11,6 +11,7 @@
 
 #include <functional>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "planner/core/manipulation_path.hpp"
@@ -34,9 +35,22 @@ std::vector<int> fingerJoints(const Workcell& cell, const Manipulator& man);
 struct FingerPhase {
   double from = 0.0, to = 1.0;
 };
+/// Where along the way the hand turns from its orientation at a to that at b (smoothly, from
+/// `from` to `to` of the way).
+struct TurnPhase {
+  double from = 0.0, to = 0.6;
+};
+/// What a reach's ends are: whether it leaves a grasp (after a retreat) and goes to one.
+struct ReachEnds {
+  bool from_grasp = false, to_grasp = true;
+};
+/// How a hand turns for these ends: going to a grasp, in the first 60 % of the way (shaped for it
+/// before it arrives); leaving one for rest, in the last 60 % (clear of what it let go first);
+/// otherwise from 20 to 80 %.
+TurnPhase turnPhase(ReachEnds ends);
 std::optional<std::vector<SystemConfig>> straightReach(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
                                                        double lift = 0.0, double step = 0.01, double tolerance = 0.1,
-                                                       FingerPhase open = {});
+                                                       FingerPhase open = {}, TurnPhase turn = {});
 /// The lifts the planner tries, straight first (m).
 inline constexpr double kReachLifts[] = {0.0, 0.06, 0.12, 0.2, 0.3};
 
@@ -48,11 +62,37 @@ inline constexpr double kReachLifts[] = {0.0, 0.06, 0.12, 0.2, 0.3};
 /// close as the hand arrives. Nothing when an IK step fails.
 std::optional<std::vector<SystemConfig>> riseAndReach(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
                                                       double rise, double standoff = 0.0, double step = 0.01);
-/// The human reaches the planner tries for a transit of a figure's hands, in order: straight,
-/// gentle arcs (0.06, 0.12 m), then rising first by 0.1 and 0.2 m, without and with a 0.1 m
-/// standoff (each IK-solved; collisions are the planner's to check). Empty when no moving arm
-/// is a figure's.
-std::vector<std::vector<SystemConfig>> humanReaches(const Workcell& cell, const SystemConfig& a, const SystemConfig& b);
+/// A via point's offset from its point on the chord (m): up, level towards the shoulder, and out
+/// along the grasp's approach axis (back along -z of the hand's frame at the end that is at an
+/// object: a hand withdrawing from what it let go).
+struct ViaOffset {
+  double up = 0.0, back = 0.0, out = 0.0;
+};
+/// A reach through a via point (Flash & Hogan 1985: curved reaches pass a via point on a
+/// minimum-jerk path): every moving hand goes to a point of its chord (the middle; a quarter of
+/// the way from the end at an object when only one end is: ReachEnds) moved by `offset`, and on
+/// to b: along the parabola through it
+/// (one curve, its turn spread along the way), or with `corner`, along two straight legs whose corner smoothStroke
+/// cuts. At the via point the hand has turned as far as turnPhase(ends) has it there; the
+/// fingers keep their shape. Nothing when an IK step fails.
+std::optional<std::vector<SystemConfig>> viaReach(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
+                                                  ViaOffset offset, ReachEnds ends = {}, bool corner = false,
+                                                  double step = 0.01);
+/// The offsets the planner tries: drawn back towards the body, over an edge, and both (the hand
+/// leaving a table's far side for the lap goes back towards the body, then down); away from the
+/// body; withdrawn along the grasp's axis (a hand leaving the face).
+inline constexpr ViaOffset kViaOffsets[] = {{0.0, 0.15, 0.0}, {0.1, 0.15, 0.0}, {0.0, 0.3, 0.0},   {0.1, 0.3, 0.0},
+                                            {0.2, 0.2, 0.0},  {0.3, 0.3, 0.0},  {0.0, -0.15, 0.0}, {0.0, 0.0, 0.1},
+                                            {0.0, 0.0, 0.2},  {0.1, 0.0, 0.15}};
+
+/// The human reaches the planner tries for a transit of a figure's hands, the shortest first (by
+/// the path length of the hand that goes farthest): straight, gentle arcs (0.06, 0.12 m), rising
+/// first by 0.1 and 0.2 m, without and with a 0.1 m standoff, and through the via points of
+/// kViaOffsets (each IK-solved; collisions are the planner's to check). The straight reaches and arcs turn the hand by turnPhase(ends) and open
+/// the fingers on the way to a grasp (a rising reach opens them when it reaches up). Empty when
+/// no moving arm is a figure's.
+std::vector<std::vector<SystemConfig>> humanReaches(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
+                                                    ReachEnds ends = {});
 
 /// A figure's stroke (a motion from rest to rest: a reach with corners, or the random planner's
 /// detour) made C2, as a person's hand path is: the path's corners are found (the configurations

@@ -47,7 +47,8 @@ TEST(PlanCli, PlansTheHandOverValidatesAndReplaysIt) {
   ASSERT_EQ(run("plan " + scene + " -o " + again + " --seed 4 --quiet").status, 0);
   EXPECT_EQ(slurp(out), slurp(again));
   const std::string text = slurp(out);
-  EXPECT_NE(text.find("\"version\": 2"), std::string::npos);
+  EXPECT_NE(text.find("\"version\": 4"), std::string::npos);  // transits rest after retreats and before approaches
+  EXPECT_NE(text.find("\"rests\": ["), std::string::npos);
   EXPECT_NE(text.find("\"holding\": [{\"arm\": \"left\""), std::string::npos);
 }
 

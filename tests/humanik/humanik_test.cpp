@@ -568,6 +568,20 @@ TEST(FigurePlanning, AStrokeWithCornersIsSmoothedIntoOneCurve) {
   const auto cut = planner::plan3d::smoothStroke(*cell, *rise, 0.01, always);
   ASSERT_TRUE(cut);
   EXPECT_LT(planner::plan3d::measureHands(*cell, *cut)[0].ratio(), 1.05);
+  // Through a via point 0.1 m up and 0.15 m back towards the shoulder: one curve (a parabola),
+  // longer than the chord, passing the via point, far smoother than the rise's corners; with the
+  // corner cut instead, smooth too.
+  const auto via = planner::plan3d::viaReach(*cell, a, b, {0.1, 0.15, 0.0});
+  ASSERT_TRUE(via);
+  EXPECT_EQ(via->front().arms[0], a.arms[0]);
+  EXPECT_EQ(via->back().arms[0], b.arms[0]);
+  const auto v = planner::plan3d::measureHands(*cell, *via);
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_GT(v[0].ratio(), 1.1);
+  EXPECT_LT(v[0].jerk, 0.2 * raw[0].jerk);
+  const auto cornered = planner::plan3d::viaReach(*cell, a, b, {0.1, 0.15, 0.0}, {}, true);
+  ASSERT_TRUE(cornered);
+  EXPECT_LT(planner::plan3d::measureHands(*cell, *cornered)[0].jerk, 0.2 * raw[0].jerk);
 }
 
 // As the trunk leans for an object across the table, a hand resting on the thigh stays on
