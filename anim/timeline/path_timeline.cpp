@@ -4,30 +4,48 @@
 #include <cmath>
 
 #include "planner/core/error.hpp"
+#include "planner/plan3d/human_motion.hpp"
 #include "planner/timing/minimum_jerk.hpp"
 
 namespace taskanim::timeline {
 
 namespace {
 
-// The last keys [from, end) of one segment timed at constant speed, retimed so that each stroke
-// between the segment's rests (indices into its keys) starts and stops smoothly: its progress
-// follows the minimum-jerk profile over 1.875 x its time (the profile's peak speed is 1.875 x
-// its mean, so the fastest moment keeps the playback speed).
-void retimeMinimumJerk(std::vector<double>& times, std::size_t from, const std::vector<int>& rests) {
+// The keys [from, end) of one segment timed at constant speed, retimed so that each stroke
+// between the segment's rests starts and stops smoothly along the minimum-jerk profile, over
+// 1.875 x its constant-speed time (the profile's peak speed is 1.875 x its mean, so the fastest
+// moment keeps the playback speed). A stroke in which a person's hand moves (given the cell) is
+// timed by the human law (planner/plan3d/human_motion.hpp): its progress is the leading hand's
+// path length (with 5 % of the joints' own, so that nothing jumps where the hands stop), its
+// peak hand speed at most `speeds.hand`.
+void retimeMinimumJerk(std::vector<double>& times, std::size_t from, const planner::PathSegment& seg,
+                       const PlaybackSpeeds& speeds, const planner::Workcell* cell) {
   const std::vector<double> steady(times.begin() + static_cast<std::ptrdiff_t>(from), times.end());
   if (steady.size() < 2) return;
   std::vector<std::size_t> ends;
-  for (int r : rests) ends.push_back(static_cast<std::size_t>(r));
+  for (int r : seg.rests) ends.push_back(static_cast<std::size_t>(r));
   ends.push_back(steady.size() - 1);
   double t = steady.front();
   std::size_t start = 0;
   for (std::size_t end : ends) {
     const double span = steady[end] - steady[start];
-    for (std::size_t k = start; k <= end; ++k)
-      times[from + k] = span > 0 ? t + planner::timing::kMinimumJerkStretch * span *
-                                           planner::timing::minimumJerkTime((steady[k] - steady[start]) / span)
-                                 : t;
+    std::vector<double> progress;  // per key of the stroke, 0 .. 1
+    double duration = span;        // at constant speed
+    if (cell) {
+      const std::vector<planner::SystemConfig> stroke(seg.configs.begin() + static_cast<std::ptrdiff_t>(start),
+                                                      seg.configs.begin() + static_cast<std::ptrdiff_t>(end) + 1);
+      const std::vector<double> hand = planner::plan3d::handProgress(*cell, stroke);
+      if (!hand.empty()) {
+        for (std::size_t k = start; k <= end; ++k)
+          progress.push_back(0.95 * hand[k - start] / hand.back() +
+                             (span > 0 ? 0.05 * (steady[k] - steady[start]) / span : 0.0));
+        duration = std::max(span, hand.back() / speeds.hand);
+      }
+    }
+    for (std::size_t k = start; k <= end; ++k) {
+      const double s = !progress.empty() ? progress[k - start] : span > 0 ? (steady[k] - steady[start]) / span : 0.0;
+      times[from + k] = t + planner::timing::kMinimumJerkStretch * duration * planner::timing::minimumJerkTime(s);
+    }
     t = times[from + end];
     start = end;
   }
@@ -35,7 +53,9 @@ void retimeMinimumJerk(std::vector<double>& times, std::size_t from, const std::
 
 }  // namespace
 
-PathTimeline::PathTimeline(const planner::ManipulationPath& path, const PlaybackSpeeds& speeds) : path_(path) {
+PathTimeline::PathTimeline(const planner::ManipulationPath& path, const PlaybackSpeeds& speeds,
+                           const planner::Workcell* cell)
+    : path_(path) {
   if (path.segments.empty()) planner::fail("a manipulation path without segments cannot be played");
   bool timed = true;
   for (const auto& seg : path.segments) timed = timed && seg.times.size() == seg.configs.size();
@@ -63,7 +83,7 @@ PathTimeline::PathTimeline(const planner::ManipulationPath& path, const Playback
       times_.push_back(t);
     }
     if (!timed && speeds.smooth) {
-      retimeMinimumJerk(times_, first, seg.rests);
+      retimeMinimumJerk(times_, first, seg, speeds, cell);
       t = times_.back();
     }
   }

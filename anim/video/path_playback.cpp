@@ -125,7 +125,7 @@ std::vector<std::pair<double, std::string>> sheetMoments(const planner::Manipula
 
 PathVideoStats renderPathVideo(const planner::Workcell& cell, const planner::ManipulationPath& path,
                                const std::string& output, const PathPlaybackOptions& options) {
-  const timeline::PathTimeline tl(path);
+  const timeline::PathTimeline tl(path, {}, &cell);
   const render::CameraSpec spec = render::cameraOf(options.view);
   render::RenderOptions ro;
   ro.width = options.width;
@@ -165,7 +165,7 @@ PathVideoStats renderPathVideo(const planner::Workcell& cell, const planner::Man
 
 std::size_t renderPathSheet(const planner::Workcell& cell, const planner::ManipulationPath& path,
                             const std::string& output, const PathPlaybackOptions& options) {
-  const timeline::PathTimeline tl(path);
+  const timeline::PathTimeline tl(path, {}, &cell);
   const std::vector<std::pair<double, std::string>> moments = sheetMoments(path, tl);
   const render::CameraSpec spec = render::cameraOf(options.view);
   render::RenderOptions ro;

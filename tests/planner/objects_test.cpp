@@ -136,9 +136,11 @@ TEST(Objects, TwoBoxesSwapTablesOneSetAsideFirstAndTheValidatorAgrees) {
   const auto cell = swapCell(text);
   const ValidationReport v = validatePath(*cell, r.path);
   EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front().message);
-  // Version 3 on file, read back with its objects, still valid.
+  // Version 4 on file (segments' objects, and the rests of its transits), read back with its
+  // objects, still valid.
   const std::string json = toJson(r.path);
-  EXPECT_NE(json.find("\"version\": 3"), std::string::npos);
+  EXPECT_NE(json.find("\"version\": 4"), std::string::npos);
+  EXPECT_NE(json.find("\"object\": "), std::string::npos);
   const std::string file = testutil::tempDir("objects") + "/swap.json";
   testutil::writeFile(file, json);
   const ManipulationPath back = readManipulationPath(file);
