@@ -50,10 +50,31 @@ int reversalsOf(const Workcell& cell, int m, const std::vector<SystemConfig>& co
   return most;
 }
 
+// The leading hand's progress (HandTracks::progress): every step of its path weighted by
+// (kCurveRadius x curvature)^(1/3) where that is over 1, the curvature taken over the 2 cm
+// around the step (finer would be IK jitter).
+std::vector<double> curvedProgress(const std::vector<Eigen::Vector3d>& p) {
+  const std::size_t n = p.size();
+  constexpr std::size_t kSpan = 4;  // samples each side: 2 cm
+  std::vector<double> out{0.0};
+  for (std::size_t i = 1; i < n; ++i) {
+    const std::size_t a = i > kSpan ? i - kSpan : 0, b = std::min(n - 1, i + kSpan);
+    double weight = 1.0;
+    const Eigen::Vector3d u = p[i] - p[a], v = p[b] - p[i];
+    if (a < i && i < b && u.norm() > 1e-6 && v.norm() > 1e-6) {
+      const double turn = std::acos(std::clamp(u.dot(v) / (u.norm() * v.norm()), -1.0, 1.0));
+      const double curvature = turn / (0.5 * (u.norm() + v.norm()));
+      weight = std::max(1.0, std::cbrt(kCurveRadius * curvature));
+    }
+    out.push_back(out.back() + weight * (p[i] - p[i - 1]).norm());
+  }
+  return out;
+}
+
 // Hand k's positions every kTimeStep along the motion timed by the human law (`duration` s, the
-// leading hand's progress along the minimum-jerk profile).
+// motion's progress along the minimum-jerk profile).
 std::vector<Eigen::Vector3d> timedPoints(const HandTracks& t, std::size_t k, double duration) {
-  const std::vector<double>& lead = t.length[static_cast<std::size_t>(t.leading)];
+  const std::vector<double>& lead = t.progress;
   const int n = std::max(1, static_cast<int>(std::lround(duration / kTimeStep)));
   std::vector<Eigen::Vector3d> out;
   for (int i = 0; i <= n; ++i) {
@@ -109,6 +130,7 @@ HandTracks trackHands(const Workcell& cell, const std::vector<SystemConfig>& con
   double farthest = kStillHand;
   for (std::size_t k = 0; k < out.hands.size(); ++k)
     if (out.length[k].back() >= farthest) farthest = out.length[k].back(), out.leading = static_cast<int>(k);
+  if (out.leading >= 0) out.progress = curvedProgress(out.points[static_cast<std::size_t>(out.leading)]);
   return out;
 }
 
@@ -116,7 +138,7 @@ std::vector<double> handProgress(const Workcell& cell, const std::vector<SystemC
   const HandTracks t = trackHands(cell, configs);
   std::vector<double> out;
   if (t.leading < 0) return out;
-  for (std::size_t s : t.config_sample) out.push_back(t.length[static_cast<std::size_t>(t.leading)][s]);
+  for (std::size_t s : t.config_sample) out.push_back(t.progress[s]);
   return out;
 }
 
@@ -124,7 +146,7 @@ std::vector<HandMotionMeasure> measureHands(const Workcell& cell, const std::vec
   std::vector<HandMotionMeasure> out;
   const HandTracks t = trackHands(cell, configs);
   if (t.leading < 0) return out;
-  const double duration = timing::kMinimumJerkStretch * t.length[static_cast<std::size_t>(t.leading)].back() / kHandSpeed;
+  const double duration = timing::kMinimumJerkStretch * t.progress.back() / kHandSpeed;
   for (std::size_t k = 0; k < t.hands.size(); ++k) {
     HandMotionMeasure h;
     h.manipulator = t.hands[k];

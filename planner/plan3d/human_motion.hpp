@@ -1,8 +1,9 @@
 #pragma once
 // How a person's motion is timed and measured (docs/humanik.md, "Human-looking motion"). A
-// motion of a figure (a segment of a manipulation path in which a hand of an arm with a body
+// motion of a figure (a stroke of a manipulation path in which a hand of an arm with a body
 // posture moves) is timed as people reach: its progress is the path length of the hand that
-// moves farthest (the leading hand), along the minimum-jerk profile (Flash & Hogan 1985). The
+// moves farthest (the leading hand), slowed in tight curves (the two-thirds power law), along
+// the minimum-jerk profile (Flash & Hogan 1985). The
 // playback (anim/timeline) times it so, and the measures of human-looking motion are taken
 // along that timing: the hand path's length over the straight distance, joint reversals, and
 // the jerk cost over that of the minimum-jerk motion along a path of the same length.
@@ -31,11 +32,19 @@ struct HandTracks {
   std::vector<std::vector<double>> length;           ///< per hand, per sample: the path length so far (m)
   /// The hand (index into `hands`) that moves farthest; -1 when none moves kStillHand.
   int leading = -1;
+  /// Per sample, the motion's progress (m): the leading hand's path length, each step weighted
+  /// by how much the hand slows in curves (the two-thirds power law of human movement,
+  /// Lacquaniti, Terzuolo & Viviani 1983: speed falls as curvature^(-1/3); here where the path
+  /// turns tighter than kCurveRadius). Empty when `leading` is -1.
+  std::vector<double> progress;
 };
+/// Paths that turn on a larger radius than this are taken at full speed (m).
+inline constexpr double kCurveRadius = 0.25;
 HandTracks trackHands(const Workcell& cell, const std::vector<SystemConfig>& configs);
 
-/// The leading hand's path length up to every configuration of the motion (m): the progress the
-/// human time law follows. Empty when no hand of a figure moves kStillHand.
+/// The motion's progress (HandTracks::progress) at every configuration of the motion: what the
+/// human time law follows along the minimum-jerk profile. Empty when no hand of a figure moves
+/// kStillHand.
 std::vector<double> handProgress(const Workcell& cell, const std::vector<SystemConfig>& configs);
 
 /// How a hand moved along a motion timed by the human law.

@@ -59,6 +59,20 @@ bool nearGimbalLock(const ArmAngles& q) {
   return std::abs(q[1] - M_PI / 2) < 1.0 * kDeg;
 }
 
+// The glasses scene's initial state with the right hand moved from the lap to a point above the
+// table (palm down), the rest as it was.
+planner::SystemConfig rightHandAboveTheTable(const planner::Workcell& cell) {
+  planner::SystemConfig b = cell.initial.config;
+  const auto& right = cell.manipulators[0];
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(0.40, -0.15, 0.95);
+  const planner::IkResult r = right.ik->solve(T, 0, b.arms[0]);
+  EXPECT_TRUE(r.ok()) << r.reason;
+  planner::copyJoints(right.joints, r.q, b.arms[0]);
+  return b;
+}
+
 }  // namespace
 
 TEST(Figure, StructureMassesAndFrames) {
@@ -481,14 +495,9 @@ TEST(FigurePlanning, BodyFollowsTheObjectAndTheHandReachesStraight) {
   const humanik::FigurePosture& posture = dynamic_cast<const humanik::FigurePosture&>(*arm.posture);
   EXPECT_NEAR((X.translation() - posture.shoulderMidpoint(far)).norm(), posture.reach(), 1e-6);
   // The right hand from rest to a point above the table: straight, no joint turning back.
-  planner::SystemConfig a = cell->initial.config, b = a;
+  const planner::SystemConfig a = cell->initial.config;
   const auto& right = cell->manipulators[0];
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  T.translation() = Eigen::Vector3d(0.40, -0.15, 0.95);
-  const planner::IkResult r = right.ik->solve(T, 0, a.arms[0]);
-  ASSERT_TRUE(r.ok()) << r.reason;
-  planner::copyJoints(right.joints, r.q, b.arms[0]);
+  const planner::SystemConfig b = rightHandAboveTheTable(*cell);
   const auto reach = planner::plan3d::straightReach(*cell, a, b);
   ASSERT_TRUE(reach);
   EXPECT_EQ(reach->back().arms[0], b.arms[0]);
@@ -538,14 +547,8 @@ TEST(FigurePlanning, BodyFollowsTheObjectAndTheHandReachesStraight) {
 // every shortcut is free, the hand goes straight.
 TEST(FigurePlanning, AStrokeWithCornersIsSmoothedIntoOneCurve) {
   const auto cell = planner::loadScene(testutil::sourcePath("assets/scenes/human_glasses.yaml"), makeIkSolver);
-  planner::SystemConfig a = cell->initial.config, b = a;
-  const auto& right = cell->manipulators[0];
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  T.translation() = Eigen::Vector3d(0.40, -0.15, 0.95);
-  const planner::IkResult r = right.ik->solve(T, 0, a.arms[0]);
-  ASSERT_TRUE(r.ok()) << r.reason;
-  planner::copyJoints(right.joints, r.q, b.arms[0]);
+  const planner::SystemConfig a = cell->initial.config;
+  const planner::SystemConfig b = rightHandAboveTheTable(*cell);
   const auto rise = planner::plan3d::riseAndReach(*cell, a, b, 0.2, 0.1);
   ASSERT_TRUE(rise);
   const auto raw = planner::plan3d::measureHands(*cell, *rise);
@@ -564,6 +567,14 @@ TEST(FigurePlanning, AStrokeWithCornersIsSmoothedIntoOneCurve) {
   const auto straight = planner::plan3d::straightReach(*cell, a, b);
   ASSERT_TRUE(straight);
   EXPECT_FALSE(planner::plan3d::smoothStroke(*cell, *straight, 0.01, never));
+  // The time law slows the hand where its path turns tightly (its progress outruns its path
+  // length there), not on the straight reach.
+  const auto cornered = planner::plan3d::trackHands(*cell, *rise);
+  ASSERT_GE(cornered.leading, 0);
+  EXPECT_GT(cornered.progress.back(), 1.05 * cornered.length[static_cast<std::size_t>(cornered.leading)].back());
+  const auto line = planner::plan3d::trackHands(*cell, *straight);
+  ASSERT_GE(line.leading, 0);
+  EXPECT_NEAR(line.progress.back(), line.length[static_cast<std::size_t>(line.leading)].back(), 1e-3);
   auto always = [](const std::vector<planner::SystemConfig>&) { return true; };
   const auto cut = planner::plan3d::smoothStroke(*cell, *rise, 0.01, always);
   ASSERT_TRUE(cut);
@@ -579,9 +590,9 @@ TEST(FigurePlanning, AStrokeWithCornersIsSmoothedIntoOneCurve) {
   ASSERT_EQ(v.size(), 1u);
   EXPECT_GT(v[0].ratio(), 1.1);
   EXPECT_LT(v[0].jerk, 0.2 * raw[0].jerk);
-  const auto cornered = planner::plan3d::viaReach(*cell, a, b, {0.1, 0.15, 0.0}, {}, true);
-  ASSERT_TRUE(cornered);
-  EXPECT_LT(planner::plan3d::measureHands(*cell, *cornered)[0].jerk, 0.2 * raw[0].jerk);
+  const auto legs = planner::plan3d::viaReach(*cell, a, b, {0.1, 0.15, 0.0}, {}, true);
+  ASSERT_TRUE(legs);
+  EXPECT_LT(planner::plan3d::measureHands(*cell, *legs)[0].jerk, 0.2 * raw[0].jerk);
 }
 
 // As the trunk leans for an object across the table, a hand resting on the thigh stays on
