@@ -502,7 +502,7 @@ std::vector<std::vector<SystemConfig>> humanReaches(const Workcell& cell, const 
                                                     ReachEnds ends) {
   std::vector<std::vector<SystemConfig>> out;
   const FingerPhase open = ends.to_grasp ? FingerPhase{} : FingerPhase{0.0, 0.0};
-  for (double lift : {0.0, 0.06, 0.12})
+  for (double lift : kReachLifts)
     if (auto r = straightReach(cell, a, b, lift, 0.01, 0.1, open, turnPhase(ends))) out.push_back(std::move(*r));
   for (double standoff : {0.0, 0.1})
     for (double rise : {0.1, 0.2})

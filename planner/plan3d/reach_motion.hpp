@@ -20,11 +20,6 @@
 
 namespace planner::plan3d {
 
-/// The straight-hand motion from `a` to `b` (the object still), a configuration every `step`
-/// metres of the longest hand chord (a and b included; b exactly: the IK's small drift from b's
-/// own solution is spread along the way), or nothing when no arm moving is a figure's, an IK step
-/// fails, or tracking ends more than `tolerance` rad from b. With `lift` > 0 the hands go along a
-/// gentle arc instead, its middle `lift` m above the chord's (over a table's edge, say).
 /// The joints of manipulator `man`'s fingers: those moving links beyond the link its frame is
 /// fixed to (the hand) that do not carry the frame.
 std::vector<int> fingerJoints(const Workcell& cell, const Manipulator& man);
@@ -48,11 +43,17 @@ struct ReachEnds {
 /// before it arrives); leaving one for rest, in the last 60 % (clear of what it let go first);
 /// otherwise from 20 to 80 %.
 TurnPhase turnPhase(ReachEnds ends);
+/// The straight-hand motion from `a` to `b` (the object still), a configuration every `step`
+/// metres of the longest hand chord (a and b included; b exactly: the IK's small drift from b's
+/// own solution is spread along the way), or nothing when no arm moving is a figure's, an IK step
+/// fails, or tracking ends more than `tolerance` rad from b. With `lift` > 0 the hands go along a
+/// gentle arc instead, its middle `lift` m above the chord's (over a table's edge, say). The
+/// fingers open by `open`, the hand turns by `turn`; a hand still on the seat rides it.
 std::optional<std::vector<SystemConfig>> straightReach(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
                                                        double lift = 0.0, double step = 0.01, double tolerance = 0.1,
                                                        FingerPhase open = {}, TurnPhase turn = {});
 /// The lifts the planner tries, straight first (m).
-inline constexpr double kReachLifts[] = {0.0, 0.06, 0.12, 0.2, 0.3};
+inline constexpr double kReachLifts[] = {0.0, 0.06, 0.12};
 
 /// A reach that first rises (or ends by coming down): the hands go straight up `rise` m, and
 /// 0.1 m back towards the arm's first joint (the shoulder), from their lower end (a hand lifted
