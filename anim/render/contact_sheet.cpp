@@ -8,19 +8,6 @@
 
 namespace taskanim::render {
 
-namespace {
-
-// A caption that fits `width`: its font shrunk down to 3/4 of `size`, then cut at the end ("...").
-std::pair<std::string, int> fitCaption(const Font& font, std::string caption, int size, int width) {
-  for (int s = size; s >= size * 3 / 4; --s)
-    if (font.measure(caption, s).width <= width) return {caption, s};
-  const int s = size * 3 / 4;
-  while (caption.size() > 1 && font.measure(caption + "...", s).width > width) caption.pop_back();
-  return {caption + "...", s};
-}
-
-}  // namespace
-
 Image composeSheet(const std::vector<Image>& panels, const std::vector<std::string>& captions,
                    const SheetOptions& options, const OverlayFonts& fonts) {
   if (panels.empty()) planner::fail("contact sheet: no panels");
@@ -54,7 +41,7 @@ Image composeSheet(const std::vector<Image>& panels, const std::vector<std::stri
     sheet.fillRect(x - 1, y - 1, pw + 2, ph + 2, {160, 164, 170, 255});
     sheet.paste(panels[i], x, y);
     if (have_captions && !captions[i].empty()) {
-      const auto [caption, size] = fitCaption(fonts.regular, captions[i], text, pw);
+      const auto [caption, size] = fitText(fonts.regular, captions[i], text, pw);
       const auto e = fonts.regular.measure(caption, size);
       fonts.regular.draw(sheet, x + std::max(0, (pw - e.width) / 2), y + ph + gap / 2 + e.ascent, caption, size, ink);
     }

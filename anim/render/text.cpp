@@ -132,6 +132,14 @@ int Font::draw(Image& image, int x, int y, const std::string& utf8, int pixel_si
   return pen - x;
 }
 
+std::pair<std::string, int> fitText(const Font& font, std::string text, int size, int width) {
+  for (int s = size; s >= size * 3 / 4; --s)
+    if (font.measure(text, s).width <= width) return {text, s};
+  const int s = size * 3 / 4;
+  while (text.size() > 1 && font.measure(text + "...", s).width > width) text.pop_back();
+  return {text + "...", s};
+}
+
 OverlayFonts::OverlayFonts() : regular(Font::defaultPath(false)), bold(Font::defaultPath(true)) {}
 
 std::string panelLabel(int index) {
@@ -145,15 +153,19 @@ void drawOverlay(Image& image, const Overlay& overlay, const OverlayFonts& fonts
   const int size = std::max(10, h / 24);
   const int pad = std::max(4, h / 48);
   const Rgba8 ink{30, 32, 38, 255};
-  if (!overlay.panel_label.empty()) {
-    const auto e = fonts.bold.measure(overlay.panel_label, size);
-    fonts.bold.draw(image, pad, pad + e.ascent, overlay.panel_label, size, ink);
-  }
+  int time_width = 0;
   if (overlay.time) {
     char text[64];
     std::snprintf(text, sizeof text, "t = %.2f s", *overlay.time);
     const auto e = fonts.regular.measure(text, size);
+    time_width = e.width;
     fonts.regular.draw(image, w - pad - e.width, pad + e.ascent, text, size, ink);
+  }
+  if (!overlay.panel_label.empty()) {
+    const int room = w - 2 * pad - (time_width > 0 ? time_width + 2 * pad : 0);
+    const auto [label, lsize] = fitText(fonts.bold, overlay.panel_label, size, std::max(room, 1));
+    const auto e = fonts.bold.measure(label, size);  // the first line's place as at full size
+    fonts.bold.draw(image, pad, pad + e.ascent, label, lsize, ink);
   }
   if (!overlay.caption.empty()) {
     const int csize = std::max(10, h / 28);

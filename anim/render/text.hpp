@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "anim/render/image.hpp"
 
@@ -53,7 +54,12 @@ struct OverlayFonts {
   Font bold;
 };
 
-/// Draws the overlay with sizes relative to the image height.
+/// A text that fits `width` pixels: its font shrunk down to 3/4 of `size`, then cut at the end
+/// ("..."). The text and the size to draw it at.
+std::pair<std::string, int> fitText(const Font& font, std::string text, int size, int width);
+
+/// Draws the overlay with sizes relative to the image height; a panel label too long for the
+/// space left of the time is shrunk, then cut (fitText).
 void drawOverlay(Image& image, const Overlay& overlay, const OverlayFonts& fonts);
 
 /// "(a)", "(b)", ... "(z)", "(aa)", ...

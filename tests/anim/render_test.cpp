@@ -449,6 +449,30 @@ TEST(Text, FreeTypeDrawsWhereItMeasuresAndOverlaysLabelTheFrame) {
   EXPECT_ERROR_CONTAINS(render::Font("/nonexistent/font.ttf"), "/nonexistent/font.ttf: font file not found");
 }
 
+// A text fits its width: whole when it can, shrunk down to 3/4 size, then cut with "...". A
+// video frame's long segment label stays left of its time.
+TEST(Overlay, LongTextsAreShrunkThenCutToFit) {
+  const render::OverlayFonts fonts;
+  const auto [whole, size] = render::fitText(fonts.regular, "grasp", 20, 400);
+  EXPECT_EQ(whole, "grasp");
+  EXPECT_EQ(size, 20);
+  const std::string long_text = "person.right right_palm_right_0, person.left left_palm_left_0, robot robot_top_0";
+  const auto [cut, small] = render::fitText(fonts.regular, long_text, 20, 200);
+  EXPECT_EQ(small, 15);
+  ASSERT_GE(cut.size(), 4u);
+  EXPECT_EQ(cut.substr(cut.size() - 3), "...");
+  EXPECT_LE(fonts.regular.measure(cut, small).width, 200);
+  // Drawn on a frame with a time, the label leaves the time's corner as it was without it.
+  render::Image with(640, 360), without(640, 360);
+  for (auto* image : {&with, &without})
+    for (int y = 0; y < 360; ++y)
+      for (int x = 0; x < 640; ++x) image->set(x, y, {255, 255, 255, 255});
+  render::drawOverlay(with, {long_text, 1.25, ""}, fonts);
+  render::drawOverlay(without, {"", 1.25, ""}, fonts);
+  for (int y = 0; y < 40; ++y)
+    for (int x = 520; x < 640; ++x) ASSERT_EQ(with.at(x, y), without.at(x, y)) << x << "," << y;
+}
+
 TEST(ContactSheet, LaysPanelsOutInAGridWithCaptions) {
   const render::OverlayFonts fonts;
   std::vector<render::Image> panels;
