@@ -350,6 +350,23 @@ std::optional<Eigen::VectorXd> PathBuilder::retreat(int m, const Eigen::VectorXd
 }
 
 // Every hand of `hands` backed off its grasp in q (retreat()); false when one cannot.
+// The fingers of the figures' hands among `hands` straightened (to zero, or their nearest
+// limit) in q; false when none of them has fingers.
+bool PathBuilder::openFingers(const std::vector<int>& hands, SystemConfig& q) const {
+  bool any = false;
+  for (int m : hands) {
+    const Manipulator& man = problem_.cell->manipulator(m);
+    const WorkcellArm& arm = problem_.cell->arms[static_cast<std::size_t>(man.arm)];
+    if (!arm.posture) continue;
+    Eigen::VectorXd& x = q.arms[static_cast<std::size_t>(man.arm)];
+    for (int j : fingerJoints(*problem_.cell, man)) {
+      x[j] = std::clamp(0.0, arm.model->lowerLimits()[j], arm.model->upperLimits()[j]);
+      any = true;
+    }
+  }
+  return any;
+}
+
 bool PathBuilder::backOff(const std::vector<int>& hands, SystemConfig& q) {
   for (int m : hands) {
     auto& arm = q.arms[static_cast<std::size_t>(problem_.cell->manipulator(m).arm)];
@@ -375,8 +392,18 @@ std::optional<PathBuilder::Way> PathBuilder::connect(const SystemConfig& from, c
     transit_.bind(t, hands);
     return transit_.motionFree(transit_.stacked(a.arms), transit_.stacked(b.arms), TransitPlanner::kFineStep);
   };
-  if (!straight(from, from_pre, releasing)) return failure_ = "a retreat collides", std::nullopt;
-  if (!straight(to_pre, to, grasping)) return failure_ = "an approach collides", std::nullopt;
+  // A person's hand opens as it lets go and comes in open to take hold, where the fingers have
+  // room to (else they keep their shape).
+  SystemConfig from_open = from_pre, to_open = to_pre;
+  const bool opens = openFingers(releasing, from_open), open_in = openFingers(grasping, to_open);
+  if (opens && straight(from, from_open, releasing))
+    from_pre = std::move(from_open);
+  else if (!straight(from, from_pre, releasing))
+    return failure_ = "a retreat collides", std::nullopt;
+  if (open_in && straight(to_open, to, grasping))
+    to_pre = std::move(to_open);
+  else if (!straight(to_pre, to, grasping))
+    return failure_ = "an approach collides", std::nullopt;
   const TransitTask task = transitTaskBetween(*problem_.cell, from_pre, to_pre);
   Way out;
   out.configs = {from};

@@ -68,6 +68,7 @@ class PathBuilder {
   std::optional<std::vector<SystemConfig>> humanReach(const TransitTask& task, const SystemConfig& a,
                                                       const SystemConfig& b, ReachEnds ends);
   bool backOff(const std::vector<int>& hands, SystemConfig& q);
+  bool openFingers(const std::vector<int>& hands, SystemConfig& q) const;
   std::vector<int> byRoom(const std::vector<int>& candidates, int previous) const;
   bool changeGrasp(int from, int to, SystemConfig& at);
   bool slide(int from, int to, SystemConfig& at);
