@@ -662,6 +662,23 @@ TEST(FigurePlanning, PersonAndRobotCarryTheChessBox) {
   EXPECT_TRUE(carried_by_three);
   const planner::ValidationReport v = planner::validatePath(*cell, r.path);
   EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front().message);
+  // The hands come in open to take the box and open as they let it go: at the rest before the
+  // first grasp and at the rest after the last, every finger joint straight; curled at rest.
+  const std::vector<int> fingers = planner::plan3d::fingerJoints(*cell, cell->manipulators[0]);
+  ASSERT_FALSE(fingers.empty());
+  const auto& first = r.path.segments.front();
+  const auto& last = r.path.segments.back();
+  ASSERT_FALSE(first.rests.empty());
+  ASSERT_FALSE(last.rests.empty());
+  auto curl = [&](const planner::SystemConfig& q) {
+    double most = 0.0;
+    for (int f : fingers) most = std::max(most, std::abs(q.arms[0][f]));
+    return most;
+  };
+  EXPECT_GT(curl(first.configs.front()), 0.1);
+  EXPECT_LT(curl(first.configs[static_cast<std::size_t>(first.rests.back())]), 1e-9);
+  EXPECT_LT(curl(last.configs[static_cast<std::size_t>(last.rests.front())]), 1e-9);
+  EXPECT_GT(curl(last.configs.back()), 0.1);
 }
 
 // The robot hands the parcel to the person: the robot carries it first, a person's hand last, and
