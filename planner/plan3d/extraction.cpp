@@ -10,7 +10,6 @@
 #include "planner/model/kinematics.hpp"
 #include "planner/search/shortcut.hpp"
 
-
 namespace planner::plan3d {
 
 namespace {
@@ -349,7 +348,6 @@ std::optional<Eigen::VectorXd> PathBuilder::retreat(int m, const Eigen::VectorXd
   return std::nullopt;
 }
 
-// Every hand of `hands` backed off its grasp in q (retreat()); false when one cannot.
 // The fingers of the figures' hands among `hands` straightened (to zero, or their nearest
 // limit) in q; false when none of them has fingers.
 bool PathBuilder::openFingers(const std::vector<int>& hands, SystemConfig& q) const {
@@ -367,6 +365,7 @@ bool PathBuilder::openFingers(const std::vector<int>& hands, SystemConfig& q) co
   return any;
 }
 
+// Every hand of `hands` backed off its grasp in q (retreat()); false when one cannot.
 bool PathBuilder::backOff(const std::vector<int>& hands, SystemConfig& q) {
   for (int m : hands) {
     auto& arm = q.arms[static_cast<std::size_t>(problem_.cell->manipulator(m).arm)];
@@ -431,9 +430,9 @@ std::optional<PathBuilder::Way> PathBuilder::connect(const SystemConfig& from, c
   return out;
 }
 
-// A figure's hands move as a person reaches (reach_motion.hpp): the first of its straight, arced
-// and rising reaches whose every motion is free at the fine step; nothing when none is (or no
-// hand of a figure moves), and the random planner then finds the way.
+// A figure's hands move as a person reaches (reach_motion.hpp): the first of its human reaches
+// (shortest first) that is free, smoothed where it can be; nothing when none is (or no hand of a
+// figure moves), and the random planner then finds the way.
 std::optional<std::vector<SystemConfig>> PathBuilder::humanReach(const TransitTask& task, const SystemConfig& a,
                                                                  const SystemConfig& b, ReachEnds ends) {
   // The moving hands' fingers open on the way: the task moves them too.
@@ -447,21 +446,15 @@ std::optional<std::vector<SystemConfig>> PathBuilder::humanReach(const TransitTa
         if (std::find(joints.begin(), joints.end(), f) == joints.end()) joints.push_back(f);
       std::sort(joints.begin(), joints.end());
     }
-  auto free = [&](const std::vector<SystemConfig>& w, double step) {
-    transit_.bind(with_fingers);
-    for (std::size_t i = 1; i < w.size(); ++i)
-      if (!transit_.motionFree(transit_.stacked(w[i - 1].arms), transit_.stacked(w[i].arms), step)) return false;
-    return true;
-  };
   // A reach blocked at the transit step is passed over; one that is free is smoothed if it can be
   // (its corners cut), else taken as it is if free at the fine step.
   for (auto& reach : humanReaches(*problem_.cell, a, b, ends)) {
-    if (!free(reach, 0.0)) continue;
+    if (!wayFree(with_fingers, reach, 0.0)) continue;
     if (auto smooth = smoothed(with_fingers, reach)) {
       ++stats_.reaches;
       return smooth;
     }
-    if (free(reach, TransitPlanner::kFineStep)) {
+    if (wayFree(with_fingers, reach, TransitPlanner::kFineStep)) {
       ++stats_.reaches;
       return std::move(reach);
     }
@@ -471,19 +464,23 @@ std::optional<std::vector<SystemConfig>> PathBuilder::humanReach(const TransitTa
 
 // A figure's stroke `way` made C2 (smoothStroke): the smoothest of its smoothings whose every
 // motion is free at the fine step; nothing when none is, or the hands of no figure move.
-std::optional<std::vector<SystemConfig>> PathBuilder::smoothed(const TransitTask& task, std::vector<SystemConfig> way) {
-  auto free = [&](const std::vector<SystemConfig>& w, double step) {
-    transit_.bind(task);
-    for (std::size_t i = 1; i < w.size(); ++i)
-      if (!transit_.motionFree(transit_.stacked(w[i - 1].arms), transit_.stacked(w[i].arms), step)) return false;
-    return true;
-  };
-  auto coarse = [&](const std::vector<SystemConfig>& w) { return free(w, 0.0); };
+std::optional<std::vector<SystemConfig>> PathBuilder::smoothed(const TransitTask& task,
+                                                               const std::vector<SystemConfig>& way) {
+  auto coarse = [&](const std::vector<SystemConfig>& w) { return wayFree(task, w, 0.0); };
   for (double tolerance : kStrokeTolerances) {
     auto smooth = smoothStroke(*problem_.cell, way, tolerance, coarse);
-    if (smooth && free(*smooth, TransitPlanner::kFineStep)) return smooth;
+    if (smooth && wayFree(task, *smooth, TransitPlanner::kFineStep)) return smooth;
   }
   return std::nullopt;
+}
+
+// Whether every motion of `way` is free for `task`'s moving joints, checked every `step` (<= 0:
+// the transit step).
+bool PathBuilder::wayFree(const TransitTask& task, const std::vector<SystemConfig>& way, double step) {
+  transit_.bind(task);
+  for (std::size_t i = 1; i < way.size(); ++i)
+    if (!transit_.motionFree(transit_.stacked(way[i - 1].arms), transit_.stacked(way[i].arms), step)) return false;
+  return true;
 }
 
 // The object rests on its support, or the arms of `s` other than m hold it still (by payload).

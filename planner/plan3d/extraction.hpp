@@ -62,7 +62,8 @@ class PathBuilder {
   };
   std::optional<Way> connect(const SystemConfig& from, const SystemConfig& to, const std::vector<int>& releasing,
                              const std::vector<int>& grasping);
-  std::optional<std::vector<SystemConfig>> smoothed(const TransitTask& task, std::vector<SystemConfig> way);
+  std::optional<std::vector<SystemConfig>> smoothed(const TransitTask& task, const std::vector<SystemConfig>& way);
+  bool wayFree(const TransitTask& task, const std::vector<SystemConfig>& way, double step);
   std::optional<Eigen::VectorXd> retreat(int manipulator, const Eigen::VectorXd& q);
   int transferSteps(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) const;
   std::optional<std::vector<SystemConfig>> humanReach(const TransitTask& task, const SystemConfig& a,

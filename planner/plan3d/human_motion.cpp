@@ -13,15 +13,22 @@ namespace {
 constexpr double kSampleStep = 0.005;  // m a hand moves at most between samples
 constexpr double kTimeStep = 0.005;    // s between the samples the jerk is taken from
 
-// Every figure hand's frame position at q (world), into `out` (one per hand of `hands`).
+// Every figure hand's frame position at q (world), into `out` (one per hand of `hands`); one
+// forward-kinematics pass per arm (hands of one arm come one after the other in `hands`).
 void handPoints(const Workcell& cell, const std::vector<int>& hands, std::vector<KinematicData>& data,
                 const SystemConfig& q, std::vector<Eigen::Vector3d>& out) {
   out.clear();
+  const KinematicData* posed = nullptr;  // the arm of the hand before, posed for q
+  int posed_arm = -1;
   for (std::size_t k = 0; k < hands.size(); ++k) {
     const Manipulator& man = cell.manipulators[static_cast<std::size_t>(hands[k])];
-    const WorkcellArm& arm = cell.arms[static_cast<std::size_t>(man.arm)];
-    forwardKinematics(*arm.model, data[k], q.arms[static_cast<std::size_t>(man.arm)], arm.X_WB);
-    out.push_back(data[k].X_WL[static_cast<std::size_t>(man.link)].translation());
+    if (man.arm != posed_arm) {
+      const WorkcellArm& arm = cell.arms[static_cast<std::size_t>(man.arm)];
+      forwardKinematics(*arm.model, data[k], q.arms[static_cast<std::size_t>(man.arm)], arm.X_WB);
+      posed = &data[k];
+      posed_arm = man.arm;
+    }
+    out.push_back(posed->X_WL[static_cast<std::size_t>(man.link)].translation());
   }
 }
 

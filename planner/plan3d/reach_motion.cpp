@@ -236,13 +236,20 @@ namespace {
 
 constexpr double kDenseStep = 0.01;  // m a hand moves at most between the configurations corners are found among
 
-// Every hand of `hands` at q (frame poses in its arm's base frame, as IK takes them).
+// Every hand of `hands` at q (frame poses in its arm's base frame, as IK takes them); one
+// forward-kinematics pass per arm (a figure's two hands share theirs).
 std::vector<Eigen::Isometry3d> handPoses(const Workcell& cell, const std::vector<MovingHand>& hands, const SystemConfig& q) {
   std::vector<Eigen::Isometry3d> out;
+  std::optional<KinematicData> data;
+  int posed = -1;  // the arm `data` holds
   for (const auto& h : hands) {
     const KinematicModel& model = *cell.arms[static_cast<std::size_t>(h.arm)].model;
-    KinematicData data(model);
-    out.push_back(linkPose(model, data, q.arms[static_cast<std::size_t>(h.arm)], cell.manipulators[static_cast<std::size_t>(h.m)].link));
+    if (h.arm != posed) {
+      data.emplace(model);
+      forwardKinematics(model, *data, q.arms[static_cast<std::size_t>(h.arm)]);
+      posed = h.arm;
+    }
+    out.push_back(data->X_WL[static_cast<std::size_t>(cell.manipulators[static_cast<std::size_t>(h.m)].link)]);
   }
   return out;
 }
@@ -487,8 +494,8 @@ std::optional<std::vector<SystemConfig>> viaReach(const Workcell& cell, const Sy
   // One parabola per hand through the via point at its parameter's middle (its control point
   // c = 2 v - (a + b) / 2), written as the cubic Bezier curve with inner points a + 2/3 (c - a)
   // and b + 2/3 (c - b); the body's joints along the same curve through V's.
-  DenseStroke d{{a, *V, *V, b}, {handPoses(cell, hands, a), handPoses(cell, hands, *V), handPoses(cell, hands, *V),
-                                 handPoses(cell, hands, b)}};
+  const std::vector<Eigen::Isometry3d> at_via = handPoses(cell, hands, *V);
+  DenseStroke d{{a, *V, *V, b}, {handPoses(cell, hands, a), at_via, at_via, handPoses(cell, hands, b)}};
   for (std::size_t h = 0; h < hands.size(); ++h) {
     const Eigen::Vector3d pa = d.X[0][h].translation(), pb = d.X[3][h].translation();
     const Eigen::Vector3d c = 2 * d.X[1][h].translation() - 0.5 * (pa + pb);
