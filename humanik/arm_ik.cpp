@@ -1,6 +1,7 @@
 #include "humanik/arm_ik.hpp"
 
 #include "humanik/posture.hpp"
+#include "humanik/swivel_path.hpp"
 
 #include <algorithm>
 
@@ -494,9 +495,10 @@ bool setUp(const ArmChain& chain, Problem& p, ArmSolution& out) {
 }
 }  // namespace
 
-ArmSolution ArmIk::solveAtSwivel(const Eigen::Isometry3d& X_SH, double swivel) const {
+ArmSolution ArmIk::solveAtSwivel(const Eigen::Isometry3d& X_SH, double swivel, const ArmAngles* previous) const {
   ArmSolution out;
-  Problem p = canonicalProblem(chain_, X_SH, nullptr);
+  Problem p = canonicalProblem(chain_, X_SH, previous);
+  p.lock_branch = previous != nullptr;
   if (!setUp(chain_, p, out)) return out;
   const Eval e = p.evaluate(swivel);
   out.q = e.q;
@@ -507,6 +509,26 @@ ArmSolution ArmIk::solveAtSwivel(const Eigen::Isometry3d& X_SH, double swivel) c
     out.reason = std::string(kJointWords[e.worst]) + " would be " + deg(e.q[e.worst]) + " deg (limits " +
                  deg(chain_.lower[e.worst]) + " .. " + deg(chain_.upper[e.worst]) + ")";
   return out;
+}
+
+std::vector<std::optional<ArmAngles>> ArmIk::posturesAt(const Eigen::Isometry3d& X_SH,
+                                                        const std::vector<double>& swivels,
+                                                        const ArmAngles* previous) const {
+  std::vector<std::optional<ArmAngles>> out(swivels.size());
+  ArmSolution unused;
+  Problem p = canonicalProblem(chain_, X_SH, previous);
+  p.lock_branch = previous != nullptr;
+  if (!setUp(chain_, p, unused)) return out;
+  for (std::size_t k = 0; k < swivels.size(); ++k)
+    if (const Eval e = p.evaluate(swivels[k]); e.feasible()) out[k] = e.q;
+  return out;
+}
+
+double ArmIk::modelSwivel(const Eigen::Isometry3d& X_SH) const {
+  ArmSolution unused;
+  Problem p = canonicalProblem(chain_, X_SH, nullptr);
+  if (!setUp(chain_, p, unused)) return std::numeric_limits<double>::quiet_NaN();
+  return p.circle.angleOf(sensorimotorElbow(p.circle.W, chain_.upper_arm));
 }
 
 ArmSolution ArmIk::solveArm(const Eigen::Isometry3d& X_SH, const ArmAngles* previous) const {
@@ -629,6 +651,21 @@ IkResult ArmIk::track(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q_pr
   if (q_prev.size() != model_->nq())
     planner::fail("humanik: q_prev has ", q_prev.size(), " values, the model ", model_->nq());
   return run(X_BT, q_prev, &q_prev);
+}
+
+bool ArmIk::smoothRedundancy(std::vector<Eigen::VectorXd>& path) const {
+  std::vector<ArmAngles> q;
+  std::vector<Eigen::Isometry3d> X_SH;
+  for (const Eigen::VectorXd& c : path) {
+    if (c.size() != model_->nq()) planner::fail("humanik: a path configuration has ", c.size(), " values, the model ", model_->nq());
+    q.push_back(chain_.anglesOf(c));
+    X_SH.push_back(chain_.handPose(q.back()));
+  }
+  const auto smooth = smoothSwivelPath(*this, X_SH, q);
+  if (!smooth) return false;
+  for (std::size_t i = 0; i < path.size(); ++i)
+    for (int k = 0; k < 7; ++k) path[i][chain_.q_index[static_cast<std::size_t>(k)]] = (*smooth)[i][k];
+  return true;
 }
 
 planner::BodyPosturePtr ArmIk::bodyPosture() const {

@@ -18,6 +18,7 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -117,8 +118,20 @@ class ArmIk : public planner::IkSolver {
   /// null) asks for the solution continuing that posture.
   ArmSolution solveArm(const Eigen::Isometry3d& X_SH, const ArmAngles* previous = nullptr) const;
   /// The posture with the elbow at a given swivel angle (no search): Success when every joint
-  /// is inside its limits, JointLimit (q filled) when not.
-  ArmSolution solveAtSwivel(const Eigen::Isometry3d& X_SH, double swivel) const;
+  /// is inside its limits, JointLimit (q filled) when not. `previous` (may be null) keeps the
+  /// shoulder on the Euler branch nearest that posture.
+  ArmSolution solveAtSwivel(const Eigen::Isometry3d& X_SH, double swivel, const ArmAngles* previous = nullptr) const;
+  /// For each of `swivels`, the posture with the elbow there when it keeps every joint inside its
+  /// limits with the shoulder on the branch nearest `previous` (any branch when null); none where
+  /// it does not, and none at all when the hand pose is out of reach.
+  std::vector<std::optional<ArmAngles>> posturesAt(const Eigen::Isometry3d& X_SH, const std::vector<double>& swivels,
+                                                   const ArmAngles* previous) const;
+  /// The swivel angle the sensorimotor model predicts for a hand pose (its elbow seen on the
+  /// circle); NaN when the pose is out of reach.
+  double modelSwivel(const Eigen::Isometry3d& X_SH) const;
+  /// A path of configurations with the elbows' swivel re-chosen to move smoothly for the same
+  /// hand poses (swivel_path.hpp); the first and last configurations stay as they are.
+  bool smoothRedundancy(std::vector<Eigen::VectorXd>& path) const override;
   /// The swivel angle of a posture (elbow on the circle about its own shoulder-wrist line).
   double swivelOf(const ArmAngles& q) const;
 

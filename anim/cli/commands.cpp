@@ -60,6 +60,7 @@ const std::vector<Command>& commands() {
       {"plan", "plan a multi-arm manipulation path in 3D: regrasps, hand-overs (thesis chapter 4)", runPlan},
       {"plan2d", "plan a two-arm manipulation path in the plane (resolution-complete)", runPlan2d},
       {"validate", "check a manipulation path against its scene, independently of the planner", runValidate},
+      {"motion", "measure a planned path's human motions stroke by stroke: straightness, reversals, jerk", runMotion},
       {"reach", "the reach envelope of a seated figure's hand, drawn around the figure", runReach},
       {"hands", "a figure's hand closing onto test objects in each grasp class", runHands},
   };

@@ -26,5 +26,6 @@ int runPlan(const Args& args);
 int runValidate(const Args& args);
 int runReach(const Args& args);
 int runHands(const Args& args);
+int runMotion(const Args& args);
 
 }  // namespace taskanim::cli

@@ -53,6 +53,16 @@ class IkSolver {
   /// (revolute angles shifted by 2*pi where the limits allow, to stay close to q_prev).
   virtual IkResult track(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q_prev) const;
 
+  /// Re-solves a path of configurations (consecutive ones close, as track() makes them) for the
+  /// same frame poses, choosing the solver's redundancy (a human arm's elbow swivel) so that the
+  /// joints move as smoothly as it can; the first and last configurations stay as they are.
+  /// Returns whether it changed the path. The default has no redundancy to choose (every solution
+  /// of a six-joint arm is one of its discrete branches) and returns false.
+  virtual bool smoothRedundancy(std::vector<Eigen::VectorXd>& path) const {
+    (void)path;
+    return false;
+  }
+
   /// A short name of the method ("planar3", "scara", "spherical-wrist", "ur", "numeric").
   virtual std::string method() const = 0;
 

@@ -1,4 +1,5 @@
 #include "planner/plan3d/extraction.hpp"
+#include "planner/plan3d/redundancy.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -454,9 +455,9 @@ std::optional<std::vector<SystemConfig>> PathBuilder::humanReach(const TransitTa
       ++stats_.reaches;
       return smooth;
     }
-    if (wayFree(with_fingers, reach, TransitPlanner::kFineStep)) {
+    if (auto free = freeMotion(std::move(reach), [&](const auto& w) { return wayFree(with_fingers, w, TransitPlanner::kFineStep); })) {
       ++stats_.reaches;
-      return std::move(reach);
+      return free;
     }
   }
   return std::nullopt;
@@ -467,10 +468,20 @@ std::optional<std::vector<SystemConfig>> PathBuilder::humanReach(const TransitTa
 std::optional<std::vector<SystemConfig>> PathBuilder::smoothed(const TransitTask& task,
                                                                const std::vector<SystemConfig>& way) {
   auto coarse = [&](const std::vector<SystemConfig>& w) { return wayFree(task, w, 0.0); };
-  for (double tolerance : kStrokeTolerances) {
-    auto smooth = smoothStroke(*problem_.cell, way, tolerance, coarse);
-    if (smooth && wayFree(task, *smooth, TransitPlanner::kFineStep)) return smooth;
-  }
+  auto fine = [&](const std::vector<SystemConfig>& w) { return wayFree(task, w, TransitPlanner::kFineStep); };
+  for (double tolerance : kStrokeTolerances)
+    if (auto smooth = smoothStroke(*problem_.cell, way, tolerance, coarse))
+      if (auto free = freeMotion(std::move(*smooth), fine)) return free;
+  return std::nullopt;
+}
+
+// One motion with its figures' elbows moving smoothly (smoothRedundancy) if that is `free`, else
+// as it is if that is; nothing when neither.
+std::optional<std::vector<SystemConfig>> PathBuilder::freeMotion(
+    std::vector<SystemConfig> way, const std::function<bool(const std::vector<SystemConfig>&)>& free) {
+  std::vector<SystemConfig> relaxed = way;
+  if (smoothRedundancy(*problem_.cell, relaxed, problem_.settings.arm_step) && free(relaxed)) return relaxed;
+  if (free(way)) return way;
   return std::nullopt;
 }
 
@@ -742,8 +753,10 @@ std::optional<std::vector<SystemConfig>> PathBuilder::transfer(int g, std::size_
       out.push_back(std::move(*q));
     }
   }
-  if (!motionsFree(problem_.grasps.assignments[static_cast<std::size_t>(g)], out)) return failure_ = "a transfer motion collides between its configurations", std::nullopt;
-  return out;
+  const GraspAssignment& holding = problem_.grasps.assignments[static_cast<std::size_t>(g)];
+  auto free = freeMotion(std::move(out), [&](const auto& w) { return motionsFree(holding, w); });
+  if (!free) return failure_ = "a transfer motion collides between its configurations", std::nullopt;
+  return free;
 }
 
 }  // namespace planner::plan3d

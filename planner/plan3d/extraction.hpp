@@ -5,6 +5,7 @@
 // links the chosen transfer paths by transit paths, through intermediate grasp assignments where
 // the grasp must change in the air (figure 4.2).
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -64,6 +65,8 @@ class PathBuilder {
                              const std::vector<int>& grasping);
   std::optional<std::vector<SystemConfig>> smoothed(const TransitTask& task, const std::vector<SystemConfig>& way);
   bool wayFree(const TransitTask& task, const std::vector<SystemConfig>& way, double step);
+  std::optional<std::vector<SystemConfig>> freeMotion(std::vector<SystemConfig> way,
+                                                      const std::function<bool(const std::vector<SystemConfig>&)>& free);
   std::optional<Eigen::VectorXd> retreat(int manipulator, const Eigen::VectorXd& q);
   int transferSteps(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) const;
   std::optional<std::vector<SystemConfig>> humanReach(const TransitTask& task, const SystemConfig& a,

@@ -32,29 +32,43 @@ void handPoints(const Workcell& cell, const std::vector<int>& hands, std::vector
   }
 }
 
-// The joint direction reversals of manipulator m's joints along `configs` (the most of any
-// joint; motion under 0.5 deg in one direction is jitter, not a reversal).
-int reversalsOf(const Workcell& cell, int m, const std::vector<SystemConfig>& configs) {
+}  // namespace
+
+int jointReversals(const std::vector<double>& values) {
+  int reversals = 0, sign = 0;
+  double extreme = values.empty() ? 0.0 : values.front();  // the farthest point in the present direction
+  for (double v : values) {
+    if (sign == 0) {
+      if (std::abs(v - extreme) > kReversal) sign = v > extreme ? 1 : -1, extreme = v;
+      continue;
+    }
+    if (sign * (v - extreme) > 0) {
+      extreme = v;
+    } else if (sign * (extreme - v) > kReversal) {
+      ++reversals;
+      sign = -sign;
+      extreme = v;
+    }
+  }
+  return reversals;
+}
+
+namespace {
+
+// The reversals of manipulator m's joints along `configs`, into h (the most of any joint, and
+// that joint).
+void countReversals(const Workcell& cell, int m, const std::vector<SystemConfig>& configs, HandMotionMeasure& h) {
   const Manipulator& man = cell.manipulators[static_cast<std::size_t>(m)];
   const auto arm = static_cast<std::size_t>(man.arm);
-  int most = 0;
+  h.reversals = 0;
+  h.reversing_joint = -1;
+  std::vector<double> values;
   for (int j : man.joints) {
-    int sign = 0, reversals = 0;
-    double since = 0.0;  // motion in the present direction
-    for (std::size_t i = 1; i < configs.size(); ++i) {
-      const double d = configs[i].arms[arm][j] - configs[i - 1].arms[arm][j];
-      if (std::abs(d) < 1e-12) continue;
-      const int s = d > 0 ? 1 : -1;
-      if (sign != 0 && s != sign) {
-        if (since > 0.5 * M_PI / 180) ++reversals;
-        since = 0.0;
-      }
-      sign = s;
-      since += std::abs(d);
-    }
-    most = std::max(most, reversals);
+    values.clear();
+    for (const SystemConfig& c : configs) values.push_back(c.arms[arm][j]);
+    const int reversals = jointReversals(values);
+    if (reversals > h.reversals) h.reversals = reversals, h.reversing_joint = j;
   }
-  return most;
 }
 
 // The leading hand's progress (HandTracks::progress): every step of its path weighted by
@@ -160,7 +174,7 @@ std::vector<HandMotionMeasure> measureHands(const Workcell& cell, const std::vec
     h.length = t.length[k].back();
     if (h.length < kStillHand) continue;
     h.distance = (t.points[k].back() - t.points[k].front()).norm();
-    h.reversals = reversalsOf(cell, h.manipulator, configs);
+    countReversals(cell, h.manipulator, configs, h);
     h.jerk = timing::jerkCost(timedPoints(t, k, duration), kTimeStep) /
              timing::minimumJerkCost(h.length, duration, kTimeStep);
     out.push_back(h);
@@ -180,20 +194,30 @@ std::vector<std::vector<SystemConfig>> strokesOf(const PathSegment& segment) {
   return out;
 }
 
+std::vector<StrokeMeasure> measureStrokes(const Workcell& cell, const ManipulationPath& path) {
+  std::vector<StrokeMeasure> out;
+  for (std::size_t s = 0; s < path.segments.size(); ++s) {
+    const auto strokes = strokesOf(path.segments[s]);
+    for (std::size_t k = 0; k < strokes.size(); ++k)
+      for (const auto& h : measureHands(cell, strokes[k]))
+        out.push_back({static_cast<int>(s), static_cast<int>(k), h});
+  }
+  return out;
+}
+
 HumanMotionSummary summarizeHumanMotion(const Workcell& cell, const ManipulationPath& path) {
   HumanMotionSummary out;
   std::vector<double> ratios, jerks;
-  for (const auto& seg : path.segments)
-    for (const auto& stroke : strokesOf(seg))
-    for (const auto& h : measureHands(cell, stroke)) {
-      ++out.motions;
-      ratios.push_back(h.ratio());
-      jerks.push_back(h.jerk);
-      out.straight += h.ratio() <= kStraightRatio ? 1 : 0;
-      out.steady += h.reversals <= 1 ? 1 : 0;
-      out.smooth += h.jerk <= kSmoothJerk ? 1 : 0;
-      out.worst_reversals = std::max(out.worst_reversals, h.reversals);
-    }
+  for (const StrokeMeasure& m : measureStrokes(cell, path)) {
+    const HandMotionMeasure& h = m.hand;
+    ++out.motions;
+    ratios.push_back(h.ratio());
+    jerks.push_back(h.jerk);
+    out.straight += h.ratio() <= kStraightRatio ? 1 : 0;
+    out.steady += h.reversals <= 1 ? 1 : 0;
+    out.smooth += h.jerk <= kSmoothJerk ? 1 : 0;
+    out.worst_reversals = std::max(out.worst_reversals, h.reversals);
+  }
   if (ratios.empty()) return out;
   std::sort(ratios.begin(), ratios.end());
   std::sort(jerks.begin(), jerks.end());

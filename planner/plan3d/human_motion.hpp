@@ -9,6 +9,7 @@
 // the jerk cost over that of the minimum-jerk motion along a path of the same length.
 
 #include <Eigen/Core>
+#include <cmath>
 #include <vector>
 
 #include "planner/core/manipulation_path.hpp"
@@ -54,20 +55,37 @@ struct HandMotionMeasure {
   /// length over distance (over kStillHand when the ends are closer: a hand that goes out and
   /// back has not moved straight).
   double ratio() const { return length / std::max(distance, kStillHand); }
-  /// The most direction reversals of any joint of its arm (changes of sign of a joint's motion
-  /// larger than 0.5 deg).
+  /// The most direction reversals of any joint of its arm: turning points after which the joint
+  /// goes back more than 0.5 deg (smaller wiggles are jitter).
   int reversals = 0;
+  /// The q index (of the arm's model) of a joint with that many reversals; -1 when none reverses.
+  int reversing_joint = -1;
   /// The hand's jerk cost (timing::jerkCost, the motion timed by the human law) over that of the
   /// minimum-jerk motion of the same length in the same time: 1 for a straight minimum-jerk
   /// reach; turns, corners above all, and changes of speed the leading hand does not share raise it.
   double jerk = 1.0;
 };
+/// A joint's direction reversals along its values: turning points after which it goes back more
+/// than kReversal (hysteresis: smaller wiggles are jitter, and a small step back after a long run
+/// is no reversal until it grows past that).
+inline constexpr double kReversal = 0.5 * M_PI / 180;
+int jointReversals(const std::vector<double>& values);
+
 /// The measures of every hand of a figure that moves kStillHand along `configs`.
 std::vector<HandMotionMeasure> measureHands(const Workcell& cell, const std::vector<SystemConfig>& configs);
 
 /// A segment's strokes: its configurations cut at its rests (PathSegment::rests), each stroke a
 /// motion from rest to rest (the rest configurations end one and start the next).
 std::vector<std::vector<SystemConfig>> strokesOf(const PathSegment& segment);
+
+/// One hand's motion in one stroke of a plan.
+struct StrokeMeasure {
+  int segment = 0;  ///< index into ManipulationPath::segments
+  int stroke = 0;   ///< index into strokesOf(that segment)
+  HandMotionMeasure hand;
+};
+/// Every hand of a figure that moves kStillHand in a stroke of `path`, in path order.
+std::vector<StrokeMeasure> measureStrokes(const Workcell& cell, const ManipulationPath& path);
 
 /// A plan's human motions: every hand of a figure that moves in a stroke of a transit (a retreat
 /// from a grasp, a reach to one, a return to rest, a regrasp) or carries the object in a

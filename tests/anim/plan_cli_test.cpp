@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -127,4 +128,32 @@ TEST(PlanCli, APersonsHandMotionsAreMeasured) {
   EXPECT_GE(motions, 4);  // two hands reach, carry and go back to rest
   EXPECT_GE(median, 1.0);
   EXPECT_GE(worst, median);
+  // taskanim motion lists the same motions one by one, and as CSV.
+  const std::string csv = temp("chess.csv");
+  const CliRun m = run("motion " + out + " --csv " + csv);
+  ASSERT_EQ(m.status, 0) << m.out;
+  EXPECT_NE(m.out.find("segment stroke kind"), std::string::npos) << m.out;
+  EXPECT_NE(m.out.find("person.left"), std::string::npos) << m.out;
+  EXPECT_NE(m.out.find(": " + std::to_string(motions) + " hand motions: "), std::string::npos) << m.out;
+  const std::string table = slurp(csv);
+  EXPECT_EQ(table.rfind("segment,stroke,kind,hand,length_m,distance_m,ratio,reversals,reversing_joint,jerk_ratio\n", 0), 0u);
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), motions + 1) << table;
+  std::filesystem::remove(csv);
+  std::filesystem::remove(out);
+}
+
+// taskanim motion: a plan without a person has no human motion; a missing file is named.
+TEST(PlanCli, MotionSaysWhenThereIsNoHumanMotionAndNamesAMissingFile) {
+  const std::string out = temp("pumas.json");
+  ASSERT_EQ(run("plan " + testutil::sourcePath("assets/scenes/puma_handover.yaml") + " -o " + out + " --seed 4 --quiet").status, 0);
+  const CliRun m = run("motion " + out);
+  EXPECT_EQ(m.status, 0) << m.out;
+  EXPECT_NE(m.out.find("no human motion"), std::string::npos) << m.out;
+  const CliRun missing = run("motion " + temp("nowhere.json"));
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_NE(missing.out.find("nowhere.json"), std::string::npos) << missing.out;
+  const CliRun usage = run("motion");
+  EXPECT_EQ(usage.status, 2);
+  EXPECT_NE(usage.out.find("expected a manipulation path file"), std::string::npos) << usage.out;
+  std::filesystem::remove(out);
 }

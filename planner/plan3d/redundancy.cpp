@@ -1,0 +1,40 @@
+#include "planner/plan3d/redundancy.hpp"
+
+#include <cmath>
+
+namespace planner::plan3d {
+namespace {
+
+// Whether any of `joints` changes along the arm's path.
+bool moves(const std::vector<Eigen::VectorXd>& path, const std::vector<int>& joints) {
+  for (std::size_t i = 1; i < path.size(); ++i)
+    for (int j : joints)
+      if (std::abs(path[i][j] - path[0][j]) > 1e-9) return true;
+  return false;
+}
+
+double largestStep(const std::vector<Eigen::VectorXd>& path, const std::vector<int>& joints) {
+  double most = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i)
+    for (int j : joints) most = std::max(most, std::abs(path[i][j] - path[i - 1][j]));
+  return most;
+}
+
+}  // namespace
+
+bool smoothRedundancy(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step) {
+  if (configs.size() < 3) return false;
+  bool changed = false;
+  for (const Manipulator& man : cell.manipulators) {
+    const auto a = static_cast<std::size_t>(man.arm);
+    std::vector<Eigen::VectorXd> path;
+    for (const SystemConfig& c : configs) path.push_back(c.arms[a]);
+    if (!moves(path, man.joints) || !man.ik->smoothRedundancy(path)) continue;
+    if (largestStep(path, man.joints) > max_step) continue;
+    for (std::size_t i = 0; i < configs.size(); ++i) configs[i].arms[a] = path[i];
+    changed = true;
+  }
+  return changed;
+}
+
+}  // namespace planner::plan3d

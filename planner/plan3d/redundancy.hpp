@@ -1,0 +1,19 @@
+#pragma once
+// The arms' redundancy chosen along a whole motion (IkSolver::smoothRedundancy): a person's
+// elbows moving smoothly ahead of their joint limits instead of lurching where a limit starts
+// to bind (humanik/swivel_path.hpp). The hands' paths stay as they are.
+
+#include <vector>
+
+#include "planner/core/system_config.hpp"
+#include "planner/scene/workcell.hpp"
+
+namespace planner::plan3d {
+
+/// `configs` (one motion, its ends kept) with every manipulator whose joints move along it
+/// re-solved by its IK's smoothRedundancy; a manipulator's change is kept only when no joint
+/// then steps more than `max_step` between consecutive configurations. Returns whether anything
+/// changed. The caller checks the new motion for collisions.
+bool smoothRedundancy(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step);
+
+}  // namespace planner::plan3d
