@@ -20,8 +20,11 @@ const char* kMotionHelp =
     "Measures every human motion of a manipulation path: each stroke (a motion from rest to rest) of\n"
     "each segment in which a figure's hand moves 2 cm or more, timed as people reach (minimum jerk,\n"
     "1 m/s peak, slower in tight curves). Per motion: the hand path's length, its length over the\n"
-    "straight distance (target <= 1.3), the most direction reversals of one arm joint (target <= 1) and\n"
-    "that joint, and the jerk cost over that of the minimum-jerk motion of the same length (target <= 2).\n"
+    "straight distance (target <= 1.3 where nothing obstructs the straight way: the straight reach\n"
+    "between the stroke's ends is tried and collision-checked), the most direction reversals of one arm joint (target <= 1) and\n"
+    "that joint, the jerk cost over that of the minimum-jerk profile along the same path (target <= 2:\n"
+    "the timing), and over that of a straight minimum-jerk reach of the same length (stricter: the\n"
+    "path's turns count too).\n"
     "Motions that miss a target are marked; the last line sums them up as taskanim plan does.\n\n"
     "options:\n"
     "  --scene FILE   the scene (default: the one the path names)\n"
@@ -45,34 +48,40 @@ std::vector<MotionRow> rowsOf(const planner::Workcell& cell, const planner::Mani
   return rows;
 }
 
-// What a motion misses: "L" too long a path, "R" a joint turns back more than once, "J" jerky.
-std::string misses(const planner::plan3d::HandMotionMeasure& h) {
+// What a motion misses: "L" too long a path where nothing obstructs the straight way ("l" where
+// something does), "R" a joint turns back more than once, "J" jerky along its path, "j" jerkier
+// than a straight reach ("J" implies it).
+std::string misses(const planner::plan3d::StrokeMeasure& m) {
+  const planner::plan3d::HandMotionMeasure& h = m.hand;
   std::string out;
-  if (h.ratio() > planner::plan3d::kStraightRatio) out += 'L';
+  if (h.ratio() > planner::plan3d::kStraightRatio) out += m.obstructed ? 'l' : 'L';
   if (h.reversals > 1) out += 'R';
-  if (h.jerk > planner::plan3d::kSmoothJerk) out += 'J';
+  if (h.path_jerk > planner::plan3d::kSmoothJerk) out += 'J';
+  if (h.jerk > planner::plan3d::kSmoothJerk && h.path_jerk <= planner::plan3d::kSmoothJerk) out += 'j';
   return out;
 }
 
 void printTable(const std::vector<MotionRow>& rows) {
-  std::printf("%7s %6s %-8s %-12s %8s %6s %9s %-22s %10s  %s\n", "segment", "stroke", "kind", "hand", "path m",
-              "ratio", "reversals", "(joint)", "jerk", "misses");
+  std::printf("%7s %6s %-8s %-12s %8s %6s %-8s %9s %-26s %9s %9s  %s\n", "segment", "stroke", "kind", "hand",
+              "path m", "ratio", "straight", "reversals", "(joint)", "jerk/path", "/straight", "misses");
   for (const auto& r : rows) {
     const auto& h = r.m->hand;
-    std::printf("%7d %6d %-8s %-12s %8.3f %6.2f %9d %-22s %10.2f  %s\n", r.m->segment, r.m->stroke, r.kind.c_str(),
-                r.hand.c_str(), h.length, h.ratio(), h.reversals, r.joint.c_str(), h.jerk, misses(h).c_str());
+    std::printf("%7d %6d %-8s %-12s %8.3f %6.2f %-8s %9d %-26s %9.2f %9.2f  %s\n", r.m->segment, r.m->stroke,
+                r.kind.c_str(), r.hand.c_str(), h.length, h.ratio(), r.m->obstructed ? "blocked" : "free", h.reversals,
+                r.joint.c_str(), h.path_jerk, h.jerk, misses(*r.m).c_str());
   }
 }
 
 void writeCsv(const std::string& file, const std::vector<MotionRow>& rows) {
   writeAtomically(file, "motion table", [&](std::ostream& out) {
-    out << "segment,stroke,kind,hand,length_m,distance_m,ratio,reversals,reversing_joint,jerk_ratio\n";
+    out << "segment,stroke,kind,hand,length_m,distance_m,ratio,straight_way_blocked,reversals,reversing_joint,"
+           "jerk_over_path_profile,jerk_over_straight_reach\n";
     for (const auto& r : rows) {
       const auto& h = r.m->hand;
       char line[256];
-      std::snprintf(line, sizeof line, "%d,%d,%s,%s,%.4f,%.4f,%.3f,%d,%s,%.3f\n", r.m->segment, r.m->stroke,
-                    r.kind.c_str(), r.hand.c_str(), h.length, h.distance, h.ratio(), h.reversals,
-                    r.joint == "-" ? "" : r.joint.c_str(), h.jerk);
+      std::snprintf(line, sizeof line, "%d,%d,%s,%s,%.4f,%.4f,%.3f,%d,%d,%s,%.3f,%.3f\n", r.m->segment, r.m->stroke,
+                    r.kind.c_str(), r.hand.c_str(), h.length, h.distance, h.ratio(), r.m->obstructed ? 1 : 0, h.reversals,
+                    r.joint == "-" ? "" : r.joint.c_str(), h.path_jerk, h.jerk);
       out << line;
     }
   });
@@ -105,10 +114,12 @@ int runMotion(const Args& args) {
   printTable(rows);
   if (!csv.empty()) writeCsv(csv, rows);
   const auto h = planner::plan3d::summarizeHumanMotion(*cell, path);
-  std::printf("%s: %d hand motions: %d of %d within %.1f of the straight distance, %d with at most one joint "
-              "reversal, %d within %.0fx the minimum-jerk cost\n",
-              file.c_str(), h.motions, h.straight, h.motions, planner::plan3d::kStraightRatio, h.steady, h.smooth,
-              planner::plan3d::kSmoothJerk);
+  std::printf("%s: %d hand motions: %d of %d within %.1f of the straight distance (%d of the %d whose straight "
+              "way nothing obstructs), %d with at most one joint reversal, %d within %.0fx the jerk of the minimum-jerk profile along their path, %d within %.0fx that "
+              "of a straight reach\n",
+              file.c_str(), h.motions, h.straight, h.motions, planner::plan3d::kStraightRatio, h.clear_straight, h.clear,
+              h.steady, h.timed,
+              planner::plan3d::kSmoothJerk, h.smooth, planner::plan3d::kSmoothJerk);
   return 0;
 }
 

@@ -78,11 +78,12 @@ void printHumanMotion(const planner::Workcell& cell, const planner::Manipulation
   if (h.motions == 0) return;
   std::printf(
       "human motion: %d hand motions; hand path / straight distance median %.2f, worst %.2f (%d of %d within "
-      "%.1f); joint reversals at most %d (%d of %d with at most one); jerk / minimum-jerk median %.2f, worst %.2f "
-      "(%d of %d within %.0fx)\n",
+      "%.1f; %d of the %d whose straight way nothing obstructs); joint reversals at most %d (%d of %d with at most one); jerk / the minimum-jerk profile along the "
+      "same path median %.2f, worst %.2f (%d of %d within %.0fx); / a straight minimum-jerk reach of the same "
+      "length median %.2f, worst %.2f (%d of %d within %.0fx)\n",
       h.motions, h.median_ratio, h.worst_ratio, h.straight, h.motions, planner::plan3d::kStraightRatio,
-      h.worst_reversals, h.steady, h.motions, h.median_jerk, h.worst_jerk, h.smooth, h.motions,
-      planner::plan3d::kSmoothJerk);
+      h.clear_straight, h.clear, h.worst_reversals, h.steady, h.motions, h.median_path_jerk, h.worst_path_jerk, h.timed, h.motions,
+      planner::plan3d::kSmoothJerk, h.median_jerk, h.worst_jerk, h.smooth, h.motions, planner::plan3d::kSmoothJerk);
 }
 
 // --timing: every segment's time law; a segment no law fits ends the command (nothing written).

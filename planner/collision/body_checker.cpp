@@ -48,6 +48,12 @@ std::vector<std::pair<Eigen::Vector3d, double>> coveringBalls(const Eigen::Vecto
 
 }  // namespace
 
+// Whether two bodies' world boxes overlap (the cheapest test, made before any other).
+bool BodyChecker::boxesMeet(const WorldBoxes& A, const WorldBoxes& B) {
+  return !A.shapes.empty() && !B.shapes.empty() && (A.lo.array() <= B.hi.array()).all() &&
+         (B.lo.array() <= A.hi.array()).all();
+}
+
 BodyChecker::BodyChecker(CollisionWorldPtr world) : world_(std::move(world)) {
   if (!world_) fail("BodyChecker: no world");
   const auto& geometry = world_->geometry();
@@ -132,8 +138,7 @@ const BodyChecker::WorldBoxes& BodyChecker::boxesOf(int b, const Eigen::Isometry
 bool BodyChecker::bodiesCollide(int a, const Eigen::Isometry3d& X_WA, const WorldBoxes& A, int b,
                                 const Eigen::Isometry3d& X_WB, const WorldBoxes& B) {
   ++pairs_;
-  if (A.shapes.empty() || B.shapes.empty()) return false;
-  if ((A.lo.array() > B.hi.array()).any() || (B.lo.array() > A.hi.array()).any()) return false;
+  if (!boxesMeet(A, B)) return false;
   const auto& geometry = world_->geometry();
   const auto& sha = shapes_[static_cast<std::size_t>(a)];
   const auto& shb = shapes_[static_cast<std::size_t>(b)];
@@ -179,19 +184,26 @@ bool BodyChecker::armFree(int arm, const LinkPoses& X_WL, const Eigen::Isometry3
     const int b = A.link_body[l];
     if (b < 0 || !part.takes(moves(static_cast<int>(l)), false)) continue;
     const WorldBoxes& L = boxes_a_[l];
-    for (int o : obstacles_)
-      if (!skip(b, o, allowed) &&
-          bodiesCollide(b, X_WL[l], L, o, world_->body(o).X_WB, fixed_boxes_[static_cast<std::size_t>(o)]))
-        return false;
+    for (int o : obstacles_) {
+      const WorldBoxes& O = fixed_boxes_[static_cast<std::size_t>(o)];
+      if (!boxesMeet(L, O)) {
+        ++pairs_;
+        continue;
+      }
+      if (!skip(b, o, allowed) && bodiesCollide(b, X_WL[l], L, o, world_->body(o).X_WB, O)) return false;
+    }
     if (X_WO && object >= 0 && !skip(b, object, allowed) && bodiesCollide(b, X_WL[l], L, object, *X_WO, object_boxes_))
       return false;
   }
   for (const auto& [l, k] : self_pairs_[static_cast<std::size_t>(arm)]) {
+    const auto i = static_cast<std::size_t>(l), j = static_cast<std::size_t>(k);
     if (!part.takes(moves(l), moves(k))) continue;
-    const int b = A.link_body[static_cast<std::size_t>(l)], c = A.link_body[static_cast<std::size_t>(k)];
-    if (!skip(b, c, allowed) && bodiesCollide(b, X_WL[static_cast<std::size_t>(l)], boxes_a_[static_cast<std::size_t>(l)],
-                                              c, X_WL[static_cast<std::size_t>(k)], boxes_a_[static_cast<std::size_t>(k)]))
-      return false;
+    if (!boxesMeet(boxes_a_[i], boxes_a_[j])) {  // most pairs: apart, whatever is allowed
+      ++pairs_;
+      continue;
+    }
+    const int b = A.link_body[i], c = A.link_body[j];
+    if (!skip(b, c, allowed) && bodiesCollide(b, X_WL[i], boxes_a_[i], c, X_WL[j], boxes_a_[j])) return false;
   }
   return true;
 }

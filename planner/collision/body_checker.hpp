@@ -77,6 +77,7 @@ class BodyChecker {
     std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> shapes;  ///< (lo, hi) per shape
     Eigen::Vector3d lo, hi;                                           ///< the whole body
   };
+  static bool boxesMeet(const WorldBoxes& A, const WorldBoxes& B);
   const WorldBoxes& boxesOf(int body, const Eigen::Isometry3d& X_WB, WorldBoxes& scratch) const;
   bool ballsApart(const ShapeRef& a, const Eigen::Isometry3d& X_WA, const ShapeRef& b,
                   const Eigen::Isometry3d& X_WB) const;

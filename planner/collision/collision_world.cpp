@@ -6,7 +6,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <limits>
+#include <map>
+#include <mutex>
+#include <optional>
 
 #include "planner/core/error.hpp"
 #include "planner/core/random.hpp"
@@ -31,6 +35,26 @@ std::shared_ptr<fcl::CollisionGeometryd> meshModel(const TriangleMesh& mesh) {
   return model;
 }
 
+// A mesh's two hierarchies (below), fitted once per mesh while it lives: the worlds built from
+// one scene (its planner's, its measures', every task's of a scene with several objects) share
+// its meshes, and fitting them is most of what building a world costs. FCL only reads them.
+struct MeshHierarchies {
+  std::weak_ptr<const TriangleMesh> mesh;
+  std::shared_ptr<fcl::CollisionGeometryd> obbrss, obb;
+};
+
+MeshHierarchies hierarchiesOf(const TriangleMeshPtr& mesh) {
+  static std::mutex mutex;
+  static std::map<const TriangleMesh*, MeshHierarchies> fitted;
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (const auto it = fitted.find(mesh.get()); it != fitted.end() && it->second.mesh.lock() == mesh) return it->second;
+  for (auto it = fitted.begin(); it != fitted.end();)  // meshes gone: their hierarchies go too
+    it = it->second.mesh.expired() ? fitted.erase(it) : std::next(it);
+  MeshHierarchies h{mesh, meshModel<fcl::OBBRSSd>(*mesh), meshModel<fcl::OBBd>(*mesh)};
+  fitted[mesh.get()] = h;
+  return h;
+}
+
 // The FCL geometry of a shape: for a mesh, an OBBRSS hierarchy (distance queries need it) and
 // an OBB one for BodyChecker's collision tests (FCL fits an OBBRSS to a primitive on every test
 // against an OBBRSS mesh, a box to an OBB directly).
@@ -48,8 +72,9 @@ detail::FclShape makeGeometry(const Shape& shape, const Eigen::Isometry3d& X_BS,
       return detail::FclShape(std::make_shared<fcl::Cylinderd>(shape.radius, shape.length), X_BS);
     case ShapeType::Mesh: {
       if (!shape.mesh || shape.mesh->triangles.empty()) fail(where, ": empty mesh '", shape.mesh_path, "'");
-      detail::FclShape out(meshModel<fcl::OBBRSSd>(*shape.mesh), X_BS);
-      out.narrow = meshModel<fcl::OBBd>(*shape.mesh);
+      const MeshHierarchies h = hierarchiesOf(shape.mesh);
+      detail::FclShape out(h.obbrss, X_BS);
+      out.narrow = h.obb;
       return out;
     }
   }
@@ -199,7 +224,53 @@ std::size_t CollisionWorld::triangleCount() const {
   return n;
 }
 
+namespace {
+
+// The link pairs (arm, link, link) found always colliding for one list of arms, kept while its
+// models live: every world of a scene (its check's, its planner's, its measures') has the same
+// arms, samples the same configurations and finds the same pairs, and sampling is, after fitting
+// the meshes, most of what building a world costs.
+struct AlwaysColliding {
+  std::vector<std::weak_ptr<const KinematicModel>> models;
+  int samples = 0;
+  std::uint64_t seed = 0;
+  std::vector<std::array<int, 3>> pairs;
+  bool matches(const std::vector<CollisionArm>& arms, int n, std::uint64_t s) const {
+    if (models.size() != arms.size() || samples != n || seed != s) return false;
+    for (std::size_t a = 0; a < arms.size(); ++a)
+      if (models[a].lock() != arms[a].model) return false;
+    return true;
+  }
+};
+
+std::mutex always_mutex;
+std::vector<AlwaysColliding> always_found;
+
+}  // namespace
+
 std::vector<BodyPair> CollisionWorld::allowAlwaysColliding(int samples, std::uint64_t seed) {
+  std::optional<std::vector<std::array<int, 3>>> pairs;
+  {
+    const std::lock_guard<std::mutex> lock(always_mutex);
+    for (const auto& f : always_found)
+      if (f.matches(arms_, samples, seed)) pairs = f.pairs;
+  }
+  if (!pairs) pairs = sampleAlwaysColliding(samples, seed);
+  std::vector<BodyPair> added;
+  for (const auto& [arm, l, k] : *pairs) {
+    const auto& links = arms_[static_cast<std::size_t>(arm)].link_body;
+    const int a = links[static_cast<std::size_t>(l)], b = links[static_cast<std::size_t>(k)];
+    if (allowed(a, b)) continue;
+    allow(a, b);
+    added.push_back(ordered(a, b));
+  }
+  std::sort(added.begin(), added.end());
+  return added;
+}
+
+// The arms' link pairs that collide in every one of `samples` random configurations (arm,
+// link, link), remembered for the next world of the same arms.
+std::vector<std::array<int, 3>> CollisionWorld::sampleAlwaysColliding(int samples, std::uint64_t seed) {
   // A context over this world without owning it (the world outlives this call).
   CollisionWorldPtr self(this, [](const CollisionWorld*) {});
   CollisionContext context(self);
@@ -215,18 +286,28 @@ std::vector<BodyPair> CollisionWorld::allowAlwaysColliding(int samples, std::uin
     const CollisionReport report = context.check(q, {}, true);
     for (const auto& [a, b] : report.pairs) ++count[static_cast<std::size_t>(a * n + b)];
   }
-  std::vector<BodyPair> added;
-  for (int a = 0; a < n; ++a)
-    for (int b = a + 1; b < n; ++b) {
-      const auto& A = bodies_[static_cast<std::size_t>(a)];
-      const auto& B = bodies_[static_cast<std::size_t>(b)];
-      if (A.kind != BodyKind::ArmLink || B.kind != BodyKind::ArmLink || A.arm != B.arm) continue;
-      if (count[static_cast<std::size_t>(a * n + b)] == samples && samples > 0) {
-        allow(a, b);
-        added.emplace_back(a, b);
+  AlwaysColliding found{{}, samples, seed, {}};
+  for (const auto& arm : arms_) found.models.push_back(arm.model);
+  for (std::size_t arm = 0; arm < arms_.size(); ++arm) {
+    const auto& links = arms_[arm].link_body;
+    for (std::size_t l = 0; l < links.size(); ++l)
+      for (std::size_t k = l + 1; k < links.size(); ++k) {
+        if (links[l] < 0 || links[k] < 0) continue;
+        const BodyPair p = ordered(links[l], links[k]);
+        if (samples > 0 && count[static_cast<std::size_t>(p.first * n + p.second)] == samples)
+          found.pairs.push_back({static_cast<int>(arm), static_cast<int>(l), static_cast<int>(k)});
       }
-    }
-  return added;
+  }
+  const std::lock_guard<std::mutex> lock(always_mutex);
+  always_found.erase(std::remove_if(always_found.begin(), always_found.end(),
+                                    [](const AlwaysColliding& f) {
+                                      for (const auto& m : f.models)
+                                        if (m.expired()) return true;
+                                      return false;
+                                    }),
+                     always_found.end());
+  always_found.push_back(found);
+  return found.pairs;
 }
 
 std::string CollisionReport::describe(const CollisionWorld& world) const {

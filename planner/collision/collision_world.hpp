@@ -7,6 +7,7 @@
 // the FCL objects and broadphase (they keep per-query transforms).
 
 #include <Eigen/Geometry>
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -62,7 +63,8 @@ class CollisionWorld {
   bool allowed(int a, int b) const;
   /// Also allows the pairs of one arm's links that collide in every one of `samples` random
   /// configurations (seeded): parts that always overlap by design, such as a wrist's
-  /// housings. Returns the pairs it added.
+  /// housings. Returns the pairs it added. Worlds of the same arms (the same models, in the same
+  /// order) share what the sampling found while the models live.
   std::vector<BodyPair> allowAlwaysColliding(int samples = 300, std::uint64_t seed = 1);
 
   int numBodies() const { return static_cast<int>(bodies_.size()); }
@@ -77,6 +79,7 @@ class CollisionWorld {
   const detail::FclGeometry& geometry() const { return *geometry_; }
 
  private:
+  std::vector<std::array<int, 3>> sampleAlwaysColliding(int samples, std::uint64_t seed);
   int addBody(CollisionBody body);
   std::vector<CollisionBody> bodies_;
   std::vector<CollisionArm> arms_;

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "planner/model/kinematics.hpp"
+#include "planner/plan3d/reach_motion.hpp"
 #include "planner/timing/minimum_jerk.hpp"
 
 namespace planner::plan3d {
@@ -12,6 +14,7 @@ namespace {
 
 constexpr double kSampleStep = 0.005;  // m a hand moves at most between samples
 constexpr double kTimeStep = 0.005;    // s between the samples the jerk is taken from
+constexpr double kBlockedStep = 0.01;  // rad or m of joint motion between the straight reach's checks
 
 // Every figure hand's frame position at q (world), into `out` (one per hand of `hands`); one
 // forward-kinematics pass per arm (hands of one arm come one after the other in `hands`).
@@ -92,22 +95,22 @@ std::vector<double> curvedProgress(const std::vector<Eigen::Vector3d>& p) {
   return out;
 }
 
-// Hand k's positions every kTimeStep along the motion timed by the human law (`duration` s, the
-// motion's progress along the minimum-jerk profile).
-std::vector<Eigen::Vector3d> timedPoints(const HandTracks& t, std::size_t k, double duration) {
-  const std::vector<double>& lead = t.progress;
+// A hand's positions every kTimeStep along a motion of `duration` s whose progress (`lead`, one
+// value per sample of `points`, increasing) follows the minimum-jerk profile.
+std::vector<Eigen::Vector3d> timedPoints(const std::vector<double>& lead, const std::vector<Eigen::Vector3d>& points,
+                                         double duration) {
   const int n = std::max(1, static_cast<int>(std::lround(duration / kTimeStep)));
   std::vector<Eigen::Vector3d> out;
   for (int i = 0; i <= n; ++i) {
     const double l = lead.back() * timing::minimumJerkPosition(static_cast<double>(i) / n);
     const auto s = static_cast<std::size_t>(std::upper_bound(lead.begin(), lead.end(), l) - lead.begin());
     if (s >= lead.size()) {
-      out.push_back(t.points[k].back());
+      out.push_back(points.back());
       continue;
     }
     const std::size_t r = std::max<std::size_t>(s, 1);
     const double span = lead[r] - lead[r - 1], u = span > 0 ? (l - lead[r - 1]) / span : 1.0;
-    out.push_back((1 - u) * t.points[k][r - 1] + u * t.points[k][r]);
+    out.push_back((1 - u) * points[r - 1] + u * points[r]);
   }
   return out;
 }
@@ -175,8 +178,9 @@ std::vector<HandMotionMeasure> measureHands(const Workcell& cell, const std::vec
     if (h.length < kStillHand) continue;
     h.distance = (t.points[k].back() - t.points[k].front()).norm();
     countReversals(cell, h.manipulator, configs, h);
-    h.jerk = timing::jerkCost(timedPoints(t, k, duration), kTimeStep) /
-             timing::minimumJerkCost(h.length, duration, kTimeStep);
+    const double cost = timing::jerkCost(timedPoints(t.progress, t.points[k], duration), kTimeStep);
+    h.jerk = cost / timing::minimumJerkCost(h.length, duration, kTimeStep);
+    h.path_jerk = cost / timing::jerkCost(timedPoints(t.length[k], t.points[k], duration), kTimeStep);
     out.push_back(h);
   }
   return out;
@@ -194,26 +198,59 @@ std::vector<std::vector<SystemConfig>> strokesOf(const PathSegment& segment) {
   return out;
 }
 
+bool straightBlocked(const Workcell& cell, const CollisionWorld& world, CollisionContext& context,
+                     const std::vector<SystemConfig>& stroke) {
+  const auto straight = straightReach(cell, stroke.front(), stroke.back());
+  if (!straight) return true;
+  ContactAllowance allowed = context.check(stroke.front(), {}, true).pairs;
+  const int object = world.objectBody();
+  allowed.erase(std::remove_if(allowed.begin(), allowed.end(),
+                               [&](const BodyPair& p) { return p.first != object && p.second != object; }),
+                allowed.end());
+  for (std::size_t m = 0; m < cell.manipulators.size(); ++m) {
+    const ContactAllowance hand = cell.handContacts(world, static_cast<int>(m));
+    allowed.insert(allowed.end(), hand.begin(), hand.end());
+  }
+  for (std::size_t i = 1; i < straight->size(); ++i)
+    if (context.checkSegment((*straight)[i - 1], (*straight)[i], kBlockedStep, allowed).collision) return true;
+  return false;
+}
+
 std::vector<StrokeMeasure> measureStrokes(const Workcell& cell, const ManipulationPath& path) {
   std::vector<StrokeMeasure> out;
+  std::shared_ptr<CollisionWorld> world;
+  std::unique_ptr<CollisionContext> context;
   for (std::size_t s = 0; s < path.segments.size(); ++s) {
     const auto strokes = strokesOf(path.segments[s]);
-    for (std::size_t k = 0; k < strokes.size(); ++k)
-      for (const auto& h : measureHands(cell, strokes[k]))
-        out.push_back({static_cast<int>(s), static_cast<int>(k), h});
+    for (std::size_t k = 0; k < strokes.size(); ++k) {
+      const auto hands = measureHands(cell, strokes[k]);
+      if (hands.empty()) continue;
+      // A transfer's hands go where the object does: its path is the object's (not tested here:
+      // the ratio target applies to it in full).
+      bool blocked = false;
+      if (path.segments[s].kind == PathSegment::Kind::Transit) {
+        if (!world) world = cell.buildCollisionWorld(), context = std::make_unique<CollisionContext>(world);
+        blocked = straightBlocked(cell, *world, *context, strokes[k]);
+      }
+      for (const auto& h : hands) out.push_back({static_cast<int>(s), static_cast<int>(k), h, blocked});
+    }
   }
   return out;
 }
 
 HumanMotionSummary summarizeHumanMotion(const Workcell& cell, const ManipulationPath& path) {
   HumanMotionSummary out;
-  std::vector<double> ratios, jerks;
+  std::vector<double> ratios, jerks, path_jerks;
   for (const StrokeMeasure& m : measureStrokes(cell, path)) {
     const HandMotionMeasure& h = m.hand;
     ++out.motions;
     ratios.push_back(h.ratio());
     jerks.push_back(h.jerk);
+    path_jerks.push_back(h.path_jerk);
+    out.timed += h.path_jerk <= kSmoothJerk ? 1 : 0;
     out.straight += h.ratio() <= kStraightRatio ? 1 : 0;
+    out.clear += m.obstructed ? 0 : 1;
+    out.clear_straight += !m.obstructed && h.ratio() <= kStraightRatio ? 1 : 0;
     out.steady += h.reversals <= 1 ? 1 : 0;
     out.smooth += h.jerk <= kSmoothJerk ? 1 : 0;
     out.worst_reversals = std::max(out.worst_reversals, h.reversals);
@@ -221,6 +258,9 @@ HumanMotionSummary summarizeHumanMotion(const Workcell& cell, const Manipulation
   if (ratios.empty()) return out;
   std::sort(ratios.begin(), ratios.end());
   std::sort(jerks.begin(), jerks.end());
+  std::sort(path_jerks.begin(), path_jerks.end());
+  out.median_path_jerk = path_jerks[path_jerks.size() / 2];
+  out.worst_path_jerk = path_jerks.back();
   out.median_ratio = ratios[ratios.size() / 2];
   out.worst_ratio = ratios.back();
   out.median_jerk = jerks[jerks.size() / 2];

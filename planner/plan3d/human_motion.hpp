@@ -12,6 +12,7 @@
 #include <cmath>
 #include <vector>
 
+#include "planner/collision/collision_world.hpp"
 #include "planner/core/manipulation_path.hpp"
 #include "planner/core/system_config.hpp"
 #include "planner/scene/workcell.hpp"
@@ -64,6 +65,11 @@ struct HandMotionMeasure {
   /// minimum-jerk motion of the same length in the same time: 1 for a straight minimum-jerk
   /// reach; turns, corners above all, and changes of speed the leading hand does not share raise it.
   double jerk = 1.0;
+  /// The same cost over that of the minimum-jerk profile along the hand's own path (its path
+  /// length following the profile in the same time): 1 where the motion along its path is timed
+  /// as a minimum-jerk reach; the curvature of the path is in both, so this measures the timing
+  /// (and any roughness the time law adds), not the path's turns.
+  double path_jerk = 1.0;
 };
 /// A joint's direction reversals along its values: turning points after which it goes back more
 /// than kReversal (hysteresis: smaller wiggles are jitter, and a small step back after a long run
@@ -83,7 +89,17 @@ struct StrokeMeasure {
   int segment = 0;  ///< index into ManipulationPath::segments
   int stroke = 0;   ///< index into strokesOf(that segment)
   HandMotionMeasure hand;
+  /// A transit's stroke: whether something stands in the way of the straight one
+  /// (straightBlocked), so that its path may be longer than kStraightRatio x the distance
+  /// without being wrong. Always false for a transfer (its hands go where the object goes).
+  bool obstructed = false;
 };
+/// Whether the hands cannot go straight between a stroke's ends: the straight reach between them
+/// (straightReach) fails, or collides somewhere (checked every 0.01 rad or m of joint motion). The
+/// object's contacts at the stroke's start (its support, a holding hand, a face wearing it) and
+/// every hand's contact with the object are allowed: a hand may be about to take hold.
+bool straightBlocked(const Workcell& cell, const CollisionWorld& world, CollisionContext& context,
+                     const std::vector<SystemConfig>& stroke);
 /// Every hand of a figure that moves kStillHand in a stroke of `path`, in path order.
 std::vector<StrokeMeasure> measureStrokes(const Workcell& cell, const ManipulationPath& path);
 
@@ -93,11 +109,15 @@ std::vector<StrokeMeasure> measureStrokes(const Workcell& cell, const Manipulati
 struct HumanMotionSummary {
   int motions = 0;
   int straight = 0;  ///< motions whose hand path is at most kStraightRatio x the straight distance
+  int clear = 0;     ///< motions nothing obstructs (StrokeMeasure::obstructed)
+  int clear_straight = 0;  ///< of those, how many are at most kStraightRatio x the straight distance
   int steady = 0;    ///< motions in which no joint turns back more than once
   int smooth = 0;    ///< motions whose jerk cost is at most kSmoothJerk x the minimum-jerk one
+  int timed = 0;     ///< motions whose jerk cost is at most kSmoothJerk x that of their own path's profile
   double median_ratio = 0.0, worst_ratio = 0.0;
   int worst_reversals = 0;
   double median_jerk = 0.0, worst_jerk = 0.0;
+  double median_path_jerk = 0.0, worst_path_jerk = 0.0;
 };
 inline constexpr double kStraightRatio = 1.3;
 inline constexpr double kSmoothJerk = 2.0;

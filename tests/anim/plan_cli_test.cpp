@@ -136,7 +136,8 @@ TEST(PlanCli, APersonsHandMotionsAreMeasured) {
   EXPECT_NE(m.out.find("person.left"), std::string::npos) << m.out;
   EXPECT_NE(m.out.find(": " + std::to_string(motions) + " hand motions: "), std::string::npos) << m.out;
   const std::string table = slurp(csv);
-  EXPECT_EQ(table.rfind("segment,stroke,kind,hand,length_m,distance_m,ratio,reversals,reversing_joint,jerk_ratio\n", 0), 0u);
+  EXPECT_EQ(table.rfind("segment,stroke,kind,hand,length_m,distance_m,ratio,straight_way_blocked,reversals,"
+                        "reversing_joint,jerk_over_path_profile,jerk_over_straight_reach\n", 0), 0u);
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), motions + 1) << table;
   std::filesystem::remove(csv);
   std::filesystem::remove(out);

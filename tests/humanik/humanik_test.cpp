@@ -542,6 +542,28 @@ TEST(FigurePlanning, BodyFollowsTheObjectAndTheHandReachesStraight) {
   EXPECT_NEAR(summary.worst_ratio, measures[0].ratio(), 1e-12);
 }
 
+// A stroke's straight way is blocked where the straight hand motion between its ends would go
+// through something: from the lap, whose fingertips lie under the table's edge, straight up to a
+// point above the table the fingers catch the edge; between two points above the table the way
+// is free.
+TEST(FigurePlanning, AStraightWayThroughTheTablesEdgeIsBlocked) {
+  const auto cell = planner::loadScene(testutil::sourcePath("assets/scenes/human_glasses.yaml"), makeIkSolver);
+  const auto world = cell->buildCollisionWorld();
+  planner::CollisionContext context(world);
+  const planner::SystemConfig a = cell->initial.config, b = rightHandAboveTheTable(*cell);
+  EXPECT_TRUE(planner::plan3d::straightBlocked(*cell, *world, context, {a, b}));
+  planner::SystemConfig c = b;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(0.34, -0.28, 1.0);
+  const auto& right = cell->manipulators[0];
+  const planner::IkResult r = right.ik->solve(T, 0, c.arms[0]);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  planner::copyJoints(right.joints, r.q, c.arms[0]);
+  EXPECT_FALSE(planner::plan3d::straightBlocked(*cell, *world, context, {b, c}));
+  EXPECT_FALSE(planner::plan3d::straightBlocked(*cell, *world, context, {c, b}));
+}
+
 // A stroke with corners (rising off the lap, then on to the grasp) made C2: both ends kept, the
 // corners' jerk gone, the hand's path no longer; a straight reach has nothing to smooth; where
 // every shortcut is free, the hand goes straight.

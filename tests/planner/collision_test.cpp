@@ -148,6 +148,18 @@ TEST(Collision, AlwaysCollidingPairsAreFound) {
   auto again = std::make_shared<CollisionWorld>();
   again->addArm("puma", testutil::robot("puma560"), Eigen::Isometry3d::Identity());
   EXPECT_EQ(again->allowAlwaysColliding(200, 5), added);
+  // A second world of the same model takes what the first found (and allows it); a model read
+  // anew from the same text finds it again by sampling; another seed samples anew too.
+  for (const auto& model : {crowded->arm(0).model, KinematicModel::fromUrdfString(xml, ".", "hug.urdf")}) {
+    auto twin = std::make_shared<CollisionWorld>();
+    twin->addArm("arm", model, Eigen::Isometry3d::Identity());
+    EXPECT_EQ(twin->allowAlwaysColliding(100, 5), found);
+    EXPECT_TRUE(twin->allowed(found[0].first, found[0].second));
+    EXPECT_EQ(twin->allowAlwaysColliding(100, 5), std::vector<BodyPair>{});  // allowed already: nothing added
+  }
+  auto other = std::make_shared<CollisionWorld>();
+  other->addArm("arm", crowded->arm(0).model, Eigen::Isometry3d::Identity());
+  EXPECT_EQ(other->allowAlwaysColliding(0, 5), std::vector<BodyPair>{});  // no samples: nothing is always
 }
 
 TEST(Collision, ContextsOnOneWorldWorkInParallel) {
