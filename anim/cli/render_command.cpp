@@ -305,7 +305,7 @@ int renderScene(RenderCli& o) {
   if (auto status = checkSceneOutput(o)) return *status;
   const auto started = std::chrono::steady_clock::now();
   const planner::SceneDocument doc = planner::readSceneDocument(o.scene_path);
-  const planner::SceneCheck check = planner::checkSceneDocument(doc, humanik::makeIkSolver);
+  const planner::SceneCheck check = planner::checkSceneDocument(doc, humanik::makeIkSolver, false);  // no notes shown
   if (!check.ok()) {
     for (const auto& p : check.problems) std::fprintf(stderr, "%s\n", p.toString().c_str());
     std::fprintf(stderr, "%s: %zu problem%s; nothing rendered\n", o.scene_path.c_str(), check.problems.size(),

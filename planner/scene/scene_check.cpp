@@ -14,6 +14,7 @@ struct Checker {
   std::shared_ptr<CollisionWorld> world;
   CollisionContext context;
   SceneCheck& out;
+  bool count_reach = true;  // count every reachable grasp (for the notes), not just find one
 
   void error(const SourcePlace& at, const std::string& message) {
     out.problems.push_back({places ? places->file : cell.source, at.line, at.column, message});
@@ -82,7 +83,7 @@ int reachableGrasps(Checker& k, const TaskState& state, std::size_t m) {
   // A person's body turned and leant to the object, as the planner poses it.
   const Eigen::VectorXd posed = arm.posed(arm.home, state.config.object);
   int reachable = 0;
-  for (std::size_t g = 0; g < k.cell.object.grasps.size(); ++g) {
+  for (std::size_t g = 0; g < k.cell.object.grasps.size() && (k.count_reach || reachable == 0); ++g) {
     const IkResult ik =
         man.ik->track(k.cell.graspTarget(static_cast<int>(m), static_cast<int>(g), state.config.object), posed);
     if (!ik.ok()) continue;
@@ -104,7 +105,7 @@ int reachableGrasps(Checker& k, const TaskState& state, std::size_t m) {
 void checkReach(Checker& k, const TaskState& state, const std::string& what) {
   std::string summary;
   int total = 0;
-  for (std::size_t m = 0; m < k.cell.manipulators.size(); ++m) {
+  for (std::size_t m = 0; m < k.cell.manipulators.size() && (k.count_reach || total == 0); ++m) {
     const int reachable = reachableGrasps(k, state, m);
     total += reachable;
     summary += (summary.empty() ? "" : ", ") + k.cell.manipulators[m].name + " " + std::to_string(reachable) + "/" +
@@ -115,13 +116,13 @@ void checkReach(Checker& k, const TaskState& state, const std::string& what) {
   if (total == 0)
     k.error(sp ? sp->object : SourcePlace{}, what + ": no arm reaches any grasp location of '" + k.cell.object.name +
                                                  "' without collision here (" + summary + ")");
-  else
+  else if (k.count_reach)
     k.out.notes.push_back(what + " object pose: grasps reachable collision-free: " + summary);
 }
 
 // Several objects: each object's start and goal checked in the workcell of a task that moves it
 // (the others obstacles where they rest then), the messages said once.
-SceneCheck checkObjects(const Workcell& cell, const ScenePlaces* places) {
+SceneCheck checkObjects(const Workcell& cell, const ScenePlaces* places, bool count_reach) {
   SceneCheck out;
   const std::vector<ObjectRest> rests[2] = {initialRests(cell), goalRests(cell)};
   for (int o = 0; o < cell.objectCount(); ++o)
@@ -134,7 +135,7 @@ SceneCheck checkObjects(const Workcell& cell, const ScenePlaces* places) {
         if (sp->objects.count(task.object.name)) sp->object = sp->objects.at(task.object.name);
       const auto world = task.buildCollisionWorld();
       SceneCheck sub;
-      Checker k{task, places ? &at : nullptr, world, CollisionContext(world), sub};
+      Checker k{task, places ? &at : nullptr, world, CollisionContext(world), sub, count_reach};
       const TaskState& s = end ? task.goal : task.initial;
       const std::string what = std::string(end ? "goal" : "initial") + " (" + task.object.name + ")";
       checkStateCollisions(k, s, what);
@@ -152,12 +153,12 @@ SceneCheck checkObjects(const Workcell& cell, const ScenePlaces* places) {
 
 }  // namespace
 
-SceneCheck checkWorkcell(const Workcell& cell, const ScenePlaces* places) {
-  if (!cell.others.empty()) return checkObjects(cell, places);
+SceneCheck checkWorkcell(const Workcell& cell, const ScenePlaces* places, bool count_reach) {
+  if (!cell.others.empty()) return checkObjects(cell, places, count_reach);
   SceneCheck out;
   const auto world = cell.buildCollisionWorld();
   out.world = world;
-  Checker k{cell, places, world, CollisionContext(world), out};
+  Checker k{cell, places, world, CollisionContext(world), out, count_reach};
   checkStateCollisions(k, cell.initial, "initial");
   checkStateCollisions(k, cell.goal, "goal");
   checkHomes(k, {&cell.initial, &cell.goal});

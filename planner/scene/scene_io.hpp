@@ -71,13 +71,16 @@ SceneRead readWorkcell(const SceneDocument& doc, const IkFactory& ik = {});
 /// Checks a workcell as a whole, from a file or in memory: the initial and goal configurations
 /// collision-free, every arm's home free where the object starts and ends, some grasp location
 /// reachable collision-free at both. `places` locates the messages (without it they name the
-/// workcell's source and no line).
-SceneCheck checkWorkcell(const Workcell& cell, const ScenePlaces* places = nullptr);
+/// workcell's source and no line). `count_reach`: count every reachable grasp location for the
+/// notes ("grasps reachable collision-free: ..."); false stops at the first, which is all the
+/// check itself needs (loading a scene to plan or render).
+SceneCheck checkWorkcell(const Workcell& cell, const ScenePlaces* places = nullptr, bool count_reach = true);
 
 /// readWorkcell then checkWorkcell, as checkScene does for a file: the document's problems, or
 /// the checked workcell. A part yaml-cpp cannot convert becomes a located problem too.
-SceneCheck checkSceneDocument(const SceneDocument& doc, const IkFactory& ik = {});
-/// The same, throwing planner::Error with every problem (one FILE:LINE:COL: error: ... a line).
+SceneCheck checkSceneDocument(const SceneDocument& doc, const IkFactory& ik = {}, bool count_reach = true);
+/// The same, throwing planner::Error with every problem (one FILE:LINE:COL: error: ... a line);
+/// no notes.
 std::shared_ptr<Workcell> loadSceneDocument(const SceneDocument& doc, const IkFactory& ik = {});
 
 }  // namespace planner

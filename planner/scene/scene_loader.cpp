@@ -6,26 +6,26 @@
 namespace planner {
 namespace {
 
-SceneCheck readAndCheck(const SceneDocument& doc, const IkFactory& ik) {
+SceneCheck readAndCheck(const SceneDocument& doc, const IkFactory& ik, bool count_reach) {
   const SceneRead read = readWorkcell(doc, ik);
   if (!read.problems.empty() || !read.workcell) {
     SceneCheck failed;
     failed.problems = read.problems;
     return failed;
   }
-  SceneCheck check = checkWorkcell(*read.workcell, &read.places);
+  SceneCheck check = checkWorkcell(*read.workcell, &read.places, count_reach);
   if (check.problems.empty()) check.workcell = read.workcell;
   return check;
 }
 
 }  // namespace
 
-SceneCheck checkSceneDocument(const SceneDocument& doc, const IkFactory& ik) {
+SceneCheck checkSceneDocument(const SceneDocument& doc, const IkFactory& ik, bool count_reach) {
   // The reader validates as it goes; what still escapes it (a key that is itself a list, a
   // value yaml-cpp cannot convert) becomes a located problem, never a crash.
   const std::string& path = doc.file;
   try {
-    return readAndCheck(doc, ik);
+    return readAndCheck(doc, ik, count_reach);
   } catch (const YAML::Exception& e) {
     SceneCheck failed;
     failed.problems.push_back({path, e.mark.is_null() ? 0 : e.mark.line + 1, e.mark.is_null() ? 0 : e.mark.column + 1,
@@ -43,7 +43,7 @@ SceneCheck checkScene(const std::string& path, const IkFactory& ik) {
 }
 
 std::shared_ptr<Workcell> loadSceneDocument(const SceneDocument& doc, const IkFactory& ik) {
-  SceneCheck check = checkSceneDocument(doc, ik);
+  SceneCheck check = checkSceneDocument(doc, ik, false);
   throwIfAny(check.problems);
   if (!check.workcell) fail(doc.file, ": no workcell could be read");
   return check.workcell;

@@ -265,6 +265,17 @@ TEST(Plan3d, AnEmptyGraspSetAndAGoalNoArmReachesAreRefusedWithTheirReasons) {
   EXPECT_NE(far.find("test.yaml:"), std::string::npos) << far;
   EXPECT_NE(far.find("goal: no arm reaches any grasp location of 'box' without collision here"), std::string::npos)
       << far;
+  // Loading stops at the first reachable grasp; the full check counts them all for its notes.
+  const SceneDocument doc = testutil::sceneDocument(shippedScene("puma_handover"));
+  const SceneCheck counted = checkSceneDocument(doc), quick = checkSceneDocument(doc, {}, false);
+  ASSERT_TRUE(counted.ok());
+  ASSERT_TRUE(quick.ok());
+  auto reachNotes = [](const SceneCheck& c) {
+    return std::count_if(c.notes.begin(), c.notes.end(),
+                         [](const std::string& n) { return n.find("grasps reachable collision-free") != std::string::npos; });
+  };
+  EXPECT_EQ(reachNotes(counted), 2);
+  EXPECT_EQ(reachNotes(quick), 0);
 }
 
 TEST(Validator3d, AnObjectLeftInTheAirAndAnArmThatLetsGoAreCaught) {
