@@ -183,6 +183,31 @@ std::optional<SystemConfig> handsAt(const Workcell& cell, const std::vector<Movi
 
 }  // namespace
 
+namespace {
+
+// Per figure arm among `hands`, the joints of its body (chair, trunk, head): neither a hand's
+// arm joints nor its fingers.
+std::vector<std::pair<std::size_t, std::vector<int>>> bodyJoints(const Workcell& cell, const std::vector<MovingHand>& hands) {
+  std::vector<std::pair<std::size_t, std::vector<int>>> out;
+  for (const auto& h : hands) {
+    const auto a = static_cast<std::size_t>(h.arm);
+    if (!cell.arms[a].posture || std::any_of(out.begin(), out.end(), [&](const auto& b) { return b.first == a; })) continue;
+    std::vector<char> limb(static_cast<std::size_t>(cell.arms[a].model->nq()), 0);
+    for (int m : cell.arms[a].manipulators) {
+      const Manipulator& man = cell.manipulators[static_cast<std::size_t>(m)];
+      for (int j : man.joints) limb[static_cast<std::size_t>(j)] = 1;
+      for (int j : fingerJoints(cell, man)) limb[static_cast<std::size_t>(j)] = 1;
+    }
+    std::vector<int> body;
+    for (std::size_t j = 0; j < limb.size(); ++j)
+      if (!limb[j]) body.push_back(static_cast<int>(j));
+    out.emplace_back(a, std::move(body));
+  }
+  return out;
+}
+
+}  // namespace
+
 std::optional<std::vector<SystemConfig>> riseAndReach(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
                                                       double rise, double standoff, double step) {
   const std::vector<MovingHand> hands = movingHands(cell, a, b);
@@ -205,8 +230,22 @@ std::optional<std::vector<SystemConfig>> riseAndReach(const Workcell& cell, cons
     X.translation() -= standoff * X.linear().col(2);
     return X;
   };
-  const auto low = handsAt(cell, hands, a_lower ? a : b, up);
-  const auto high = standoff > 0 ? handsAt(cell, hands, a_lower ? b : a, off) : std::optional<SystemConfig>(a_lower ? b : a);
+  // The body (chair, trunk, head) moves in proportion to the leading hand's path over the whole
+  // reach, not leg by leg: the stops' bodies are a and b blended by how far along it they lie.
+  const Eigen::Vector3d p0 = lead->from.translation(), p3 = lead->to.translation();
+  const Eigen::Vector3d p1 = (a_lower ? up(*lead) : off(*lead)).translation();
+  const Eigen::Vector3d p2 = standoff > 0 ? (a_lower ? off(*lead) : up(*lead)).translation() : p1;
+  const double l1 = (p1 - p0).norm(), l2 = (p2 - p1).norm(), total = std::max(1e-9, l1 + l2 + (p3 - p2).norm());
+  auto bodyAt = [&](double f) {
+    SystemConfig q = a_lower ? a : b;  // the lower end's hands: the stop's are solved from them
+    for (const auto& [arm, joints] : bodyJoints(cell, hands))
+      for (int j : joints) q.arms[arm][j] = (1 - f) * a.arms[arm][j] + f * b.arms[arm][j];
+    return q;
+  };
+  const double f_first = l1 / total, f_second = (l1 + l2) / total;
+  const auto low = handsAt(cell, hands, bodyAt(a_lower ? f_first : f_second), up);
+  const auto high = standoff > 0 ? handsAt(cell, hands, bodyAt(a_lower ? f_second : f_first), off)
+                                 : std::optional<SystemConfig>(a_lower ? b : a);
   if (!low || !high) return std::nullopt;
   std::vector<SystemConfig> way{a};
   const std::vector<const SystemConfig*> stops =
@@ -416,14 +455,21 @@ std::vector<double> evenly(const Control& c, double step) {
 }
 
 // The hands along the B-spline of control points c, a configuration every `step` m of the
-// leading hand, each arm solved by its IK from the step before; ending at `end` exactly.
+// leading hand, each arm solved by its IK from the step before; ending at `end` exactly. A
+// figure's body (chair, trunk, head) moves in proportion to the leading hand's path all the way,
+// not leg by leg: it turns as the whole reach goes, and a hand resting on the seat rides along
+// smoothly.
 std::optional<std::vector<SystemConfig>> follow(const Workcell& cell, const std::vector<MovingHand>& hands,
                                                 const Control& c, double step, const SystemConfig& end) {
   std::vector<SystemConfig> out{c.q.front()};
   const std::vector<double> u = evenly(c, step);
+  const auto bodies = bodyJoints(cell, hands);
   for (std::size_t k = 1; k < u.size(); ++k) {
     const std::vector<double> w = bsplineWeights(static_cast<int>(c.q.size()), u[k]);
     SystemConfig q = blendConfig(c, w);
+    const double f = static_cast<double>(k) / static_cast<double>(u.size() - 1);
+    for (const auto& [a, joints] : bodies)
+      for (int j : joints) q.arms[a][j] = (1 - f) * c.q.front().arms[a][j] + f * end.arms[a][j];
     for (std::size_t h = 0; h < hands.size(); ++h) {
       const Manipulator& man = cell.manipulators[static_cast<std::size_t>(hands[h].m)];
       Eigen::VectorXd& arm = q.arms[static_cast<std::size_t>(hands[h].arm)];

@@ -646,6 +646,32 @@ TEST(FigurePlanning, RestingHandsStayOnTheThighsAsTheTrunkLeans) {
   EXPECT_FALSE(context.check(q).collision) << context.check(q, {}, true).describe(*world);
 }
 
+// Rising off the lap to an object the chair turns to, the body turns all the way along the
+// reach in proportion to the hand's path, not only once the hand has risen.
+TEST(FigurePlanning, TheChairTurnsAllAlongARisingReach) {
+  const auto cell = planner::loadScene(testutil::sourcePath("assets/scenes/human_glasses.yaml"), makeIkSolver);
+  const planner::WorkcellArm& arm = cell->arms[0];
+  const int chair = arm.model->joint(*arm.model->findJoint("chair_swivel")).q_index;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(0.40, -0.25, 0.95);
+  planner::SystemConfig b = cell->initial.config;
+  b.arms[0] = arm.posed(arm.home, X);
+  ASSERT_LT(b.arms[0][chair], -0.2);  // turned towards it
+  Eigen::Isometry3d T = X;
+  T.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const auto& right = cell->manipulators[0];
+  const planner::IkResult r = right.ik->track(T, b.arms[0]);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  planner::copyJoints(right.joints, r.q, b.arms[0]);
+  const auto rise = planner::plan3d::riseAndReach(*cell, cell->initial.config, b, 0.1);
+  ASSERT_TRUE(rise);
+  const double turn = b.arms[0][chair] - cell->initial.config.arms[0][chair];
+  const std::size_t fifth = rise->size() / 5;
+  EXPECT_GT(((*rise)[fifth].arms[0][chair] - cell->initial.config.arms[0][chair]) / turn, 0.05);  // turning already
+  for (std::size_t i = 1; i < rise->size(); ++i)
+    EXPECT_LE((*rise)[i].arms[0][chair], (*rise)[i - 1].arms[0][chair] + 1e-12) << i;  // one way only
+}
+
 // Figure 4.9: the person's two hands and the robot carry the chess box (a three-arm class that
 // moves it, a two-hand one that can only hold it still), and the plan passes the validator.
 namespace {
