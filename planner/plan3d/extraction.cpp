@@ -432,8 +432,9 @@ std::optional<PathBuilder::Way> PathBuilder::connect(const SystemConfig& from, c
 }
 
 // A figure's hands move as a person reaches (reach_motion.hpp): the first of its human reaches
-// (shortest first) that is free, smoothed where it can be; nothing when none is (or no hand of a
-// figure moves), and the random planner then finds the way.
+// (shortest first) that is free, smoothed where it can be, else the first free one of the reaches
+// to and from rest that follow the joints; nothing when none is (or no hand of a figure moves),
+// and the random planner then finds the way.
 std::optional<std::vector<SystemConfig>> PathBuilder::humanReach(const TransitTask& task, const SystemConfig& a,
                                                                  const SystemConfig& b, ReachEnds ends) {
   // The moving hands' fingers open on the way: the task moves them too.
@@ -449,18 +450,19 @@ std::optional<std::vector<SystemConfig>> PathBuilder::humanReach(const TransitTa
     }
   // A reach blocked at the transit step is passed over; one that is free is smoothed if it can be
   // (its corners cut), else taken as it is if free at the fine step.
-  for (auto& reach : humanReaches(*problem_.cell, a, b, ends)) {
-    if (!wayFree(with_fingers, reach, 0.0)) continue;
-    if (auto smooth = smoothed(with_fingers, reach)) {
-      ++stats_.reaches;
-      return smooth;
+  auto first_free = [&](std::vector<std::vector<SystemConfig>> reaches) -> std::optional<std::vector<SystemConfig>> {
+    for (auto& reach : reaches) {
+      if (!wayFree(with_fingers, reach, 0.0)) continue;
+      if (auto smooth = smoothed(with_fingers, reach)) return smooth;
+      if (auto free = freeMotion(std::move(reach), [&](const auto& w) { return wayFree(with_fingers, w, TransitPlanner::kFineStep); }))
+        return free;
     }
-    if (auto free = freeMotion(std::move(reach), [&](const auto& w) { return wayFree(with_fingers, w, TransitPlanner::kFineStep); })) {
-      ++stats_.reaches;
-      return free;
-    }
-  }
-  return std::nullopt;
+    return std::nullopt;
+  };
+  auto way = first_free(humanReaches(*problem_.cell, a, b, ends));
+  if (!way) way = first_free(restReaches(*problem_.cell, a, b));
+  if (way) ++stats_.reaches;
+  return way;
 }
 
 // A figure's stroke `way` made C2 (smoothStroke): the smoothest of its smoothings whose every

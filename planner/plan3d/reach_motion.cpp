@@ -134,35 +134,84 @@ bool endAt(const Workcell& cell, const std::vector<MovingHand>& hands, const Sys
 
 }  // namespace
 
-std::optional<std::vector<SystemConfig>> straightReach(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
-                                                       double lift, double step, double tolerance, FingerPhase open,
-                                                       TurnPhase turn) {
-  const std::vector<MovingHand> hands = movingHands(cell, a, b);
-  if (hands.empty()) return std::nullopt;
-  double longest = 0.0;
-  for (const auto& h : hands) longest = std::max(longest, (h.to.translation() - h.from.translation()).norm());
-  const int n = std::max(2, static_cast<int>(std::ceil(longest / step)));
+namespace {
+
+// The hands from a to b in n steps, each moving hand's frame at pose(h, s, q) (q: a and b blended
+// at s, the body as it goes), solved by IK tracking from the step before; the fingers open by
+// `open`; a hand still on the seat rides it. Ends at b exactly (endAt); nothing when an IK step
+// fails or tracking ends more than `tolerance` rad from b.
+using HandPath = std::function<Eigen::Isometry3d(const MovingHand&, double, const SystemConfig&)>;
+std::optional<std::vector<SystemConfig>> reachAlong(const Workcell& cell, const std::vector<MovingHand>& hands,
+                                                    const SystemConfig& a, const SystemConfig& b, int n,
+                                                    double tolerance, FingerPhase open, const HandPath& pose,
+                                                    double shape_from = 0.0) {
   std::vector<SystemConfig> out{a};
   for (int k = 1; k <= n; ++k) {
     const double s = static_cast<double>(k) / n;
     SystemConfig q = b;
     for (std::size_t arm = 0; arm < q.arms.size(); ++arm) q.arms[arm] = (1 - s) * a.arms[arm] + s * b.arms[arm];
+    const SystemConfig blended = q;
     for (const auto& h : hands) {
       const Manipulator& man = cell.manipulators[static_cast<std::size_t>(h.m)];
       Eigen::VectorXd& arm = q.arms[static_cast<std::size_t>(h.arm)];
       Eigen::VectorXd seed = arm;  // the body as interpolated, the hand's joints from the step before
       copyJoints(man.joints, out.back().arms[static_cast<std::size_t>(h.arm)], seed);
-      const IkResult r = man.ik->track(h.still ? stillPose(cell, h, q) : between(h.from, h.to, s, lift, turn), seed);
+      const IkResult r = man.ik->track(h.still ? stillPose(cell, h, q) : pose(h, s, blended), seed);
       if (!r.ok()) return std::nullopt;
       copyJoints(man.joints, r.q, arm);
       if (h.still) continue;
+      // The fingers keep a's shape until shape_from of the way, then take b's.
+      const double shaped = std::clamp((s - shape_from) / std::max(1e-9, 1.0 - shape_from), 0.0, 1.0);
       const double closed = 1.0 - std::sin(M_PI * (open.from + s * (open.to - open.from)));
-      for (int j : h.fingers) arm[j] *= closed;
+      for (int j : h.fingers) {
+        const double f = (1 - shaped) * a.arms[static_cast<std::size_t>(h.arm)][j] + shaped * b.arms[static_cast<std::size_t>(h.arm)][j];
+        arm[j] = f * closed;
+      }
     }
     out.push_back(std::move(q));
   }
   if (!endAt(cell, hands, b, tolerance, out)) return std::nullopt;
   return out;
+}
+
+// Configurations every `step` m of the longest hand chord between a and b.
+int chordSteps(const std::vector<MovingHand>& hands, double step) {
+  double longest = 0.0;
+  for (const auto& h : hands) longest = std::max(longest, (h.to.translation() - h.from.translation()).norm());
+  return std::max(2, static_cast<int>(std::ceil(longest / step)));
+}
+
+}  // namespace
+
+std::optional<std::vector<SystemConfig>> straightReach(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
+                                                       double lift, double step, double tolerance, FingerPhase open,
+                                                       TurnPhase turn) {
+  const std::vector<MovingHand> hands = movingHands(cell, a, b);
+  if (hands.empty()) return std::nullopt;
+  return reachAlong(cell, hands, a, b, chordSteps(hands, step), tolerance, open,
+                    [&](const MovingHand& h, double s, const SystemConfig&) { return between(h.from, h.to, s, lift, turn); });
+}
+
+std::optional<std::vector<SystemConfig>> jointPathReach(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
+                                                        double step) {
+  const std::vector<MovingHand> hands = movingHands(cell, a, b);
+  if (hands.empty()) return std::nullopt;
+  // Finely enough that the hand's curve is followed: its chord's steps, and a step per 2 deg of
+  // the arm joint that turns most.
+  double turn = 0.0;
+  for (const auto& h : hands)
+    for (int j : cell.manipulators[static_cast<std::size_t>(h.m)].joints)
+      turn = std::max(turn, std::abs(b.arms[static_cast<std::size_t>(h.arm)][j] - a.arms[static_cast<std::size_t>(h.arm)][j]));
+  const int n = std::max(chordSteps(hands, step), static_cast<int>(std::ceil(turn / (2.0 * M_PI / 180))));
+  return reachAlong(
+      cell, hands, a, b, n, 0.1, FingerPhase{0.0, 0.0},
+      [&](const MovingHand& h, double, const SystemConfig& q) {
+        const KinematicModel& model = *cell.arms[static_cast<std::size_t>(h.arm)].model;
+        KinematicData data(model);
+        return linkPose(model, data, q.arms[static_cast<std::size_t>(h.arm)],
+                        cell.manipulators[static_cast<std::size_t>(h.m)].link);
+      },
+      0.5);
 }
 
 namespace {
@@ -179,6 +228,23 @@ std::optional<SystemConfig> handsAt(const Workcell& cell, const std::vector<Movi
     copyJoints(man.joints, r.q, arm);
   }
   return q;
+}
+
+}  // namespace
+
+namespace {
+
+// Hand h's pose at its lower end (a's when a_lower, else b's) drawn back level by `back` m
+// towards its arm's first joint (a figure's chair: out from under a table's edge) and raised by
+// `rise`, the lower end's orientation kept.
+Eigen::Isometry3d drawnBack(const Workcell& cell, const MovingHand& h, bool a_lower, const SystemConfig& lower,
+                            double back, double rise) {
+  Eigen::Isometry3d X = a_lower ? h.from : h.to;
+  Eigen::Vector3d toward = firstJoint(cell, cell.manipulators[static_cast<std::size_t>(h.m)], lower) - X.translation();
+  toward.z() = 0.0;
+  if (toward.norm() > 1e-9) X.translation() += back * toward.normalized();
+  X.translation().z() += rise;
+  return X;
 }
 
 }  // namespace
@@ -216,14 +282,7 @@ std::optional<std::vector<SystemConfig>> riseAndReach(const Workcell& cell, cons
   if (lead == hands.end()) return std::nullopt;  // no hand goes anywhere
   const bool a_lower = lead->from.translation().z() <= lead->to.translation().z();
   // Up, and back towards the arm's first joint (the shoulder: out from under a table's edge).
-  auto up = [&](const MovingHand& h) {
-    Eigen::Isometry3d X = a_lower ? h.from : h.to;
-    Eigen::Vector3d back = firstJoint(cell, cell.manipulators[static_cast<std::size_t>(h.m)], a_lower ? a : b) - X.translation();
-    back.z() = 0.0;
-    if (back.norm() > 1e-9) X.translation() += kRiseBack * back.normalized();
-    X.translation().z() += rise;
-    return X;
-  };
+  auto up = [&](const MovingHand& h) { return drawnBack(cell, h, a_lower, a_lower ? a : b, kRiseBack, rise); };
   // The upper end drawn back along its frame's -z (the way a grasp is approached).
   auto off = [&](const MovingHand& h) {
     Eigen::Isometry3d X = a_lower ? h.to : h.from;
@@ -259,6 +318,40 @@ std::optional<std::vector<SystemConfig>> riseAndReach(const Workcell& cell, cons
         !a_lower ? FingerPhase{0.0, 0.0} : standoff > 0 ? phases[k] : (k == 0 ? phases[0] : phases[2]);
     auto leg = straightReach(cell, way.back(), *stops[k], 0.0, step, 1e9, phase);
     if (!leg) return std::nullopt;
+    way.insert(way.end(), leg->begin() + 1, leg->end());
+  }
+  return way;
+}
+
+std::optional<std::vector<SystemConfig>> slideToRest(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
+                                                     double back, double rise, double withdraw, double step) {
+  const std::vector<MovingHand> hands = movingHands(cell, a, b);
+  const auto lead = std::find_if(hands.begin(), hands.end(), [](const MovingHand& h) { return !h.still; });
+  if (lead == hands.end()) return std::nullopt;
+  const bool a_lower = lead->from.translation().z() <= lead->to.translation().z();
+  const SystemConfig &lower = a_lower ? a : b, &upper = a_lower ? b : a;
+  const auto near = handsAt(cell, hands, lower, [&](const MovingHand& h) {
+    return drawnBack(cell, h, a_lower, lower, back, rise);
+  });
+  // The upper end drawn back along its frame's -z (away from what the hand holds or will hold).
+  const auto clear = withdraw > 0 ? handsAt(cell, hands, upper, [&](const MovingHand& h) {
+    Eigen::Isometry3d X = a_lower ? h.to : h.from;
+    X.translation() -= withdraw * X.linear().col(2);
+    return X;
+  }) : std::optional<SystemConfig>(upper);
+  if (!near || !clear) return std::nullopt;
+  const FingerPhase keep{0.0, 0.0};
+  // Rest, slide, the joints' path, the withdrawal (reversed when a is the upper end).
+  const SystemConfig* stops[] = {&a, a_lower ? &*near : &*clear, a_lower ? &*clear : &*near, &b};
+  std::vector<SystemConfig> way{a};
+  for (int k = 0; k < 3; ++k) {
+    const SystemConfig &from = *stops[k], &to = *stops[k + 1];
+    const bool joints = k == 1;
+    auto leg = joints ? jointPathReach(cell, from, to, step) : straightReach(cell, from, to, 0.0, step, 1e9, keep);
+    if (!leg) {
+      if (movingHands(cell, from, to).empty()) continue;  // a leg of no length (no withdrawal)
+      return std::nullopt;
+    }
     way.insert(way.end(), leg->begin() + 1, leg->end());
   }
   return way;
@@ -551,21 +644,12 @@ std::optional<std::vector<SystemConfig>> viaReach(const Workcell& cell, const Sy
   return follow(cell, hands, controlPoints(d, {0, 1, 2, 3}), step, b);
 }
 
-std::vector<std::vector<SystemConfig>> humanReaches(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
-                                                    ReachEnds ends) {
-  std::vector<std::vector<SystemConfig>> out;
-  const FingerPhase open = ends.to_grasp ? FingerPhase{} : FingerPhase{0.0, 0.0};
-  for (double lift : kReachLifts)
-    if (auto r = straightReach(cell, a, b, lift, 0.01, 0.1, open, turnPhase(ends))) out.push_back(std::move(*r));
-  for (double standoff : {0.0, 0.1})
-    for (double rise : {0.1, 0.2})
-      if (auto r = riseAndReach(cell, a, b, rise, standoff)) out.push_back(std::move(*r));
-  for (const ViaOffset& offset : kViaOffsets) {
-    if (offset.out > 0 && ends.from_grasp == ends.to_grasp) continue;  // no one end at an object
-    for (bool corner : {false, true})
-      if (auto r = viaReach(cell, a, b, offset, ends, corner)) out.push_back(std::move(*r));
-  }
-  // Shortest first: the least detour a person would make.
+namespace {
+
+// Reaches from a to b ordered by the path length of the hand that goes farthest, shortest first:
+// the least detour a person would make.
+std::vector<std::vector<SystemConfig>> shortestFirst(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
+                                                     std::vector<std::vector<SystemConfig>> out) {
   const std::vector<MovingHand> hands = movingHands(cell, a, b);
   std::vector<std::pair<double, std::size_t>> order;
   for (std::size_t k = 0; k < out.size(); ++k) {
@@ -586,6 +670,35 @@ std::vector<std::vector<SystemConfig>> humanReaches(const Workcell& cell, const 
   std::vector<std::vector<SystemConfig>> sorted;
   for (const auto& o : order) sorted.push_back(std::move(out[o.second]));
   return sorted;
+}
+
+}  // namespace
+
+std::vector<std::vector<SystemConfig>> humanReaches(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
+                                                    ReachEnds ends) {
+  std::vector<std::vector<SystemConfig>> out;
+  const FingerPhase open = ends.to_grasp ? FingerPhase{} : FingerPhase{0.0, 0.0};
+  for (double lift : kReachLifts)
+    if (auto r = straightReach(cell, a, b, lift, 0.01, 0.1, open, turnPhase(ends))) out.push_back(std::move(*r));
+  for (double standoff : {0.0, 0.1})
+    for (double rise : {0.1, 0.2})
+      if (auto r = riseAndReach(cell, a, b, rise, standoff)) out.push_back(std::move(*r));
+  for (const ViaOffset& offset : kViaOffsets) {
+    if (offset.out > 0 && ends.from_grasp == ends.to_grasp) continue;  // no one end at an object
+    for (bool corner : {false, true})
+      if (auto r = viaReach(cell, a, b, offset, ends, corner)) out.push_back(std::move(*r));
+  }
+  return shortestFirst(cell, a, b, std::move(out));
+}
+
+std::vector<std::vector<SystemConfig>> restReaches(const Workcell& cell, const SystemConfig& a, const SystemConfig& b) {
+  std::vector<std::vector<SystemConfig>> out;
+  if (auto r = jointPathReach(cell, a, b)) out.push_back(std::move(*r));
+  for (double back : {0.1, 0.15})
+    for (double rise : {0.1, 0.15})
+      for (double withdraw : {0.0, 0.1})
+        if (auto r = slideToRest(cell, a, b, back, rise, withdraw)) out.push_back(std::move(*r));
+  return shortestFirst(cell, a, b, std::move(out));
 }
 
 }  // namespace planner::plan3d

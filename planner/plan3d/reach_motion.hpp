@@ -63,6 +63,20 @@ inline constexpr double kReachLifts[] = {0.0, 0.06, 0.12};
 /// close as the hand arrives. Nothing when an IK step fails.
 std::optional<std::vector<SystemConfig>> riseAndReach(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
                                                       double rise, double standoff = 0.0, double step = 0.01);
+/// The hands along the path their frames take when the arms' joints go straight from a to b (the
+/// body too), each arm then solved by its IK: a curved hand path whose orientations the arm can
+/// take all the way (a large turn of the hand, such as from a grasp above the head to the palm on
+/// the thigh, is out of the wrist's range on a slerp). Nothing when an IK step fails.
+std::optional<std::vector<SystemConfig>> jointPathReach(const Workcell& cell, const SystemConfig& a,
+                                                        const SystemConfig& b, double step = 0.01);
+/// To or from rest as a person lays a hand on the thigh under a table's edge: at the lower end
+/// (the rest) the hand slides level, from `back` m behind it (towards the arm's first joint) and
+/// `rise` m above, with the rest's orientation and the fingers as they are; at the upper end the
+/// hand first withdraws `withdraw` m along its frame's -z (away from what it let go or comes to
+/// take: 0 for none); between the two it follows the joints (jointPathReach). Nothing when an IK
+/// step fails.
+std::optional<std::vector<SystemConfig>> slideToRest(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
+                                                     double back, double rise, double withdraw, double step = 0.01);
 /// A via point's offset from its point on the chord (m): up, level towards the shoulder, and out
 /// along the grasp's approach axis (back along -z of the hand's frame at the end that is at an
 /// object: a hand withdrawing from what it let go).
@@ -94,6 +108,11 @@ inline constexpr ViaOffset kViaOffsets[] = {{0.0, 0.15, 0.0}, {0.1, 0.15, 0.0}, 
 /// no moving arm is a figure's.
 std::vector<std::vector<SystemConfig>> humanReaches(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
                                                     ReachEnds ends = {});
+/// What the planner tries when none of humanReaches is free, before the random planner, shortest
+/// first: the joints' own path (jointPathReach), and sliding to or from rest (slideToRest: 0.1 and
+/// 0.15 m back, 0.1 and 0.15 m up, withdrawn 0 or 0.1 m at the other end). Tried last because
+/// their hand paths curve more than the reaches above.
+std::vector<std::vector<SystemConfig>> restReaches(const Workcell& cell, const SystemConfig& a, const SystemConfig& b);
 
 /// A figure's stroke (a motion from rest to rest: a reach with corners, or the random planner's
 /// detour) made C2, as a person's hand path is: the path's corners are found (the configurations

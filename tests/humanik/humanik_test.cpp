@@ -564,6 +564,37 @@ TEST(FigurePlanning, AStraightWayThroughTheTablesEdgeIsBlocked) {
   EXPECT_FALSE(planner::plan3d::straightBlocked(*cell, *world, context, {c, b}));
 }
 
+// Down to the lap under the table's edge as a person lays a hand on the thigh: the straight way
+// catches the fingers on the edge; following the joints, then sliding onto the thigh from behind
+// with the rest's orientation, is free; the joints' own path ends exactly at both ends.
+TEST(FigurePlanning, AHandSlidesOntoTheThighFromBehind) {
+  const auto cell = planner::loadScene(testutil::sourcePath("assets/scenes/human_glasses.yaml"), makeIkSolver);
+  const auto world = cell->buildCollisionWorld();
+  planner::CollisionContext context(world);
+  const planner::SystemConfig rest = cell->initial.config, high = rightHandAboveTheTable(*cell);
+  ASSERT_TRUE(planner::plan3d::straightBlocked(*cell, *world, context, {high, rest}));
+  const auto joints = planner::plan3d::jointPathReach(*cell, high, rest);
+  ASSERT_TRUE(joints);
+  EXPECT_EQ(joints->front().arms[0], high.arms[0]);
+  EXPECT_EQ(joints->back().arms[0], rest.arms[0]);
+  const auto slide = planner::plan3d::slideToRest(*cell, high, rest, 0.15, 0.1, 0.1);
+  ASSERT_TRUE(slide);
+  EXPECT_EQ(slide->front().arms[0], high.arms[0]);
+  EXPECT_EQ(slide->back().arms[0], rest.arms[0]);
+  const auto allowed = cell->handContacts(*world, 0);
+  for (std::size_t i = 1; i < slide->size(); ++i)
+    ASSERT_FALSE(context.checkSegment((*slide)[i - 1], (*slide)[i], 0.01, allowed).collision) << i << " of " << slide->size();
+  // The last centimetres: level, the hand already as it rests.
+  const auto& right = cell->manipulators[0];
+  planner::KinematicData data(*cell->arms[0].model);
+  const Eigen::Isometry3d X_rest = planner::linkPose(*cell->arms[0].model, data, rest.arms[0], right.link);
+  const Eigen::Isometry3d X_near = planner::linkPose(*cell->arms[0].model, data, (*slide)[slide->size() - 4].arms[0], right.link);
+  EXPECT_LT(Eigen::AngleAxisd(X_rest.linear().transpose() * X_near.linear()).angle(), 0.05);
+  const Eigen::Vector3d d = X_rest.translation() - X_near.translation();
+  EXPECT_GT(d.head<2>().norm(), 0.01);  // coming forward
+  EXPECT_LT(std::abs(d.z()), d.head<2>().norm() + 1e-3);  // no steeper than 45 degrees
+}
+
 // A stroke with corners (rising off the lap, then on to the grasp) made C2: both ends kept, the
 // corners' jerk gone, the hand's path no longer; a straight reach has nothing to smooth; where
 // every shortcut is free, the hand goes straight.
