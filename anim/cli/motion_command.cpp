@@ -113,7 +113,7 @@ int runMotion(const Args& args) {
   const auto rows = rowsOf(*cell, path, measures);
   printTable(rows);
   if (!csv.empty()) writeCsv(csv, rows);
-  const auto h = planner::plan3d::summarizeHumanMotion(*cell, path);
+  const auto h = planner::plan3d::summarizeHumanMotion(measures);  // the measures taken above, not again
   std::printf("%s: %d hand motions: %d of %d within %.1f of the straight distance (%d of the %d whose straight "
               "way nothing obstructs), %d with at most one joint reversal, %d within %.0fx the jerk of the minimum-jerk profile along their path, %d within %.0fx that "
               "of a straight reach\n",

@@ -239,9 +239,13 @@ std::vector<StrokeMeasure> measureStrokes(const Workcell& cell, const Manipulati
 }
 
 HumanMotionSummary summarizeHumanMotion(const Workcell& cell, const ManipulationPath& path) {
+  return summarizeHumanMotion(measureStrokes(cell, path));
+}
+
+HumanMotionSummary summarizeHumanMotion(const std::vector<StrokeMeasure>& measures) {
   HumanMotionSummary out;
   std::vector<double> ratios, jerks, path_jerks;
-  for (const StrokeMeasure& m : measureStrokes(cell, path)) {
+  for (const StrokeMeasure& m : measures) {
     const HandMotionMeasure& h = m.hand;
     ++out.motions;
     ratios.push_back(h.ratio());

@@ -122,5 +122,7 @@ struct HumanMotionSummary {
 inline constexpr double kStraightRatio = 1.3;
 inline constexpr double kSmoothJerk = 2.0;
 HumanMotionSummary summarizeHumanMotion(const Workcell& cell, const ManipulationPath& path);
+/// The same summary of measures already taken (measureStrokes).
+HumanMotionSummary summarizeHumanMotion(const std::vector<StrokeMeasure>& measures);
 
 }  // namespace planner::plan3d

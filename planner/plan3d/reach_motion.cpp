@@ -132,10 +132,6 @@ bool endAt(const Workcell& cell, const std::vector<MovingHand>& hands, const Sys
   return true;
 }
 
-}  // namespace
-
-namespace {
-
 // The hands from a to b in n steps, each moving hand's frame at pose(h, s, q) (q: a and b blended
 // at s, the body as it goes), solved by IK tracking from the step before; the fingers open by
 // `open`; a hand still on the seat rides it. Ends at b exactly (endAt); nothing when an IK step
@@ -203,13 +199,14 @@ std::optional<std::vector<SystemConfig>> jointPathReach(const Workcell& cell, co
     for (int j : cell.manipulators[static_cast<std::size_t>(h.m)].joints)
       turn = std::max(turn, std::abs(b.arms[static_cast<std::size_t>(h.arm)][j] - a.arms[static_cast<std::size_t>(h.arm)][j]));
   const int n = std::max(chordSteps(hands, step), static_cast<int>(std::ceil(turn / (2.0 * M_PI / 180))));
+  std::vector<std::optional<KinematicData>> data(cell.arms.size());  // per arm, made once
   return reachAlong(
       cell, hands, a, b, n, 0.1, FingerPhase{0.0, 0.0},
       [&](const MovingHand& h, double, const SystemConfig& q) {
-        const KinematicModel& model = *cell.arms[static_cast<std::size_t>(h.arm)].model;
-        KinematicData data(model);
-        return linkPose(model, data, q.arms[static_cast<std::size_t>(h.arm)],
-                        cell.manipulators[static_cast<std::size_t>(h.m)].link);
+        const auto arm = static_cast<std::size_t>(h.arm);
+        const KinematicModel& model = *cell.arms[arm].model;
+        if (!data[arm]) data[arm].emplace(model);
+        return linkPose(model, *data[arm], q.arms[arm], cell.manipulators[static_cast<std::size_t>(h.m)].link);
       },
       0.5);
 }
@@ -230,9 +227,6 @@ std::optional<SystemConfig> handsAt(const Workcell& cell, const std::vector<Movi
   return q;
 }
 
-}  // namespace
-
-namespace {
 
 // Hand h's pose at its lower end (a's when a_lower, else b's) drawn back level by `back` m
 // towards its arm's first joint (a figure's chair: out from under a table's edge) and raised by
@@ -247,9 +241,6 @@ Eigen::Isometry3d drawnBack(const Workcell& cell, const MovingHand& h, bool a_lo
   return X;
 }
 
-}  // namespace
-
-namespace {
 
 // Per figure arm among `hands`, the joints of its body (chair, trunk, head): neither a hand's
 // arm joints nor its fingers.
@@ -295,9 +286,10 @@ std::optional<std::vector<SystemConfig>> riseAndReach(const Workcell& cell, cons
   const Eigen::Vector3d p1 = (a_lower ? up(*lead) : off(*lead)).translation();
   const Eigen::Vector3d p2 = standoff > 0 ? (a_lower ? off(*lead) : up(*lead)).translation() : p1;
   const double l1 = (p1 - p0).norm(), l2 = (p2 - p1).norm(), total = std::max(1e-9, l1 + l2 + (p3 - p2).norm());
+  const auto bodies = bodyJoints(cell, hands);
   auto bodyAt = [&](double f) {
     SystemConfig q = a_lower ? a : b;  // the lower end's hands: the stop's are solved from them
-    for (const auto& [arm, joints] : bodyJoints(cell, hands))
+    for (const auto& [arm, joints] : bodies)
       for (int j : joints) q.arms[arm][j] = (1 - f) * a.arms[arm][j] + f * b.arms[arm][j];
     return q;
   };
@@ -338,20 +330,28 @@ std::optional<std::vector<SystemConfig>> slideToRest(const Workcell& cell, const
     Eigen::Isometry3d X = a_lower ? h.to : h.from;
     X.translation() -= withdraw * X.linear().col(2);
     return X;
-  }) : std::optional<SystemConfig>(upper);
+  }) : std::optional<SystemConfig>(upper);  // no withdrawal: the joints' path goes to the upper end itself
   if (!near || !clear) return std::nullopt;
   const FingerPhase keep{0.0, 0.0};
-  // Rest, slide, the joints' path, the withdrawal (reversed when a is the upper end).
-  const SystemConfig* stops[] = {&a, a_lower ? &*near : &*clear, a_lower ? &*clear : &*near, &b};
+  // The legs from a: the slide off the rest, the joints' path, the withdrawal (from a upper end:
+  // the withdrawal, the joints' path, the slide onto the rest). No withdrawal, no leg for it.
+  struct Leg {
+    const SystemConfig *from, *to;
+    bool joints;
+  };
+  std::vector<Leg> legs;
+  if (a_lower) {
+    legs = {{&a, &*near, false}, {&*near, &*clear, true}};
+    if (withdraw > 0) legs.push_back({&*clear, &b, false});
+  } else {
+    if (withdraw > 0) legs.push_back({&a, &*clear, false});
+    legs.push_back({&*clear, &*near, true});
+    legs.push_back({&*near, &b, false});
+  }
   std::vector<SystemConfig> way{a};
-  for (int k = 0; k < 3; ++k) {
-    const SystemConfig &from = *stops[k], &to = *stops[k + 1];
-    const bool joints = k == 1;
-    auto leg = joints ? jointPathReach(cell, from, to, step) : straightReach(cell, from, to, 0.0, step, 1e9, keep);
-    if (!leg) {
-      if (movingHands(cell, from, to).empty()) continue;  // a leg of no length (no withdrawal)
-      return std::nullopt;
-    }
+  for (const Leg& l : legs) {
+    auto leg = l.joints ? jointPathReach(cell, *l.from, *l.to, step) : straightReach(cell, *l.from, *l.to, 0.0, step, 1e9, keep);
+    if (!leg) return std::nullopt;
     way.insert(way.end(), leg->begin() + 1, leg->end());
   }
   return way;

@@ -61,17 +61,32 @@ bool nearGimbalLock(const ArmAngles& q) {
 
 // The glasses scene's initial state with the right hand moved from the lap to a point above the
 // table (palm down), the rest as it was.
-planner::SystemConfig rightHandAboveTheTable(const planner::Workcell& cell) {
-  planner::SystemConfig b = cell.initial.config;
+// `base` with the right palm at `xyz`, facing down (the arm solved from base's posture).
+planner::SystemConfig rightHandAt(const planner::Workcell& cell, planner::SystemConfig base, const Eigen::Vector3d& xyz) {
   const auto& right = cell.manipulators[0];
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  T.translation() = Eigen::Vector3d(0.40, -0.15, 0.95);
-  const planner::IkResult r = right.ik->solve(T, 0, b.arms[0]);
+  T.translation() = xyz;
+  const planner::IkResult r = right.ik->solve(T, 0, base.arms[0]);
   EXPECT_TRUE(r.ok()) << r.reason;
-  planner::copyJoints(right.joints, r.q, b.arms[0]);
-  return b;
+  planner::copyJoints(right.joints, r.q, base.arms[0]);
+  return base;
 }
+
+planner::SystemConfig rightHandAboveTheTable(const planner::Workcell& cell) {
+  return rightHandAt(cell, cell.initial.config, Eigen::Vector3d(0.40, -0.15, 0.95));
+}
+
+// The glasses scene with a collision world and a context on it.
+struct GlassesScene {
+  std::shared_ptr<planner::Workcell> cell =
+      planner::loadScene(testutil::sourcePath("assets/scenes/human_glasses.yaml"), makeIkSolver);
+  planner::CollisionWorldPtr world = cell->buildCollisionWorld();
+  planner::CollisionContext context{world};
+  bool blocked(const planner::SystemConfig& a, const planner::SystemConfig& b) {
+    return planner::plan3d::straightBlocked(*cell, *world, context, {a, b});
+  }
+};
 
 }  // namespace
 
@@ -547,32 +562,24 @@ TEST(FigurePlanning, BodyFollowsTheObjectAndTheHandReachesStraight) {
 // point above the table the fingers catch the edge; between two points above the table the way
 // is free.
 TEST(FigurePlanning, AStraightWayThroughTheTablesEdgeIsBlocked) {
-  const auto cell = planner::loadScene(testutil::sourcePath("assets/scenes/human_glasses.yaml"), makeIkSolver);
-  const auto world = cell->buildCollisionWorld();
-  planner::CollisionContext context(world);
-  const planner::SystemConfig a = cell->initial.config, b = rightHandAboveTheTable(*cell);
-  EXPECT_TRUE(planner::plan3d::straightBlocked(*cell, *world, context, {a, b}));
-  planner::SystemConfig c = b;
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  T.translation() = Eigen::Vector3d(0.34, -0.28, 1.0);
-  const auto& right = cell->manipulators[0];
-  const planner::IkResult r = right.ik->solve(T, 0, c.arms[0]);
-  ASSERT_TRUE(r.ok()) << r.reason;
-  planner::copyJoints(right.joints, r.q, c.arms[0]);
-  EXPECT_FALSE(planner::plan3d::straightBlocked(*cell, *world, context, {b, c}));
-  EXPECT_FALSE(planner::plan3d::straightBlocked(*cell, *world, context, {c, b}));
+  GlassesScene scene;
+  const planner::SystemConfig a = scene.cell->initial.config, b = rightHandAboveTheTable(*scene.cell);
+  EXPECT_TRUE(scene.blocked(a, b));
+  const planner::SystemConfig c = rightHandAt(*scene.cell, b, Eigen::Vector3d(0.34, -0.28, 1.0));
+  EXPECT_FALSE(scene.blocked(b, c));
+  EXPECT_FALSE(scene.blocked(c, b));
 }
 
 // Down to the lap under the table's edge as a person lays a hand on the thigh: the straight way
 // catches the fingers on the edge; following the joints, then sliding onto the thigh from behind
 // with the rest's orientation, is free; the joints' own path ends exactly at both ends.
 TEST(FigurePlanning, AHandSlidesOntoTheThighFromBehind) {
-  const auto cell = planner::loadScene(testutil::sourcePath("assets/scenes/human_glasses.yaml"), makeIkSolver);
-  const auto world = cell->buildCollisionWorld();
-  planner::CollisionContext context(world);
+  GlassesScene scene;
+  const auto& cell = scene.cell;
+  const auto& world = scene.world;
+  planner::CollisionContext& context = scene.context;
   const planner::SystemConfig rest = cell->initial.config, high = rightHandAboveTheTable(*cell);
-  ASSERT_TRUE(planner::plan3d::straightBlocked(*cell, *world, context, {high, rest}));
+  ASSERT_TRUE(scene.blocked(high, rest));
   const auto joints = planner::plan3d::jointPathReach(*cell, high, rest);
   ASSERT_TRUE(joints);
   EXPECT_EQ(joints->front().arms[0], high.arms[0]);
