@@ -2,6 +2,7 @@
 
 #include "humanik/posture.hpp"
 #include "humanik/swivel_path.hpp"
+#include "humanik/wrist_path.hpp"
 
 #include <algorithm>
 
@@ -24,6 +25,7 @@ const char* toString(Side side) {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
+constexpr double kSteadyWrist = 0.5 * kDeg;  // rad a wrist joint may step back and still go steadily (IK jitter)
 const char* const kJointSuffix[7] = {"shoulder_flexion", "shoulder_abduction", "shoulder_rotation", "elbow",
                                      "forearm_rotation", "wrist_flexion",      "wrist_deviation"};
 const char* const kJointWords[7] = {"shoulder flexion", "shoulder abduction", "humeral rotation", "elbow flexion",
@@ -665,6 +667,19 @@ bool ArmIk::smoothRedundancy(std::vector<Eigen::VectorXd>& path) const {
   if (!smooth) return false;
   for (std::size_t i = 0; i < path.size(); ++i)
     for (int k = 0; k < 7; ++k) path[i][chain_.q_index[static_cast<std::size_t>(k)]] = (*smooth)[i][k];
+  return true;
+}
+
+bool ArmIk::steadyTurns(std::vector<Eigen::VectorXd>& path) const {
+  std::vector<ArmAngles> q;
+  for (const Eigen::VectorXd& c : path) {
+    if (c.size() != model_->nq()) planner::fail("humanik: a path configuration has ", c.size(), " values, the model ", model_->nq());
+    q.push_back(chain_.anglesOf(c));
+  }
+  const auto steady = steadyWrist(*this, q, kSteadyWrist);
+  if (!steady) return false;
+  for (std::size_t i = 0; i < path.size(); ++i)
+    for (int k = 0; k < 7; ++k) path[i][chain_.q_index[static_cast<std::size_t>(k)]] = (*steady)[i][k];
   return true;
 }
 

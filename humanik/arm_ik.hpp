@@ -132,6 +132,9 @@ class ArmIk : public planner::IkSolver {
   /// A path of configurations with the elbows' swivel re-chosen to move smoothly for the same
   /// hand poses (swivel_path.hpp); the first and last configurations stay as they are.
   bool smoothRedundancy(std::vector<Eigen::VectorXd>& path) const override;
+  /// A free hand's path with every wrist joint that turns back made to go steadily from end to
+  /// end, the palm's path and the elbow's swivel kept (wrist_path.hpp).
+  bool steadyTurns(std::vector<Eigen::VectorXd>& path) const override;
   /// The swivel angle of a posture (elbow on the circle about its own shoulder-wrist line).
   double swivelOf(const ArmAngles& q) const;
 

@@ -63,6 +63,16 @@ class IkSolver {
     return false;
   }
 
+  /// Re-solves the path of a frame that carries nothing (consecutive configurations close, the
+  /// ends kept) so that it turns steadily from the one end's orientation to the other's: a human
+  /// arm's wrist joints going one way each, the frame's positions kept. Returns whether it changed
+  /// the path. The default has no wrist to choose for (a six-joint arm's orientation fixes its
+  /// joints along a path) and returns false.
+  virtual bool steadyTurns(std::vector<Eigen::VectorXd>& path) const {
+    (void)path;
+    return false;
+  }
+
   /// A short name of the method ("planar3", "scara", "spherical-wrist", "ur", "numeric").
   virtual std::string method() const = 0;
 

@@ -454,7 +454,8 @@ std::optional<std::vector<SystemConfig>> PathBuilder::humanReach(const TransitTa
     for (auto& reach : reaches) {
       if (!wayFree(with_fingers, reach, 0.0)) continue;
       if (auto smooth = smoothed(with_fingers, reach)) return smooth;
-      if (auto free = freeMotion(std::move(reach), [&](const auto& w) { return wayFree(with_fingers, w, TransitPlanner::kFineStep); }))
+      if (auto free = freeMotion(std::move(reach), HandTurns::kFree,
+                                 [&](const auto& w) { return wayFree(with_fingers, w, TransitPlanner::kFineStep); }))
         return free;
     }
     return std::nullopt;
@@ -473,16 +474,28 @@ std::optional<std::vector<SystemConfig>> PathBuilder::smoothed(const TransitTask
   auto fine = [&](const std::vector<SystemConfig>& w) { return wayFree(task, w, TransitPlanner::kFineStep); };
   for (double tolerance : kStrokeTolerances)
     if (auto smooth = smoothStroke(*problem_.cell, way, tolerance, coarse))
-      if (auto free = freeMotion(std::move(*smooth), fine)) return free;
+      if (auto free = freeMotion(std::move(*smooth), HandTurns::kFree, fine)) return free;
   return std::nullopt;
 }
 
 // One motion with its figures' elbows moving smoothly (smoothRedundancy) if that is `free`, else
-// as it is if that is; nothing when neither.
+// as it is if that is; nothing when neither. For free hands (kFree) the wrists also turning
+// steadily (steadyTurns) are tried first: all the hands', then each hand's alone.
 std::optional<std::vector<SystemConfig>> PathBuilder::freeMotion(
-    std::vector<SystemConfig> way, const std::function<bool(const std::vector<SystemConfig>&)>& free) {
+    std::vector<SystemConfig> way, HandTurns turns, const std::function<bool(const std::vector<SystemConfig>&)>& free) {
+  const double step = problem_.settings.arm_step;
   std::vector<SystemConfig> relaxed = way;
-  if (smoothRedundancy(*problem_.cell, relaxed, problem_.settings.arm_step) && free(relaxed)) return relaxed;
+  const bool swivelled = !smoothRedundancy(*problem_.cell, relaxed, step).empty();
+  if (turns == HandTurns::kFree) {
+    std::vector<SystemConfig> turned = relaxed;
+    const std::vector<int> changed = steadyTurns(*problem_.cell, turned, step);
+    if (!changed.empty() && free(turned)) return turned;
+    for (std::size_t k = 0; k < changed.size() && changed.size() > 1; ++k) {
+      turned = relaxed;
+      if (!steadyTurns(*problem_.cell, turned, step, {changed[k]}).empty() && free(turned)) return turned;
+    }
+  }
+  if (swivelled && free(relaxed)) return relaxed;
   if (free(way)) return way;
   return std::nullopt;
 }
@@ -491,6 +504,9 @@ std::optional<std::vector<SystemConfig>> PathBuilder::freeMotion(
 // the transit step).
 bool PathBuilder::wayFree(const TransitTask& task, const std::vector<SystemConfig>& way, double step) {
   transit_.bind(task);
+  // The configurations first: a way that collides mostly does at some of them, found at a check each.
+  for (std::size_t i = 1; i < way.size(); ++i)
+    if (!transit_.free(transit_.stacked(way[i].arms))) return false;
   for (std::size_t i = 1; i < way.size(); ++i)
     if (!transit_.motionFree(transit_.stacked(way[i - 1].arms), transit_.stacked(way[i].arms), step)) return false;
   return true;
@@ -756,7 +772,7 @@ std::optional<std::vector<SystemConfig>> PathBuilder::transfer(int g, std::size_
     }
   }
   const GraspAssignment& holding = problem_.grasps.assignments[static_cast<std::size_t>(g)];
-  auto free = freeMotion(std::move(out), [&](const auto& w) { return motionsFree(holding, w); });
+  auto free = freeMotion(std::move(out), HandTurns::kKept, [&](const auto& w) { return motionsFree(holding, w); });
   if (!free) return failure_ = "a transfer motion collides between its configurations", std::nullopt;
   return free;
 }

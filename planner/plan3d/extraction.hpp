@@ -35,6 +35,12 @@ struct ExtractionStats {
   std::size_t candidates_tried = 0;
 };
 
+/// Whether a motion's hands may turn otherwise than they do between its ends (PathBuilder::freeMotion).
+enum class HandTurns {
+  kKept,  ///< no: a hand holds the object
+  kFree,  ///< yes: the hands carry nothing
+};
+
 class PathBuilder {
  public:
   PathBuilder(GraspEvaluator& evaluator, TransitPlanner& transit, const std::vector<ObjectNode>& path, Rng& rng,
@@ -65,7 +71,7 @@ class PathBuilder {
                              const std::vector<int>& grasping);
   std::optional<std::vector<SystemConfig>> smoothed(const TransitTask& task, const std::vector<SystemConfig>& way);
   bool wayFree(const TransitTask& task, const std::vector<SystemConfig>& way, double step);
-  std::optional<std::vector<SystemConfig>> freeMotion(std::vector<SystemConfig> way,
+  std::optional<std::vector<SystemConfig>> freeMotion(std::vector<SystemConfig> way, HandTurns turns,
                                                       const std::function<bool(const std::vector<SystemConfig>&)>& free);
   std::optional<Eigen::VectorXd> retreat(int manipulator, const Eigen::VectorXd& q);
   int transferSteps(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) const;

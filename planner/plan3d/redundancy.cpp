@@ -1,6 +1,8 @@
 #include "planner/plan3d/redundancy.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace planner::plan3d {
 namespace {
@@ -20,21 +22,40 @@ double largestStep(const std::vector<Eigen::VectorXd>& path, const std::vector<i
   return most;
 }
 
-}  // namespace
-
-bool smoothRedundancy(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step) {
-  if (configs.size() < 3) return false;
-  bool changed = false;
-  for (const Manipulator& man : cell.manipulators) {
+// `configs` with each manipulator's arm path (of those in `only`; empty: all) whose joints move
+// re-solved by `resolve`, kept where no joint then steps over max_step; the manipulators changed.
+std::vector<int> resolvePaths(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step,
+                              const std::function<bool(const IkSolver&, std::vector<Eigen::VectorXd>&)>& resolve,
+                              const std::vector<int>& only = {}) {
+  std::vector<int> changed;
+  if (configs.size() < 3) return changed;
+  for (std::size_t m = 0; m < cell.manipulators.size(); ++m) {
+    if (!only.empty() && std::find(only.begin(), only.end(), static_cast<int>(m)) == only.end()) continue;
+    const Manipulator& man = cell.manipulators[m];
     const auto a = static_cast<std::size_t>(man.arm);
     std::vector<Eigen::VectorXd> path;
     for (const SystemConfig& c : configs) path.push_back(c.arms[a]);
-    if (!moves(path, man.joints) || !man.ik->smoothRedundancy(path)) continue;
+    if (!moves(path, man.joints) || !resolve(*man.ik, path)) continue;
     if (largestStep(path, man.joints) > max_step) continue;
     for (std::size_t i = 0; i < configs.size(); ++i) configs[i].arms[a] = path[i];
-    changed = true;
+    changed.push_back(static_cast<int>(m));
   }
   return changed;
+}
+
+}  // namespace
+
+std::vector<int> smoothRedundancy(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step) {
+  return resolvePaths(cell, configs, max_step, [](const IkSolver& ik, std::vector<Eigen::VectorXd>& path) {
+    return ik.smoothRedundancy(path);
+  });
+}
+
+std::vector<int> steadyTurns(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step,
+                             const std::vector<int>& only) {
+  return resolvePaths(
+      cell, configs, max_step, [](const IkSolver& ik, std::vector<Eigen::VectorXd>& path) { return ik.steadyTurns(path); },
+      only);
 }
 
 }  // namespace planner::plan3d

@@ -1,7 +1,8 @@
 #pragma once
 // The arms' redundancy chosen along a whole motion (IkSolver::smoothRedundancy): a person's
 // elbows moving smoothly ahead of their joint limits instead of lurching where a limit starts
-// to bind (humanik/swivel_path.hpp). The hands' paths stay as they are.
+// to bind (humanik/swivel_path.hpp), and a free hand's wrist turning one way on its way
+// (humanik/wrist_path.hpp). The hands' paths stay as they are (but for a free hand's turns).
 
 #include <vector>
 
@@ -12,8 +13,13 @@ namespace planner::plan3d {
 
 /// `configs` (one motion, its ends kept) with every manipulator whose joints move along it
 /// re-solved by its IK's smoothRedundancy; a manipulator's change is kept only when no joint
-/// then steps more than `max_step` between consecutive configurations. Returns whether anything
+/// then steps more than `max_step` between consecutive configurations. Returns the manipulators
 /// changed. The caller checks the new motion for collisions.
-bool smoothRedundancy(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step);
+std::vector<int> smoothRedundancy(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step);
+
+/// The same with the IK's steadyTurns, for the manipulators in `only` (empty: all): free hands
+/// turning steadily on their way.
+std::vector<int> steadyTurns(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step,
+                             const std::vector<int>& only = {});
 
 }  // namespace planner::plan3d

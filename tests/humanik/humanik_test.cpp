@@ -14,6 +14,7 @@
 #include "planner/scene/scene_io.hpp"
 #include "planner/validate/validator.hpp"
 #include "humanik/reach.hpp"
+#include "humanik/wrist_path.hpp"
 #include "planner/collision/collision_world.hpp"
 #include "planner/core/random.hpp"
 #include "planner/dynamics/dynamics.hpp"
@@ -765,6 +766,22 @@ TEST(FigurePlanning, PersonAndRobotCarryTheChessBox) {
   EXPECT_LT(curl(first.configs[static_cast<std::size_t>(first.rests.back())]), 1e-9);
   EXPECT_LT(curl(last.configs[static_cast<std::size_t>(last.rests.front())]), 1e-9);
   EXPECT_GT(curl(last.configs.back()), 0.1);
+  // Going to the box over the table's edge and back, each free hand's wrist joints turn one way
+  // (at most one reversal; wrist_path.hpp). Before the wrists were made steady, both hands' wrist
+  // deviation turned back twice both ways, and the left wrist's flexion on the way back.
+  for (const auto& s : r.path.segments) {
+    if (s.kind != planner::PathSegment::Kind::Transit) continue;
+    for (const auto& stroke : planner::plan3d::strokesOf(s))
+      for (const auto& man : cell->manipulators) {
+        const auto* ik = dynamic_cast<const ArmIk*>(man.ik.get());
+        if (!ik) continue;
+        for (int k = humanik::kFirstWristJoint; k < 7; ++k) {
+          std::vector<double> v;
+          for (const auto& q : stroke) v.push_back(q.arms[static_cast<std::size_t>(man.arm)][ik->chain().q_index[static_cast<std::size_t>(k)]]);
+          EXPECT_LE(planner::plan3d::jointReversals(v), 1) << man.name << " wrist joint " << k << " in a stroke of " << stroke.size();
+        }
+      }
+  }
 }
 
 // The robot hands the parcel to the person: the robot carries it first, a person's hand last, and
