@@ -3,6 +3,7 @@
 // figure, random postures, straight hand motions tracked by the IK, and what the tests count.
 
 #include <algorithm>
+#include <functional>
 #include <vector>
 
 #include "humanik/arm_ik.hpp"
@@ -60,5 +61,38 @@ inline int reversals(const std::vector<ArmAngles>& path) {
   return most;
 }
 
+
+// Paths of the whole figure model (every joint but the arm's at 0.05) along random straight hand
+// motions, each re-solved by `resolve` (a solver's smoothRedundancy or steadyTurns): where it
+// changes a path, only the arm's seven joints change; where it does not, the path is left
+// exactly as it was. Returns how many paths it changed.
+inline int resolvedInTheArmOnly(const humanik::ArmIk& ik, planner::Rng& rng,
+                                const std::function<bool(std::vector<Eigen::VectorXd>&)>& resolve) {
+  const auto& model = ik.model();
+  int changed = 0;
+  for (int t = 0; t < testutil::cases(30); ++t) {
+    const auto arm = trackedLine(ik, randomArm(ik.chain(), rng), randomArm(ik.chain(), rng), 60);
+    if (arm.empty()) continue;
+    std::vector<Eigen::VectorXd> path;
+    for (const auto& a : arm) {
+      Eigen::VectorXd q = Eigen::VectorXd::Constant(model.nq(), 0.05);
+      for (int k = 0; k < 7; ++k) q[ik.chain().q_index[static_cast<std::size_t>(k)]] = a[k];
+      path.push_back(q);
+    }
+    const auto before = path;
+    if (!resolve(path)) {
+      EXPECT_EQ(path, before);
+      continue;
+    }
+    ++changed;
+    const std::vector<int> moved = ik.movedJoints();
+    for (std::size_t i = 0; i < path.size(); ++i)
+      for (int j = 0; j < model.nq(); ++j)
+        if (std::find(moved.begin(), moved.end(), j) == moved.end()) {
+          EXPECT_EQ(path[i][j], before[i][j]);
+        }
+  }
+  return changed;
+}
 
 }  // namespace armpaths

@@ -66,33 +66,9 @@ TEST(SwivelPath, KeepsTheHandsAndTheEndsAndStepsLessThanTracking) {
 // Through the planner's interface: a figure's arm path changes only in that arm's seven joints,
 // and a path it does not change is left exactly as it was.
 TEST(SwivelPath, SmoothRedundancyChangesOnlyTheArmsJoints) {
-  const auto model = seatedFigure();
-  const humanik::ArmIk ik(model, "right_palm");
+  const humanik::ArmIk ik(seatedFigure(), "right_palm");
   planner::Rng rng(testutil::seed(5));
-  int changed = 0;
-  for (int t = 0; t < testutil::cases(30); ++t) {
-    const auto arm = trackedLine(ik, randomArm(ik.chain(), rng), randomArm(ik.chain(), rng), 60);
-    if (arm.empty()) continue;
-    std::vector<Eigen::VectorXd> path;
-    for (const auto& a : arm) {
-      Eigen::VectorXd q = Eigen::VectorXd::Constant(model->nq(), 0.05);
-      for (int k = 0; k < 7; ++k) q[ik.chain().q_index[static_cast<std::size_t>(k)]] = a[k];
-      path.push_back(q);
-    }
-    const auto before = path;
-    if (!ik.smoothRedundancy(path)) {
-      EXPECT_EQ(path, before);
-      continue;
-    }
-    ++changed;
-    const std::vector<int> moved = ik.movedJoints();
-    for (std::size_t i = 0; i < path.size(); ++i)
-      for (int j = 0; j < model->nq(); ++j)
-        if (std::find(moved.begin(), moved.end(), j) == moved.end()) {
-          EXPECT_EQ(path[i][j], before[i][j]);
-        }
-  }
-  EXPECT_GT(changed, 3);
+  EXPECT_GT(armpaths::resolvedInTheArmOnly(ik, rng, [&](std::vector<Eigen::VectorXd>& path) { return ik.smoothRedundancy(path); }), 3);
 }
 
 // Reversals are counted with hysteresis: a wiggle smaller than kReversal, or a small step back

@@ -102,31 +102,7 @@ TEST(WristPath, LeavesAHandAtRestAndASteadyWristAlone) {
 
 // Through the planner's interface: only the arm's seven joints change.
 TEST(WristPath, SteadyTurnsChangesOnlyTheArmsJoints) {
-  const auto model = seatedFigure();
-  const humanik::ArmIk ik(model, "left_palm");
+  const humanik::ArmIk ik(seatedFigure(), "left_palm");
   planner::Rng rng(testutil::seed(8));
-  int changed = 0;
-  for (int t = 0; t < testutil::cases(30); ++t) {
-    const auto arm = trackedLine(ik, randomArm(ik.chain(), rng), randomArm(ik.chain(), rng), 60);
-    if (arm.empty()) continue;
-    std::vector<Eigen::VectorXd> path;
-    for (const auto& a : arm) {
-      Eigen::VectorXd q = Eigen::VectorXd::Constant(model->nq(), 0.05);
-      for (int k = 0; k < 7; ++k) q[ik.chain().q_index[static_cast<std::size_t>(k)]] = a[k];
-      path.push_back(q);
-    }
-    const auto before = path;
-    if (!ik.steadyTurns(path)) {
-      EXPECT_EQ(path, before);
-      continue;
-    }
-    ++changed;
-    const std::vector<int> moved = ik.movedJoints();
-    for (std::size_t i = 0; i < path.size(); ++i)
-      for (int j = 0; j < model->nq(); ++j)
-        if (std::find(moved.begin(), moved.end(), j) == moved.end()) {
-          EXPECT_EQ(path[i][j], before[i][j]);
-        }
-  }
-  EXPECT_GT(changed, 3);
+  EXPECT_GT(armpaths::resolvedInTheArmOnly(ik, rng, [&](std::vector<Eigen::VectorXd>& path) { return ik.steadyTurns(path); }), 3);
 }
