@@ -694,9 +694,9 @@ std::vector<std::vector<SystemConfig>> humanReaches(const Workcell& cell, const 
 std::vector<std::vector<SystemConfig>> restReaches(const Workcell& cell, const SystemConfig& a, const SystemConfig& b) {
   std::vector<std::vector<SystemConfig>> out;
   if (auto r = jointPathReach(cell, a, b)) out.push_back(std::move(*r));
-  for (double back : {0.1, 0.15})
-    for (double rise : {0.1, 0.15})
-      for (double withdraw : {0.0, 0.1})
+  for (double back : {0.0, 0.05, 0.1, 0.15})
+    for (double rise : {0.0, 0.05, 0.1, 0.15})
+      for (double withdraw : {0.0, 0.05, 0.1})
         if (auto r = slideToRest(cell, a, b, back, rise, withdraw)) out.push_back(std::move(*r));
   return shortestFirst(cell, a, b, std::move(out));
 }

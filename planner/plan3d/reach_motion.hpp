@@ -109,9 +109,9 @@ inline constexpr ViaOffset kViaOffsets[] = {{0.0, 0.15, 0.0}, {0.1, 0.15, 0.0}, 
 std::vector<std::vector<SystemConfig>> humanReaches(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
                                                     ReachEnds ends = {});
 /// What the planner tries when none of humanReaches is free, before the random planner, shortest
-/// first: the joints' own path (jointPathReach), and sliding to or from rest (slideToRest: 0.1 and
-/// 0.15 m back, 0.1 and 0.15 m up, withdrawn 0 or 0.1 m at the other end). Tried last because
-/// their hand paths curve more than the reaches above.
+/// first: the joints' own path (jointPathReach), and sliding to or from rest (slideToRest: 0 to
+/// 0.15 m back and 0 to 0.15 m up by 0.05 m, withdrawn 0, 0.05 or 0.1 m at the other end). Tried
+/// last because their hand paths curve more than the reaches above.
 std::vector<std::vector<SystemConfig>> restReaches(const Workcell& cell, const SystemConfig& a, const SystemConfig& b);
 
 /// A figure's stroke (a motion from rest to rest: a reach with corners, or the random planner's
