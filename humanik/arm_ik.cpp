@@ -655,31 +655,34 @@ IkResult ArmIk::track(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q_pr
   return run(X_BT, q_prev, &q_prev);
 }
 
-bool ArmIk::smoothRedundancy(std::vector<Eigen::VectorXd>& path) const {
+std::vector<ArmAngles> ArmIk::anglesAlong(const std::vector<Eigen::VectorXd>& path) const {
   std::vector<ArmAngles> q;
-  std::vector<Eigen::Isometry3d> X_SH;
   for (const Eigen::VectorXd& c : path) {
     if (c.size() != model_->nq()) planner::fail("humanik: a path configuration has ", c.size(), " values, the model ", model_->nq());
     q.push_back(chain_.anglesOf(c));
-    X_SH.push_back(chain_.handPose(q.back()));
   }
+  return q;
+}
+
+void ArmIk::setAngles(const std::vector<ArmAngles>& q, std::vector<Eigen::VectorXd>& path) const {
+  for (std::size_t i = 0; i < path.size(); ++i)
+    for (int k = 0; k < 7; ++k) path[i][chain_.q_index[static_cast<std::size_t>(k)]] = q[i][k];
+}
+
+bool ArmIk::smoothRedundancy(std::vector<Eigen::VectorXd>& path) const {
+  const std::vector<ArmAngles> q = anglesAlong(path);
+  std::vector<Eigen::Isometry3d> X_SH;
+  for (const ArmAngles& a : q) X_SH.push_back(chain_.handPose(a));
   const auto smooth = smoothSwivelPath(*this, X_SH, q);
   if (!smooth) return false;
-  for (std::size_t i = 0; i < path.size(); ++i)
-    for (int k = 0; k < 7; ++k) path[i][chain_.q_index[static_cast<std::size_t>(k)]] = (*smooth)[i][k];
+  setAngles(*smooth, path);
   return true;
 }
 
 bool ArmIk::steadyTurns(std::vector<Eigen::VectorXd>& path) const {
-  std::vector<ArmAngles> q;
-  for (const Eigen::VectorXd& c : path) {
-    if (c.size() != model_->nq()) planner::fail("humanik: a path configuration has ", c.size(), " values, the model ", model_->nq());
-    q.push_back(chain_.anglesOf(c));
-  }
-  const auto steady = steadyWrist(*this, q, kSteadyWrist);
+  const auto steady = steadyWrist(*this, anglesAlong(path), kSteadyWrist);
   if (!steady) return false;
-  for (std::size_t i = 0; i < path.size(); ++i)
-    for (int k = 0; k < 7; ++k) path[i][chain_.q_index[static_cast<std::size_t>(k)]] = (*steady)[i][k];
+  setAngles(*steady, path);
   return true;
 }
 

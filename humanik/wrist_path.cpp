@@ -80,13 +80,11 @@ std::vector<double> nearestSteady(const std::vector<double>& values) {
 bool steady(const std::vector<double>& values, double tolerance) {
   if (values.size() < 3) return true;
   const double way = values.back() - values.front();
+  if (std::abs(way) <= tolerance)  // no way to go: it stays near the first
+    return std::all_of(values.begin(), values.end(), [&](double v) { return std::abs(v - values.front()) <= tolerance; });
   const double sign = way > 0 ? 1.0 : -1.0;
   double reached = values.front();  // the furthest along the way so far
   for (double v : values) {
-    if (std::abs(way) <= tolerance) {
-      if (std::abs(v - values.front()) > tolerance) return false;
-      continue;
-    }
     if (sign * (reached - v) > tolerance) return false;
     if (sign * (v - reached) > 0) reached = v;
   }

@@ -491,8 +491,12 @@ std::optional<std::vector<SystemConfig>> PathBuilder::freeMotion(
     const std::vector<int> changed = steadyTurns(*problem_.cell, turned, step);
     if (!changed.empty() && free(turned)) return turned;
     for (std::size_t k = 0; k < changed.size() && changed.size() > 1; ++k) {
-      turned = relaxed;
-      if (!steadyTurns(*problem_.cell, turned, step, {changed[k]}).empty() && free(turned)) return turned;
+      // One hand's steady wrist alone: its joints from `turned`, the others' as relaxed.
+      const Manipulator& man = problem_.cell->manipulator(changed[k]);
+      std::vector<SystemConfig> alone = relaxed;
+      for (std::size_t i = 0; i < alone.size(); ++i)
+        copyJoints(man.joints, turned[i].arms[static_cast<std::size_t>(man.arm)], alone[i].arms[static_cast<std::size_t>(man.arm)]);
+      if (free(alone)) return alone;
     }
   }
   if (swivelled && free(relaxed)) return relaxed;
@@ -504,11 +508,12 @@ std::optional<std::vector<SystemConfig>> PathBuilder::freeMotion(
 // the transit step).
 bool PathBuilder::wayFree(const TransitTask& task, const std::vector<SystemConfig>& way, double step) {
   transit_.bind(task);
-  // The configurations first: a way that collides mostly does at some of them, found at a check each.
+  // The configurations first (a way that collides mostly does at some of them, found at a check
+  // each), then what lies between them.
   for (std::size_t i = 1; i < way.size(); ++i)
     if (!transit_.free(transit_.stacked(way[i].arms))) return false;
   for (std::size_t i = 1; i < way.size(); ++i)
-    if (!transit_.motionFree(transit_.stacked(way[i - 1].arms), transit_.stacked(way[i].arms), step)) return false;
+    if (!transit_.innerFree(transit_.stacked(way[i - 1].arms), transit_.stacked(way[i].arms), step)) return false;
   return true;
 }
 

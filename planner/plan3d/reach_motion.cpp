@@ -227,7 +227,6 @@ std::optional<SystemConfig> handsAt(const Workcell& cell, const std::vector<Movi
   return q;
 }
 
-
 // Hand h's pose at its lower end (a's when a_lower, else b's) drawn back level by `back` m
 // towards its arm's first joint (a figure's chair: out from under a table's edge) and raised by
 // `rise`, the lower end's orientation kept.
@@ -241,6 +240,13 @@ Eigen::Isometry3d drawnBack(const Workcell& cell, const MovingHand& h, bool a_lo
   return X;
 }
 
+// Hand h's pose at its upper end (b's when a_lower, else a's) withdrawn `distance` m along its
+// frame's -z (the way a grasp is approached, away from what the hand holds or will hold).
+Eigen::Isometry3d withdrawn(const MovingHand& h, bool a_lower, double distance) {
+  Eigen::Isometry3d X = a_lower ? h.to : h.from;
+  X.translation() -= distance * X.linear().col(2);
+  return X;
+}
 
 // Per figure arm among `hands`, the joints of its body (chair, trunk, head): neither a hand's
 // arm joints nor its fingers.
@@ -274,12 +280,7 @@ std::optional<std::vector<SystemConfig>> riseAndReach(const Workcell& cell, cons
   const bool a_lower = lead->from.translation().z() <= lead->to.translation().z();
   // Up, and back towards the arm's first joint (the shoulder: out from under a table's edge).
   auto up = [&](const MovingHand& h) { return drawnBack(cell, h, a_lower, a_lower ? a : b, kRiseBack, rise); };
-  // The upper end drawn back along its frame's -z (the way a grasp is approached).
-  auto off = [&](const MovingHand& h) {
-    Eigen::Isometry3d X = a_lower ? h.to : h.from;
-    X.translation() -= standoff * X.linear().col(2);
-    return X;
-  };
+  auto off = [&](const MovingHand& h) { return withdrawn(h, a_lower, standoff); };
   // The body (chair, trunk, head) moves in proportion to the leading hand's path over the whole
   // reach, not leg by leg: the stops' bodies are a and b blended by how far along it they lie.
   const Eigen::Vector3d p0 = lead->from.translation(), p3 = lead->to.translation();
@@ -325,12 +326,8 @@ std::optional<std::vector<SystemConfig>> slideToRest(const Workcell& cell, const
   const auto near = handsAt(cell, hands, lower, [&](const MovingHand& h) {
     return drawnBack(cell, h, a_lower, lower, back, rise);
   });
-  // The upper end drawn back along its frame's -z (away from what the hand holds or will hold).
-  const auto clear = withdraw > 0 ? handsAt(cell, hands, upper, [&](const MovingHand& h) {
-    Eigen::Isometry3d X = a_lower ? h.to : h.from;
-    X.translation() -= withdraw * X.linear().col(2);
-    return X;
-  }) : std::optional<SystemConfig>(upper);  // no withdrawal: the joints' path goes to the upper end itself
+  const auto clear = withdraw > 0 ? handsAt(cell, hands, upper, [&](const MovingHand& h) { return withdrawn(h, a_lower, withdraw); })
+                                  : std::optional<SystemConfig>(upper);  // no withdrawal: the joints' path goes to the upper end itself
   if (!near || !clear) return std::nullopt;
   const FingerPhase keep{0.0, 0.0};
   // The legs from a: the slide off the rest, the joints' path, the withdrawal (from a upper end:
@@ -362,7 +359,6 @@ TurnPhase turnPhase(ReachEnds ends) {
   if (ends.from_grasp && !ends.to_grasp) return {0.4, 1.0};  // clear of what it let go before it turns
   return {0.2, 0.8};
 }
-
 
 namespace {
 

@@ -1,6 +1,5 @@
 #include "planner/plan3d/redundancy.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -22,15 +21,13 @@ double largestStep(const std::vector<Eigen::VectorXd>& path, const std::vector<i
   return most;
 }
 
-// `configs` with each manipulator's arm path (of those in `only`; empty: all) whose joints move
-// re-solved by `resolve`, kept where no joint then steps over max_step; the manipulators changed.
+// `configs` with each manipulator's arm path whose joints move re-solved by `resolve`, kept where
+// no joint then steps over max_step; the manipulators changed.
 std::vector<int> resolvePaths(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step,
-                              const std::function<bool(const IkSolver&, std::vector<Eigen::VectorXd>&)>& resolve,
-                              const std::vector<int>& only = {}) {
+                              const std::function<bool(const IkSolver&, std::vector<Eigen::VectorXd>&)>& resolve) {
   std::vector<int> changed;
   if (configs.size() < 3) return changed;
   for (std::size_t m = 0; m < cell.manipulators.size(); ++m) {
-    if (!only.empty() && std::find(only.begin(), only.end(), static_cast<int>(m)) == only.end()) continue;
     const Manipulator& man = cell.manipulators[m];
     const auto a = static_cast<std::size_t>(man.arm);
     std::vector<Eigen::VectorXd> path;
@@ -51,11 +48,9 @@ std::vector<int> smoothRedundancy(const Workcell& cell, std::vector<SystemConfig
   });
 }
 
-std::vector<int> steadyTurns(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step,
-                             const std::vector<int>& only) {
-  return resolvePaths(
-      cell, configs, max_step, [](const IkSolver& ik, std::vector<Eigen::VectorXd>& path) { return ik.steadyTurns(path); },
-      only);
+std::vector<int> steadyTurns(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step) {
+  return resolvePaths(cell, configs, max_step,
+                      [](const IkSolver& ik, std::vector<Eigen::VectorXd>& path) { return ik.steadyTurns(path); });
 }
 
 }  // namespace planner::plan3d

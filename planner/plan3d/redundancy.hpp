@@ -17,9 +17,8 @@ namespace planner::plan3d {
 /// changed. The caller checks the new motion for collisions.
 std::vector<int> smoothRedundancy(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step);
 
-/// The same with the IK's steadyTurns, for the manipulators in `only` (empty: all): free hands
-/// turning steadily on their way.
-std::vector<int> steadyTurns(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step,
-                             const std::vector<int>& only = {});
+/// The same with the IK's steadyTurns: free hands turning steadily on their way. Each
+/// manipulator's change touches its own joints only, so any of them can be taken alone.
+std::vector<int> steadyTurns(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step);
 
 }  // namespace planner::plan3d

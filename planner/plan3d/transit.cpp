@@ -151,6 +151,10 @@ bool TransitPlanner::partFree(bool still) {
 }
 
 bool TransitPlanner::motionFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double step) {
+  return innerFree(a, b, step) && free(b);
+}
+
+bool TransitPlanner::innerFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double step) {
   ++stats_.edge_checks;
   const double length = (b - a).cwiseAbs().maxCoeff();
   if (step <= 0) step = problem_.settings.transit_step;
@@ -159,7 +163,7 @@ bool TransitPlanner::motionFree(const Eigen::VectorXd& a, const Eigen::VectorXd&
   for (int stride = 1 << static_cast<int>(std::ceil(std::log2(steps))); stride >= 1; stride /= 2)
     for (int k = stride; k < steps; k += 2 * stride)
       if (!free(a + (b - a) * (static_cast<double>(k) / steps))) return false;
-  return free(b);
+  return true;
 }
 
 bool TransitPlanner::fineFree(const std::vector<Eigen::VectorXd>& path) {

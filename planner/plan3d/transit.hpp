@@ -54,6 +54,9 @@ class TransitPlanner {
   /// Whether the straight motion a -> b is free, checked every `step` of joint motion (<= 0: the
   /// problem's transit step).
   bool motionFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double step = 0);
+  /// The same without b itself: the samples strictly between a and b (a caller that checked the
+  /// configurations of a path already).
+  bool innerFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double step = 0);
   /// Every motion of a finished path is checked again at this step (rad), a fifth of the
   /// validator's: sampled checks miss grazes narrower than their step, and the validator samples
   /// other points (a timed transit is written at its spline's knots).

@@ -51,16 +51,18 @@ inline double largestStep(const std::vector<ArmAngles>& path) {
   return most;
 }
 
-inline int reversals(const std::vector<ArmAngles>& path) {
-  int most = 0;
-  for (int k = 0; k < 7; ++k) {
-    std::vector<double> v;
-    for (const auto& q : path) v.push_back(q[k]);
-    most = std::max(most, planner::plan3d::jointReversals(v));
-  }
-  return most;
+// Joint k's values along a path of postures.
+inline std::vector<double> jointValues(const std::vector<ArmAngles>& path, int k) {
+  std::vector<double> v;
+  for (const auto& q : path) v.push_back(q[k]);
+  return v;
 }
 
+inline int reversals(const std::vector<ArmAngles>& path) {
+  int most = 0;
+  for (int k = 0; k < 7; ++k) most = std::max(most, planner::plan3d::jointReversals(jointValues(path, k)));
+  return most;
+}
 
 // Paths of the whole figure model (every joint but the arm's at 0.05) along random straight hand
 // motions, each re-solved by `resolve` (a solver's smoothRedundancy or steadyTurns): where it

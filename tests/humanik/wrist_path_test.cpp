@@ -14,21 +14,16 @@
 namespace {
 
 using humanik::ArmAngles;
+using armpaths::jointValues;
 using armpaths::randomArm;
 using armpaths::seatedFigure;
 using armpaths::trackedLine;
 
 constexpr double kTolerance = 0.5 * M_PI / 180;
 
-std::vector<double> joint(const std::vector<ArmAngles>& path, int k) {
-  std::vector<double> v;
-  for (const auto& q : path) v.push_back(q[k]);
-  return v;
-}
-
 int wristReversals(const std::vector<ArmAngles>& path) {
   int n = 0;
-  for (int k = humanik::kFirstWristJoint; k < 7; ++k) n += planner::plan3d::jointReversals(joint(path, k));
+  for (int k = humanik::kFirstWristJoint; k < 7; ++k) n += planner::plan3d::jointReversals(jointValues(path, k));
   return n;
 }
 
@@ -69,7 +64,7 @@ TEST(WristPath, KeepsThePalmAndTheEndsAndTurnsTheWristOneWay) {
         EXPECT_TRUE(ik.chain().withinLimits((*s)[i], 1e-9));
       }
       for (int k = humanik::kFirstWristJoint; k < 7; ++k)
-        EXPECT_TRUE(humanik::steady(joint(*s, k), kTolerance)) << frame << " trial " << t << " joint " << k;
+        EXPECT_TRUE(humanik::steady(jointValues(*s, k), kTolerance)) << frame << " trial " << t << " joint " << k;
       reversals += wristReversals(path);
       reversals_after += wristReversals(*s);
     }
