@@ -1,5 +1,6 @@
 #include "humanik/arm_ik.hpp"
 
+#include "humanik/hand.hpp"
 #include "humanik/posture.hpp"
 #include "humanik/swivel_path.hpp"
 #include "humanik/wrist_path.hpp"
@@ -684,6 +685,13 @@ bool ArmIk::steadyTurns(std::vector<Eigen::VectorXd>& path) const {
   if (!steady) return false;
   setAngles(*steady, path);
   return true;
+}
+
+std::optional<Eigen::VectorXd> ArmIk::closeFingers(const Eigen::VectorXd& q, const std::string& hand,
+                                                   const std::vector<planner::PlacedShape>& object,
+                                                   const Eigen::Isometry3d& X_BO) const {
+  if (hand.empty()) return std::nullopt;
+  return closeHand(modelPtr(), q, side(), graspClassFromString(hand), object, X_BO).q;
 }
 
 planner::BodyPosturePtr ArmIk::bodyPosture() const {

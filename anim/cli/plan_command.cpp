@@ -70,6 +70,12 @@ void printSummary(const std::string& scene, const planner::PlanResult& r, const 
       "checks %.0f, transit tasks %.0f (%.0f failed)\n",
       stat("seconds_potential"), stat("seconds_object_path"), stat("seconds_manipulation_path"), stat("ik_calls"),
       stat("collision_checks"), stat("transit_tasks"), stat("transit_failures"));
+  // A person's fingers over their holds (planner/plan3d/hand_closing.hpp).
+  if (const int holds = static_cast<int>(stat("hand_holds")))
+    std::printf("fingers: %d holds: %d closed onto the object, %d partly (where closed they would collide), %d left as "
+                "planned; %.0f finger checks in %.3f s\n",
+                holds, static_cast<int>(stat("hands_closed")), static_cast<int>(stat("hands_partly_closed")),
+                static_cast<int>(stat("hands_left_open")), stat("finger_checks"), stat("seconds_hand_closing"));
 }
 
 // The figure's hand motions (human_motion.hpp), for plans with a person in them.

@@ -171,6 +171,18 @@ std::optional<int> parseRenderOptions(const Args& args, RenderCli& o) {
   return table.parse(args);
 }
 
+// The camera: the command line over the scene's view: section over the defaults.
+render::CameraSpec cameraSpec(const RenderCli& o, const render::ViewSettings& view) {
+  render::CameraSpec spec = o.camera_text ? render::CameraSpec::parse(*o.camera_text) : render::cameraOf(view);
+  if (view.fov) spec.fov = *view.fov;
+  if (o.fov) spec.fov = *o.fov;
+  if (o.eye) {
+    spec.eye = o.eye;
+    spec.target = o.target;
+  }
+  return spec;
+}
+
 // --path: a saved manipulation path as a video or a contact sheet.
 int renderSavedPath(RenderCli& o) {
   if (o.output.empty()) return usage("expected -o OUT.mp4 or -o OUT.png");
@@ -194,6 +206,7 @@ int renderSavedPath(RenderCli& o) {
   ro.caption = o.caption_given ? o.caption : cell->name;
   ro.shown = o.shown;
   ro.view = render::readViewSettings(doc);
+  if (o.camera_text || o.eye || o.fov) ro.camera = cameraSpec(o, ro.view);
   playPath(*cell, path, o.output, ro, o.quiet);
   return 0;
 }
@@ -217,17 +230,6 @@ std::optional<int> checkSceneOutput(RenderCli& o) {
   return std::nullopt;
 }
 
-// The camera: the command line over the scene's view: section over the defaults.
-render::CameraSpec cameraSpec(const RenderCli& o, const render::ViewSettings& view) {
-  render::CameraSpec spec = o.camera_text ? render::CameraSpec::parse(*o.camera_text) : render::cameraOf(view);
-  if (view.fov) spec.fov = *view.fov;
-  if (o.fov) spec.fov = *o.fov;
-  if (o.eye) {
-    spec.eye = o.eye;
-    spec.target = o.target;
-  }
-  return spec;
-}
 
 // A scene's state drawn once, ready for stills, sheets and orbit videos.
 struct SceneShot {

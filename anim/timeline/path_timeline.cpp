@@ -5,6 +5,7 @@
 
 #include "planner/core/error.hpp"
 #include "planner/plan3d/human_motion.hpp"
+#include "planner/plan3d/reach_motion.hpp"
 #include "planner/timing/minimum_jerk.hpp"
 
 namespace taskanim::timeline {
@@ -51,15 +52,31 @@ void retimeMinimumJerk(std::vector<double>& times, std::size_t from, const plann
   }
 }
 
+// Per arm, per joint, the playback speed: `speeds.joint`, or for a person's fingers (given the
+// cell) `speeds.fingers`.
+std::vector<Eigen::VectorXd> jointSpeeds(const planner::SystemConfig& shape, const PlaybackSpeeds& speeds,
+                                         const planner::Workcell* cell) {
+  std::vector<Eigen::VectorXd> out;
+  for (const auto& q : shape.arms) out.push_back(Eigen::VectorXd::Constant(q.size(), speeds.joint));
+  if (!cell || cell->arms.size() != out.size()) return out;
+  for (const auto& man : cell->manipulators)
+    if (cell->arms[static_cast<std::size_t>(man.arm)].posture)
+      for (int j : planner::plan3d::fingerJoints(*cell, man))
+        if (j < out[static_cast<std::size_t>(man.arm)].size()) out[static_cast<std::size_t>(man.arm)][j] = speeds.fingers;
+  return out;
+}
+
 }  // namespace
 
 PathTimeline::PathTimeline(const planner::ManipulationPath& path, const PlaybackSpeeds& speeds,
                            const planner::Workcell* cell)
     : path_(path) {
-  if (path.segments.empty()) planner::fail("a manipulation path without segments cannot be played");
+  if (path.segments.empty() || path.segments.front().configs.empty())
+    planner::fail("a manipulation path without segments or configurations cannot be played");
   bool timed = true;
   for (const auto& seg : path.segments) timed = timed && seg.times.size() == seg.configs.size();
   double t = 0, hold = 0;
+  const std::vector<Eigen::VectorXd> joint_speed = jointSpeeds(path.segments.front().configs.front(), speeds, cell);
   for (std::size_t si = 0; si < path.segments.size(); ++si) {
     const auto& seg = path.segments[si];
     if (si > 0) t += speeds.hold, hold += speeds.hold;
@@ -74,7 +91,7 @@ PathTimeline::PathTimeline(const planner::ManipulationPath& path, const Playback
         const planner::SystemConfig& b = seg.configs[ci];
         double dt = 0;
         for (std::size_t k = 0; k < a.arms.size(); ++k)
-          dt = std::max(dt, (b.arms[k] - a.arms[k]).cwiseAbs().maxCoeff() / speeds.joint);
+          dt = std::max(dt, (b.arms[k] - a.arms[k]).cwiseAbs().cwiseQuotient(joint_speed[k]).maxCoeff());
         dt = std::max(dt, (b.object.translation() - a.object.translation()).norm() / speeds.translate);
         dt = std::max(dt, Eigen::AngleAxisd(a.object.linear().transpose() * b.object.linear()).angle() / speeds.rotate);
         t += dt;

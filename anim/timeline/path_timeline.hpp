@@ -24,6 +24,9 @@ struct PlaybackSpeeds {
   double hold = 0.4;       ///< s at every grasp and ungrasp
   bool smooth = true;      ///< each stroke's progress along the minimum-jerk profile (else constant speed)
   double hand = 1.0;       ///< m/s, the peak speed of a person's leading hand (planner::plan3d::kHandSpeed)
+  /// rad/s of a person's finger joints (given the cell): a hand closes on what it takes, or opens,
+  /// in about a third of a second (1.875 x that at the peak of its minimum-jerk stroke).
+  double fingers = 5.0;
 };
 
 class PathTimeline {

@@ -126,7 +126,7 @@ std::vector<std::pair<double, std::string>> sheetMoments(const planner::Manipula
 PathVideoStats renderPathVideo(const planner::Workcell& cell, const planner::ManipulationPath& path,
                                const std::string& output, const PathPlaybackOptions& options) {
   const timeline::PathTimeline tl(path, {}, &cell);
-  const render::CameraSpec spec = render::cameraOf(options.view);
+  const render::CameraSpec spec = options.camera ? *options.camera : render::cameraOf(options.view);
   render::RenderOptions ro;
   ro.width = options.width;
   ro.height = options.height;
@@ -167,7 +167,7 @@ std::size_t renderPathSheet(const planner::Workcell& cell, const planner::Manipu
                             const std::string& output, const PathPlaybackOptions& options) {
   const timeline::PathTimeline tl(path, {}, &cell);
   const std::vector<std::pair<double, std::string>> moments = sheetMoments(path, tl);
-  const render::CameraSpec spec = render::cameraOf(options.view);
+  const render::CameraSpec spec = options.camera ? *options.camera : render::cameraOf(options.view);
   render::RenderOptions ro;
   ro.width = std::max(160, options.width / 3);
   ro.height = std::max(120, options.height / 3);

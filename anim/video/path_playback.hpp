@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,8 @@ struct PathPlaybackOptions {
   std::string caption;
   render::GeometryShown shown = render::GeometryShown::Visual;
   render::ViewSettings view;  ///< the scene's view: section (camera)
+  /// The camera asked for on the command line, over `view`'s; none: `view`'s.
+  std::optional<render::CameraSpec> camera;
   /// Called with what could not be drawn as the files say (textures), once each.
   std::function<void(const std::string&)> on_warning;
   /// Called as frames are encoded (video) ...

@@ -7,11 +7,13 @@
 #include <Eigen/Geometry>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "planner/core/result.hpp"
 #include "planner/ik/body_posture.hpp"
+#include "planner/model/geometry.hpp"
 #include "planner/model/kinematic_model.hpp"
 
 namespace planner {
@@ -71,6 +73,19 @@ class IkSolver {
   virtual bool steadyTurns(std::vector<Eigen::VectorXd>& path) const {
     (void)path;
     return false;
+  }
+
+  /// The frame's hand closed in the way a grasp location's `hand` names ("power", "pinch",
+  /// "two-finger", "flat-palm") onto the object (its shapes placed at X_BO in the model's root
+  /// frame), from q's arm and finger joints: q with the finger joints closed, each finger
+  /// stopped just short of where it would first touch the object. Nothing when the frame has no
+  /// fingers to close (the default: a robot's tool, whose gripper the model does not move) or
+  /// `hand` is empty; throws planner::Error for a hand shape it does not know.
+  virtual std::optional<Eigen::VectorXd> closeFingers(const Eigen::VectorXd& q, const std::string& hand,
+                                                      const std::vector<PlacedShape>& object,
+                                                      const Eigen::Isometry3d& X_BO) const {
+    (void)q, (void)hand, (void)object, (void)X_BO;
+    return std::nullopt;
   }
 
   /// A short name of the method ("planar3", "scara", "spherical-wrist", "ur", "numeric").

@@ -7,6 +7,7 @@
 
 #include "planner/core/error.hpp"
 #include "planner/plan3d/extraction.hpp"
+#include "planner/plan3d/hand_closing.hpp"
 #include "planner/plan3d/object_search.hpp"
 #include "planner/plan3d/placement.hpp"
 #include "planner/plan3d/potential.hpp"
@@ -205,6 +206,26 @@ PlanResult Plan3dPlanner::throughPlacement(const PlanResult& direct, const Termi
   return out;
 }
 
+namespace {
+
+// The figures' fingers closed over their holds of the planned path (hand_closing.hpp), checked
+// at the validator's step; its time is part of the manipulation path's.
+void closeFingers(const Workcell& cell, PlanResult& result) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const HandClosingStats hands = closeHands(cell, result.path.segments, kFingerStep);
+  const double seconds = since(t0);
+  result.stats["seconds_hand_closing"] = seconds;
+  result.stats["seconds_manipulation_path"] += seconds;
+  if (hands.holds == 0) return;
+  result.stats["hand_holds"] = hands.holds;
+  result.stats["hands_closed"] = hands.closed;
+  result.stats["hands_partly_closed"] = hands.partly;
+  result.stats["hands_left_open"] = hands.left_open;
+  result.stats["finger_checks"] = static_cast<double>(hands.checks);
+}
+
+}  // namespace
+
 PlanResult Plan3dPlanner::solveDirect(const Termination& stop) const {
   PlanResult result;
   if (std::string why = problemWith(*problem_); !why.empty()) {
@@ -242,6 +263,7 @@ PlanResult Plan3dPlanner::solveDirect(const Termination& stop) const {
     result.path.segments.clear();
     return result;
   }
+  if (options_.close_fingers) closeFingers(cell, result);
   report("manipulation path", std::to_string(result.path.segments.size()) + " segments");
   result.path.planner = "plan3d";
   result.path.resting_on = cell.initial.resting_on;

@@ -29,6 +29,9 @@ struct Plan3dOptions {
   /// When no change of grasp in the air links the object's path, put the object down on one of
   /// the scene's `supports` in a stable placement and take it up again (placement.hpp).
   bool placements = true;
+  /// Close a person's fingers onto the object over each hold of the path, and open them to let
+  /// go (hand_closing.hpp); false: the hands keep the planner's finger shapes.
+  bool close_fingers = true;
   /// The stage ("potential", "object path", "manipulation path") and what it has done so far.
   std::function<void(const std::string& stage, const std::string& detail)> progress;
 };
