@@ -345,9 +345,20 @@ Eigen::VectorXd partClosed(const HandFingers& hand, const Eigen::VectorXd& open,
   return out;
 }
 
+// The fingers marked `kept` as the path has them in every configuration `changes` touches.
+void keepPlanned(const std::vector<PathSegment>& segments, const HandFingers& hand, const std::vector<bool>& kept,
+                 Changes& changes) {
+  for (auto& [where, change] : changes) {
+    const Eigen::VectorXd& q = segments[where.first].configs[where.second].arms[static_cast<std::size_t>(hand.arm)];
+    for (std::size_t k = 0; k < hand.joints.size(); ++k)
+      if (kept[static_cast<std::size_t>(hand.finger_of[k])]) change.fingers[static_cast<Eigen::Index>(k)] = q[hand.joints[k]];
+  }
+}
+
 // Closes hand h.manipulator over its hold: each finger as far as the object lets it, and any
-// finger that collides somewhere while the hand holds a quarter less each time (down to open);
-// the planned fingers when no finger can close. Counts what it did into `stats`.
+// finger that collides somewhere while the hand holds a quarter less each time, down to open
+// and then to the planner's shape for that finger; the planner's fingers when none can close.
+// Counts what it did into `stats`.
 void closeHold(const Workcell& cell, HandFingers& hand, std::vector<PathSegment>& segments, const Inserted& inserted,
                const Hold& h, double resolution, HandClosingStats& stats) {
   const Manipulator& man = cell.manipulator(h.manipulator);
@@ -369,9 +380,15 @@ void closeHold(const Workcell& cell, HandFingers& hand, std::vector<PathSegment>
   for (std::size_t f = 0; closure && f < fraction.size(); ++f)
     if (closure->resting[f]) fraction[f] = 0.0;
   const ContactAllowance resting = closure ? hand.onObject(closure->resting) : ContactAllowance{};
-  bool reduced = false;  // some finger closes less than the object lets it
-  while (closure && *std::max_element(fraction.begin(), fraction.end()) > 0.0) {
-    const Changes changes = changesFor(segments, inserted, h, hand, partClosed(hand, open, closure->full, fraction));
+  std::vector<bool> kept(fraction.size(), false);  // fingers that keep the planner's shape
+  bool reduced = false;                             // some finger closes less than the object lets it
+  auto closes = [&](std::size_t f) { return fraction[f] > 0.0 && !kept[f]; };
+  while (closure) {
+    bool any = false;
+    for (std::size_t f = 0; f < fraction.size(); ++f) any = any || closes(f);
+    if (!any) break;  // nothing would close
+    Changes changes = changesFor(segments, inserted, h, hand, partClosed(hand, open, closure->full, fraction));
+    keepPlanned(segments, hand, kept, changes);
     const std::optional<int> hit = collisionWith(hand, segments, changes, resting, resolution, stats.checks);
     if (!hit) {
       for (const auto& [where, change] : changes)
@@ -379,8 +396,12 @@ void closeHold(const Workcell& cell, HandFingers& hand, std::vector<PathSegment>
       ++(reduced ? stats.partly : stats.closed);
       return;
     }
-    if (*hit < 0 || fraction[static_cast<std::size_t>(*hit)] <= 0.0) break;  // an open finger collides
-    fraction[static_cast<std::size_t>(*hit)] = std::max(0.0, fraction[static_cast<std::size_t>(*hit)] - 0.25);
+    if (*hit < 0 || kept[static_cast<std::size_t>(*hit)]) break;  // (a planned finger collides)
+    double& c = fraction[static_cast<std::size_t>(*hit)];
+    if (c > 0.0)
+      c = std::max(0.0, c - 0.25);
+    else
+      kept[static_cast<std::size_t>(*hit)] = true;  // open it collides too: as planned
     reduced = true;
   }
   ++stats.left_open;
