@@ -36,6 +36,15 @@ TEST(Plan2dCli, PlansTheExampleAndItsPathValidates) {
   const CliRun rr = run("render --path " + out + " -o " + replay + " --quiet");
   EXPECT_EQ(rr.status, 0) << rr.out;
   EXPECT_TRUE(std::filesystem::exists(replay));
+  // ... from the camera asked for (it was the scene's view whatever the command line said).
+  const std::string above = temp("above.png");
+  const CliRun ra = run("render --path " + out + " -o " + above + " --camera 30,60 --quiet");
+  EXPECT_EQ(ra.status, 0) << ra.out;
+  auto bytes = [](const std::string& f) {
+    std::ifstream in(f, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_NE(bytes(above), bytes(replay));
 
   // A path that no longer holds: validate lists the problem and fails.
   std::ifstream in(out);

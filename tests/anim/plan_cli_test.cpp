@@ -126,6 +126,8 @@ TEST(PlanCli, APersonsHandMotionsAreMeasured) {
             3)
       << r.out.substr(at);
   EXPECT_GE(motions, 4);  // two hands reach, carry and go back to rest
+  // Both hands closed onto the box (flat palms) while they held it (hand_closing.hpp).
+  EXPECT_NE(r.out.find("fingers: 2 holds: 2 closed onto the object, 0 partly"), std::string::npos) << r.out;
   EXPECT_GE(median, 1.0);
   EXPECT_GE(worst, median);
   // taskanim motion lists the same motions one by one, and as CSV.

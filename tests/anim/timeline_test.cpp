@@ -5,7 +5,11 @@
 #include <cmath>
 
 #include "anim/timeline/path_timeline.hpp"
+#include "humanik/figure.hpp"
+#include "planner/plan3d/reach_motion.hpp"
+#include "planner/scene/scene_io.hpp"
 #include "planner/timing/minimum_jerk.hpp"
+#include "test_util.hpp"
 
 using namespace taskanim;
 
@@ -62,4 +66,30 @@ TEST(PathTimeline, AStrokeEndsAtEveryRest) {
   EXPECT_NEAR(q(t_rest), 0.3, 1e-9);
   EXPECT_LT((q(t_rest + 1e-3) - q(t_rest - 1e-3)) / 2e-3, 0.05 * 1.2);  // at rest there (to the keys' spacing)
   EXPECT_NEAR(q(0.5 * t_rest), 0.15, 1e-3);                        // halfway through the first stroke
+}
+
+// A person's fingers play at their own speed: a hand that closes by 1 rad in place takes
+// 1 / 5 s at constant speed (1.875 x that along the minimum-jerk profile), not 1 / 1.2 s.
+TEST(PathTimeline, APersonsFingersCloseAtTheirOwnSpeed) {
+  const auto cell =
+      planner::loadScene(testutil::sourcePath("assets/scenes/human_chess_box.yaml"), humanik::makeIkSolver);
+  const planner::Manipulator& right = cell->manipulators[static_cast<std::size_t>(cell->findManipulator("person.right"))];
+  const std::vector<int> fingers = planner::plan3d::fingerJoints(*cell, right);
+  ASSERT_FALSE(fingers.empty());
+  planner::ManipulationPath path;
+  for (const auto& arm : cell->arms) path.arms.push_back(arm.name);
+  planner::PathSegment seg;
+  seg.configs = {cell->initial.config, cell->initial.config};
+  seg.configs[1].arms[static_cast<std::size_t>(right.arm)][fingers.front()] += 1.0;
+  path.segments = {seg};
+  const timeline::PlaybackSpeeds speeds;
+  EXPECT_NEAR(timeline::PathTimeline(path, speeds, cell.get()).duration(),
+              planner::timing::kMinimumJerkStretch / speeds.fingers, 1e-9);
+  EXPECT_NEAR(timeline::PathTimeline(path, speeds).duration(), planner::timing::kMinimumJerkStretch / speeds.joint, 1e-9);
+  // An arm joint still goes at the joint speed with the cell.
+  seg.configs[1] = cell->initial.config;
+  seg.configs[1].arms[static_cast<std::size_t>(right.arm)][right.joints.front()] += 1.0;
+  path.segments = {seg};
+  const double arm = timeline::PathTimeline(path, speeds, cell.get()).duration();
+  EXPECT_GE(arm, planner::timing::kMinimumJerkStretch / speeds.joint - 1e-9);
 }
