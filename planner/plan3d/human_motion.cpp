@@ -80,17 +80,25 @@ void countReversals(const Workcell& cell, int m, const std::vector<SystemConfig>
 std::vector<double> curvedProgress(const std::vector<Eigen::Vector3d>& p) {
   const std::size_t n = p.size();
   constexpr std::size_t kSpan = 4;  // samples each side: 2 cm
-  std::vector<double> out{0.0};
+  std::vector<double> weight(n, 1.0);
   for (std::size_t i = 1; i < n; ++i) {
     const std::size_t a = i > kSpan ? i - kSpan : 0, b = std::min(n - 1, i + kSpan);
-    double weight = 1.0;
     const Eigen::Vector3d u = p[i] - p[a], v = p[b] - p[i];
     if (a < i && i < b && u.norm() > 1e-6 && v.norm() > 1e-6) {
       const double turn = std::acos(std::clamp(u.dot(v) / (u.norm() * v.norm()), -1.0, 1.0));
       const double curvature = turn / (0.5 * (u.norm() + v.norm()));
-      weight = std::max(1.0, std::cbrt(kCurveRadius * curvature));
+      weight[i] = std::max(1.0, std::cbrt(kCurveRadius * curvature));
     }
-    out.push_back(out.back() + weight * (p[i] - p[i - 1]).norm());
+  }
+  // The slowing eased in and out over kEase samples each side (a moving average): the hand
+  // does not brake within a few millimetres where a curve begins, nor do the other hands with it.
+  constexpr std::size_t kEase = 20;  // 10 cm
+  std::vector<double> out{0.0};
+  for (std::size_t i = 1; i < n; ++i) {
+    const std::size_t a = i > kEase ? i - kEase : 1, b = std::min(n - 1, i + kEase);
+    double sum = 0.0;
+    for (std::size_t k = a; k <= b; ++k) sum += weight[k];
+    out.push_back(out.back() + sum / static_cast<double>(b - a + 1) * (p[i] - p[i - 1]).norm());
   }
   return out;
 }

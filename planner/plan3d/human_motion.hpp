@@ -37,7 +37,8 @@ struct HandTracks {
   /// Per sample, the motion's progress (m): the leading hand's path length, each step weighted
   /// by how much the hand slows in curves (the two-thirds power law of human movement,
   /// Lacquaniti, Terzuolo & Viviani 1983: speed falls as curvature^(-1/3); here where the path
-  /// turns tighter than kCurveRadius). Empty when `leading` is -1.
+  /// turns tighter than kCurveRadius), the slowing eased in and out over 10 cm of path each
+  /// side (a moving average). Empty when `leading` is -1.
   std::vector<double> progress;
 };
 /// Paths that turn on a larger radius than this are taken at full speed (m).
