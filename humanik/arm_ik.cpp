@@ -687,11 +687,11 @@ bool ArmIk::steadyTurns(std::vector<Eigen::VectorXd>& path) const {
   return true;
 }
 
-std::optional<Eigen::VectorXd> ArmIk::closeFingers(const Eigen::VectorXd& q, const std::string& hand,
-                                                   const std::vector<planner::PlacedShape>& object,
-                                                   const Eigen::Isometry3d& X_BO) const {
+std::optional<Eigen::VectorXd> ArmIk::closedHand(const Eigen::VectorXd& q, const std::string& hand) const {
   if (hand.empty()) return std::nullopt;
-  return closeHand(modelPtr(), q, side(), graspClassFromString(hand), object, X_BO).q;
+  Eigen::VectorXd out = q;
+  setHandPosture(HandChain(model(), side()), graspClassFromString(hand), 1.0, out);
+  return out;
 }
 
 planner::BodyPosturePtr ArmIk::bodyPosture() const {

@@ -135,10 +135,8 @@ class ArmIk : public planner::IkSolver {
   /// A free hand's path with every wrist joint that turns back made to go steadily from end to
   /// end, the palm's path and the elbow's swivel kept (wrist_path.hpp).
   bool steadyTurns(std::vector<Eigen::VectorXd>& path) const override;
-  /// The hand closed in the grasp class `hand` names onto the object (closeHand, hand.hpp).
-  std::optional<Eigen::VectorXd> closeFingers(const Eigen::VectorXd& q, const std::string& hand,
-                                              const std::vector<planner::PlacedShape>& object,
-                                              const Eigen::Isometry3d& X_BO) const override;
+  /// The hand in the closed posture of the grasp class `hand` names (setHandPosture, hand.hpp).
+  std::optional<Eigen::VectorXd> closedHand(const Eigen::VectorXd& q, const std::string& hand) const override;
   /// The swivel angle of a posture (elbow on the circle about its own shoulder-wrist line).
   double swivelOf(const ArmAngles& q) const;
 

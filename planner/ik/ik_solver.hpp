@@ -75,16 +75,13 @@ class IkSolver {
     return false;
   }
 
-  /// The frame's hand closed in the way a grasp location's `hand` names ("power", "pinch",
-  /// "two-finger", "flat-palm") onto the object (its shapes placed at X_BO in the model's root
-  /// frame), from q's arm and finger joints: q with the finger joints closed, each finger
-  /// stopped just short of where it would first touch the object. Nothing when the frame has no
-  /// fingers to close (the default: a robot's tool, whose gripper the model does not move) or
-  /// `hand` is empty; throws planner::Error for a hand shape it does not know.
-  virtual std::optional<Eigen::VectorXd> closeFingers(const Eigen::VectorXd& q, const std::string& hand,
-                                                      const std::vector<PlacedShape>& object,
-                                                      const Eigen::Isometry3d& X_BO) const {
-    (void)q, (void)hand, (void)object, (void)X_BO;
+  /// The frame's hand closed all the way in the shape a grasp location's `hand` names ("power",
+  /// "pinch", "two-finger", "flat-palm"): q with its finger joints so set, the rest as they are.
+  /// Where a finger meets the object first is the caller's to find (hand_closing.hpp). Nothing
+  /// when the frame has no fingers to close (the default: a robot's tool, whose gripper the
+  /// model does not move) or `hand` is empty; throws planner::Error for a shape it does not know.
+  virtual std::optional<Eigen::VectorXd> closedHand(const Eigen::VectorXd& q, const std::string& hand) const {
+    (void)q, (void)hand;
     return std::nullopt;
   }
 

@@ -109,7 +109,9 @@ class HandFingers {
   /// checked where it closes and opens).
   const ContactAllowance& holding() const { return holding_; }
   /// Whether the fingers are free at q but for the contacts `allowed`.
-  bool free(const SystemConfig& q, const ContactAllowance& allowed);
+  bool free(const SystemConfig& q, const ContactAllowance& allowed) { return freeIn(*checker_, q, allowed); }
+  /// The same but for holding(), faster (a world that allows them).
+  bool freeHolding(const SystemConfig& q) { return freeIn(*held_checker_, q, {}); }
   /// What collides at q (after free() said something does): a finger (-1: none after all) and
   /// whether it meets the object.
   struct Hit {
@@ -122,8 +124,9 @@ class HandFingers {
   std::vector<int> body_finger_;  ///< per body of the world, the finger it belongs to, or -1
   int object_ = -1;               ///< the object's body
   ContactAllowance holding_;
-  std::unique_ptr<BodyChecker> checker_;
+  std::unique_ptr<BodyChecker> checker_, held_checker_;
   std::unique_ptr<CollisionContext> context_;  ///< names the colliding pair
+  bool freeIn(BodyChecker& checker, const SystemConfig& q, const ContactAllowance& allowed);
   LinkPoses poses_, other_;
 };
 
@@ -163,7 +166,13 @@ HandFingers::HandFingers(const Workcell& cell, const Manipulator& man) : arm(man
       if (a < b && (body_finger_[static_cast<std::size_t>(a)] >= 0 || body_finger_[static_cast<std::size_t>(b)] >= 0) &&
           !w->allowed(a, b))
         holding_.emplace_back(a, b);
+  std::shared_ptr<CollisionWorld> held = cell.buildCollisionWorld();
+  for (int i = 0; i < w->numBodies(); ++i)
+    for (int j = i + 1; j < w->numBodies(); ++j)
+      if (w->allowed(i, j)) held->allow(i, j);
+  for (const auto& [a, b] : holding_) held->allow(a, b);
   checker_ = std::make_unique<BodyChecker>(w);
+  held_checker_ = std::make_unique<BodyChecker>(held);
   context_ = std::make_unique<CollisionContext>(w);
 }
 
@@ -176,13 +185,13 @@ ContactAllowance HandFingers::onObject(const std::vector<bool>& marked) const {
   return out;
 }
 
-bool HandFingers::free(const SystemConfig& q, const ContactAllowance& allowed) {
-  checker_->armPoses(arm, q.arms[static_cast<std::size_t>(arm)], poses_);
-  if (!checker_->armFree(arm, poses_, &q.object, allowed)) return false;
+bool HandFingers::freeIn(BodyChecker& checker, const SystemConfig& q, const ContactAllowance& allowed) {
+  checker.armPoses(arm, q.arms[static_cast<std::size_t>(arm)], poses_);
+  if (!checker.armFree(arm, poses_, &q.object, allowed)) return false;
   for (int b = 0; b < static_cast<int>(q.arms.size()); ++b) {
     if (b == arm) continue;
-    checker_->armPoses(b, q.arms[static_cast<std::size_t>(b)], other_);
-    if (!checker_->armsFree(arm, poses_, b, other_)) return false;
+    checker.armPoses(b, q.arms[static_cast<std::size_t>(b)], other_);
+    if (!checker.armsFree(arm, poses_, b, other_)) return false;
   }
   return true;
 }
@@ -259,23 +268,34 @@ std::optional<int> collisionWith(HandFingers& hand, const std::vector<PathSegmen
     ++checks;
     const SystemConfig q = at(where.first, where.second);
     const ContactAllowance& allowed = change.held ? holding : resting;
-    if (!hand.free(q, allowed)) return hand.hitAt(q, allowed).finger;
+    if (!(change.held ? hand.freeHolding(q) : hand.free(q, allowed))) return hand.hitAt(q, allowed).finger;
   }
+  // The motions into and out of every changed configuration, each once; their samples checked
+  // every motion's middle first (a collision shows there as soon as anywhere), then the rest.
+  struct Motion {
+    SystemConfig a, b;
+    int steps;
+    bool holds;
+  };
+  std::vector<Motion> motions;
   for (const auto& [where, change] : changes) {
     const auto [s, i] = where;
     const bool previous_changed = i > 0 && changes.count({s, i - 1});
-    for (const std::size_t j : {i, i + 1}) {  // the motions into and out of (s, i), each once
+    for (const std::size_t j : {i, i + 1}) {
       if (j == 0 || j >= segments[s].configs.size() || (j == i && previous_changed)) continue;
-      const SystemConfig a = at(s, j - 1), b = at(s, j);
-      const ContactAllowance& allowed = held(s, j - 1) && held(s, j) ? holding : resting;
-      const int steps = std::max(1, static_cast<int>(std::ceil(maxStep(a, b) / resolution)));
-      for (int k = 1; k < steps; ++k) {  // the ends are checked above or unchanged
-        ++checks;
-        const SystemConfig q = interpolate(a, b, static_cast<double>(k) / steps);
-        if (!hand.free(q, allowed)) return hand.hitAt(q, allowed).finger;
-      }
+      Motion m{at(s, j - 1), at(s, j), 1, held(s, j - 1) && held(s, j)};
+      m.steps = std::max(1, static_cast<int>(std::ceil(maxStep(m.a, m.b) / resolution)));
+      if (m.steps > 1) motions.push_back(std::move(m));
     }
   }
+  for (const bool middles : {true, false})
+    for (const Motion& m : motions)
+      for (int k = 1; k < m.steps; ++k) {  // the ends are checked above or unchanged
+        if ((k == m.steps / 2) != middles) continue;
+        ++checks;
+        const SystemConfig q = interpolate(m.a, m.b, static_cast<double>(k) / m.steps);
+        if (!(m.holds ? hand.freeHolding(q) : hand.free(q, resting))) return hand.hitAt(q, m.holds ? holding : resting).finger;
+      }
   return std::nullopt;
 }
 
@@ -371,8 +391,7 @@ void closeHold(const Workcell& cell, HandFingers& hand, std::vector<PathSegment>
   const auto at_grasp = approach.find({h.arrive, in.configs.size() - 2});
   const Eigen::VectorXd open = at_grasp != approach.end() ? at_grasp->second.fingers : planned;
   setFingers(q.arms[arm], hand.joints, open);
-  const Eigen::Isometry3d X_BO = cell.arms[arm].X_WB.inverse() * q.object;
-  const std::optional<Eigen::VectorXd> shaped = man.ik->closeFingers(q.arms[arm], h.hand, cell.object.shapes, X_BO);
+  const std::optional<Eigen::VectorXd> shaped = man.ik->closedHand(q.arms[arm], h.hand);
   if (!shaped) return;  // no fingers to close (a robot's gripper)
   ++stats.holds;
   const std::optional<Closure> closure = closeEach(hand, q, open, fingersOf(*shaped, hand.joints), stats.checks);

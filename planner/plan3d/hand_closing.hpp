@@ -3,7 +3,7 @@
 // that takes hold comes in with its fingers as they were at the start of its approach (open),
 // closes onto the object in a stroke of its own once there, keeps that shape while it holds,
 // and opens again in a stroke of its own before it retreats, keeping the opened shape over the
-// retreat. The closed shape is the grasp location's hand class (IkSolver::closeFingers): each
+// retreat. The closed shape is the grasp location's hand class (IkSolver::closedHand): each
 // finger goes along the straight line of its joints from open to that shape until it would
 // touch anything (the object, another finger); a finger that touches the object already open
 // stays so. A finger that collides anywhere while the hand holds (with the other hand, the face,
@@ -29,7 +29,7 @@ struct HandClosingStats {
 /// The step the planner checks the fingers' motions at (rad or m): the validator's.
 inline constexpr double kFingerStep = 0.005;
 
-/// Closes the fingers of every hand of `cell` that has them (IkSolver::closeFingers) over each of
+/// Closes the fingers of every hand of `cell` that has them (IkSolver::closedHand) over each of
 /// its holds along `segments` (untimed: no times, velocities or accelerations), a hold being from
 /// the transit that ends at a grasp to the transit that leaves it. Holds that last to the path's
 /// end or begin before it are left alone (their shape is the state's). Every configuration and
