@@ -219,6 +219,9 @@ bool straightBlocked(const Workcell& cell, const CollisionWorld& world, Collisio
     const ContactAllowance hand = cell.handContacts(world, static_cast<int>(m));
     allowed.insert(allowed.end(), hand.begin(), hand.end());
   }
+  // Its configurations first (a blocked reach mostly collides at some of them), then between.
+  for (std::size_t i = 1; i + 1 < straight->size(); ++i)
+    if (context.check((*straight)[i], allowed).collision) return true;
   for (std::size_t i = 1; i < straight->size(); ++i)
     if (context.checkSegment((*straight)[i - 1], (*straight)[i], kBlockedStep, allowed).collision) return true;
   return false;
