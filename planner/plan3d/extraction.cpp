@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <map>
 #include <set>
 
+#include "planner/plan3d/human_motion.hpp"
 #include "planner/plan3d/reach_motion.hpp"
 #include "planner/model/kinematics.hpp"
 #include "planner/search/shortcut.hpp"
@@ -431,6 +433,13 @@ std::optional<PathBuilder::Way> PathBuilder::connect(const SystemConfig& from, c
   return out;
 }
 
+namespace {
+// How much longer than the first free reach a steadier one may be (its leading hand's path), and
+// how many more free reaches are tried for one.
+constexpr double kSteadierLength = 1.2;
+constexpr int kSteadierTries = 2;
+}  // namespace
+
 // A figure's hands move as a person reaches (reach_motion.hpp): the first of its human reaches
 // (shortest first) that is free, smoothed where it can be, else the first free one of the reaches
 // to and from rest that follow the joints; nothing when none is (or no hand of a figure moves),
@@ -448,22 +457,43 @@ std::optional<std::vector<SystemConfig>> PathBuilder::humanReach(const TransitTa
         if (std::find(joints.begin(), joints.end(), f) == joints.end()) joints.push_back(f);
       std::sort(joints.begin(), joints.end());
     }
-  // A reach blocked at the transit step is passed over; one that is free is smoothed if it can be
-  // (its corners cut), else taken as it is if free at the fine step.
-  auto first_free = [&](std::vector<std::vector<SystemConfig>> reaches) -> std::optional<std::vector<SystemConfig>> {
-    for (auto& reach : reaches) {
-      if (!wayFree(with_fingers, reach, 0.0)) continue;
-      if (auto smooth = smoothed(with_fingers, reach)) return smooth;
-      if (auto free = freeMotion(std::move(reach), HandTurns::kFree,
-                                 [&](const auto& w) { return wayFree(with_fingers, w, TransitPlanner::kFineStep); }))
-        return free;
-    }
-    return std::nullopt;
-  };
-  auto way = first_free(humanReaches(*problem_.cell, a, b, ends));
-  if (!way) way = first_free(restReaches(*problem_.cell, a, b));
+  auto way = steadiestFree(with_fingers, humanReaches(*problem_.cell, a, b, ends), kSteadierTries);
+  if (!way) way = steadiestFree(with_fingers, restReaches(*problem_.cell, a, b), 0);
   if (way) ++stats_.reaches;
   return way;
+}
+
+// A reach blocked at the transit step is passed over (nothing); one that is free is smoothed if
+// it can be (its corners cut), else taken as it is if free at the fine step.
+std::optional<std::vector<SystemConfig>> PathBuilder::freeReach(const TransitTask& task, std::vector<SystemConfig> reach) {
+  if (!wayFree(task, reach, 0.0)) return std::nullopt;
+  if (auto smooth = smoothed(task, reach)) return smooth;
+  return freeMotion(std::move(reach), HandTurns::kFree,
+                    [&](const auto& w) { return wayFree(task, w, TransitPlanner::kFineStep); });
+}
+
+// Of `reaches` (shortest first), the first free one (freeReach) in which no joint of a figure's
+// hand turns back more than once, among the first free one and up to `tries` more free ones at
+// most kSteadierLength x as long; else that first free one.
+std::optional<std::vector<SystemConfig>> PathBuilder::steadiestFree(const TransitTask& task,
+                                                                    std::vector<std::vector<SystemConfig>> reaches,
+                                                                    int tries) {
+  const Workcell& cell = *problem_.cell;
+  auto length = [&](const std::vector<SystemConfig>& w) {
+    const HandTracks t = trackHands(cell, w);
+    return t.leading < 0 ? 0.0 : t.length[static_cast<std::size_t>(t.leading)].back();
+  };
+  std::optional<std::vector<SystemConfig>> first;
+  double limit = std::numeric_limits<double>::infinity();
+  for (auto& reach : reaches) {
+    if (first && (tries <= 0 || length(reach) > limit)) break;
+    std::optional<std::vector<SystemConfig>> free = freeReach(task, std::move(reach));
+    if (!free) continue;
+    if (mostReversals(cell, *free) <= 1) return free;
+    if (first) --tries;
+    else first = std::move(free), limit = kSteadierLength * length(*first);
+  }
+  return first;
 }
 
 // A figure's stroke `way` made C2 (smoothStroke): the smoothest of its smoothings whose every

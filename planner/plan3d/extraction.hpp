@@ -77,6 +77,9 @@ class PathBuilder {
   int transferSteps(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) const;
   std::optional<std::vector<SystemConfig>> humanReach(const TransitTask& task, const SystemConfig& a,
                                                       const SystemConfig& b, ReachEnds ends);
+  std::optional<std::vector<SystemConfig>> freeReach(const TransitTask& task, std::vector<SystemConfig> reach);
+  std::optional<std::vector<SystemConfig>> steadiestFree(const TransitTask& task,
+                                                         std::vector<std::vector<SystemConfig>> reaches, int tries);
   bool backOff(const std::vector<int>& hands, SystemConfig& q);
   bool openFingers(const std::vector<int>& hands, SystemConfig& q) const;
   std::vector<int> byRoom(const std::vector<int>& candidates, int previous) const;

@@ -174,6 +174,17 @@ std::vector<double> handProgress(const Workcell& cell, const std::vector<SystemC
   return out;
 }
 
+int mostReversals(const Workcell& cell, const std::vector<SystemConfig>& configs) {
+  int most = 0;
+  for (std::size_t m = 0; m < cell.manipulators.size(); ++m) {
+    if (!cell.arms[static_cast<std::size_t>(cell.manipulators[m].arm)].posture) continue;
+    HandMotionMeasure h;
+    countReversals(cell, static_cast<int>(m), configs, h);
+    most = std::max(most, h.reversals);
+  }
+  return most;
+}
+
 std::vector<HandMotionMeasure> measureHands(const Workcell& cell, const std::vector<SystemConfig>& configs) {
   std::vector<HandMotionMeasure> out;
   const HandTracks t = trackHands(cell, configs);

@@ -78,6 +78,10 @@ struct HandMotionMeasure {
 inline constexpr double kReversal = 0.5 * M_PI / 180;
 int jointReversals(const std::vector<double>& values);
 
+/// The most direction reversals (jointReversals) of any joint that a figure's hand's IK moves,
+/// along `configs`.
+int mostReversals(const Workcell& cell, const std::vector<SystemConfig>& configs);
+
 /// The measures of every hand of a figure that moves kStillHand along `configs`.
 std::vector<HandMotionMeasure> measureHands(const Workcell& cell, const std::vector<SystemConfig>& configs);
 

@@ -817,6 +817,20 @@ TEST(FigurePlanning, TheRobotHandsTheParcelToThePerson) {
   EXPECT_EQ(carriers.front(), "robot");
   EXPECT_EQ(carriers.back().rfind("person.", 0), 0u) << carriers.back();
   EXPECT_TRUE(robot_holds_for_the_hand);
+  // The person's first reach, over the table's edge to the parcel the robot holds out: of the
+  // free reaches, a steadier one than the shortest (which turned its wrist back five times) is
+  // taken; no joint of it turns back more than once, and the other hand, riding the chair beside
+  // it, moves within 2x its own path's minimum-jerk profile.
+  int reaches = 0;
+  for (const auto& m : planner::plan3d::measureStrokes(*cell, r.path)) {
+    if (r.path.segments[static_cast<std::size_t>(m.segment)].kind != planner::PathSegment::Kind::Transit ||
+        m.stroke != 0 || reaches > 1 || m.hand.length < 0.1)
+      continue;
+    ++reaches;
+    EXPECT_LE(m.hand.reversals, 1) << cell->manipulators[static_cast<std::size_t>(m.hand.manipulator)].name;
+    EXPECT_LE(m.hand.path_jerk, planner::plan3d::kSmoothJerk);
+  }
+  EXPECT_EQ(reaches, 2);
   const planner::ValidationReport v = planner::validatePath(*cell, r.path);
   EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front().message);
 }
