@@ -394,7 +394,14 @@ void closeHold(const Workcell& cell, HandFingers& hand, std::vector<PathSegment>
   const std::optional<Eigen::VectorXd> shaped = man.ik->closedHand(q.arms[arm], h.hand);
   if (!shaped) return;  // no fingers to close (a robot's gripper)
   ++stats.holds;
-  const std::optional<Closure> closure = closeEach(hand, q, open, fingersOf(*shaped, hand.joints), stats.checks);
+  // The shape within the joints' limits (a class's posture may sit on a limit, rounded past it).
+  const Eigen::VectorXd lower = cell.arms[arm].model->lowerLimits(), upper = cell.arms[arm].model->upperLimits();
+  Eigen::VectorXd target = fingersOf(*shaped, hand.joints);
+  for (std::size_t k = 0; k < hand.joints.size(); ++k) {
+    auto& t = target[static_cast<Eigen::Index>(k)];
+    t = std::clamp(t, lower[hand.joints[k]], upper[hand.joints[k]]);
+  }
+  const std::optional<Closure> closure = closeEach(hand, q, open, target, stats.checks);
   std::vector<double> fraction(static_cast<std::size_t>(hand.fingers), 1.0);
   for (std::size_t f = 0; closure && f < fraction.size(); ++f)
     if (closure->resting[f]) fraction[f] = 0.0;

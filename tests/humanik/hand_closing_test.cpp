@@ -241,6 +241,12 @@ TEST(HandClosing, AFingerThatWouldHitSomethingWhileHoldingClosesLess) {
   const planner::Workcell power = powerGrasps(*p.cell);
   std::vector<PathSegment> wrapped = p.open.path.segments;
   ASSERT_EQ(planner::plan3d::closeHands(power, wrapped, planner::plan3d::kFingerStep).holds, 2);
+  // Wrapped, the path still holds: within the finger joints' limits too (the power posture's
+  // thumb sits on its limit, which rounding put a hair past).
+  planner::ManipulationPath path = p.open.path;
+  path.segments = wrapped;
+  const planner::ValidationReport v = planner::validatePath(power, path);
+  EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front().message);
   const int m = power.findManipulator("person.left");
   ASSERT_GE(m, 0);
   const auto& man = power.manipulators[static_cast<std::size_t>(m)];
