@@ -7,9 +7,8 @@
 #include <optional>
 #include <utility>
 
-#include "planner/collision/body_checker.hpp"
-#include "planner/collision/collision_world.hpp"
 #include "planner/core/error.hpp"
+#include "planner/plan3d/hand_fingers.hpp"
 #include "planner/plan3d/reach_motion.hpp"
 
 namespace planner::plan3d {
@@ -91,117 +90,6 @@ Eigen::VectorXd fingersOf(const Eigen::VectorXd& q, const std::vector<int>& join
 }
 void setFingers(Eigen::VectorXd& q, const std::vector<int>& joints, const Eigen::VectorXd& f) {
   for (std::size_t k = 0; k < joints.size(); ++k) q[joints[k]] = f[static_cast<Eigen::Index>(k)];
-}
-
-// One hand's fingers and a world in which only they are checked: against everything (the
-// object too) but the links the scene's world lets them touch (their neighbours).
-class HandFingers {
- public:
-  HandFingers(const Workcell& cell, const Manipulator& man);
-  int arm = -1;
-  std::vector<int> joints;     ///< q indices (fingerJoints)
-  std::vector<int> finger_of;  ///< per entry of `joints`, its finger (0, 1, ...)
-  int fingers = 0;
-  /// The contacts of the marked fingers with the object.
-  ContactAllowance onObject(const std::vector<bool>& marked) const;
-  /// What may touch while the hand holds the object: its fingers the object (they keep their
-  /// place on it, checked as they close) and each other and the hand (their shape is kept,
-  /// checked where it closes and opens).
-  const ContactAllowance& holding() const { return holding_; }
-  /// Whether the fingers are free at q but for the contacts `allowed`.
-  bool free(const SystemConfig& q, const ContactAllowance& allowed) { return freeIn(*checker_, q, allowed); }
-  /// The same but for holding(), faster (a world that allows them).
-  bool freeHolding(const SystemConfig& q) { return freeIn(*held_checker_, q, {}); }
-  /// What collides at q (after free() said something does): a finger (-1: none after all) and
-  /// whether it meets the object.
-  struct Hit {
-    int finger = -1;
-    bool object = false;
-  };
-  Hit hitAt(const SystemConfig& q, const ContactAllowance& allowed);
-
- private:
-  std::vector<int> body_finger_;  ///< per body of the world, the finger it belongs to, or -1
-  int object_ = -1;               ///< the object's body
-  ContactAllowance holding_;
-  std::unique_ptr<BodyChecker> checker_, held_checker_;
-  std::unique_ptr<CollisionContext> context_;  ///< names the colliding pair
-  bool freeIn(BodyChecker& checker, const SystemConfig& q, const ContactAllowance& allowed);
-  LinkPoses poses_, other_;
-};
-
-HandFingers::HandFingers(const Workcell& cell, const Manipulator& man) : arm(man.arm), joints(fingerJoints(cell, man)) {
-  std::shared_ptr<CollisionWorld> w = cell.buildCollisionWorld();
-  object_ = w->objectBody();
-  const KinematicModel& model = *cell.arms[static_cast<std::size_t>(man.arm)].model;
-  // A finger is a chain of finger joints: its base is the one whose parent link no other moves.
-  auto child = [&](std::size_t k) { return model.jointOfQ(joints[k]).child_link; };
-  std::vector<int> base(joints.size());
-  for (std::size_t k = 0; k < joints.size(); ++k) {
-    base[k] = static_cast<int>(k);
-    for (std::size_t i = 0; i < joints.size(); ++i)
-      if (model.isAncestorOrSelf(child(i), child(static_cast<std::size_t>(base[k])))) base[k] = static_cast<int>(i);
-  }
-  std::map<int, int> number;  // base -> finger
-  for (int b : base) number.emplace(b, static_cast<int>(number.size()));
-  for (int b : base) finger_of.push_back(number.at(b));
-  fingers = static_cast<int>(number.size());
-  body_finger_.assign(static_cast<std::size_t>(w->numBodies()), -1);
-  for (const auto& [b, f] : number)
-    for (int l = 0; l < model.numLinks(); ++l)
-      if (const int body = w->arm(man.arm).link_body[static_cast<std::size_t>(l)];
-          body >= 0 && model.isAncestorOrSelf(child(static_cast<std::size_t>(b)), l))
-        body_finger_[static_cast<std::size_t>(body)] = f;
-  for (int i = 0; i < w->numBodies(); ++i)
-    for (int j = i + 1; j < w->numBodies(); ++j)
-      if (body_finger_[static_cast<std::size_t>(i)] < 0 && body_finger_[static_cast<std::size_t>(j)] < 0) w->allow(i, j);
-  holding_ = onObject(std::vector<bool>(static_cast<std::size_t>(fingers), true));
-  const int hand = model.link(child(static_cast<std::size_t>(base.front()))).parent_link;  // the fingers' palm
-  std::vector<int> in_hand;  // the bodies of the hand's links
-  for (int l = 0; l < model.numLinks(); ++l)
-    if (const int body = w->arm(man.arm).link_body[static_cast<std::size_t>(l)]; body >= 0 && model.isAncestorOrSelf(hand, l))
-      in_hand.push_back(body);
-  for (int a : in_hand)
-    for (int b : in_hand)
-      if (a < b && (body_finger_[static_cast<std::size_t>(a)] >= 0 || body_finger_[static_cast<std::size_t>(b)] >= 0) &&
-          !w->allowed(a, b))
-        holding_.emplace_back(a, b);
-  std::shared_ptr<CollisionWorld> held = cell.buildCollisionWorld();
-  for (int i = 0; i < w->numBodies(); ++i)
-    for (int j = i + 1; j < w->numBodies(); ++j)
-      if (w->allowed(i, j)) held->allow(i, j);
-  for (const auto& [a, b] : holding_) held->allow(a, b);
-  checker_ = std::make_unique<BodyChecker>(w);
-  held_checker_ = std::make_unique<BodyChecker>(held);
-  context_ = std::make_unique<CollisionContext>(w);
-}
-
-ContactAllowance HandFingers::onObject(const std::vector<bool>& marked) const {
-  ContactAllowance out;
-  if (object_ < 0) return out;
-  for (int b = 0; b < static_cast<int>(body_finger_.size()); ++b)
-    if (const int f = body_finger_[static_cast<std::size_t>(b)]; f >= 0 && marked[static_cast<std::size_t>(f)])
-      out.emplace_back(std::min(b, object_), std::max(b, object_));
-  return out;
-}
-
-bool HandFingers::freeIn(BodyChecker& checker, const SystemConfig& q, const ContactAllowance& allowed) {
-  checker.armPoses(arm, q.arms[static_cast<std::size_t>(arm)], poses_);
-  if (!checker.armFree(arm, poses_, &q.object, allowed)) return false;
-  for (int b = 0; b < static_cast<int>(q.arms.size()); ++b) {
-    if (b == arm) continue;
-    checker.armPoses(b, q.arms[static_cast<std::size_t>(b)], other_);
-    if (!checker.armsFree(arm, poses_, b, other_)) return false;
-  }
-  return true;
-}
-
-HandFingers::Hit HandFingers::hitAt(const SystemConfig& q, const ContactAllowance& allowed) {
-  const CollisionReport r = context_->check(q, allowed);
-  if (!r.collision) return {};
-  const auto [a, b] = r.pairs.front();
-  const int f = body_finger_[static_cast<std::size_t>(a)];
-  return {f >= 0 ? f : body_finger_[static_cast<std::size_t>(b)], a == object_ || b == object_};
 }
 
 // New finger values of one hand at (segment, configuration), and whether the hand holds the
