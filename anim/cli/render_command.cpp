@@ -171,16 +171,21 @@ std::optional<int> parseRenderOptions(const Args& args, RenderCli& o) {
   return table.parse(args);
 }
 
-// The camera: the command line over the scene's view: section over the defaults.
-render::CameraSpec cameraSpec(const RenderCli& o, const render::ViewSettings& view) {
-  render::CameraSpec spec = o.camera_text ? render::CameraSpec::parse(*o.camera_text) : render::cameraOf(view);
-  if (view.fov) spec.fov = *view.fov;
-  if (o.fov) spec.fov = *o.fov;
-  if (o.eye) {
-    spec.eye = o.eye;
-    spec.target = o.target;
+// The camera: the command line over the scene's view: section over the defaults. A --camera
+// view replaces the scene's direction and its look-at camera; the field of view stays the
+// scene's unless --fov says.
+render::CameraSpec cameraSpec(const RenderCli& o, render::ViewSettings view) {
+  if (o.camera_text) {
+    const render::CameraSpec named = render::CameraSpec::parse(*o.camera_text);
+    view.top = named.top;
+    view.azimuth = named.azimuth;
+    view.elevation = named.elevation;
+    view.eye.reset();
+    view.target.reset();
   }
-  return spec;
+  if (o.fov) view.fov = o.fov;
+  if (o.eye) view.eye = o.eye, view.target = o.target;
+  return render::cameraOf(view);
 }
 
 // --path: a saved manipulation path as a video or a contact sheet.

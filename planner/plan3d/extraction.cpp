@@ -479,19 +479,15 @@ std::optional<std::vector<SystemConfig>> PathBuilder::steadiestFree(const Transi
                                                                     std::vector<std::vector<SystemConfig>> reaches,
                                                                     int tries) {
   const Workcell& cell = *problem_.cell;
-  auto length = [&](const std::vector<SystemConfig>& w) {
-    const HandTracks t = trackHands(cell, w);
-    return t.leading < 0 ? 0.0 : t.length[static_cast<std::size_t>(t.leading)].back();
-  };
   std::optional<std::vector<SystemConfig>> first;
   double limit = std::numeric_limits<double>::infinity();
   for (auto& reach : reaches) {
-    if (first && (tries <= 0 || length(reach) > limit)) break;
+    if (first && (tries <= 0 || reachLength(cell, reach) > limit)) break;
     std::optional<std::vector<SystemConfig>> free = freeReach(task, std::move(reach));
     if (!free) continue;
     if (mostReversals(cell, *free) <= 1) return free;
     if (first) --tries;
-    else first = std::move(free), limit = kSteadierLength * length(*first);
+    else first = std::move(free), limit = kSteadierLength * reachLength(cell, *first);
   }
   return first;
 }

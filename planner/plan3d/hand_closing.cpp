@@ -109,6 +109,20 @@ struct Inserted {
   }
 };
 
+// Where hold h's approach starts: the last planned rest of its arriving transit, or (none) the
+// configuration where the hand arrives (the last before the closing stroke's).
+std::size_t approachStart(const std::vector<PathSegment>& segments, const Inserted& inserted, const Hold& h) {
+  const std::vector<int> rests = inserted.planned(segments[h.arrive], h.arrive);
+  return rests.empty() ? segments[h.arrive].configs.size() - 2 : static_cast<std::size_t>(rests.back());
+}
+
+// The fingers the hand comes in with: those at the start of its approach.
+Eigen::VectorXd openFingers(const std::vector<PathSegment>& segments, const Inserted& inserted, const Hold& h,
+                            const HandFingers& hand) {
+  const SystemConfig& q = segments[h.arrive].configs[approachStart(segments, inserted, h)];
+  return fingersOf(q.arms[static_cast<std::size_t>(hand.arm)], hand.joints);
+}
+
 // What closing to `closed` over hold h changes: the approach keeps the fingers of its start (the
 // rest before the grasp), the closing stroke ends at `closed`, the hold keeps it, the opening
 // stroke ends at the fingers of the retreat's end, which the retreat keeps.
@@ -118,12 +132,9 @@ Changes changesFor(const std::vector<PathSegment>& segments, const Inserted& ins
   auto fingersAt = [&](std::size_t s, std::size_t i) {
     return fingersOf(segments[s].configs[i].arms[static_cast<std::size_t>(hand.arm)], hand.joints);
   };
-  const PathSegment& in = segments[h.arrive];
-  const std::size_t grasp = in.configs.size() - 2;  // the configuration where the hand arrives
-  if (const std::vector<int> rests = inserted.planned(in, h.arrive); !rests.empty()) {
-    const auto before = static_cast<std::size_t>(rests.back());
-    for (std::size_t i = before + 1; i <= grasp; ++i) out[{h.arrive, i}] = {fingersAt(h.arrive, before), false};
-  }
+  const std::size_t grasp = segments[h.arrive].configs.size() - 2;  // the configuration where the hand arrives
+  const Eigen::VectorXd open = openFingers(segments, inserted, h, hand);
+  for (std::size_t i = approachStart(segments, inserted, h) + 1; i <= grasp; ++i) out[{h.arrive, i}] = {open, false};
   out[{h.arrive, grasp + 1}] = {closed, false};  // the closed hand checked whole once, where it closes
   for (std::size_t s = h.arrive + 1; s < h.leave; ++s)
     for (std::size_t i = 0; i < segments[s].configs.size(); ++i) out[{s, i}] = {closed, true};
@@ -263,6 +274,18 @@ void keepPlanned(const std::vector<PathSegment>& segments, const HandFingers& ha
   }
 }
 
+// The hand's shape closed all the way (`shaped`, a whole arm's q) within the joints' limits: a
+// class's posture may sit on a limit, rounded past it.
+Eigen::VectorXd withinLimits(const KinematicModel& model, const HandFingers& hand, const Eigen::VectorXd& shaped) {
+  const Eigen::VectorXd lower = model.lowerLimits(), upper = model.upperLimits();
+  Eigen::VectorXd target = fingersOf(shaped, hand.joints);
+  for (std::size_t k = 0; k < hand.joints.size(); ++k) {
+    auto& t = target[static_cast<Eigen::Index>(k)];
+    t = std::clamp(t, lower[hand.joints[k]], upper[hand.joints[k]]);
+  }
+  return target;
+}
+
 // Closes hand h.manipulator over its hold: each finger as far as the object lets it, and any
 // finger that collides somewhere while the hand holds a quarter less each time, down to open
 // and then to the planner's shape for that finger; the planner's fingers when none can close.
@@ -271,25 +294,15 @@ void closeHold(const Workcell& cell, HandFingers& hand, std::vector<PathSegment>
                const Hold& h, double resolution, HandClosingStats& stats) {
   const Manipulator& man = cell.manipulator(h.manipulator);
   const auto arm = static_cast<std::size_t>(man.arm);
-  // The open hand where it arrives: the approach's fingers (changesFor with no closure yet).
-  const PathSegment& in = segments[h.arrive];
-  SystemConfig q = in.configs[in.configs.size() - 2];
-  const Eigen::VectorXd planned = fingersOf(q.arms[arm], hand.joints);
-  const Changes approach = changesFor(segments, inserted, h, hand, planned);
-  const auto at_grasp = approach.find({h.arrive, in.configs.size() - 2});
-  const Eigen::VectorXd open = at_grasp != approach.end() ? at_grasp->second.fingers : planned;
+  // The open hand where it arrives.
+  SystemConfig q = segments[h.arrive].configs[segments[h.arrive].configs.size() - 2];
+  const Eigen::VectorXd open = openFingers(segments, inserted, h, hand);
   setFingers(q.arms[arm], hand.joints, open);
   const std::optional<Eigen::VectorXd> shaped = man.ik->closedHand(q.arms[arm], h.hand);
   if (!shaped) return;  // no fingers to close (a robot's gripper)
   ++stats.holds;
-  // The shape within the joints' limits (a class's posture may sit on a limit, rounded past it).
-  const Eigen::VectorXd lower = cell.arms[arm].model->lowerLimits(), upper = cell.arms[arm].model->upperLimits();
-  Eigen::VectorXd target = fingersOf(*shaped, hand.joints);
-  for (std::size_t k = 0; k < hand.joints.size(); ++k) {
-    auto& t = target[static_cast<Eigen::Index>(k)];
-    t = std::clamp(t, lower[hand.joints[k]], upper[hand.joints[k]]);
-  }
-  const std::optional<Closure> closure = closeEach(hand, q, open, target, stats.checks);
+  const std::optional<Closure> closure =
+      closeEach(hand, q, open, withinLimits(*cell.arms[arm].model, hand, *shaped), stats.checks);
   std::vector<double> fraction(static_cast<std::size_t>(hand.fingers), 1.0);
   for (std::size_t f = 0; closure && f < fraction.size(); ++f)
     if (closure->resting[f]) fraction[f] = 0.0;
@@ -298,9 +311,9 @@ void closeHold(const Workcell& cell, HandFingers& hand, std::vector<PathSegment>
   bool reduced = false;                             // some finger closes less than the object lets it
   auto closes = [&](std::size_t f) { return fraction[f] > 0.0 && !kept[f]; };
   while (closure) {
-    bool any = false;
-    for (std::size_t f = 0; f < fraction.size(); ++f) any = any || closes(f);
-    if (!any) break;  // nothing would close
+    std::size_t f = 0;
+    while (f < fraction.size() && !closes(f)) ++f;
+    if (f == fraction.size()) break;  // nothing would close
     Changes changes = changesFor(segments, inserted, h, hand, partClosed(hand, open, closure->full, fraction));
     keepPlanned(segments, hand, kept, changes);
     const std::optional<int> hit = collisionWith(hand, segments, changes, resting, resolution, stats.checks);

@@ -642,26 +642,29 @@ std::optional<std::vector<SystemConfig>> viaReach(const Workcell& cell, const Sy
 
 namespace {
 
+// The path length of the farthest-moving of `hands` along `way`.
+double leadingLength(const Workcell& cell, const std::vector<MovingHand>& hands, const std::vector<SystemConfig>& way) {
+  double longest = 0.0;
+  std::vector<Eigen::Isometry3d> before = handPoses(cell, hands, way.front());
+  std::vector<double> length(hands.size(), 0.0);
+  for (std::size_t i = 1; i < way.size(); ++i) {
+    std::vector<Eigen::Isometry3d> now = handPoses(cell, hands, way[i]);
+    for (std::size_t h = 0; h < hands.size(); ++h) {
+      length[h] += (now[h].translation() - before[h].translation()).norm();
+      longest = std::max(longest, length[h]);
+    }
+    before = std::move(now);
+  }
+  return longest;
+}
+
 // Reaches from a to b ordered by the path length of the hand that goes farthest, shortest first:
 // the least detour a person would make.
 std::vector<std::vector<SystemConfig>> shortestFirst(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
                                                      std::vector<std::vector<SystemConfig>> out) {
   const std::vector<MovingHand> hands = movingHands(cell, a, b);
   std::vector<std::pair<double, std::size_t>> order;
-  for (std::size_t k = 0; k < out.size(); ++k) {
-    double longest = 0.0;
-    std::vector<Eigen::Isometry3d> before = handPoses(cell, hands, out[k].front());
-    std::vector<double> length(hands.size(), 0.0);
-    for (std::size_t i = 1; i < out[k].size(); ++i) {
-      std::vector<Eigen::Isometry3d> now = handPoses(cell, hands, out[k][i]);
-      for (std::size_t h = 0; h < hands.size(); ++h) {
-        length[h] += (now[h].translation() - before[h].translation()).norm();
-        longest = std::max(longest, length[h]);
-      }
-      before = std::move(now);
-    }
-    order.emplace_back(longest, k);
-  }
+  for (std::size_t k = 0; k < out.size(); ++k) order.emplace_back(leadingLength(cell, hands, out[k]), k);
   std::stable_sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   std::vector<std::vector<SystemConfig>> sorted;
   for (const auto& o : order) sorted.push_back(std::move(out[o.second]));
@@ -669,6 +672,11 @@ std::vector<std::vector<SystemConfig>> shortestFirst(const Workcell& cell, const
 }
 
 }  // namespace
+
+double reachLength(const Workcell& cell, const std::vector<SystemConfig>& way) {
+  if (way.empty()) return 0.0;
+  return leadingLength(cell, movingHands(cell, way.front(), way.back()), way);
+}
 
 std::vector<std::vector<SystemConfig>> humanReaches(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
                                                     ReachEnds ends) {

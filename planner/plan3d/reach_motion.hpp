@@ -100,6 +100,10 @@ inline constexpr ViaOffset kViaOffsets[] = {{0.0, 0.15, 0.0}, {0.1, 0.15, 0.0}, 
                                             {0.2, 0.2, 0.0},  {0.3, 0.3, 0.0},  {0.0, -0.15, 0.0}, {0.0, 0.0, 0.1},
                                             {0.0, 0.0, 0.2},  {0.1, 0.0, 0.15}};
 
+/// The path length of the hand that goes farthest along `way` (its configurations joined straight;
+/// the figures' hands that move between its ends): what humanReaches and restReaches order by.
+double reachLength(const Workcell& cell, const std::vector<SystemConfig>& way);
+
 /// The human reaches the planner tries for a transit of a figure's hands, the shortest first (by
 /// the path length of the hand that goes farthest): straight, gentle arcs (0.06, 0.12 m), rising
 /// first by 0.1 and 0.2 m, without and with a 0.1 m standoff, and through the via points of
