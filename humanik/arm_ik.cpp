@@ -2,6 +2,7 @@
 
 #include "humanik/hand.hpp"
 #include "humanik/posture.hpp"
+#include "humanik/steady_arm.hpp"
 #include "humanik/swivel_path.hpp"
 #include "humanik/wrist_path.hpp"
 
@@ -682,6 +683,13 @@ bool ArmIk::smoothRedundancy(std::vector<Eigen::VectorXd>& path) const {
 
 bool ArmIk::steadyTurns(std::vector<Eigen::VectorXd>& path) const {
   const auto steady = steadyWrist(*this, anglesAlong(path), kSteadyWrist);
+  if (!steady) return false;
+  setAngles(*steady, path);
+  return true;
+}
+
+bool ArmIk::steadyJoints(std::vector<Eigen::VectorXd>& path) const {
+  const auto steady = steadyArm(*this, anglesAlong(path));
   if (!steady) return false;
   setAngles(*steady, path);
   return true;

@@ -75,6 +75,17 @@ class IkSolver {
     return false;
   }
 
+  /// Re-solves the path of a frame that carries nothing (consecutive configurations close, the
+  /// ends kept) so that none of the solver's joints turns back more than once (jointReversals):
+  /// the frame's positions kept, its orientation free between the ends (a human arm: every joint
+  /// one way, or out and back once). Returns whether it changed the path: false when no joint
+  /// turns back more than once already or it finds no such path. The default has no freedom to
+  /// spend on it and returns false.
+  virtual bool steadyJoints(std::vector<Eigen::VectorXd>& path) const {
+    (void)path;
+    return false;
+  }
+
   /// The frame's hand closed all the way in the shape a grasp location's `hand` names ("power",
   /// "pinch", "two-finger", "flat-palm"): q with its finger joints so set, the rest as they are.
   /// Where a finger meets the object first is the caller's to find (hand_closing.hpp). Nothing

@@ -422,6 +422,7 @@ std::optional<PathBuilder::Way> PathBuilder::connect(const SystemConfig& from, c
       configs.push_back(std::move(q));
     }
     if (auto smooth = smoothed(task, configs)) configs = std::move(*smooth);
+    if (auto steady = steadied(task, configs)) configs = std::move(*steady);
     out.configs.insert(out.configs.end(), configs.begin() + 1, configs.end());
   }
   if (!grasping.empty()) {
@@ -434,6 +435,26 @@ std::optional<PathBuilder::Way> PathBuilder::connect(const SystemConfig& from, c
 }
 
 namespace {
+
+// `resolved` (`base` with the manipulators `changed` re-solved) if that is `free`, else `base`
+// with one of them re-solved alone (its joints from `resolved`), the first that is free; nothing
+// when none is.
+std::optional<std::vector<SystemConfig>> firstFree(const Workcell& cell, const std::vector<SystemConfig>& base,
+                                                   const std::vector<SystemConfig>& resolved,
+                                                   const std::vector<int>& changed,
+                                                   const std::function<bool(const std::vector<SystemConfig>&)>& free) {
+  if (changed.empty()) return std::nullopt;
+  if (free(resolved)) return resolved;
+  for (std::size_t k = 0; k < changed.size() && changed.size() > 1; ++k) {
+    const Manipulator& man = cell.manipulator(changed[k]);
+    const auto a = static_cast<std::size_t>(man.arm);
+    std::vector<SystemConfig> alone = base;
+    for (std::size_t i = 0; i < alone.size(); ++i) copyJoints(man.joints, resolved[i].arms[a], alone[i].arms[a]);
+    if (free(alone)) return alone;
+  }
+  return std::nullopt;
+}
+
 // How much longer than the first free reach a steadier one may be (its leading hand's path), and
 // how many more free reaches are tried for one.
 constexpr double kSteadierLength = 1.2;
@@ -474,7 +495,8 @@ std::optional<std::vector<SystemConfig>> PathBuilder::freeReach(const TransitTas
 
 // Of `reaches` (shortest first), the first free one (freeReach) in which no joint of a figure's
 // hand turns back more than once, among the first free one and up to `tries` more free ones at
-// most kSteadierLength x as long; else that first free one.
+// most kSteadierLength x as long; else that first free one steadied (steadied) if it can be, else
+// as it is.
 std::optional<std::vector<SystemConfig>> PathBuilder::steadiestFree(const TransitTask& task,
                                                                     std::vector<std::vector<SystemConfig>> reaches,
                                                                     int tries) {
@@ -489,7 +511,20 @@ std::optional<std::vector<SystemConfig>> PathBuilder::steadiestFree(const Transi
     if (first) --tries;
     else first = std::move(free), limit = kSteadierLength * reachLength(cell, *first);
   }
+  if (!first) return first;
+  if (auto steady = steadied(task, *first)) return steady;
   return first;
+}
+
+// A free motion `way` of figures' hands with every arm that turns a joint back more than once
+// steadied (steadyJoints), if that leaves no joint of a figure's hand turning back more than once
+// and is free at the fine step; nothing otherwise.
+std::optional<std::vector<SystemConfig>> PathBuilder::steadied(const TransitTask& task,
+                                                               const std::vector<SystemConfig>& way) {
+  std::vector<SystemConfig> steady = way;
+  if (steadyJoints(*problem_.cell, steady, problem_.settings.arm_step).empty()) return std::nullopt;
+  if (mostReversals(*problem_.cell, steady) > 1 || !wayFree(task, steady, TransitPlanner::kFineStep)) return std::nullopt;
+  return steady;
 }
 
 // A figure's stroke `way` made C2 (smoothStroke): the smoothest of its smoothings whose every
@@ -515,15 +550,7 @@ std::optional<std::vector<SystemConfig>> PathBuilder::freeMotion(
   if (turns == HandTurns::kFree) {
     std::vector<SystemConfig> turned = relaxed;
     const std::vector<int> changed = steadyTurns(*problem_.cell, turned, step);
-    if (!changed.empty() && free(turned)) return turned;
-    for (std::size_t k = 0; k < changed.size() && changed.size() > 1; ++k) {
-      // One hand's steady wrist alone: its joints from `turned`, the others' as relaxed.
-      const Manipulator& man = problem_.cell->manipulator(changed[k]);
-      std::vector<SystemConfig> alone = relaxed;
-      for (std::size_t i = 0; i < alone.size(); ++i)
-        copyJoints(man.joints, turned[i].arms[static_cast<std::size_t>(man.arm)], alone[i].arms[static_cast<std::size_t>(man.arm)]);
-      if (free(alone)) return alone;
-    }
+    if (auto steady = firstFree(*problem_.cell, relaxed, turned, changed, free)) return steady;
   }
   if (swivelled && free(relaxed)) return relaxed;
   if (free(way)) return way;

@@ -73,6 +73,7 @@ class PathBuilder {
   bool wayFree(const TransitTask& task, const std::vector<SystemConfig>& way, double step);
   std::optional<std::vector<SystemConfig>> freeMotion(std::vector<SystemConfig> way, HandTurns turns,
                                                       const std::function<bool(const std::vector<SystemConfig>&)>& free);
+  std::optional<std::vector<SystemConfig>> steadied(const TransitTask& task, const std::vector<SystemConfig>& way);
   std::optional<Eigen::VectorXd> retreat(int manipulator, const Eigen::VectorXd& q);
   int transferSteps(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) const;
   std::optional<std::vector<SystemConfig>> humanReach(const TransitTask& task, const SystemConfig& a,

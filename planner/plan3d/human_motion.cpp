@@ -35,29 +35,6 @@ void handPoints(const Workcell& cell, const std::vector<int>& hands, std::vector
   }
 }
 
-}  // namespace
-
-int jointReversals(const std::vector<double>& values) {
-  int reversals = 0, sign = 0;
-  double extreme = values.empty() ? 0.0 : values.front();  // the farthest point in the present direction
-  for (double v : values) {
-    if (sign == 0) {
-      if (std::abs(v - extreme) > kReversal) sign = v > extreme ? 1 : -1, extreme = v;
-      continue;
-    }
-    if (sign * (v - extreme) > 0) {
-      extreme = v;
-    } else if (sign * (extreme - v) > kReversal) {
-      ++reversals;
-      sign = -sign;
-      extreme = v;
-    }
-  }
-  return reversals;
-}
-
-namespace {
-
 // The reversals of manipulator m's joints along `configs`, into h (the most of any joint, and
 // that joint).
 void countReversals(const Workcell& cell, int m, const std::vector<SystemConfig>& configs, HandMotionMeasure& h) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "planner/collision/collision_world.hpp"
+#include "planner/core/joint_reversals.hpp"
 #include "planner/core/manipulation_path.hpp"
 #include "planner/core/system_config.hpp"
 #include "planner/scene/workcell.hpp"
@@ -72,12 +73,6 @@ struct HandMotionMeasure {
   /// (and any roughness the time law adds), not the path's turns.
   double path_jerk = 1.0;
 };
-/// A joint's direction reversals along its values: turning points after which it goes back more
-/// than kReversal (hysteresis: smaller wiggles are jitter, and a small step back after a long run
-/// is no reversal until it grows past that).
-inline constexpr double kReversal = 0.5 * M_PI / 180;
-int jointReversals(const std::vector<double>& values);
-
 /// The most direction reversals (jointReversals) of any joint that a figure's hand's IK moves,
 /// along `configs`.
 int mostReversals(const Workcell& cell, const std::vector<SystemConfig>& configs);

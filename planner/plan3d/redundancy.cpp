@@ -53,4 +53,9 @@ std::vector<int> steadyTurns(const Workcell& cell, std::vector<SystemConfig>& co
                       [](const IkSolver& ik, std::vector<Eigen::VectorXd>& path) { return ik.steadyTurns(path); });
 }
 
+std::vector<int> steadyJoints(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step) {
+  return resolvePaths(cell, configs, max_step,
+                      [](const IkSolver& ik, std::vector<Eigen::VectorXd>& path) { return ik.steadyJoints(path); });
+}
+
 }  // namespace planner::plan3d

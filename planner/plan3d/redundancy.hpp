@@ -2,7 +2,8 @@
 // The arms' redundancy chosen along a whole motion (IkSolver::smoothRedundancy): a person's
 // elbows moving smoothly ahead of their joint limits instead of lurching where a limit starts
 // to bind (humanik/swivel_path.hpp), and a free hand's wrist turning one way on its way
-// (humanik/wrist_path.hpp). The hands' paths stay as they are (but for a free hand's turns).
+// (humanik/wrist_path.hpp), a free hand's arm joints going one way or out and back once
+// (humanik/steady_arm.hpp). The hands' paths stay as they are (but for a free hand's turns).
 
 #include <vector>
 
@@ -20,5 +21,9 @@ std::vector<int> smoothRedundancy(const Workcell& cell, std::vector<SystemConfig
 /// The same with the IK's steadyTurns: free hands turning steadily on their way. Each
 /// manipulator's change touches its own joints only, so any of them can be taken alone.
 std::vector<int> steadyTurns(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step);
+
+/// The same with the IK's steadyJoints: free hands whose arm joints turn back at most once, their
+/// palms' paths kept. Each manipulator's change touches its own joints only.
+std::vector<int> steadyJoints(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step);
 
 }  // namespace planner::plan3d

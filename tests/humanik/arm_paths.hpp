@@ -60,7 +60,7 @@ inline std::vector<double> jointValues(const std::vector<ArmAngles>& path, int k
 
 inline int reversals(const std::vector<ArmAngles>& path) {
   int most = 0;
-  for (int k = 0; k < 7; ++k) most = std::max(most, planner::plan3d::jointReversals(jointValues(path, k)));
+  for (int k = 0; k < 7; ++k) most = std::max(most, planner::jointReversals(jointValues(path, k)));
   return most;
 }
 

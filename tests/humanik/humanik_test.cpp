@@ -789,7 +789,7 @@ TEST(FigurePlanning, PersonAndRobotCarryTheChessBox) {
         for (int k = humanik::kFirstWristJoint; k < 7; ++k) {
           std::vector<double> v;
           for (const auto& q : stroke) v.push_back(q.arms[static_cast<std::size_t>(man.arm)][ik->chain().q_index[static_cast<std::size_t>(k)]]);
-          EXPECT_LE(planner::plan3d::jointReversals(v), 1) << man.name << " wrist joint " << k << " in a stroke of " << stroke.size();
+          EXPECT_LE(planner::jointReversals(v), 1) << man.name << " wrist joint " << k << " in a stroke of " << stroke.size();
         }
       }
   }

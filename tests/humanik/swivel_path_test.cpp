@@ -74,12 +74,12 @@ TEST(SwivelPath, SmoothRedundancyChangesOnlyTheArmsJoints) {
 // Reversals are counted with hysteresis: a wiggle smaller than kReversal, or a small step back
 // after a long run, is no reversal.
 TEST(HumanMotion, JointReversalsIgnoreJitter) {
-  const double d = planner::plan3d::kReversal;
-  EXPECT_EQ(planner::plan3d::jointReversals({}), 0);
-  EXPECT_EQ(planner::plan3d::jointReversals({0, 1, 2, 3}), 0);
-  EXPECT_EQ(planner::plan3d::jointReversals({0, 1, 1 - 0.5 * d, 2}), 0);        // a small step back
-  EXPECT_EQ(planner::plan3d::jointReversals({0, 1, 1 - 2 * d, 2}), 2);          // a real one, and back
-  EXPECT_EQ(planner::plan3d::jointReversals({0, 0.6 * d, 0.1 * d, 0.7 * d}), 0);  // jitter about a point
-  EXPECT_EQ(planner::plan3d::jointReversals({0, 1, 0}), 1);
-  EXPECT_EQ(planner::plan3d::jointReversals({0, -1, 0.5, -0.5}), 2);
+  const double d = planner::kReversal;
+  EXPECT_EQ(planner::jointReversals({}), 0);
+  EXPECT_EQ(planner::jointReversals({0, 1, 2, 3}), 0);
+  EXPECT_EQ(planner::jointReversals({0, 1, 1 - 0.5 * d, 2}), 0);        // a small step back
+  EXPECT_EQ(planner::jointReversals({0, 1, 1 - 2 * d, 2}), 2);          // a real one, and back
+  EXPECT_EQ(planner::jointReversals({0, 0.6 * d, 0.1 * d, 0.7 * d}), 0);  // jitter about a point
+  EXPECT_EQ(planner::jointReversals({0, 1, 0}), 1);
+  EXPECT_EQ(planner::jointReversals({0, -1, 0.5, -0.5}), 2);
 }

@@ -23,7 +23,7 @@ constexpr double kTolerance = 0.5 * M_PI / 180;
 
 int wristReversals(const std::vector<ArmAngles>& path) {
   int n = 0;
-  for (int k = humanik::kFirstWristJoint; k < 7; ++k) n += planner::plan3d::jointReversals(jointValues(path, k));
+  for (int k = humanik::kFirstWristJoint; k < 7; ++k) n += planner::jointReversals(jointValues(path, k));
   return n;
 }
 
