@@ -1,9 +1,10 @@
 #pragma once
-// Arm paths for the tests of humanik's path methods (swivel_path, wrist_path): the seated
+// Arm paths for the tests of humanik's path methods (swivel_path, wrist_path, steady_arm): the seated
 // figure, random postures, straight hand motions tracked by the IK, and what the tests count.
 
 #include <algorithm>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "humanik/arm_ik.hpp"
@@ -43,6 +44,24 @@ inline std::vector<ArmAngles> trackedLine(const humanik::ArmIk& ik, const ArmAng
     out.push_back(r.q);
   }
   return out;
+}
+
+// The target frame's origin (the palm) in the shoulder frame.
+inline Eigen::Vector3d palmOf(const humanik::ArmIk& ik, const ArmAngles& q) {
+  return (ik.chain().handPose(q) * ik.X_HT()).translation();
+}
+
+// A path `s` re-solved from `path`: as long, the same ends, every palm within `tolerance` m of
+// where it was, every posture within the joint limits.
+inline void expectPalmsKept(const humanik::ArmIk& ik, const std::vector<ArmAngles>& path,
+                            const std::vector<ArmAngles>& s, double tolerance, const std::string& label) {
+  ASSERT_EQ(s.size(), path.size()) << label;
+  EXPECT_EQ(s.front(), path.front()) << label;
+  EXPECT_EQ(s.back(), path.back()) << label;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    EXPECT_LT((palmOf(ik, s[i]) - palmOf(ik, path[i])).norm(), tolerance) << label << " at " << i;
+    EXPECT_TRUE(ik.chain().withinLimits(s[i], 1e-9)) << label << " at " << i;
+  }
 }
 
 inline double largestStep(const std::vector<ArmAngles>& path) {

@@ -793,6 +793,11 @@ TEST(FigurePlanning, PersonAndRobotCarryTheChessBox) {
         }
       }
   }
+  // And no joint of either arm turns back more than once in any of the person's motions
+  // (steady_arm.hpp). Before the free hands' arms were steadied, the right shoulder's abduction
+  // turned back twice on the way back over the table's edge to the lap.
+  for (const auto& m : planner::plan3d::measureStrokes(*cell, r.path))
+    EXPECT_LE(m.hand.reversals, 1) << "segment " << m.segment << " stroke " << m.stroke;
 }
 
 // The robot hands the parcel to the person: the robot carries it first, a person's hand last, and
@@ -831,6 +836,11 @@ TEST(FigurePlanning, TheRobotHandsTheParcelToThePerson) {
     EXPECT_LE(m.hand.path_jerk, planner::plan3d::kSmoothJerk);
   }
   EXPECT_EQ(reaches, 2);
+  // No joint turns back more than once in any of the person's motions: before the free hands'
+  // arms were steadied (steady_arm.hpp), the shoulder's abduction turned back twice in both
+  // regrasps, where the hand turns 80 deg on a 0.2 m way.
+  for (const auto& m : planner::plan3d::measureStrokes(*cell, r.path))
+    EXPECT_LE(m.hand.reversals, 1) << "segment " << m.segment << " stroke " << m.stroke;
   const planner::ValidationReport v = planner::validatePath(*cell, r.path);
   EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front().message);
 }

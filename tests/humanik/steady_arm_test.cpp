@@ -123,7 +123,7 @@ TEST(SteadyArm, NearestWithPalmIsNearestOnTheConstraint) {
   const humanik::ArmIk ik(model, "right_palm");
   const auto& chain = ik.chain();
   planner::Rng rng(testutil::seed(3));
-  auto palmOf = [&](const ArmAngles& q) -> Eigen::Vector3d { return (chain.handPose(q) * ik.X_HT()).translation(); };
+  auto palmOf = [&](const ArmAngles& q) { return armpaths::palmOf(ik, q); };
   int inner = 0;
   for (int t = 0; t < testutil::cases(40); ++t) {
     const ArmAngles start = randomArm(chain, rng);
@@ -169,15 +169,7 @@ TEST(SteadyArm, KeepsThePalmAndTheEndsAndTurnsEachJointBackAtMostOnce) {
       ++unsteady;
       if (!s) continue;
       ++steadied;
-      ASSERT_EQ(s->size(), path.size());
-      EXPECT_EQ(s->front(), path.front());
-      EXPECT_EQ(s->back(), path.back());
-      for (std::size_t i = 0; i < path.size(); ++i) {
-        const Eigen::Vector3d palm = (ik.chain().handPose((*s)[i]) * ik.X_HT()).translation();
-        const Eigen::Vector3d was = (ik.chain().handPose(path[i]) * ik.X_HT()).translation();
-        EXPECT_LT((palm - was).norm(), 1e-6) << frame << " trial " << t << " at " << i;
-        EXPECT_TRUE(ik.chain().withinLimits((*s)[i], 1e-12));
-      }
+      armpaths::expectPalmsKept(ik, path, *s, 1e-6, std::string(frame) + " trial " + std::to_string(t));
       EXPECT_LE(reversals(*s), 1) << frame << " trial " << t;
       EXPECT_LE(armpaths::largestStep(*s), std::max(0.25, 2 * armpaths::largestStep(path))) << frame << " trial " << t;
     }

@@ -53,16 +53,9 @@ TEST(WristPath, KeepsThePalmAndTheEndsAndTurnsTheWristOneWay) {
       const auto s = humanik::steadyWrist(ik, path, kTolerance);
       if (!s) continue;
       ++changed;
-      ASSERT_EQ(s->size(), path.size());
-      EXPECT_EQ(s->front(), path.front());
-      EXPECT_EQ(s->back(), path.back());
-      for (std::size_t i = 0; i < path.size(); ++i) {
-        const Eigen::Vector3d palm = (ik.chain().handPose((*s)[i]) * ik.X_HT()).translation();
-        const Eigen::Vector3d was = (ik.chain().handPose(path[i]) * ik.X_HT()).translation();
-        EXPECT_LT((palm - was).norm(), 1e-9) << frame << " trial " << t << " at " << i;
+      armpaths::expectPalmsKept(ik, path, *s, 1e-9, std::string(frame) + " trial " + std::to_string(t));
+      for (std::size_t i = 0; i < path.size(); ++i)
         EXPECT_LE(std::abs(planner::wrapAngle(ik.swivelOf((*s)[i]) - ik.swivelOf(path[i]))), 10.0 * M_PI / 180 + 1e-9);
-        EXPECT_TRUE(ik.chain().withinLimits((*s)[i], 1e-9));
-      }
       for (int k = humanik::kFirstWristJoint; k < 7; ++k)
         EXPECT_TRUE(humanik::steady(jointValues(*s, k), kTolerance)) << frame << " trial " << t << " joint " << k;
       reversals += wristReversals(path);
