@@ -289,13 +289,26 @@ Outcome<timing::TimingStatus> timePiece(const Workcell& cell, PathSegment& seg, 
   return {};
 }
 
-// A segment's pieces timed one after another and joined back into it.
+// Where a segment's pieces end: its corners and its rests (where the hands pause: every stroke
+// is timed from rest to rest), in order, the first and last configuration included.
+std::vector<std::size_t> pieceEnds(const PathSegment& seg, const std::vector<int>& arms, double angle, int& stops) {
+  std::vector<std::size_t> at = corners(seg, arms, angle);
+  stops = static_cast<int>(at.size()) - 2;
+  for (int r : seg.rests)
+    if (r > 0 && static_cast<std::size_t>(r) + 1 < seg.configs.size()) at.push_back(static_cast<std::size_t>(r));
+  std::sort(at.begin(), at.end());
+  at.erase(std::unique(at.begin(), at.end()), at.end());
+  return at;
+}
+
+// A segment's pieces timed one after another and joined back into it, its rests moved to where
+// their configurations are in the timed (resampled) one.
 Outcome<timing::TimingStatus> timeSegment(const Workcell& cell, PathSegment& seg, const std::vector<int>& arms,
                                           const PathTimingOptions& options, double offset, SegmentTiming& st) {
-  const std::vector<std::size_t> at = corners(seg, arms, options.corner_angle);
-  st.stops = static_cast<int>(at.size()) - 2;
+  const std::vector<std::size_t> at = pieceEnds(seg, arms, options.corner_angle, st.stops);
   PathSegment joined = piece(seg, 0, 0);
   still(joined, offset);
+  std::vector<std::size_t> moved(seg.configs.size(), 0);  // per piece end: its index in `joined`
   for (std::size_t k = 0; k + 1 < at.size(); ++k) {
     PathSegment p = piece(seg, at[k], at[k + 1]);
     const auto out = timePiece(cell, p, arms, options, offset + st.duration, st);
@@ -304,7 +317,9 @@ Outcome<timing::TimingStatus> timeSegment(const Workcell& cell, PathSegment& seg
     joined.times.insert(joined.times.end(), p.times.begin() + 1, p.times.end());
     joined.velocities.insert(joined.velocities.end(), p.velocities.begin() + 1, p.velocities.end());
     joined.accelerations.insert(joined.accelerations.end(), p.accelerations.begin() + 1, p.accelerations.end());
+    moved[at[k + 1]] = joined.configs.size() - 1;
   }
+  for (int& r : joined.rests) r = static_cast<int>(moved[static_cast<std::size_t>(r)]);
   seg = std::move(joined);
   return {};
 }

@@ -9,6 +9,7 @@
 #include "humanik/hand.hpp"
 #include "humanik/posture.hpp"
 #include "planner/plan3d/object_sequence.hpp"
+#include "planner/plan3d/path_timing.hpp"
 #include "planner/plan3d/human_motion.hpp"
 #include "planner/plan3d/reach_motion.hpp"
 #include "planner/scene/scene_io.hpp"
@@ -798,6 +799,27 @@ TEST(FigurePlanning, PersonAndRobotCarryTheChessBox) {
   // turned back twice on the way back over the table's edge to the lap.
   for (const auto& m : planner::plan3d::measureStrokes(*cell, r.path))
     EXPECT_LE(m.hand.reversals, 1) << "segment " << m.segment << " stroke " << m.stroke;
+  // Timed (`plan --timing`), each transit is resampled; its rests still mark the configurations
+  // where the hands pause, and the arms stop there (every stroke timed from rest to rest).
+  planner::ManipulationPath timed = r.path;
+  ASSERT_TRUE(planner::plan3d::timePath(*cell, timed).ok());
+  for (std::size_t si = 0; si < timed.segments.size(); ++si) {
+    const auto& was = r.path.segments[si];
+    const auto& now = timed.segments[si];
+    ASSERT_EQ(now.rests.size(), was.rests.size()) << "segment " << si;
+    if (was.kind == planner::PathSegment::Kind::Transit) {
+      EXPECT_GT(now.configs.size(), was.configs.size()) << "segment " << si;
+    }
+    for (std::size_t k = 0; k < was.rests.size(); ++k) {
+      const auto& a = was.configs[static_cast<std::size_t>(was.rests[k])];
+      const auto& b = now.configs[static_cast<std::size_t>(now.rests[k])];
+      for (std::size_t arm = 0; arm < a.arms.size(); ++arm) {
+        EXPECT_LT((a.arms[arm] - b.arms[arm]).cwiseAbs().maxCoeff(), 1e-9) << "segment " << si << " rest " << k;
+        EXPECT_LT(now.velocities[static_cast<std::size_t>(now.rests[k])][arm].cwiseAbs().maxCoeff(), 1e-9);
+      }
+    }
+  }
+  EXPECT_EQ(planner::plan3d::measureStrokes(*cell, timed).size(), planner::plan3d::measureStrokes(*cell, r.path).size());
 }
 
 // The robot hands the parcel to the person: the robot carries it first, a person's hand last, and
