@@ -195,17 +195,21 @@ bool steadyTargets(const std::vector<ArmAngles>& q, std::vector<ArmAngles>& want
 }
 
 // The postures with the palms at `palms` (the ends as in q) nearest the straight line in joint
-// space between q's ends, at the palm's path length along the way.
+// space between q's ends, at the palm's path length t along the way; with `ends_kept`, nearest
+// q + sin(pi t) (line - q) instead: the line in the middle, q's own postures towards the ends
+// (where the hand is near what it leaves or takes, turned as planned).
 std::optional<std::vector<ArmAngles>> jointLine(const ArmIk& ik, const std::vector<Eigen::Vector3d>& palms,
-                                                const std::vector<ArmAngles>& q) {
+                                                const std::vector<ArmAngles>& q, bool ends_kept) {
   const std::size_t n = q.size();
   std::vector<double> length{0.0};
   for (std::size_t i = 1; i < n; ++i) length.push_back(length.back() + (palms[i] - palms[i - 1]).norm());
   if (length.back() <= 0.0) return std::nullopt;
   std::vector<ArmAngles> out = q;
   for (std::size_t i = 1; i + 1 < n; ++i) {
-    const ArmAngles line = q.front() + (length[i] / length.back()) * (q.back() - q.front());
-    const auto posture = nearestWithPalm(ik, palms[i], line, ArmAngles::Ones(), out[i - 1]);
+    const double t = length[i] / length.back();
+    ArmAngles wanted = q.front() + t * (q.back() - q.front());
+    if (ends_kept) wanted = q[i] + std::sin(M_PI * t) * (wanted - q[i]);
+    const auto posture = nearestWithPalm(ik, palms[i], wanted, ArmAngles::Ones(), out[i - 1]);
     if (!posture) return std::nullopt;
     out[i] = *posture;
   }
@@ -251,9 +255,10 @@ std::optional<std::vector<ArmAngles>> steadyArm(const ArmIk& ik, const std::vect
   // No joint steps farther between postures than it did, or than kSteadyStep.
   const double largest = std::max(largestStep(q), kSteadyStep);
   if (auto near = steadied(ik, palms, q, rounds, largest)) return near;
-  const auto line = jointLine(ik, palms, q);
-  if (!line) return std::nullopt;
-  return steadied(ik, palms, *line, rounds, largest);
+  for (bool ends_kept : {true, false})
+    if (const auto line = jointLine(ik, palms, q, ends_kept))
+      if (auto steady = steadied(ik, palms, *line, rounds, largest)) return steady;
+  return std::nullopt;
 }
 
 }  // namespace humanik

@@ -10,8 +10,9 @@
 // the one nearest those joints (and the other joints' own values) with the palm where it was;
 // then again from the new path, until no joint turns back more than once. Where that does not
 // settle (the wrist's limits hold the joints where they swing), the path starts again from the
-// postures nearest the straight line in joint space between its ends (palms kept): the joints
-// then go nearly straight from the one posture to the other, as a person's do.
+// postures nearest the straight line in joint space between its ends (palms kept), first with the
+// planned postures kept towards the ends (blended into the line as sin(pi t)), then the line
+// alone: the joints then go nearly straight from the one posture to the other, as a person's do.
 
 #include <optional>
 #include <vector>
@@ -32,7 +33,8 @@ std::optional<ArmAngles> nearestWithPalm(const ArmIk& ik, const Eigen::Vector3d&
 
 /// The postures `q` of a free hand's path (the first and last kept, consecutive ones close) with
 /// no arm joint turning back more than once (planner::jointReversals), the target frame's
-/// positions kept and its orientation free: from q itself, else from the joint-space line (above).
+/// positions kept and its orientation free: from q itself, else from the joint-space line with
+/// q's ends kept, else from the line alone (above).
 /// Nothing when no joint turns back more than once already, or `rounds` of re-solving from either
 /// start leave a joint that still does, a posture that cannot be solved, or a joint that steps
 /// farther between consecutive postures than q's do (or 0.2 rad, if that is more).
