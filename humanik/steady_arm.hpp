@@ -1,5 +1,5 @@
 #pragma once
-// An arm's joints along a free hand's motion made steady (docs/humanik.md, "Steady arms"). A
+// An arm's joints along a free hand's motion made steady (docs/humanik.md, "Arms along a free hand's motion"). A
 // person moving a hand that carries nothing turns each joint one way, or out and back once (an
 // elbow that bends to clear the body and straightens again), not back and forth. Solved pose by
 // pose, with the hand's orientation turned on a slerp and the elbow where the sensorimotor model
@@ -26,8 +26,10 @@ namespace humanik {
 std::vector<double> nearestOneTurn(const std::vector<double>& values);
 
 /// The posture nearest `wanted` (the least sum of squared joint differences, each weighted by
-/// `weight`) with the target frame's origin at `palm` (shoulder frame), inside the joint limits,
-/// found by Gauss-Newton from `start`; nothing when it does not come within 1e-6 m of `palm`.
+/// `weight`) with the target frame's origin at `palm` (shoulder frame), inside the joint limits:
+/// Gauss-Newton from `start` onto the palm's point, then steps along the constraint towards
+/// `wanted` (the nearest such posture locally, from where `start` lies). Nothing when `start`
+/// cannot be brought within 1e-6 m of `palm`.
 std::optional<ArmAngles> nearestWithPalm(const ArmIk& ik, const Eigen::Vector3d& palm, const ArmAngles& wanted,
                                          const ArmAngles& weight, ArmAngles start);
 
@@ -35,7 +37,7 @@ std::optional<ArmAngles> nearestWithPalm(const ArmIk& ik, const Eigen::Vector3d&
 /// no arm joint turning back more than once (planner::jointReversals), the target frame's
 /// positions kept and its orientation free: from q itself, else from the joint-space line with
 /// q's ends kept, else from the line alone (above).
-/// Nothing when no joint turns back more than once already, or `rounds` of re-solving from either
+/// Nothing when no joint turns back more than once already, or `rounds` of re-solving from every
 /// start leave a joint that still does, a posture that cannot be solved, or a joint that steps
 /// farther between consecutive postures than q's do (or 0.2 rad, if that is more).
 std::optional<std::vector<ArmAngles>> steadyArm(const ArmIk& ik, const std::vector<ArmAngles>& q, int rounds = 6);
