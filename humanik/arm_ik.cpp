@@ -666,33 +666,26 @@ std::vector<ArmAngles> ArmIk::anglesAlong(const std::vector<Eigen::VectorXd>& pa
   return q;
 }
 
-void ArmIk::setAngles(const std::vector<ArmAngles>& q, std::vector<Eigen::VectorXd>& path) const {
+bool ArmIk::setAngles(const std::optional<std::vector<ArmAngles>>& q, std::vector<Eigen::VectorXd>& path) const {
+  if (!q) return false;
   for (std::size_t i = 0; i < path.size(); ++i)
-    for (int k = 0; k < 7; ++k) path[i][chain_.q_index[static_cast<std::size_t>(k)]] = q[i][k];
+    for (int k = 0; k < 7; ++k) path[i][chain_.q_index[static_cast<std::size_t>(k)]] = (*q)[i][k];
+  return true;
 }
 
 bool ArmIk::smoothRedundancy(std::vector<Eigen::VectorXd>& path) const {
   const std::vector<ArmAngles> q = anglesAlong(path);
   std::vector<Eigen::Isometry3d> X_SH;
   for (const ArmAngles& a : q) X_SH.push_back(chain_.handPose(a));
-  const auto smooth = smoothSwivelPath(*this, X_SH, q);
-  if (!smooth) return false;
-  setAngles(*smooth, path);
-  return true;
+  return setAngles(smoothSwivelPath(*this, X_SH, q), path);
 }
 
 bool ArmIk::steadyTurns(std::vector<Eigen::VectorXd>& path) const {
-  const auto steady = steadyWrist(*this, anglesAlong(path), kSteadyWrist);
-  if (!steady) return false;
-  setAngles(*steady, path);
-  return true;
+  return setAngles(steadyWrist(*this, anglesAlong(path), kSteadyWrist), path);
 }
 
 bool ArmIk::steadyJoints(std::vector<Eigen::VectorXd>& path) const {
-  const auto steady = steadyArm(*this, anglesAlong(path));
-  if (!steady) return false;
-  setAngles(*steady, path);
-  return true;
+  return setAngles(steadyArm(*this, anglesAlong(path)), path);
 }
 
 std::optional<Eigen::VectorXd> ArmIk::closedHand(const Eigen::VectorXd& q, const std::string& hand) const {

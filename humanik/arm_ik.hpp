@@ -151,8 +151,9 @@ class ArmIk : public planner::IkSolver {
  private:
   /// The seven arm angles of each configuration of a path (whole-model q; checked for size).
   std::vector<ArmAngles> anglesAlong(const std::vector<Eigen::VectorXd>& path) const;
-  /// Writes q[i]'s seven arm angles into path[i], the other joints untouched.
-  void setAngles(const std::vector<ArmAngles>& q, std::vector<Eigen::VectorXd>& path) const;
+  /// Writes q[i]'s seven arm angles into path[i], the other joints untouched; false (path as it
+  /// was) when there is no q: what a path re-solve returns.
+  bool setAngles(const std::optional<std::vector<ArmAngles>>& q, std::vector<Eigen::VectorXd>& path) const;
   planner::IkResult toResult(const ArmSolution& s, const Eigen::VectorXd& base, const Eigen::Isometry3d& X_ST) const;
   planner::IkResult run(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& base, const Eigen::VectorXd* prev) const;
 

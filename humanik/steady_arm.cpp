@@ -177,14 +177,23 @@ namespace {
 constexpr double kSteadyWeight = 10.0;  // how much more a joint being steadied counts than the others
 constexpr double kSteadyStep = 0.2;     // rad: a steadied path may step this far between postures
 
+std::vector<double> jointValues(const std::vector<ArmAngles>& q, int k) {
+  std::vector<double> values;
+  for (const ArmAngles& a : q) values.push_back(a[k]);
+  return values;
+}
+
+bool turnsBackTwice(const std::vector<ArmAngles>& q, int k) {
+  return planner::jointReversals(jointValues(q, k)) > 1;
+}
+
 // The postures `q` want, their joints that turn back more than once (weighted kSteadyWeight)
 // replaced by nearestOneTurn; false when none does.
 bool steadyTargets(const std::vector<ArmAngles>& q, std::vector<ArmAngles>& wanted, ArmAngles& weight) {
   wanted = q;
   bool any = false;
   for (int k = 0; k < 7; ++k) {
-    std::vector<double> values;
-    for (const ArmAngles& a : q) values.push_back(a[k]);
+    const std::vector<double> values = jointValues(q, k);
     if (planner::jointReversals(values) <= 1) continue;
     any = true;
     weight[k] = kSteadyWeight;
@@ -247,9 +256,9 @@ std::optional<std::vector<ArmAngles>> steadied(const ArmIk& ik, const std::vecto
 
 std::optional<std::vector<ArmAngles>> steadyArm(const ArmIk& ik, const std::vector<ArmAngles>& q, int rounds) {
   if (q.size() < 3) return std::nullopt;
-  std::vector<ArmAngles> wanted;
-  ArmAngles weight = ArmAngles::Ones();
-  if (!steadyTargets(q, wanted, weight)) return std::nullopt;
+  bool unsteady = false;
+  for (int k = 0; k < 7 && !unsteady; ++k) unsteady = turnsBackTwice(q, k);
+  if (!unsteady) return std::nullopt;
   std::vector<Eigen::Vector3d> palms;
   for (const ArmAngles& a : q) palms.push_back(palmOf(ik, a));
   // No joint steps farther between postures than it did, or than kSteadyStep.

@@ -436,25 +436,6 @@ std::optional<PathBuilder::Way> PathBuilder::connect(const SystemConfig& from, c
 
 namespace {
 
-// `resolved` (`base` with the manipulators `changed` re-solved) if that is `free`, else `base`
-// with one of them re-solved alone (its joints from `resolved`), the first that is free; nothing
-// when none is.
-std::optional<std::vector<SystemConfig>> firstFree(const Workcell& cell, const std::vector<SystemConfig>& base,
-                                                   const std::vector<SystemConfig>& resolved,
-                                                   const std::vector<int>& changed,
-                                                   const std::function<bool(const std::vector<SystemConfig>&)>& free) {
-  if (changed.empty()) return std::nullopt;
-  if (free(resolved)) return resolved;
-  for (std::size_t k = 0; k < changed.size() && changed.size() > 1; ++k) {
-    const Manipulator& man = cell.manipulator(changed[k]);
-    const auto a = static_cast<std::size_t>(man.arm);
-    std::vector<SystemConfig> alone = base;
-    for (std::size_t i = 0; i < alone.size(); ++i) copyJoints(man.joints, resolved[i].arms[a], alone[i].arms[a]);
-    if (free(alone)) return alone;
-  }
-  return std::nullopt;
-}
-
 // How much longer than the first free reach a steadier one may be (its leading hand's path), and
 // how many more free reaches are tried for one.
 constexpr double kSteadierLength = 1.2;
@@ -550,7 +531,15 @@ std::optional<std::vector<SystemConfig>> PathBuilder::freeMotion(
   if (turns == HandTurns::kFree) {
     std::vector<SystemConfig> turned = relaxed;
     const std::vector<int> changed = steadyTurns(*problem_.cell, turned, step);
-    if (auto steady = firstFree(*problem_.cell, relaxed, turned, changed, free)) return steady;
+    if (!changed.empty() && free(turned)) return turned;
+    for (std::size_t k = 0; k < changed.size() && changed.size() > 1; ++k) {
+      // One hand's steady wrist alone: its joints from `turned`, the others' as relaxed.
+      const Manipulator& man = problem_.cell->manipulator(changed[k]);
+      std::vector<SystemConfig> alone = relaxed;
+      for (std::size_t i = 0; i < alone.size(); ++i)
+        copyJoints(man.joints, turned[i].arms[static_cast<std::size_t>(man.arm)], alone[i].arms[static_cast<std::size_t>(man.arm)]);
+      if (free(alone)) return alone;
+    }
   }
   if (swivelled && free(relaxed)) return relaxed;
   if (free(way)) return way;

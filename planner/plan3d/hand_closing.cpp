@@ -133,8 +133,9 @@ Changes changesFor(const std::vector<PathSegment>& segments, const Inserted& ins
     return fingersOf(segments[s].configs[i].arms[static_cast<std::size_t>(hand.arm)], hand.joints);
   };
   const std::size_t grasp = segments[h.arrive].configs.size() - 2;  // the configuration where the hand arrives
-  const Eigen::VectorXd open = openFingers(segments, inserted, h, hand);
-  for (std::size_t i = approachStart(segments, inserted, h) + 1; i <= grasp; ++i) out[{h.arrive, i}] = {open, false};
+  const std::size_t start = approachStart(segments, inserted, h);
+  const Eigen::VectorXd open = fingersAt(h.arrive, start);
+  for (std::size_t i = start + 1; i <= grasp; ++i) out[{h.arrive, i}] = {open, false};
   out[{h.arrive, grasp + 1}] = {closed, false};  // the closed hand checked whole once, where it closes
   for (std::size_t s = h.arrive + 1; s < h.leave; ++s)
     for (std::size_t i = 0; i < segments[s].configs.size(); ++i) out[{s, i}] = {closed, true};

@@ -1,7 +1,6 @@
 #include "planner/plan3d/redundancy.hpp"
 
 #include <cmath>
-#include <functional>
 
 namespace planner::plan3d {
 namespace {
@@ -21,10 +20,10 @@ double largestStep(const std::vector<Eigen::VectorXd>& path, const std::vector<i
   return most;
 }
 
-// `configs` with each manipulator's arm path whose joints move re-solved by `resolve`, kept where
+// `configs` with each manipulator's arm path whose joints move re-solved by its IK's method `resolve`, kept where
 // no joint then steps over max_step; the manipulators changed.
 std::vector<int> resolvePaths(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step,
-                              const std::function<bool(const IkSolver&, std::vector<Eigen::VectorXd>&)>& resolve) {
+                              bool (IkSolver::*resolve)(std::vector<Eigen::VectorXd>&) const) {
   std::vector<int> changed;
   if (configs.size() < 3) return changed;
   for (std::size_t m = 0; m < cell.manipulators.size(); ++m) {
@@ -32,7 +31,7 @@ std::vector<int> resolvePaths(const Workcell& cell, std::vector<SystemConfig>& c
     const auto a = static_cast<std::size_t>(man.arm);
     std::vector<Eigen::VectorXd> path;
     for (const SystemConfig& c : configs) path.push_back(c.arms[a]);
-    if (!moves(path, man.joints) || !resolve(*man.ik, path)) continue;
+    if (!moves(path, man.joints) || !((*man.ik).*resolve)(path)) continue;
     if (largestStep(path, man.joints) > max_step) continue;
     for (std::size_t i = 0; i < configs.size(); ++i) configs[i].arms[a] = path[i];
     changed.push_back(static_cast<int>(m));
@@ -43,19 +42,15 @@ std::vector<int> resolvePaths(const Workcell& cell, std::vector<SystemConfig>& c
 }  // namespace
 
 std::vector<int> smoothRedundancy(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step) {
-  return resolvePaths(cell, configs, max_step, [](const IkSolver& ik, std::vector<Eigen::VectorXd>& path) {
-    return ik.smoothRedundancy(path);
-  });
+  return resolvePaths(cell, configs, max_step, &IkSolver::smoothRedundancy);
 }
 
 std::vector<int> steadyTurns(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step) {
-  return resolvePaths(cell, configs, max_step,
-                      [](const IkSolver& ik, std::vector<Eigen::VectorXd>& path) { return ik.steadyTurns(path); });
+  return resolvePaths(cell, configs, max_step, &IkSolver::steadyTurns);
 }
 
 std::vector<int> steadyJoints(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step) {
-  return resolvePaths(cell, configs, max_step,
-                      [](const IkSolver& ik, std::vector<Eigen::VectorXd>& path) { return ik.steadyJoints(path); });
+  return resolvePaths(cell, configs, max_step, &IkSolver::steadyJoints);
 }
 
 }  // namespace planner::plan3d
