@@ -684,8 +684,8 @@ bool ArmIk::steadyTurns(std::vector<Eigen::VectorXd>& path) const {
   return setAngles(steadyWrist(*this, anglesAlong(path), kSteadyWrist), path);
 }
 
-bool ArmIk::steadyJoints(std::vector<Eigen::VectorXd>& path) const {
-  return setAngles(steadyArm(*this, anglesAlong(path)), path);
+bool ArmIk::steadyJoints(std::vector<Eigen::VectorXd>& path, const std::vector<bool>& kept) const {
+  return setAngles(steadyArm(*this, anglesAlong(path), kept), path);
 }
 
 std::optional<Eigen::VectorXd> ArmIk::closedHand(const Eigen::VectorXd& q, const std::string& hand) const {

@@ -137,7 +137,7 @@ class ArmIk : public planner::IkSolver {
   bool steadyTurns(std::vector<Eigen::VectorXd>& path) const override;
   /// A free hand's path with no arm joint turning back more than once, the palm's path kept
   /// (steady_arm.hpp).
-  bool steadyJoints(std::vector<Eigen::VectorXd>& path) const override;
+  bool steadyJoints(std::vector<Eigen::VectorXd>& path, const std::vector<bool>& kept) const override;
   /// The hand in the closed posture of the grasp class `hand` names (setHandPosture, hand.hpp).
   std::optional<Eigen::VectorXd> closedHand(const Eigen::VectorXd& q, const std::string& hand) const override;
   /// The swivel angle of a posture (elbow on the circle about its own shoulder-wrist line).

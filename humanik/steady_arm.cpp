@@ -69,17 +69,23 @@ std::vector<double> riseThenFall(const std::vector<double>& v, const std::vector
 
 constexpr double kEndWeight = 1e6;  // the ends of a path are kept: the fit passes through them
 
+bool keeps(const std::vector<bool>& kept, std::size_t i) {
+  return i < kept.size() && kept[i];
+}
+
 Eigen::Vector3d palmOf(const ArmIk& ik, const ArmAngles& q) {
   return (ik.chain().handPose(q) * ik.X_HT()).translation();
 }
 
 }  // namespace
 
-std::vector<double> nearestOneTurn(const std::vector<double>& values) {
+std::vector<double> nearestOneTurn(const std::vector<double>& values, const std::vector<bool>& kept) {
   const std::size_t n = values.size();
   if (n < 3) return values;
   std::vector<double> w(n, 1.0);
   w.front() = w.back() = kEndWeight;
+  for (std::size_t i = 1; i + 1 < n; ++i)
+    if (keeps(kept, i)) w[i] = kEndWeight;
   std::vector<double> negated;
   for (double v : values) negated.push_back(-v);
   const auto peak = bestSplit(values, w), valley = bestSplit(negated, w);
@@ -188,8 +194,9 @@ bool turnsBackTwice(const std::vector<ArmAngles>& q, int k) {
 }
 
 // The postures `q` want, their joints that turn back more than once (weighted kSteadyWeight)
-// replaced by nearestOneTurn; false when none does.
-bool steadyTargets(const std::vector<ArmAngles>& q, std::vector<ArmAngles>& wanted, ArmAngles& weight) {
+// replaced by nearestOneTurn (through the `kept` postures); false when none does.
+bool steadyTargets(const std::vector<ArmAngles>& q, const std::vector<bool>& kept, std::vector<ArmAngles>& wanted,
+                   ArmAngles& weight) {
   wanted = q;
   bool any = false;
   for (int k = 0; k < 7; ++k) {
@@ -197,24 +204,26 @@ bool steadyTargets(const std::vector<ArmAngles>& q, std::vector<ArmAngles>& want
     if (planner::jointReversals(values) <= 1) continue;
     any = true;
     weight[k] = kSteadyWeight;
-    const std::vector<double> target = nearestOneTurn(values);
+    const std::vector<double> target = nearestOneTurn(values, kept);
     for (std::size_t i = 0; i < q.size(); ++i) wanted[i][k] = target[i];
   }
   return any;
 }
 
-// The postures with the palms at `palms` (the ends as in q) nearest the straight line in joint
-// space between q's ends, at the palm's path length t along the way; with `ends_kept`, nearest
-// q + sin(pi t) (line - q) instead: the line in the middle, q's own postures towards the ends
-// (where the hand is near what it leaves or takes, turned as planned).
+// The postures with the palms at `palms` (the ends and the `kept` ones as in q) nearest the
+// straight line in joint space between q's ends, at the palm's path length t along the way; with
+// `ends_kept`, nearest q + sin(pi t) (line - q) instead: the line in the middle, q's own postures
+// towards the ends (where the hand is near what it leaves or takes, turned as planned).
 std::optional<std::vector<ArmAngles>> jointLine(const ArmIk& ik, const std::vector<Eigen::Vector3d>& palms,
-                                                const std::vector<ArmAngles>& q, bool ends_kept) {
+                                                const std::vector<ArmAngles>& q, const std::vector<bool>& kept,
+                                                bool ends_kept) {
   const std::size_t n = q.size();
   std::vector<double> length{0.0};
   for (std::size_t i = 1; i < n; ++i) length.push_back(length.back() + (palms[i] - palms[i - 1]).norm());
   if (length.back() <= 0.0) return std::nullopt;
   std::vector<ArmAngles> out = q;
   for (std::size_t i = 1; i + 1 < n; ++i) {
+    if (keeps(kept, i)) continue;
     const double t = length[i] / length.back();
     ArmAngles wanted = q.front() + t * (q.back() - q.front());
     if (ends_kept) wanted = q[i] + std::sin(M_PI * t) * (wanted - q[i]);
@@ -231,21 +240,40 @@ double largestStep(const std::vector<ArmAngles>& path) {
   return most;
 }
 
-// Up to `rounds` of re-solving `out` for steadyTargets; the path once no joint turns back more
-// than once, unless a joint then steps more than `largest` between postures (the arm jumped to
-// another way of holding the palm there).
+constexpr int kKeptBlend = 20;        // postures over which the pull towards a kept one fades
+constexpr double kKeptWeight = 30.0;   // that pull's weight beside a kept posture
+
+// How near posture i lies to a kept one (the ends do not count): 1 beside it, fading as a cosine
+// to 0 at kKeptBlend postures away.
+double keptNearness(const std::vector<bool>& kept, std::size_t i) {
+  int nearest = kKeptBlend;
+  for (int d = 1; d < kKeptBlend && nearest == kKeptBlend; ++d)
+    for (const std::ptrdiff_t j : {static_cast<std::ptrdiff_t>(i) - d, static_cast<std::ptrdiff_t>(i) + d})
+      if (j > 0 && j + 1 < static_cast<std::ptrdiff_t>(kept.size()) && kept[static_cast<std::size_t>(j)]) nearest = d;
+  return 0.5 * (1.0 + std::cos(M_PI * (nearest - 1) / (kKeptBlend - 1)));
+}
+
+// Up to `rounds` of re-solving `out` (but its `kept` postures) for steadyTargets; the path once no
+// joint turns back more than once, unless a joint then steps more than `largest` between postures
+// (the arm jumped to another way of holding the palm there). Beside kept postures every joint is
+// pulled towards `ref`'s (keptNearness), so that the path meets them without a jump.
 std::optional<std::vector<ArmAngles>> steadied(const ArmIk& ik, const std::vector<Eigen::Vector3d>& palms,
-                                               std::vector<ArmAngles> out, int rounds, double largest) {
+                                               const std::vector<ArmAngles>& ref, std::vector<ArmAngles> out,
+                                               const std::vector<bool>& kept, int rounds, double largest) {
   std::vector<ArmAngles> wanted;
   ArmAngles weight = ArmAngles::Ones();
   for (int round = 0;; ++round) {
-    if (!steadyTargets(out, wanted, weight)) return largestStep(out) <= largest ? std::optional(out) : std::nullopt;
+    if (!steadyTargets(out, kept, wanted, weight)) return largestStep(out) <= largest ? std::optional(out) : std::nullopt;
     if (round == rounds) return std::nullopt;
     const std::vector<ArmAngles> was = out;
     for (std::size_t i = 1; i + 1 < out.size(); ++i) {
+      if (keeps(kept, i)) continue;
+      ArmAngles want = wanted[i], w = weight;
+      if (const double a = kept.empty() ? 0.0 : keptNearness(kept, i); a > 0.0)
+        want += a * (ref[i] - want), w += a * (ArmAngles::Constant(kKeptWeight) - w);
       // From the posture before, as solved now, moved as it moved: the arm stays on its way.
       const ArmAngles start = (out[i - 1] + was[i] - was[i - 1]).cwiseMax(ik.chain().lower).cwiseMin(ik.chain().upper);
-      const auto posture = nearestWithPalm(ik, palms[i], wanted[i], weight, start);
+      const auto posture = nearestWithPalm(ik, palms[i], want, w, start);
       if (!posture) return std::nullopt;
       out[i] = *posture;
     }
@@ -254,7 +282,8 @@ std::optional<std::vector<ArmAngles>> steadied(const ArmIk& ik, const std::vecto
 
 }  // namespace
 
-std::optional<std::vector<ArmAngles>> steadyArm(const ArmIk& ik, const std::vector<ArmAngles>& q, int rounds) {
+std::optional<std::vector<ArmAngles>> steadyArm(const ArmIk& ik, const std::vector<ArmAngles>& q,
+                                                const std::vector<bool>& kept, int rounds) {
   if (q.size() < 3) return std::nullopt;
   bool unsteady = false;
   for (int k = 0; k < 7 && !unsteady; ++k) unsteady = turnsBackTwice(q, k);
@@ -263,10 +292,10 @@ std::optional<std::vector<ArmAngles>> steadyArm(const ArmIk& ik, const std::vect
   for (const ArmAngles& a : q) palms.push_back(palmOf(ik, a));
   // No joint steps farther between postures than it did, or than kSteadyStep.
   const double largest = std::max(largestStep(q), kSteadyStep);
-  if (auto near = steadied(ik, palms, q, rounds, largest)) return near;
+  if (auto near = steadied(ik, palms, q, q, kept, rounds, largest)) return near;
   for (bool ends_kept : {true, false})
-    if (const auto line = jointLine(ik, palms, q, ends_kept))
-      if (auto steady = steadied(ik, palms, *line, rounds, largest)) return steady;
+    if (const auto line = jointLine(ik, palms, q, kept, ends_kept))
+      if (auto steady = steadied(ik, palms, q, *line, kept, rounds, largest)) return steady;
   return std::nullopt;
 }
 

@@ -22,8 +22,9 @@
 namespace humanik {
 
 /// The sequence nearest `values` (least squares) that turns at most once: rises then falls, or
-/// falls then rises (either part may be empty: one-way sequences are among them).
-std::vector<double> nearestOneTurn(const std::vector<double>& values);
+/// falls then rises (either part may be empty: one-way sequences are among them). It passes
+/// through the first and last values and those that `kept` marks (weighted 1e6).
+std::vector<double> nearestOneTurn(const std::vector<double>& values, const std::vector<bool>& kept = {});
 
 /// The posture nearest `wanted` (the least sum of squared joint differences, each weighted by
 /// `weight`) with the target frame's origin at `palm` (shoulder frame), inside the joint limits:
@@ -33,13 +34,14 @@ std::vector<double> nearestOneTurn(const std::vector<double>& values);
 std::optional<ArmAngles> nearestWithPalm(const ArmIk& ik, const Eigen::Vector3d& palm, const ArmAngles& wanted,
                                          const ArmAngles& weight, ArmAngles start);
 
-/// The postures `q` of a free hand's path (the first and last kept, consecutive ones close) with
-/// no arm joint turning back more than once (planner::jointReversals), the target frame's
-/// positions kept and its orientation free: from q itself, else from the joint-space line with
-/// q's ends kept, else from the line alone (above).
+/// The postures `q` of a free hand's path (the first and last kept, and those that `kept` marks;
+/// consecutive ones close) with no arm joint turning back more than once
+/// (planner::jointReversals), the target frame's positions kept and its orientation free: from q
+/// itself, else from the joint-space line with q's ends kept, else from the line alone (above).
 /// Nothing when no joint turns back more than once already, or `rounds` of re-solving from every
 /// start leave a joint that still does, a posture that cannot be solved, or a joint that steps
 /// farther between consecutive postures than q's do (or 0.2 rad, if that is more).
-std::optional<std::vector<ArmAngles>> steadyArm(const ArmIk& ik, const std::vector<ArmAngles>& q, int rounds = 6);
+std::optional<std::vector<ArmAngles>> steadyArm(const ArmIk& ik, const std::vector<ArmAngles>& q,
+                                                const std::vector<bool>& kept = {}, int rounds = 6);
 
 }  // namespace humanik

@@ -75,14 +75,15 @@ class IkSolver {
     return false;
   }
 
-  /// Re-solves the path of a frame that carries nothing (consecutive configurations close, the
-  /// ends kept) so that none of the solver's joints turns back more than once (jointReversals):
-  /// the frame's positions kept, its orientation free between the ends (a human arm: every joint
+  /// Re-solves the path of a frame whose orientation is free between the path's ends (a hand that
+  /// carries nothing, or that alone carries what may turn; consecutive configurations close, the
+  /// ends and the configurations `kept` marks kept) so that none of the solver's joints turns
+  /// back more than once (jointReversals): the frame's positions kept (a human arm: every joint
   /// one way, or out and back once). Returns whether it changed the path: false when no joint
   /// turns back more than once already or it finds no such path. The default has no freedom to
   /// spend on it and returns false.
-  virtual bool steadyJoints(std::vector<Eigen::VectorXd>& path) const {
-    (void)path;
+  virtual bool steadyJoints(std::vector<Eigen::VectorXd>& path, const std::vector<bool>& kept) const {
+    (void)path, (void)kept;
     return false;
   }
 

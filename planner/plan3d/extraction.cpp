@@ -104,6 +104,11 @@ PathBuilder::~PathBuilder() = default;
 // Every motion of a transfer path or a slide checked at the fine step, as the validator will:
 // g's working hands may touch the object, the object its support where it rests.
 bool PathBuilder::motionsFree(const GraspAssignment& g, const std::vector<SystemConfig>& configs) {
+  return !firstCollision(g, configs);
+}
+
+// The first motion configs[i - 1] -> configs[i] that collides (motionsFree), as i; nothing when none does.
+std::optional<std::size_t> PathBuilder::firstCollision(const GraspAssignment& g, const std::vector<SystemConfig>& configs) {
   const CollisionWorld& world = eval_.checker().world();
   ContactAllowance hands;
   for (const auto& w : g.working) {
@@ -114,9 +119,9 @@ bool PathBuilder::motionsFree(const GraspAssignment& g, const std::vector<System
     ContactAllowance allowed = hands;
     for (const auto* q : {&configs[i - 1], &configs[i]})
       if (const int s = eval_.supportAt(q->object); s >= 0) allowed.emplace_back(world.objectBody(), s);
-    if (context_->checkSegment(configs[i - 1], configs[i], TransitPlanner::kFineStep, allowed).collision) return false;
+    if (context_->checkSegment(configs[i - 1], configs[i], TransitPlanner::kFineStep, allowed).collision) return i;
   }
-  return true;
+  return std::nullopt;
 }
 
 std::vector<ArmGrasp> PathBuilder::armGrasps(const std::vector<ManipulatorGrasp>& working) const {
@@ -821,7 +826,45 @@ std::optional<std::vector<SystemConfig>> PathBuilder::transfer(int g, std::size_
   const GraspAssignment& holding = problem_.grasps.assignments[static_cast<std::size_t>(g)];
   auto free = freeMotion(std::move(out), HandTurns::kKept, [&](const auto& w) { return motionsFree(holding, w); });
   if (!free) return failure_ = "a transfer motion collides between its configurations", std::nullopt;
+  if (auto steady = steadiedCarry(holding, *free)) return steady;
   return free;
+}
+
+namespace {
+constexpr int kCarryTries = 3;     // steadied carries tried, each keeping more of the planned one
+constexpr std::size_t kKeptMargin = 3;  // configurations kept beyond one that collided
+}  // namespace
+
+// A transfer `way` of one hand alone (no other holds the object) whose arm turns a joint back more
+// than once, with that arm steadied (steadyJoints: the palm's path kept, its turn free between the
+// ends) and the object turned with the hand, if that leaves no joint of a figure's hand turning
+// back more than once and is free at the fine step. Where the steadied carry collides (the object
+// turned into what it passes near its start or end), the configurations from there to that end
+// are kept as planned and it is steadied again. Nothing otherwise, or for more hands.
+std::optional<std::vector<SystemConfig>> PathBuilder::steadiedCarry(const GraspAssignment& g,
+                                                                    const std::vector<SystemConfig>& way) {
+  const Workcell& cell = *problem_.cell;
+  if (g.working.size() != 1 || mostReversals(cell, way) <= 1) return std::nullopt;
+  const int m = g.working.front().manipulator;
+  const Manipulator& man = cell.manipulator(m);
+  const auto a = static_cast<std::size_t>(man.arm);
+  const Eigen::Isometry3d X_GO = cell.object.grasps[static_cast<std::size_t>(g.working.front().location)].X_OG.inverse();
+  std::vector<bool> kept(way.size(), false);
+  for (int attempt = 0; attempt < kCarryTries; ++attempt) {
+    std::vector<SystemConfig> steady = way;
+    const std::vector<int> changed = steadyJoints(cell, steady, problem_.settings.arm_step, kept);
+    if (std::find(changed.begin(), changed.end(), m) == changed.end()) return std::nullopt;
+    for (std::size_t i = 1; i + 1 < steady.size(); ++i)
+      steady[i].object = cell.arms[a].X_WB * linkPose(*cell.arms[a].model, kin_[a], steady[i].arms[a], man.link) * X_GO;
+    if (mostReversals(cell, steady) > 1) return std::nullopt;
+    const std::optional<std::size_t> hit = firstCollision(g, steady);
+    if (!hit) return steady;
+    // Keep the planned carry from the collision (with a margin) to the nearer end.
+    const std::size_t n = way.size(), i = *hit;
+    if (2 * i >= n) std::fill(kept.begin() + static_cast<std::ptrdiff_t>(i > kKeptMargin + 1 ? i - 1 - kKeptMargin : 0), kept.end(), true);
+    else std::fill(kept.begin(), kept.begin() + static_cast<std::ptrdiff_t>(std::min(n, i + kKeptMargin + 1)), true);
+  }
+  return std::nullopt;
 }
 
 }  // namespace planner::plan3d

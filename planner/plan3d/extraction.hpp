@@ -74,6 +74,7 @@ class PathBuilder {
   std::optional<std::vector<SystemConfig>> freeMotion(std::vector<SystemConfig> way, HandTurns turns,
                                                       const std::function<bool(const std::vector<SystemConfig>&)>& free);
   std::optional<std::vector<SystemConfig>> steadied(const TransitTask& task, const std::vector<SystemConfig>& way);
+  std::optional<std::vector<SystemConfig>> steadiedCarry(const GraspAssignment& g, const std::vector<SystemConfig>& way);
   std::optional<Eigen::VectorXd> retreat(int manipulator, const Eigen::VectorXd& q);
   int transferSteps(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) const;
   std::optional<std::vector<SystemConfig>> humanReach(const TransitTask& task, const SystemConfig& a,
@@ -94,6 +95,7 @@ class PathBuilder {
   bool restHolds(const GraspAssignment& s, int manipulator, bool resting) const;
   std::optional<std::vector<SystemConfig>> transfer(int g, std::size_t from, std::size_t to, const SystemConfig& at);
   bool motionsFree(const GraspAssignment& g, const std::vector<SystemConfig>& configs);
+  std::optional<std::size_t> firstCollision(const GraspAssignment& g, const std::vector<SystemConfig>& configs);
   bool carriedAlong(int g, const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
   std::vector<ArmGrasp> armGrasps(const std::vector<ManipulatorGrasp>& working) const;
 

@@ -1,6 +1,7 @@
 #include "planner/plan3d/redundancy.hpp"
 
 #include <cmath>
+#include <functional>
 
 namespace planner::plan3d {
 namespace {
@@ -20,10 +21,12 @@ double largestStep(const std::vector<Eigen::VectorXd>& path, const std::vector<i
   return most;
 }
 
-// `configs` with each manipulator's arm path whose joints move re-solved by its IK's method `resolve`, kept where
+using Resolve = std::function<bool(const IkSolver&, std::vector<Eigen::VectorXd>&)>;
+
+// `configs` with each manipulator's arm path whose joints move re-solved by `resolve` (its IK's method), kept where
 // no joint then steps over max_step; the manipulators changed.
 std::vector<int> resolvePaths(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step,
-                              bool (IkSolver::*resolve)(std::vector<Eigen::VectorXd>&) const) {
+                              const Resolve& resolve) {
   std::vector<int> changed;
   if (configs.size() < 3) return changed;
   for (std::size_t m = 0; m < cell.manipulators.size(); ++m) {
@@ -31,7 +34,7 @@ std::vector<int> resolvePaths(const Workcell& cell, std::vector<SystemConfig>& c
     const auto a = static_cast<std::size_t>(man.arm);
     std::vector<Eigen::VectorXd> path;
     for (const SystemConfig& c : configs) path.push_back(c.arms[a]);
-    if (!moves(path, man.joints) || !((*man.ik).*resolve)(path)) continue;
+    if (!moves(path, man.joints) || !resolve(*man.ik, path)) continue;
     if (largestStep(path, man.joints) > max_step) continue;
     for (std::size_t i = 0; i < configs.size(); ++i) configs[i].arms[a] = path[i];
     changed.push_back(static_cast<int>(m));
@@ -42,15 +45,17 @@ std::vector<int> resolvePaths(const Workcell& cell, std::vector<SystemConfig>& c
 }  // namespace
 
 std::vector<int> smoothRedundancy(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step) {
-  return resolvePaths(cell, configs, max_step, &IkSolver::smoothRedundancy);
+  return resolvePaths(cell, configs, max_step, std::mem_fn(&IkSolver::smoothRedundancy));
 }
 
 std::vector<int> steadyTurns(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step) {
-  return resolvePaths(cell, configs, max_step, &IkSolver::steadyTurns);
+  return resolvePaths(cell, configs, max_step, std::mem_fn(&IkSolver::steadyTurns));
 }
 
-std::vector<int> steadyJoints(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step) {
-  return resolvePaths(cell, configs, max_step, &IkSolver::steadyJoints);
+std::vector<int> steadyJoints(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step,
+                              const std::vector<bool>& kept) {
+  return resolvePaths(cell, configs, max_step,
+                      [&](const IkSolver& ik, std::vector<Eigen::VectorXd>& path) { return ik.steadyJoints(path, kept); });
 }
 
 }  // namespace planner::plan3d

@@ -22,8 +22,10 @@ std::vector<int> smoothRedundancy(const Workcell& cell, std::vector<SystemConfig
 /// manipulator's change touches its own joints only, so any of them can be taken alone.
 std::vector<int> steadyTurns(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step);
 
-/// The same with the IK's steadyJoints: free hands whose arm joints turn back at most once, their
-/// palms' paths kept. Each manipulator's change touches its own joints only.
-std::vector<int> steadyJoints(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step);
+/// The same with the IK's steadyJoints: free hands (or a hand that alone carries the object)
+/// whose arm joints turn back at most once, their palms' paths kept and the configurations that
+/// `kept` marks as they are. Each manipulator's change touches its own joints only.
+std::vector<int> steadyJoints(const Workcell& cell, std::vector<SystemConfig>& configs, double max_step,
+                              const std::vector<bool>& kept = {});
 
 }  // namespace planner::plan3d

@@ -1,3 +1,4 @@
+#include <set>
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -820,6 +821,51 @@ TEST(FigurePlanning, PersonAndRobotCarryTheChessBox) {
     }
   }
   EXPECT_EQ(planner::plan3d::measureStrokes(*cell, timed).size(), planner::plan3d::measureStrokes(*cell, r.path).size());
+}
+
+// Figure 4.8: both hands bring the glasses from the table to the face, one hand holding them all
+// through the regrasp, and the plan passes the validator (the glasses worn: touching the face).
+TEST(FigurePlanning, BothHandsPutTheGlassesOn) {
+  const FigurePlan plan = planFigureScene("human_glasses");
+  const auto& cell = plan.cell;
+  const planner::PlanResult& r = plan.result;
+  ASSERT_TRUE(r.ok()) << r.reason;
+  std::set<std::string> carriers;
+  std::vector<std::size_t> transfers;
+  for (std::size_t i = 0; i < r.path.segments.size(); ++i) {
+    const auto& s = r.path.segments[i];
+    if (s.kind != planner::PathSegment::Kind::Transfer) continue;
+    transfers.push_back(i);
+    for (const auto& g : s.grasps) carriers.insert(g.arm);
+  }
+  EXPECT_EQ(carriers, (std::set<std::string>{"person.left", "person.right"}));
+  ASSERT_GE(transfers.size(), 2u);
+  // Between the first carry and the last, in the air, a hand holds the glasses while the other
+  // changes its grasp.
+  for (std::size_t i = transfers.front() + 1; i < transfers.back(); ++i) {
+    const auto& s = r.path.segments[i];
+    if (s.kind == planner::PathSegment::Kind::Transit) {
+      EXPECT_FALSE(s.holding.empty()) << "segment " << i;
+    }
+  }
+  const planner::ValidationReport v = planner::validatePath(*cell, r.path);
+  EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front().message);
+  // Lifting the glasses in one hand, the arm turns no joint back more than once: the hand turns
+  // them otherwise than the object path's slerp does (steadiedCarry), which the validator checks
+  // they stay held through. Before, the shoulder's rotation went up, down and up again.
+  bool turned = false;
+  for (const auto& m : planner::plan3d::measureStrokes(*cell, r.path)) {
+    const auto& s = r.path.segments[static_cast<std::size_t>(m.segment)];
+    if (s.kind != planner::PathSegment::Kind::Transfer) continue;
+    EXPECT_LE(m.hand.reversals, 1) << "segment " << m.segment;
+    for (std::size_t i = 1; i + 1 < s.configs.size(); ++i) {
+      const double t = static_cast<double>(i) / static_cast<double>(s.configs.size() - 1);
+      const Eigen::Quaterniond slerp = Eigen::Quaterniond(s.configs.front().object.linear())
+                                           .slerp(t, Eigen::Quaterniond(s.configs.back().object.linear()));
+      turned = turned || slerp.angularDistance(Eigen::Quaterniond(s.configs[i].object.linear())) > 0.1;
+    }
+  }
+  EXPECT_TRUE(turned);
 }
 
 // The robot hands the parcel to the person: the robot carries it first, a person's hand last, and

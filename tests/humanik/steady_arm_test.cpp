@@ -91,6 +91,23 @@ TEST(SteadyArm, NearestOneTurnKeepsWhatTurnsOnceAndFitsTheRest) {
   EXPECT_NEAR(fit[2], 1.9, 1e-5);
 }
 
+// Values marked kept are passed through like the ends: up, down, up, down with the second peak
+// kept, the first is pooled away instead (and without it kept, the second would be).
+TEST(SteadyArm, NearestOneTurnPassesThroughTheKeptValues) {
+  const std::vector<double> v{0, 3, 1, 2.5, 0};
+  const std::vector<double> free = humanik::nearestOneTurn(v);
+  EXPECT_LE(turns(free), 1);
+  EXPECT_NEAR(free[1], 3, 1e-5);  // the higher peak stays, the dip and the lower peak pool
+  std::vector<bool> kept(v.size(), false);
+  kept[3] = true;
+  const std::vector<double> fit = humanik::nearestOneTurn(v, kept);
+  EXPECT_LE(turns(fit), 1);
+  EXPECT_NEAR(fit[3], 2.5, 1e-5);
+  EXPECT_NEAR(fit.front(), 0, 1e-5);
+  EXPECT_NEAR(fit.back(), 0, 1e-5);
+  EXPECT_LT(fit[1], 3 - 0.1);  // pooled down towards the kept peak
+}
+
 // Random sequences that turn often: the fit turns at most once, keeps the ends, and is as near
 // as the best one-turn sequence a grid search finds (within the grid's rounding).
 TEST(SteadyArm, NearestOneTurnIsTheLeastSquaresOneTurnSequence) {
@@ -181,12 +198,42 @@ TEST(SteadyArm, KeepsThePalmAndTheEndsAndTurnsEachJointBackAtMostOnce) {
   EXPECT_GE(steadied, unsteady * 6 / 10);
 }
 
+// Postures marked kept stay exactly as they were (a carry kept as planned where the steadied one
+// collides), and the rest still turn no joint back more than once.
+TEST(SteadyArm, KeptPosturesStayAsTheyAre) {
+  const auto model = seatedFigure();
+  const humanik::ArmIk ik(model, "right_palm");
+  planner::Rng rng(testutil::seed(11));
+  int steadied = 0;
+  for (int t = 0; t < testutil::cases(60) && steadied < 5; ++t) {
+    const auto path = trackedLine(ik, randomArm(ik.chain(), rng), randomArm(ik.chain(), rng), 60);
+    if (path.empty() || reversals(path) <= 1) continue;
+    std::vector<bool> kept(path.size(), false);
+    for (std::size_t i = path.size() - 20; i < path.size(); ++i) kept[i] = true;  // the last third, as near an end
+    const auto s = humanik::steadyArm(ik, path, kept);
+    if (!s) continue;
+    ++steadied;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      if (kept[i]) {
+        EXPECT_EQ((*s)[i], path[i]) << "trial " << t << " posture " << i;
+      }
+    }
+    armpaths::expectPalmsKept(ik, path, *s, 1e-6, "trial " + std::to_string(t));
+    EXPECT_LE(reversals(*s), 1) << "trial " << t;
+    // The path meets the kept postures without a jump: its step onto the first is no longer than
+    // the planned path's longest.
+    const std::size_t first = path.size() - 20;
+    EXPECT_LE(((*s)[first] - (*s)[first - 1]).cwiseAbs().maxCoeff(), armpaths::largestStep(path)) << "trial " << t;
+  }
+  EXPECT_GE(steadied, 3);
+}
+
 // Through the solver, only the arm's seven joints change (the body's and the fingers' stay).
 TEST(SteadyArm, TheSolverChangesTheArmsJointsOnly) {
   const auto model = seatedFigure();
   const humanik::ArmIk ik(model, "left_palm");
   planner::Rng rng(testutil::seed(13));
   const int changed =
-      armpaths::resolvedInTheArmOnly(ik, rng, [&](std::vector<Eigen::VectorXd>& p) { return ik.steadyJoints(p); });
+      armpaths::resolvedInTheArmOnly(ik, rng, [&](std::vector<Eigen::VectorXd>& p) { return ik.steadyJoints(p, {}); });
   EXPECT_GT(changed, 3);
 }
