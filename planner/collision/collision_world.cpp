@@ -325,6 +325,7 @@ struct CollisionContext::Impl {
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
   std::vector<int> object_body;   ///< body of each FCL object
   std::vector<int> object_shape;  ///< shape index within its body
+  std::vector<const fcl::CollisionGeometryd*> narrow;  ///< each object's shape for pairwise tests
   fcl::DynamicAABBTreeCollisionManagerd manager;
   std::vector<KinematicData> arm_data;
   bool registered = false;
@@ -335,6 +336,7 @@ namespace {
 struct QueryData {
   const CollisionWorld* world;
   const std::vector<int>* object_body;
+  const std::vector<const fcl::CollisionGeometryd*>* narrow;
   const ContactAllowance* extra;
   bool all_pairs = false;
   CollisionReport report;
@@ -358,6 +360,11 @@ int bodyOf(const fcl::CollisionObjectd* o) {
   return *static_cast<const int*>(o->getUserData());
 }
 
+// The object's index in the context (its user data points into object_body).
+std::size_t objectIndex(const QueryData& d, const fcl::CollisionObjectd* o) {
+  return static_cast<std::size_t>(static_cast<const int*>(o->getUserData()) - d.object_body->data());
+}
+
 bool collideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* raw) {
   auto& d = *static_cast<QueryData*>(raw);
   if (d.done) return true;
@@ -365,9 +372,12 @@ bool collideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void*
   if (skipPair(d, a, b)) return false;
   const BodyPair p = ordered(a, b);
   if (d.all_pairs && std::find(d.report.pairs.begin(), d.report.pairs.end(), p) != d.report.pairs.end()) return false;
+  // The pair tested on the shapes' narrow-phase geometry (a mesh's OBB hierarchy: FCL fits an
+  // OBBRSS to a primitive on every test against an OBBRSS mesh, which costs more than the test).
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
-  fcl::collide(o1, o2, request, result);
+  fcl::collide((*d.narrow)[objectIndex(d, o1)], o1->getTransform(), (*d.narrow)[objectIndex(d, o2)],
+               o2->getTransform(), request, result);
   if (result.isCollision()) {
     d.report.collision = true;
     d.report.pairs.push_back(p);
@@ -414,6 +424,7 @@ CollisionContext::CollisionContext(CollisionWorldPtr world)
             .bodies[static_cast<std::size_t>(impl_->object_body[i])][static_cast<std::size_t>(impl_->object_shape[i])];
     auto object = std::make_unique<fcl::CollisionObjectd>(shape.geometry);
     object->setUserData(&impl_->object_body[i]);
+    impl_->narrow.push_back(shape.narrow.get());
     impl_->objects.push_back(std::move(object));
   }
   for (int a = 0; a < world_->numArms(); ++a) impl_->arm_data.emplace_back(*world_->arm(a).model);
@@ -461,7 +472,7 @@ void CollisionContext::setConfiguration(const SystemConfig& q) {
 
 CollisionReport CollisionContext::check(const SystemConfig& q, const ContactAllowance& extra, bool all_pairs) {
   setConfiguration(q);
-  QueryData d{world_.get(), &impl_->object_body, &extra, all_pairs, {}, {}, false};
+  QueryData d{world_.get(), &impl_->object_body, &impl_->narrow, &extra, all_pairs, {}, {}, false};
   impl_->manager.collide(&d, collideCallback);
   std::sort(d.report.pairs.begin(), d.report.pairs.end());
   return d.report;
@@ -501,7 +512,7 @@ SegmentReport CollisionContext::checkSegment(const SystemConfig& a, const System
 
 DistanceReport CollisionContext::distance(const SystemConfig& q, const ContactAllowance& extra) {
   setConfiguration(q);
-  QueryData d{world_.get(), &impl_->object_body, &extra, true, {}, {}, false};
+  QueryData d{world_.get(), &impl_->object_body, &impl_->narrow, &extra, true, {}, {}, false};
   d.nearest.distance = std::numeric_limits<double>::infinity();
   impl_->manager.distance(&d, distanceCallback);
   return d.nearest;

@@ -101,25 +101,63 @@ PathBuilder::PathBuilder(GraspEvaluator& evaluator, TransitPlanner& transit, con
 
 PathBuilder::~PathBuilder() = default;
 
-// Every motion of a transfer path or a slide checked at the fine step, as the validator will:
-// g's working hands may touch the object, the object its support where it rests.
-bool PathBuilder::motionsFree(const GraspAssignment& g, const std::vector<SystemConfig>& configs) {
-  return !firstCollision(g, configs);
-}
-
-// The first motion configs[i - 1] -> configs[i] that collides (motionsFree), as i; nothing when none does.
-std::optional<std::size_t> PathBuilder::firstCollision(const GraspAssignment& g, const std::vector<SystemConfig>& configs) {
+// What g's working hands may touch on the motion a -> b: the object; and the object its support
+// where it rests.
+ContactAllowance PathBuilder::carryContacts(const GraspAssignment& g, const SystemConfig& a, const SystemConfig& b) const {
   const CollisionWorld& world = eval_.checker().world();
-  ContactAllowance hands;
+  ContactAllowance allowed;
   for (const auto& w : g.working) {
     const ContactAllowance h = problem_.cell->handContacts(world, w.manipulator);
-    hands.insert(hands.end(), h.begin(), h.end());
+    allowed.insert(allowed.end(), h.begin(), h.end());
   }
-  for (std::size_t i = 1; i < configs.size(); ++i) {
-    ContactAllowance allowed = hands;
-    for (const auto* q : {&configs[i - 1], &configs[i]})
-      if (const int s = eval_.supportAt(q->object); s >= 0) allowed.emplace_back(world.objectBody(), s);
-    if (context_->checkSegment(configs[i - 1], configs[i], TransitPlanner::kFineStep, allowed).collision) return i;
+  for (const auto* q : {&a, &b})
+    if (const int s = eval_.supportAt(q->object); s >= 0) allowed.emplace_back(world.objectBody(), s);
+  return allowed;
+}
+
+// Every motion of a transfer path or a slide checked at the fine step, as the validator will
+// (carryContacts).
+bool PathBuilder::motionsFree(const GraspAssignment& g, const std::vector<SystemConfig>& configs) {
+  for (std::size_t i = 1; i < configs.size(); ++i)
+    if (context_->checkSegment(configs[i - 1], configs[i], TransitPlanner::kFineStep,
+                               carryContacts(g, configs[i - 1], configs[i]))
+            .collision)
+      return false;
+  return true;
+}
+
+namespace {
+bool sameConfig(const SystemConfig& a, const SystemConfig& b) {
+  if (a.object.matrix() != b.object.matrix()) return false;
+  for (std::size_t k = 0; k < a.arms.size(); ++k)
+    if (a.arms[k] != b.arms[k]) return false;
+  return true;
+}
+}  // namespace
+
+// Of a transfer `configs` made from `planned` (free, the same length), the motion that collides
+// as motionsFree checks it, as the index of its end; nothing when none does. Only what differs
+// from `planned` is checked: the configurations that changed first, then the motions to and
+// from them, each from the ends inwards (an object turned otherwise collides mostly near where
+// it leaves or arrives).
+std::optional<std::size_t> PathBuilder::changedCollision(const GraspAssignment& g,
+                                                         const std::vector<SystemConfig>& configs,
+                                                         const std::vector<SystemConfig>& planned) {
+  const std::size_t n = configs.size();
+  std::vector<bool> changed(n);
+  for (std::size_t i = 0; i < n; ++i) changed[i] = !sameConfig(configs[i], planned[i]);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = k % 2 == 0 ? k / 2 : n - 1 - k / 2;  // 0, n-1, 1, n-2, ...
+    if (changed[i] && context_->check(configs[i], carryContacts(g, configs[i], configs[i])).collision)
+      return std::max<std::size_t>(i, 1);
+  }
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const std::size_t i = k % 2 == 0 ? 1 + k / 2 : n - 1 - k / 2;  // 1, n-1, 2, n-2, ...
+    if ((changed[i - 1] || changed[i]) &&
+        context_->checkSegment(configs[i - 1], configs[i], TransitPlanner::kFineStep,
+                               carryContacts(g, configs[i - 1], configs[i]))
+            .collision)
+      return i;
   }
   return std::nullopt;
 }
@@ -857,7 +895,7 @@ std::optional<std::vector<SystemConfig>> PathBuilder::steadiedCarry(const GraspA
     for (std::size_t i = 1; i + 1 < steady.size(); ++i)
       steady[i].object = cell.arms[a].X_WB * linkPose(*cell.arms[a].model, kin_[a], steady[i].arms[a], man.link) * X_GO;
     if (mostReversals(cell, steady) > 1) return std::nullopt;
-    const std::optional<std::size_t> hit = firstCollision(g, steady);
+    const std::optional<std::size_t> hit = changedCollision(g, steady, way);
     if (!hit) return steady;
     // Keep the planned carry from the collision (with a margin) to the nearer end.
     const std::size_t n = way.size(), i = *hit;
