@@ -486,9 +486,10 @@ constexpr int kSteadierTries = 2;
 }  // namespace
 
 // A figure's hands move as a person reaches (reach_motion.hpp): the first of its human reaches
-// (shortest first) that is free, smoothed where it can be, else the first free one of the reaches
-// to and from rest that follow the joints; nothing when none is (or no hand of a figure moves),
-// and the random planner then finds the way.
+// (shortest first) that is free, smoothed where it can be, else the first swing to or from rest
+// that is free and steady (firstSteady), else the first free one of the reaches to and from rest
+// that follow the joints; nothing when none is (or no hand of a figure moves), and the random
+// planner then finds the way.
 std::optional<std::vector<SystemConfig>> PathBuilder::humanReach(const TransitTask& task, const SystemConfig& a,
                                                                  const SystemConfig& b, ReachEnds ends) {
   // The moving hands' fingers open on the way: the task moves them too.
@@ -503,9 +504,29 @@ std::optional<std::vector<SystemConfig>> PathBuilder::humanReach(const TransitTa
       std::sort(joints.begin(), joints.end());
     }
   auto way = steadiestFree(with_fingers, humanReaches(*problem_.cell, a, b, ends), kSteadierTries);
+  if (!way) way = firstSteady(with_fingers, swingReaches(*problem_.cell, a, b));
   if (!way) way = steadiestFree(with_fingers, restReaches(*problem_.cell, a, b), 0);
   if (way) ++stats_.reaches;
   return way;
+}
+
+// The first of `reaches` that is free and turns no joint of a figure's hand back more than once:
+// as it is (smoothed where that keeps it so), or steadied (steadied: a reach made of legs often
+// turns a joint back where they meet; smoothing it again, which re-solves the arm along the
+// hand's new path, undoes that). Nothing when none is.
+std::optional<std::vector<SystemConfig>> PathBuilder::firstSteady(const TransitTask& task,
+                                                                  std::vector<std::vector<SystemConfig>> reaches) {
+  const Workcell& cell = *problem_.cell;
+  for (auto& reach : reaches) {
+    if (!wayFree(task, reach, 0.0)) continue;
+    if (mostReversals(cell, reach) > 1) {
+      if (auto steady = steadied(task, reach)) return steady;  // free at the fine step too
+      continue;
+    }
+    if (auto smooth = smoothed(task, reach); smooth && mostReversals(cell, *smooth) <= 1) return smooth;
+    if (wayFree(task, reach, TransitPlanner::kFineStep)) return reach;
+  }
+  return std::nullopt;
 }
 
 // A reach blocked at the transit step is passed over (nothing); one that is free is smoothed if

@@ -82,6 +82,8 @@ class PathBuilder {
   std::optional<std::vector<SystemConfig>> freeReach(const TransitTask& task, std::vector<SystemConfig> reach);
   std::optional<std::vector<SystemConfig>> steadiestFree(const TransitTask& task,
                                                          std::vector<std::vector<SystemConfig>> reaches, int tries);
+  std::optional<std::vector<SystemConfig>> firstSteady(const TransitTask& task,
+                                                       std::vector<std::vector<SystemConfig>> reaches);
   bool backOff(const std::vector<int>& hands, SystemConfig& q);
   bool openFingers(const std::vector<int>& hands, SystemConfig& q) const;
   std::vector<int> byRoom(const std::vector<int>& candidates, int previous) const;

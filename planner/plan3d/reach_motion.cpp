@@ -188,17 +188,26 @@ std::optional<std::vector<SystemConfig>> straightReach(const Workcell& cell, con
                     [&](const MovingHand& h, double s, const SystemConfig&) { return between(h.from, h.to, s, lift, turn); });
 }
 
-std::optional<std::vector<SystemConfig>> jointPathReach(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
-                                                        double step) {
-  const std::vector<MovingHand> hands = movingHands(cell, a, b);
-  if (hands.empty()) return std::nullopt;
-  // Finely enough that the hand's curve is followed: its chord's steps, and a step per 2 deg of
-  // the arm joint that turns most.
+namespace {
+
+// Steps for a motion whose hands' paths curve (the joints going straight): finely enough that
+// the curve is followed, the chord's steps and a step per 2 deg of the arm joint that turns most.
+int jointSteps(const Workcell& cell, const std::vector<MovingHand>& hands, const SystemConfig& a,
+               const SystemConfig& b, double step) {
   double turn = 0.0;
   for (const auto& h : hands)
     for (int j : cell.manipulators[static_cast<std::size_t>(h.m)].joints)
       turn = std::max(turn, std::abs(b.arms[static_cast<std::size_t>(h.arm)][j] - a.arms[static_cast<std::size_t>(h.arm)][j]));
-  const int n = std::max(chordSteps(hands, step), static_cast<int>(std::ceil(turn / (2.0 * M_PI / 180))));
+  return std::max(chordSteps(hands, step), static_cast<int>(std::ceil(turn / (2.0 * M_PI / 180))));
+}
+
+}  // namespace
+
+std::optional<std::vector<SystemConfig>> jointPathReach(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
+                                                        double step) {
+  const std::vector<MovingHand> hands = movingHands(cell, a, b);
+  if (hands.empty()) return std::nullopt;
+  const int n = jointSteps(cell, hands, a, b, step);
   std::vector<std::optional<KinematicData>> data(cell.arms.size());  // per arm, made once
   return reachAlong(
       cell, hands, a, b, n, 0.1, FingerPhase{0.0, 0.0},
@@ -209,6 +218,29 @@ std::optional<std::vector<SystemConfig>> jointPathReach(const Workcell& cell, co
         return linkPose(model, *data[arm], q.arms[arm], cell.manipulators[static_cast<std::size_t>(h.m)].link);
       },
       0.5);
+}
+
+std::optional<std::vector<SystemConfig>> jointLineReach(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
+                                                        double step) {
+  const std::vector<MovingHand> hands = movingHands(cell, a, b);
+  if (hands.empty()) return std::nullopt;
+  const int n = jointSteps(cell, hands, a, b, step);
+  std::vector<SystemConfig> out{a};
+  for (int k = 1; k <= n; ++k) {
+    const double s = static_cast<double>(k) / n;
+    SystemConfig q = b;
+    for (std::size_t arm = 0; arm < q.arms.size(); ++arm) q.arms[arm] = (1 - s) * a.arms[arm] + s * b.arms[arm];
+    for (const auto& h : hands) {
+      if (!h.still) continue;  // a hand on the seat stays there as the body moves
+      const Manipulator& man = cell.manipulators[static_cast<std::size_t>(h.m)];
+      Eigen::VectorXd& arm = q.arms[static_cast<std::size_t>(h.arm)];
+      const IkResult r = man.ik->track(stillPose(cell, h, q), arm);
+      if (!r.ok()) return std::nullopt;
+      copyJoints(man.joints, r.q, arm);
+    }
+    out.push_back(std::move(q));
+  }
+  return out;
 }
 
 namespace {
@@ -245,6 +277,20 @@ Eigen::Isometry3d drawnBack(const Workcell& cell, const MovingHand& h, bool a_lo
 Eigen::Isometry3d withdrawn(const MovingHand& h, bool a_lower, double distance) {
   Eigen::Isometry3d X = a_lower ? h.to : h.from;
   X.translation() -= distance * X.linear().col(2);
+  return X;
+}
+
+// Hand h's pose at its upper end (b's when a_lower, else a's) moved `distance` m level along the
+// way its figure's seat faces at `upper` (the seat link's x axis): forward, away from the face or
+// what the hand let go there.
+Eigen::Isometry3d forwardOf(const Workcell& cell, const MovingHand& h, bool a_lower, const SystemConfig& upper,
+                            double distance) {
+  const KinematicModel& model = *cell.arms[static_cast<std::size_t>(h.arm)].model;
+  KinematicData data(model);
+  Eigen::Vector3d ahead = linkPose(model, data, upper.arms[static_cast<std::size_t>(h.arm)], h.seat).linear().col(0);
+  ahead.z() = 0.0;
+  Eigen::Isometry3d X = a_lower ? h.to : h.from;
+  if (ahead.norm() > 1e-9) X.translation() += distance * ahead.normalized();
   return X;
 }
 
@@ -348,6 +394,31 @@ std::optional<std::vector<SystemConfig>> slideToRest(const Workcell& cell, const
   std::vector<SystemConfig> way{a};
   for (const Leg& l : legs) {
     auto leg = l.joints ? jointPathReach(cell, *l.from, *l.to, step) : straightReach(cell, *l.from, *l.to, 0.0, step, 1e9, keep);
+    if (!leg) return std::nullopt;
+    way.insert(way.end(), leg->begin() + 1, leg->end());
+  }
+  return way;
+}
+
+std::optional<std::vector<SystemConfig>> swingToRest(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
+                                                     double forward, double back, double rise, double step) {
+  const std::vector<MovingHand> hands = movingHands(cell, a, b);
+  const auto lead = std::find_if(hands.begin(), hands.end(), [](const MovingHand& h) { return !h.still; });
+  if (lead == hands.end()) return std::nullopt;
+  const bool a_lower = lead->from.translation().z() <= lead->to.translation().z();
+  const SystemConfig &lower = a_lower ? a : b, &upper = a_lower ? b : a;
+  const auto near = handsAt(cell, hands, lower, [&](const MovingHand& h) {
+    return drawnBack(cell, h, a_lower, lower, back, rise);
+  });
+  const auto clear = handsAt(cell, hands, upper, [&](const MovingHand& h) { return forwardOf(cell, h, a_lower, upper, forward); });
+  if (!near || !clear) return std::nullopt;
+  const FingerPhase keep{0.0, 0.0};
+  // From the upper end: forward, the joints straight, the slide (from the lower end the reverse).
+  const SystemConfig* stops[] = {&a, a_lower ? &*near : &*clear, a_lower ? &*clear : &*near, &b};
+  std::vector<SystemConfig> way{a};
+  for (int k = 0; k < 3; ++k) {
+    auto leg = k == 1 ? jointLineReach(cell, *stops[k], *stops[k + 1], step)
+                      : straightReach(cell, *stops[k], *stops[k + 1], 0.0, step, 1e9, keep);
     if (!leg) return std::nullopt;
     way.insert(way.end(), leg->begin() + 1, leg->end());
   }
@@ -692,6 +763,15 @@ std::vector<std::vector<SystemConfig>> humanReaches(const Workcell& cell, const 
     for (bool corner : {false, true})
       if (auto r = viaReach(cell, a, b, offset, ends, corner)) out.push_back(std::move(*r));
   }
+  return shortestFirst(cell, a, b, std::move(out));
+}
+
+std::vector<std::vector<SystemConfig>> swingReaches(const Workcell& cell, const SystemConfig& a, const SystemConfig& b) {
+  std::vector<std::vector<SystemConfig>> out;
+  for (double forward : {0.05, 0.1})
+    for (double back : {0.05, 0.1})
+      for (double rise : {0.1, 0.15})
+        if (auto r = swingToRest(cell, a, b, forward, back, rise)) out.push_back(std::move(*r));
   return shortestFirst(cell, a, b, std::move(out));
 }
 

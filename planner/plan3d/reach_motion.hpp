@@ -69,6 +69,11 @@ std::optional<std::vector<SystemConfig>> riseAndReach(const Workcell& cell, cons
 /// the thigh, is out of the wrist's range on a slerp). Nothing when an IK step fails.
 std::optional<std::vector<SystemConfig>> jointPathReach(const Workcell& cell, const SystemConfig& a,
                                                         const SystemConfig& b, double step = 0.01);
+/// The arms' joints (and the body's) going straight from a to b, each one way: the hands along
+/// the curves that makes, a hand resting on the seat kept there by its IK. Nothing when that IK
+/// fails.
+std::optional<std::vector<SystemConfig>> jointLineReach(const Workcell& cell, const SystemConfig& a,
+                                                        const SystemConfig& b, double step = 0.01);
 /// To or from rest as a person lays a hand on the thigh under a table's edge: at the lower end
 /// (the rest) the hand slides level, from `back` m behind it (towards the arm's first joint) and
 /// `rise` m above, with the rest's orientation and the fingers as they are; at the upper end the
@@ -77,6 +82,12 @@ std::optional<std::vector<SystemConfig>> jointPathReach(const Workcell& cell, co
 /// step fails.
 std::optional<std::vector<SystemConfig>> slideToRest(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
                                                      double back, double rise, double withdraw, double step = 0.01);
+/// To or from rest as slideToRest, but at the upper end the hand first moves `forward` m level the
+/// way the figure's seat faces (away from the face, or what it let go there), and between the two
+/// the arm's joints go straight (jointLineReach: each one way, the arm swinging down to the
+/// rest rather than following its IK's elbow). Nothing when an IK step fails.
+std::optional<std::vector<SystemConfig>> swingToRest(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
+                                                     double forward, double back, double rise, double step = 0.01);
 /// A via point's offset from its point on the chord (m): up, level towards the shoulder, and out
 /// along the grasp's approach axis (back along -z of the hand's frame at the end that is at an
 /// object: a hand withdrawing from what it let go).
@@ -112,11 +123,16 @@ double reachLength(const Workcell& cell, const std::vector<SystemConfig>& way);
 /// no moving arm is a figure's.
 std::vector<std::vector<SystemConfig>> humanReaches(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
                                                     ReachEnds ends = {});
-/// What the planner tries when none of humanReaches is free, before the random planner, shortest
-/// first: the joints' own path (jointPathReach), and sliding to or from rest (slideToRest: 0 to
-/// 0.15 m back and 0 to 0.15 m up by 0.05 m, withdrawn 0, 0.05 or 0.1 m at the other end). Tried
-/// last because their hand paths curve more than the reaches above.
+/// What the planner tries when none of humanReaches is free nor a swingReaches steady, before the
+/// random planner, shortest first: the joints' own path (jointPathReach), and sliding to or from
+/// rest (slideToRest: 0 to 0.15 m back and 0 to 0.15 m up by 0.05 m, withdrawn 0, 0.05 or 0.1 m
+/// at the other end). Tried last because their hand paths curve more than the reaches above.
 std::vector<std::vector<SystemConfig>> restReaches(const Workcell& cell, const SystemConfig& a, const SystemConfig& b);
+/// What the planner tries when none of humanReaches is free, before restReaches, shortest first:
+/// swingToRest, 0.05 or 0.1 m forward, 0.05 or 0.1 m back and 0.1 or 0.15 m up; taken only where
+/// one is free and turns no joint back more than once, as it is or steadied (its legs meet at
+/// corners: the joints turn there, and the steady arm takes that out).
+std::vector<std::vector<SystemConfig>> swingReaches(const Workcell& cell, const SystemConfig& a, const SystemConfig& b);
 
 /// A figure's stroke (a motion from rest to rest: a reach with corners, or the random planner's
 /// detour) made C2, as a person's hand path is: the path's corners are found (the configurations

@@ -605,6 +605,43 @@ TEST(FigurePlanning, AHandSlidesOntoTheThighFromBehind) {
   EXPECT_LT(std::abs(d.z()), d.head<2>().norm() + 1e-3);  // no steeper than 45 degrees
 }
 
+// The joints' straight line: every joint of the figure goes one way, exactly from the one end to
+// the other. A swing to rest from above the table: first level ahead the way the seat faces,
+// then the joints' line, then the slide onto the thigh; both ends exact.
+TEST(FigurePlanning, AHandSwingsDownToTheThighWithItsJointsGoingStraight) {
+  GlassesScene scene;
+  const auto& cell = scene.cell;
+  const planner::SystemConfig rest = cell->initial.config, high = rightHandAboveTheTable(*cell);
+  const auto line = planner::plan3d::jointLineReach(*cell, high, rest);
+  ASSERT_TRUE(line);
+  EXPECT_EQ(line->front().arms[0], high.arms[0]);
+  EXPECT_EQ(line->back().arms[0], rest.arms[0]);
+  for (int j = 0; j < cell->arms[0].model->nq(); ++j) {
+    std::vector<double> v;
+    for (const auto& q : *line) v.push_back(q.arms[0][j]);
+    EXPECT_EQ(planner::jointReversals(v), 0) << "joint " << j;
+  }
+  const auto swing = planner::plan3d::swingToRest(*cell, high, rest, 0.1, 0.1, 0.1);
+  ASSERT_TRUE(swing);
+  EXPECT_EQ(swing->front().arms[0], high.arms[0]);
+  EXPECT_EQ(swing->back().arms[0], rest.arms[0]);
+  const auto& right = cell->manipulators[0];
+  planner::KinematicData data(*cell->arms[0].model);
+  auto palm = [&](const planner::SystemConfig& q) -> Eigen::Vector3d {
+    return planner::linkPose(*cell->arms[0].model, data, q.arms[0], right.link).translation();
+  };
+  // 10 cm ahead along the seat's x axis (the chair faces +x at the start), level, in the first leg.
+  const Eigen::Vector3d start = palm(swing->front());
+  double ahead = 0.0;
+  for (std::size_t i = 1; i < swing->size() && ahead < 0.1 - 1e-6; ++i) {
+    const Eigen::Vector3d d = palm((*swing)[i]) - start;
+    ahead = d.x();
+    EXPECT_NEAR(d.z(), 0.0, 1e-3) << i;
+    EXPECT_NEAR(d.y(), 0.0, 1e-3) << i;
+  }
+  EXPECT_NEAR(ahead, 0.1, 1e-6);
+}
+
 // A stroke with corners (rising off the lap, then on to the grasp) made C2: both ends kept, the
 // corners' jerk gone, the hand's path no longer; a straight reach has nothing to smooth; where
 // every shortcut is free, the hand goes straight.
@@ -866,6 +903,11 @@ TEST(FigurePlanning, BothHandsPutTheGlassesOn) {
     }
   }
   EXPECT_TRUE(turned);
+  // And no joint turns back more than once in any of the person's motions. The right hand's way
+  // back from the worn glasses to the lap swings down (swingToRest, steadied): the slide it took
+  // before turned the shoulder's flexion and the elbow back twice.
+  for (const auto& m : planner::plan3d::measureStrokes(*cell, r.path))
+    EXPECT_LE(m.hand.reversals, 1) << "segment " << m.segment << " stroke " << m.stroke;
 }
 
 // The robot hands the parcel to the person: the robot carries it first, a person's hand last, and
