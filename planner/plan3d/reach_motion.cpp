@@ -362,8 +362,19 @@ std::optional<std::vector<SystemConfig>> riseAndReach(const Workcell& cell, cons
   return way;
 }
 
-std::optional<std::vector<SystemConfig>> slideToRest(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
-                                                     double back, double rise, double withdraw, double step) {
+namespace {
+
+using LegReach = std::optional<std::vector<SystemConfig>> (*)(const Workcell&, const SystemConfig&, const SystemConfig&,
+                                                              double);
+using UpperStop = std::function<Eigen::Isometry3d(const MovingHand&, bool a_lower, const SystemConfig& upper)>;
+
+// A way to or from rest in legs: between the rest (the lower end) and a stop `back` m behind and
+// `rise` m above it, straight; between that stop and one moved off the upper end by `off` (none:
+// the upper end itself), by `middle`; between that and the upper end, straight. The straight legs
+// keep the fingers as they are. Nothing when an IK step fails.
+std::optional<std::vector<SystemConfig>> restLegs(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
+                                                  double back, double rise, const UpperStop& off, LegReach middle,
+                                                  double step) {
   const std::vector<MovingHand> hands = movingHands(cell, a, b);
   const auto lead = std::find_if(hands.begin(), hands.end(), [](const MovingHand& h) { return !h.still; });
   if (lead == hands.end()) return std::nullopt;
@@ -372,57 +383,39 @@ std::optional<std::vector<SystemConfig>> slideToRest(const Workcell& cell, const
   const auto near = handsAt(cell, hands, lower, [&](const MovingHand& h) {
     return drawnBack(cell, h, a_lower, lower, back, rise);
   });
-  const auto clear = withdraw > 0 ? handsAt(cell, hands, upper, [&](const MovingHand& h) { return withdrawn(h, a_lower, withdraw); })
-                                  : std::optional<SystemConfig>(upper);  // no withdrawal: the joints' path goes to the upper end itself
+  const auto clear = off ? handsAt(cell, hands, upper, [&](const MovingHand& h) { return off(h, a_lower, upper); })
+                         : std::optional<SystemConfig>(upper);
   if (!near || !clear) return std::nullopt;
   const FingerPhase keep{0.0, 0.0};
-  // The legs from a: the slide off the rest, the joints' path, the withdrawal (from a upper end:
-  // the withdrawal, the joints' path, the slide onto the rest). No withdrawal, no leg for it.
-  struct Leg {
-    const SystemConfig *from, *to;
-    bool joints;
-  };
-  std::vector<Leg> legs;
-  if (a_lower) {
-    legs = {{&a, &*near, false}, {&*near, &*clear, true}};
-    if (withdraw > 0) legs.push_back({&*clear, &b, false});
-  } else {
-    if (withdraw > 0) legs.push_back({&a, &*clear, false});
-    legs.push_back({&*clear, &*near, true});
-    legs.push_back({&*near, &b, false});
-  }
+  // The stops from a; without `off` the leg at the upper end is empty and left out.
+  const SystemConfig* stops[] = {&a, a_lower ? &*near : &*clear, a_lower ? &*clear : &*near, &b};
   std::vector<SystemConfig> way{a};
-  for (const Leg& l : legs) {
-    auto leg = l.joints ? jointPathReach(cell, *l.from, *l.to, step) : straightReach(cell, *l.from, *l.to, 0.0, step, 1e9, keep);
+  for (int k = 0; k < 3; ++k) {
+    if (!off && k == (a_lower ? 2 : 0)) continue;
+    auto leg = k == 1 ? middle(cell, *stops[k], *stops[k + 1], step)
+                      : straightReach(cell, *stops[k], *stops[k + 1], 0.0, step, 1e9, keep);
     if (!leg) return std::nullopt;
     way.insert(way.end(), leg->begin() + 1, leg->end());
   }
   return way;
 }
 
+}  // namespace
+
+std::optional<std::vector<SystemConfig>> slideToRest(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
+                                                     double back, double rise, double withdraw, double step) {
+  UpperStop off;
+  if (withdraw > 0)
+    off = [withdraw](const MovingHand& h, bool a_lower, const SystemConfig&) { return withdrawn(h, a_lower, withdraw); };
+  return restLegs(cell, a, b, back, rise, off, &jointPathReach, step);
+}
+
 std::optional<std::vector<SystemConfig>> swingToRest(const Workcell& cell, const SystemConfig& a, const SystemConfig& b,
                                                      double forward, double back, double rise, double step) {
-  const std::vector<MovingHand> hands = movingHands(cell, a, b);
-  const auto lead = std::find_if(hands.begin(), hands.end(), [](const MovingHand& h) { return !h.still; });
-  if (lead == hands.end()) return std::nullopt;
-  const bool a_lower = lead->from.translation().z() <= lead->to.translation().z();
-  const SystemConfig &lower = a_lower ? a : b, &upper = a_lower ? b : a;
-  const auto near = handsAt(cell, hands, lower, [&](const MovingHand& h) {
-    return drawnBack(cell, h, a_lower, lower, back, rise);
-  });
-  const auto clear = handsAt(cell, hands, upper, [&](const MovingHand& h) { return forwardOf(cell, h, a_lower, upper, forward); });
-  if (!near || !clear) return std::nullopt;
-  const FingerPhase keep{0.0, 0.0};
-  // From the upper end: forward, the joints straight, the slide (from the lower end the reverse).
-  const SystemConfig* stops[] = {&a, a_lower ? &*near : &*clear, a_lower ? &*clear : &*near, &b};
-  std::vector<SystemConfig> way{a};
-  for (int k = 0; k < 3; ++k) {
-    auto leg = k == 1 ? jointLineReach(cell, *stops[k], *stops[k + 1], step)
-                      : straightReach(cell, *stops[k], *stops[k + 1], 0.0, step, 1e9, keep);
-    if (!leg) return std::nullopt;
-    way.insert(way.end(), leg->begin() + 1, leg->end());
-  }
-  return way;
+  const UpperStop off = [&](const MovingHand& h, bool a_lower, const SystemConfig& upper) {
+    return forwardOf(cell, h, a_lower, upper, forward);
+  };
+  return restLegs(cell, a, b, back, rise, off, &jointLineReach, step);
 }
 
 TurnPhase turnPhase(ReachEnds ends) {
