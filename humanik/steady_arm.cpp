@@ -269,7 +269,7 @@ std::optional<std::vector<ArmAngles>> steadied(const ArmIk& ik, const std::vecto
     for (std::size_t i = 1; i + 1 < out.size(); ++i) {
       if (keeps(kept, i)) continue;
       ArmAngles want = wanted[i], w = weight;
-      if (const double a = kept.empty() ? 0.0 : keptNearness(kept, i); a > 0.0)
+      if (const double a = keptNearness(kept, i); a > 0.0)
         want += a * (ref[i] - want), w += a * (ArmAngles::Constant(kKeptWeight) - w);
       // From the posture before, as solved now, moved as it moved: the arm stays on its way.
       const ArmAngles start = (out[i - 1] + was[i] - was[i - 1]).cwiseMax(ik.chain().lower).cwiseMin(ik.chain().upper);

@@ -101,26 +101,30 @@ PathBuilder::PathBuilder(GraspEvaluator& evaluator, TransitPlanner& transit, con
 
 PathBuilder::~PathBuilder() = default;
 
-// What g's working hands may touch on the motion a -> b: the object; and the object its support
-// where it rests.
-ContactAllowance PathBuilder::carryContacts(const GraspAssignment& g, const SystemConfig& a, const SystemConfig& b) const {
-  const CollisionWorld& world = eval_.checker().world();
+// What g's working hands may touch: the object.
+ContactAllowance PathBuilder::holdingContacts(const GraspAssignment& g) const {
   ContactAllowance allowed;
   for (const auto& w : g.working) {
-    const ContactAllowance h = problem_.cell->handContacts(world, w.manipulator);
+    const ContactAllowance h = problem_.cell->handContacts(eval_.checker().world(), w.manipulator);
     allowed.insert(allowed.end(), h.begin(), h.end());
   }
-  for (const auto* q : {&a, &b})
-    if (const int s = eval_.supportAt(q->object); s >= 0) allowed.emplace_back(world.objectBody(), s);
   return allowed;
+}
+
+// `hands` (holdingContacts) and, on the motion a -> b, the object on its support where it rests.
+ContactAllowance PathBuilder::carryContacts(ContactAllowance hands, const SystemConfig& a, const SystemConfig& b) const {
+  for (const auto* q : {&a, &b})
+    if (const int s = eval_.supportAt(q->object); s >= 0) hands.emplace_back(eval_.checker().world().objectBody(), s);
+  return hands;
 }
 
 // Every motion of a transfer path or a slide checked at the fine step, as the validator will
 // (carryContacts).
 bool PathBuilder::motionsFree(const GraspAssignment& g, const std::vector<SystemConfig>& configs) {
+  const ContactAllowance hands = holdingContacts(g);
   for (std::size_t i = 1; i < configs.size(); ++i)
     if (context_->checkSegment(configs[i - 1], configs[i], TransitPlanner::kFineStep,
-                               carryContacts(g, configs[i - 1], configs[i]))
+                               carryContacts(hands, configs[i - 1], configs[i]))
             .collision)
       return false;
   return true;
@@ -144,18 +148,19 @@ std::optional<std::size_t> PathBuilder::changedCollision(const GraspAssignment& 
                                                          const std::vector<SystemConfig>& configs,
                                                          const std::vector<SystemConfig>& planned) {
   const std::size_t n = configs.size();
+  const ContactAllowance hands = holdingContacts(g);
   std::vector<bool> changed(n);
   for (std::size_t i = 0; i < n; ++i) changed[i] = !sameConfig(configs[i], planned[i]);
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = k % 2 == 0 ? k / 2 : n - 1 - k / 2;  // 0, n-1, 1, n-2, ...
-    if (changed[i] && context_->check(configs[i], carryContacts(g, configs[i], configs[i])).collision)
+    if (changed[i] && context_->check(configs[i], carryContacts(hands, configs[i], configs[i])).collision)
       return std::max<std::size_t>(i, 1);
   }
   for (std::size_t k = 0; k + 1 < n; ++k) {
     const std::size_t i = k % 2 == 0 ? 1 + k / 2 : n - 1 - k / 2;  // 1, n-1, 2, n-2, ...
     if ((changed[i - 1] || changed[i]) &&
         context_->checkSegment(configs[i - 1], configs[i], TransitPlanner::kFineStep,
-                               carryContacts(g, configs[i - 1], configs[i]))
+                               carryContacts(hands, configs[i - 1], configs[i]))
             .collision)
       return i;
   }
@@ -892,6 +897,16 @@ std::optional<std::vector<SystemConfig>> PathBuilder::transfer(int g, std::size_
 namespace {
 constexpr int kCarryTries = 3;     // steadied carries tried, each keeping more of the planned one
 constexpr std::size_t kKeptMargin = 3;  // configurations kept beyond one that collided
+
+// `kept` marked from the motion that ends at configuration `hit` (less kKeptMargin) to the end
+// of the path nearer it.
+void keepTowardsEnd(std::vector<bool>& kept, std::size_t hit) {
+  const std::size_t n = kept.size();
+  if (2 * hit >= n)
+    std::fill(kept.begin() + static_cast<std::ptrdiff_t>(hit > kKeptMargin + 1 ? hit - 1 - kKeptMargin : 0), kept.end(), true);
+  else
+    std::fill(kept.begin(), kept.begin() + static_cast<std::ptrdiff_t>(std::min(n, hit + kKeptMargin + 1)), true);
+}
 }  // namespace
 
 // A transfer `way` of one hand alone (no other holds the object) whose arm turns a joint back more
@@ -904,24 +919,20 @@ std::optional<std::vector<SystemConfig>> PathBuilder::steadiedCarry(const GraspA
                                                                     const std::vector<SystemConfig>& way) {
   const Workcell& cell = *problem_.cell;
   if (g.working.size() != 1 || mostReversals(cell, way) <= 1) return std::nullopt;
-  const int m = g.working.front().manipulator;
+  const int m = g.working.front().manipulator, location = g.working.front().location;
   const Manipulator& man = cell.manipulator(m);
   const auto a = static_cast<std::size_t>(man.arm);
-  const Eigen::Isometry3d X_GO = cell.object.grasps[static_cast<std::size_t>(g.working.front().location)].X_OG.inverse();
   std::vector<bool> kept(way.size(), false);
   for (int attempt = 0; attempt < kCarryTries; ++attempt) {
     std::vector<SystemConfig> steady = way;
     const std::vector<int> changed = steadyJoints(cell, steady, problem_.settings.arm_step, kept);
     if (std::find(changed.begin(), changed.end(), m) == changed.end()) return std::nullopt;
     for (std::size_t i = 1; i + 1 < steady.size(); ++i)
-      steady[i].object = cell.arms[a].X_WB * linkPose(*cell.arms[a].model, kin_[a], steady[i].arms[a], man.link) * X_GO;
+      steady[i].object = cell.heldObject(m, location, linkPose(*cell.arms[a].model, kin_[a], steady[i].arms[a], man.link));
     if (mostReversals(cell, steady) > 1) return std::nullopt;
     const std::optional<std::size_t> hit = changedCollision(g, steady, way);
     if (!hit) return steady;
-    // Keep the planned carry from the collision (with a margin) to the nearer end.
-    const std::size_t n = way.size(), i = *hit;
-    if (2 * i >= n) std::fill(kept.begin() + static_cast<std::ptrdiff_t>(i > kKeptMargin + 1 ? i - 1 - kKeptMargin : 0), kept.end(), true);
-    else std::fill(kept.begin(), kept.begin() + static_cast<std::ptrdiff_t>(std::min(n, i + kKeptMargin + 1)), true);
+    keepTowardsEnd(kept, *hit);
   }
   return std::nullopt;
 }

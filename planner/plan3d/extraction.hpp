@@ -97,7 +97,8 @@ class PathBuilder {
   bool restHolds(const GraspAssignment& s, int manipulator, bool resting) const;
   std::optional<std::vector<SystemConfig>> transfer(int g, std::size_t from, std::size_t to, const SystemConfig& at);
   bool motionsFree(const GraspAssignment& g, const std::vector<SystemConfig>& configs);
-  ContactAllowance carryContacts(const GraspAssignment& g, const SystemConfig& a, const SystemConfig& b) const;
+  ContactAllowance holdingContacts(const GraspAssignment& g) const;
+  ContactAllowance carryContacts(ContactAllowance hands, const SystemConfig& a, const SystemConfig& b) const;
   std::optional<std::size_t> changedCollision(const GraspAssignment& g, const std::vector<SystemConfig>& configs,
                                               const std::vector<SystemConfig>& planned);
   bool carriedAlong(int g, const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);

@@ -165,4 +165,8 @@ Eigen::Isometry3d Workcell::handTarget(int m, const Eigen::Isometry3d& X_WO, con
   return armOf(m).X_WB.inverse() * X_WO * X_OG;
 }
 
+Eigen::Isometry3d Workcell::heldObject(int m, int grasp, const Eigen::Isometry3d& X_BG) const {
+  return armOf(m).X_WB * X_BG * object.grasps.at(static_cast<std::size_t>(grasp)).X_OG.inverse();
+}
+
 }  // namespace planner

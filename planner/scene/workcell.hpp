@@ -218,6 +218,9 @@ struct Workcell {
   Eigen::Isometry3d graspTarget(int m, int grasp, const Eigen::Isometry3d& X_WO) const;
   /// The same for any frame X_OG on the object (a hand sliding between two grasp locations).
   Eigen::Isometry3d handTarget(int m, const Eigen::Isometry3d& X_WO, const Eigen::Isometry3d& X_OG) const;
+  /// The other way round: X_WO, where the object is when manipulator `m`'s frame is at X_BG (its
+  /// arm's base frame) holding it with grasp location `grasp`.
+  Eigen::Isometry3d heldObject(int m, int grasp, const Eigen::Isometry3d& X_BG) const;
 };
 
 struct SceneCheck {
