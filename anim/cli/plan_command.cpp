@@ -89,6 +89,18 @@ void printFirstHand(const planner::Workcell& cell, const planner::ManipulationPa
               cell.manipulator(h.other).name.c_str(), h.other_distance);
 }
 
+// Where the object ends when that is a look-alike of the written goal (Workcell::goalSymmetry).
+void printGoalLookAlike(const planner::Workcell& cell, const planner::ManipulationPath& path) {
+  if (path.segments.empty() || path.segments.back().configs.empty()) return;
+  const Eigen::Isometry3d& end = path.segments.back().configs.back().object;
+  const Eigen::Isometry3d& goal = cell.goal.config.object;
+  if (planner::samePose(end, goal, 1e-6)) return;
+  const Eigen::AngleAxisd turn(goal.linear().transpose() * end.linear());
+  std::printf("goal: reached turned %.0f deg about [%.2g, %.2g, %.2g] (the object's symmetry: %s)\n",
+              turn.angle() * 180 / M_PI, turn.axis().x(), turn.axis().y(), turn.axis().z(),
+              planner::describeSymmetry(cell.goalSymmetry()).c_str());
+}
+
 // The figure's hand motions (human_motion.hpp), for plans with a person in them.
 void printHumanMotion(const planner::Workcell& cell, const planner::ManipulationPath& path) {
   const planner::plan3d::HumanMotionSummary h = planner::plan3d::summarizeHumanMotion(cell, path);
@@ -234,6 +246,7 @@ int runPlan(const Args& args) {
   writeAtomically(a.output, "manipulation path", [&](std::ostream& out) { out << planner::toJson(res.path); });
   printSummary(scene_path, res, a.output);
   printFirstHand(*cell, res.path);
+  printGoalLookAlike(*cell, res.path);
   printHumanMotion(*cell, res.path);
   std::fflush(stdout);
   ro.caption = cell->name;

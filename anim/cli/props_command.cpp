@@ -18,7 +18,7 @@ const char* kPropsHelp =
     "Lists the props a scene or task script can place by name (object: {prop: NAME}): those in\n"
     "the folders of TASKANIM_PROPS (colon-separated), ./props, ../props and the source tree's\n"
     "assets/props, each with its mass, placements and named frames. With NAME, that prop in full:\n"
-    "its file, shapes, size, mass, placements, frames and the grasps it lists (without any, a\n"
+    "its file, shapes, size, mass, placements, frames, symmetry and the grasps it lists (without any, a\n"
     "person's grasps are generated from its shapes when a scene places it: docs/plan3d.md).\n\n"
     "exit status: 0 listed, 1 no such prop or a prop file with problems (each listed), 2 usage error\n"
     "format: docs/formats.md\n";
@@ -48,6 +48,7 @@ void printProp(const planner::Prop& p) {
   std::printf("  shapes      %zu, %.3f x %.3f x %.3f m\n  mass        %.3f kg\n", o.shapes.size(), size.x(), size.y(),
               size.z(), o.mass);
   std::printf("  placements  %s\n  frames      %s\n", names(placementNames(o)).c_str(), names(frameNames(o)).c_str());
+  std::printf("  symmetry    %s\n", describeSymmetry(o.symmetry).c_str());
   std::printf("  grasps      %zu%s\n", o.grasps.size(), o.grasps.empty() ? " (generated for a person's hands where placed)" : "");
 }
 

@@ -8,3 +8,7 @@ placements:
   - {name: flat, rpy: [0, 0, 0]}
 frames:
   top: {xyz: [0, 0, 0.15]}
+# The same after a half turn about the vertical, or upside down.
+symmetry:
+  - {axis: z, turns: 2}
+  - {axis: x, through: [0, 0, 0.075], turns: 2}

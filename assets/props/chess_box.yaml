@@ -10,3 +10,6 @@ placements:
   - {name: flat, rpy: [0, 0, 0]}
 frames:
   board: {xyz: [0, 0, 0.103]}   # the board's centre, where the pieces stand
+# The same after a half turn about the vertical (the board's corners alike).
+symmetry:
+  - {axis: z, turns: 2}

@@ -8,3 +8,6 @@ placements:
   - {name: upright, rpy: [0, 0, 0]}
 frames:
   crown: {xyz: [0, 0, 0.094]}
+# Round: the same turned by any angle about its vertical axis.
+symmetry:
+  - {axis: z, turns: continuous}

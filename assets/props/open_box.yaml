@@ -13,3 +13,6 @@ placements:
   - {name: open_up, rpy: [0, 0, 0]}
 frames:
   inside: {xyz: [0, 0, 0.01]}   # the floor inside, where what it holds stands
+# The same after a half turn about the vertical.
+symmetry:
+  - {axis: z, turns: 2}

@@ -10,3 +10,7 @@ placements:
   - {name: on_side, rpy: [90, 0, 0]}
 frames:
   top: {xyz: [0, 0, 0.16]}
+# Square in section: the same after a quarter turn about its long axis, or upside down.
+symmetry:
+  - {axis: z, turns: 4}
+  - {axis: x, through: [0, 0, 0.08], turns: 2}

@@ -87,6 +87,11 @@ object:
     - {name: robot_top_0_135, xyz: [0, 0, 0.085], rpy: [180, 0, 135]}
   placements:
     - {name: upright, rpy: [0, 0, 0]}
+  # It looks the same turned by a quarter turn about its long axis, or upside down: set down in
+  # any of those poses it is at its goal.
+  symmetry:
+    - {axis: z, turns: 4}
+    - {axis: x, turns: 2}
 
 obstacles:
   - name: table

@@ -129,7 +129,9 @@ bool PathBuilder::finish(int carrying, std::size_t since, const SystemConfig& at
   std::vector<int> releasing;
   for (const auto& x : s_.problem.grasps.assignments[static_cast<std::size_t>(carrying)].working)
     releasing.push_back(x.manipulator);
-  auto last = approaches_.connect(end, s_.problem.cell->goal.config, releasing, {});
+  SystemConfig goal = s_.problem.cell->goal.config;
+  goal.object = end.object;  // the goal pose or one that looks like it (Workcell::goalSymmetry)
+  auto last = approaches_.connect(end, goal, releasing, {});
   if (!last) return false;
   s_.pushSegment(PathSegment::Kind::Transit, {}, {}, std::move(last->configs), std::move(last->rests));
   return true;

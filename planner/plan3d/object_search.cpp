@@ -93,27 +93,33 @@ bool ObjectSearch::stuck(const Eigen::Isometry3d& X) {
   return true;
 }
 
+Eigen::Isometry3d ObjectSearch::goalFor(const Eigen::Isometry3d& X, std::size_t* element) const {
+  return eval_.problem().cell->goalSymmetry().nearest(goal_, X, element);
+}
+
 bool ObjectSearch::atGoal(const Path& path) const {
-  return samePose(path.back().X_WO, goal_);
+  return samePose(path.back().X_WO, goalFor(path.back().X_WO));
 }
 
 // A step along the straight line to the goal in control point `point`'s grid: rotation about
 // that point, its translation, both divided into grid steps. Taken when it does not raise the
-// point's potential (near the goal: always).
+// point's potential (near the goal: always). The goal is the look-alike of it nearest X.
 bool ObjectSearch::lineStep(Path& path, std::size_t point) {
   const Eigen::Isometry3d& X = path.back().X_WO;
-  const Eigen::Vector3d a = X * u_.controlPoint(point), a_goal = goal_ * u_.controlPoint(point);
-  const Eigen::AngleAxisd turn(goal_.linear() * X.linear().transpose());
+  std::size_t element = 0;
+  const Eigen::Isometry3d goal = goalFor(X, &element);
+  const Eigen::Vector3d a = X * u_.controlPoint(point), a_goal = goal * u_.controlPoint(point);
+  const Eigen::AngleAxisd turn(goal.linear() * X.linear().transpose());
   const Eigen::Vector3d d = a_goal - a;
   const int n = static_cast<int>(std::ceil(std::max(d.norm() / dp_, turn.angle() / dr_) - 1e-9));
   if (n <= 0) return false;
-  Eigen::Isometry3d next = goal_;
+  Eigen::Isometry3d next = goal;
   if (n > 1) {
     const Eigen::Matrix3d R = Eigen::AngleAxisd(turn.angle() / n, turn.axis()).toRotationMatrix();
     next.linear() = R * X.linear();
     next.translation() = a + d / n + R * (X.translation() - a);
   }
-  if (n > 2 && u_.point(point, next) > u_.point(point, X) + 1e-9) return false;
+  if (n > 2 && u_.point(point, next, element) > u_.point(point, X, element) + 1e-9) return false;
   if (!step(path, next)) return false;
   ++result_.gradient_steps;
   return true;
@@ -271,10 +277,27 @@ ObjectSearchResult ObjectSearch::finish(Path& path, bool found, const std::strin
   return result_;
 }
 
+// Why the object cannot end at its goal or at any of the goal's discrete look-alikes, or "".
+std::string ObjectSearch::goalProblem() {
+  const Workcell& cell = *eval_.problem().cell;
+  bool free = false;
+  for (const auto& D : cell.goalSymmetry().elements()) {
+    const Eigen::Isometry3d X = goal_ * D;
+    if (stuck(X)) continue;
+    free = true;
+    ObjectCheck at(X);
+    if (!eval_.holding(at, false).empty()) return {};
+  }
+  if (!free)
+    return "the object cannot reach its goal configuration: none of the goal's twelve grid neighbours is free "
+           "of the obstacles (does it sink into its support?)";
+  return "no motion grasp assignment holds the object at its goal configuration";
+}
+
 ObjectSearchResult ObjectSearch::run() {
   const Workcell& cell = *eval_.problem().cell;
   if (cell.object.mount.mounted()) return turn();
-  ObjectCheck start(cell.initial.config.object), goal(goal_);
+  ObjectCheck start(cell.initial.config.object);
   ObjectNode first;
   first.X_WO = start.X_WO;
   const int held = heldAssignment(eval_.problem(), cell.initial);
@@ -303,16 +326,9 @@ ObjectSearchResult ObjectSearch::run() {
         "the obstacles (does it sink into its support?)";
     return result_;
   }
-  if (stuck(goal_)) {
+  if (std::string why = goalProblem(); !why.empty()) {
     result_.status = ObjectSearchStatus::NoGraspAtGoal;
-    result_.reason =
-        "the object cannot reach its goal configuration: none of the goal's twelve grid neighbours is free "
-        "of the obstacles (does it sink into its support?)";
-    return result_;
-  }
-  if (eval_.holding(goal, false).empty()) {
-    result_.status = ObjectSearchStatus::NoGraspAtGoal;
-    result_.reason = "no motion grasp assignment holds the object at its goal configuration";
+    result_.reason = why;
     return result_;
   }
   Path path{first};

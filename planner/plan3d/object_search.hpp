@@ -58,7 +58,9 @@ class ObjectSearch {
   void randomWalk(Path& path, int steps);
   bool escape(Path& path, std::vector<Path>& walks);
   void backtrack(Path& path, const std::vector<Path>& walks);
+  Eigen::Isometry3d goalFor(const Eigen::Isometry3d& X, std::size_t* element = nullptr) const;
   bool atGoal(const Path& path) const;
+  std::string goalProblem();
   bool approach(Path& path);
   bool stuck(const Eigen::Isometry3d& X);
   Eigen::Isometry3d move(const Eigen::Isometry3d& X, int m, const Eigen::Vector3d& centre) const;

@@ -146,25 +146,45 @@ double PointPotential::operator()(const Eigen::Vector3d& p) const {
   return v + 10.0 * outside * m.cell();
 }
 
-ObjectPotential::ObjectPotential(const Plan3dProblem& problem, const Eigen::Isometry3d& goal)
+ObjectPotential::ObjectPotential(const Plan3dProblem& problem, const Eigen::Isometry3d& goal, const Symmetry& symmetry)
     : map_(problem,
            [&] {
              const double r = shapesBounds(problem.cell->object.shapes).sizes().norm();
              Eigen::AlignedBox3d b = problem.settings.workspace;
              return Eigen::AlignedBox3d(b.min() - Eigen::Vector3d::Constant(r), b.max() + Eigen::Vector3d::Constant(r));
            }()),
-      points_(problem.settings.control_points) {
-  for (const auto& a : points_) v_.emplace_back(map_, goal * a);
+      points_(symmetry.followedPoints(problem.settings.control_points,
+                                      shapesBounds(problem.cell->object.shapes).sizes().maxCoeff())) {
+  // One wavefront per distinct goal position of a control point over the goal's look-alikes.
+  std::vector<Eigen::Vector3d> goals;
+  for (const auto& D : symmetry.elements()) {
+    std::vector<std::size_t> row;
+    for (const auto& a : points_) {
+      const Eigen::Vector3d g = goal * D * a;
+      std::size_t w = 0;
+      while (w < goals.size() && (goals[w] - g).norm() > 1e-9) ++w;
+      if (w == goals.size()) {
+        goals.push_back(g);
+        v_.emplace_back(map_, g);
+      }
+      row.push_back(w);
+    }
+    wave_.push_back(std::move(row));
+  }
 }
 
 double ObjectPotential::operator()(const Eigen::Isometry3d& X_WO) const {
-  double u = 0;
-  for (std::size_t i = 0; i < points_.size(); ++i) u += v_[i](X_WO * points_[i]);
-  return u;
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& row : wave_) {
+    double u = 0;
+    for (std::size_t i = 0; i < points_.size(); ++i) u += v_[row[i]](X_WO * points_[i]);
+    best = std::min(best, u);
+  }
+  return best;
 }
 
-double ObjectPotential::point(std::size_t i, const Eigen::Isometry3d& X_WO) const {
-  return v_[i](X_WO * points_[i]);
+double ObjectPotential::point(std::size_t i, const Eigen::Isometry3d& X_WO, std::size_t element) const {
+  return v_[wave_.at(element)[i]](X_WO * points_[i]);
 }
 
 }  // namespace planner::plan3d

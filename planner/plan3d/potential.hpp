@@ -3,7 +3,8 @@
 // grown (holes the object cannot pass through plugged), one wavefront potential per control
 // point of the object from that point's goal position, staged by the regions the arms reach
 // (all N arms, N-1, ..., one, none: each outer region costs more to cross), and the
-// configuration-space potential U(q) that sums the control points' potentials.
+// configuration-space potential U(q) that sums the control points' potentials (the lowest such
+// sum over the goal's look-alikes when the object is symmetric).
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -63,10 +64,12 @@ class PointPotential {
 /// U(q): the sum of the control points' potentials at the object pose X_WO.
 class ObjectPotential {
  public:
-  ObjectPotential(const Plan3dProblem& problem, const Eigen::Isometry3d& goal);
+  /// The potential to `goal` and every pose that looks like it by `symmetry` (the lowest sum
+  /// over the look-alikes; for a continuous turn the control points on its axis).
+  ObjectPotential(const Plan3dProblem& problem, const Eigen::Isometry3d& goal, const Symmetry& symmetry = Symmetry());
   double operator()(const Eigen::Isometry3d& X_WO) const;
-  /// The potential of control point i alone.
-  double point(std::size_t i, const Eigen::Isometry3d& X_WO) const;
+  /// The potential of control point i alone, towards the look-alike `element` of the goal.
+  double point(std::size_t i, const Eigen::Isometry3d& X_WO, std::size_t element = 0) const;
   std::size_t points() const { return points_.size(); }
   const Eigen::Vector3d& controlPoint(std::size_t i) const { return points_[i]; }
   const WorkspaceBitmap& bitmap() const { return map_; }
@@ -75,6 +78,7 @@ class ObjectPotential {
   WorkspaceBitmap map_;
   std::vector<Eigen::Vector3d> points_;
   std::vector<PointPotential> v_;
+  std::vector<std::vector<std::size_t>> wave_;  ///< per look-alike, per control point: its wavefront in v_
 };
 
 }  // namespace planner::plan3d

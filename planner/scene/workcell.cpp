@@ -73,9 +73,20 @@ int Workcell::stateSupport(const Eigen::Isometry3d& X_WO, double tolerance) cons
   if (object.mount.mounted()) return findObstacle(object.mount.on);
   for (const TaskState* s : {&initial, &goal}) {
     if (s->resting_on.empty()) continue;
-    if (samePose(s->config.object, X_WO, tolerance)) return findObstacle(s->resting_on);
+    const bool there = s == &goal ? atGoalPose(X_WO, tolerance) : samePose(s->config.object, X_WO, tolerance);
+    if (there) return findObstacle(s->resting_on);
   }
   return -1;
+}
+
+const Symmetry& Workcell::goalSymmetry() const {
+  static const Symmetry kNone;
+  const bool resting = goal.grasps.empty() && !goal.worn && !goal.resting_on.empty() && !object.mount.mounted();
+  return resting ? object.symmetry : kNone;
+}
+
+bool Workcell::atGoalPose(const Eigen::Isometry3d& X_WO, double tolerance) const {
+  return goalSymmetry().same(goal.config.object, X_WO, tolerance);
 }
 
 Eigen::Isometry3d Workcell::searchGoal() const {

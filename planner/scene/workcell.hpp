@@ -17,6 +17,7 @@
 #include "planner/core/system_config.hpp"
 #include "planner/ik/ik_solver.hpp"
 #include "planner/model/kinematic_model.hpp"
+#include "planner/scene/symmetry.hpp"
 
 namespace planner {
 
@@ -104,6 +105,9 @@ struct MovableObject {
   /// Named frames in the object frame (a mug's handle, the glasses' bridge): places a task
   /// script can name (docs/formats.md, "Props").
   std::map<std::string, Eigen::Isometry3d> frames;
+  /// The turns that leave it looking the same (docs/formats.md, "Symmetry"): a resting goal is
+  /// reached in any pose that looks like it.
+  Symmetry symmetry;
   int findGrasp(const std::string& name) const;
 };
 
@@ -229,6 +233,11 @@ struct Workcell {
   /// Where the object's own search must bring it: the goal pose, or for a worn goal the start of
   /// its approach (the rest of the way is the straight approach).
   Eigen::Isometry3d searchGoal() const;
+  /// The symmetry the goal is reached up to: the object's when its goal rests on a support (not
+  /// worn, held or mounted), else none.
+  const Symmetry& goalSymmetry() const;
+  /// Whether the object at X_WO is at its goal pose, up to goalSymmetry, to `tolerance`.
+  bool atGoalPose(const Eigen::Isometry3d& X_WO, double tolerance) const;
   /// Movable objects, 0 the one the task moves and k > 0 others[k - 1]: their count, the k-th,
   /// its index by name (-1 when none is so named).
   int objectCount() const { return 1 + static_cast<int>(others.size()); }

@@ -113,7 +113,10 @@ void checkEnds(Checker& k) {
   if (start > k.options.meet_tolerance)
     k.problem(Kind::Endpoints, "the path does not start at the scene's initial state (off by " + number(start) + ")", 0,
               0);
-  const double end = difference(segs.back().configs.back(), k.cell.goal.config);
+  // The goal's object pose, or the look-alike of it nearest the path's end (Workcell::goalSymmetry).
+  SystemConfig goal = k.cell.goal.config;
+  goal.object = k.cell.goalSymmetry().nearest(goal.object, segs.back().configs.back().object);
+  const double end = difference(segs.back().configs.back(), goal);
   if (end > k.options.meet_tolerance)
     k.problem(Kind::Endpoints, "the path does not end at the scene's goal state (off by " + number(end) + ")",
               static_cast<int>(segs.size()) - 1, static_cast<int>(segs.back().configs.size()) - 1);

@@ -929,8 +929,11 @@ TEST(FigurePlanning, TheRobotHandsTheParcelToThePerson) {
         next_held_by_hand)
       robot_holds_for_the_hand = true;
   }
-  ASSERT_GE(carriers.size(), 2u);
+  // It passes from the robot to the person once: set down turned a quarter, the square parcel is
+  // at its goal (its symmetry), so the hand does not turn it back on the table.
+  ASSERT_EQ(carriers.size(), 2u);
   EXPECT_EQ(carriers.front(), "robot");
+  EXPECT_TRUE(cell->atGoalPose(r.path.segments.back().configs.back().object, 1e-9));
   EXPECT_EQ(carriers.back().rfind("person.", 0), 0u) << carriers.back();
   EXPECT_TRUE(robot_holds_for_the_hand);
   // The person's first reach, over the table's edge to the parcel the robot holds out: of the
@@ -947,9 +950,7 @@ TEST(FigurePlanning, TheRobotHandsTheParcelToThePerson) {
     EXPECT_LE(m.hand.path_jerk, planner::plan3d::kSmoothJerk);
   }
   EXPECT_EQ(reaches, 2);
-  // No joint turns back more than once in any of the person's motions: before the free hands'
-  // arms were steadied (steady_arm.hpp), the shoulder's abduction turned back twice in both
-  // regrasps, where the hand turns 80 deg on a 0.2 m way.
+  // No joint turns back more than once in any of the person's motions.
   for (const auto& m : planner::plan3d::measureStrokes(*cell, r.path))
     EXPECT_LE(m.hand.reversals, 1) << "segment " << m.segment << " stroke " << m.stroke;
   const planner::ValidationReport v = planner::validatePath(*cell, r.path);

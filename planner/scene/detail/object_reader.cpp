@@ -106,7 +106,69 @@ void readMass(ObjectReading& c, const YAML::Node& obj, MovableObject& o, bool ne
   }
 }
 
+// A symmetry axis: x, y or z, or [x, y, z].
+std::optional<Eigen::Vector3d> readAxis(ObjectReading& c, const YAML::Node& node, const std::string& what) {
+  if (node.IsScalar()) {
+    const std::string a = node.Scalar();
+    if (a == "x" || a == "y" || a == "z") return Eigen::Vector3d::Unit(a[0] - 'x');
+  }
+  auto v = c.r.numbers(node, what + " axis (x, y, z or [x, y, z])", 3);
+  if (v && v->norm() < 1e-9) {
+    c.r.error(node, what + " axis: must not be zero");
+    return std::nullopt;
+  }
+  return v ? std::optional<Eigen::Vector3d>(Eigen::Vector3d(*v)) : std::nullopt;
+}
+
+// `{axis, through, turns}`: turns an integer of 2 or more, or `continuous`.
+std::optional<SymmetryTurn> readTurn(ObjectReading& c, const YAML::Node& node, const std::string& what) {
+  if (!c.r.map(node, what, {"axis", "through", "turns"}, {"axis", "turns"})) return std::nullopt;
+  SymmetryTurn t;
+  auto axis = readAxis(c, node["axis"], what);
+  bool ok = axis.has_value();
+  if (axis) t.axis = *axis;
+  if (node["through"]) {
+    auto p = c.r.numbers(node["through"], what + " through (m)", 3);
+    ok = ok && p;
+    if (p) t.through = *p;
+  }
+  const YAML::Node n = node["turns"];
+  if (n.IsScalar() && n.Scalar() == "continuous") {
+    t.turns = 0;
+  } else {
+    auto k = c.r.number(n, what + " turns");
+    if (k && (*k != std::floor(*k) || *k < 2 || *k > 360)) {
+      c.r.error(n, what + " turns: expected a whole number from 2 to 360, or continuous; got " + n.Scalar());
+      k.reset();
+    }
+    ok = ok && k;
+    if (k) t.turns = static_cast<int>(*k);
+  }
+  return ok ? std::optional<SymmetryTurn>(t) : std::nullopt;
+}
+
 }  // namespace
+
+void readSymmetry(ObjectReading& c, const YAML::Node& node, MovableObject& o) {
+  o.symmetry = Symmetry();
+  if (node.IsScalar() && node.Scalar() == "none") return;
+  if (!node.IsSequence()) {
+    c.r.error(node, "object '" + o.name + "' symmetry: expected a list of {axis, turns} (or none)");
+    return;
+  }
+  std::vector<SymmetryTurn> turns;
+  for (std::size_t i = 0; i < node.size(); ++i)
+    if (auto t = readTurn(c, node[i], "object '" + o.name + "' symmetry " + std::to_string(i + 1))) turns.push_back(*t);
+  if (turns.size() != node.size()) return;
+  std::string why;
+  auto s = Symmetry::fromTurns(turns, &why);
+  if (s && !o.shapes.empty()) why = symmetryMisfit(*s, shapesBounds(o.shapes), 1e-3);
+  if (!s || !why.empty()) {
+    c.r.error(node, "object '" + o.name + "' symmetry: " + why);
+    return;
+  }
+  o.symmetry = *s;
+}
 
 void readFrames(ObjectReading& c, const YAML::Node& node, MovableObject& o) {
   if (!node.IsMap()) {
@@ -140,6 +202,7 @@ void readObjectBody(ObjectReading& c, const YAML::Node& obj, MovableObject& o, b
   if (obj["placements"]) readPlacements(c, obj["placements"], o);
   if (obj["mounted"]) readMount(c, obj["mounted"], o);
   if (obj["frames"]) readFrames(c, obj["frames"], o);
+  if (obj["symmetry"]) readSymmetry(c, obj["symmetry"], o);
 }
 
 
@@ -178,6 +241,7 @@ void readPropEntry(ObjectReading& c, const YAML::Node& obj, const std::string& w
     readPlacements(c, obj["placements"], o);
   }
   if (obj["frames"]) readFrames(c, obj["frames"], o);
+  if (obj["symmetry"]) readSymmetry(c, obj["symmetry"], o);
 }
 
 void defaultInertia(MovableObject& o) {
