@@ -16,13 +16,16 @@ namespace {
 using Example = testutil::PlannedScene;
 
 Example planExample(const std::string& name, std::uint64_t seed) {
-  return testutil::planScene("assets/scenes/" + name + ".yaml", seed);
+  return testutil::planScene(name.find('/') == std::string::npos ? "assets/scenes/" + name + ".yaml" : name, seed);
 }
 
 }  // namespace
 
 TEST(StrokeTimingEndToEnd, TheFigureExamplesMoveAtAPersonsPace) {
-  const std::pair<const char*, std::uint64_t> examples[] = {{"human_glasses", 2}, {"human_chess_box", 1}, {"human_hand_over", 1}};
+  // The hand-over's parcel, set down as a look-alike of its goal, is no longer turned back on the
+  // table: its two regrasp strokes are gone, and the one-hand mug move stands in for them.
+  const std::pair<const char*, std::uint64_t> examples[] = {
+      {"human_glasses", 2}, {"human_chess_box", 1}, {"human_hand_over", 1}, {"tests/data/scenes/human_mug.yaml", 1}};
   int checked = 0, free_way = 0;
   for (const auto& [name, seed] : examples) {
     const Example e = planExample(name, seed);
@@ -50,5 +53,5 @@ TEST(StrokeTimingEndToEnd, TheFigureExamplesMoveAtAPersonsPace) {
     }
   }
   EXPECT_GE(checked, 8);
-  EXPECT_GE(free_way, 3);
+  EXPECT_GE(free_way, 2);
 }
