@@ -40,11 +40,13 @@ double FigurePosture::clampTo(int q_index, double value) const {
   return std::clamp(value, limits.lower, limits.upper);
 }
 
-void FigurePosture::apply(Eigen::VectorXd& q, const Eigen::Vector3d& p_B) const {
+void FigurePosture::apply(Eigen::VectorXd& q, const Eigen::Vector3d& p_B) const { applyLooking(q, p_B, p_B); }
+
+void FigurePosture::applyLooking(Eigen::VectorXd& q, const Eigen::Vector3d& p_B, const Eigen::Vector3d& look_B) const {
   const Eigen::VectorXd before = q;
   turnChair(q, p_B);
   lean(q, p_B);
-  look(q, p_B);
+  look(q, look_B);
   keepHands(before, q);
 }
 
@@ -103,22 +105,30 @@ void FigurePosture::lean(Eigen::VectorXd& q, const Eigen::Vector3d& p_B) const {
 }
 
 // The head turns (neck rotation) and nods (neck flexion) to face the object from the eyes, within
-// the neck's range; nearer than look_far it turns back towards straight ahead.
+// the neck's range; nearer than look_far it turns back towards straight ahead. The eyes sit in
+// front of the neck's axes, so the turn is corrected from where the eyes went, a few times.
 void FigurePosture::look(Eigen::VectorXd& q, const Eigen::Vector3d& p_B) const {
   if (neck_rotation_ < 0 || neck_flexion_ < 0 || eyes_ < 0 || head_ < 0) return;
   q[neck_rotation_] = q[neck_flexion_] = 0.0;
   planner::KinematicData data(*model_);
-  planner::forwardKinematics(*model_, data, q);
-  const Eigen::Isometry3d& X_BH = data.X_WL[static_cast<std::size_t>(head_)];
-  const Eigen::Vector3d eyes = data.X_WL[static_cast<std::size_t>(eyes_)].translation();
-  const Eigen::Vector3d d = X_BH.linear().transpose() * (p_B - eyes);
-  const double range = d.norm();
-  const double w = std::clamp((range - options_.look_near) / (options_.look_far - options_.look_near), 0.0, 1.0);
-  if (w <= 0.0) return;
-  const double yaw = std::atan2(d.y(), d.x());
-  const double pitch = std::atan2(-d.z(), std::hypot(d.x(), d.y()));  // positive: looking down
-  q[neck_rotation_] = clampTo(neck_rotation_, w * yaw);
-  q[neck_flexion_] = clampTo(neck_flexion_, w * pitch);
+  double yaw = 0.0, pitch = 0.0, w = 0.0;
+  for (int pass = 0; pass < 8; ++pass) {
+    planner::forwardKinematics(*model_, data, q);
+    const Eigen::Isometry3d& X_BH = data.X_WL[static_cast<std::size_t>(head_)];
+    const Eigen::Vector3d eyes = data.X_WL[static_cast<std::size_t>(eyes_)].translation();
+    const Eigen::Vector3d d = X_BH.linear().transpose() * (p_B - eyes);
+    if (pass == 0) {
+      w = std::clamp((d.norm() - options_.look_near) / (options_.look_far - options_.look_near), 0.0, 1.0);
+      if (w <= 0.0) return;
+    }
+    const double dy = std::atan2(d.y(), d.x()), dp = std::atan2(-d.z(), std::hypot(d.x(), d.y()));  // dp > 0: down
+    if (pass > 0 && std::abs(dy) + std::abs(dp) < 1e-5) return;
+    yaw += dy;
+    pitch += dp;
+    q[neck_rotation_] = clampTo(neck_rotation_, w * yaw);
+    q[neck_flexion_] = clampTo(neck_flexion_, w * pitch);
+    if (w < 1.0) return;  // blending towards straight ahead: the first estimate is enough
+  }
 }
 
 }  // namespace humanik

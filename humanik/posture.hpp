@@ -32,6 +32,8 @@ class FigurePosture : public planner::BodyPosture {
   /// Joints the model lacks are left out (a figure without a neck keeps its head still).
   explicit FigurePosture(planner::KinematicModelPtr model, PostureOptions options = {});
   void apply(Eigen::VectorXd& q, const Eigen::Vector3d& p_B) const override;
+  /// The chair and trunk follow the object at p_B, the head looks at look_B.
+  void applyLooking(Eigen::VectorXd& q, const Eigen::Vector3d& p_B, const Eigen::Vector3d& look_B) const override;
   std::vector<int> joints() const override { return joints_; }
   double reach() const { return reach_; }
 

@@ -19,6 +19,12 @@ class BodyPosture {
   /// Sets the posture joints of q (a configuration of the arm's model) for the object at p_B
   /// (its reference point, in the arm's base frame); the other joints keep their values.
   virtual void apply(Eigen::VectorXd& q, const Eigen::Vector3d& p_B) const = 0;
+  /// As apply, but the head (where the posture turns one) looks at look_B (base frame) instead of
+  /// the object: a gaze target (WorkcellArm::gaze). By default the same as apply.
+  virtual void applyLooking(Eigen::VectorXd& q, const Eigen::Vector3d& p_B, const Eigen::Vector3d& look_B) const {
+    (void)look_B;
+    apply(q, p_B);
+  }
   /// The q indices apply() sets, ascending.
   virtual std::vector<int> joints() const = 0;
 };

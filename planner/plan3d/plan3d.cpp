@@ -149,10 +149,11 @@ Outcome<PlanStatus> Plan3dPlanner::attempt(int k, const ObjectPotential& potenti
 std::vector<Plan3dPlanner::AttemptRun> Plan3dPlanner::attempts(const ObjectPotential& potential,
                                                                const CollisionWorldPtr& world,
                                                                const Termination& stop) const {
-  std::vector<AttemptRun> runs(kAttempts);
-  std::atomic<int> next{0}, won{kAttempts};
+  const int n = std::clamp(options_.attempts, 1, kAttempts);
+  std::vector<AttemptRun> runs(static_cast<std::size_t>(n));
+  std::atomic<int> next{0}, won{n};
   auto work = [&] {
-    for (int k = next++; k < kAttempts && k < won.load() && !stop.stop(); k = next++) {
+    for (int k = next++; k < n && k < won.load() && !stop.stop(); k = next++) {
       Termination mine = stop;
       mine.orWhen([&won, k] { return won.load() < k; });
       GraspEvaluator evaluator(*problem_, world);
@@ -179,6 +180,8 @@ PlanResult Plan3dPlanner::solve(const Termination& stop) {
     if (auto nearer = nearerHandProblem(*problem_)) {
       Plan3dOptions o = options_;
       o.nearer_hand = false;
+      o.placements = false;
+      o.attempts = 1;  // one object path: where that hand cannot, every hand is tried
       report("nearer hand", "trying the hand nearest the object alone first");
       PlanResult r = Plan3dPlanner(std::make_shared<Plan3dProblem>(std::move(*nearer)), o).solve(stop);
       if (r.ok() || stop.stop()) return r;
@@ -271,7 +274,8 @@ PlanResult Plan3dPlanner::solveDirect(const Termination& stop) const {
   // The attempts in order up to the first that succeeds, as if run one after another.
   Outcome<PlanStatus> last;
   int k = 0;
-  for (; k < kAttempts && runs[static_cast<std::size_t>(k)].done; ++k) {
+  const int n = static_cast<int>(runs.size());
+  for (; k < n && runs[static_cast<std::size_t>(k)].done; ++k) {
     AttemptRun& run = runs[static_cast<std::size_t>(k)];
     for (const auto& [key, v] : run.sums) add(result.stats, key, v);
     for (const auto& [key, v] : run.lasts) result.stats[key] = v;
@@ -281,7 +285,7 @@ PlanResult Plan3dPlanner::solveDirect(const Termination& stop) const {
       break;
     }
   }
-  result.stats["attempts"] = k + (k < kAttempts && last.ok() ? 1 : 0);
+  result.stats["attempts"] = k + (k < n && last.ok() ? 1 : 0);
   if (!last.ok() || stop.stop()) {
     result.status = last.ok() ? (stop.cancelled() ? PlanStatus::Cancelled : PlanStatus::TimedOut) : last.status;
     if (stop.timedOut() && result.status != PlanStatus::InvalidProblem) result.status = PlanStatus::TimedOut;

@@ -35,6 +35,8 @@ struct Plan3dOptions {
   /// A task one hand can do is tried first with the hand nearest the object's start alone
   /// (nearer_hand.hpp), then with every hand.
   bool nearer_hand = true;
+  /// Object paths tried at most (1..kAttempts); the nearer hand's own try takes one.
+  int attempts = 8;
   /// The stage ("potential", "object path", "manipulation path") and what it has done so far.
   std::function<void(const std::string& stage, const std::string& detail)> progress;
 };

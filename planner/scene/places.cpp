@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planner/core/spelling.hpp"
 #include "planner/model/kinematics.hpp"
 
 namespace planner {
@@ -29,6 +30,35 @@ std::optional<NamedPlace> armFrame(const Workcell& cell, const std::string& name
 }
 
 }  // namespace
+
+std::optional<Gaze> gazeAt(const Workcell& cell, const std::string& name, std::string* why) {
+  Gaze g;
+  g.name = name;
+  if (name == "object" || name == cell.object.name) return g;
+  const std::string prefix = cell.object.name + ".";
+  if (name.rfind(prefix, 0) == 0) {
+    const auto f = cell.object.frames.find(name.substr(prefix.size()));
+    if (f != cell.object.frames.end()) {
+      g.kind = Gaze::Kind::kOnObject;
+      g.point = f->second.translation();
+      return g;
+    }
+  }
+  if (const auto place = findPlace(cell, name)) {
+    if (place->kind == NamedPlace::Kind::kFrame) {
+      if (why) *why = "'" + name + "' is a frame of an arm, which moves with it; look at a point, a place on an obstacle or the object";
+      return std::nullopt;
+    }
+    g.kind = Gaze::Kind::kWorld;
+    g.point = place->X_WA.translation();
+    return g;
+  }
+  std::vector<std::string> names = placeNames(cell);
+  names.push_back(cell.object.name);
+  for (const auto& [f, X] : cell.object.frames) names.push_back(prefix + f);
+  if (why) *why = "no object, object frame or place '" + name + "'" + didYouMean(name, names);
+  return std::nullopt;
+}
 
 std::optional<SupportSurface> boxTopFace(const Shape& box, const Eigen::Isometry3d& X) {
   for (int k = 0; k < 3; ++k) {

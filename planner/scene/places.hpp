@@ -21,6 +21,11 @@ namespace planner {
 /// The place `name`: declared in `cell.places`, or an obstacle's "NAME.top", or an arm's
 /// "ARM.LINK"; nothing when there is none.
 std::optional<NamedPlace> findPlace(const Workcell& cell, const std::string& name);
+/// The gaze target `name` (WorkcellArm::gaze): "object" or the object's name (the object), a
+/// frame of the object ("mug.handle"), or an area place (its centre: "table.top"); nothing, with
+/// `why` (a "did you mean" where a name is near), for any other name and for an arm's frame
+/// (it moves with the arm).
+std::optional<Gaze> gazeAt(const Workcell& cell, const std::string& name, std::string* why);
 /// Every name findPlace knows (declared first, then the tops, then the arms' links), for
 /// listings and "did you mean".
 std::vector<std::string> placeNames(const Workcell& cell);

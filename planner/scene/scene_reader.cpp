@@ -33,6 +33,8 @@ struct Context {
   /// Several objects: the `worn:` / `held:` entries of the state being read, resolved once its
   /// arms are (object k, its entry).
   std::vector<std::pair<int, YAML::Node>> rides;
+  /// The arms' `look_at` entries, resolved once the objects and places are read (arm, entry).
+  std::vector<std::pair<int, YAML::Node>> gazes;
 };
 
 // ---- arms ----------------------------------------------------------------------------------
@@ -181,7 +183,7 @@ bool readEndEffectors(Context& c, const YAML::Node& a, const std::string& what, 
 
 void readArm(Context& c, const YAML::Node& a, std::size_t i, const IkFactory& ik_factory) {
   const std::string fallback = "arm " + std::to_string(i + 1);
-  if (!c.r.map(a, fallback, {"name", "urdf", "base", "end_effector", "end_effectors", "ik", "home"},
+  if (!c.r.map(a, fallback, {"name", "urdf", "base", "end_effector", "end_effectors", "ik", "home", "look_at"},
                {"name", "urdf", "home"}))
     return;
   WorkcellArm arm;
@@ -207,6 +209,7 @@ void readArm(Context& c, const YAML::Node& a, std::size_t i, const IkFactory& ik
   for (const auto& m : ms)
     if (!arm.posture) arm.posture = m.ik->bodyPosture();
   const int index = static_cast<int>(c.cell.arms.size());
+  if (a["look_at"]) c.gazes.emplace_back(index, a["look_at"]);
   for (auto& m : ms) {
     m.arm = index;
     arm.manipulators.push_back(static_cast<int>(c.cell.manipulators.size()));
@@ -222,6 +225,32 @@ void readArms(Context& c, const YAML::Node& arms, const IkFactory& ik_factory) {
     return;
   }
   for (std::size_t i = 0; i < arms.size(); ++i) readArm(c, arms[i], i, ik_factory);
+}
+
+// An arm's `look_at`: a point [x, y, z] (world, m) or a name (gazeAt); only for an arm with a
+// posture that turns a head.
+void resolveGaze(Context& c, int arm, const YAML::Node& node) {
+  WorkcellArm& a = c.cell.arms[static_cast<std::size_t>(arm)];
+  const std::string what = "arm '" + a.name + "' look_at";
+  if (!a.posture) {
+    c.r.error(node, what + ": the arm has no head to turn (only a figure solved by humanik looks)");
+    return;
+  }
+  if (node.IsSequence()) {
+    if (auto p = c.r.numbers(node, what + " point (m)", 3)) {
+      a.gaze.kind = Gaze::Kind::kWorld;
+      a.gaze.point = *p;
+      a.gaze.name = formatVector(*p);
+    }
+    return;
+  }
+  auto name = c.r.text(node, what);
+  if (!name) return;
+  std::string why;
+  if (auto g = gazeAt(c.cell, *name, &why))
+    a.gaze = *g;
+  else
+    c.r.error(node, what + ": " + why);
 }
 
 // ---- the movable object --------------------------------------------------------------------
@@ -734,6 +763,7 @@ SceneRead readWorkcell(const SceneDocument& doc, const IkFactory& ik_factory) {
   if (root["obstacles"]) readObstacles(c, root["obstacles"]);
   if (root["supports"]) readSupports(c, root["supports"]);
   if (root["places"]) yaml::readPlaces(r, root["places"], *cell);
+  for (const auto& [arm, node] : c.gazes) resolveGaze(c, arm, node);
   readState(c, root["initial"], "initial", cell->initial, result.places.initial);
   readState(c, root["goal"], "goal", cell->goal, result.places.goal);
   // Semantic steps, possible once the parts loaded.

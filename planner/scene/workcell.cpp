@@ -32,8 +32,25 @@ int MovableObject::findGrasp(const std::string& grasp) const {
   return -1;
 }
 
+Eigen::Vector3d Gaze::target(const Eigen::Isometry3d& X_WO) const {
+  switch (kind) {
+    case Kind::kWorld:
+      return point;
+    case Kind::kOnObject:
+      return X_WO * point;
+    case Kind::kObject:
+      break;
+  }
+  return X_WO.translation();
+}
+
 Eigen::VectorXd WorkcellArm::posed(Eigen::VectorXd q, const Eigen::Isometry3d& X_WO) const {
-  if (posture) posture->apply(q, X_WB.inverse() * X_WO.translation());
+  if (!posture) return q;
+  const Eigen::Isometry3d X_BW = X_WB.inverse();
+  if (gaze.kind == Gaze::Kind::kObject)
+    posture->apply(q, X_BW * X_WO.translation());
+  else
+    posture->applyLooking(q, X_BW * X_WO.translation(), X_BW * gaze.target(X_WO));
   return q;
 }
 

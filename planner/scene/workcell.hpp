@@ -21,6 +21,18 @@
 
 namespace planner {
 
+/// What an arm's head looks at while one of its hands works on the object (a person's neck;
+/// docs/formats.md, arms `look_at`): the object itself, a fixed point of the world, or a point on
+/// the object (a frame of it: the mug's handle).
+struct Gaze {
+  enum class Kind { kObject, kWorld, kOnObject };
+  Kind kind = Kind::kObject;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< world (kWorld) or object frame (kOnObject)
+  std::string name;                                 ///< as the scene wrote it ("" for the object)
+  /// The point looked at (world) with the object at X_WO.
+  Eigen::Vector3d target(const Eigen::Isometry3d& X_WO) const;
+};
+
 struct WorkcellArm {
   std::string name;
   KinematicModelPtr model;
@@ -36,7 +48,9 @@ struct WorkcellArm {
   /// Joints that follow the object while one of the arm's manipulators works on it (a person's
   /// chair, trunk and head), from the first of its manipulators' IK that offers them; null: none.
   BodyPosturePtr posture;
-  /// q with the posture joints set for the object at X_WO (q itself without a posture).
+  Gaze gaze;  ///< where the posture's head looks
+  /// q with the posture joints set for the object at X_WO, the head looking at `gaze` (q itself
+  /// without a posture).
   Eigen::VectorXd posed(Eigen::VectorXd q, const Eigen::Isometry3d& X_WO) const;
 };
 
