@@ -56,7 +56,8 @@ int runGrasps(const Args& args) {
   if (hand.empty()) return usage("expected --hand NAME");
   if (output.empty()) return usage("expected -o GRASPS.png");
   if (!endsWith(output, ".png")) return usage("-o '" + output + "': the file name must end in .png");
-  const auto cell = planner::loadScene(scene, humanik::makeIkSolver);
+  // Read, not checked: a scene where no hand reaches the object is what one looks at here.
+  const auto cell = planner::readScene(scene, humanik::makeIkSolver);
   const render::GraspsPicture picture = render::drawGrasps(*cell, hand, count, width, height, columns);
   int reached = 0;
   for (const auto& shot : picture.shots) {

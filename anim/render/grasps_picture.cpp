@@ -1,5 +1,7 @@
 #include "anim/render/grasps_picture.hpp"
 
+#include <algorithm>
+
 #include "anim/render/camera.hpp"
 #include "anim/render/contact_sheet.hpp"
 #include "anim/render/text.hpp"
@@ -7,14 +9,17 @@
 #include "anim/render/workcell_view.hpp"
 #include "humanik/figure.hpp"
 #include "planner/core/error.hpp"
+#include "planner/model/geometry.hpp"
 
 namespace taskanim::render {
 
 namespace {
 
 // The state in which `m` holds the object where it starts at grasp g: its arm posed to the
-// object and solved by its IK from there, every other arm at home; nothing when the IK fails.
-std::optional<planner::TaskState> holding(const planner::Workcell& cell, int m, int g) {
+// object and solved by its IK from there, every other arm at home; nothing when the IK fails or
+// the arm then collides (with anything but the object it holds).
+std::optional<planner::TaskState> holding(const planner::Workcell& cell, const planner::CollisionWorldPtr& world, int m,
+                                          int g) {
   const planner::Manipulator& man = cell.manipulator(m);
   const auto a = static_cast<std::size_t>(man.arm);
   planner::TaskState s = cell.initial;
@@ -25,6 +30,10 @@ std::optional<planner::TaskState> holding(const planner::Workcell& cell, int m, 
   s.config.arms[a] = posed;
   planner::copyJoints(man.joints, ik.q, s.config.arms[a]);
   s.grasps = {{man.name, cell.object.grasps[static_cast<std::size_t>(g)].name}};
+  planner::CollisionContext context(world);
+  const planner::CollisionReport r = context.check(s.config, cell.allowedContacts(*world, s), true);
+  for (const auto& [x, y] : r.pairs)
+    if (world->body(x).arm == static_cast<int>(a) || world->body(y).arm == static_cast<int>(a)) return std::nullopt;
   return s;
 }
 
@@ -43,18 +52,21 @@ GraspsPicture drawGrasps(const planner::Workcell& cell, const std::string& hand,
   GraspsPicture out;
   std::vector<Image> panels;
   std::vector<std::string> captions;
+  const planner::CollisionWorldPtr world = cell.buildCollisionWorld();
   const Eigen::Vector3d centre = cell.initial.config.object * cell.object.p_OC;
+  // Farther back for objects larger than a mug, so that the hand stays in the picture.
+  const double scale = std::max(1.0, planner::shapesBounds(cell.object.shapes).sizes().norm() / 0.17);
   for (int g = 0; g < static_cast<int>(cell.object.grasps.size()); ++g) {
     const planner::GraspLocation& location = cell.object.grasps[static_cast<std::size_t>(g)];
     if (!location.manipulator.empty() && location.manipulator != hand) continue;
-    const std::optional<planner::TaskState> s = holding(cell, m, g);
+    const std::optional<planner::TaskState> s = holding(cell, world, m, g);
     out.shots.push_back({location.name, s.has_value()});
     if (!s || static_cast<int>(panels.size()) >= count) continue;
     const FrameContent frame = view.frame(humanik::withHandsClosed(cell, *s));
     // From in front of the object, a little to the hand's side and above.
     const Eigen::Vector3d hand_at = cell.graspTarget(m, g, s->config.object).translation();
     const Eigen::Vector3d side = (hand_at - centre).normalized();
-    const Eigen::Vector3d eye = centre + Eigen::Vector3d(0.30, 0, 0.22) + 0.15 * side;
+    const Eigen::Vector3d eye = centre + scale * (Eigen::Vector3d(0.30, 0, 0.22) + 0.15 * side);
     Image image;
     renderer.render(frame, Camera::lookAt(eye, centre, 35.0), image);
     drawOverlay(image, {panelLabel(static_cast<int>(panels.size())), std::nullopt, ""}, fonts);

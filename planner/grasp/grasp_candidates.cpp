@@ -1,5 +1,7 @@
 #include "planner/grasp/grasp_candidates.hpp"
 
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -118,17 +120,38 @@ Eigen::Isometry3d palmPose(const HandLayout& layout, const Eigen::Vector3d& at, 
   return X;
 }
 
+namespace {
+
+// Whether the face a candidate's palm faces is covered by another of the object's primitives:
+// the point halfway between palm and face lies in one (2 mm grown). A wall's foot on the box's
+// bottom, or a handle's end on the mug, is no place for a hand.
+bool faceCovered(const MovableObject& o, const GraspCandidate& c, double standoff) {
+  const Eigen::Vector3d p = c.X_OG.translation() + 0.5 * standoff * c.X_OG.linear().col(2);
+  for (const PlacedShape& s : o.shapes)
+    if (s.shape.type != ShapeType::Mesh && distanceToShape(s.shape, s.X_BS.inverse() * p) < 0.002) return true;
+  return false;
+}
+
+}  // namespace
+
 std::vector<GraspCandidate> primitiveCandidates(const MovableObject& o, const HandLayout& layout, const Eigen::Vector3d& up,
                                                 const CandidateOptions& options) {
-  std::vector<GraspCandidate> out;
+  std::vector<GraspCandidate> all, out;
   int cylinders = 0, boxes = 0;
   for (const PlacedShape& s : o.shapes) {
     if (s.shape.type == ShapeType::Cylinder) {
-      cylinderPower(s.shape, s.X_BS, cylinders, layout, up, options, out);
-      cylinderTop(s.shape, s.X_BS, cylinders++, layout, up, options, out);
+      cylinderPower(s.shape, s.X_BS, cylinders, layout, up, options, all);
+      cylinderTop(s.shape, s.X_BS, cylinders++, layout, up, options, all);
     }
-    if (s.shape.type == ShapeType::Box) boxGrasps(s.shape, s.X_BS, boxes++, layout, up, options, out);
+    if (s.shape.type == ShapeType::Box) boxGrasps(s.shape, s.X_BS, boxes++, layout, up, options, all);
   }
+  // Not from beneath the object as it stands (its palm below the object's lowest point along
+  // `up`): it rests on that side.
+  double lowest = std::numeric_limits<double>::infinity();
+  const Eigen::AlignedBox3d b = shapesBounds(o.shapes);
+  for (int k = 0; k < 8; ++k) lowest = std::min(lowest, up.dot(b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k))));
+  for (GraspCandidate& c : all)
+    if (!faceCovered(o, c, options.standoff) && up.dot(c.X_OG.translation()) >= lowest - 1e-9) out.push_back(std::move(c));
   return out;
 }
 

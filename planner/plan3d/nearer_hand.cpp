@@ -32,13 +32,24 @@ int soleHand(const GraspSet& grasps, int g) {
   return working.size() == 1 ? working.front().manipulator : -1;
 }
 
-// Whether one of manipulator m's one-hand assignments holds the object at X_WO.
-bool holdsAlone(GraspEvaluator& eval, const GraspSet& grasps, int m, const Eigen::Isometry3d& X_WO) {
-  ObjectCheck at(X_WO);
-  for (int g = 0; g < static_cast<int>(grasps.size()); ++g)
-    if (soleHand(grasps, g) == m && grasps.kinds[static_cast<std::size_t>(g)] == GraspKind::Motion && eval.holds(at, g))
-      return true;
-  return false;
+// Manipulator m's one-hand motion assignments that hold the object both at X0 and at one of
+// the poses X1 (the way a hand alone takes it up is the way it sets it down: it cannot change
+// its grasp in the air).
+std::vector<int> holdingBoth(GraspEvaluator& eval, const GraspSet& grasps, int m, const Eigen::Isometry3d& X0,
+                             const std::vector<Eigen::Isometry3d>& X1) {
+  ObjectCheck a(X0);
+  std::vector<ObjectCheck> ends(X1.begin(), X1.end());
+  std::vector<int> out;
+  for (int g = 0; g < static_cast<int>(grasps.size()); ++g) {
+    if (soleHand(grasps, g) != m || grasps.kinds[static_cast<std::size_t>(g)] != GraspKind::Motion || !eval.holds(a, g))
+      continue;
+    for (ObjectCheck& b : ends)
+      if (eval.holds(b, g)) {
+        out.push_back(g);
+        break;
+      }
+  }
+  return out;
 }
 
 }  // namespace
@@ -57,12 +68,13 @@ std::optional<Plan3dProblem> nearerHandProblem(const Plan3dProblem& problem) {
   for (int m : hands)
     if (const long d = std::lround(1000.0 * handDistance(cell, m, q, q.object)); d < best) nearest = m, best = d;
   GraspEvaluator eval(problem, cell.buildCollisionWorld());
-  if (!holdsAlone(eval, problem.grasps, nearest, q.object) || !holdsAlone(eval, problem.grasps, nearest, cell.searchGoal()))
-    return std::nullopt;
+  std::vector<Eigen::Isometry3d> goals;  // the goal and its discrete look-alikes
+  for (const auto& D : cell.goalSymmetry().elements()) goals.push_back(cell.searchGoal() * D);
+  const std::vector<int> both = holdingBoth(eval, problem.grasps, nearest, q.object, goals);
+  if (both.empty()) return std::nullopt;
   Plan3dProblem out = problem;
   out.grasps = GraspSet{};
-  for (int g = 0; g < static_cast<int>(problem.grasps.size()); ++g) {
-    if (soleHand(problem.grasps, g) != nearest) continue;
+  for (int g : both) {
     const auto k = static_cast<std::size_t>(g);
     out.grasps.add(problem.grasps.assignments[k], problem.grasps.kinds[k], problem.grasps.classes[k]);
   }

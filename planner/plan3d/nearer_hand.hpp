@@ -24,11 +24,12 @@ double handDistance(const Workcell& cell, int m, const SystemConfig& q, const Ei
 std::vector<int> nearerFirst(const Workcell& cell, const GraspSet& grasps, const SystemConfig& q,
                              const Eigen::Isometry3d& X_WO, std::vector<int> candidates);
 
-/// The problem with only the nearest hand's one-hand assignments, when one-hand assignments of
-/// a farther hand would otherwise compete and the nearest hand has one that holds the object at
-/// its start and one at its goal (the object's start free, no hand holding it): the planner
-/// tries it first, and the whole problem when it finds no plan. Nothing when there is nothing to
-/// prefer.
+/// The problem with only those of the nearest hand's one-hand assignments that hold the object
+/// both at its start and at its goal (or a look-alike of it), when one-hand assignments of a
+/// farther hand would otherwise compete and there is one such (the object's start free, no hand
+/// holding it): a hand alone cannot change its grasp in the air, so it takes the object up the
+/// way it will set it down. The planner tries it first, and the whole problem when it finds no
+/// plan. Nothing when there is nothing to prefer.
 std::optional<Plan3dProblem> nearerHandProblem(const Plan3dProblem& problem);
 
 /// The hand that takes the object first along `path` when one hand alone does (its first

@@ -23,7 +23,14 @@ ObjectSearch::ObjectSearch(GraspEvaluator& evaluator, const ObjectPotential& pot
       stop_(stop),
       goal_(evaluator.problem().cell->searchGoal()),
       dp_(evaluator.problem().settings.positionStep()),
-      dr_(evaluator.problem().settings.rotationStep()) {}
+      dr_(evaluator.problem().settings.rotationStep()) {
+  // A change of grasp in the air takes a second manipulator holding while the first lets go.
+  std::vector<int> hands;
+  for (const auto& g : evaluator.problem().grasps.assignments)
+    for (const auto& w : g.working)
+      if (std::find(hands.begin(), hands.end(), w.manipulator) == hands.end()) hands.push_back(w.manipulator);
+  air_regrasps_ = hands.size() >= 2;
+}
 
 ObjectCheck& ObjectSearch::check(const Eigen::Isometry3d& X) {
   if (!have_last_ || !samePose(last_.X_WO, X, 0.0)) {
@@ -143,11 +150,15 @@ bool ObjectSearch::descend(Path& path) {
   return false;
 }
 
-// Stuck: if motion assignments that GL has lost hold the object here, GL becomes all of them.
+// Stuck: if motion assignments that GL has lost hold the object here, GL becomes all of them
+// (a regrasp there). Only where one is possible: the object rests on its support (at the
+// scene's start or goal, or on its mount), or more than one manipulator may hold it (one hand
+// alone cannot change its grasp in the air).
 bool ObjectSearch::resetGl(Path& path) {
   ObjectNode& node = path.back();
   if (node.reset_tried) return false;
   node.reset_tried = true;
+  if (!air_regrasps_ && eval_.problem().cell->stateSupport(node.X_WO, 1e-9) < 0) return false;
   std::vector<int> all = eval_.holding(check(node.X_WO), false);
   if (all.size() <= node.held().size()) return false;
   node.reset = std::move(all);

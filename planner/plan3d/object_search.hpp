@@ -73,6 +73,7 @@ class ObjectSearch {
   const Termination& stop_;
   Eigen::Isometry3d goal_;
   double dp_, dr_;
+  bool air_regrasps_ = false;  ///< more than one manipulator may hold the object
   ObjectSearchResult result_;
   ObjectCheck last_, candidate_;
   bool have_last_ = false;

@@ -1,6 +1,7 @@
 // Checks a workcell as a whole: configurations collision-free, homes free, grasps reachable.
 
 #include <algorithm>
+#include <map>
 
 #include "planner/scene/object_tasks.hpp"
 #include "planner/scene/scene_io.hpp"
@@ -74,20 +75,51 @@ void checkHomes(Checker& k, const std::vector<const TaskState*>& states) {
   }
 }
 
-// How many grasp locations manipulator `m` reaches collision-free with the object at `state`
-// (the other arms at home).
-int reachableGrasps(Checker& k, const TaskState& state, std::size_t m) {
+// What manipulator `m` makes of the grasp locations with the object at `state` (the other arms
+// at home): how many it reaches collision-free, how many its IK does not reach, and what the
+// others collide with (each first colliding pair, counted).
+struct GraspReach {
+  int reachable = 0, out_of_reach = 0;
+  std::map<std::string, int> collisions;
+  /// "0/32: 20 out of reach, 12 collide (person/left_hand hits person/pelvis 12)"; with a
+  /// grasp reached, the why of the others only when `detail`.
+  std::string describe(std::size_t own, bool detail) const;
+};
+
+std::string GraspReach::describe(std::size_t own, bool detail) const {
+  std::string out = std::to_string(reachable) + "/" + std::to_string(own);
+  if (reachable > 0 && !detail) return out;
+  std::vector<std::pair<int, std::string>> most;  // the pairs, most often first
+  int colliding = 0;
+  for (const auto& [pair, n] : collisions) {
+    colliding += n;
+    most.emplace_back(-n, pair);
+  }
+  std::sort(most.begin(), most.end());
+  std::string what;
+  for (std::size_t i = 0; i < most.size() && i < 3; ++i)
+    what += (what.empty() ? "" : "; ") + most[i].second + " " + std::to_string(-most[i].first);
+  if (most.size() > 3) what += "; " + std::to_string(most.size() - 3) + " more";
+  out += ": " + std::to_string(out_of_reach) + " out of reach";
+  if (colliding > 0) out += ", " + std::to_string(colliding) + " collide (" + what + ")";
+  return out;
+}
+
+GraspReach reachableGrasps(Checker& k, const TaskState& state, std::size_t m) {
   const Manipulator& man = k.cell.manipulators[m];
   const auto a = static_cast<std::size_t>(man.arm);
   const auto& arm = k.cell.arms[a];
   // A person's body turned and leant to the object, as the planner poses it.
   const Eigen::VectorXd posed = arm.posed(arm.home, state.config.object);
-  int reachable = 0;
-  for (std::size_t g = 0; g < k.cell.object.grasps.size() && (k.count_reach || reachable == 0); ++g) {
+  GraspReach out;
+  for (std::size_t g = 0; g < k.cell.object.grasps.size() && (k.count_reach || out.reachable == 0); ++g) {
     if (!k.cell.object.grasps[g].manipulator.empty() && k.cell.object.grasps[g].manipulator != man.name) continue;
     const IkResult ik =
         man.ik->track(k.cell.graspTarget(static_cast<int>(m), static_cast<int>(g), state.config.object), posed);
-    if (!ik.ok()) continue;
+    if (!ik.ok()) {
+      ++out.out_of_reach;
+      continue;
+    }
     TaskState held;
     held.config = state.config;
     for (std::size_t b = 0; b < k.cell.arms.size(); ++b) held.config.arms[b] = k.cell.arms[b].home;
@@ -95,10 +127,13 @@ int reachableGrasps(Checker& k, const TaskState& state, std::size_t m) {
     copyJoints(man.joints, ik.q, held.config.arms[a]);
     held.resting_on = state.resting_on;
     held.grasps[man.name] = k.cell.object.grasps[g].name;
-    if (!k.armPairs(k.context.check(held.config, k.cell.allowedContacts(*k.world, held), true), a).collision)
-      ++reachable;
+    const CollisionReport r = k.armPairs(k.context.check(held.config, k.cell.allowedContacts(*k.world, held), true), a);
+    if (!r.collision)
+      ++out.reachable;
+    else
+      ++out.collisions[r.describe(*k.world)];
   }
-  return reachable;
+  return out;
 }
 
 // The grasp locations manipulator `man` may take: those written for anyone, and those generated
@@ -115,10 +150,10 @@ void checkReach(Checker& k, const TaskState& state, const std::string& what) {
   std::string summary;
   int total = 0;
   for (std::size_t m = 0; m < k.cell.manipulators.size() && (k.count_reach || total == 0); ++m) {
-    const int reachable = reachableGrasps(k, state, m);
-    total += reachable;
-    summary += (summary.empty() ? "" : ", ") + k.cell.manipulators[m].name + " " + std::to_string(reachable) + "/" +
-               std::to_string(ownGrasps(k.cell, k.cell.manipulators[m]));
+    const GraspReach reach = reachableGrasps(k, state, m);
+    total += reach.reachable;
+    summary += (summary.empty() ? "" : ", ") + k.cell.manipulators[m].name + " " +
+               reach.describe(ownGrasps(k.cell, k.cell.manipulators[m]), k.count_reach);
   }
   if (k.cell.object.grasps.empty()) return;
   const StatePlaces* sp = k.statePlaces(&state);

@@ -55,4 +55,18 @@ std::shared_ptr<Workcell> loadScene(const std::string& path, const IkFactory& ik
   return loadSceneDocument(readSceneDocument(path), ik);
 }
 
+std::shared_ptr<Workcell> readScene(const std::string& path, const IkFactory& ik) {
+  const SceneDocument doc = readSceneDocument(path);
+  SceneRead read;
+  try {
+    read = readWorkcell(doc, ik);
+  } catch (const YAML::Exception& e) {
+    fail(path, ":", e.mark.is_null() ? 0 : e.mark.line + 1, ": cannot read this part of the scene: ", e.msg);
+  }
+  throwIfAny(read.problems);
+  if (!read.workcell) fail(doc.file, ": no workcell could be read");
+  grasp::addGeneratedGrasps(*read.workcell);
+  return read.workcell;
+}
+
 }  // namespace planner

@@ -321,5 +321,9 @@ SceneCheck checkScene(const std::string& path, const IkFactory& ik = {});
 
 /// Reads a scene; throws planner::Error listing every problem when it is not sound.
 std::shared_ptr<Workcell> loadScene(const std::string& path, const IkFactory& ik = {});
+/// The scene read and its object's grasps generated (where it lists none), but not checked: for
+/// tools that show a scene no arm can plan in yet (`taskanim grasps`). Throws planner::Error with
+/// the located problems of the reading.
+std::shared_ptr<Workcell> readScene(const std::string& path, const IkFactory& ik = {});
 
 }  // namespace planner

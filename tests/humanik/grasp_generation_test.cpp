@@ -122,6 +122,53 @@ TEST(GraspGeneration, TheGlassesGetPinchesOfTheirTemplesAndRims) {
   EXPECT_GE(temples, 2);
 }
 
+// The open box of the props library: no hand from beneath it as it stands, and none on a face
+// another of its parts covers (a wall's foot on the bottom).
+TEST(GraspGeneration, NoHandFromBeneathOrOnACoveredFace) {
+  std::string text = testutil::slurp(testutil::sourcePath(kMugScene));
+  text.replace(text.find("prop: mug"), 9, "prop: open_box");
+  const auto cell = planner::readWorkcell(document(text), humanik::makeIkSolver).workcell;
+  ASSERT_TRUE(cell);
+  const int right = cell->findManipulator("person.right");
+  const auto grasps = planner::grasp::generateGrasps(*cell, 0, right);
+  ASSERT_FALSE(grasps.empty());
+  for (const auto& g : grasps) {
+    EXPECT_GE(g.location.X_OG.translation().z(), -1e-9) << g.location.name;  // its base is at z = 0
+    const Eigen::Vector3d between = g.location.X_OG.translation() + 0.01 * g.location.X_OG.linear().col(2);
+    for (const auto& s : cell->object.shapes)
+      EXPECT_GT(planner::distanceToShape(s.shape, s.X_BS.inverse() * between), 0.0) << g.location.name;
+  }
+}
+
+// A mug no hand can take says why for each hand: how many of its grasps are out of its reach,
+// how many collide and with what.
+TEST(GraspGeneration, AnUnreachableMugSaysWhyForEachHand) {
+  const planner::SceneCheck check = planner::checkSceneDocument(document(mugAt(0.496, 0.352, -135.4)), humanik::makeIkSolver);
+  ASSERT_FALSE(check.problems.empty());
+  const std::string& m = check.problems.front().message;
+  EXPECT_NE(m.find("initial: no arm reaches any grasp location of 'mug' without collision here (person.right 0/32: "), std::string::npos) << m;
+  EXPECT_NE(m.find(" out of reach"), std::string::npos) << m;
+}
+
+// The nearer hand's problem keeps only its one-hand assignments that hold the mug both where it
+// starts and at its goal: one hand cannot change its grasp in the air.
+TEST(GraspGeneration, TheNearerHandTakesTheMugAsItWillSetItDown) {
+  const planner::SceneDocument doc = document(mugAt(0.567, -0.171, 29.4));
+  const auto cell = planner::loadSceneDocument(doc, humanik::makeIkSolver);
+  const planner::plan3d::Plan3dProblem problem = planner::plan3d::loadPlan3dProblem(doc, cell);
+  const auto nearer = planner::plan3d::nearerHandProblem(problem);
+  ASSERT_TRUE(nearer);
+  ASSERT_GT(nearer->grasps.size(), 0u);
+  planner::plan3d::GraspEvaluator eval(*nearer, cell->buildCollisionWorld());
+  planner::plan3d::ObjectCheck start(cell->initial.config.object), goal(cell->goal.config.object);
+  for (int g = 0; g < static_cast<int>(nearer->grasps.size()); ++g) {
+    const auto& working = nearer->grasps.assignments[static_cast<std::size_t>(g)].working;
+    ASSERT_EQ(working.size(), 1u);
+    EXPECT_EQ(cell->manipulator(working.front().manipulator).name, "person.right");
+    EXPECT_TRUE(eval.holds(start, g) && eval.holds(goal, g)) << g;
+  }
+}
+
 TEST(GraspGeneration, GraspsWrittenStayAndAGripperGetsNone) {
   const auto cell = planner::loadScene(testutil::sourcePath("assets/scenes/human_hand_over.yaml"), humanik::makeIkSolver);
   planner::Workcell copy = *cell;
@@ -143,8 +190,8 @@ TEST(GraspGeneration, TheDefaultClassesGiveEachHandItsOwn) {
 TEST(GraspGeneration, AHandReachesTheMugAtMostSeededTablePlaces) {
   // Ten places drawn from the table in front of the person (x 0.42-0.60 m, |y| <= 0.40 m, any
   // turn): the planner's own test of a one-hand assignment holding the mug there (IK, the body
-  // posed to it, no collision). Measured: 7 of 10 (docs/plan3d.md); the misses are the far
-  // corners, where the other hand, kept on its thigh, meets the pelvis as the trunk leans.
+  // posed to it, no collision). Measured: 10 of 10 (docs/plan3d.md; 7 when
+  // first measured, on the previous landing).
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> x(0.42, 0.60), y(-0.40, 0.40), yaw(-180, 180);
   int reached = 0;
@@ -160,7 +207,7 @@ TEST(GraspGeneration, AHandReachesTheMugAtMostSeededTablePlaces) {
     planner::plan3d::ObjectCheck at(cell->initial.config.object);
     reached += eval.holding(at, false).empty() ? 0 : 1;
   }
-  EXPECT_GE(reached, 7);
+  EXPECT_GE(reached, 8);
 }
 
 TEST(NearerHandEndToEnd, TheHandNearerTheMugMovesIt) {
