@@ -50,6 +50,13 @@ void FigurePosture::applyLooking(Eigen::VectorXd& q, const Eigen::Vector3d& p_B,
   keepHands(before, q);
 }
 
+namespace {
+// A hand lower than this above the seat link's origin rests (on the thigh, the lap), m.
+constexpr double kRestingHeight = 0.18;
+// The lean (rad) from which a resting hand leaves its thigh, and by which it goes with the trunk.
+constexpr double kLiftFrom = 20.0 * M_PI / 180.0, kLiftBy = 30.0 * M_PI / 180.0;
+}  // namespace
+
 void FigurePosture::keepHands(const Eigen::VectorXd& before, Eigen::VectorXd& q) const {
   if (seat_ < 0) return;
   if (q[flexion_] == before[flexion_] && (lateral_ < 0 || q[lateral_] == before[lateral_])) return;
@@ -58,12 +65,39 @@ void FigurePosture::keepHands(const Eigen::VectorXd& before, Eigen::VectorXd& q)
   planner::forwardKinematics(*model_, now, q);
   const Eigen::Isometry3d& X_BP0 = was.X_WL[static_cast<std::size_t>(seat_)];
   const Eigen::Isometry3d& X_BP = now.X_WL[static_cast<std::size_t>(seat_)];
+  // Leaning far, the resting hands go with the trunk instead, held above the thighs where they
+  // rested (a person leaning far over the table lifts the idle hand off the thigh; kept there,
+  // its forearm would pass through the thigh): blended in from 20 to 30 deg of lean (forward
+  // and sideways together), so the hands move continuously as the lean grows.
+  const double lean = std::abs(q[flexion_]) + (lateral_ < 0 ? 0.0 : std::abs(q[lateral_]));
+  const double w = std::clamp((lean - kLiftFrom) / (kLiftBy - kLiftFrom), 0.0, 1.0);
   for (const auto* arm : {right_ik_.get(), left_ik_.get()}) {
     const auto hand = static_cast<std::size_t>(arm->chain().hand_link);
-    const Eigen::Isometry3d target = X_BP * X_BP0.inverse() * was.X_WL[hand];
-    const planner::IkResult r = arm->track(target, q);
-    if (r.ok())
+    const Eigen::Isometry3d rest = X_BP * X_BP0.inverse() * was.X_WL[hand];
+    std::vector<Eigen::Isometry3d> targets;
+    // Only a hand low by the seat (resting on the lap, not working over the table) goes with it.
+    const bool resting = X_BP0.linear().col(2).dot(was.X_WL[hand].translation() - X_BP0.translation()) < kRestingHeight;
+    if (w > 0.0 && resting) {
+      Eigen::Isometry3d carried = now.X_WL[hand];  // the arm's joints kept, moved with the trunk
+      const Eigen::Vector3d up = X_BP.linear().col(2);
+      const double below = up.dot(rest.translation() - carried.translation()) + 0.09;
+      if (below > 0) carried.translation() += below * up;
+      Eigen::Isometry3d blend = rest;
+      blend.translation() = (1.0 - w) * rest.translation() + w * carried.translation();
+      blend.linear() = Eigen::Quaterniond(rest.linear()).slerp(w, Eigen::Quaterniond(carried.linear())).toRotationMatrix();
+      targets.push_back(blend);
+    }
+    for (double lift = 0.0; lift <= 0.121; lift += 0.03) {  // else on the thigh, or lifted off it
+      Eigen::Isometry3d up = rest;
+      up.translation() += lift * X_BP.linear().col(2);
+      targets.push_back(up);
+    }
+    for (const Eigen::Isometry3d& target : targets) {
+      const planner::IkResult r = arm->track(target, q);
+      if (!r.ok()) continue;
       for (int j : arm->movedJoints()) q[j] = r.q[j];
+      break;
+    }
   }
 }
 

@@ -68,8 +68,7 @@ std::optional<Plan3dProblem> nearerHandProblem(const Plan3dProblem& problem) {
   for (int m : hands)
     if (const long d = std::lround(1000.0 * handDistance(cell, m, q, q.object)); d < best) nearest = m, best = d;
   GraspEvaluator eval(problem, cell.buildCollisionWorld());
-  std::vector<Eigen::Isometry3d> goals;  // the goal and its discrete look-alikes
-  for (const auto& D : cell.goalSymmetry().elements()) goals.push_back(cell.searchGoal() * D);
+  const std::vector<Eigen::Isometry3d> goals = cell.goalSymmetry().lookAlikes(cell.searchGoal());
   const std::vector<int> both = holdingBoth(eval, problem.grasps, nearest, q.object, goals);
   if (both.empty()) return std::nullopt;
   Plan3dProblem out = problem;

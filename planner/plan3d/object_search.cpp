@@ -288,12 +288,11 @@ ObjectSearchResult ObjectSearch::finish(Path& path, bool found, const std::strin
   return result_;
 }
 
-// Why the object cannot end at its goal or at any of the goal's discrete look-alikes, or "".
+// Why the object cannot end at its goal or at any of the goal's look-alikes, or "".
 std::string ObjectSearch::goalProblem() {
   const Workcell& cell = *eval_.problem().cell;
   bool free = false;
-  for (const auto& D : cell.goalSymmetry().elements()) {
-    const Eigen::Isometry3d X = goal_ * D;
+  for (const Eigen::Isometry3d& X : cell.goalSymmetry().lookAlikes(goal_)) {
     if (stuck(X)) continue;
     free = true;
     ObjectCheck at(X);

@@ -206,9 +206,10 @@ PlanResult Plan3dPlanner::throughPlacement(const PlanResult& direct, const Termi
     ++tried;
     report("placement", "put down " + pose.name);
     PlanResult legs[2];
+    PlacementPose down = pose;
     for (int leg = 0; leg < 2; ++leg) {
       auto sub = std::make_shared<Plan3dProblem>(*problem_);
-      sub->cell = std::make_shared<const Workcell>(withObjectPutDown(*problem_->cell, pose, leg == 0));
+      sub->cell = std::make_shared<const Workcell>(withObjectPutDown(*problem_->cell, down, leg == 0));
       Plan3dOptions o = options_;
       o.placements = false;
       legs[leg] = Plan3dPlanner(sub, o).solve(stop);
@@ -217,6 +218,8 @@ PlanResult Plan3dPlanner::throughPlacement(const PlanResult& direct, const Termi
         last = (leg == 0 ? "to " : "from ") + pose.name + ": " + legs[leg].reason;
         break;
       }
+      // Put down as a look-alike of the pose (the object's symmetry): taken up from there.
+      if (leg == 0) down.X_WO = legs[0].path.segments.back().configs.back().object;
     }
     if (!legs[0].ok() || !legs[1].ok()) continue;
     out.status = PlanStatus::Solved;

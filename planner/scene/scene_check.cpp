@@ -128,10 +128,14 @@ GraspReach reachableGrasps(Checker& k, const TaskState& state, std::size_t m) {
     held.resting_on = state.resting_on;
     held.grasps[man.name] = k.cell.object.grasps[g].name;
     const CollisionReport r = k.armPairs(k.context.check(held.config, k.cell.allowedContacts(*k.world, held), true), a);
-    if (!r.collision)
+    if (!r.collision) {
       ++out.reachable;
-    else
-      ++out.collisions[r.describe(*k.world)];
+    } else {
+      CollisionReport first;  // the first pair alone
+      first.collision = true;
+      first.pairs = {r.pairs.front()};
+      ++out.collisions[first.describe(*k.world)];
+    }
   }
   return out;
 }

@@ -592,6 +592,23 @@ void readArmsState(Context& c, const YAML::Node& node, const std::string& what, 
   if (node["arms"]) readStateArms(c, node["arms"], what, state, sp);
 }
 
+// `yaw: free` (or `fixed`, the default) of a goal that rests on a support.
+void readGoalYaw(Context& c, const YAML::Node& node, const std::string& what, TaskState& state) {
+  const YAML::Node y = node["yaw"];
+  auto v = c.r.text(y, what + " yaw");
+  if (!v) return;
+  if (*v != "free" && *v != "fixed") {
+    c.r.error(y, what + " yaw: expected free or fixed, got '" + *v + "'");
+    return;
+  }
+  if (*v == "fixed") return;
+  if (what != "goal" || state.resting_on.empty() || !state.grasps.empty() || state.worn || c.cell.object.mount.mounted()) {
+    c.r.error(y, what + " yaw: free only for a goal where the object rests on a support");
+    return;
+  }
+  state.yaw_free = true;
+}
+
 void readState(Context& c, const YAML::Node& node, const std::string& what, TaskState& state, StatePlaces& sp) {
   if (c.no_object) return readArmsState(c, node, what, state, sp);
   if (c.objects_list) return readObjectsState(c, node, what, state, sp);
@@ -600,7 +617,7 @@ void readState(Context& c, const YAML::Node& node, const std::string& what, Task
   // A mounted object's goal may say how far it turns instead of (or as well as) its pose.
   const bool turns = goal && c.cell.object.mount.mounted() && node.IsMap() && node["turned"];
   const bool worn = node.IsMap() && node["worn"];
-  if (!c.r.map(node, what, {"object", "resting_on", "grasps", "arms", "turned", "worn"},
+  if (!c.r.map(node, what, {"object", "resting_on", "grasps", "arms", "turned", "worn", "yaw"},
                turns || worn ? std::vector<std::string>{} : std::vector<std::string>{"object"}))
     return;
   if (worn && (node["object"] || node["resting_on"])) {
@@ -625,6 +642,7 @@ void readState(Context& c, const YAML::Node& node, const std::string& what, Task
   for (const auto& arm : c.cell.arms) state.config.arms.push_back(arm.home);
   if (node["arms"]) readStateArms(c, node["arms"], what, state, sp);
   if (worn) readWorn(c, node["worn"], what, state, sp);
+  if (node["yaw"]) readGoalYaw(c, node, what, state);
 }
 
 // ---- grasps of the states ------------------------------------------------------------------
@@ -766,6 +784,7 @@ SceneRead readWorkcell(const SceneDocument& doc, const IkFactory& ik_factory) {
   for (const auto& [arm, node] : c.gazes) resolveGaze(c, arm, node);
   readState(c, root["initial"], "initial", cell->initial, result.places.initial);
   readState(c, root["goal"], "goal", cell->goal, result.places.goal);
+  if (cell->goal.yaw_free) cell->freeGoalYaw();
   // Semantic steps, possible once the parts loaded.
   const bool arms_complete = root["arms"].IsSequence() && cell->arms.size() == root["arms"].size();
   if (r.problems.empty()) resolveMount(c);

@@ -1,5 +1,6 @@
 #include "planner/scene/symmetry.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -54,6 +55,7 @@ std::optional<Symmetry> Symmetry::fromTurns(const std::vector<SymmetryTurn>& gen
     return std::nullopt;
   };
   Symmetry s;
+  s.generators_ = generators;
   std::vector<Eigen::Isometry3d> discrete;
   for (const SymmetryTurn& g : generators) {
     if (g.axis.norm() < 1e-9) return fail("a symmetry axis must not be zero");
@@ -87,6 +89,17 @@ std::optional<Symmetry> Symmetry::fromTurns(const std::vector<SymmetryTurn>& gen
   return s;
 }
 
+Symmetry Symmetry::with(const SymmetryTurn& extra) const {
+  // A continuous turn about the same line as the extra one already has it.
+  if (extra.turns == 0 && continuous_ && std::abs(std::abs(axis_.dot(extra.axis.normalized())) - 1.0) < 1e-9 &&
+      (extra.through - through_ - axis_.dot(extra.through - through_) * axis_).norm() < 1e-9)
+    return *this;
+  std::vector<SymmetryTurn> all = generators_;
+  all.push_back(extra);
+  if (auto s = fromTurns(all, nullptr)) return *s;
+  return *fromTurns({extra}, nullptr);
+}
+
 Eigen::Isometry3d Symmetry::turn(double angle) const {
   return continuous_ ? turnAbout(axis_, through_, angle) : Eigen::Isometry3d::Identity();
 }
@@ -111,6 +124,14 @@ Eigen::Isometry3d Symmetry::nearest(const Eigen::Isometry3d& goal, const Eigen::
     }
   }
   return best;
+}
+
+std::vector<Eigen::Isometry3d> Symmetry::lookAlikes(const Eigen::Isometry3d& goal, int turns) const {
+  std::vector<Eigen::Isometry3d> out;
+  const int n = continuous_ ? std::max(1, turns) : 1;
+  for (const auto& D : elements_)
+    for (int k = 0; k < n; ++k) out.push_back(goal * D * turn(2.0 * M_PI * k / n));
+  return out;
 }
 
 bool Symmetry::same(const Eigen::Isometry3d& goal, const Eigen::Isometry3d& X, double tolerance) const {

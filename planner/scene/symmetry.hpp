@@ -41,6 +41,9 @@ class Symmetry {
   /// discrete element it is (`element`, when given).
   Eigen::Isometry3d nearest(const Eigen::Isometry3d& goal, const Eigen::Isometry3d& X,
                             std::size_t* element = nullptr) const;
+  /// Poses that look like `goal`: each discrete element, and for a continuous turn `turns` equal
+  /// steps of it (goal first).
+  std::vector<Eigen::Isometry3d> lookAlikes(const Eigen::Isometry3d& goal, int turns = 12) const;
   /// Whether X looks like `goal` to `tolerance` (m and rad, as samePose).
   bool same(const Eigen::Isometry3d& goal, const Eigen::Isometry3d& X, double tolerance) const;
   /// The points (object frame) a potential can follow: for a continuous turn, the points
@@ -48,8 +51,15 @@ class Symmetry {
   std::vector<Eigen::Vector3d> followedPoints(const std::vector<Eigen::Vector3d>& points, double extent) const;
   /// A continuous turn by `angle` about the axis (identity when not continuous).
   Eigen::Isometry3d turn(double angle) const;
+  /// The turns it was made from.
+  const std::vector<SymmetryTurn>& generators() const { return generators_; }
+  /// The group with one more turn (a goal whose yaw is free: any turn about the vertical). Where
+  /// the two do not make a group (two continuous turns about different axes; too many poses),
+  /// the extra turn alone.
+  Symmetry with(const SymmetryTurn& extra) const;
 
  private:
+  std::vector<SymmetryTurn> generators_;
   std::vector<Eigen::Isometry3d> elements_;
   bool continuous_ = false;
   Eigen::Vector3d axis_ = Eigen::Vector3d::UnitZ(), through_ = Eigen::Vector3d::Zero();

@@ -99,7 +99,17 @@ int Workcell::stateSupport(const Eigen::Isometry3d& X_WO, double tolerance) cons
 const Symmetry& Workcell::goalSymmetry() const {
   static const Symmetry kNone;
   const bool resting = goal.grasps.empty() && !goal.worn && !goal.resting_on.empty() && !object.mount.mounted();
-  return resting ? object.symmetry : kNone;
+  if (!resting) return kNone;
+  return goal.yaw_free ? goal_yaw_alike : object.symmetry;
+}
+
+void Workcell::freeGoalYaw() {
+  goal.yaw_free = true;
+  SymmetryTurn yaw;
+  yaw.axis = goal.config.object.linear().transpose() * Eigen::Vector3d::UnitZ();
+  yaw.through = object.p_OC;
+  yaw.turns = 0;
+  goal_yaw_alike = object.symmetry.with(yaw);
 }
 
 bool Workcell::atGoalPose(const Eigen::Isometry3d& X_WO, double tolerance) const {

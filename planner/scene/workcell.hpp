@@ -191,6 +191,9 @@ struct TaskState {
   /// A mounted object's goal: how far it turns from its initial pose about its axis (rad, signed,
   /// may exceed a turn); NaN when the goal pose alone says (the shortest turn to it).
   double turned = std::numeric_limits<double>::quiet_NaN();
+  /// A resting goal reached at any turn about the vertical through the object's centre of mass
+  /// (`yaw: free`; set with Workcell::freeGoalYaw).
+  bool yaw_free = false;
 };
 
 /// A named place (planner/scene/places.hpp, docs/formats.md "Places"): an area of an obstacle's
@@ -244,12 +247,17 @@ struct Workcell {
     return arms.at(static_cast<std::size_t>(manipulator(manipulator_index).arm));
   }
   int findObstacle(const std::string& name) const;
+  /// The goal's look-alikes when goal.yaw_free (freeGoalYaw).
+  Symmetry goal_yaw_alike;
   /// Where the object's own search must bring it: the goal pose, or for a worn goal the start of
   /// its approach (the rest of the way is the straight approach).
   Eigen::Isometry3d searchGoal() const;
   /// The symmetry the goal is reached up to: the object's when its goal rests on a support (not
   /// worn, held or mounted), else none.
   const Symmetry& goalSymmetry() const;
+  /// Makes the resting goal's yaw free (goal.yaw_free, and the goal's look-alikes with any turn
+  /// about the vertical); call again after changing the goal's orientation or the object.
+  void freeGoalYaw();
   /// Whether the object at X_WO is at its goal pose, up to goalSymmetry, to `tolerance`.
   bool atGoalPose(const Eigen::Isometry3d& X_WO, double tolerance) const;
   /// Movable objects, 0 the one the task moves and k > 0 others[k - 1]: their count, the k-th,

@@ -143,7 +143,7 @@ TEST(GraspGeneration, NoHandFromBeneathOrOnACoveredFace) {
 // A mug no hand can take says why for each hand: how many of its grasps are out of its reach,
 // how many collide and with what.
 TEST(GraspGeneration, AnUnreachableMugSaysWhyForEachHand) {
-  const planner::SceneCheck check = planner::checkSceneDocument(document(mugAt(0.496, 0.352, -135.4)), humanik::makeIkSolver);
+  const planner::SceneCheck check = planner::checkSceneDocument(document(mugAt(0.444, 0.357, 95.0)), humanik::makeIkSolver);
   ASSERT_FALSE(check.problems.empty());
   const std::string& m = check.problems.front().message;
   EXPECT_NE(m.find("initial: no arm reaches any grasp location of 'mug' without collision here (person.right 0/32: "), std::string::npos) << m;
@@ -151,7 +151,8 @@ TEST(GraspGeneration, AnUnreachableMugSaysWhyForEachHand) {
 }
 
 // The nearer hand's problem keeps only its one-hand assignments that hold the mug both where it
-// starts and at its goal: one hand cannot change its grasp in the air.
+// starts and at its goal turned some way (its yaw is free there): one hand cannot change its
+// grasp in the air.
 TEST(GraspGeneration, TheNearerHandTakesTheMugAsItWillSetItDown) {
   const planner::SceneDocument doc = document(mugAt(0.567, -0.171, 29.4));
   const auto cell = planner::loadSceneDocument(doc, humanik::makeIkSolver);
@@ -160,12 +161,18 @@ TEST(GraspGeneration, TheNearerHandTakesTheMugAsItWillSetItDown) {
   ASSERT_TRUE(nearer);
   ASSERT_GT(nearer->grasps.size(), 0u);
   planner::plan3d::GraspEvaluator eval(*nearer, cell->buildCollisionWorld());
-  planner::plan3d::ObjectCheck start(cell->initial.config.object), goal(cell->goal.config.object);
+  planner::plan3d::ObjectCheck start(cell->initial.config.object);
+  ASSERT_TRUE(cell->goal.yaw_free);
+  std::vector<planner::plan3d::ObjectCheck> goals;
+  for (const auto& X : cell->goalSymmetry().lookAlikes(cell->goal.config.object)) goals.emplace_back(X);
+  ASSERT_EQ(goals.size(), 12u);
   for (int g = 0; g < static_cast<int>(nearer->grasps.size()); ++g) {
     const auto& working = nearer->grasps.assignments[static_cast<std::size_t>(g)].working;
     ASSERT_EQ(working.size(), 1u);
     EXPECT_EQ(cell->manipulator(working.front().manipulator).name, "person.right");
-    EXPECT_TRUE(eval.holds(start, g) && eval.holds(goal, g)) << g;
+    bool somewhere = false;
+    for (auto& at : goals) somewhere = somewhere || eval.holds(at, g);
+    EXPECT_TRUE(eval.holds(start, g) && somewhere) << g;
   }
 }
 
@@ -211,16 +218,32 @@ TEST(GraspGeneration, AHandReachesTheMugAtMostSeededTablePlaces) {
 }
 
 TEST(NearerHandEndToEnd, TheHandNearerTheMugMovesIt) {
-  // The mug on the right of the table, and on the left (its handle away from the person).
-  for (const double side : {-1.0, 1.0}) {
-    const planner::SceneDocument doc = document(mugAt(0.50, side * 0.25, 90));
-    const auto cell = planner::loadSceneDocument(doc, humanik::makeIkSolver);
-    const planner::PlanResult r = planner::plan3d::scenePlanner(doc, cell, {})->solve();
-    ASSERT_TRUE(r.ok()) << side << ": " << r.reason;
-    EXPECT_TRUE(planner::validatePath(*cell, r.path).ok()) << side;
-    const planner::plan3d::FirstHand h = planner::plan3d::firstHand(*cell, r.path);
-    ASSERT_GE(h.manipulator, 0);
-    EXPECT_EQ(cell->manipulator(h.manipulator).name, side < 0 ? "person.right" : "person.left");
-    EXPECT_LT(h.distance, h.other_distance);
+  // Five places on each side of the table in front of the person (x 0.42-0.60 m, |y| 0.12-0.40 m,
+  // any turn; seeded), to the middle, its yaw free there. A place where no hand reaches the mug
+  // at all (the scene check: no collision-free IK grasp) is unreachable, not the planner's
+  // failure: counted, and another drawn. Every reachable one plans, validates and is done by
+  // the hand nearer the mug.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> x(0.42, 0.60), y(0.12, 0.40), yaw(-180, 180);
+  int unreachable = 0;
+  for (const double side : {1.0, -1.0}) {
+    for (int planned = 0, draws = 0; planned < 5 && draws < 15; ++draws) {
+      const double px = x(rng), py = side * y(rng), turn = yaw(rng);
+      const planner::SceneDocument doc = document(mugAt(px, py, turn));
+      if (!planner::checkSceneDocument(doc, humanik::makeIkSolver, false).problems.empty()) {
+        ++unreachable;
+        continue;
+      }
+      ++planned;
+      const auto cell = planner::loadSceneDocument(doc, humanik::makeIkSolver);
+      const planner::PlanResult r = planner::plan3d::scenePlanner(doc, cell, {})->solve();
+      ASSERT_TRUE(r.ok()) << px << ", " << py << ": " << r.reason;
+      EXPECT_TRUE(planner::validatePath(*cell, r.path).ok()) << px << ", " << py;
+      const planner::plan3d::FirstHand h = planner::plan3d::firstHand(*cell, r.path);
+      ASSERT_GE(h.manipulator, 0) << px << ", " << py;
+      EXPECT_EQ(cell->manipulator(h.manipulator).name, side < 0 ? "person.right" : "person.left") << px << ", " << py;
+      EXPECT_LT(h.distance, h.other_distance) << px << ", " << py;
+    }
   }
+  EXPECT_LE(unreachable, 4);  // measured: none of these ten (docs/plan3d.md)
 }

@@ -707,33 +707,63 @@ TEST(FigurePlanning, AStrokeWithCornersIsSmoothedIntoOneCurve) {
   EXPECT_LT(planner::plan3d::measureHands(*cell, *legs)[0].jerk, 0.2 * raw[0].jerk);
 }
 
-// As the trunk leans for an object across the table, a hand resting on the thigh stays on
-// it (the arm re-solved), instead of swinging forward with the shoulders into the legs.
+// As the trunk leans for an object across the table, a hand resting on the thigh stays on it
+// (the arm re-solved), instead of swinging forward with the shoulders into the legs; leaning far
+// over to a side, the resting hands go with the trunk, lifted off the thighs (kept there, a
+// forearm passed through the thigh), blended in continuously from 20 to 30 deg of lean.
 TEST(FigurePlanning, RestingHandsStayOnTheThighsAsTheTrunkLeans) {
   const auto cell = planner::loadScene(testutil::sourcePath("assets/scenes/human_glasses.yaml"), makeIkSolver);
   const planner::WorkcellArm& arm = cell->arms[0];
   const auto& model = *arm.model;
   const int flexion = model.joint(*model.findJoint("trunk_flexion")).q_index;
+  const int lateral = model.joint(*model.findJoint("trunk_lateral")).q_index;
   const int pelvis = model.linkIndex("pelvis");
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(0.62, 0.0, 0.8);  // the chess box's place, a 17 deg lean
-  const Eigen::VectorXd leant = arm.posed(arm.home, X);
-  ASSERT_GT(leant[flexion], 0.1);
-  planner::KinematicData home(model), now(model);
-  planner::forwardKinematics(model, home, arm.home);
-  planner::forwardKinematics(model, now, leant);
-  for (const char* hand : {"right_hand", "left_hand"}) {
+  const planner::CollisionWorldPtr world = cell->buildCollisionWorld();
+  planner::CollisionContext context(world);
+  auto leanFor = [&](const Eigen::Vector3d& p) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = p;
+    return arm.posed(arm.home, X);
+  };
+  // How far each resting hand moved on the seat (m, rad), and whether the figure is free.
+  auto moved = [&](const Eigen::VectorXd& leant, const char* hand) {
+    planner::KinematicData home(model), now(model);
+    planner::forwardKinematics(model, home, arm.home);
+    planner::forwardKinematics(model, now, leant);
     const int h = model.linkIndex(hand);
     const Eigen::Isometry3d before = home.X_WL[pelvis].inverse() * home.X_WL[h];
     const Eigen::Isometry3d after = now.X_WL[pelvis].inverse() * now.X_WL[h];
-    EXPECT_LT((before.translation() - after.translation()).norm(), 1e-6) << hand;
-    EXPECT_LT(Eigen::AngleAxisd(before.linear().transpose() * after.linear()).angle(), 1e-6) << hand;
+    return std::make_pair(after.translation() - before.translation(),
+                          Eigen::AngleAxisd(before.linear().transpose() * after.linear()).angle());
+  };
+  auto free = [&](const Eigen::VectorXd& leant) {
+    planner::SystemConfig q = cell->initial.config;
+    q.arms[0] = leant;
+    const auto r = context.check(q, {}, true);
+    return r.collision ? r.describe(*world) : std::string();
+  };
+  const Eigen::VectorXd ahead = leanFor({0.58, 0.0, 0.8});  // across the table: a forward lean
+  const double lean = std::abs(ahead[flexion]) + std::abs(ahead[lateral]);
+  ASSERT_GT(lean, 0.1);
+  ASSERT_LT(lean, 20 * M_PI / 180);
+  for (const char* hand : {"right_hand", "left_hand"}) {
+    EXPECT_LT(moved(ahead, hand).first.norm(), 1e-6) << hand;
+    EXPECT_LT(moved(ahead, hand).second, 1e-6) << hand;
   }
-  const planner::CollisionWorldPtr world = cell->buildCollisionWorld();
-  planner::CollisionContext context(world);
-  planner::SystemConfig q = cell->initial.config;
-  q.arms[0] = leant;
-  EXPECT_FALSE(context.check(q).collision) << context.check(q, {}, true).describe(*world);
+  EXPECT_EQ(free(ahead), "");
+  // Far over to the left of the table: lifted above the thighs, and nothing collides.
+  const Eigen::VectorXd over = leanFor({0.55, 0.38, 0.8});
+  ASSERT_GT(std::abs(over[flexion]) + std::abs(over[lateral]), 25 * M_PI / 180);
+  for (const char* hand : {"right_hand", "left_hand"}) EXPECT_GT(moved(over, hand).first.z(), 0.01) << hand;
+  EXPECT_EQ(free(over), "");
+  // On the way there, no jump: the hands move a little for a little more lean.
+  Eigen::VectorXd last = ahead;
+  for (int k = 1; k <= 20; ++k) {
+    const Eigen::VectorXd q = leanFor(Eigen::Vector3d(0.58, 0.0, 0.8) + k / 20.0 * Eigen::Vector3d(0.02, 0.45, 0.0));
+    for (const char* hand : {"right_hand", "left_hand"})
+      EXPECT_LT((moved(q, hand).first - moved(last, hand).first).norm(), 0.03) << hand << " step " << k;
+    last = q;
+  }
 }
 
 // Rising off the lap to an object the chair turns to, the body turns all the way along the

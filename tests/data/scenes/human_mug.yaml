@@ -71,6 +71,7 @@ initial:
 goal:
   object: {xyz: [0.55, 0.0, 0.72], rpy: [0, 0, 90]}
   resting_on: table
+  yaw: free       # "to the middle of the table": set down turned any way
 
 plan3d:
   workspace: {min: [0.3, -0.5, 0.71], max: [1.0, 0.5, 1.1]}
