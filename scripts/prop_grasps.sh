@@ -1,8 +1,9 @@
 #!/bin/sh
 # Draws the right hand's generated grasps of every prop of the library (docs/formats.md,
 # "Props"; docs/plan3d.md, "Generated grasps"): each prop put in place of the mug of
-# tests/data/scenes/human_mug.yaml, 15 cm to the right of the person's middle, and drawn with
-# `taskanim grasps` into DIR/PROP_grasps.jpg (default docs/images/props).
+# tests/data/scenes/human_mug.yaml, in front of the person's right side, and drawn with
+# `taskanim grasps` into DIR/PROP_grasps.jpg (default docs/images/props): at the first of a few
+# places and turns where the right hand reaches some of its grasps collision-free.
 #   scripts/prop_grasps.sh [-b TASKANIM] [-o DIR] [PROP ...]
 set -u
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -22,12 +23,19 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 start="object: {xyz: \[0.50, -0.25, 0.72\], rpy: \[0, 0, 90\]}"
 for prop in $props; do
-  scene=$tmp/$prop.yaml
-  # The scene's relative paths stay right: it is written beside the mug scene's folder.
-  sed -e "s#prop: mug#prop: $prop#" -e "s#$start#object: {xyz: [0.50, -0.15, 0.72], rpy: [0, 0, 90]}#" \
-      -e "s#\.\./\.\./\.\./assets/#$here/assets/#" "$here/tests/data/scenes/human_mug.yaml" > "$scene"
-  echo "$prop:"
-  if "$taskanim" grasps "$scene" --hand person.right -o "$tmp/$prop.png" | tail -1; then
-    ffmpeg -loglevel error -y -i "$tmp/$prop.png" -q:v 4 "$out/${prop}_grasps.jpg"
-  fi
+  drawn=0
+  for place in "0.50 -0.15 90" "0.50 -0.15 0" "0.46 -0.20 45" "0.46 -0.20 135" "0.55 -0.10 90"; do
+    set -- $place
+    scene=$tmp/$prop.yaml
+    # The scene's relative paths made absolute: it is written to a temporary folder.
+    sed -e "s#prop: mug#prop: $prop#" -e "s#$start#object: {xyz: [$1, $2, 0.72], rpy: [0, 0, $3]}#" \
+        -e "s#\.\./\.\./\.\./assets/#$here/assets/#" "$here/tests/data/scenes/human_mug.yaml" > "$scene"
+    if "$taskanim" grasps "$scene" --hand person.right -o "$tmp/$prop.png" > "$tmp/$prop.txt" 2>&1; then
+      echo "$prop at ($1, $2) turned $3 deg: $(tail -n 1 "$tmp/$prop.txt")"
+      ffmpeg -loglevel error -y -i "$tmp/$prop.png" -q:v 4 "$out/${prop}_grasps.jpg"
+      drawn=1
+      break
+    fi
+  done
+  [ "$drawn" -eq 1 ] || echo "$prop: the right hand reaches none of its grasps at any of the places tried"
 done
