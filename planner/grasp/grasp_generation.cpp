@@ -120,6 +120,36 @@ std::string handName(const Manipulator& man) {
   return dot == std::string::npos ? man.name : man.name.substr(dot + 1);
 }
 
+// The scene's own poses of object 0, where its task needs a hand: where it starts and where it
+// ends (for a worn goal, the worn pose), each with the state it is in there.
+std::vector<TaskState> taskPoses(const Workcell& cell, int object) {
+  if (object != 0) return {};
+  return {cell.initial, cell.goal};
+}
+
+// At how many of `poses` hand m holds the object at X_OG: its arm posed to the object and solved
+// by its IK, every other arm at home, and nothing but the object touching its arm.
+int reachedAt(const Workcell& cell, CollisionContext& context, const CollisionWorld& world, int m,
+              const Eigen::Isometry3d& X_OG, const std::vector<TaskState>& poses) {
+  const Manipulator& man = cell.manipulator(m);
+  const auto a = static_cast<std::size_t>(man.arm);
+  int n = 0;
+  for (TaskState s : poses) {
+    for (std::size_t b = 0; b < cell.arms.size(); ++b) s.config.arms[b] = cell.arms[b].home;
+    const Eigen::VectorXd posed = cell.arms[a].posed(cell.arms[a].home, s.config.object);
+    const IkResult ik = man.ik->track(cell.handTarget(m, s.config.object, X_OG), posed);
+    if (!ik.ok()) continue;
+    s.config.arms[a] = posed;
+    copyJoints(man.joints, ik.q, s.config.arms[a]);
+    s.grasps = {{man.name, "generated"}};
+    const CollisionReport r = context.check(s.config, cell.allowedContacts(world, s), true);
+    bool mine = false;
+    for (const auto& [x, y] : r.pairs) mine = mine || world.body(x).arm == static_cast<int>(a) || world.body(y).arm == static_cast<int>(a);
+    n += mine ? 0 : 1;
+  }
+  return n;
+}
+
 }  // namespace
 
 std::vector<GeneratedGrasp> generateGrasps(const Workcell& cell, int object, int manipulator,
@@ -132,14 +162,19 @@ std::vector<GeneratedGrasp> generateGrasps(const Workcell& cell, int object, int
   std::vector<GeneratedGrasp> out;
   std::vector<GraspCandidate> candidates = primitiveCandidates(o, *layout, upOf(o), options.candidates);
   for (GraspCandidate& c : meshCandidates(o, *layout, upOf(o), options.mesh)) candidates.push_back(std::move(c));
+  const std::vector<TaskState> poses = taskPoses(cell, object);
+  const auto world = cell.buildCollisionWorld();
+  CollisionContext context(world);
   for (const GraspCandidate& c : candidates) {
     const int touching = check.touching(c);
     const int needed = c.shape == "flat-palm" ? 0 : c.shape == "power" ? options.min_touching : 2;
     if (touching < 0 || touching < needed) continue;
     GraspLocation g{handName(man) + "." + c.shape + "." + c.part, c.X_OG, c.shape, man.name};
-    out.push_back({std::move(g), touching, c.turn});
+    const int reached = reachedAt(cell, context, *world, manipulator, c.X_OG, poses);
+    out.push_back({std::move(g), touching, c.turn, reached});
   }
   std::stable_sort(out.begin(), out.end(), [](const GeneratedGrasp& a, const GeneratedGrasp& b) {
+    if (a.reached != b.reached) return a.reached > b.reached;
     if (a.touching != b.touching) return a.touching > b.touching;
     if (std::abs(a.turn - b.turn) > 1e-9) return a.turn < b.turn;
     return a.location.name < b.location.name;

@@ -5,9 +5,11 @@
 // (grasp_candidates.hpp) that the hand can take: the open hand clear of the object (its palm
 // out of it) and, for the shapes that close, at least `min_touching` fingers coming to rest on
 // it as the hand closes (hand_closing.hpp's closing, the check the planner's finger closing
-// makes). They are ranked by how many fingers close on the object, then by how far the thumb
-// is turned from the object's up, then by name, and at most `cap` kept per hand: so that
-// two-hand assignments stay few.
+// makes). They are ranked first by at how many of the scene's own poses of the object (where it
+// starts and where it ends) the hand holds it there (its arm posed and solved by its IK, nothing
+// but the object touching the arm), then by how many fingers close on the object, then by how
+// far the thumb is turned from the object's up, then by name, and at most `cap` kept per hand:
+// so that two-hand assignments stay few, and those kept are those the task can use.
 //
 //   planner::grasp::addGeneratedGrasps(cell);   // objects with no grasps get them (scene loading does)
 //
@@ -35,6 +37,7 @@ struct GeneratedGrasp {
   GraspLocation location;
   int touching = 0;   ///< fingers that close on the object (flat palm: none closes)
   double turn = 0.0;  ///< rad: the thumb away from the object's up
+  int reached = 0;    ///< at how many of the scene's poses of the object (start, goal) the hand holds it there
 };
 
 /// The grasps of hand `manipulator` on movable object `object` of `cell` (ranked, at most

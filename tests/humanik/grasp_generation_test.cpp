@@ -57,7 +57,11 @@ TEST(GraspGeneration, TheMugGetsEachHandsOwnPowerGraspsFromItsShapes) {
     EXPECT_EQ(g.manipulator, "person.right");
     EXPECT_EQ(g.name.rfind("right.power.", 0), 0u) << g.name;
     EXPECT_GE(mine[k].touching, 3) << g.name;
-    if (k > 0) EXPECT_LE(mine[k].touching, mine[k - 1].touching);  // ranked by the fingers that close
+    // Ranked by where the scene needs the hand (its start and goal), then the fingers that close.
+    if (k > 0)
+      EXPECT_TRUE(mine[k].reached < mine[k - 1].reached ||
+                  (mine[k].reached == mine[k - 1].reached && mine[k].touching <= mine[k - 1].touching))
+          << g.name;
     // The palm (z) faces the mug; a side grasp's thumb (-y of the right palm) points up.
     const Eigen::Vector3d palm = g.X_OG.linear().col(2), thumb = -g.X_OG.linear().col(1);
     if (g.name.find("cylinder0_h") != std::string::npos) {
@@ -73,6 +77,7 @@ TEST(GraspGeneration, TheMugGetsEachHandsOwnPowerGraspsFromItsShapes) {
       ++handle;
     }
   }
+  EXPECT_EQ(mine.front().reached, 2);  // held where the mug starts and where it ends
   EXPECT_GE(sides, 6);
   EXPECT_GE(tops, 1);
   EXPECT_GE(handle, 1);
