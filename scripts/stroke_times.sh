@@ -7,6 +7,12 @@
 #   scripts/stroke_times.sh [-n SEEDS] [-b TASKANIM]
 set -u
 out=$(mktemp -d)
+# -o DIR: the plans and tallies go there (the sweep's own -o).
+prev=""
+for a in "$@"; do
+  [ "$prev" = "-o" ] && out=$a && mkdir -p "$out"
+  prev=$a
+done
 "$(dirname "$0")/plan3d_sweep.sh" -s "human_glasses human_chess_box human_hand_over" -m -o "$out" "$@" > "$out/sweep.txt"
 tail -n 1 "$out/sweep.txt"
 for f in "$out"/*.csv; do tail -n +2 "$f" | sed "s|^|$(basename "$f" .csv),|"; done > "$out/strokes.csv"
