@@ -9,6 +9,7 @@
 #include "planner/core/random.hpp"
 #include "planner/model/geometry.hpp"
 #include "planner/plan3d/placement.hpp"
+#include "planner/plan3d/object_sequence.hpp"
 #include "planner/plan3d/plan3d.hpp"
 #include "planner/validate/validator.hpp"
 #include "scene_text.hpp"
@@ -135,4 +136,25 @@ TEST(Placement, NoHandOverInTheAirSoTheBoxGoesThroughTheMiddleTable) {
   bool unsupported = false;
   for (const auto& p : bad.problems) unsupported = unsupported || p.kind == ValidationProblem::Kind::Unsupported;
   EXPECT_TRUE(unsupported);
+}
+
+// The same with the box symmetric (a half turn about the vertical, upside down): the put-down's
+// legs still meet and the whole validates (the second leg starts wherever the first set the box
+// down, a look-alike of the put-down pose or, on seeds 1-8 here, the pose itself).
+TEST(Placement, ASymmetricBoxIsTakenUpWhereItWasSetDown) {
+  std::string text = tableText();
+  const std::string placements = "  placements:\n    - {name: flat, rpy: [0, 0, 0]}\n";
+  const auto at = text.find(placements);
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + placements.size(), "  symmetry:\n    - {axis: z, turns: 2}\n    - {axis: x, turns: 2}\n");
+  const SceneDocument doc = testutil::sceneDocument(text);
+  const auto cell = loadSceneDocument(doc);
+  ASSERT_EQ(cell->object.symmetry.elements().size(), 4u);
+  plan3d::Plan3dOptions options;
+  options.seed = 1;
+  const PlanResult r = plan3d::scenePlanner(doc, cell, options)->solve(Termination::after(60));
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_EQ(r.path.stats.at("placements"), 1);
+  const ValidationReport v = validatePath(*cell, r.path);
+  EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front().message);
 }
