@@ -139,3 +139,33 @@ TEST(Symmetry, ThePotentialFallsToEveryLookAlike) {
   const Eigen::Isometry3d start = cell->initial.config.object;
   EXPECT_LE(alike(start), plain(start) + 1e-9);
 }
+
+// A goal whose yaw is free (goal yaw: free, Workcell::freeGoalYaw): any turn about the vertical
+// through the centre of mass, with the object's own symmetry; only for a goal that rests.
+TEST(Symmetry, AFreeYawTakesAnyTurnAboutTheVertical) {
+  const std::string text = withObject("  name: crate\n  mass: 1\n  shapes: [{box: [0.3, 0.2, 0.1]}]\n  symmetry: [{axis: z, turns: 2}]\n");
+  auto cell = loadSceneDocument(testutil::sceneDocument(text));
+  const Eigen::Isometry3d goal = cell->goal.config.object;
+  const Eigen::Isometry3d turned = Eigen::Translation3d(goal.translation()) *
+                                   Eigen::AngleAxisd(0.65, Eigen::Vector3d::UnitZ()) * Eigen::Translation3d(-goal.translation()) * goal;
+  EXPECT_FALSE(cell->atGoalPose(turned, 1e-6));
+  cell->freeGoalYaw();
+  EXPECT_TRUE(cell->goal.yaw_free);
+  EXPECT_TRUE(cell->atGoalPose(turned, 1e-6));
+  Eigen::Isometry3d moved = turned;
+  moved.translation().x() += 0.01;
+  EXPECT_FALSE(cell->atGoalPose(moved, 1e-3));
+  Eigen::Isometry3d tipped = turned;
+  tipped.linear() = tipped.linear() * Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  EXPECT_FALSE(cell->atGoalPose(tipped, 1e-3));
+  // From a scene: `yaw: free` on the goal, and an error on the start.
+  std::string free_text = text;
+  const std::string goal_rest = "  resting_on: right_table\n  arms: {left: home, right: home, far: home}\n";
+  const auto at = free_text.rfind(goal_rest);
+  ASSERT_NE(at, std::string::npos);
+  free_text.insert(at + goal_rest.size(), "  yaw: free\n");
+  EXPECT_TRUE(loadSceneDocument(testutil::sceneDocument(free_text))->atGoalPose(turned, 1e-6));
+  std::string bad = free_text;
+  bad.replace(bad.find("  yaw: free\n"), 12, "  yaw: loose\n");
+  EXPECT_TRUE(hasProblem(bad, "goal yaw: expected free or fixed, got 'loose'"));
+}
