@@ -24,14 +24,20 @@ trap 'rm -rf "$tmp"' EXIT
 start="object: {xyz: \[0.50, -0.25, 0.72\], rpy: \[0, 0, 90\]}"
 for prop in $props; do
   drawn=0
-  for place in "0.50 -0.15 90" "0.50 -0.15 0" "0.46 -0.20 45" "0.46 -0.20 135" "0.55 -0.10 90"; do
+  # x y z roll pitch yaw: on the table in its first placement; the book, which no hand takes up
+  # lying flat, standing on its tail edge (its "standing" placement).
+  places="0.50 -0.15 0.72 0 0 90|0.50 -0.15 0.72 0 0 0|0.46 -0.20 0.72 0 0 45|0.46 -0.20 0.72 0 0 135|0.55 -0.10 0.72 0 0 90"
+  [ "$prop" = book ] && places="0.50 -0.15 0.84 0 90 0|$places"
+  IFS='|'
+  for place in $places; do
+    unset IFS
     set -- $place
     scene=$tmp/$prop.yaml
     # The scene's relative paths made absolute: it is written to a temporary folder.
-    sed -e "s#prop: mug#prop: $prop#" -e "s#$start#object: {xyz: [$1, $2, 0.72], rpy: [0, 0, $3]}#" \
+    sed -e "s#prop: mug#prop: $prop#" -e "s#$start#object: {xyz: [$1, $2, $3], rpy: [$4, $5, $6]}#" \
         -e "s#\.\./\.\./\.\./assets/#$here/assets/#" "$here/tests/data/scenes/human_mug.yaml" > "$scene"
     if "$taskanim" grasps "$scene" --hand person.right -o "$tmp/$prop.png" > "$tmp/$prop.txt" 2>&1; then
-      echo "$prop at ($1, $2) turned $3 deg: $(tail -n 1 "$tmp/$prop.txt")"
+      echo "$prop at ($1, $2, $3) rpy ($4, $5, $6) deg: $(tail -n 1 "$tmp/$prop.txt")"
       ffmpeg -loglevel error -y -i "$tmp/$prop.png" -q:v 4 "$out/${prop}_grasps.jpg"
       drawn=1
       break
