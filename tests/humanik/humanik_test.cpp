@@ -733,8 +733,8 @@ TEST(FigurePlanning, RestingHandsStayOnTheThighsAsTheTrunkLeans) {
     const int h = model.linkIndex(hand);
     const Eigen::Isometry3d before = home.X_WL[pelvis].inverse() * home.X_WL[h];
     const Eigen::Isometry3d after = now.X_WL[pelvis].inverse() * now.X_WL[h];
-    return std::make_pair(after.translation() - before.translation(),
-                          Eigen::AngleAxisd(before.linear().transpose() * after.linear()).angle());
+    const Eigen::Vector3d shift = after.translation() - before.translation();  // evaluated here, not after return
+    return std::make_pair(shift, Eigen::AngleAxisd(before.linear().transpose() * after.linear()).angle());
   };
   auto free = [&](const Eigen::VectorXd& leant) {
     planner::SystemConfig q = cell->initial.config;
