@@ -10,31 +10,20 @@
 #include "humanik/figure.hpp"
 #include "planner/core/error.hpp"
 #include "planner/model/geometry.hpp"
+#include "planner/scene/hold.hpp"
 
 namespace taskanim::render {
 
 namespace {
 
-// The state in which `m` holds the object where it starts at grasp g: its arm posed to the
-// object and solved by its IK from there, every other arm at home; nothing when the IK fails or
-// the arm then collides (with anything but the object it holds).
-std::optional<planner::TaskState> holding(const planner::Workcell& cell, const planner::CollisionWorldPtr& world, int m,
-                                          int g) {
-  const planner::Manipulator& man = cell.manipulator(m);
-  const auto a = static_cast<std::size_t>(man.arm);
-  planner::TaskState s = cell.initial;
-  for (std::size_t b = 0; b < cell.arms.size(); ++b) s.config.arms[b] = cell.arms[b].home;
-  const Eigen::VectorXd posed = cell.arms[a].posed(cell.arms[a].home, s.config.object);
-  const planner::IkResult ik = man.ik->track(cell.graspTarget(m, g, s.config.object), posed);
-  if (!ik.ok()) return std::nullopt;
-  s.config.arms[a] = posed;
-  planner::copyJoints(man.joints, ik.q, s.config.arms[a]);
-  s.grasps = {{man.name, cell.object.grasps[static_cast<std::size_t>(g)].name}};
-  planner::CollisionContext context(world);
-  const planner::CollisionReport r = context.check(s.config, cell.allowedContacts(*world, s), true);
-  for (const auto& [x, y] : r.pairs)
-    if (world->body(x).arm == static_cast<int>(a) || world->body(y).arm == static_cast<int>(a)) return std::nullopt;
-  return s;
+// The state in which `m` holds the object where it starts at grasp g (planner::holdAt, the arm
+// posed as `posed`); nothing when the IK fails or the arm then collides.
+std::optional<planner::TaskState> holding(const planner::Workcell& cell, planner::CollisionContext& context, int m,
+                                          const Eigen::VectorXd& posed, int g) {
+  const planner::GraspLocation& location = cell.object.grasps[static_cast<std::size_t>(g)];
+  planner::HoldAttempt hold = planner::holdAt(cell, context, m, cell.initial, posed, location.X_OG, location.name);
+  if (!hold.ok()) return std::nullopt;
+  return std::move(hold.held);
 }
 
 }  // namespace
@@ -52,14 +41,16 @@ GraspsPicture drawGrasps(const planner::Workcell& cell, const std::string& hand,
   GraspsPicture out;
   std::vector<Image> panels;
   std::vector<std::string> captions;
-  const planner::CollisionWorldPtr world = cell.buildCollisionWorld();
+  planner::CollisionContext context(cell.buildCollisionWorld());
+  const planner::WorkcellArm& arm = cell.armOf(m);
+  const Eigen::VectorXd posed = arm.posed(arm.home, cell.initial.config.object);
   const Eigen::Vector3d centre = cell.initial.config.object * cell.object.p_OC;
   // Farther back for objects larger than a mug, so that the hand stays in the picture.
   const double scale = std::max(1.0, planner::shapesBounds(cell.object.shapes).sizes().norm() / 0.17);
   for (int g = 0; g < static_cast<int>(cell.object.grasps.size()); ++g) {
     const planner::GraspLocation& location = cell.object.grasps[static_cast<std::size_t>(g)];
     if (!location.manipulator.empty() && location.manipulator != hand) continue;
-    const std::optional<planner::TaskState> s = holding(cell, world, m, g);
+    const std::optional<planner::TaskState> s = holding(cell, context, m, posed, g);
     out.shots.push_back({location.name, s.has_value()});
     if (!s || static_cast<int>(panels.size()) >= count) continue;
     const FrameContent frame = view.frame(humanik::withHandsClosed(cell, *s));

@@ -7,6 +7,7 @@
 #include "planner/grasp/mesh_grasps.hpp"
 #include "planner/plan3d/hand_closing.hpp"
 #include "planner/plan3d/hand_fingers.hpp"
+#include "planner/scene/hold.hpp"
 
 namespace planner::grasp {
 
@@ -127,33 +128,19 @@ std::vector<TaskState> taskPoses(const Workcell& cell, int object) {
   return {cell.initial, cell.goal};
 }
 
-// At how many of `poses` hand m holds the object at X_OG: its arm posed to the object and solved
-// by its IK, every other arm at home, and nothing but the object touching its arm.
-int reachedAt(const Workcell& cell, CollisionContext& context, const CollisionWorld& world, int m,
-              const Eigen::Isometry3d& X_OG, const std::vector<TaskState>& poses) {
-  const Manipulator& man = cell.manipulator(m);
-  const auto a = static_cast<std::size_t>(man.arm);
+// At how many of `poses` hand m holds the object at X_OG (holdAt); `posed[i]` is its arm posed
+// to the object at poses[i].
+int reachedAt(const Workcell& cell, CollisionContext& context, int m, const Eigen::Isometry3d& X_OG,
+              const std::vector<TaskState>& poses, const std::vector<Eigen::VectorXd>& posed) {
   int n = 0;
-  for (TaskState s : poses) {
-    for (std::size_t b = 0; b < cell.arms.size(); ++b) s.config.arms[b] = cell.arms[b].home;
-    const Eigen::VectorXd posed = cell.arms[a].posed(cell.arms[a].home, s.config.object);
-    const IkResult ik = man.ik->track(cell.handTarget(m, s.config.object, X_OG), posed);
-    if (!ik.ok()) continue;
-    s.config.arms[a] = posed;
-    copyJoints(man.joints, ik.q, s.config.arms[a]);
-    s.grasps = {{man.name, "generated"}};
-    const CollisionReport r = context.check(s.config, cell.allowedContacts(world, s), true);
-    bool mine = false;
-    for (const auto& [x, y] : r.pairs) mine = mine || world.body(x).arm == static_cast<int>(a) || world.body(y).arm == static_cast<int>(a);
-    n += mine ? 0 : 1;
-  }
+  for (std::size_t i = 0; i < poses.size(); ++i) n += holdAt(cell, context, m, poses[i], posed[i], X_OG, "generated").ok() ? 1 : 0;
   return n;
 }
 
 }  // namespace
 
 std::vector<GeneratedGrasp> generateGrasps(const Workcell& cell, int object, int manipulator,
-                                           const GenerationOptions& options) {
+                                           const GenerationOptions& options, CollisionWorldPtr world) {
   const Manipulator& man = cell.manipulator(manipulator);
   const std::optional<HandLayout> layout = man.ik ? man.ik->handLayout() : std::nullopt;
   if (!layout) return {};
@@ -163,14 +150,16 @@ std::vector<GeneratedGrasp> generateGrasps(const Workcell& cell, int object, int
   std::vector<GraspCandidate> candidates = primitiveCandidates(o, *layout, upOf(o), options.candidates);
   for (GraspCandidate& c : meshCandidates(o, *layout, upOf(o), options.mesh)) candidates.push_back(std::move(c));
   const std::vector<TaskState> poses = taskPoses(cell, object);
-  const auto world = cell.buildCollisionWorld();
-  CollisionContext context(world);
+  const WorkcellArm& arm = cell.arms[static_cast<std::size_t>(man.arm)];
+  std::vector<Eigen::VectorXd> posed;  // once per pose, not per candidate
+  for (const TaskState& s : poses) posed.push_back(arm.posed(arm.home, s.config.object));
+  CollisionContext context(world ? world : cell.buildCollisionWorld());
   for (const GraspCandidate& c : candidates) {
     const int touching = check.touching(c);
     const int needed = c.shape == "flat-palm" ? 0 : c.shape == "power" ? options.min_touching : 2;
     if (touching < 0 || touching < needed) continue;
     GraspLocation g{handName(man) + "." + c.shape + "." + c.part, c.X_OG, c.shape, man.name};
-    const int reached = reachedAt(cell, context, *world, manipulator, c.X_OG, poses);
+    const int reached = reachedAt(cell, context, manipulator, c.X_OG, poses, posed);
     out.push_back({std::move(g), touching, c.turn, reached});
   }
   std::stable_sort(out.begin(), out.end(), [](const GeneratedGrasp& a, const GeneratedGrasp& b) {
@@ -188,8 +177,9 @@ int addGeneratedGrasps(Workcell& cell, const GenerationOptions& options) {
   for (int k = 0; k < cell.objectCount(); ++k) {
     if (!cell.movable(k).grasps.empty() || cell.movable(k).name.empty()) continue;
     std::vector<GraspLocation> grasps;
+    const CollisionWorldPtr world = cell.buildCollisionWorld();  // one for every hand
     for (int m = 0; m < static_cast<int>(cell.manipulators.size()); ++m)
-      for (GeneratedGrasp& g : generateGrasps(cell, k, m, options)) grasps.push_back(std::move(g.location));
+      for (GeneratedGrasp& g : generateGrasps(cell, k, m, options, world)) grasps.push_back(std::move(g.location));
     added += static_cast<int>(grasps.size());
     (k == 0 ? cell.object : cell.others[static_cast<std::size_t>(k - 1)].object).grasps = std::move(grasps);
   }

@@ -41,9 +41,10 @@ struct GeneratedGrasp {
 };
 
 /// The grasps of hand `manipulator` on movable object `object` of `cell` (ranked, at most
-/// options.cap); none for a hand without fingers.
+/// options.cap); none for a hand without fingers. `world`: the cell's collision world, when the
+/// caller has it (else one is built).
 std::vector<GeneratedGrasp> generateGrasps(const Workcell& cell, int object, int manipulator,
-                                           const GenerationOptions& options = {});
+                                           const GenerationOptions& options = {}, CollisionWorldPtr world = nullptr);
 
 /// Gives every movable object of `cell` that has no grasp locations those generated for each of
 /// its hands; returns how many it added.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "planner/scene/hold.hpp"
 #include "planner/scene/object_tasks.hpp"
 #include "planner/scene/scene_io.hpp"
 
@@ -107,33 +108,22 @@ std::string GraspReach::describe(std::size_t own, bool detail) const {
 
 GraspReach reachableGrasps(Checker& k, const TaskState& state, std::size_t m) {
   const Manipulator& man = k.cell.manipulators[m];
-  const auto a = static_cast<std::size_t>(man.arm);
-  const auto& arm = k.cell.arms[a];
+  const auto& arm = k.cell.arms[static_cast<std::size_t>(man.arm)];
   // A person's body turned and leant to the object, as the planner poses it.
   const Eigen::VectorXd posed = arm.posed(arm.home, state.config.object);
   GraspReach out;
   for (std::size_t g = 0; g < k.cell.object.grasps.size() && (k.count_reach || out.reachable == 0); ++g) {
-    if (!k.cell.object.grasps[g].manipulator.empty() && k.cell.object.grasps[g].manipulator != man.name) continue;
-    const IkResult ik =
-        man.ik->track(k.cell.graspTarget(static_cast<int>(m), static_cast<int>(g), state.config.object), posed);
-    if (!ik.ok()) {
+    const GraspLocation& location = k.cell.object.grasps[g];
+    if (!location.manipulator.empty() && location.manipulator != man.name) continue;
+    const HoldAttempt hold = holdAt(k.cell, k.context, static_cast<int>(m), state, posed, location.X_OG, location.name);
+    if (!hold.held) {
       ++out.out_of_reach;
-      continue;
-    }
-    TaskState held;
-    held.config = state.config;
-    for (std::size_t b = 0; b < k.cell.arms.size(); ++b) held.config.arms[b] = k.cell.arms[b].home;
-    held.config.arms[a] = posed;
-    copyJoints(man.joints, ik.q, held.config.arms[a]);
-    held.resting_on = state.resting_on;
-    held.grasps[man.name] = k.cell.object.grasps[g].name;
-    const CollisionReport r = k.armPairs(k.context.check(held.config, k.cell.allowedContacts(*k.world, held), true), a);
-    if (!r.collision) {
+    } else if (!hold.collisions.collision) {
       ++out.reachable;
     } else {
       CollisionReport first;  // the first pair alone
       first.collision = true;
-      first.pairs = {r.pairs.front()};
+      first.pairs = {hold.collisions.pairs.front()};
       ++out.collisions[first.describe(*k.world)];
     }
   }

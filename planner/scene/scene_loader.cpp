@@ -7,14 +7,28 @@
 namespace planner {
 namespace {
 
+// The document read and, when it reads, its objects' grasps generated; a part yaml-cpp cannot
+// convert becomes a located problem.
+SceneRead readWithGrasps(const SceneDocument& doc, const IkFactory& ik) {
+  SceneRead read;
+  try {
+    read = readWorkcell(doc, ik);
+  } catch (const YAML::Exception& e) {
+    read.problems.push_back({doc.file, e.mark.is_null() ? 0 : e.mark.line + 1, e.mark.is_null() ? 0 : e.mark.column + 1,
+                             "cannot read this part of the scene: " + e.msg});
+    return read;
+  }
+  if (read.ok()) grasp::addGeneratedGrasps(*read.workcell);
+  return read;
+}
+
 SceneCheck readAndCheck(const SceneDocument& doc, const IkFactory& ik, bool count_reach) {
-  const SceneRead read = readWorkcell(doc, ik);
-  if (!read.problems.empty() || !read.workcell) {
+  const SceneRead read = readWithGrasps(doc, ik);
+  if (!read.ok()) {
     SceneCheck failed;
     failed.problems = read.problems;
     return failed;
   }
-  grasp::addGeneratedGrasps(*read.workcell);
   SceneCheck check = checkWorkcell(*read.workcell, &read.places, count_reach);
   if (check.problems.empty()) check.workcell = read.workcell;
   return check;
@@ -25,17 +39,11 @@ SceneCheck readAndCheck(const SceneDocument& doc, const IkFactory& ik, bool coun
 SceneCheck checkSceneDocument(const SceneDocument& doc, const IkFactory& ik, bool count_reach) {
   // The reader validates as it goes; what still escapes it (a key that is itself a list, a
   // value yaml-cpp cannot convert) becomes a located problem, never a crash.
-  const std::string& path = doc.file;
   try {
     return readAndCheck(doc, ik, count_reach);
-  } catch (const YAML::Exception& e) {
-    SceneCheck failed;
-    failed.problems.push_back({path, e.mark.is_null() ? 0 : e.mark.line + 1, e.mark.is_null() ? 0 : e.mark.column + 1,
-                               "cannot read this part of the scene: " + e.msg});
-    return failed;
   } catch (const Error& e) {
     SceneCheck failed;
-    failed.problems.push_back({path, 0, 0, e.what()});
+    failed.problems.push_back({doc.file, 0, 0, e.what()});
     return failed;
   }
 }
@@ -57,15 +65,9 @@ std::shared_ptr<Workcell> loadScene(const std::string& path, const IkFactory& ik
 
 std::shared_ptr<Workcell> readScene(const std::string& path, const IkFactory& ik) {
   const SceneDocument doc = readSceneDocument(path);
-  SceneRead read;
-  try {
-    read = readWorkcell(doc, ik);
-  } catch (const YAML::Exception& e) {
-    fail(path, ":", e.mark.is_null() ? 0 : e.mark.line + 1, ": cannot read this part of the scene: ", e.msg);
-  }
+  const SceneRead read = readWithGrasps(doc, ik);
   throwIfAny(read.problems);
   if (!read.workcell) fail(doc.file, ": no workcell could be read");
-  grasp::addGeneratedGrasps(*read.workcell);
   return read.workcell;
 }
 

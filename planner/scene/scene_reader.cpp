@@ -606,7 +606,7 @@ void readGoalYaw(Context& c, const YAML::Node& node, const std::string& what, Ta
     c.r.error(y, what + " yaw: free only for a goal where the object rests on a support");
     return;
   }
-  state.yaw_free = true;
+  state.free_yaw = freeYawSymmetry(c.cell.object, state.config.object);
 }
 
 void readState(Context& c, const YAML::Node& node, const std::string& what, TaskState& state, StatePlaces& sp) {
@@ -784,7 +784,6 @@ SceneRead readWorkcell(const SceneDocument& doc, const IkFactory& ik_factory) {
   for (const auto& [arm, node] : c.gazes) resolveGaze(c, arm, node);
   readState(c, root["initial"], "initial", cell->initial, result.places.initial);
   readState(c, root["goal"], "goal", cell->goal, result.places.goal);
-  if (cell->goal.yaw_free) cell->freeGoalYaw();
   // Semantic steps, possible once the parts loaded.
   const bool arms_complete = root["arms"].IsSequence() && cell->arms.size() == root["arms"].size();
   if (r.problems.empty()) resolveMount(c);

@@ -100,17 +100,18 @@ const Symmetry& Workcell::goalSymmetry() const {
   static const Symmetry kNone;
   const bool resting = goal.grasps.empty() && !goal.worn && !goal.resting_on.empty() && !object.mount.mounted();
   if (!resting) return kNone;
-  return goal.yaw_free ? goal_yaw_alike : object.symmetry;
+  return goal.free_yaw ? *goal.free_yaw : object.symmetry;
 }
 
-void Workcell::freeGoalYaw() {
-  goal.yaw_free = true;
+Symmetry freeYawSymmetry(const MovableObject& object, const Eigen::Isometry3d& X_WO) {
   SymmetryTurn yaw;
-  yaw.axis = goal.config.object.linear().transpose() * Eigen::Vector3d::UnitZ();
+  yaw.axis = X_WO.linear().transpose() * Eigen::Vector3d::UnitZ();
   yaw.through = object.p_OC;
   yaw.turns = 0;
-  goal_yaw_alike = object.symmetry.with(yaw);
+  return object.symmetry.with(yaw);
 }
+
+void Workcell::freeGoalYaw() { goal.free_yaw = freeYawSymmetry(object, goal.config.object); }
 
 bool Workcell::atGoalPose(const Eigen::Isometry3d& X_WO, double tolerance) const {
   return goalSymmetry().same(goal.config.object, X_WO, tolerance);

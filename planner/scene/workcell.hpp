@@ -191,10 +191,15 @@ struct TaskState {
   /// A mounted object's goal: how far it turns from its initial pose about its axis (rad, signed,
   /// may exceed a turn); NaN when the goal pose alone says (the shortest turn to it).
   double turned = std::numeric_limits<double>::quiet_NaN();
-  /// A resting goal reached at any turn about the vertical through the object's centre of mass
-  /// (`yaw: free`; set with Workcell::freeGoalYaw).
-  bool yaw_free = false;
+  /// A resting goal's look-alikes when its yaw is free (`yaw: free`): the object's symmetry with
+  /// any turn about the vertical through its centre of mass (set by Workcell::freeGoalYaw);
+  /// unset, the object's own symmetry.
+  std::optional<Symmetry> free_yaw;
 };
+
+/// `object`'s symmetry with any turn about the vertical through its centre of mass, at X_WO: the
+/// look-alikes of a goal whose yaw is free (TaskState::free_yaw).
+Symmetry freeYawSymmetry(const MovableObject& object, const Eigen::Isometry3d& X_WO);
 
 /// A named place (planner/scene/places.hpp, docs/formats.md "Places"): an area of an obstacle's
 /// top face, or a frame of an arm.
@@ -247,16 +252,14 @@ struct Workcell {
     return arms.at(static_cast<std::size_t>(manipulator(manipulator_index).arm));
   }
   int findObstacle(const std::string& name) const;
-  /// The goal's look-alikes when goal.yaw_free (freeGoalYaw).
-  Symmetry goal_yaw_alike;
   /// Where the object's own search must bring it: the goal pose, or for a worn goal the start of
   /// its approach (the rest of the way is the straight approach).
   Eigen::Isometry3d searchGoal() const;
   /// The symmetry the goal is reached up to: the object's when its goal rests on a support (not
   /// worn, held or mounted), else none.
   const Symmetry& goalSymmetry() const;
-  /// Makes the resting goal's yaw free (goal.yaw_free, and the goal's look-alikes with any turn
-  /// about the vertical); call again after changing the goal's orientation or the object.
+  /// Makes the resting goal's yaw free (sets goal.free_yaw); call again after changing the goal's
+  /// orientation or the object.
   void freeGoalYaw();
   /// Whether the object at X_WO is at its goal pose, up to goalSymmetry, to `tolerance`.
   bool atGoalPose(const Eigen::Isometry3d& X_WO, double tolerance) const;

@@ -167,7 +167,7 @@ TEST(GraspGeneration, TheNearerHandTakesTheMugAsItWillSetItDown) {
   ASSERT_GT(nearer->grasps.size(), 0u);
   planner::plan3d::GraspEvaluator eval(*nearer, cell->buildCollisionWorld());
   planner::plan3d::ObjectCheck start(cell->initial.config.object);
-  ASSERT_TRUE(cell->goal.yaw_free);
+  ASSERT_TRUE(cell->goal.free_yaw.has_value());
   std::vector<planner::plan3d::ObjectCheck> goals;
   for (const auto& X : cell->goalSymmetry().lookAlikes(cell->goal.config.object)) goals.emplace_back(X);
   ASSERT_EQ(goals.size(), 12u);

@@ -150,7 +150,7 @@ TEST(Symmetry, AFreeYawTakesAnyTurnAboutTheVertical) {
                                    Eigen::AngleAxisd(0.65, Eigen::Vector3d::UnitZ()) * Eigen::Translation3d(-goal.translation()) * goal;
   EXPECT_FALSE(cell->atGoalPose(turned, 1e-6));
   cell->freeGoalYaw();
-  EXPECT_TRUE(cell->goal.yaw_free);
+  EXPECT_TRUE(cell->goal.free_yaw.has_value());
   EXPECT_TRUE(cell->atGoalPose(turned, 1e-6));
   Eigen::Isometry3d moved = turned;
   moved.translation().x() += 0.01;
