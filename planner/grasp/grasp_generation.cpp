@@ -1,7 +1,9 @@
 #include "planner/grasp/grasp_generation.hpp"
 
 #include <algorithm>
+#include <bitset>
 #include <cmath>
+#include <set>
 
 #include "planner/collision/collision_world.hpp"
 #include "planner/grasp/mesh_grasps.hpp"
@@ -12,6 +14,8 @@
 namespace planner::grasp {
 
 namespace {
+
+constexpr double kHalfwayApart = 0.2;  ///< m: start and goal this far apart get a halfway pose
 
 // The object's up in its own frame: the world's up in its first placement (z without one).
 Eigen::Vector3d upOf(const MovableObject& o) {
@@ -70,7 +74,7 @@ class HandCheck {
         context_(world_),
         hand_(probe_.cell, man_),
         palm_(handBody(probe_.cell, *world_, man_)) {
-    for (const std::string& shape : {"power", "pinch", "two-finger"}) empty_[shape] = stoppedAt(Eigen::Isometry3d::Identity(), shape, true);
+    for (const char* shape : {"power", "pinch", "two-finger"}) empty_[shape] = stoppedAt(Eigen::Isometry3d::Identity(), shape, true);
   }
 
   /// The fingers that close on the object with the hand at X_OG; -1 when the palm is in it or
@@ -121,20 +125,101 @@ std::string handName(const Manipulator& man) {
   return dot == std::string::npos ? man.name : man.name.substr(dot + 1);
 }
 
-// The scene's own poses of object 0, where its task needs a hand: where it starts and where it
-// ends (for a worn goal, the worn pose), each with the state it is in there.
+// The scene's own poses of object 0, where its task needs a hand: where it starts, where it
+// ends (for a worn goal, the worn pose), each with the state it is in there, and, when those are
+// apart, halfway between them in the air (where a change of hands happens).
 std::vector<TaskState> taskPoses(const Workcell& cell, int object) {
   if (object != 0) return {};
-  return {cell.initial, cell.goal};
+  std::vector<TaskState> out{cell.initial, cell.goal};
+  const Eigen::Isometry3d &a = cell.initial.config.object, &b = cell.goal.config.object;
+  if ((a.translation() - b.translation()).norm() < kHalfwayApart) return out;
+  TaskState halfway = cell.initial;
+  halfway.grasps.clear();
+  halfway.resting_on.clear();
+  halfway.worn.reset();
+  halfway.config.object.linear() = Eigen::Quaterniond(a.linear()).slerp(0.5, Eigen::Quaterniond(b.linear())).toRotationMatrix();
+  halfway.config.object.translation() = 0.5 * (a.translation() + b.translation());
+  out.push_back(std::move(halfway));
+  return out;
 }
 
-// At how many of `poses` hand m holds the object at X_OG (holdAt); `posed[i]` is its arm posed
-// to the object at poses[i].
-int reachedAt(const Workcell& cell, CollisionContext& context, int m, const Eigen::Isometry3d& X_OG,
-              const std::vector<TaskState>& poses, const std::vector<Eigen::VectorXd>& posed) {
-  int n = 0;
-  for (std::size_t i = 0; i < poses.size(); ++i) n += holdAt(cell, context, m, poses[i], posed[i], X_OG, "generated").ok() ? 1 : 0;
-  return n;
+// At which of `poses` hand m holds the object at X_OG (holdAt), one bit each; `posed[i]` is its
+// arm posed to the object at poses[i].
+unsigned reachMask(const Workcell& cell, CollisionContext& context, int m, const Eigen::Isometry3d& X_OG,
+                   const std::vector<TaskState>& poses, const std::vector<Eigen::VectorXd>& posed) {
+  unsigned mask = 0;
+  for (std::size_t i = 0; i < poses.size(); ++i)
+    if (holdAt(cell, context, m, poses[i], posed[i], X_OG, "generated").ok()) mask |= 1u << i;
+  return mask;
+}
+
+struct Ranked {
+  const GraspCandidate* candidate = nullptr;
+  unsigned mask = 0;  ///< the task poses it is held at
+  int touching = -1;
+};
+
+// The candidates of one group that the hand takes (the palm clear, enough fingers closing),
+// best first: more fingers closing, then less turned, then by name.
+std::vector<Ranked> taken(std::vector<Ranked> group, HandCheck& check, const GenerationOptions& options) {
+  std::vector<Ranked> out;
+  for (Ranked& r : group) {
+    const GraspCandidate& c = *r.candidate;
+    r.touching = check.touching(c);
+    const int needed = c.shape == "flat-palm" ? 0 : c.shape == "power" ? options.min_touching : 2;
+    if (r.touching >= 0 && r.touching >= needed) out.push_back(r);
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Ranked& a, const Ranked& b) {
+    if (a.touching != b.touching) return a.touching > b.touching;
+    if (std::abs(a.candidate->turn - b.candidate->turn) > 1e-9) return a.candidate->turn < b.candidate->turn;
+    return a.candidate->shape + "." + a.candidate->part < b.candidate->shape + "." + b.candidate->part;
+  });
+  return out;
+}
+
+// Up to `cap` of the ranked candidates, every task pose getting its share: first those held at
+// every pose, then in turn the best of those held at each pose (so that one pose's many do not
+// crowd out another's few), then the rest. A group's fingers are checked only when it is reached.
+std::vector<Ranked> selected(const std::vector<Ranked>& all, std::size_t poses, HandCheck& check,
+                             const GenerationOptions& options) {
+  const unsigned every = (1u << poses) - 1;
+  auto group = [&](auto&& in) {
+    std::vector<Ranked> g;
+    for (const Ranked& r : all)
+      if (in(r.mask)) g.push_back(r);
+    return taken(std::move(g), check, options);
+  };
+  const auto cap = static_cast<std::size_t>(options.cap);
+  std::vector<Ranked> out = group([&](unsigned m) { return poses > 0 && m == every; });
+  std::vector<std::vector<Ranked>> each;
+  if (out.size() < cap)
+    for (std::size_t i = 0; i < poses; ++i) each.push_back(group([&](unsigned m) { return m != every && (m >> i & 1u); }));
+  std::set<const GraspCandidate*> in;
+  for (const Ranked& r : out) in.insert(r.candidate);
+  for (std::size_t k = 0; out.size() < cap; ++k) {
+    bool more = false;
+    for (const auto& list : each)
+      if (k < list.size()) {
+        more = true;
+        if (out.size() < cap && in.insert(list[k].candidate).second) out.push_back(list[k]);
+      }
+    if (!more) break;
+  }
+  // The rest, held at none of the poses: the hands that close first, then by turn and name; their
+  // fingers are checked one by one until the cap is full.
+  std::vector<Ranked> rest;
+  for (const Ranked& r : all)
+    if (r.mask == 0) rest.push_back(r);
+  std::stable_sort(rest.begin(), rest.end(), [](const Ranked& a, const Ranked& b) {
+    const bool a_closes = a.candidate->shape != "flat-palm", b_closes = b.candidate->shape != "flat-palm";
+    if (a_closes != b_closes) return a_closes;  // a hand that closes before a flat palm
+    if (std::abs(a.candidate->turn - b.candidate->turn) > 1e-9) return a.candidate->turn < b.candidate->turn;
+    return a.candidate->shape + "." + a.candidate->part < b.candidate->shape + "." + b.candidate->part;
+  });
+  for (std::size_t k = 0; k < rest.size() && out.size() < cap; ++k)
+    if (std::vector<Ranked> one = taken({rest[k]}, check, options); !one.empty()) out.push_back(one.front());
+  if (out.size() > cap) out.resize(cap);
+  return out;
 }
 
 }  // namespace
@@ -146,7 +231,6 @@ std::vector<GeneratedGrasp> generateGrasps(const Workcell& cell, int object, int
   if (!layout) return {};
   const MovableObject& o = cell.movable(object);
   HandCheck check(cell, o, manipulator);
-  std::vector<GeneratedGrasp> out;
   std::vector<GraspCandidate> candidates = primitiveCandidates(o, *layout, upOf(o), options.candidates);
   for (GraspCandidate& c : meshCandidates(o, *layout, upOf(o), options.mesh)) candidates.push_back(std::move(c));
   const std::vector<TaskState> poses = taskPoses(cell, object);
@@ -154,21 +238,14 @@ std::vector<GeneratedGrasp> generateGrasps(const Workcell& cell, int object, int
   std::vector<Eigen::VectorXd> posed;  // once per pose, not per candidate
   for (const TaskState& s : poses) posed.push_back(arm.posed(arm.home, s.config.object));
   CollisionContext context(world ? world : cell.buildCollisionWorld());
-  for (const GraspCandidate& c : candidates) {
-    const int touching = check.touching(c);
-    const int needed = c.shape == "flat-palm" ? 0 : c.shape == "power" ? options.min_touching : 2;
-    if (touching < 0 || touching < needed) continue;
+  std::vector<Ranked> all;
+  for (const GraspCandidate& c : candidates) all.push_back({&c, reachMask(cell, context, manipulator, c.X_OG, poses, posed)});
+  std::vector<GeneratedGrasp> out;
+  for (const Ranked& r : selected(all, poses.size(), check, options)) {
+    const GraspCandidate& c = *r.candidate;
     GraspLocation g{handName(man) + "." + c.shape + "." + c.part, c.X_OG, c.shape, man.name};
-    const int reached = reachedAt(cell, context, manipulator, c.X_OG, poses, posed);
-    out.push_back({std::move(g), touching, c.turn, reached});
+    out.push_back({std::move(g), r.touching, c.turn, static_cast<int>(std::bitset<32>(r.mask).count())});
   }
-  std::stable_sort(out.begin(), out.end(), [](const GeneratedGrasp& a, const GeneratedGrasp& b) {
-    if (a.reached != b.reached) return a.reached > b.reached;
-    if (a.touching != b.touching) return a.touching > b.touching;
-    if (std::abs(a.turn - b.turn) > 1e-9) return a.turn < b.turn;
-    return a.location.name < b.location.name;
-  });
-  if (out.size() > static_cast<std::size_t>(options.cap)) out.resize(static_cast<std::size_t>(options.cap));
   return out;
 }
 

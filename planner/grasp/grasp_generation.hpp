@@ -5,11 +5,15 @@
 // (grasp_candidates.hpp) that the hand can take: the open hand clear of the object (its palm
 // out of it) and, for the shapes that close, at least `min_touching` fingers coming to rest on
 // it as the hand closes (hand_closing.hpp's closing, the check the planner's finger closing
-// makes). They are ranked first by at how many of the scene's own poses of the object (where it
-// starts and where it ends) the hand holds it there (its arm posed and solved by its IK, nothing
-// but the object touching the arm), then by how many fingers close on the object, then by how
-// far the thumb is turned from the object's up, then by name, and at most `cap` kept per hand:
-// so that two-hand assignments stay few, and those kept are those the task can use.
+// makes). They are ranked by where the scene needs them: the hand holding the object at the
+// scene's own poses of it (where it starts, where it ends and, when those are 20 cm or more
+// apart, halfway between them in the air, where hands change; its arm posed and solved by its
+// IK, nothing but the object touching the arm). Those held at every such pose come first, then
+// in turn the best of those held at each pose (one pose's many do not crowd out another's few),
+// then the rest; within each, more fingers closing on the object first, then less turned from
+// the object's up, then by name (the rest: hands that close before flat palms, by turn and
+// name). At most `cap` are kept per hand (two-hand assignments stay few, and those kept are
+// those the task can use); a candidate's fingers are checked only when its group is reached.
 //
 //   planner::grasp::addGeneratedGrasps(cell);   // objects with no grasps get them (scene loading does)
 //
@@ -37,7 +41,7 @@ struct GeneratedGrasp {
   GraspLocation location;
   int touching = 0;   ///< fingers that close on the object (flat palm: none closes)
   double turn = 0.0;  ///< rad: the thumb away from the object's up
-  int reached = 0;    ///< at how many of the scene's poses of the object (start, goal) the hand holds it there
+  int reached = 0;    ///< at how many of the scene's poses of the object (start, goal, halfway) the hand holds it there
 };
 
 /// The grasps of hand `manipulator` on movable object `object` of `cell` (ranked, at most

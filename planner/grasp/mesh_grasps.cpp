@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <tuple>
 
 #include "planner/core/random.hpp"
 
@@ -56,21 +57,35 @@ std::optional<std::pair<double, std::size_t>> firstHit(const std::vector<Triangl
 struct ContactPair {
   Eigen::Vector3d centre, axis;  ///< the pair's midpoint, and the line across it (unit)
   double width = 0.0;
+  Eigen::Vector3d rod = Eigen::Vector3d::Zero();  ///< unit: the way the part runs there (asRod)
 };
 
-// Whether the part at pair c is narrow across it too (a rod or a rim, not a plate such as a
-// lens): along some direction across the pair's line the surface is met on both sides within
-// `reach` of its centre.
-bool narrowAcross(const std::vector<Triangle>& tris, const ContactPair& c, double reach) {
+// How far the part reaches from the pair's centre along u both ways: the nearer of the two
+// crossings (`reach` when neither is met within it).
+double extent(const std::vector<Triangle>& tris, const Eigen::Vector3d& centre, const Eigen::Vector3d& u, double reach) {
+  const auto ahead = firstHit(tris, centre, u, tris.size(), 0.0, reach), behind = firstHit(tris, centre, -u, tris.size(), 0.0, reach);
+  return std::min(ahead ? ahead->first : reach, behind ? behind->first : reach);
+}
+
+// Makes pair c a rod's (a temple, a rim, not a plate such as a lens): across the pair's line,
+// the way the part runs farthest is its rod direction, and the part must end within `strip` of
+// the centre both ways across that; the centre moves to the middle there. False for no rod.
+bool asRod(const std::vector<Triangle>& tris, ContactPair& c, double strip) {
   const Eigen::Vector3d e1 = c.axis.unitOrthogonal(), e2 = c.axis.cross(e1);
-  constexpr int kDirections = 6;
+  constexpr int kDirections = 24;
+  constexpr double kLong = 0.05;
+  double best = -1.0;
   for (int k = 0; k < kDirections; ++k) {
     const double theta = M_PI * k / kDirections;
     const Eigen::Vector3d u = std::cos(theta) * e1 + std::sin(theta) * e2;
-    if (firstHit(tris, c.centre, u, tris.size(), 0.0, reach) && firstHit(tris, c.centre, -u, tris.size(), 0.0, reach))
-      return true;
+    if (const double e = extent(tris, c.centre, u, kLong); e > best) best = e, c.rod = u;
   }
-  return false;
+  const Eigen::Vector3d across = c.rod.cross(c.axis).normalized();
+  const auto ahead = firstHit(tris, c.centre, across, tris.size(), 0.0, strip),
+             behind = firstHit(tris, c.centre, -across, tris.size(), 0.0, strip);
+  if (!ahead || !behind) return false;
+  c.centre += 0.5 * (ahead->first - behind->first) * across;
+  return true;
 }
 
 // Antipodal pairs of one mesh: sampled points whose inward line leaves the part again within
@@ -97,7 +112,7 @@ std::vector<ContactPair> contactPairs(const std::vector<Triangle>& tris, int see
       if (!hit || std::abs(tris[hit->second].n.dot(t.n)) < o.opposed) continue;
       if (!found || hit->first < found->width) found = ContactPair{p + 0.5 * hit->first * d, t.n, hit->first};
     }
-    if (!found || !narrowAcross(tris, *found, o.strip)) continue;
+    if (!found || !asRod(tris, *found, o.strip)) continue;
     const bool near = std::any_of(out.begin(), out.end(), [&](const ContactPair& c) {
       return (c.centre - found->centre).norm() < o.spread;
     });
@@ -119,6 +134,30 @@ Eigen::Isometry3d closingPose(const Eigen::Vector3d& point, const Eigen::Vector3
   return X;
 }
 
+// The candidates of one contact pair, a rod's, with the thumb on side `side` of it: the palm
+// turned round the rod in options.turns steps from the pair's line, closing across the rod and,
+// at each turn, the closing tilted about the palm's normal within the friction cone
+// (options.tilts steps each way up to options.tilt), for the pinch and the two-finger hand.
+void pairCandidates(const ContactPair& c, double side, const HandLayout& layout, const Eigen::Vector3d& up,
+                    const MeshGraspOptions& options, int mesh, int pair, std::vector<GraspCandidate>& out) {
+  const Eigen::Vector3d e1 = c.axis, e2 = c.rod.cross(c.axis).normalized();
+  for (int a = 0; a < options.turns; ++a) {
+    const double theta = 2 * M_PI * a / options.turns;
+    const Eigen::Vector3d into = std::cos(theta) * e1 + std::sin(theta) * e2;
+    const double turn = std::acos(std::clamp(-into.dot(up), -1.0, 1.0));  // 0: the palm from straight above
+    for (int t = -options.tilts; t <= options.tilts; ++t) {
+      const double tilt = options.tilts == 0 ? 0.0 : options.tilt * t / options.tilts;
+      ContactPair across = c;
+      across.axis = Eigen::AngleAxisd(tilt, into) * (side * c.rod.cross(into).normalized());
+      char part[64];
+      std::snprintf(part, sizeof part, "mesh%d_p%02d%c_a%d_t%+d", mesh, pair, side > 0 ? 'a' : 'b', a, t);
+      for (const auto& [shape, point, axis] : {std::tuple{"pinch", layout.pinch, layout.pinch_axis},
+                                               std::tuple{"two-finger", layout.two_finger, layout.two_finger_axis}})
+        out.push_back({part, shape, closingPose(point, axis, across, into), turn + std::abs(tilt)});
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<GraspCandidate> meshCandidates(const MovableObject& o, const HandLayout& layout, const Eigen::Vector3d& up,
@@ -131,20 +170,9 @@ std::vector<GraspCandidate> meshCandidates(const MovableObject& o, const HandLay
     const std::vector<Triangle> tris = trianglesOf(s);
     if (tris.empty()) continue;
     const std::vector<ContactPair> pairs = contactPairs(tris, 1 + index, options);
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-      const ContactPair& c = pairs[k];
-      // Two directions perpendicular to the pair's line, for the palm to turn round it.
-      const Eigen::Vector3d e1 = c.axis.unitOrthogonal(), e2 = c.axis.cross(e1);
-      for (int a = 0; a < options.turns; ++a) {
-        const double theta = 2 * M_PI * a / options.turns;
-        const Eigen::Vector3d into = std::cos(theta) * e1 + std::sin(theta) * e2;
-        const double turn = std::acos(std::clamp(-into.dot(up), -1.0, 1.0));  // 0: the palm from straight above
-        char part[48];
-        std::snprintf(part, sizeof part, "mesh%d_p%02d_a%d", index, static_cast<int>(k), a);
-        out.push_back({part, "pinch", closingPose(layout.pinch, layout.pinch_axis, c, into), turn});
-        out.push_back({part, "two-finger", closingPose(layout.two_finger, layout.two_finger_axis, c, into), turn});
-      }
-    }
+    for (std::size_t k = 0; k < pairs.size(); ++k)
+      for (const double side : {1.0, -1.0})  // the thumb on either side of the part
+        pairCandidates(pairs[k], side, layout, up, options, index, static_cast<int>(k), out);
   }
   return out;
 }

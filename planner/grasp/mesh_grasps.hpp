@@ -2,10 +2,12 @@
 // Pinch and two-finger grasps of thin parts of a mesh (docs/plan3d.md, "Generated grasps"):
 // antipodal contact pairs sampled on its surface (a point, and where the line into the surface
 // along its normal leaves the part again, the two normals opposed), thin enough for the thumb
-// and index to close on and narrow across too (a temple, a rim: not the middle of a lens),
-// spread over the part; at each, the hand's pinch (or two-finger) point
-// on the pair's midpoint, its closing across the pair, its palm turned round that line in steps.
-
+// and index to close on, spread over the part. A pair is kept where the part is a rod there (a
+// temple, a rim: not the middle of a lens): across the pair's line, the part runs on one way and
+// ends within `strip` of the centre the other. At each, the hand's pinch (or two-finger) point
+// on the rod's middle, the palm turned round the rod in steps, closing across it with the thumb
+// on either side, and the closing tilted off square within the friction cone, as fingers pinch
+// a temple at a slant.
 #include <vector>
 
 #include "planner/grasp/grasp_candidates.hpp"
@@ -21,6 +23,8 @@ struct MeshGraspOptions {
   double spread = 0.02;      ///< contact pairs at least this far apart (m)
   int pairs = 12;            ///< most contact pairs per mesh
   int turns = 8;             ///< palm turns round each pair's line
+  double tilt = 0.35;        ///< rad: the closing tilted off the pair's line at most (within the friction cone)
+  int tilts = 1;             ///< tilt steps each way (0: along the pair's line only)
 };
 
 /// The candidates of every mesh shape of o for the pinch and two-finger shapes.

@@ -6,6 +6,8 @@
 // the table by the hand nearer to it, on either side (planning tests: EndToEnd, Release only).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "humanik/figure.hpp"
@@ -41,6 +43,20 @@ std::shared_ptr<planner::Workcell> mugCell(const std::string& text) {
   return planner::loadSceneDocument(document(text), humanik::makeIkSolver);
 }
 
+// human_glasses.yaml with the props library's glasses (no grasps) and no grasp classes.
+std::string generatedGlasses() {
+  std::string text = testutil::slurp(testutil::sourcePath("assets/scenes/human_glasses.yaml"));
+  const auto object = text.find("object:\n"), obstacles = text.find("obstacles:\n");
+  text.replace(object, obstacles - object, "object:\n  prop: glasses\n\n");
+  const auto classes = text.find("  grasp_classes:"), view = text.find("view:");
+  text.replace(classes, view - classes, "\n");
+  return text;
+}
+
+planner::SceneDocument glassesDocument(const std::string& text) {
+  return planner::parseSceneDocument(text, "glasses.yaml", testutil::sourcePath("assets/scenes"));
+}
+
 }  // namespace
 
 TEST(GraspGeneration, TheMugGetsEachHandsOwnPowerGraspsFromItsShapes) {
@@ -57,11 +73,11 @@ TEST(GraspGeneration, TheMugGetsEachHandsOwnPowerGraspsFromItsShapes) {
     EXPECT_EQ(g.manipulator, "person.right");
     EXPECT_EQ(g.name.rfind("right.power.", 0), 0u) << g.name;
     EXPECT_GE(mine[k].touching, 3) << g.name;
-    // Ranked by where the scene needs the hand (its start and goal), then the fingers that close.
-    if (k > 0)
-      EXPECT_TRUE(mine[k].reached < mine[k - 1].reached ||
-                  (mine[k].reached == mine[k - 1].reached && mine[k].touching <= mine[k - 1].touching))
-          << g.name;
+    // Ranked by where the scene needs the hand (its start, its goal, halfway): none held at none
+    // of them before one held at some.
+    if (k > 0) {
+      EXPECT_TRUE(mine[k - 1].reached > 0 || mine[k].reached == 0) << g.name;
+    }
     // The palm (z) faces the mug; a side grasp's thumb (-y of the right palm) points up.
     const Eigen::Vector3d palm = g.X_OG.linear().col(2), thumb = -g.X_OG.linear().col(1);
     if (g.name.find("cylinder0_h") != std::string::npos) {
@@ -69,7 +85,9 @@ TEST(GraspGeneration, TheMugGetsEachHandsOwnPowerGraspsFromItsShapes) {
       const Eigen::Vector3d radial(g.X_OG.translation().x(), g.X_OG.translation().y(), 0);
       EXPECT_NEAR(radial.norm(), 0.06, 1e-9) << g.name;  // 2 cm off the 4 cm body
       EXPECT_LT(palm.dot(radial.normalized()), -0.99) << g.name;
-      if (g.name.find("_up") != std::string::npos) EXPECT_GT(thumb.z(), 0.99) << g.name;
+      if (g.name.find("_up") != std::string::npos) {
+        EXPECT_GT(thumb.z(), 0.99) << g.name;
+      }
     } else if (g.name.find("_top_") != std::string::npos) {
       ++tops;
       EXPECT_LT(palm.z(), -0.99) << g.name;  // from above
@@ -77,7 +95,7 @@ TEST(GraspGeneration, TheMugGetsEachHandsOwnPowerGraspsFromItsShapes) {
       ++handle;
     }
   }
-  EXPECT_EQ(mine.front().reached, 2);  // held where the mug starts and where it ends
+  EXPECT_EQ(mine.front().reached, 3);  // held where the mug starts, where it ends and halfway
   EXPECT_GE(sides, 6);
   EXPECT_GE(tops, 1);
   EXPECT_GE(handle, 1);
@@ -88,8 +106,9 @@ TEST(GraspGeneration, TheMugGetsEachHandsOwnPowerGraspsFromItsShapes) {
   ASSERT_FALSE(theirs.empty());
   for (const auto& g : theirs) {
     EXPECT_EQ(g.location.manipulator, "person.left");
-    if (g.location.name.find("_up") != std::string::npos && g.location.name.find("cylinder0_h") != std::string::npos)
+    if (g.location.name.find("_up") != std::string::npos && g.location.name.find("cylinder0_h") != std::string::npos) {
       EXPECT_GT(g.location.X_OG.linear().col(1).z(), 0.99) << g.location.name;
+    }
   }
   EXPECT_EQ(grasps.size(), mine.size() + theirs.size());  // what loading the scene gave the mug
   // The same again, byte for byte.
@@ -102,14 +121,7 @@ TEST(GraspGeneration, TheMugGetsEachHandsOwnPowerGraspsFromItsShapes) {
 }
 
 TEST(GraspGeneration, TheGlassesGetPinchesOfTheirTemplesAndRims) {
-  // human_glasses.yaml with the props library's glasses (no grasps) and no grasp classes.
-  std::string text = testutil::slurp(testutil::sourcePath("assets/scenes/human_glasses.yaml"));
-  const auto object = text.find("object:\n"), obstacles = text.find("obstacles:\n");
-  text.replace(object, obstacles - object, "object:\n  prop: glasses\n\n");
-  const auto classes = text.find("  grasp_classes:"), view = text.find("view:");
-  text.replace(classes, view - classes, "\n");
-  const auto cell = planner::loadSceneDocument(
-      planner::parseSceneDocument(text, "glasses.yaml", testutil::sourcePath("assets/scenes")), humanik::makeIkSolver);
+  const auto cell = planner::loadSceneDocument(glassesDocument(generatedGlasses()), humanik::makeIkSolver);
   const int right = cell->findManipulator("person.right");
   const auto grasps = planner::grasp::generateGrasps(*cell, 0, right);
   ASSERT_GE(grasps.size(), 8u);
@@ -251,4 +263,31 @@ TEST(NearerHandEndToEnd, TheHandNearerTheMugMovesIt) {
     }
   }
   EXPECT_LE(unreachable, 4);  // measured: none of these ten (docs/plan3d.md)
+}
+
+// Done-when of the generated grasps: human_glasses.yaml with its written grasps and classes taken
+// out puts the glasses on from ten seeded places on the table, moved up to 5 cm from the scene's
+// and turned up to 30 deg (scripts/glasses_poses.py does the same from the command line).
+TEST(GeneratedGlassesEndToEnd, PutOnFromSeededTablePoses) {
+  const std::string text = generatedGlasses(), start = "object: {xyz: [0.48, 0.0, 0.7475]}";
+  ASSERT_NE(text.find(start), std::string::npos);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0), yaw(-30.0, 30.0);
+  int valid = 0;
+  std::string failures;
+  for (int i = 0; i < 10; ++i) {
+    const double r = 0.05 * std::sqrt(unit(rng)), a = 2 * M_PI * unit(rng), x = 0.48 + r * std::cos(a),
+                 y = r * std::sin(a), turn = yaw(rng);
+    std::string posed = text;
+    char pose[96];
+    std::snprintf(pose, sizeof pose, "object: {xyz: [%.4f, %.4f, 0.7475], rpy: [0, 0, %.2f]}", x, y, turn);
+    posed.replace(posed.find(start), start.size(), pose);
+    const planner::SceneDocument doc = glassesDocument(posed);
+    const auto cell = planner::loadSceneDocument(doc, humanik::makeIkSolver);
+    const planner::PlanResult p = planner::plan3d::scenePlanner(doc, cell, {})->solve(planner::Termination::after(60));
+    const bool ok = p.ok() && planner::validatePath(*cell, p.path).ok();
+    valid += ok ? 1 : 0;
+    if (!ok) failures += std::string(pose) + ": " + (p.ok() ? "not valid" : p.reason) + "\n";
+  }
+  EXPECT_GE(valid, 9) << failures;  // measured: 10 of 10 (docs/plan3d.md)
 }
