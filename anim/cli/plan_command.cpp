@@ -89,16 +89,23 @@ void printFirstHand(const planner::Workcell& cell, const planner::ManipulationPa
               cell.manipulator(h.other).name.c_str(), h.other_distance);
 }
 
-// Where the object ends when that is a look-alike of the written goal (Workcell::goalSymmetry).
+// Where the object ends when that is a look-alike of the written goal (Workcell::goalSymmetry),
+// and where in a goal area (TaskState::area).
 void printGoalLookAlike(const planner::Workcell& cell, const planner::ManipulationPath& path) {
   if (path.segments.empty() || path.segments.back().configs.empty()) return;
   const Eigen::Isometry3d& end = path.segments.back().configs.back().object;
   const Eigen::Isometry3d& goal = cell.goal.config.object;
   if (planner::samePose(end, goal, 1e-6)) return;
   const Eigen::AngleAxisd turn(goal.linear().transpose() * end.linear());
-  std::printf("goal: reached turned %.0f deg about [%.2g, %.2g, %.2g] (the object's symmetry: %s)\n",
-              turn.angle() * 180 / M_PI, turn.axis().x(), turn.axis().y(), turn.axis().z(),
-              planner::describeSymmetry(cell.goalSymmetry()).c_str());
+  if (turn.angle() > 1e-6)
+    std::printf("goal: reached turned %.0f deg about [%.2g, %.2g, %.2g] (the object's symmetry: %s)\n",
+                turn.angle() * 180 / M_PI, turn.axis().x(), turn.axis().y(), turn.axis().z(),
+                planner::describeSymmetry(cell.goalSymmetry()).c_str());
+  if (const auto& area = cell.goal.area) {
+    const Eigen::Vector3d at = area->X_WA.inverse() * end.translation();
+    std::printf("goal: set down in %s at [%.3f, %.3f] m from its centre (%.2f x %.2f m)\n", area->place.c_str(), at.x(),
+                at.y(), 2 * area->half.x(), 2 * area->half.y());
+  }
 }
 
 // The figure's hand motions (human_motion.hpp), for plans with a person in them.

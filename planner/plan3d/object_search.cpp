@@ -101,7 +101,7 @@ bool ObjectSearch::stuck(const Eigen::Isometry3d& X) {
 }
 
 Eigen::Isometry3d ObjectSearch::goalFor(const Eigen::Isometry3d& X, std::size_t* element) const {
-  return eval_.problem().cell->goalSymmetry().nearest(goal_, X, element);
+  return eval_.problem().cell->nearestGoal(goal_, X, element);
 }
 
 bool ObjectSearch::atGoal(const Path& path) const {

@@ -270,7 +270,7 @@ PlanResult Plan3dPlanner::solveDirect(const Termination& stop) const {
   }
   const Workcell& cell = *problem_->cell;
   const auto t0 = std::chrono::steady_clock::now();
-  const ObjectPotential potential(*problem_, cell.searchGoal(), cell.goalSymmetry());
+  const ObjectPotential potential(*problem_, cell.searchGoal(), cell.goalSymmetry(), cell.goal.area ? &*cell.goal.area : nullptr);
   result.stats["seconds_potential"] = since(t0);
   report("potential", "done");
   std::vector<AttemptRun> runs = attempts(potential, cell.buildCollisionWorld(), stop);

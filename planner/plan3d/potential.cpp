@@ -14,6 +14,24 @@ double smallestWidth(const MovableObject& o) {
   return shapesBounds(o.shapes).sizes().minCoeff();
 }
 
+// Where control point goal g lies with the object's origin anywhere in `area` instead of at
+// `origin` (the look-alike's): g shifted along the face over the area, every `step`.
+std::vector<Eigen::Vector3d> spread(const Eigen::Vector3d& g, const Eigen::Vector3d& origin, const GoalArea& area,
+                                    double step) {
+  const Eigen::Vector3d up = area.X_WA.linear().col(2), from = area.clamp(origin);
+  const int nx = std::max(1, static_cast<int>(std::ceil(2 * area.half.x() / step))),
+            ny = std::max(1, static_cast<int>(std::ceil(2 * area.half.y() / step)));
+  std::vector<Eigen::Vector3d> out;
+  for (int i = 0; i <= nx; ++i)
+    for (int j = 0; j <= ny; ++j) {
+      const Eigen::Vector3d q = area.X_WA * Eigen::Vector3d(-area.half.x() + 2 * area.half.x() * i / nx,
+                                                            -area.half.y() + 2 * area.half.y() * j / ny, 0.0);
+      const Eigen::Vector3d shift = q - from;
+      out.push_back(g + shift - up * up.dot(shift));
+    }
+  return out;
+}
+
 }  // namespace
 
 WorkspaceBitmap::WorkspaceBitmap(const Plan3dProblem& problem, const Eigen::AlignedBox3d& box)
@@ -85,18 +103,25 @@ void WorkspaceBitmap::computeCosts() {
 }
 
 // Dial's algorithm (buckets of equal distance, reused round-robin) over the 6-neighbour bitmap.
-PointPotential::PointPotential(const WorkspaceBitmap& map, const Eigen::Vector3d& goal) : map_(&map) {
+PointPotential::PointPotential(const WorkspaceBitmap& map, const Eigen::Vector3d& goal)
+    : PointPotential(map, std::vector<Eigen::Vector3d>{goal}) {}
+
+PointPotential::PointPotential(const WorkspaceBitmap& map, const std::vector<Eigen::Vector3d>& goals) : map_(&map) {
   const float unreached = std::numeric_limits<float>::max();
   v_.assign(map.cells(), unreached);
   const long nx = map.size(0), ny = map.size(1);
   const int max_cost = 2 + 2 * map.arms() + 20;
   std::vector<std::vector<std::uint32_t>> buckets(static_cast<std::size_t>(max_cost + 1));
-  const Eigen::Vector3i g = map.cellOf(goal);
-  const std::size_t start = map.index(std::clamp(g.x(), 1, map.size(0) - 2), std::clamp(g.y(), 1, map.size(1) - 2),
-                                      std::clamp(g.z(), 1, map.size(2) - 2));
-  v_[start] = 0;
-  buckets[0].push_back(static_cast<std::uint32_t>(start));
-  std::size_t pending = 1;
+  std::size_t pending = 0;
+  for (const Eigen::Vector3d& goal : goals) {
+    const Eigen::Vector3i g = map.cellOf(goal);
+    const std::size_t start = map.index(std::clamp(g.x(), 1, map.size(0) - 2), std::clamp(g.y(), 1, map.size(1) - 2),
+                                        std::clamp(g.z(), 1, map.size(2) - 2));
+    if (v_[start] == 0) continue;
+    v_[start] = 0;
+    buckets[0].push_back(static_cast<std::uint32_t>(start));
+    ++pending;
+  }
   const long offsets[6] = {1, -1, nx, -nx, nx * ny, -nx * ny};
   for (long d = 0; pending > 0; ++d) {
     auto& bucket = buckets[static_cast<std::size_t>(d % (max_cost + 1))];
@@ -146,7 +171,8 @@ double PointPotential::operator()(const Eigen::Vector3d& p) const {
   return v + 10.0 * outside * m.cell();
 }
 
-ObjectPotential::ObjectPotential(const Plan3dProblem& problem, const Eigen::Isometry3d& goal, const Symmetry& symmetry)
+ObjectPotential::ObjectPotential(const Plan3dProblem& problem, const Eigen::Isometry3d& goal, const Symmetry& symmetry,
+                                 const GoalArea* area)
     : map_(problem,
            [&] {
              const double r = shapesBounds(problem.cell->object.shapes).sizes().norm();
@@ -155,17 +181,19 @@ ObjectPotential::ObjectPotential(const Plan3dProblem& problem, const Eigen::Isom
            }()),
       points_(symmetry.followedPoints(problem.settings.control_points,
                                       shapesBounds(problem.cell->object.shapes).sizes().maxCoeff())) {
-  // One wavefront per distinct goal position of a control point over the goal's look-alikes.
-  std::vector<Eigen::Vector3d> goals;
+  // One wavefront per distinct goal position of a control point over the goal's look-alikes
+  // (and, for a goal area, per distinct spread of it over the area).
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> goals;  // the point's goal, the look-alike's origin
   for (const auto& D : symmetry.elements()) {
     std::vector<std::size_t> row;
+    const Eigen::Vector3d origin = (goal * D).translation();
     for (const auto& a : points_) {
       const Eigen::Vector3d g = goal * D * a;
       std::size_t w = 0;
-      while (w < goals.size() && (goals[w] - g).norm() > 1e-9) ++w;
+      while (w < goals.size() && ((goals[w].first - g).norm() > 1e-9 || (goals[w].second - origin).norm() > 1e-9)) ++w;
       if (w == goals.size()) {
-        goals.push_back(g);
-        v_.emplace_back(map_, g);
+        goals.emplace_back(g, origin);
+        v_.emplace_back(map_, area ? spread(g, origin, *area, map_.cell()) : std::vector<Eigen::Vector3d>{g});
       }
       row.push_back(w);
     }

@@ -54,6 +54,8 @@ class WorkspaceBitmap {
 class PointPotential {
  public:
   PointPotential(const WorkspaceBitmap& map, const Eigen::Vector3d& goal);
+  /// The wave from every one of `goals` at once (0 in each of their cells).
+  PointPotential(const WorkspaceBitmap& map, const std::vector<Eigen::Vector3d>& goals);
   double operator()(const Eigen::Vector3d& p) const;
 
  private:
@@ -65,8 +67,11 @@ class PointPotential {
 class ObjectPotential {
  public:
   /// The potential to `goal` and every pose that looks like it by `symmetry` (the lowest sum
-  /// over the look-alikes; for a continuous turn the control points on its axis).
-  ObjectPotential(const Plan3dProblem& problem, const Eigen::Isometry3d& goal, const Symmetry& symmetry = Symmetry());
+  /// over the look-alikes; for a continuous turn the control points on its axis) and, with a
+  /// goal `area`, every one of those moved along its face so that the object's origin is
+  /// anywhere in it (each control point's wave starts from all its goal positions at once).
+  ObjectPotential(const Plan3dProblem& problem, const Eigen::Isometry3d& goal, const Symmetry& symmetry = Symmetry(),
+                  const GoalArea* area = nullptr);
   double operator()(const Eigen::Isometry3d& X_WO) const;
   /// The potential of control point i alone, towards the look-alike `element` of the goal.
   double point(std::size_t i, const Eigen::Isometry3d& X_WO, std::size_t element = 0) const;

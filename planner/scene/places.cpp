@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planner/core/format.hpp"
 #include "planner/core/spelling.hpp"
 #include "planner/model/kinematics.hpp"
 
@@ -138,6 +139,25 @@ std::optional<Eigen::Isometry3d> restingPose(const MovableObject& o, const Named
   X.translation() = place.X_WA * Eigen::Vector3d(offset.x(), offset.y(), 0.0);
   X.translation().z() += place.X_WA.translation().z() - lowestPoint(o.shapes, X);
   return X;
+}
+
+std::string restOn(const Workcell& cell, const NamedPlace& place, std::optional<Eigen::Vector2d> offset, TaskState& state) {
+  if (place.kind != NamedPlace::Kind::kArea) return "place '" + place.name + "' is a frame, not an area of a top face";
+  if (offset && (std::abs(offset->x()) > place.half.x() + 1e-12 || std::abs(offset->y()) > place.half.y() + 1e-12))
+    return "the offset [" + formatNumber(offset->x(), 6) + ", " + formatNumber(offset->y(), 6) + "] lies outside place '" +
+           place.name + "' (" + formatNumber(2 * place.half.x(), 6) + " x " + formatNumber(2 * place.half.y(), 6) + " m)";
+  const auto X = restingPose(cell.object, place, offset.value_or(Eigen::Vector2d::Zero()), std::nullopt);
+  if (!X) return "object '" + cell.object.name + "' has no placement that place '" + place.name + "' allows";
+  state.config.object = *X;
+  state.resting_on = cell.obstacles.at(static_cast<std::size_t>(place.obstacle)).name;
+  state.grasps.clear();
+  state.worn.reset();
+  state.area.reset();
+  state.free_yaw.reset();
+  if (offset) return "";
+  state.area = GoalArea{place.name, place.X_WA, place.half};
+  if (!place.yaw) state.free_yaw = freeYawSymmetry(cell.object, *X);
+  return "";
 }
 
 }  // namespace planner

@@ -48,4 +48,12 @@ Eigen::Isometry3d placeFrame(const Workcell& cell, const NamedPlace& place, cons
 std::optional<Eigen::Isometry3d> restingPose(const MovableObject& o, const NamedPlace& place, const Eigen::Vector2d& offset,
                                              std::optional<double> yaw, const std::string& placement = "");
 
+/// Makes `state` rest on area `place`: at `offset` from its centre when given (an exact pose),
+/// else anywhere within it (a goal area: TaskState::area, the pose at its centre standing for
+/// it). The object's orientation is restingPose's (the first placement the place allows, turned
+/// to the place's yaw); where the place leaves the yaw free, so does a goal area (free_yaw).
+/// Returns why it cannot ("" when done): not an area, no placement allowed there, the offset
+/// outside it.
+std::string restOn(const Workcell& cell, const NamedPlace& place, std::optional<Eigen::Vector2d> offset, TaskState& state);
+
 }  // namespace planner

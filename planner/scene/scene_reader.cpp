@@ -13,6 +13,7 @@
 #include "planner/scene/detail/object_reader.hpp"
 #include "planner/scene/detail/places_reader.hpp"
 #include "planner/scene/places.hpp"
+#include "planner/core/spelling.hpp"
 #include "planner/scene/detail/yaml_reader.hpp"
 #include "planner/scene/scene_io.hpp"
 
@@ -601,12 +602,46 @@ void readGoalYaw(Context& c, const YAML::Node& node, const std::string& what, Ta
     c.r.error(y, what + " yaw: expected free or fixed, got '" + *v + "'");
     return;
   }
-  if (*v == "fixed") return;
+  if (*v == "fixed") {
+    state.free_yaw.reset();  // a goal area's too
+    return;
+  }
   if (what != "goal" || state.resting_on.empty() || !state.grasps.empty() || state.worn || c.cell.object.mount.mounted()) {
     c.r.error(y, what + " yaw: free only for a goal where the object rests on a support");
     return;
   }
   state.free_yaw = freeYawSymmetry(c.cell.object, state.config.object);
+}
+
+// `place: NAME` (with `at: [x, y]`, an exact spot in it): the object rests on an area place,
+// a goal anywhere in it without `at` (restOn).
+void readStatePlace(Context& c, const YAML::Node& node, const std::string& what, TaskState& state, StatePlaces& sp) {
+  for (const char* other : {"object", "resting_on", "worn", "grasps"})
+    if (node[other]) {
+      c.r.error(node[other], what + ": `place` says where the object rests; give no `" + other + "`");
+      return;
+    }
+  auto name = c.r.text(node["place"], what + " place");
+  if (!name) return;
+  const auto place = findPlace(c.cell, *name);
+  if (!place) {
+    c.r.error(node["place"], what + ": no place '" + *name + "'" + didYouMean(*name, placeNames(c.cell)));
+    return;
+  }
+  std::optional<Eigen::Vector2d> offset;
+  if (node["at"]) {
+    const auto v = c.r.numbers(node["at"], what + " at (m, in the place)", 2);
+    if (!v) return;
+    offset = Eigen::Vector2d((*v)[0], (*v)[1]);
+  }
+  if (!offset && what != "goal") {
+    c.r.error(node["place"], what + ": only a goal may rest anywhere in a place; say where with `at: [x, y]`");
+    return;
+  }
+  if (const std::string why = restOn(c.cell, *place, offset, state); !why.empty())
+    c.r.error(node["at"] ? node["at"] : node["place"], what + ": " + why);
+  sp.object = sp.resting_on = c.r.place(node["place"]);
+  sp.has_pose = true;
 }
 
 void readState(Context& c, const YAML::Node& node, const std::string& what, TaskState& state, StatePlaces& sp) {
@@ -617,9 +652,14 @@ void readState(Context& c, const YAML::Node& node, const std::string& what, Task
   // A mounted object's goal may say how far it turns instead of (or as well as) its pose.
   const bool turns = goal && c.cell.object.mount.mounted() && node.IsMap() && node["turned"];
   const bool worn = node.IsMap() && node["worn"];
-  if (!c.r.map(node, what, {"object", "resting_on", "grasps", "arms", "turned", "worn", "yaw"},
-               turns || worn ? std::vector<std::string>{} : std::vector<std::string>{"object"}))
+  const bool placed = node.IsMap() && node["place"];
+  if (!c.r.map(node, what, {"object", "resting_on", "grasps", "arms", "turned", "worn", "yaw", "place", "at"},
+               turns || worn || placed ? std::vector<std::string>{} : std::vector<std::string>{"object"}))
     return;
+  if (node["at"] && !placed) {
+    c.r.error(node["at"], what + " at: an offset in a place; give the `place` too");
+    return;
+  }
   if (worn && (node["object"] || node["resting_on"])) {
     c.r.error(node["worn"], what + ": a worn object's pose and support come from `worn`; give no `object` or `resting_on`");
     return;
@@ -630,10 +670,11 @@ void readState(Context& c, const YAML::Node& node, const std::string& what, Task
   }
   if (turns)
     if (auto t = c.r.number(node["turned"], what + " turned (deg)")) state.turned = *t * kDeg;
-  if (!worn) {  // readWorn places a worn object
+  if (!worn && !placed) {  // readWorn and readStatePlace place a worn or placed object
     sp.object = c.r.place(node["object"] ? node["object"] : node["turned"]);
     sp.has_pose = static_cast<bool>(node["object"]);
   }
+  if (placed) readStatePlace(c, node, what, state, sp);
   if (node["object"])
     if (auto X = c.r.pose(node["object"], what + " object")) state.config.object = *X;
   if (node["resting_on"]) readRestingOn(c, node["resting_on"], what, state, sp);

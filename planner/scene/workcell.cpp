@@ -113,8 +113,25 @@ Symmetry freeYawSymmetry(const MovableObject& object, const Eigen::Isometry3d& X
 
 void Workcell::freeGoalYaw() { goal.free_yaw = freeYawSymmetry(object, goal.config.object); }
 
+Eigen::Vector3d GoalArea::clamp(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d local = X_WA.inverse() * p;
+  return X_WA * Eigen::Vector3d(std::clamp(local.x(), -half.x(), half.x()), std::clamp(local.y(), -half.y(), half.y()), 0.0);
+}
+
+Eigen::Isometry3d Workcell::nearestGoal(const Eigen::Isometry3d& reference, const Eigen::Isometry3d& X_WO,
+                                        std::size_t* element) const {
+  Eigen::Isometry3d G = goalSymmetry().nearest(reference, X_WO, element);
+  if (!goal.area) return G;
+  // Along the face only: the look-alike's height above it stays.
+  const Eigen::Vector3d up = goal.area->X_WA.linear().col(2);
+  const Eigen::Vector3d from = goal.area->clamp(G.translation()), to = goal.area->clamp(X_WO.translation());
+  const Eigen::Vector3d shift = to - from;
+  G.translation() += shift - up * up.dot(shift);
+  return G;
+}
+
 bool Workcell::atGoalPose(const Eigen::Isometry3d& X_WO, double tolerance) const {
-  return goalSymmetry().same(goal.config.object, X_WO, tolerance);
+  return samePose(nearestGoal(X_WO), X_WO, tolerance);
 }
 
 Eigen::Isometry3d Workcell::searchGoal() const {

@@ -180,6 +180,15 @@ struct Worn {
   Eigen::Vector3d approach = Eigen::Vector3d::Zero();
 };
 
+/// An area of a support's top face the object's origin may end anywhere in (a goal region).
+struct GoalArea {
+  std::string place;                                     ///< the named place it comes from
+  Eigen::Isometry3d X_WA = Eigen::Isometry3d::Identity();  ///< its centre on the face, z up
+  Eigen::Vector2d half = Eigen::Vector2d::Zero();          ///< half extents along X_WA's x and y
+  /// The point of the area (on its face) nearest p's projection onto it.
+  Eigen::Vector3d clamp(const Eigen::Vector3d& p) const;
+};
+
 /// The initial or goal state of the task.
 struct TaskState {
   SystemConfig config;
@@ -195,6 +204,9 @@ struct TaskState {
   /// any turn about the vertical through its centre of mass (set by Workcell::freeGoalYaw);
   /// unset, the object's own symmetry.
   std::optional<Symmetry> free_yaw;
+  /// A resting goal anywhere within an area (`goal: {place: table.left}`): the object's origin
+  /// may be anywhere in it, config.object being the pose at its centre (GoalArea, places.hpp).
+  std::optional<GoalArea> area;
 };
 
 /// `object`'s symmetry with any turn about the vertical through its centre of mass, at X_WO: the
@@ -261,7 +273,17 @@ struct Workcell {
   /// Makes the resting goal's yaw free (sets goal.free_yaw); call again after changing the goal's
   /// orientation or the object.
   void freeGoalYaw();
-  /// Whether the object at X_WO is at its goal pose, up to goalSymmetry, to `tolerance`.
+  /// The goal pose nearest X_WO: the look-alike of the goal pose nearest it (goalSymmetry;
+  /// which discrete element in `element`) and, for a goal area (TaskState::area), moved along
+  /// the area's face so that the object's origin is X_WO's clamped into the area. The search's
+  /// goal test and the validator use it; `reference` stands for the goal pose (the search's
+  /// own goal, searchGoal()).
+  Eigen::Isometry3d nearestGoal(const Eigen::Isometry3d& X_WO, std::size_t* element = nullptr) const {
+    return nearestGoal(goal.config.object, X_WO, element);
+  }
+  Eigen::Isometry3d nearestGoal(const Eigen::Isometry3d& reference, const Eigen::Isometry3d& X_WO,
+                                std::size_t* element) const;
+  /// Whether the object at X_WO is at its goal pose (nearestGoal) to `tolerance`.
   bool atGoalPose(const Eigen::Isometry3d& X_WO, double tolerance) const;
   /// Movable objects, 0 the one the task moves and k > 0 others[k - 1]: their count, the k-th,
   /// its index by name (-1 when none is so named).

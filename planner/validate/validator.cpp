@@ -113,9 +113,10 @@ void checkEnds(Checker& k) {
   if (start > k.options.meet_tolerance)
     k.problem(Kind::Endpoints, "the path does not start at the scene's initial state (off by " + number(start) + ")", 0,
               0);
-  // The goal's object pose, or the look-alike of it nearest the path's end (Workcell::goalSymmetry).
+  // The goal's object pose, or the look-alike of it nearest the path's end, anywhere in a goal
+  // area (Workcell::nearestGoal).
   SystemConfig goal = k.cell.goal.config;
-  goal.object = k.cell.goalSymmetry().nearest(goal.object, segs.back().configs.back().object);
+  goal.object = k.cell.nearestGoal(segs.back().configs.back().object);
   const double end = difference(segs.back().configs.back(), goal);
   if (end > k.options.meet_tolerance)
     k.problem(Kind::Endpoints, "the path does not end at the scene's goal state (off by " + number(end) + ")",
