@@ -1,10 +1,9 @@
 #include "planner/grasp/grasp_candidates.hpp"
 
-#include <limits>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace planner::grasp {
 

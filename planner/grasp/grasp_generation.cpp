@@ -159,6 +159,12 @@ struct Ranked {
   int touching = -1;
 };
 
+// The tie-break of every group: less turned from the object's up first, then by name.
+bool lessTurned(const Ranked& a, const Ranked& b) {
+  if (std::abs(a.candidate->turn - b.candidate->turn) > 1e-9) return a.candidate->turn < b.candidate->turn;
+  return a.candidate->shape + "." + a.candidate->part < b.candidate->shape + "." + b.candidate->part;
+}
+
 // The candidates of one group that the hand takes (the palm clear, enough fingers closing),
 // best first: more fingers closing, then less turned, then by name.
 std::vector<Ranked> taken(std::vector<Ranked> group, HandCheck& check, const GenerationOptions& options) {
@@ -171,8 +177,7 @@ std::vector<Ranked> taken(std::vector<Ranked> group, HandCheck& check, const Gen
   }
   std::stable_sort(out.begin(), out.end(), [](const Ranked& a, const Ranked& b) {
     if (a.touching != b.touching) return a.touching > b.touching;
-    if (std::abs(a.candidate->turn - b.candidate->turn) > 1e-9) return a.candidate->turn < b.candidate->turn;
-    return a.candidate->shape + "." + a.candidate->part < b.candidate->shape + "." + b.candidate->part;
+    return lessTurned(a, b);
   });
   return out;
 }
@@ -213,8 +218,7 @@ std::vector<Ranked> selected(const std::vector<Ranked>& all, std::size_t poses, 
   std::stable_sort(rest.begin(), rest.end(), [](const Ranked& a, const Ranked& b) {
     const bool a_closes = a.candidate->shape != "flat-palm", b_closes = b.candidate->shape != "flat-palm";
     if (a_closes != b_closes) return a_closes;  // a hand that closes before a flat palm
-    if (std::abs(a.candidate->turn - b.candidate->turn) > 1e-9) return a.candidate->turn < b.candidate->turn;
-    return a.candidate->shape + "." + a.candidate->part < b.candidate->shape + "." + b.candidate->part;
+    return lessTurned(a, b);
   });
   for (std::size_t k = 0; k < rest.size() && out.size() < cap; ++k)
     if (std::vector<Ranked> one = taken({rest[k]}, check, options); !one.empty()) out.push_back(one.front());

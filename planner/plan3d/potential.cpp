@@ -18,7 +18,6 @@ double smallestWidth(const MovableObject& o) {
 // `origin` (the look-alike's): g shifted along the face over the area, every `step`.
 std::vector<Eigen::Vector3d> spread(const Eigen::Vector3d& g, const Eigen::Vector3d& origin, const GoalArea& area,
                                     double step) {
-  const Eigen::Vector3d up = area.X_WA.linear().col(2), from = area.clamp(origin);
   const int nx = std::max(1, static_cast<int>(std::ceil(2 * area.half.x() / step))),
             ny = std::max(1, static_cast<int>(std::ceil(2 * area.half.y() / step)));
   std::vector<Eigen::Vector3d> out;
@@ -26,8 +25,7 @@ std::vector<Eigen::Vector3d> spread(const Eigen::Vector3d& g, const Eigen::Vecto
     for (int j = 0; j <= ny; ++j) {
       const Eigen::Vector3d q = area.X_WA * Eigen::Vector3d(-area.half.x() + 2 * area.half.x() * i / nx,
                                                             -area.half.y() + 2 * area.half.y() * j / ny, 0.0);
-      const Eigen::Vector3d shift = q - from;
-      out.push_back(g + shift - up * up.dot(shift));
+      out.push_back(g + area.along(origin, q));
     }
   return out;
 }
@@ -186,7 +184,9 @@ ObjectPotential::ObjectPotential(const Plan3dProblem& problem, const Eigen::Isom
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> goals;  // the point's goal, the look-alike's origin
   for (const auto& D : symmetry.elements()) {
     std::vector<std::size_t> row;
-    const Eigen::Vector3d origin = (goal * D).translation();
+    // The look-alike's origin decides where the area spreads a point's goal; without an area
+    // the point's goal alone.
+    const Eigen::Vector3d origin = area ? Eigen::Vector3d((goal * D).translation()) : Eigen::Vector3d::Zero();
     for (const auto& a : points_) {
       const Eigen::Vector3d g = goal * D * a;
       std::size_t w = 0;

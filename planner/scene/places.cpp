@@ -30,6 +30,11 @@ std::optional<NamedPlace> armFrame(const Workcell& cell, const std::string& name
   return std::nullopt;
 }
 
+// Whether `offset` (from the area's centre along its sides) lies in area `place`.
+bool inArea(const NamedPlace& place, const Eigen::Vector2d& offset) {
+  return std::abs(offset.x()) <= place.half.x() + 1e-12 && std::abs(offset.y()) <= place.half.y() + 1e-12;
+}
+
 }  // namespace
 
 std::optional<Gaze> gazeAt(const Workcell& cell, const std::string& name, std::string* why) {
@@ -121,8 +126,7 @@ Eigen::Isometry3d placeFrame(const Workcell& cell, const NamedPlace& place, cons
 
 std::optional<Eigen::Isometry3d> restingPose(const MovableObject& o, const NamedPlace& place, const Eigen::Vector2d& offset,
                                              std::optional<double> yaw, const std::string& placement) {
-  if (place.kind != NamedPlace::Kind::kArea || o.placements.empty()) return std::nullopt;
-  if (std::abs(offset.x()) > place.half.x() + 1e-12 || std::abs(offset.y()) > place.half.y() + 1e-12) return std::nullopt;
+  if (place.kind != NamedPlace::Kind::kArea || o.placements.empty() || !inArea(place, offset)) return std::nullopt;
   const Placement* chosen = nullptr;
   for (const Placement& p : o.placements) {
     const bool allowed = place.placements.empty() ||
@@ -143,7 +147,7 @@ std::optional<Eigen::Isometry3d> restingPose(const MovableObject& o, const Named
 
 std::string restOn(const Workcell& cell, const NamedPlace& place, std::optional<Eigen::Vector2d> offset, TaskState& state) {
   if (place.kind != NamedPlace::Kind::kArea) return "place '" + place.name + "' is a frame, not an area of a top face";
-  if (offset && (std::abs(offset->x()) > place.half.x() + 1e-12 || std::abs(offset->y()) > place.half.y() + 1e-12))
+  if (offset && !inArea(place, *offset))
     return "the offset [" + formatNumber(offset->x(), 6) + ", " + formatNumber(offset->y(), 6) + "] lies outside place '" +
            place.name + "' (" + formatNumber(2 * place.half.x(), 6) + " x " + formatNumber(2 * place.half.y(), 6) + " m)";
   const auto X = restingPose(cell.object, place, offset.value_or(Eigen::Vector2d::Zero()), std::nullopt);

@@ -606,7 +606,7 @@ void readGoalYaw(Context& c, const YAML::Node& node, const std::string& what, Ta
     state.free_yaw.reset();  // a goal area's too
     return;
   }
-  if (what != "goal" || state.resting_on.empty() || !state.grasps.empty() || state.worn || c.cell.object.mount.mounted()) {
+  if (&state != &c.cell.goal || !c.cell.goalRests()) {
     c.r.error(y, what + " yaw: free only for a goal where the object rests on a support");
     return;
   }

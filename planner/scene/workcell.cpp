@@ -96,10 +96,13 @@ int Workcell::stateSupport(const Eigen::Isometry3d& X_WO, double tolerance) cons
   return -1;
 }
 
+bool Workcell::goalRests() const {
+  return goal.grasps.empty() && !goal.worn && !goal.resting_on.empty() && !object.mount.mounted();
+}
+
 const Symmetry& Workcell::goalSymmetry() const {
   static const Symmetry kNone;
-  const bool resting = goal.grasps.empty() && !goal.worn && !goal.resting_on.empty() && !object.mount.mounted();
-  if (!resting) return kNone;
+  if (!goalRests()) return kNone;
   return goal.free_yaw ? *goal.free_yaw : object.symmetry;
 }
 
@@ -121,12 +124,7 @@ Eigen::Vector3d GoalArea::clamp(const Eigen::Vector3d& p) const {
 Eigen::Isometry3d Workcell::nearestGoal(const Eigen::Isometry3d& reference, const Eigen::Isometry3d& X_WO,
                                         std::size_t* element) const {
   Eigen::Isometry3d G = goalSymmetry().nearest(reference, X_WO, element);
-  if (!goal.area) return G;
-  // Along the face only: the look-alike's height above it stays.
-  const Eigen::Vector3d up = goal.area->X_WA.linear().col(2);
-  const Eigen::Vector3d from = goal.area->clamp(G.translation()), to = goal.area->clamp(X_WO.translation());
-  const Eigen::Vector3d shift = to - from;
-  G.translation() += shift - up * up.dot(shift);
+  if (goal.area) G.translation() += goal.area->along(G.translation(), X_WO.translation());
   return G;
 }
 

@@ -187,6 +187,9 @@ struct GoalArea {
   Eigen::Vector2d half = Eigen::Vector2d::Zero();          ///< half extents along X_WA's x and y
   /// The point of the area (on its face) nearest p's projection onto it.
   Eigen::Vector3d clamp(const Eigen::Vector3d& p) const;
+  /// The move along the face that takes the area's point nearest `from` to its point nearest
+  /// `to` (both clamped): what a goal pose there shifts by, keeping its height.
+  Eigen::Vector3d along(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const { return clamp(to) - clamp(from); }
 };
 
 /// The initial or goal state of the task.
@@ -267,8 +270,11 @@ struct Workcell {
   /// Where the object's own search must bring it: the goal pose, or for a worn goal the start of
   /// its approach (the rest of the way is the straight approach).
   Eigen::Isometry3d searchGoal() const;
-  /// The symmetry the goal is reached up to: the object's when its goal rests on a support (not
-  /// worn, held or mounted), else none.
+  /// Whether the goal rests on a support: not worn, held or mounted (what a free yaw, a symmetry
+  /// or a goal area may loosen).
+  bool goalRests() const;
+  /// The symmetry the goal is reached up to: the object's when its goal rests on a support
+  /// (goalRests), else none.
   const Symmetry& goalSymmetry() const;
   /// Makes the resting goal's yaw free (sets goal.free_yaw); call again after changing the goal's
   /// orientation or the object.
