@@ -638,6 +638,25 @@ IkResult ArmIk::run(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& base, 
   return toResult(s, base, X_ST);
 }
 
+std::vector<Eigen::VectorXd> ArmIk::alternatives(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q) const {
+  constexpr double kSwivelStep = 15 * M_PI / 180, kSwivelReach = 90 * M_PI / 180;
+  if (q.size() != model_->nq()) planner::fail("humanik: q has ", q.size(), " values, the model ", model_->nq());
+  const Eigen::Isometry3d X_SH = chain_.shoulderPose(q).inverse() * X_BT * X_HT_.inverse();
+  const ArmAngles now = chain_.anglesOf(q);
+  const ArmSolution at = solveArm(X_SH, &now);
+  if (!at.ok()) return {};
+  std::vector<double> swivels;
+  for (double d = kSwivelStep; d <= kSwivelReach + 1e-9; d += kSwivelStep) swivels.insert(swivels.end(), {at.swivel + d, at.swivel - d});
+  std::vector<Eigen::VectorXd> out;
+  for (const std::optional<ArmAngles>& a : posturesAt(X_SH, swivels, &now)) {
+    if (!a) continue;
+    Eigen::VectorXd r = q;
+    for (int k = 0; k < 7; ++k) r[chain_.q_index[static_cast<std::size_t>(k)]] = (*a)[k];
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
 std::vector<int> ArmIk::movedJoints() const {
   std::vector<int> q(chain_.q_index.begin(), chain_.q_index.end());
   std::sort(q.begin(), q.end());
@@ -653,9 +672,23 @@ IkResult ArmIk::solve(const Eigen::Isometry3d& X_BT, int branch, const Eigen::Ve
 }
 
 IkResult ArmIk::track(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q_prev) const {
+  // rad: a tracked posture that far from q_prev in one arm joint may have left an elbow that an
+  // obstacle moved off the model's swivel (alternatives()): the nearest of its other postures
+  // continues it instead.
+  constexpr double kJump = 0.15;
   if (q_prev.size() != model_->nq())
     planner::fail("humanik: q_prev has ", q_prev.size(), " values, the model ", model_->nq());
-  return run(X_BT, q_prev, &q_prev);
+  IkResult r = run(X_BT, q_prev, &q_prev);
+  if (!r.ok()) return r;
+  const auto away = [&](const Eigen::VectorXd& q) {
+    double d = 0;
+    for (int i : chain_.q_index) d = std::max(d, std::abs(q[i] - q_prev[i]));
+    return d;
+  };
+  if (double best = away(r.q); best > kJump)
+    for (Eigen::VectorXd& q : alternatives(X_BT, r.q))
+      if (const double d = away(q); d < best) best = d, r.q = std::move(q);
+  return r;
 }
 
 std::vector<ArmAngles> ArmIk::anglesAlong(const std::vector<Eigen::VectorXd>& path) const {

@@ -105,7 +105,9 @@ class ArmIk : public planner::IkSolver {
   /// joints keeps its `rest` value.
   planner::IkResult solve(const Eigen::Isometry3d& X_BT, int branch, const Eigen::VectorXd& rest = {}) const override;
   /// Keeps the elbow on the side of the swivel circle it was on in `q_prev` and the shoulder
-  /// on the same Euler branch, so the arm moves continuously along a path.
+  /// on the same Euler branch, so the arm moves continuously along a path; where the model's
+  /// posture is more than 0.15 rad from q_prev in a joint (q_prev's elbow moved round an
+  /// obstacle), the nearest of alternatives() when that is nearer.
   planner::IkResult track(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q_prev) const override;
   std::string method() const override { return "humanik"; }
   /// The figure's chair, trunk and head following the object (posture.hpp) when the model is a
@@ -132,6 +134,10 @@ class ArmIk : public planner::IkSolver {
   /// A path of configurations with the elbows' swivel re-chosen to move smoothly for the same
   /// hand poses (swivel_path.hpp); the first and last configurations stay as they are.
   bool smoothRedundancy(std::vector<Eigen::VectorXd>& path) const override;
+  /// The elbow elsewhere on its swivel circle, `kSwivelStep` apart up to `kSwivelReach` either
+  /// way from where q has it, nearest first; only postures within every joint limit, the
+  /// shoulder on q's Euler branch.
+  std::vector<Eigen::VectorXd> alternatives(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q) const override;
   /// A free hand's path with every wrist joint that turns back made to go steadily from end to
   /// end, the palm's path and the elbow's swivel kept (wrist_path.hpp).
   bool steadyTurns(std::vector<Eigen::VectorXd>& path) const override;

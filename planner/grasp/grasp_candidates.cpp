@@ -68,10 +68,26 @@ void cylinderTop(const Shape& c, const Eigen::Isometry3d& X, int index, const Ha
   }
 }
 
+// The way the fingers point in the palm frame: across the palm from the thumb's side (the palm's
+// z cross its thumb, turned towards the pinch point, which lies out along the fingers).
+Eigen::Vector3d fingerDirection(const HandLayout& layout) {
+  const Eigen::Vector3d f = Eigen::Vector3d::UnitZ().cross(layout.thumb).normalized();
+  return layout.pinch.dot(f) >= 0 ? f : Eigen::Vector3d(-f);
+}
+
+// How far above an upright face's middle a flat palm lies (along the face's up): as low as keeps
+// the fingertips `flat_reach` out along the fingers 1 cm above the face's lower edge, and
+// 3 cm below its upper edge at most; `fingers_up` the fingers' upward slope (negative: down).
+double flatPalmHeight(double face_height, double fingers_up, const CandidateOptions& o) {
+  const double half = 0.5 * face_height;
+  const double low = -half + 0.01 - o.flat_reach * fingers_up;
+  return std::clamp(std::max(0.0, low), std::min(0.0, -half + 0.03), std::max(0.0, half - 0.03));
+}
+
 // Box `index` (frame X, edges size): the power hand on each face whose width across the fingers
 // they can wrap and whose depth they can hold, the thumb along either in-face axis where the box
-// is long enough for the hand to hold along it; the flat palm
-// on each upright face, the thumb up.
+// is long enough for the hand to hold along it; the flat palm on each upright face, the thumb
+// up and turned by each of the palm rolls about the face's normal.
 void boxGrasps(const Shape& b, const Eigen::Isometry3d& X, int index, const HandLayout& layout, const Eigen::Vector3d& up,
                const CandidateOptions& o, std::vector<GraspCandidate>& out) {
   static const char* kFace[] = {"px", "nx", "py", "ny", "pz", "nz"};
@@ -98,11 +114,21 @@ void boxGrasps(const Shape& b, const Eigen::Isometry3d& X, int index, const Hand
                              ? (axis + 1) % 3
                              : (axis + 2) % 3;
     const int across = 3 - axis - vertical;
-    const Eigen::Vector3d thumb = (X.linear().col(vertical).dot(up) >= 0 ? 1.0 : -1.0) * X.linear().col(vertical);
+    const Eigen::Vector3d thumb_up = (X.linear().col(vertical).dot(up) >= 0 ? 1.0 : -1.0) * X.linear().col(vertical);
     const std::vector<double> at = offsets(b.size[across], 1.5 * o.spacing, 0.05);
-    for (std::size_t k = 0; k < at.size(); ++k)
-      out.push_back({name + "_flat" + std::to_string(k), "flat-palm",
-                     palmPose(layout, face + at[k] * X.linear().col(across), -n, thumb), turnOf(thumb, up)});
+    for (std::size_t r = 0; r < o.palm_rolls.size(); ++r) {
+      // The thumb turned about the face's normal from straight up; only the turns that leave the
+      // fingers level or pointing down (a hand's fingers up a box's side hold nothing).
+      const Eigen::Vector3d thumb = Eigen::AngleAxisd(o.palm_rolls[r], n) * thumb_up;
+      const Eigen::Isometry3d X_centre = palmPose(layout, Eigen::Vector3d::Zero(), -n, thumb);
+      const double fingers_up = (X_centre.linear() * fingerDirection(layout)).dot(up);
+      if (fingers_up > 0.05) continue;
+      const Eigen::Vector3d height = flatPalmHeight(b.size[vertical], fingers_up, o) * thumb_up;
+      for (std::size_t k = 0; k < at.size(); ++k)
+        out.push_back({name + "_flat" + std::to_string(k) + (r == 0 ? "" : numbered("_r%d", static_cast<int>(r), 0)),
+                       "flat-palm", palmPose(layout, face + height + at[k] * X.linear().col(across), -n, thumb),
+                       turnOf(thumb, up)});
+    }
   }
 }
 

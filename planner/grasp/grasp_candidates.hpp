@@ -8,6 +8,7 @@
 // fingers wrap.
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,11 @@ struct CandidateOptions {
   double power_length = 0.05; ///< the shortest box a power grasp holds along the thumb (m): a hand's width
   double spacing = 0.04;      ///< between the heights or places on one face (m)
   int angles = 12;            ///< round a cylinder
+  /// rad: the flat palm's thumb turned from straight up about the face's normal; at +-90 deg the
+  /// fingers point down, as two hands hold a box's sides to lift it
+  /// (those that point the fingers up are left out)
+  std::vector<double> palm_rolls = {0.0, M_PI / 6, -M_PI / 6, M_PI / 3, -M_PI / 3, M_PI / 2, -M_PI / 2};
+  double flat_reach = 0.11;  ///< the flat hand's fingertips from its palm frame (m)
 };
 
 struct GraspCandidate {

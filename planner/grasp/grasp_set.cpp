@@ -16,7 +16,19 @@ void GraspSet::add(GraspAssignment g, GraspKind kind, int klass) {
   classes.push_back(klass);
 }
 
+bool PayloadRule::holdsInAir(const GraspAssignment& g) const {
+  if (grips.empty()) return true;
+  const auto grip = [&](const ManipulatorGrasp& w) -> const Grip& { return grips.at(static_cast<std::size_t>(w.location)); };
+  for (const auto& w : g.working)
+    if (grip(w).closes) return true;
+  for (std::size_t i = 0; i < g.working.size(); ++i)
+    for (std::size_t j = i + 1; j < g.working.size(); ++j)
+      if (grip(g.working[i]).press.dot(grip(g.working[j]).press) < -0.5) return true;
+  return false;
+}
+
 std::optional<GraspKind> PayloadRule::classify(const GraspAssignment& g) const {
+  if (!holdsInAir(g)) return std::nullopt;
   double total = 0.0;
   for (const auto& w : g.working) total += payload.at(static_cast<std::size_t>(w.manipulator));
   if (total >= mass * (1.0 + acceleration_ratio)) return GraspKind::Motion;

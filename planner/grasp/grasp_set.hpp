@@ -7,6 +7,7 @@
 // (docs/plan3d.md): the working manipulators' rated payloads must hold the object's weight
 // (static) and its weight times (1 + a/g) for a design acceleration a (motion).
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -46,12 +47,25 @@ struct GraspSet {
 };
 
 /// How strong each manipulator is, for classifying assignments by payload.
+/// How the hand at a grasp location holds: by closing on the object, or by pressing a flat palm
+/// against it (along `press`, the palm's normal in the object frame).
+struct Grip {
+  bool closes = true;
+  Eigen::Vector3d press = Eigen::Vector3d::UnitZ();
+};
+
 struct PayloadRule {
   std::vector<double> payload;       ///< rated payload of every manipulator (kg)
   double mass = 0.0;                 ///< the object's (kg)
   double acceleration_ratio = 0.25;  ///< a/g: motion needs payload >= mass (1 + a/g)
-  /// Motion, Static, or nothing when the working manipulators cannot even hold the object.
+  /// Per grasp location (empty: every hand closes). Flat palms alone hold the object only when
+  /// two of them press from opposite sides (palm normals more than 120 deg apart).
+  std::vector<Grip> grips;
+  /// Motion, Static, or nothing when the working manipulators cannot even hold the object (too
+  /// weak, or flat palms that do not squeeze it).
   std::optional<GraspKind> classify(const GraspAssignment& g) const;
+  /// Whether g's hands grip the object: one of them closes on it, or two flat palms squeeze it.
+  bool holdsInAir(const GraspAssignment& g) const;
 };
 
 /// Expands `klass` into `set`: every choice of `working` of its manipulators (in order), every

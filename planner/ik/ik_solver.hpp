@@ -99,6 +99,16 @@ class IkSolver {
     return false;
   }
 
+  /// Other solutions for the same frame pose that the solver's redundancy allows, beside `q` (a
+  /// solution for X_BT, every other joint as it is there): a human arm's elbow moved round its
+  /// swivel circle, nearest first. The planners try them where q collides, so that an elbow
+  /// clears what the arm's own rule would put it through. The default has none (a six-joint
+  /// arm's other solutions are its branches).
+  virtual std::vector<Eigen::VectorXd> alternatives(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q) const {
+    (void)X_BT, (void)q;
+    return {};
+  }
+
   /// The frame's hand closed all the way in the shape a grasp location's `hand` names ("power",
   /// "pinch", "two-finger", "flat-palm"): q with its finger joints so set, the rest as they are.
   /// Where a finger meets the object first is the caller's to find (hand_closing.hpp). Nothing

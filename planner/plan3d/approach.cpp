@@ -10,31 +10,47 @@ namespace {
 constexpr double kRetreatJump = 0.5;  // rad: a retreat farther than this in joint space is refused
 }  // namespace
 
-// Where the hand backs off a grasp to: along the grasp frame's -z by the approach distance, or
-// by half of it where the arm cannot reach that far (at the edge of its workspace).
-std::optional<Eigen::VectorXd> Approaches::retreat(int m, const Eigen::VectorXd& q) {
+// Where the hand backs off a grasp to, best first: along the grasp frame's -z by the approach
+// distance, or by half of it where the arm cannot reach that far (at the edge of its workspace);
+// failing that, straight up off the object, or level towards the arm's base. Each with the arm as
+// its IK tracks it there, then its other postures (a person's elbow moved round), nearest first.
+std::vector<Eigen::VectorXd> Approaches::retreats(int m, const Eigen::VectorXd& q) const {
   const Manipulator& man = s_.problem.cell->manipulator(m);
   const WorkcellArm& a = s_.problem.cell->arms[static_cast<std::size_t>(man.arm)];
   const Eigen::Isometry3d X_BE = linkPose(*a.model, s_.kin[static_cast<std::size_t>(man.arm)], q, man.link);
   const double d = s_.problem.settings.approach;
-  // Back along the grasp frame's -z, by the whole approach or half of it; failing that (an arm at
-  // the edge of its reach), straight up off the object, or level towards the arm's base.
   const Eigen::Vector3d up_B = a.X_WB.linear().transpose() * Eigen::Vector3d::UnitZ();
   Eigen::Vector3d home_B = -X_BE.translation();
   home_B -= home_B.dot(up_B) * up_B;
   if (home_B.norm() > 1e-9) home_B.normalize();
   const Eigen::Vector3d moves[] = {-d * X_BE.linear().col(2), -0.5 * d * X_BE.linear().col(2), d * up_B, d * home_B,
                                    0.5 * d * (up_B + home_B)};
+  const auto away = [&](const Eigen::VectorXd& x) { return (x - q).cwiseAbs().maxCoeff(); };
+  std::vector<Eigen::VectorXd> out;
   for (const Eigen::Vector3d& move : moves) {
     Eigen::Isometry3d target = X_BE;
     target.translation() += move;
     const IkResult r = man.ik->track(target, q);
-    if (!r.ok() || (r.q - q).cwiseAbs().maxCoeff() > kRetreatJump) continue;
-    Eigen::VectorXd out = q;
-    copyJoints(man.joints, r.q, out);
-    return out;
+    if (!r.ok()) continue;
+    Eigen::VectorXd first = q;
+    copyJoints(man.joints, r.q, first);
+    std::vector<Eigen::VectorXd> postures = man.ik->alternatives(target, first);
+    std::stable_sort(postures.begin(), postures.end(),
+                     [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y) { return away(x) < away(y); });
+    postures.insert(postures.begin(), std::move(first));
+    for (Eigen::VectorXd& p : postures)
+      if (away(p) <= kRetreatJump) out.push_back(std::move(p));
   }
-  return std::nullopt;
+  return out;
+}
+
+// Whether the hands' straight motion a -> b (joint space) is free, at the fine step.
+bool Approaches::straightFree(const SystemConfig& a, const SystemConfig& b, const std::vector<int>& hands) {
+  if (hands.empty()) return true;
+  const TransitTask t = transitTaskBetween(*s_.problem.cell, a, b);
+  if (t.moving.empty()) return true;
+  s_.transit.bind(t, hands);
+  return s_.transit.motionFree(s_.transit.stacked(a.arms), s_.transit.stacked(b.arms), TransitPlanner::kFineStep);
 }
 
 // The fingers of the figures' hands among `hands` straightened (to zero, or their nearest
@@ -54,13 +70,21 @@ bool Approaches::openFingers(const std::vector<int>& hands, SystemConfig& q) con
   return any;
 }
 
-// Every hand of `hands` backed off its grasp in q (retreat()); false when one cannot.
+// Every hand of `hands` backed off its grasp in q, each to the first of its retreats() that it
+// moves to straight without a collision; false when a hand has none.
 bool Approaches::backOff(const std::vector<int>& hands, SystemConfig& q) {
   for (int m : hands) {
-    auto& arm = q.arms[static_cast<std::size_t>(s_.problem.cell->manipulator(m).arm)];
-    auto r = retreat(m, arm);
-    if (!r) return false;
-    arm = *r;
+    const auto a = static_cast<std::size_t>(s_.problem.cell->manipulator(m).arm);
+    bool done = false;
+    for (Eigen::VectorXd& r : retreats(m, q.arms[a])) {
+      SystemConfig to = q;
+      to.arms[a] = std::move(r);
+      if (!straightFree(q, to, {m})) continue;
+      q = std::move(to);
+      done = true;
+      break;
+    }
+    if (!done) return false;
   }
   return true;
 }
@@ -73,12 +97,8 @@ std::optional<Approaches::Way> Approaches::connect(const SystemConfig& from, con
   SystemConfig from_pre = from, to_pre = to;
   if (!backOff(releasing, from_pre)) return s_.failure = "no retreat from a grasp", std::nullopt;
   if (!backOff(grasping, to_pre)) return s_.failure = "no approach to a grasp", std::nullopt;
-  auto straight = [&](const SystemConfig& a, const SystemConfig& b, const std::vector<int>& hands) {
-    if (hands.empty()) return true;
-    const TransitTask t = transitTaskBetween(*s_.problem.cell, a, b);
-    if (t.moving.empty()) return true;
-    s_.transit.bind(t, hands);
-    return s_.transit.motionFree(s_.transit.stacked(a.arms), s_.transit.stacked(b.arms), TransitPlanner::kFineStep);
+  const auto straight = [&](const SystemConfig& a, const SystemConfig& b, const std::vector<int>& hands) {
+    return straightFree(a, b, hands);
   };
   // A person's hand opens as it lets go and comes in open to take hold, where the fingers have
   // room to (else they keep their shape).

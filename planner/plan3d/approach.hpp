@@ -24,7 +24,8 @@ class Approaches {
                              const std::vector<int>& grasping);
 
  private:
-  std::optional<Eigen::VectorXd> retreat(int manipulator, const Eigen::VectorXd& q);
+  std::vector<Eigen::VectorXd> retreats(int manipulator, const Eigen::VectorXd& q) const;
+  bool straightFree(const SystemConfig& a, const SystemConfig& b, const std::vector<int>& hands);
   bool backOff(const std::vector<int>& hands, SystemConfig& q);
   bool openFingers(const std::vector<int>& hands, SystemConfig& q) const;
 

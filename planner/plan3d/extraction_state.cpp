@@ -67,8 +67,12 @@ std::optional<SystemConfig> ExtractionState::configOf(const GraspAssignment& g, 
     }
     copyJoints(man.joints, r.q, q.arms[a]);
   }
-  for (int a : moved)
-    if (!eval.armFree(a, q.arms[static_cast<std::size_t>(a)], X_WO, g)) return std::nullopt;
+  for (int a : moved) {
+    Eigen::VectorXd& arm = q.arms[static_cast<std::size_t>(a)];
+    const std::optional<Eigen::VectorXd> free = eval.freeArm(a, arm, X_WO, g, near ? &near->arms[static_cast<std::size_t>(a)] : nullptr);
+    if (!free) return std::nullopt;
+    arm = *free;
+  }
   return q;
 }
 

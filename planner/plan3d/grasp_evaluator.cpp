@@ -124,12 +124,46 @@ const ArmState& GraspEvaluator::arm(ObjectCheck& at, int a, const GraspAssignmen
       copyJoints(cell.manipulator(m).joints, r.q, s.q);
       any = true;
     }
-  if (any)
-    checker_.armPoses(a, s.q, s.poses);
-  else
+  if (!any) {
     s.poses = home_poses_[static_cast<std::size_t>(a)];
-  s.ok = checker_.armFree(a, s.poses, &at.X_WO, handsOf(a, g));
+    s.ok = checker_.armFree(a, s.poses, &at.X_WO, handsOf(a, g));
+  } else if (std::optional<Eigen::VectorXd> q = freeArm(a, s.q, at.X_WO, g, near, &s.poses)) {
+    s.q = std::move(*q);
+    s.ok = true;
+  }
   return s;
+}
+
+std::optional<Eigen::VectorXd> GraspEvaluator::freeArm(int a, const Eigen::VectorXd& q, const Eigen::Isometry3d& X_WO,
+                                                      const GraspAssignment& g, const Eigen::VectorXd* near,
+                                                      LinkPoses* poses) {
+  LinkPoses own;
+  LinkPoses& p = poses ? *poses : own;
+  checker_.armPoses(a, q, p);
+  if (checker_.armFree(a, p, &X_WO, handsOf(a, g))) return q;
+  const Workcell& cell = *problem_.cell;
+  // Each working hand's other postures (a person's elbow moved round), the one nearest the
+  // neighbouring configuration's first, the other hands as they are.
+  for (int m : cell.arms[static_cast<std::size_t>(a)].manipulators) {
+    const ManipulatorGrasp* w = g.of(m);
+    if (!w) continue;
+    const Manipulator& man = cell.manipulator(m);
+    std::vector<Eigen::VectorXd> others = man.ik->alternatives(cell.graspTarget(m, w->location, X_WO), q);
+    if (near) {
+      const auto away = [&](const Eigen::VectorXd& x) {
+        double d = 0;
+        for (int j : man.joints) d += std::abs(x[j] - (*near)[j]);
+        return d;
+      };
+      std::stable_sort(others.begin(), others.end(),
+                       [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y) { return away(x) < away(y); });
+    }
+    for (const Eigen::VectorXd& alt : others) {
+      checker_.armPoses(a, alt, p);
+      if (checker_.armFree(a, p, &X_WO, handsOf(a, g))) return alt;
+    }
+  }
+  return std::nullopt;
 }
 
 const Eigen::VectorXd& GraspEvaluator::posedHome(ObjectCheck& at, int a) const {

@@ -73,6 +73,14 @@ class GraspEvaluator {
   /// Arm `arm` with g's manipulators of that arm at their grasps (the others at home), checked
   /// against the obstacles, itself and the object; `near` as for ik().
   const ArmState& arm(ObjectCheck& at, int arm, const GraspAssignment& g, const Eigen::VectorXd* near = nullptr);
+  /// Arm a at q (g's hands of it at their grasps, the object at X_WO) when that is free of the
+  /// obstacles, itself and the object; else the first free posture of a working hand's other
+  /// ones (IkSolver::alternatives: a person's elbow moved round), the nearest to `near` (an
+  /// arm's joints) first; nothing when none is free. `poses`, when given, gets the link poses
+  /// of the posture returned.
+  std::optional<Eigen::VectorXd> freeArm(int a, const Eigen::VectorXd& q, const Eigen::Isometry3d& X_WO,
+                                         const GraspAssignment& g, const Eigen::VectorXd* near = nullptr,
+                                         LinkPoses* poses = nullptr);
 
   /// The largest joint change between the arms of assignments a and b at `at` (both holding).
   double armChange(ObjectCheck& at, const GraspAssignment& a, const GraspAssignment& b);
@@ -90,6 +98,7 @@ class GraspEvaluator {
   int supportAt(const Eigen::Isometry3d& X_WO) const;
 
  private:
+
   int key(const ManipulatorGrasp& w) const { return (w.manipulator * locations_ + w.location) * branches_ + w.branch; }
   std::uint32_t stateKey(int arm, const GraspAssignment& g) const;
   /// Bit a set when arm a has a working manipulator in g.

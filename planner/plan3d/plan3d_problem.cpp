@@ -230,6 +230,9 @@ void expandGraspClasses(Plan3dProblem& problem) {
     if (problem.grasps.classes[g] < 0) written.add(problem.grasps.assignments[g], problem.grasps.kinds[g], -1);
   problem.grasps = std::move(written);
   problem.too_weak = 0;
+  problem.payload.grips.clear();
+  for (const GraspLocation& l : problem.cell->object.grasps)
+    problem.payload.grips.push_back({l.hand != "flat-palm", l.X_OG.linear().col(2)});
   for (std::size_t i = 0; i < problem.classes.size(); ++i) {
     try {
       expandGraspClass(problem, i);

@@ -171,6 +171,45 @@ TEST(ArmIk, RoundTripWithinLimitsForBothArmsAndFigures) {
   }
 }
 
+// The arm's redundancy offered to the planners: every alternative puts the hand exactly where
+// the solution does (forward kinematics), inside the limits, with only the arm's joints changed,
+// its elbow elsewhere on the circle; the nearest first.
+TEST(ArmIk, AlternativesReachTheSamePoseWithTheElbowMoved) {
+  planner::Rng rng(testutil::seed(23));
+  const auto model = figure();
+  planner::KinematicData data(*model);
+  for (const Side side : {Side::Right, Side::Left}) {
+    const ArmIk ik(model, std::string(toString(side)) + "_palm");
+    int with_alternatives = 0;
+    for (int t = 0; t < testutil::cases(200); ++t) {
+      const Eigen::VectorXd q_true = randomPosture(*model, ik.chain(), rng);
+      const Eigen::Isometry3d target = planner::linkPose(*model, data, q_true, ik.frame());
+      const planner::IkResult r = ik.solve(target, 0, q_true);
+      if (!r.ok()) continue;
+      const std::vector<Eigen::VectorXd> others = ik.alternatives(target, r.q);
+      with_alternatives += others.empty() ? 0 : 1;
+      const Eigen::Vector3d elbow = ik.chain().elbow(ik.chain().anglesOf(r.q));
+      double last = 0;
+      for (std::size_t k = 0; k < others.size(); ++k) {
+        const Eigen::VectorXd& q = others[k];
+        EXPECT_TRUE(model->withinLimits(q, 1e-9)) << t << "/" << k;
+        EXPECT_LT(poseDistance(planner::linkPose(*model, data, q, ik.frame()), target), 1e-9) << t << "/" << k;
+        for (int i = 0; i < model->nq(); ++i)
+          if (std::find(ik.chain().q_index.begin(), ik.chain().q_index.end(), i) == ik.chain().q_index.end()) {
+            EXPECT_EQ(q[i], r.q[i]);
+          }
+        const double moved = (ik.chain().elbow(ik.chain().anglesOf(q)) - elbow).norm();
+        // Moved round its circle (15 deg steps; the circle is small where the arm is nearly
+        // straight), the nearest first: the chord grows with the turn either way.
+        EXPECT_GT(moved, 1e-6) << t << "/" << k;
+        EXPECT_GE(moved, last - 1e-9) << t << "/" << k;
+        last = std::max(last, moved);
+      }
+    }
+    EXPECT_GT(with_alternatives, testutil::cases(200) / 2) << toString(side);
+  }
+}
+
 TEST(ArmIk, SwivelIsTheSensorimotorModelsUnlessALimitIsActive) {
   const auto model = figure();
   planner::KinematicData data(*model);

@@ -66,6 +66,23 @@ TEST(GraspSet, PayloadRuleSaysStaticMotionOrTooWeak) {
   EXPECT_EQ(rule.classify(two), GraspKind::Motion);        // 5 >= 3.75
 }
 
+// Flat palms hold nothing in the air alone: two of them must press from opposite sides; a hand
+// that closes holds with any other.
+TEST(GraspSet, FlatPalmsHoldOnlyWhenTheySqueeze) {
+  PayloadRule rule;
+  rule.payload = {2.5, 2.5};
+  rule.mass = 1.0;
+  rule.grips = {{false, Eigen::Vector3d::UnitX()}, {false, -Eigen::Vector3d::UnitX()}, {false, Eigen::Vector3d::UnitY()},
+                {true, Eigen::Vector3d::UnitZ()}};
+  const GraspAssignment alone{{{0, 0, 0}}}, squeeze{{{0, 0, 0}, {1, 1, 0}}}, adjacent{{{0, 0, 0}, {1, 2, 0}}},
+      closing{{{0, 3, 0}}}, with_closing{{{0, 2, 0}, {1, 3, 0}}};
+  EXPECT_FALSE(rule.classify(alone).has_value());
+  EXPECT_EQ(rule.classify(squeeze), GraspKind::Motion);
+  EXPECT_FALSE(rule.classify(adjacent).has_value());
+  EXPECT_EQ(rule.classify(closing), GraspKind::Motion);
+  EXPECT_EQ(rule.classify(with_closing), GraspKind::Motion);
+}
+
 TEST(Plan3dScene, ErrorsNameTheFileLineAndValue) {
   EXPECT_NE(plan3dError(withPlan3d("puma_handover", "plan3d:\n  payload: {lefty: 2}\n")).find("test.yaml:"),
             std::string::npos);

@@ -1,0 +1,196 @@
+#!/usr/bin/env python3
+"""Families of generated scenes for the planner's generality study (docs/benchmarks.md,
+"Generated variants"): the seated person and table of the shipped scenes with a props-library
+object whose start and goal are drawn at random on the table within the person's reach, its yaw
+at random, and 0 to 3 random obstacles (books lying and standing, cups, boxes) on the table, some
+of them between the start and the goal. Nothing is hand-picked: variant K of a family is a pure
+function of (family, seed, K).
+
+    scripts/make_variants.py OUT_DIR [-n PER_FAMILY] [--seed S] [--family NAME ...]
+
+Families:
+  one_hand   the mug, the parcel or the book (standing), moved with one hand (grasps generated)
+  two_hands  the closed box (30 x 20 x 15 cm), too wide for one hand: carried with two
+
+Writes OUT_DIR/NAME.yaml for each variant and OUT_DIR/variants.tsv listing them (name, family,
+object, obstacles, how many stand between start and goal, start and goal). Scene files name the
+figure by its path relative to OUT_DIR, in this source tree.
+"""
+import argparse
+import math
+import os
+import random
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ASSETS = os.path.normpath(os.path.join(HERE, "..", "assets"))
+TEMPLATE = os.path.join(HERE, "..", "tests", "data", "scenes", "human_mug.yaml")
+
+TABLE_TOP = 0.72
+TABLE = {"x": (0.38, 1.18), "y": (-0.60, 0.60)}
+
+# What each family moves: the prop, its footprint radius (m), where its start and goal are drawn
+# (x range, |y| bound: within the seated person's reach) and the plan3d workspace's height.
+OBJECTS = {
+    "one_hand": [
+        {"prop": "mug", "radius": 0.06, "x": (0.42, 0.66), "y": 0.42},
+        {"prop": "parcel", "radius": 0.06, "x": (0.42, 0.66), "y": 0.42},
+        # standing on its tail edge (a lying book offers a hand no grip: no span grasp yet)
+        {"prop": "book", "radius": 0.09, "x": (0.45, 0.64), "y": 0.40, "pitch": 90, "z": 0.12},
+    ],
+    "two_hands": [
+        {"prop": "box", "radius": 0.18, "x": (0.50, 0.64), "y": 0.25},
+    ],
+}
+
+# Obstacles: box size (x, y, z) or a cylinder (radius, height), as they stand on the table.
+OBSTACLES = [
+    {"kind": "book lying", "box": (0.24, 0.17, 0.03), "color": (0.55, 0.12, 0.10)},
+    {"kind": "book standing", "box": (0.03, 0.17, 0.24), "color": (0.16, 0.30, 0.50)},
+    {"kind": "cup", "cylinder": (0.04, 0.10), "color": (0.90, 0.88, 0.80)},
+    {"kind": "box", "box": (0.16, 0.12, 0.10), "color": (0.62, 0.50, 0.32)},
+    {"kind": "tall box", "box": (0.08, 0.08, 0.20), "color": (0.40, 0.55, 0.35)},
+]
+
+
+def footprint(obs):
+    if "cylinder" in obs:
+        return obs["cylinder"][0]
+    return 0.5 * math.hypot(obs["box"][0], obs["box"][1])
+
+
+def person_block(out):
+    """The person (arms section) of the template scene, its figure named relative to `out`."""
+    text = open(TEMPLATE).read()
+    start, end = text.index("arms:\n"), text.index("\nobject:\n")
+    return text[start:end].replace("../../../assets", os.path.relpath(ASSETS, os.path.abspath(out))) + "\n"
+
+
+def draw_pose(rng, spec):
+    x = rng.uniform(*spec["x"])
+    y = rng.uniform(-spec["y"], spec["y"])
+    return x, y, rng.uniform(-180, 180)
+
+
+def clear_of(x, y, r, taken, margin=0.03):
+    return all(math.hypot(x - a, y - b) > r + rb + margin for a, b, rb in taken)
+
+
+def on_table(x, y, r):
+    return TABLE["x"][0] + r < x < TABLE["x"][1] - r and TABLE["y"][0] + r < y < TABLE["y"][1] - r
+
+
+def draw_obstacles(rng, start, goal, spec, count):
+    """Obstacles clear of the object's start and goal and of each other; the first of them, on
+    half of the variants, stands across the line from start to goal."""
+    taken = [(start[0], start[1], spec["radius"]), (goal[0], goal[1], spec["radius"])]
+    out, between = [], 0
+    for i in range(count):
+        obs = rng.choice(OBSTACLES)
+        r = footprint(obs)
+        across = i == 0 and rng.random() < 0.5
+        for _ in range(200):
+            if across:
+                t = rng.uniform(0.4, 0.6)
+                x = start[0] + t * (goal[0] - start[0]) + rng.uniform(-0.02, 0.02)
+                y = start[1] + t * (goal[1] - start[1]) + rng.uniform(-0.02, 0.02)
+                line = math.degrees(math.atan2(goal[1] - start[1], goal[0] - start[0]))
+                yaw = line + rng.uniform(-20, 20)  # its wide side across the way (boxes' x across)
+            else:
+                x, y, yaw = rng.uniform(0.42, 1.05), rng.uniform(-0.5, 0.5), rng.uniform(-180, 180)
+            if on_table(x, y, r) and clear_of(x, y, r, taken):
+                taken.append((x, y, r))
+                out.append((obs, x, y, yaw))
+                between += across
+                break
+    return out, between
+
+
+def obstacle_yaml(obs, x, y, yaw, k):
+    c = "[%.2f, %.2f, %.2f]" % obs["color"]
+    if "cylinder" in obs:
+        r, h = obs["cylinder"]
+        shape = "{cylinder: {radius: %.3f, length: %.3f}, xyz: [%.3f, %.3f, %.4f], color: %s}" % (
+            r, h, x, y, TABLE_TOP + h / 2, c)
+    else:
+        sx, sy, sz = obs["box"]
+        shape = "{box: [%.3f, %.3f, %.3f], xyz: [%.3f, %.3f, %.4f], rpy: [0, 0, %.1f], color: %s}" % (
+            sx, sy, sz, x, y, TABLE_TOP + sz / 2, yaw, c)
+    return "  - name: obstacle%d   # %s\n    shapes:\n      - %s\n" % (k, obs["kind"], shape)
+
+
+TABLE_YAML = """  - name: table
+    shapes:
+      - {box: [0.80, 1.20, 0.04], xyz: [0.78, 0, 0.70], color: [0.55, 0.40, 0.27]}
+      - {box: [0.05, 0.05, 0.68], xyz: [0.43, 0.55, 0.34], color: [0.35, 0.27, 0.20]}
+      - {box: [0.05, 0.05, 0.68], xyz: [0.43, -0.55, 0.34], color: [0.35, 0.27, 0.20]}
+      - {box: [0.05, 0.05, 0.68], xyz: [1.13, 0.55, 0.34], color: [0.35, 0.27, 0.20]}
+      - {box: [0.05, 0.05, 0.68], xyz: [1.13, -0.55, 0.34], color: [0.35, 0.27, 0.20]}
+  - name: floor
+    shapes:
+      - {box: [4, 4, 0.02], xyz: [0.5, 0, -0.011], color: [0.78, 0.76, 0.72]}
+"""
+
+
+def scene_yaml(name, family, spec, start, goal, obstacles, person):
+    lines = [
+        "# Generated by scripts/make_variants.py (family %s): %s moved on the table, %d obstacles.\n"
+        % (family, spec["prop"], len(obstacles)),
+        "name: %s\n\n" % name,
+        person,
+        "object:\n  prop: %s\n\n" % spec["prop"],
+        "obstacles:\n",
+        TABLE_YAML,
+    ]
+    lines += [obstacle_yaml(o, x, y, yaw, k) for k, (o, x, y, yaw) in enumerate(obstacles)]
+    lines += [
+        "\ninitial:\n  object: {xyz: [%.3f, %.3f, %.3f], rpy: [0, %g, %.1f]}\n  resting_on: table\n"
+        % (start[0], start[1], TABLE_TOP + spec.get("z", 0), spec.get("pitch", 0), start[2]),
+        "\ngoal:\n  object: {xyz: [%.3f, %.3f, %.3f], rpy: [0, %g, %.1f]}\n  resting_on: table\n"
+        % (goal[0], goal[1], TABLE_TOP + spec.get("z", 0), spec.get("pitch", 0), goal[2]),
+        "\nplan3d:\n  workspace: {min: [0.3, -0.55, %.2f], max: [1.1, 0.55, 1.2]}\n" % (TABLE_TOP - 0.01),
+        "  payload: {person.right: 2.5, person.left: 2.5}\n  approach: 0.07\n",
+        "\nview:\n  eye: [1.6, -1.4, 1.5]\n  target: [0.55, 0.0, 0.85]\n",
+        '  caption: "%s: the %s across the table"\n' % (name, spec["prop"]),
+    ]
+    return "".join(lines)
+
+
+def variant(family, seed, k, person):
+    """Variant K of a family: its name, scene text and manifest row."""
+    rng = random.Random("%s/%d/%d" % (family, seed, k))
+    spec = rng.choice(OBJECTS[family])
+    start = draw_pose(rng, spec)
+    goal = draw_pose(rng, spec)
+    while math.hypot(goal[0] - start[0], goal[1] - start[1]) < 0.15:
+        goal = draw_pose(rng, spec)
+    obstacles, between = draw_obstacles(rng, start, goal, spec, rng.randint(0, 3))
+    name = "%s_s%d_%03d" % (family, seed, k)
+    row = [name, family, spec["prop"], str(len(obstacles)), str(between),
+           "%.3f %.3f %.1f" % start, "%.3f %.3f %.1f" % goal]
+    return name, scene_yaml(name, family, spec, start, goal, obstacles, person), row
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("out")
+    ap.add_argument("-n", type=int, default=50, help="variants per family (default 50)")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--family", action="append", choices=sorted(OBJECTS), help="(repeatable; default all)")
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    person = person_block(a.out)
+    rows = []
+    for family in a.family or sorted(OBJECTS):
+        for k in range(a.n):
+            name, text, row = variant(family, a.seed, k, person)
+            with open(os.path.join(a.out, name + ".yaml"), "w") as f:
+                f.write(text)
+            rows.append(row)
+    with open(os.path.join(a.out, "variants.tsv"), "w") as f:
+        f.write("name\tfamily\tobject\tobstacles\tbetween\tstart\tgoal\n")
+        f.writelines("\t".join(r) + "\n" for r in rows)
+    print("%d variants in %s" % (len(rows), a.out))
+
+
+if __name__ == "__main__":
+    main()
