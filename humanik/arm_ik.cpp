@@ -672,23 +672,9 @@ IkResult ArmIk::solve(const Eigen::Isometry3d& X_BT, int branch, const Eigen::Ve
 }
 
 IkResult ArmIk::track(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q_prev) const {
-  // rad: a tracked posture that far from q_prev in one arm joint may have left an elbow that an
-  // obstacle moved off the model's swivel (alternatives()): the nearest of its other postures
-  // continues it instead.
-  constexpr double kJump = 0.15;
   if (q_prev.size() != model_->nq())
     planner::fail("humanik: q_prev has ", q_prev.size(), " values, the model ", model_->nq());
-  IkResult r = run(X_BT, q_prev, &q_prev);
-  if (!r.ok()) return r;
-  const auto away = [&](const Eigen::VectorXd& q) {
-    double d = 0;
-    for (int i : chain_.q_index) d = std::max(d, std::abs(q[i] - q_prev[i]));
-    return d;
-  };
-  if (double best = away(r.q); best > kJump)
-    for (Eigen::VectorXd& q : alternatives(X_BT, r.q))
-      if (const double d = away(q); d < best) best = d, r.q = std::move(q);
-  return r;
+  return run(X_BT, q_prev, &q_prev);
 }
 
 std::vector<ArmAngles> ArmIk::anglesAlong(const std::vector<Eigen::VectorXd>& path) const {

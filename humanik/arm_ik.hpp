@@ -105,9 +105,7 @@ class ArmIk : public planner::IkSolver {
   /// joints keeps its `rest` value.
   planner::IkResult solve(const Eigen::Isometry3d& X_BT, int branch, const Eigen::VectorXd& rest = {}) const override;
   /// Keeps the elbow on the side of the swivel circle it was on in `q_prev` and the shoulder
-  /// on the same Euler branch, so the arm moves continuously along a path; where the model's
-  /// posture is more than 0.15 rad from q_prev in a joint (q_prev's elbow moved round an
-  /// obstacle), the nearest of alternatives() when that is nearer.
+  /// on the same Euler branch, so the arm moves continuously along a path.
   planner::IkResult track(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q_prev) const override;
   std::string method() const override { return "humanik"; }
   /// The figure's chair, trunk and head following the object (posture.hpp) when the model is a

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planner/core/format.hpp"
 #include "planner/plan3d/human_motion.hpp"
 #include "planner/plan3d/redundancy.hpp"
 #include "planner/search/shortcut.hpp"
@@ -129,9 +130,17 @@ std::optional<std::vector<SystemConfig>> Transfers::transfer(int g, std::size_t 
       const SystemConfig prev = out.back();
       auto q = s_.configOf(g, objectBetween(poses[i - 1], poses[i], static_cast<double>(k) / n), prev, &prev);
       if (!q) return s_.failure = "IK fails along a transfer path", std::nullopt;
-      for (std::size_t m = 0; m < q->arms.size(); ++m)
-        if ((q->arms[m] - prev.arms[m]).cwiseAbs().maxCoeff() > s_.problem.settings.arm_step)
-          return s_.failure = "an arm jumps along a transfer path", std::nullopt;
+      for (std::size_t m = 0; m < q->arms.size(); ++m) {
+        Eigen::Index j = 0;
+        const double jump = (q->arms[m] - prev.arms[m]).cwiseAbs().maxCoeff(&j);
+        if (jump > s_.problem.settings.arm_step) {
+          const WorkcellArm& arm = s_.problem.cell->arms[m];
+          return s_.failure = "an arm jumps along a transfer path (" + arm.name + "'s " +
+                              arm.model->jointOfQ(static_cast<int>(j)).name + " by " +
+                              formatNumber(jump * 180 / M_PI, 3) + " deg in one step)",
+                 std::nullopt;
+        }
+      }
       out.push_back(std::move(*q));
     }
   }
