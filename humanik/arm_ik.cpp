@@ -657,6 +657,10 @@ std::vector<Eigen::VectorXd> ArmIk::alternatives(const Eigen::Isometry3d& X_BT, 
   return out;
 }
 
+std::optional<std::pair<Eigen::Vector3d, double>> ArmIk::easyReach(const Eigen::VectorXd& q) const {
+  return std::make_pair(Eigen::Vector3d(chain_.shoulderPose(q).translation()), chain_.upper_arm + chain_.forearm + 0.1);
+}
+
 std::vector<int> ArmIk::movedJoints() const {
   std::vector<int> q(chain_.q_index.begin(), chain_.q_index.end());
   std::sort(q.begin(), q.end());

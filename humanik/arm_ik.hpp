@@ -136,6 +136,8 @@ class ArmIk : public planner::IkSolver {
   /// way from where q has it, nearest first; only postures within every joint limit, the
   /// shoulder on q's Euler branch.
   std::vector<Eigen::VectorXd> alternatives(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q) const override;
+  /// The shoulder's centre at q, and the upper arm, forearm and a hand's length (0.1 m).
+  std::optional<std::pair<Eigen::Vector3d, double>> easyReach(const Eigen::VectorXd& q) const override;
   /// A free hand's path with every wrist joint that turns back made to go steadily from end to
   /// end, the palm's path and the elbow's swivel kept (wrist_path.hpp).
   bool steadyTurns(std::vector<Eigen::VectorXd>& path) const override;

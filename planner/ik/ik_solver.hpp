@@ -109,6 +109,15 @@ class IkSolver {
     return {};
   }
 
+  /// Where the frame reaches without effort from configuration q: a centre in the model's root
+  /// frame and a radius (a person's shoulder and the arm's length with the hand; the object's
+  /// potential makes the way outside it dearer). Nothing (the default) where the whole
+  /// workspace is as easy (a robot).
+  virtual std::optional<std::pair<Eigen::Vector3d, double>> easyReach(const Eigen::VectorXd& q) const {
+    (void)q;
+    return std::nullopt;
+  }
+
   /// The frame's hand closed all the way in the shape a grasp location's `hand` names ("power",
   /// "pinch", "two-finger", "flat-palm"): q with its finger joints so set, the rest as they are.
   /// Where a finger meets the object first is the caller's to find (hand_closing.hpp). Nothing

@@ -44,6 +44,13 @@ ArmReach armReach(const WorkcellArm& arm, int link) {
   return reach;
 }
 
+ArmReach armReach(const WorkcellArm& arm, const Manipulator& m) {
+  ArmReach out = armReach(arm, m.link);
+  if (m.ik)
+    if (auto easy = m.ik->easyReach(arm.home)) out.easy = std::make_pair(Eigen::Vector3d(arm.X_WB * easy->first), easy->second);
+  return out;
+}
+
 int Plan3dProblem::slider(int a, int b) const {
   const GraspAssignment& A = grasps.assignments[static_cast<std::size_t>(a)];
   const GraspAssignment& B = grasps.assignments[static_cast<std::size_t>(b)];
@@ -174,7 +181,7 @@ Plan3dProblem plan3dProblemOver(std::shared_ptr<const Workcell> cell) {
   Plan3dProblem p;
   p.cell = std::move(cell);
   for (const auto& m : p.cell->manipulators)
-    p.reaches.push_back(armReach(p.cell->arms[static_cast<std::size_t>(m.arm)], m.link));
+    p.reaches.push_back(armReach(p.cell->arms[static_cast<std::size_t>(m.arm)], m));
   p.settings.workspace = reachBox(p.reaches);
   p.settings.control_points = defaultControlPoints(p.cell->object);
   p.payload.payload.assign(p.cell->manipulators.size(), std::numeric_limits<double>::infinity());

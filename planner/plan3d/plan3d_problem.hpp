@@ -19,8 +19,16 @@ namespace planner::plan3d {
 struct ArmReach {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   double radius = 0.0;
+  /// Where it reaches without effort (IkSolver::easyReach at home, world frame): the potential's
+  /// regions count this sphere instead where there is one.
+  std::optional<std::pair<Eigen::Vector3d, double>> easy;
+  /// The sphere the potential's regions count.
+  const Eigen::Vector3d& regionCentre() const { return easy ? easy->first : centre; }
+  double regionRadius() const { return easy ? easy->second : radius; }
 };
 ArmReach armReach(const WorkcellArm& arm, int link);
+/// The same for a manipulator, with its easy reach.
+ArmReach armReach(const WorkcellArm& arm, const Manipulator& m);
 
 struct Plan3dSettings {
   Eigen::AlignedBox3d workspace;  ///< where the object's reference point may go (m)

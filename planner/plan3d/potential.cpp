@@ -45,7 +45,7 @@ WorkspaceBitmap::WorkspaceBitmap(const Plan3dProblem& problem, const Eigen::Alig
       for (int i = 0; i < n_[0]; ++i) {
         const Eigen::Vector3d x = centre(i, j, k);
         int count = 0;
-        for (const auto& r : reach) count += (x - r.centre).norm() <= r.radius ? 1 : 0;
+        for (const auto& r : reach) count += (x - r.regionCentre()).norm() <= r.regionRadius() ? 1 : 0;
         reach_[index(i, j, k)] = static_cast<std::uint8_t>(count);
       }
   const double grow = problem.settings.grow >= 0 ? problem.settings.grow : 0.5 * smallestWidth(problem.cell->object);
