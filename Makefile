@@ -13,7 +13,7 @@ DEB_PACKAGES := g++ cmake make pkg-config \
   libosmesa6-dev libavcodec-dev libavformat-dev libavutil-dev libfreetype-dev libpng-dev libjpeg-dev fonts-dejavu-core \
   ffmpeg libglpk-dev gnuplot-nox nlohmann-json3-dev libcli11-dev
 
-.PHONY: all deps build test test-unit test-sanitize demo bench sweep format clean
+.PHONY: all deps build test test-unit test-sanitize demo bench sweep variants format clean
 
 all: build
 
@@ -91,6 +91,16 @@ bench: deps
 sweep: build
 	scripts/plan3d_sweep.sh -b $(BUILD)/taskanim
 	scripts/plan3d_sweep.sh -b $(BUILD)/taskanim -- --timing
+
+# The planner on generated scenes (docs/benchmarks.md, "Generated variants"): 40 variants of
+# each family, seed 2, planned and validated as a user would, tabulated (some minutes; not part
+# of make test). VARIANTS_N / VARIANTS_SEED / VARIANTS_DIR change the family size, seed, place.
+VARIANTS_N    ?= 40
+VARIANTS_SEED ?= 2
+VARIANTS_DIR  ?= $(BUILD)/variants
+variants: build
+	scripts/make_variants.py $(VARIANTS_DIR) -n $(VARIANTS_N) --seed $(VARIANTS_SEED)
+	scripts/variants_sweep.py $(VARIANTS_DIR) -b $(BUILD)/taskanim --table $(VARIANTS_DIR)/table.md
 
 format:
 	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i

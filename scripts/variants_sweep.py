@@ -50,9 +50,13 @@ def strokes(binary, plan, tmp):
 
 
 def reason(stderr):
-    lines = [l for l in stderr.strip().splitlines() if "error" in l or "no path" in l]
+    """The last line that says why, without the command's prefix; for a manipulation path that
+    could not be linked, the last thing that failed."""
+    lines = [l for l in stderr.strip().splitlines() if "error" in l or "no path" in l or "invalid" in l]
     text = (lines[-1] if lines else stderr.strip().splitlines()[-1] if stderr.strip() else "?")
-    return re.sub(r"^.*?error: ", "", text)[:120]
+    text = re.sub(r"^.*?(error: |no manipulation path \([^)]*\): )", "", text)
+    last = re.search(r"\(last: (.*)\)$", text)
+    return ("linking the transfers: " + last.group(1) if last else text)[:140]
 
 
 def run(binary, scene, seed, limit, tmp):

@@ -444,7 +444,7 @@ void readObjectRest(Context& c, const YAML::Node& entry, const std::string& what
     return;
   }
   OtherObject& o = c.cell.others[static_cast<std::size_t>(k - 1)];
-  (what == "goal" ? o.goal : o.initial) = {*X, rest.resting_on};
+  (what == "goal" ? o.goal : o.initial) = {*X, rest.resting_on, std::nullopt};
 }
 
 // A state's `objects:` (scenes with several objects): where each rests; the initial state names
@@ -795,7 +795,7 @@ SceneRead readWorkcell(const SceneDocument& doc, const IkFactory& ik_factory) {
   Reader r(doc.file, doc.base_dir);
   auto cell = std::make_shared<Workcell>();
   cell->source = doc.file;
-  Context c{r, *cell, result.places};
+  Context c{r, *cell, result.places, false, false, {}, {}};
   const YAML::Node& root = doc.root;
   if (!r.map(root, "scene",
              {"name", "gravity", "arms", "object", "objects", "obstacles", "supports", "places", "initial", "goal", "view",

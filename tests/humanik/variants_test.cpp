@@ -70,7 +70,7 @@ TEST(GeneratedVariantsEndToEnd, FixedSampleOfTwenty) {
     steady += m.steady;
   }
   EXPECT_LE(unreachable, 3) << "measured: 2 of 20";
-  EXPECT_GE(valid, solvable - 1) << failures;  // measured: every solvable one
+  EXPECT_GE(valid, solvable - 1) << failures;  // measured: 17 of 18 (the issue asks 95 %)
   EXPECT_GT(steady, 0);
   RecordProperty("strokes", strokes);
 }

@@ -58,7 +58,7 @@ void readGrasp(ObjectReading& c, const YAML::Node& g, std::size_t i, MovableObje
     }
     hand = *h;
   }
-  o.grasps.push_back({*n, *X, hand});
+  o.grasps.push_back({*n, *X, hand, ""});
   c.grasp_places[*n] = c.r.place(g);
 }
 
