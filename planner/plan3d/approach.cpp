@@ -97,20 +97,17 @@ std::optional<Approaches::Way> Approaches::connect(const SystemConfig& from, con
   SystemConfig from_pre = from, to_pre = to;
   if (!backOff(releasing, from_pre)) return s_.failure = "no retreat from a grasp", std::nullopt;
   if (!backOff(grasping, to_pre)) return s_.failure = "no approach to a grasp", std::nullopt;
-  const auto straight = [&](const SystemConfig& a, const SystemConfig& b, const std::vector<int>& hands) {
-    return straightFree(a, b, hands);
-  };
   // A person's hand opens as it lets go and comes in open to take hold, where the fingers have
   // room to (else they keep their shape).
   SystemConfig from_open = from_pre, to_open = to_pre;
   const bool opens = openFingers(releasing, from_open), open_in = openFingers(grasping, to_open);
-  if (opens && straight(from, from_open, releasing))
+  if (opens && straightFree(from, from_open, releasing))
     from_pre = std::move(from_open);
-  else if (!straight(from, from_pre, releasing))
+  else if (!straightFree(from, from_pre, releasing))
     return s_.failure = "a retreat collides", std::nullopt;
-  if (open_in && straight(to_open, to, grasping))
+  if (open_in && straightFree(to_open, to, grasping))
     to_pre = std::move(to_open);
-  else if (!straight(to_pre, to, grasping))
+  else if (!straightFree(to_pre, to, grasping))
     return s_.failure = "an approach collides", std::nullopt;
   const TransitTask task = transitTaskBetween(*s_.problem.cell, from_pre, to_pre);
   Way out;

@@ -40,6 +40,16 @@ planner::SceneDocument variant(const std::string& name) {
                                      testutil::sourcePath(kDir));
 }
 
+// Plans the scene (60 s at most) and validates the path: "" when both succeed, else why not.
+std::string planFails(const planner::SceneDocument& doc, planner::plan3d::HumanMotionSummary* motion = nullptr) {
+  const auto cell = planner::loadSceneDocument(doc, humanik::makeIkSolver);
+  const planner::PlanResult r = planner::plan3d::scenePlanner(doc, cell, {})->solve(planner::Termination::after(60));
+  if (!r.ok()) return r.reason;
+  if (!planner::validatePath(*cell, r.path).ok()) return "not valid";
+  if (motion) *motion = planner::plan3d::summarizeHumanMotion(*cell, r.path);
+  return "";
+}
+
 }  // namespace
 
 // Every variant the scene check finds reachable (some hand holds the object without collision
@@ -57,15 +67,12 @@ TEST(GeneratedVariantsEndToEnd, FixedSampleOfTwenty) {
       continue;
     }
     ++solvable;
-    const auto cell = planner::loadSceneDocument(doc, humanik::makeIkSolver);
-    const planner::PlanResult r = planner::plan3d::scenePlanner(doc, cell, {})->solve(planner::Termination::after(60));
-    const bool ok = r.ok() && planner::validatePath(*cell, r.path).ok();
-    if (!ok) {
-      failures += name + ": " + (r.ok() ? "not valid" : r.reason) + "\n";
+    planner::plan3d::HumanMotionSummary m;
+    if (const std::string why = planFails(doc, &m); !why.empty()) {
+      failures += name + ": " + why + "\n";
       continue;
     }
     ++valid;
-    const planner::plan3d::HumanMotionSummary m = planner::plan3d::summarizeHumanMotion(*cell, r.path);
     strokes += m.motions;
     steady += m.steady;
   }
@@ -112,11 +119,9 @@ TEST(ObstacleCarryEndToEnd, ParcelPastAStandingBook) {
     const double px = x(rng), py = y(rng), turn = yaw(rng);
     const planner::SceneDocument doc = planner::parseSceneDocument(parcelPastBook(px, py, turn), "parcel.yaml",
                                                                    testutil::sourcePath("tests/data/scenes"));
-    const auto cell = planner::loadSceneDocument(doc, humanik::makeIkSolver);
-    const planner::PlanResult r = planner::plan3d::scenePlanner(doc, cell, {})->solve(planner::Termination::after(60));
-    const bool ok = r.ok() && planner::validatePath(*cell, r.path).ok();
-    valid += ok ? 1 : 0;
-    if (!ok) failures += std::to_string(px) + ", " + std::to_string(py) + ": " + (r.ok() ? "not valid" : r.reason) + "\n";
+    const std::string why = planFails(doc);
+    valid += why.empty() ? 1 : 0;
+    if (!why.empty()) failures += std::to_string(px) + ", " + std::to_string(py) + ": " + why + "\n";
   }
   EXPECT_GE(valid, 7) << failures;
 }
