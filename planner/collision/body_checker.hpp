@@ -13,9 +13,11 @@
 
 #include <Eigen/Geometry>
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "planner/collision/collision_world.hpp"
+#include "planner/collision/sphere_tree.hpp"
 #include "planner/model/kinematics.hpp"
 
 namespace planner {
@@ -52,6 +54,29 @@ class BodyChecker {
   /// The object at X_WO against the obstacles, except `allowed` (its support).
   bool objectFree(const Eigen::Isometry3d& X_WO, const ContactAllowance& allowed = {});
 
+  /// A lower bound on the distance (m) between body a at X_WA and body b at X_WB, refined only
+  /// while it is below `enough`: the gap between their world boxes, then per pair of shapes the
+  /// boxes' gap, the covering balls' gap and last FCL's distance (less 0.1 mm for its solver's
+  /// tolerance). At or below 0: they touch or overlap.
+  double clearance(int a, const Eigen::Isometry3d& X_WA, int b, const Eigen::Isometry3d& X_WB, double enough);
+  /// Places body `body` at X_WB for placedClearance (the obstacles are placed already).
+  void place(int body, const Eigen::Isometry3d& X_WB);
+  /// clearance() between two bodies where place() put them last.
+  double placedClearance(int a, int b, double enough);
+  /// The bounds of body `body`'s shapes in its own frame (empty for a body without shapes).
+  Eigen::AlignedBox3d bodyBounds(int body) const;
+  /// Whether the pair (a, b) is checked at all: not the same body, not both fixed, not allowed
+  /// by the world or `allowed`.
+  bool checks(int a, int b, const ContactAllowance& allowed = {}) const { return !skip(a, b, allowed); }
+  /// The static obstacles' bodies.
+  const std::vector<int>& obstacles() const { return obstacles_; }
+  /// Arm `arm`'s pairs of links (l, k), l < k, that are bodies and not always allowed.
+  const std::vector<std::pair<int, int>>& selfPairs(int arm) const {
+    return self_pairs_.at(static_cast<std::size_t>(arm));
+  }
+  /// FCL distance queries made by clearance() since construction.
+  std::size_t distanceQueries() const { return distances_; }
+
   /// Shape pairs tested by FCL (after the box and ball tests) since construction.
   std::size_t narrowChecks() const { return narrow_; }
   /// Shape pairs the ball test separated (no FCL call).
@@ -81,6 +106,13 @@ class BodyChecker {
   const WorldBoxes& boxesOf(int body, const Eigen::Isometry3d& X_WB, WorldBoxes& scratch) const;
   bool ballsApart(const ShapeRef& a, const Eigen::Isometry3d& X_WA, const ShapeRef& b,
                   const Eigen::Isometry3d& X_WB) const;
+  double ballsGap(const ShapeRef& a, const Eigen::Isometry3d& X_WA, const ShapeRef& b,
+                  const Eigen::Isometry3d& X_WB) const;
+  double shapesClearance(const ShapeRef& a, const Eigen::Isometry3d& X_WA, const ShapeRef& b,
+                         const Eigen::Isometry3d& X_WB, double enough);
+  double meshGap(const ShapeRef& a, const Eigen::Isometry3d& Ta, const ShapeRef& b, const Eigen::Isometry3d& Tb,
+                 double enough);
+  const SphereTree& treeOf(const ShapeRef& s);
   bool skip(int a, int b, const ContactAllowance& allowed) const;
   void linkBoxes(int arm, const LinkPoses& X_WL, std::vector<WorldBoxes>& out) const;
   bool bodiesCollide(int a, const Eigen::Isometry3d& X_WA, const WorldBoxes& A, int b, const Eigen::Isometry3d& X_WB,
@@ -94,8 +126,12 @@ class BodyChecker {
   std::vector<WorldBoxes> fixed_boxes_;        ///< per body; filled for the obstacles only
   std::vector<WorldBoxes> boxes_a_, boxes_b_;  ///< per link, for the call in progress
   WorldBoxes object_boxes_;
+  std::vector<WorldBoxes> placed_;          ///< per body: its boxes where place() put it
+  std::vector<Eigen::Isometry3d> placed_at_;  ///< per body: where place() put it
+  /// Per body, per shape: a mesh's sphere tree, built when clearance() first needs it.
+  std::vector<std::vector<std::shared_ptr<const SphereTree>>> trees_;
   std::vector<KinematicData> kin_;
-  std::size_t narrow_ = 0, pairs_ = 0, ball_ = 0;
+  std::size_t narrow_ = 0, pairs_ = 0, ball_ = 0, distances_ = 0;
 };
 
 }  // namespace planner

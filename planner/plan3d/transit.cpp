@@ -55,7 +55,7 @@ TransitTask transitTaskBetween(const Workcell& cell, const SystemConfig& from, c
 }
 
 TransitPlanner::TransitPlanner(const Plan3dProblem& problem, BodyChecker& checker)
-    : problem_(problem), checker_(checker) {}
+    : problem_(problem), checker_(checker), certifier_(checker) {}
 
 void TransitPlanner::bind(const TransitTask& task, const std::vector<int>& touching) {
   task_ = &task;
@@ -102,6 +102,10 @@ void TransitPlanner::bind(const TransitTask& task, const std::vector<int>& touch
   lower_ = Eigen::Map<Eigen::VectorXd>(lo.data(), static_cast<long>(lo.size()));
   upper_ = Eigen::Map<Eigen::VectorXd>(hi.data(), static_cast<long>(hi.size()));
   scratch_.assign(task.moving.size(), {});
+  std::vector<MovingArm> arms;
+  for (std::size_t k = 0; k < task.moving.size(); ++k)
+    arms.push_back({task.moving[k], joints_[k], offsets_[k], task.start[static_cast<std::size_t>(task.moving[k])], allowance_[k]});
+  certifier_.bind(std::move(arms), fixed_poses_, &task.X_WO);
 }
 
 Eigen::VectorXd TransitPlanner::stacked(const std::vector<Eigen::VectorXd>& arms) const {
@@ -166,10 +170,10 @@ bool TransitPlanner::innerFree(const Eigen::VectorXd& a, const Eigen::VectorXd& 
   return true;
 }
 
-bool TransitPlanner::fineFree(const std::vector<Eigen::VectorXd>& path) {
-  for (std::size_t i = 1; i < path.size(); ++i)
-    if (!motionFree(path[i - 1], path[i], kFineStep)) return false;
-  return true;
+bool TransitPlanner::certifiedFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  ++stats_.edge_checks;
+  if (still_free_ < 0 && !free(a)) return false;  // free(a) settles the pairs that stay as they are
+  return still_free_ == 1 && certifier_.free(a, b);
 }
 
 Eigen::VectorXd TransitPlanner::sample(Rng& rng) const {
@@ -195,29 +199,57 @@ std::optional<std::vector<Eigen::VectorXd>> TransitPlanner::plan(const TransitTa
   };
   auto t1 = t0;
   if (free(a) && free(b)) {
-    if (motionFree(a, b))
+    if (certifiedFree(a, b))
       path = std::vector<Eigen::VectorXd>{a, b};
-    else if (problem_.settings.transit_planner == "rpp")
-      path = rpp(a, b, rng, stop);
     else
-      path = rrtConnect(a, b, rng, stop);
+      path = search(a, b, rng, stop);
   }
   lap(stats_.search_seconds, t1);
-  if (path) {
-    // Smoothed, then every motion checked again at the fine step; the unsmoothed path if a
-    // shortcut fails that check.
-    std::vector<Eigen::VectorXd> smooth = *path;
-    shortcutPath(smooth, [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y) { return motionFree(x, y); });
-    lap(stats_.smooth_seconds, t1);
-    if (fineFree(smooth))
-      *path = std::move(smooth);
-    else if (!fineFree(*path))
-      path.reset();
-  }
-  lap(stats_.verify_seconds, t1);
   if (!path) ++stats_.failures;
   stats_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return path;
+}
+
+// Lazily first: the search checks its motions at samples kLazyStep apart; then each motion of
+// its path is certified, one that fails is searched again between its ends with every motion
+// certified, and the shortcuts are tried at the samples first, then certified. When a repair
+// fails, the whole search again with every motion certified.
+std::optional<std::vector<Eigen::VectorXd>> TransitPlanner::search(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                                                   Rng& rng, const Termination& stop) {
+  lazy_ = true;
+  std::optional<std::vector<Eigen::VectorXd>> path = rawSearch(a, b, rng, stop);
+  lazy_ = false;
+  if (path && !certifyPath(*path, rng, stop)) {
+    ++stats_.lazy_failures;
+    path = rawSearch(a, b, rng, stop);
+  }
+  if (!path) return path;
+  shortcutPath(*path, [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
+    return motionFree(x, y, kLazyStep) && certifiedFree(x, y);
+  });
+  return path;
+}
+
+std::optional<std::vector<Eigen::VectorXd>> TransitPlanner::rawSearch(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                                                      Rng& rng, const Termination& stop) {
+  return problem_.settings.transit_planner == "rpp" ? rpp(a, b, rng, stop) : rrtConnect(a, b, rng, stop);
+}
+
+// Certifies each motion of a lazily found path, replacing one that fails by a certified search
+// between its ends. False when such a search fails.
+bool TransitPlanner::certifyPath(std::vector<Eigen::VectorXd>& path, Rng& rng, const Termination& stop) {
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    if (certifiedFree(path[i - 1], path[i])) continue;
+    auto part = rrtConnect(path[i - 1], path[i], rng, stop);
+    if (!part) return false;
+    path.insert(path.begin() + static_cast<long>(i), part->begin() + 1, part->end() - 1);
+    i += part->size() - 2;
+  }
+  return true;
+}
+
+bool TransitPlanner::edgeFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return lazy_ ? motionFree(a, b, kLazyStep) : certifiedFree(a, b);
 }
 
 namespace {
@@ -256,7 +288,7 @@ std::optional<std::vector<Eigen::VectorXd>> TransitPlanner::rrtConnect(const Eig
     const double d = (x - from).norm();
     reached = d <= kRrtStep;
     const Eigen::VectorXd to = reached ? x : Eigen::VectorXd(from + (x - from) * (kRrtStep / d));
-    if (!motionFree(from, to)) return -1;
+    if (!edgeFree(from, to)) return -1;
     t.q.push_back(to);
     t.parent.push_back(n);
     ++stats_.nodes;
@@ -291,7 +323,7 @@ std::optional<std::vector<Eigen::VectorXd>> TransitPlanner::rpp(const Eigen::Vec
   };
   std::vector<Eigen::VectorXd> path{a};
   auto tryStep = [&](const Eigen::VectorXd& x) {
-    if (!within(x) || !motionFree(path.back(), x)) return false;
+    if (!within(x) || !edgeFree(path.back(), x)) return false;
     path.push_back(x);
     ++stats_.nodes;
     return true;

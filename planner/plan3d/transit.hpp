@@ -3,8 +3,11 @@
 // object rests or is held. Two planners over the moving arms' joint space: RPP, the thesis's
 // randomized potential planner (gradient motion on a 0.05 rad grid down the summed joint distance
 // to the goal, random walks out of local minima, backtracking), and RRT-Connect (Kuffner and
-// LaValle 2000). Both check every motion at the problem's transit step and end with shortcut
-// smoothing (appendix B.3).
+// LaValle 2000). Both end with shortcut smoothing (appendix B.3). The straight line is tried
+// first; every motion of an answer is certified free along its whole length from the bodies'
+// clearances (planner/collision/motion_certifier.hpp); the search checks its motions lazily at
+// samples and certifies only its path's (and searches again, certifying every motion, when one
+// of those fails).
 
 #include <Eigen/Geometry>
 #include <optional>
@@ -12,6 +15,7 @@
 #include <vector>
 
 #include "planner/collision/body_checker.hpp"
+#include "planner/collision/motion_certifier.hpp"
 #include "planner/core/manipulation_planner.hpp"
 #include "planner/core/random.hpp"
 #include "planner/plan3d/plan3d_problem.hpp"
@@ -39,8 +43,9 @@ TransitTask transitTaskBetween(const Workcell& cell, const SystemConfig& from, c
 
 struct TransitStats {
   std::size_t tasks = 0, failures = 0, nodes = 0, edge_checks = 0, configuration_checks = 0;
+  std::size_t lazy_failures = 0;  ///< lazy searches whose path could not be repaired
   double seconds = 0.0;
-  double search_seconds = 0.0, smooth_seconds = 0.0, verify_seconds = 0.0;  ///< parts of `seconds`
+  double search_seconds = 0.0;  ///< part of `seconds`: the search (what is not the end points' checks)
 };
 
 class TransitPlanner {
@@ -54,6 +59,9 @@ class TransitPlanner {
   /// Whether the straight motion a -> b is free, checked every `step` of joint motion (<= 0: the
   /// problem's transit step).
   bool motionFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double step = 0);
+  /// Whether the straight motion a -> b is free along its whole length, certified from the
+  /// bodies' clearances (MotionCertifier) rather than sampled: the planner's own check.
+  bool certifiedFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
   /// The same without b itself: the samples strictly between a and b (a caller that checked the
   /// configurations of a path already).
   bool innerFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double step = 0);
@@ -61,6 +69,8 @@ class TransitPlanner {
   /// validator's: sampled checks miss grazes narrower than their step, and the validator samples
   /// other points (a timed transit is written at its spline's knots).
   static constexpr double kFineStep = 0.001;
+  /// The sample spacing (rad) of the lazy search's motion checks; its path is then certified.
+  static constexpr double kLazyStep = 0.05;
   /// Binds a task for free()/motionFree() without planning. `touching`: manipulators whose
   /// hands may touch the object (on their approach to a grasp).
   void bind(const TransitTask& task, const std::vector<int>& touching = {});
@@ -69,6 +79,7 @@ class TransitPlanner {
   Eigen::VectorXd stacked(const std::vector<Eigen::VectorXd>& arms) const;
   void unstack(const Eigen::VectorXd& x, std::vector<Eigen::VectorXd>& arms) const;
   const TransitStats& stats() const { return stats_; }
+  const CertifierStats& certifierStats() const { return certifier_.stats(); }
   /// The bound task's joint limits, stacked as its composite configurations (within +-pi).
   const Eigen::VectorXd& lower() const { return lower_; }
   const Eigen::VectorXd& upper() const { return upper_; }
@@ -79,7 +90,12 @@ class TransitPlanner {
   std::optional<std::vector<Eigen::VectorXd>> rpp(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Rng& rng,
                                                   const Termination& stop);
   Eigen::VectorXd sample(Rng& rng) const;
-  bool fineFree(const std::vector<Eigen::VectorXd>& path);
+  std::optional<std::vector<Eigen::VectorXd>> search(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Rng& rng,
+                                                     const Termination& stop);
+  std::optional<std::vector<Eigen::VectorXd>> rawSearch(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Rng& rng,
+                                                        const Termination& stop);
+  bool certifyPath(std::vector<Eigen::VectorXd>& path, Rng& rng, const Termination& stop);
+  bool edgeFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
   bool partFree(bool still);
 
   const Plan3dProblem& problem_;
@@ -94,9 +110,11 @@ class TransitPlanner {
   std::vector<std::vector<char>> moved_links_;  ///< per moving arm: the links its moving joints move
   /// Whether the pairs that no moving joint changes are free (-1: not asked yet).
   int still_free_ = -1;
+  bool lazy_ = false;  ///< the search checks motions at kLazyStep samples
   Eigen::VectorXd lower_, upper_;
   TransitStats stats_;
   std::vector<LinkPoses> scratch_;
+  MotionCertifier certifier_;
 };
 
 }  // namespace planner::plan3d

@@ -1,0 +1,222 @@
+// Clearance bounds and certified motions against independent answers: the point speed bounds
+// against the geometric Jacobian, the bodies' clearance against FCL's distance over the whole
+// scene (CollisionContext), and certified motions against dense sampling by the validator's
+// checker.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "planner/collision/body_checker.hpp"
+#include "planner/collision/collision_world.hpp"
+#include "planner/collision/motion_certifier.hpp"
+#include "planner/collision/sphere_tree.hpp"
+#include "planner/model/kinematics.hpp"
+#include "test_util.hpp"
+
+using namespace planner;
+
+namespace {
+
+Eigen::Isometry3d at(double x, double y, double z) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() << x, y, z;
+  return X;
+}
+
+PlacedShape placed(Shape shape) {
+  PlacedShape s;
+  s.shape = std::move(shape);
+  return s;
+}
+
+// Corners of every collision shape's box of a link, in the link's frame.
+std::vector<Eigen::Vector3d> linkCorners(const Link& link) {
+  std::vector<Eigen::Vector3d> out;
+  for (const PlacedShape& s : link.collisions) {
+    const Eigen::AlignedBox3d box = s.shape.localBounds();
+    for (int c = 0; c < 8; ++c) out.push_back(s.X_BS * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+  }
+  return out;
+}
+
+// The PUMA cell of the collision tests: three arms round a table, a box on it.
+std::shared_ptr<CollisionWorld> pumaCell() {
+  auto world = std::make_shared<CollisionWorld>();
+  const auto puma = testutil::robot("puma560");
+  world->addArm("a", puma, at(0, -0.78, 0));
+  world->addArm("b", puma, at(0, 0.78, 0));
+  world->addArm("c", puma, at(-1.0, 0, 0));
+  world->addObject("box", {placed(Shape::box(Eigen::Vector3d(0.3, 0.14, 0.12)))});
+  world->addObstacle("table", {placed(Shape::box(Eigen::Vector3d(1.1, 0.62, 0.05)))}, at(0, 0, 0.425));
+  world->allowAlwaysColliding();
+  return world;
+}
+
+SystemConfig randomState(const KinematicModel& puma, Rng& rng) {
+  SystemConfig q;
+  for (int a = 0; a < 3; ++a) q.arms.push_back(sampleConfiguration(puma, rng));
+  q.object = at(rng.uniform(-0.4, 0.4), rng.uniform(-0.3, 0.3), rng.uniform(0.5, 1.0));
+  return q;
+}
+
+// The distance from p to triangle (a, b, c): the closest point by its Voronoi regions (Ericson,
+// Real-Time Collision Detection, 5.1.5).
+double pointTriangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                             const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return (p - a).norm();
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return (p - b).norm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (a + ab * (d1 / (d1 - d3)))).norm();
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return (p - c).norm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (a + ac * (d2 / (d2 - d6)))).norm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return (p - (b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))))).norm();
+  const double denom = 1.0 / (va + vb + vc);
+  return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
+}
+
+}  // namespace
+
+// Every point of a link's geometry moves no faster than the bound when one joint turns alone:
+// the Jacobian's linear rows at the corners of the link's shapes, in random configurations.
+TEST(MotionCertifier, PointSpeedBoundsHoldAgainstTheJacobian) {
+  for (const std::string& path : {testutil::sourcePath("assets/robots/puma560.urdf"),
+                                  testutil::sourcePath("assets/figures/seated_human.urdf")}) {
+    const auto model = KinematicModel::fromUrdfFile(path);
+    std::vector<double> extent(static_cast<std::size_t>(model->numLinks()), -1.0);
+    for (int l = 0; l < model->numLinks(); ++l)
+      for (const auto& p : linkCorners(model->link(l))) extent[static_cast<std::size_t>(l)] = std::max(extent[static_cast<std::size_t>(l)], p.norm());
+    const auto bounds = pointSpeedBounds(*model, extent);
+    KinematicData data(*model);
+    Rng rng(testutil::seed(5));
+    double tightest = 0;
+    for (int k = 0; k < testutil::cases(20); ++k) {
+      forwardKinematics(*model, data, sampleConfiguration(*model, rng));
+      for (int l = 0; l < model->numLinks(); ++l)
+        for (const auto& p : linkCorners(model->link(l))) {
+          const Matrix6Xd J = frameJacobian(*model, data, l, p);
+          for (int i = 0; i < model->nq(); ++i) {
+            const double v = J.col(i).head<3>().norm(), b = bounds[static_cast<std::size_t>(l)][i];
+            EXPECT_LE(v, b + 1e-9) << path << " link " << model->link(l).name << " q" << i;
+            if (b > 0) tightest = std::max(tightest, v / b);
+          }
+        }
+    }
+    EXPECT_GT(tightest, 0.5) << path << ": the bounds are far looser than any motion";
+  }
+}
+
+// The checker's clearance never exceeds FCL's distance between the bodies, is at most 0 for a
+// pair that collides, and stays within 5 cm of the distance (the balls, boxes and sphere trees
+// are that tight) on random states of the PUMA cell (meshes and boxes).
+TEST(MotionCertifier, ClearanceIsALowerBoundWithinReach) {
+  auto world = pumaCell();
+  CollisionContext ctx(world);
+  BodyChecker checker(world);
+  const auto puma = testutil::robot("puma560");
+  Rng rng(testutil::seed(8));
+  int colliding = 0, close = 0;
+  for (int k = 0; k < testutil::cases(60); ++k) {
+    const SystemConfig q = randomState(*puma, rng);
+    ctx.setConfiguration(q);
+    const auto poses = ctx.bodyPoses();
+    double least = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < world->numBodies(); ++a)
+      for (int b = a + 1; b < world->numBodies(); ++b)
+        if (checker.checks(a, b)) least = std::min(least, checker.clearance(a, poses[static_cast<std::size_t>(a)], b, poses[static_cast<std::size_t>(b)], 1e9));
+    const double d = ctx.distance(q).distance;
+    const bool hit = ctx.check(q).collision;
+    EXPECT_LE(least, std::max(d, 0.0) + 1e-6) << "state " << k;
+    if (hit) {
+      ++colliding;
+      EXPECT_LE(least, 0.0) << "state " << k << " collides";
+    } else if (d > 1e-6) {
+      ++close;
+      EXPECT_GE(least, d - 0.05) << "state " << k;
+    }
+  }
+  EXPECT_GT(colliding, 0);
+  EXPECT_GT(close, 0);
+}
+
+// A sphere tree's bound against a ball never exceeds the mesh's distance to it (the nearest of
+// its triangles, by brute force), and is within two leaf radii of it.
+TEST(MotionCertifier, SphereTreesBoundTheMeshDistance) {
+  const auto puma = testutil::robot("puma560");
+  const Shape* mesh = nullptr;
+  for (int l = 0; l < puma->numLinks() && !mesh; ++l)
+    for (const auto& s : puma->link(l).collisions)
+      if (s.shape.type == ShapeType::Mesh) mesh = &s.shape;
+  ASSERT_NE(mesh, nullptr);
+  const SphereTree tree = sphereTree(*mesh->mesh, 0.01);
+  ASSERT_GT(tree.nodes.size(), 1u);
+  const double radius = 0.05;
+  const Shape ball = Shape::sphere(radius);
+  Rng rng(testutil::seed(3));
+  const Eigen::AlignedBox3d box = mesh->localBounds();
+  int measured = 0;
+  for (int k = 0; k < testutil::cases(200); ++k) {
+    const Eigen::Vector3d c(rng.uniform(box.min().x() - 0.2, box.max().x() + 0.2), rng.uniform(box.min().y() - 0.2, box.max().y() + 0.2),
+                            rng.uniform(box.min().z() - 0.2, box.max().z() + 0.2));
+    double d = std::numeric_limits<double>::infinity();
+    const auto& v = mesh->mesh->vertices;
+    for (const auto& t : mesh->mesh->triangles)
+      d = std::min(d, pointTriangleDistance(c, v[static_cast<std::size_t>(t[0])], v[static_cast<std::size_t>(t[1])],
+                                            v[static_cast<std::size_t>(t[2])]));
+    d -= radius;
+    Eigen::Isometry3d X_ST = Eigen::Isometry3d::Identity();  // the tree's frame in the ball's
+    X_ST.translation() = -c;
+    const double bound = treeGapToShape(tree, X_ST, ball, ball.localBounds(), 1e9);
+    EXPECT_LE(bound, std::max(d, 0.0) + 1e-9) << k;
+    if (d > 0.025) {  // the leaves' spheres are apart from the ball: the bound is refined to them
+      EXPECT_GE(bound, d - 0.02 - 1e-9) << k;
+      ++measured;
+    }
+  }
+  EXPECT_GT(measured, 20);
+}
+
+// Motions of one arm among the others, the box and the table: whatever the certifier calls free
+// does not collide at any of the validator's samples (0.0005 rad apart), and it certifies most
+// of the motions that sampling finds free.
+TEST(MotionCertifier, CertifiedMotionsNeverCollide) {
+  auto world = pumaCell();
+  CollisionContext ctx(world);
+  BodyChecker checker(world);
+  MotionCertifier certifier(checker);
+  const auto puma = testutil::robot("puma560");
+  Rng rng(testutil::seed(12));
+  int free_samples = 0, certified = 0, blocked = 0;
+  for (int k = 0; k < testutil::cases(80); ++k) {
+    SystemConfig a = randomState(*puma, rng);
+    SystemConfig b = a;
+    b.arms[0] = a.arms[0] + 0.6 * (sampleConfiguration(*puma, rng) - a.arms[0]);
+    if (ctx.check(a).collision || ctx.check(b).collision) continue;
+    std::vector<LinkPoses> fixed(3);
+    for (int f = 1; f < 3; ++f) checker.armPoses(f, a.arms[static_cast<std::size_t>(f)], fixed[static_cast<std::size_t>(f)]);
+    std::vector<int> joints;
+    for (int i = 0; i < puma->nq(); ++i) joints.push_back(i);
+    certifier.bind({{0, joints, 0, a.arms[0], {}}}, fixed, &a.object);
+    const bool says_free = certifier.free(a.arms[0], b.arms[0]);
+    const bool dense_free = !ctx.checkSegment(a, b, 0.0005).collision;
+    if (says_free) {
+      EXPECT_TRUE(dense_free) << "motion " << k << " certified but collides";
+    }
+    free_samples += dense_free;
+    certified += says_free;
+    blocked += !dense_free;
+  }
+  EXPECT_GT(blocked, 0);
+  EXPECT_GT(free_samples, 10);
+  EXPECT_GE(certified, free_samples * 3 / 4) << "the certifier gives up on most free motions";
+}
