@@ -26,7 +26,7 @@ double boxGap(const Eigen::Vector3d& alo, const Eigen::Vector3d& ahi, const Eige
 // FCL's GJK stops within a tolerance of the distance; take that much off.
 constexpr double kSolverTolerance = 1e-4;
 // The leaves of a mesh's sphere tree (m): its bounds are within twice this of the distance.
-constexpr double kLeafRadius = 0.01;
+constexpr double kLeafRadius = 0.02;
 
 // The widest gap between two oriented boxes along the 15 axes of the separating axis test (faces
 // of either, edges crossed): a lower bound on the distance of anything inside them, exact for
@@ -93,7 +93,7 @@ const SphereTree& BodyChecker::treeOf(const ShapeRef& s) {
   auto& body = trees_[static_cast<std::size_t>(s.body)];
   if (body.empty()) body.resize(shapes_[static_cast<std::size_t>(s.body)].size());
   auto& tree = body[s.shape];
-  if (!tree) tree = std::make_shared<const SphereTree>(sphereTree(*world_->body(s.body).shapes[s.shape].shape.mesh, kLeafRadius));
+  if (!tree) tree = sharedSphereTree(world_->body(s.body).shapes[s.shape].shape.mesh, kLeafRadius);
   return *tree;
 }
 

@@ -1,6 +1,8 @@
 #include "planner/collision/sphere_tree.hpp"
 
 #include <algorithm>
+#include <map>
+#include <mutex>
 #include <array>
 #include <limits>
 #include <utility>
@@ -100,6 +102,21 @@ SphereTree sphereTree(const TriangleMesh& mesh, double leaf_radius) {
   }
   if (!order.empty()) b.build(order, 0, order.size());
   return std::move(b.tree);
+}
+
+std::shared_ptr<const SphereTree> sharedSphereTree(const TriangleMeshPtr& mesh, double leaf_radius) {
+  struct Entry {
+    std::weak_ptr<const TriangleMesh> mesh;
+    std::shared_ptr<const SphereTree> tree;
+  };
+  static std::mutex lock;
+  static std::map<std::pair<const TriangleMesh*, double>, Entry> built;
+  const std::lock_guard<std::mutex> guard(lock);
+  for (auto it = built.begin(); it != built.end();)  // meshes that are gone (their address may come back)
+    it = it->second.mesh.expired() ? built.erase(it) : std::next(it);
+  Entry& e = built[{mesh.get(), leaf_radius}];
+  if (!e.tree) e = {mesh, std::make_shared<const SphereTree>(sphereTree(*mesh, leaf_radius))};
+  return e.tree;
 }
 
 // Both traversals keep the least bound of the leaves they reach and of the nodes they prune (a

@@ -6,6 +6,7 @@
 // within two leaf radii of it.
 
 #include <Eigen/Geometry>
+#include <memory>
 #include <vector>
 
 #include "planner/model/geometry.hpp"
@@ -25,6 +26,8 @@ struct SphereTree {
 /// The hierarchy of `mesh`'s triangles (halved until each one's sphere is no larger than
 /// `leaf_radius`), split at the median along the longest axis down to single triangles.
 SphereTree sphereTree(const TriangleMesh& mesh, double leaf_radius);
+/// The same, built once per mesh and leaf radius while the mesh lives, and shared (thread-safe).
+std::shared_ptr<const SphereTree> sharedSphereTree(const TriangleMeshPtr& mesh, double leaf_radius);
 
 /// A lower bound on the distance between tree `t` (its frame at X_ST in the shape's frame) and
 /// `shape` (with its local bounds, as distanceToShape takes them), refined only below `enough`.

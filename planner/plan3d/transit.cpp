@@ -223,11 +223,24 @@ std::optional<std::vector<Eigen::VectorXd>> TransitPlanner::search(const Eigen::
     ++stats_.lazy_failures;
     path = rawSearch(a, b, rng, stop);
   }
-  if (!path) return path;
-  shortcutPath(*path, [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
-    return motionFree(x, y, kLazyStep) && certifiedFree(x, y);
-  });
+  if (path) *path = shortcutCertified(*path);
   return path;
+}
+
+// Shortcuts of a certified path taken where samples kLazyStep apart say so; then each shortcut
+// is certified, and one that fails gives way to the certified waypoints it skipped.
+std::vector<Eigen::VectorXd> TransitPlanner::shortcutCertified(const std::vector<Eigen::VectorXd>& path) {
+  std::vector<std::size_t> kept(path.size());
+  for (std::size_t i = 0; i < kept.size(); ++i) kept[i] = i;
+  shortcutPath(kept, [&](std::size_t i, std::size_t j) { return motionFree(path[i], path[j], kLazyStep); });
+  std::vector<Eigen::VectorXd> out{path.front()};
+  for (std::size_t k = 1; k < kept.size(); ++k) {
+    const std::size_t i = kept[k - 1], j = kept[k];
+    if (j > i + 1 && !certifiedFree(path[i], path[j]))
+      for (std::size_t m = i + 1; m < j; ++m) out.push_back(path[m]);
+    out.push_back(path[j]);
+  }
+  return out;
 }
 
 std::optional<std::vector<Eigen::VectorXd>> TransitPlanner::rawSearch(const Eigen::VectorXd& a, const Eigen::VectorXd& b,

@@ -95,6 +95,7 @@ class TransitPlanner {
   std::optional<std::vector<Eigen::VectorXd>> rawSearch(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Rng& rng,
                                                         const Termination& stop);
   bool certifyPath(std::vector<Eigen::VectorXd>& path, Rng& rng, const Termination& stop);
+  std::vector<Eigen::VectorXd> shortcutCertified(const std::vector<Eigen::VectorXd>& path);
   bool edgeFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
   bool partFree(bool still);
 
