@@ -12,6 +12,8 @@ DEB_PACKAGES := g++ cmake make pkg-config \
   libgtest-dev libbenchmark-dev \
   libosmesa6-dev libavcodec-dev libavformat-dev libavutil-dev libfreetype-dev libpng-dev libjpeg-dev fonts-dejavu-core \
   ffmpeg libglpk-dev gnuplot-nox nlohmann-json3-dev libcli11-dev
+# Only for `make bench`: the peer planner of the transit comparison.
+BENCH_PACKAGES := libompl-dev
 
 .PHONY: all deps build test test-unit test-sanitize demo bench sweep variants format clean
 
@@ -19,7 +21,7 @@ all: build
 
 deps:
 	@missing=""; \
-	for p in $(DEB_PACKAGES); do \
+	for p in $(DEB_PACKAGES) $(EXTRA_PACKAGES); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
 	done; \
 	if [ -n "$$missing" ]; then \
@@ -80,7 +82,8 @@ demo: build
 	$(BUILD)/taskanim render assets/scenes/ur5_gripper.yaml --state goal --show both -o renders/ur5_gripper_closed.png --size 1280x720
 	@echo "demo: renders/scara_2d.mp4, renders/scara_2d_sheet.png, renders/three_puma_box_plan.mp4, renders/three_puma_box_plan_sheet.png, renders/three_puma_box.png, renders/three_puma_box_orbit.mp4, renders/three_puma_box_sheet.png, renders/closed_chain_timing/, renders/human_glasses_plan.mp4, renders/human_chess_box_plan.mp4, renders/human_glasses.png, renders/human_glasses_goal.png, renders/human_robot_chess.png, renders/reach_right.png, renders/hands.png, renders/mug_grasps_right.png, renders/ur5_gripper_open.png, renders/ur5_gripper_closed.png"
 
-bench: deps
+bench:
+	$(MAKE) deps EXTRA_PACKAGES="$(BENCH_PACKAGES)"
 	cmake -S . -B $(BENCH_BUILD) -DCMAKE_BUILD_TYPE=Release -DBUILD_BENCHMARKS=ON -DBUILD_TESTING=OFF $(CMAKE_ARGS)
 	cmake --build $(BENCH_BUILD) -j $(JOBS) --target taskanim_bench taskanim_topp_study taskanim_plan2d_study taskanim_plan3d_study
 	-cmake --build $(BENCH_BUILD) -j $(JOBS) --target taskanim_transit_vs_ompl 2>/dev/null || echo "bench: OMPL (libompl-dev) not installed: no transit comparison"

@@ -4,13 +4,16 @@
 // for each a task whose straight line collides (the same start, a free goal drawn at random).
 // TaskAnim's TransitPlanner::plan (straight line, RRT-Connect, shortcuts; every motion certified
 // free from clearances) against OMPL's RRTConnect (solve only) whose state validity checks call
-// the same TransitPlanner::free and whose motion checks sample it at the problem's transit step.
+// the same TransitPlanner::free and whose motion checks sample it (at the problem's transit step
+// unless told).
 // Both answers are then checked by the validator's checker (CollisionContext::checkSegment, FCL
 // broadphase) at 0.001 rad. Built only when OMPL (Debian libompl-dev) is installed; OMPL is a
 // peer in this benchmark, never a dependency of TaskAnim.
 //
-//   taskanim_transit_vs_ompl [--repeat N] [--ompl-limit S] [--tasks FILE] [--write FILE]
+//   taskanim_transit_vs_ompl [--repeat N] [--ompl-limit S] [--ompl-step RAD] [--tasks FILE] [--only K] [--write FILE]
 //
+// --ompl-step: OMPL's motion checks sample this far apart (default the transit step, 0.01 rad;
+// 0.001 is the step at which both answers are checked afterwards). --only K: task K alone.
 // --write FILE plans the examples (seed 1) and writes the tasks instead of timing them.
 
 #include <ompl/base/MotionValidator.h>
@@ -186,8 +189,11 @@ bool validated(const Task& t, TransitPlanner& planner, const std::vector<Eigen::
 
 class SameMotions : public ob::MotionValidator {
  public:
-  SameMotions(const ob::SpaceInformationPtr& si, TransitPlanner& p, int n) : ob::MotionValidator(si), p_(p), n_(n) {}
-  bool checkMotion(const ob::State* s1, const ob::State* s2) const override { return p_.motionFree(vec(s1), vec(s2)); }
+  SameMotions(const ob::SpaceInformationPtr& si, TransitPlanner& p, int n, double step)
+      : ob::MotionValidator(si), p_(p), n_(n), step_(step) {}
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    return p_.motionFree(vec(s1), vec(s2), step_);
+  }
   bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last) const override {
     const bool ok = checkMotion(s1, s2);
     if (!ok) last.second = 0.0;
@@ -201,6 +207,7 @@ class SameMotions : public ob::MotionValidator {
  private:
   TransitPlanner& p_;
   int n_;
+  double step_;  ///< rad between samples (<= 0: the problem's transit step)
 };
 
 struct Answer {
@@ -210,7 +217,7 @@ struct Answer {
 };
 
 // OMPL's RRTConnect on the task, solve only.
-Answer solveWithOmpl(const Task& t, TransitPlanner& planner, double limit, unsigned seed) {
+Answer solveWithOmpl(const Task& t, TransitPlanner& planner, double limit, unsigned seed, double step) {
   planner.bind(t.task);
   std::vector<Eigen::VectorXd> goal_arms = t.task.start;
   for (std::size_t j = 0; j < t.task.moving.size(); ++j)
@@ -226,7 +233,7 @@ Answer solveWithOmpl(const Task& t, TransitPlanner& planner, double limit, unsig
   space->setBounds(bounds);
   og::SimpleSetup ss(space);
   auto si = ss.getSpaceInformation();
-  auto motions = std::make_shared<SameMotions>(si, planner, n);
+  auto motions = std::make_shared<SameMotions>(si, planner, n, step);
   ss.setStateValidityChecker([&](const ob::State* s) { return planner.free(motions->vec(s)); });
   si->setMotionValidator(motions);
   ob::ScopedState<> start(space), goal(space);
@@ -255,7 +262,7 @@ struct Tally {
 
 int main(int argc, char** argv) {
   int repeat = 5, only = -1;
-  double limit = 20;
+  double limit = 20, ompl_step = 0;
   std::string file = std::string(TASKANIM_SOURCE_DIR) + "/benchmarks/data/transit_tasks.json";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -263,6 +270,8 @@ int main(int argc, char** argv) {
       repeat = std::max(1, std::atoi(argv[++i]));
     else if (a == "--ompl-limit" && i + 1 < argc)
       limit = std::atof(argv[++i]);
+    else if (a == "--ompl-step" && i + 1 < argc)
+      ompl_step = std::atof(argv[++i]);
     else if (a == "--only" && i + 1 < argc)
       only = std::atoi(argv[++i]);
     else if (a == "--tasks" && i + 1 < argc)
@@ -270,7 +279,7 @@ int main(int argc, char** argv) {
     else if (a == "--write" && i + 1 < argc)
       return writeTasks(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: taskanim_transit_vs_ompl [--repeat N] [--ompl-limit S] [--tasks FILE] [--only K] [--write FILE]\n");
+      std::fprintf(stderr, "usage: taskanim_transit_vs_ompl [--repeat N] [--ompl-limit S] [--ompl-step RAD] [--tasks FILE] [--only K] [--write FILE]\n");
       return 2;
     }
   }
@@ -282,7 +291,7 @@ int main(int argc, char** argv) {
   std::size_t lazy_failures = 0;
   std::size_t certified_configs = 0, pair_bounds = 0, distances = 0, checks_ompl = 0;
   std::printf(
-      "| task | scene | straight line | moving joints | TaskAnim median ms | OMPL RRTConnect median ms | "
+      "| task | scene | kind | moving joints | TaskAnim median ms | OMPL RRTConnect median ms | "
       "TaskAnim failed / invalid | OMPL failed / invalid |\n|---|---|---|---|---|---|---|---|\n");
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     const Task& t = tasks[i];
@@ -305,7 +314,7 @@ int main(int argc, char** argv) {
       if (!path) ++fa;
       else if (!validated(t, planner, *path, TransitPlanner::kFineStep)) ++ia;
       const std::size_t before = planner.stats().configuration_checks;
-      const Answer o = solveWithOmpl(t, planner, limit, static_cast<unsigned>(r + 1));
+      const Answer o = solveWithOmpl(t, planner, limit, static_cast<unsigned>(r + 1), ompl_step);
       checks_ompl += planner.stats().configuration_checks - before;
       b.push_back(o.seconds);
       if (!o.solved) ++fb;
@@ -315,8 +324,15 @@ int main(int argc, char** argv) {
     theirs.medians.push_back(median(b));
     ours.failed += fa, ours.invalid += ia, theirs.failed += fb, theirs.invalid += ib;
     std::printf("| %zu | %s | %s | %zu | %.3f | %.3f | %d / %d | %d / %d |\n", i, t.scene.c_str(),
-                t.blocked ? "collides" : "free", joints, 1e3 * median(a), 1e3 * median(b), fa, ia, fb, ib);
+                t.blocked ? "straight line collides" : "plan's", joints, 1e3 * median(a), 1e3 * median(b), fa, ia, fb, ib);
     std::fflush(stdout);
+  }
+  for (const bool blocked : {false, true}) {
+    std::vector<double> a, b;
+    for (std::size_t i = 0; i < tasks.size(); ++i)
+      if (tasks[i].blocked == blocked) a.push_back(ours.medians[i]), b.push_back(theirs.medians[i]);
+    std::printf("the %zu tasks %s: TaskAnim %.3f ms, OMPL %.3f ms median\n", a.size(),
+                blocked ? "whose straight line collides" : "of the plans", 1e3 * median(a), 1e3 * median(b));
   }
   const std::size_t runs = tasks.size() * static_cast<std::size_t>(repeat);
   std::printf(
