@@ -108,13 +108,7 @@ bool BodyChecker::skip(int a, int b, const ContactAllowance& allowed) const {
 // Every ball of a's shape (the one with fewer balls tests) farther from b's shape than its radius.
 bool BodyChecker::ballsApart(const ShapeRef& a, const Eigen::Isometry3d& X_WA, const ShapeRef& b,
                              const Eigen::Isometry3d& X_WB) const {
-  if (a.balls.size() > b.balls.size()) return ballsApart(b, X_WB, a, X_WA);
-  const auto& gb = world_->geometry().bodies[static_cast<std::size_t>(b.body)][b.shape];
-  const Shape& shape = world_->body(b.body).shapes[b.shape].shape;
-  const Eigen::Isometry3d X_SA = (X_WB * gb.X_BS).inverse() * X_WA;
-  for (const Ball& ball : a.balls)
-    if (distanceToShape(shape, b.local, X_SA * ball.centre) <= ball.radius) return false;
-  return true;
+  return ballsGap(a, X_WA, b, X_WB, 0.0) > 0;
 }
 
 // Shapes of body a at X_WA against those of body b at X_WB: box test, ball test, then FCL.

@@ -107,7 +107,7 @@ class BodyChecker {
   bool ballsApart(const ShapeRef& a, const Eigen::Isometry3d& X_WA, const ShapeRef& b,
                   const Eigen::Isometry3d& X_WB) const;
   double ballsGap(const ShapeRef& a, const Eigen::Isometry3d& X_WA, const ShapeRef& b,
-                  const Eigen::Isometry3d& X_WB) const;
+                  const Eigen::Isometry3d& X_WB, double floor) const;
   double shapesClearance(const ShapeRef& a, const Eigen::Isometry3d& X_WA, const ShapeRef& b,
                          const Eigen::Isometry3d& X_WB, double enough);
   double meshGap(const ShapeRef& a, const Eigen::Isometry3d& Ta, const ShapeRef& b, const Eigen::Isometry3d& Tb,

@@ -76,15 +76,19 @@ void BodyChecker::place(int body, const Eigen::Isometry3d& X_WB) {
   boxesOf(body, X_WB, placed_[b]);
 }
 
-// The smallest gap between a ball covering a's shape and b's shape (the side with fewer balls).
+// The smallest gap between a ball covering a's shape and b's shape (the side with fewer balls),
+// or the first gap at or below `floor`.
 double BodyChecker::ballsGap(const ShapeRef& a, const Eigen::Isometry3d& X_WA, const ShapeRef& b,
-                             const Eigen::Isometry3d& X_WB) const {
-  if (a.balls.size() > b.balls.size()) return ballsGap(b, X_WB, a, X_WA);
+                             const Eigen::Isometry3d& X_WB, double floor) const {
+  if (a.balls.size() > b.balls.size()) return ballsGap(b, X_WB, a, X_WA, floor);
   const auto& gb = world_->geometry().bodies[static_cast<std::size_t>(b.body)][b.shape];
   const Shape& shape = world_->body(b.body).shapes[b.shape].shape;
   const Eigen::Isometry3d X_SA = (X_WB * gb.X_BS).inverse() * X_WA;
   double gap = std::numeric_limits<double>::infinity();
-  for (const Ball& ball : a.balls) gap = std::min(gap, distanceToShape(shape, b.local, X_SA * ball.centre) - ball.radius);
+  for (const Ball& ball : a.balls) {
+    gap = std::min(gap, distanceToShape(shape, b.local, X_SA * ball.centre) - ball.radius);
+    if (gap <= floor) break;
+  }
   return gap;
 }
 
@@ -122,7 +126,7 @@ double BodyChecker::shapesClearance(const ShapeRef& a, const Eigen::Isometry3d& 
   Cb.translation() = Tb * b.local.center();
   const double boxes = orientedBoxGap(Ca, 0.5 * a.local.sizes(), Cb, 0.5 * b.local.sizes());
   if (boxes >= enough) return boxes;
-  const double balls = std::max(boxes, ballsGap(a, X_WA, b, X_WB));
+  const double balls = std::max(boxes, ballsGap(a, X_WA, b, X_WB, -std::numeric_limits<double>::infinity()));
   if (balls >= enough) return balls;
   const double tree = meshGap(a, Ta, b, Tb, enough);
   const double bound = std::isfinite(tree) ? std::max(balls, tree) : balls;

@@ -76,8 +76,8 @@ void MotionCertifier::armChains(int a) {
                             j.axis});
       cur = j.parent_link;
     }
-    // The static bound per q index spreads over the joints that share it (mimics) by their
-    // share: keep each joint's own part, the link's reach from that joint.
+    // Each turning joint takes its q index's static bound (for mimic joints that share an index,
+    // the sum of theirs: more than each one's, so still a bound).
     for (auto& cj : c.joints)
       if (!cj.slides) cj.bound = bounds[static_cast<std::size_t>(l)][cj.q];
   }

@@ -5,6 +5,7 @@
 
 #include "planner/collision/collision_world.hpp"
 #include "planner/model/kinematics.hpp"
+#include "puma_cell.hpp"
 #include "test_util.hpp"
 
 using namespace planner;
@@ -190,21 +191,13 @@ TEST(Collision, WrongSizesAreReported) {
 // Two answers from FCL that must agree: the collision check (broadphase + boolean narrowphase)
 // and the distance query (GJK/EPA over every checked pair), on random states of the PUMA cell.
 TEST(Collision, CheckAndDistanceAgreeOnTheThreePumaCell) {
-  auto world = std::make_shared<CollisionWorld>();
+  auto world = testutil::threePumaCell();
   const auto puma = testutil::robot("puma560");
-  world->addArm("a", puma, at(0, -0.78, 0));
-  world->addArm("b", puma, at(0, 0.78, 0));
-  world->addArm("c", puma, at(-1.0, 0, 0));
-  world->addObject("box", {placed(Shape::box(Eigen::Vector3d(0.3, 0.14, 0.12)))});
-  world->addObstacle("table", {placed(Shape::box(Eigen::Vector3d(1.1, 0.62, 0.05)))}, at(0, 0, 0.425));
-  world->allowAlwaysColliding();
   CollisionContext ctx(world);
   Rng rng(testutil::seed(31));
   int colliding = 0, total = testutil::cases(150), undecided = 0;
   for (int k = 0; k < total; ++k) {
-    SystemConfig q;
-    for (int a = 0; a < 3; ++a) q.arms.push_back(sampleConfiguration(*puma, rng));
-    q.object = at(rng.uniform(-0.4, 0.4), rng.uniform(-0.3, 0.3), rng.uniform(0.5, 1.0));
+    const SystemConfig q = testutil::randomPumaCellState(*puma, rng);
     const bool hit = ctx.check(q).collision;
     const double d = ctx.distance(q).distance;
     if (std::abs(d) < 1e-6) {

@@ -13,23 +13,12 @@
 #include "planner/collision/motion_certifier.hpp"
 #include "planner/collision/sphere_tree.hpp"
 #include "planner/model/kinematics.hpp"
+#include "puma_cell.hpp"
 #include "test_util.hpp"
 
 using namespace planner;
 
 namespace {
-
-Eigen::Isometry3d at(double x, double y, double z) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() << x, y, z;
-  return X;
-}
-
-PlacedShape placed(Shape shape) {
-  PlacedShape s;
-  s.shape = std::move(shape);
-  return s;
-}
 
 // Corners of every collision shape's box of a link, in the link's frame.
 std::vector<Eigen::Vector3d> linkCorners(const Link& link) {
@@ -39,26 +28,6 @@ std::vector<Eigen::Vector3d> linkCorners(const Link& link) {
     for (int c = 0; c < 8; ++c) out.push_back(s.X_BS * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
   }
   return out;
-}
-
-// The PUMA cell of the collision tests: three arms round a table, a box on it.
-std::shared_ptr<CollisionWorld> pumaCell() {
-  auto world = std::make_shared<CollisionWorld>();
-  const auto puma = testutil::robot("puma560");
-  world->addArm("a", puma, at(0, -0.78, 0));
-  world->addArm("b", puma, at(0, 0.78, 0));
-  world->addArm("c", puma, at(-1.0, 0, 0));
-  world->addObject("box", {placed(Shape::box(Eigen::Vector3d(0.3, 0.14, 0.12)))});
-  world->addObstacle("table", {placed(Shape::box(Eigen::Vector3d(1.1, 0.62, 0.05)))}, at(0, 0, 0.425));
-  world->allowAlwaysColliding();
-  return world;
-}
-
-SystemConfig randomState(const KinematicModel& puma, Rng& rng) {
-  SystemConfig q;
-  for (int a = 0; a < 3; ++a) q.arms.push_back(sampleConfiguration(puma, rng));
-  q.object = at(rng.uniform(-0.4, 0.4), rng.uniform(-0.3, 0.3), rng.uniform(0.5, 1.0));
-  return q;
 }
 
 // The distance from p to triangle (a, b, c): the closest point by its Voronoi regions (Ericson,
@@ -120,14 +89,14 @@ TEST(MotionCertifier, PointSpeedBoundsHoldAgainstTheJacobian) {
 // pair that collides, and stays within 5 cm of the distance (the balls, boxes and sphere trees
 // are that tight) on random states of the PUMA cell (meshes and boxes).
 TEST(MotionCertifier, ClearanceIsALowerBoundWithinReach) {
-  auto world = pumaCell();
+  auto world = testutil::threePumaCell();
   CollisionContext ctx(world);
   BodyChecker checker(world);
   const auto puma = testutil::robot("puma560");
   Rng rng(testutil::seed(8));
   int colliding = 0, close = 0;
   for (int k = 0; k < testutil::cases(60); ++k) {
-    const SystemConfig q = randomState(*puma, rng);
+    const SystemConfig q = testutil::randomPumaCellState(*puma, rng);
     ctx.setConfiguration(q);
     const auto poses = ctx.bodyPoses();
     double least = std::numeric_limits<double>::infinity();
@@ -190,7 +159,7 @@ TEST(MotionCertifier, SphereTreesBoundTheMeshDistance) {
 // does not collide at any of the validator's samples (0.0005 rad apart), and it certifies most
 // of the motions that sampling finds free.
 TEST(MotionCertifier, CertifiedMotionsNeverCollide) {
-  auto world = pumaCell();
+  auto world = testutil::threePumaCell();
   CollisionContext ctx(world);
   BodyChecker checker(world);
   MotionCertifier certifier(checker);
@@ -198,7 +167,7 @@ TEST(MotionCertifier, CertifiedMotionsNeverCollide) {
   Rng rng(testutil::seed(12));
   int free_samples = 0, certified = 0, blocked = 0;
   for (int k = 0; k < testutil::cases(80); ++k) {
-    SystemConfig a = randomState(*puma, rng);
+    SystemConfig a = testutil::randomPumaCellState(*puma, rng);
     SystemConfig b = a;
     b.arms[0] = a.arms[0] + 0.6 * (sampleConfiguration(*puma, rng) - a.arms[0]);
     if (ctx.check(a).collision || ctx.check(b).collision) continue;
