@@ -1,7 +1,9 @@
 #include "planner/plan3d/approach.hpp"
 
 #include <algorithm>
+#include <iterator>
 
+#include "planner/plan3d/human_motion.hpp"
 #include "planner/plan3d/reach_motion.hpp"
 
 namespace planner::plan3d {
@@ -12,9 +14,12 @@ constexpr double kRetreatJump = 0.5;  // rad: a retreat farther than this in joi
 
 // Where the hand backs off a grasp to, best first: along the grasp frame's -z by the approach
 // distance, or by half of it where the arm cannot reach that far (at the edge of its workspace);
-// failing that, straight up off the object, or level towards the arm's base. Each with the arm as
-// its IK tracks it there, then its other postures (a person's elbow moved round), nearest first.
-std::vector<Eigen::VectorXd> Approaches::retreats(int m, const Eigen::VectorXd& q) const {
+// failing that, straight up off the object, or level towards the arm's base; then out sideways
+// along the face it holds as it leaves it, or up and away from the base (`slides`: a hand
+// between the object and the body has no room to back off, and towards the base takes the
+// forearm into the torso). Each with the arm as its IK tracks it there, then its other postures
+// (a person's elbow moved round), nearest first.
+std::vector<Approaches::Retreat> Approaches::retreats(int m, const Eigen::VectorXd& q) const {
   const Manipulator& man = s_.problem.cell->manipulator(m);
   const WorkcellArm& a = s_.problem.cell->arms[static_cast<std::size_t>(man.arm)];
   const Eigen::Isometry3d X_BE = linkPose(*a.model, s_.kin[static_cast<std::size_t>(man.arm)], q, man.link);
@@ -23,13 +28,17 @@ std::vector<Eigen::VectorXd> Approaches::retreats(int m, const Eigen::VectorXd& 
   Eigen::Vector3d home_B = -X_BE.translation();
   home_B -= home_B.dot(up_B) * up_B;
   if (home_B.norm() > 1e-9) home_B.normalize();
-  const Eigen::Vector3d moves[] = {-d * X_BE.linear().col(2), -0.5 * d * X_BE.linear().col(2), d * up_B, d * home_B,
-                                   0.5 * d * (up_B + home_B)};
+  const Eigen::Matrix3d R = X_BE.linear();
+  const Eigen::Vector3d back = -0.5 * d * R.col(2);
+  const Eigen::Vector3d moves[] = {-d * R.col(2),          back,          d * up_B,      d * home_B,
+                                   0.5 * d * (up_B + home_B), d * R.col(0) + back, -d * R.col(0) + back,
+                                   d * R.col(1) + back,    -d * R.col(1) + back, 0.7 * d * (up_B - home_B)};
+  constexpr std::size_t kFirstSlide = 5;
   const auto away = [&](const Eigen::VectorXd& x) { return (x - q).cwiseAbs().maxCoeff(); };
-  std::vector<Eigen::VectorXd> out;
-  for (const Eigen::Vector3d& move : moves) {
+  std::vector<Retreat> out;
+  for (std::size_t i = 0; i < std::size(moves); ++i) {
     Eigen::Isometry3d target = X_BE;
-    target.translation() += move;
+    target.translation() += moves[i];
     const IkResult r = man.ik->track(target, q);
     if (!r.ok()) continue;
     Eigen::VectorXd first = q;
@@ -39,7 +48,7 @@ std::vector<Eigen::VectorXd> Approaches::retreats(int m, const Eigen::VectorXd& 
                      [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y) { return away(x) < away(y); });
     postures.insert(postures.begin(), std::move(first));
     for (Eigen::VectorXd& p : postures)
-      if (away(p) <= kRetreatJump) out.push_back(std::move(p));
+      if (away(p) <= kRetreatJump) out.push_back({std::move(p), i >= kFirstSlide});
   }
   return out;
 }
@@ -51,6 +60,15 @@ bool Approaches::straightFree(const SystemConfig& a, const SystemConfig& b, cons
   if (t.moving.empty()) return true;
   s_.transit.bind(t, hands);
   return s_.transit.motionFree(s_.transit.stacked(a.arms), s_.transit.stacked(b.arms), TransitPlanner::kFineStep);
+}
+
+// Whether the hands that move from a to b are clear of everything at b, the object too (a
+// retreat ends off what it let go).
+bool Approaches::endsClear(const SystemConfig& a, const SystemConfig& b) {
+  const TransitTask t = transitTaskBetween(*s_.problem.cell, a, b);
+  if (t.moving.empty()) return true;
+  s_.transit.bind(t);
+  return s_.transit.free(s_.transit.stacked(b.arms));
 }
 
 // The fingers of the figures' hands among `hands` straightened (to zero, or their nearest
@@ -71,15 +89,16 @@ bool Approaches::openFingers(const std::vector<int>& hands, SystemConfig& q) con
 }
 
 // Every hand of `hands` backed off its grasp in q, each to the first of its retreats() that it
-// moves to straight without a collision; false when a hand has none.
+// moves to straight without a collision (a slide ending clear of the object); false when a hand
+// has none.
 bool Approaches::backOff(const std::vector<int>& hands, SystemConfig& q) {
   for (int m : hands) {
     const auto a = static_cast<std::size_t>(s_.problem.cell->manipulator(m).arm);
     bool done = false;
-    for (Eigen::VectorXd& r : retreats(m, q.arms[a])) {
+    for (Retreat& r : retreats(m, q.arms[a])) {
       SystemConfig to = q;
-      to.arms[a] = std::move(r);
-      if (!straightFree(q, to, {m})) continue;
+      to.arms[a] = std::move(r.q);
+      if (!straightFree(q, to, {m}) || (r.slides && !endsClear(q, to))) continue;
       q = std::move(to);
       done = true;
       break;
@@ -118,13 +137,17 @@ std::optional<Approaches::Way> Approaches::connect(const SystemConfig& from, con
   } else if (!task.moving.empty()) {
     auto way = s_.transit.plan(task, s_.rng, s_.stop);
     if (!way) return s_.failure = "no transit path", std::nullopt;
+    if (auto one_way = reaches_.fewerTurns(task, *way)) way = std::move(one_way);
     std::vector<SystemConfig> configs{from_pre};
     for (std::size_t i = 1; i < way->size(); ++i) {
       SystemConfig q = from_pre;
       s_.transit.unstack((*way)[i], q.arms);
       configs.push_back(std::move(q));
     }
-    if (auto smooth = reaches_.smoothed(task, configs)) configs = std::move(*smooth);
+    // Smoothed (its corners cut) where that turns no joint back more often.
+    if (auto smooth = reaches_.smoothed(task, configs);
+        smooth && mostReversals(*s_.problem.cell, *smooth) <= std::max(1, mostReversals(*s_.problem.cell, configs)))
+      configs = std::move(*smooth);
     if (auto steady = reaches_.steadied(task, configs)) configs = std::move(*steady);
     out.configs.insert(out.configs.end(), configs.begin() + 1, configs.end());
   }

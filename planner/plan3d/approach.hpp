@@ -24,8 +24,15 @@ class Approaches {
                              const std::vector<int>& grasping);
 
  private:
-  std::vector<Eigen::VectorXd> retreats(int manipulator, const Eigen::VectorXd& q) const;
+  /// A configuration a hand backs off its grasp to; `slides`: out along the object's face (it
+  /// must end clear of the object).
+  struct Retreat {
+    Eigen::VectorXd q;
+    bool slides = false;
+  };
+  std::vector<Retreat> retreats(int manipulator, const Eigen::VectorXd& q) const;
   bool straightFree(const SystemConfig& a, const SystemConfig& b, const std::vector<int>& hands);
+  bool endsClear(const SystemConfig& a, const SystemConfig& b);
   bool backOff(const std::vector<int>& hands, SystemConfig& q);
   bool openFingers(const std::vector<int>& hands, SystemConfig& q) const;
 

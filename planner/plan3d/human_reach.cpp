@@ -7,6 +7,7 @@
 #include "planner/plan3d/human_motion.hpp"
 #include "planner/plan3d/redundancy.hpp"
 #include "planner/plan3d/stroke_smoothing.hpp"
+#include "planner/search/fewest_turns.hpp"
 
 namespace planner::plan3d {
 
@@ -16,6 +17,8 @@ namespace {
 // how many more free reaches are tried for one.
 constexpr double kSteadierLength = 1.2;
 constexpr int kSteadierTries = 2;
+// Random planner paths tried for one on which no joint of a figure turns back more than once.
+constexpr int kTurnTries = 3;
 }  // namespace
 
 // A figure's hands move as a person reaches (reach_motion.hpp): the first of its human reaches
@@ -40,6 +43,8 @@ std::optional<std::vector<SystemConfig>> HumanReaches::humanReach(const TransitT
   if (!way) way = firstSteady(with_fingers, swingReaches(*s_.problem.cell, a, b));
   if (!way) way = steadiestFree(with_fingers, restReaches(*s_.problem.cell, a, b), 0);
   if (!way) return way;
+  if (mostReversals(*s_.problem.cell, *way) > 1)
+    if (auto one_way = oneWay(with_fingers, *way)) way = std::move(one_way);
   ++s_.stats.reaches;
   if (auto in_phase = phased(with_fingers, *way)) return in_phase;
   return way;
@@ -127,6 +132,43 @@ std::optional<std::vector<SystemConfig>> HumanReaches::smoothed(const TransitTas
     if (auto smooth = smoothStroke(*s_.problem.cell, way, tolerance, coarse))
       if (auto free = freeMotion(*s_.problem.cell, s_.problem.settings.arm_step, std::move(*smooth), HandTurns::kFree, fine)) return free;
   return std::nullopt;
+}
+
+// Up to kTurnTries paths: the one given, then new ones from the random planner.
+std::optional<std::vector<Eigen::VectorXd>> HumanReaches::fewerTurns(const TransitTask& task,
+                                                                     const std::vector<Eigen::VectorXd>& path) {
+  bool figure = false;
+  for (int arm : task.moving) figure = figure || s_.problem.cell->arms[static_cast<std::size_t>(arm)].posture;
+  if (!figure || legTurns(path) <= 1) return std::nullopt;
+  std::optional<std::vector<Eigen::VectorXd>> tried = path;
+  for (int attempt = 0; attempt < kTurnTries && tried && !s_.stop.stop(); ++attempt) {
+    if (attempt > 0) tried = s_.transit.plan(task, s_.rng, s_.stop);  // binds the task
+    else s_.transit.bind(task);
+    if (!tried) break;
+    if (legTurns(*tried) <= 1) return tried;
+    const auto certified = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return s_.transit.certifiedFree(a, b); };
+    if (auto out = fewestTurns(*tried, certified, s_.transit.stackedDepths())) return out;
+  }
+  return std::nullopt;
+}
+
+// `way` of a figure's hands as a path on which no joint turns back more than once (fewestTurns
+// over the task's joints, each leg certified free), between its own ends; nothing when there is
+// none.
+std::optional<std::vector<SystemConfig>> HumanReaches::oneWay(const TransitTask& task, const std::vector<SystemConfig>& way) {
+  s_.transit.bind(task);
+  std::vector<Eigen::VectorXd> path;
+  for (const SystemConfig& q : way) path.push_back(s_.transit.stacked(q.arms));
+  const auto certified = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return s_.transit.certifiedFree(a, b); };
+  auto steady = fewestTurns(path, certified, s_.transit.stackedDepths());
+  if (!steady) return std::nullopt;
+  std::vector<SystemConfig> out;
+  for (const Eigen::VectorXd& x : *steady) {
+    out.push_back(way.front());
+    s_.transit.unstack(x, out.back().arms);
+  }
+  out.back() = way.back();
+  return out;
 }
 
 // Whether every motion of `way` is free for `task`'s moving joints, checked every `step` (<= 0:

@@ -23,6 +23,11 @@ class HumanReaches {
   std::optional<std::vector<SystemConfig>> smoothed(const TransitTask& task, const std::vector<SystemConfig>& way);
   /// `way` with every arm that turns a joint back more than once steadied; nothing when that fails.
   std::optional<std::vector<SystemConfig>> steadied(const TransitTask& task, const std::vector<SystemConfig>& way);
+  /// A random planner's path for `task` (composite configurations, TransitPlanner) through one or
+  /// two of its own points instead, straight in joint space between them, so that no joint turns
+  /// back more than once (fewestTurns), each leg certified free; nothing when no figure's arm moves,
+  /// the path turns no joint back more than once already, or no such path is free.
+  std::optional<std::vector<Eigen::VectorXd>> fewerTurns(const TransitTask& task, const std::vector<Eigen::VectorXd>& path);
   /// Whether every motion of `way` is free for `task`'s moving joints, checked every `step`.
   bool wayFree(const TransitTask& task, const std::vector<SystemConfig>& way, double step);
 
@@ -31,6 +36,7 @@ class HumanReaches {
   std::optional<std::vector<SystemConfig>> steadiestFree(const TransitTask& task,
                                                          std::vector<std::vector<SystemConfig>> reaches, int tries);
   std::optional<std::vector<SystemConfig>> phased(const TransitTask& task, const std::vector<SystemConfig>& way);
+  std::optional<std::vector<SystemConfig>> oneWay(const TransitTask& task, const std::vector<SystemConfig>& way);
   std::optional<std::vector<SystemConfig>> firstSteady(const TransitTask& task,
                                                        std::vector<std::vector<SystemConfig>> reaches);
 

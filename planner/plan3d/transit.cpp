@@ -117,6 +117,15 @@ Eigen::VectorXd TransitPlanner::stacked(const std::vector<Eigen::VectorXd>& arms
   return x;
 }
 
+std::vector<int> TransitPlanner::stackedDepths() const {
+  std::vector<int> out;
+  for (std::size_t k = 0; k < task_->moving.size(); ++k) {
+    const KinematicModel& model = *problem_.cell->arms[static_cast<std::size_t>(task_->moving[k])].model;
+    for (int j : joints_[k]) out.push_back(static_cast<int>(model.chainTo(model.jointOfQ(j).child_link).size()));
+  }
+  return out;
+}
+
 void TransitPlanner::unstack(const Eigen::VectorXd& x, std::vector<Eigen::VectorXd>& arms) const {
   for (std::size_t k = 0; k < task_->moving.size(); ++k) {
     auto& q = arms[static_cast<std::size_t>(task_->moving[k])];

@@ -78,6 +78,9 @@ class TransitPlanner {
   /// configurations of plan() and motionFree() are; and back.
   Eigen::VectorXd stacked(const std::vector<Eigen::VectorXd>& arms) const;
   void unstack(const Eigen::VectorXd& x, std::vector<Eigen::VectorXd>& arms) const;
+  /// Per coordinate of the bound task's composite configurations, how many moving joints lie
+  /// from its arm's root to its joint's link (1: the first joint).
+  std::vector<int> stackedDepths() const;
   const TransitStats& stats() const { return stats_; }
   const CertifierStats& certifierStats() const { return certifier_.stats(); }
   /// The bound task's joint limits, stacked as its composite configurations (within +-pi).

@@ -1,5 +1,6 @@
 // The planners' shared parts: grasp assignments and masks, section 3.5's transfer runs (the
-// fewest, checked against an exhaustive count), and shortcut smoothing.
+// fewest, checked against an exhaustive count), shortcut smoothing and paths on which no joint
+// turns back more than once.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -9,6 +10,7 @@
 #include "planner/core/random.hpp"
 #include "planner/grasp/grasp_assignment.hpp"
 #include "planner/search/open_list.hpp"
+#include "planner/search/fewest_turns.hpp"
 #include "planner/search/regrasps.hpp"
 #include "planner/search/shortcut.hpp"
 #include "planner/search/transfer_runs.hpp"
@@ -128,4 +130,64 @@ TEST(Regrasps, FsStarNarrowsThenRestartsWithARegrasp) {
   EXPECT_TRUE(dominates({0b1100, 1}, {0b0100, 1}));   // no more regrasps, superset of FS*
   EXPECT_FALSE(dominates({0b1100, 2}, {0b0100, 1}));  // more regrasps
   EXPECT_FALSE(dominates({0b1000, 0}, {0b0100, 1}));  // not a superset
+}
+
+TEST(FewestTurns, CountsTurnsPerJointAndIgnoresJitter) {
+  const std::vector<Eigen::VectorXd> zigzag{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1), Eigen::Vector2d(2, 0),
+                                            Eigen::Vector2d(3, 1), Eigen::Vector2d(3.001, 0.999)};
+  EXPECT_EQ(legTurns(zigzag), 2);  // y: up, down, up; the last step back is jitter (under kReversal)
+  EXPECT_EQ(legTurns({zigzag[0], zigzag[1]}), 0);
+  EXPECT_EQ(legTurns({zigzag[0], zigzag[1], zigzag[2]}), 1);
+}
+
+namespace {
+
+// Whether segment a-b keeps out of every disc (centre, radius): exactly, by the nearest point.
+bool clearOfDiscs(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const std::vector<Eigen::Vector3d>& discs) {
+  for (const auto& d : discs) {
+    const Eigen::Vector2d c = d.head<2>(), ab = b - a;
+    const double t = std::clamp((c - a).dot(ab) / std::max(ab.squaredNorm(), 1e-18), 0.0, 1.0);
+    if ((a + t * ab - c).norm() < d.z()) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST(FewestTurns, WanderingFreePathsBecomeFreeOnesThatTurnEachJointAtMostOnce) {
+  // Discs on the line between the ends, a free path wandering above them (a random planner's).
+  Rng rng(testutil::seed(11));
+  int done = 0, wandering = 0;
+  const int n = testutil::cases(50);
+  for (int c = 0; c < n; ++c) {
+    std::vector<Eigen::Vector3d> discs;
+    for (int k = 0; k < 1 + static_cast<int>(rng.below(3)); ++k)
+      discs.emplace_back(rng.uniform(-1.0, 1.0), rng.uniform(-0.3, 0.3), rng.uniform(0.2, 0.5));
+    const auto free = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return clearOfDiscs(a, b, discs); };
+    std::vector<Eigen::VectorXd> path{Eigen::Vector2d(-2.0, 0.0)};
+    for (int k = 0; k < 9; ++k) path.push_back(Eigen::Vector2d(-1.8 + 0.4 * k + rng.uniform(-0.3, 0.3), rng.uniform(1.0, 2.0)));
+    path.push_back(Eigen::Vector2d(2.0, 0.0));
+    bool path_free = true;
+    for (std::size_t i = 1; i < path.size(); ++i) path_free = path_free && free(path[i - 1], path[i]);
+    if (!path_free || legTurns(path) <= 1) continue;
+    ++wandering;
+    const auto out = fewestTurns(path, free);
+    if (!out) continue;
+    EXPECT_EQ(out->front(), path.front());
+    EXPECT_EQ(out->back(), path.back());
+    EXPECT_LE(legTurns(*out), 1) << c;
+    for (std::size_t i = 1; i < out->size(); ++i) EXPECT_TRUE(free((*out)[i - 1], (*out)[i])) << c;
+    ++done;
+  }
+  EXPECT_GT(wandering, n / 2);
+  EXPECT_GE(done, wandering * 9 / 10);  // a via high above the discs is nearly always free
+  // Where only the path's own legs are free, there is no such path: nothing.
+  const std::vector<Eigen::VectorXd> zigzag{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1), Eigen::Vector2d(2, 0),
+                                            Eigen::Vector2d(3, 1), Eigen::Vector2d(4, 0)};
+  const auto own_legs = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    for (std::size_t i = 1; i < zigzag.size(); ++i)
+      if (a == zigzag[i - 1] && b == zigzag[i]) return true;
+    return false;
+  };
+  EXPECT_FALSE(fewestTurns(zigzag, own_legs));
 }
