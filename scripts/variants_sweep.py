@@ -3,7 +3,9 @@
 outcome (docs/benchmarks.md, "Generated variants"):
 
 - `taskanim check`: a variant where no hand reaches any grasp without collision at the start or
-  at the goal is **unreachable** (the check's IK test, independent of the planner's search);
+  at the goal, or where no assignment of its grasp classes holds the object there (both hands at
+  once for the box), is **unreachable** (IK and collision tests of the two ends, independent of
+  the planner's search);
 - `taskanim plan` (its seeds, time limit), then `taskanim validate` on the result;
 - `taskanim motion --csv`: per stroke, the human-motion targets (at most one reversal per joint,
   jerk within 2x of the minimum-jerk profile along the same path, hand path within 1.3 of the
@@ -27,11 +29,14 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 
 
 def unreachable(binary, scene):
-    """Why the check's IK test finds no collision-free grasp at the start or goal, or None."""
+    """Where the check finds the object cannot be held at the start or goal, or None: no hand
+    reaches any grasp without collision (its IK test, one hand at a time), or no assignment of
+    the scene's grasp classes holds it (both hands at once for a two-hand class)."""
     p = subprocess.run([binary, "check", scene], capture_output=True, text=True)
     for line in p.stderr.splitlines():
-        if "no arm reaches any grasp location" in line:
-            return "initial" if ": initial:" in line else "goal"
+        for why, tag in (("no arm reaches any grasp location", ""), ("no motion grasp assignment holds", ", no hold of its classes")):
+            if why in line:
+                return ("initial" if ": initial:" in line else "goal") + tag
     return None
 
 

@@ -10,6 +10,8 @@
 #include "humanik/arm_ik.hpp"
 #include "humanik/figure.hpp"
 #include "planner/core/error.hpp"
+#include "planner/plan3d/end_holds.hpp"
+#include "planner/scene/scene_io.hpp"
 #include "planner/scene/workcell.hpp"
 
 namespace taskanim::cli {
@@ -19,7 +21,9 @@ const char* kCheckHelp =
     "usage: taskanim check SCENE.yaml [--verbose]\n\n"
     "Loads a workcell scene and checks it: URDFs, meshes and frames exist, values are in range,\n"
     "the initial and goal configurations are collision-free, every grasp they name is reachable\n"
-    "by the arm's IK and every home configuration is free. Prints every problem as\n"
+    "by the arm's IK and every home configuration is free; an object some hand reaches at the\n"
+    "start and at the goal must also be held there by an assignment of the scene's grasp classes\n"
+    "(both hands at once for a two-hand class). Prints every problem as\n"
     "FILE:LINE:COL: error: MESSAGE on stderr, then a summary of a sound scene on stdout;\n"
     "--verbose adds every collision body with its shapes and triangles (what the planner\n"
     "collides with; 'taskanim render --show collision' draws it).\n\n"
@@ -69,6 +73,21 @@ const std::vector<Command>& commands() {
   return list;
 }
 
+// The ends of a one-object scene where no motion assignment of its grasp classes holds the
+// object (plan3d/end_holds.hpp), one line each, as FILE: error: MESSAGE; "" when both are held.
+std::string unheldEnds(const std::string& path, const std::shared_ptr<planner::Workcell>& cell) {
+  if (cell->objectCount() != 1) return {};
+  std::string out;
+  try {
+    const planner::plan3d::Plan3dProblem problem =
+        planner::plan3d::loadPlan3dProblem(planner::readSceneDocument(path), cell);
+    for (const auto& end : planner::plan3d::unheldEnds(problem)) out += path + ": error: " + end.message + "\n";
+  } catch (const planner::Error& e) {
+    out += std::string(e.what()) + "\n";
+  }
+  return out;
+}
+
 int runCheck(const Args& args) {
   if (wantsHelp(args)) {
     std::fputs(kCheckHelp, stdout);
@@ -86,6 +105,10 @@ int runCheck(const Args& args) {
     for (const auto& p : check.problems) std::fprintf(stderr, "%s\n", p.toString().c_str());
     std::fprintf(stderr, "%s: %zu problem%s\n", path.c_str(), check.problems.size(),
                  check.problems.size() == 1 ? "" : "s");
+    return 1;
+  }
+  if (const std::string unheld = unheldEnds(path, check.workcell); !unheld.empty()) {
+    std::fputs(unheld.c_str(), stderr);
     return 1;
   }
   const planner::Workcell& cell = *check.workcell;

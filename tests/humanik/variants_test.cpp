@@ -14,8 +14,10 @@
 #include <vector>
 
 #include "humanik/figure.hpp"
+#include "planner/plan3d/end_holds.hpp"
 #include "planner/plan3d/human_motion.hpp"
 #include "planner/plan3d/object_sequence.hpp"
+#include "planner/plan3d/plan3d_problem.hpp"
 #include "planner/scene/scene_io.hpp"
 #include "planner/validate/validator.hpp"
 #include "test_util.hpp"
@@ -50,10 +52,36 @@ std::string planFails(const planner::SceneDocument& doc, planner::plan3d::HumanM
   return "";
 }
 
+// The ends where no assignment of the scene's grasp classes holds its object (end_holds.hpp).
+std::vector<planner::plan3d::UnheldEnd> unheldEnds(const planner::SceneDocument& doc) {
+  const auto cell = planner::loadSceneDocument(doc, humanik::makeIkSolver);
+  return planner::plan3d::unheldEnds(planner::plan3d::loadPlan3dProblem(doc, cell));
+}
+
 }  // namespace
 
+// A box each hand reaches alone where it starts, close in front of the person and turned, but
+// that no two-hand hold fits: the check says so (and the variants' sweep counts it unreachable),
+// where the same box further out passes.
+TEST(GeneratedVariants, TheCheckRefusesABoxNoTwoHandHoldFits) {
+  const std::string close = testutil::sourcePath(std::string(kDir) + "/two_hands_box_too_close.yaml");
+  const testutil::CliRun refused = testutil::run("check " + close);
+  EXPECT_EQ(refused.status, 1) << refused.out;
+  EXPECT_NE(refused.out.find("two_hands_box_too_close.yaml: error: initial: no motion grasp assignment holds 'box' "
+                             "without collision here (classes: 1 arm, 2 arms)"),
+            std::string::npos)
+      << refused.out;
+  EXPECT_EQ(refused.out.find("no arm reaches any grasp location"), std::string::npos) << refused.out;  // each hand does
+  const auto ends = unheldEnds(planner::readSceneDocument(close));
+  ASSERT_EQ(ends.size(), 1u);
+  EXPECT_EQ(ends[0].end, "initial");
+  const testutil::CliRun passed = testutil::run("check " + testutil::sourcePath(std::string(kDir) + "/two_hands_s1_000.yaml"));
+  EXPECT_EQ(passed.status, 0) << passed.out;
+}
+
 // Every variant the scene check finds reachable (some hand holds the object without collision
-// at its start and at its goal) plans and validates, but at most one of them; the unreachable
+// at its start and at its goal, and some assignment of its grasp classes: both hands at once for
+// the box) plans and validates, but at most one of them; the unreachable
 // share stays what was measured.
 TEST(GeneratedVariantsEndToEnd, FixedSampleOfTwenty) {
   const std::vector<std::string> names = variantNames();
@@ -62,7 +90,7 @@ TEST(GeneratedVariantsEndToEnd, FixedSampleOfTwenty) {
   std::string failures;
   for (const std::string& name : names) {
     const planner::SceneDocument doc = variant(name);
-    if (!planner::checkSceneDocument(doc, humanik::makeIkSolver, false).problems.empty()) {
+    if (!planner::checkSceneDocument(doc, humanik::makeIkSolver, false).problems.empty() || !unheldEnds(doc).empty()) {
       ++unreachable;
       continue;
     }
