@@ -23,13 +23,14 @@ int legTurns(const std::vector<Eigen::VectorXd>& points) {
 
 namespace {
 
-// The path's waypoints strictly between its ends, then `samples` points evenly along its joint
-// length (in the order they come along the path).
+// Points of the path in the order they come along it: its waypoints strictly between its ends
+// (unless it has more than `samples` of them: a dense path), and `samples` points evenly along
+// its joint length; then each of those kept within the box of the ends' joint values.
 std::vector<Eigen::VectorXd> viaCandidates(const std::vector<Eigen::VectorXd>& path, int samples) {
   std::vector<std::pair<double, Eigen::VectorXd>> along;
   std::vector<double> at{0.0};
   for (std::size_t i = 1; i < path.size(); ++i) at.push_back(at.back() + (path[i] - path[i - 1]).norm());
-  if (path.size() <= static_cast<std::size_t>(samples) + 2)  // a dense path: its samples alone
+  if (path.size() <= static_cast<std::size_t>(samples) + 2)
     for (std::size_t i = 1; i + 1 < path.size(); ++i) along.emplace_back(at[i], path[i]);
   const double total = at.back();
   std::size_t leg = 1;
@@ -128,15 +129,11 @@ double jointLength(const std::vector<Eigen::VectorXd>& points) {
   return l;
 }
 
-// The joints of `path` that turn back more than once, each with the most turns first: its values
-// made straight from end to end (straighten), else with one turn, where every leg of the path
-// stays free; each change kept before the next joint. The path (fewer waypoints where the legs
-// allow, shortcutPath) when then no joint turns back more than once; nothing otherwise.
-std::optional<std::vector<Eigen::VectorXd>> straightenedJoints(std::vector<Eigen::VectorXd> path, const StraightFree& free,
-                                                               const std::vector<int>& depth) {
-  constexpr double kLeg = 0.3;  // rad: the path densified to legs no longer than this
-  constexpr int kStraightenChecks = 1000;  // legs checked at most
-  constexpr std::size_t kPoints = 32;  // a denser path is thinned to as many points where that stays free
+// `path` with legs of a like length to straighten joints along: thinned to kPoints points where
+// their legs stay free (a dense reach), then each leg longer than kLeg cut into equal pieces.
+std::vector<Eigen::VectorXd> evenLegs(std::vector<Eigen::VectorXd> path, const StraightFree& free) {
+  constexpr double kLeg = 0.3;         // rad
+  constexpr std::size_t kPoints = 32;
   if (path.size() > kPoints) {
     std::vector<Eigen::VectorXd> thin;
     for (std::size_t k = 0; k < kPoints; ++k) thin.push_back(path[k * (path.size() - 1) / (kPoints - 1)]);
@@ -144,12 +141,22 @@ std::optional<std::vector<Eigen::VectorXd>> straightenedJoints(std::vector<Eigen
     for (std::size_t i = 1; i < thin.size() && thin_free; ++i) thin_free = free(thin[i - 1], thin[i]);
     if (thin_free) path = std::move(thin);
   }
-  std::vector<Eigen::VectorXd> dense{path.front()};
+  std::vector<Eigen::VectorXd> out{path.front()};
   for (std::size_t i = 1; i < path.size(); ++i) {
     const int pieces = std::max(1, static_cast<int>(std::ceil((path[i] - path[i - 1]).norm() / kLeg)));
-    for (int k = 1; k <= pieces; ++k) dense.push_back(path[i - 1] + (path[i] - path[i - 1]) * (double(k) / pieces));
+    for (int k = 1; k <= pieces; ++k) out.push_back(path[i - 1] + (path[i] - path[i - 1]) * (double(k) / pieces));
   }
-  path = std::move(dense);
+  return out;
+}
+
+// The joints of `path` that turn back more than once, each with the most turns first: its values
+// made straight from end to end (straighten), else with one turn, where every leg of the path
+// stays free; each change kept before the next joint. The path (fewer waypoints where the legs
+// allow, shortcutPath) when then no joint turns back more than once; nothing otherwise.
+std::optional<std::vector<Eigen::VectorXd>> straightenedJoints(std::vector<Eigen::VectorXd> path, const StraightFree& free,
+                                                               const std::vector<int>& depth) {
+  constexpr int kStraightenChecks = 1000;  // legs checked at most
+  path = evenLegs(std::move(path), free);
   std::vector<double> at{0.0};
   for (std::size_t i = 1; i < path.size(); ++i) at.push_back(at.back() + (path[i] - path[i - 1]).norm());
   if (at.back() <= 0.0) return std::nullopt;
