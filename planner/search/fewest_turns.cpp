@@ -169,7 +169,7 @@ std::optional<std::vector<Eigen::VectorXd>> straightenedJoints(std::vector<Eigen
   std::vector<std::pair<int, Eigen::Index>> wandering;
   for (Eigen::Index j = 0; j < path.front().size(); ++j)
     if (const int t = turnsOf(j); t > 1)
-      wandering.emplace_back(depth.size() == path.front().size() ? depth[static_cast<std::size_t>(j)] : -t, j);
+      wandering.emplace_back(depth.size() == static_cast<std::size_t>(path.front().size()) ? depth[static_cast<std::size_t>(j)] : -t, j);
   std::stable_sort(wandering.begin(), wandering.end());
   // The legs of `candidate` that differ from `path`'s, free (within the budget of checks).
   int checks = 0;
