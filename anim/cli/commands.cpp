@@ -75,13 +75,13 @@ const std::vector<Command>& commands() {
 
 // The ends of a one-object scene where no motion assignment of its grasp classes holds the
 // object (plan3d/end_holds.hpp), one line each, as FILE: error: MESSAGE; "" when both are held.
-std::string unheldEnds(const std::string& path, const std::shared_ptr<planner::Workcell>& cell) {
+std::string unheldEnds(const planner::SceneDocument& doc, const std::shared_ptr<planner::Workcell>& cell) {
   if (cell->objectCount() != 1) return {};
   std::string out;
   try {
     const planner::plan3d::Plan3dProblem problem =
-        planner::plan3d::loadPlan3dProblem(planner::readSceneDocument(path), cell);
-    for (const auto& end : planner::plan3d::unheldEnds(problem)) out += path + ": error: " + end.message + "\n";
+        planner::plan3d::loadPlan3dProblem(doc, cell);
+    for (const auto& end : planner::plan3d::unheldEnds(problem)) out += doc.file + ": error: " + end.message + "\n";
   } catch (const planner::Error& e) {
     out += std::string(e.what()) + "\n";
   }
@@ -100,14 +100,15 @@ int runCheck(const Args& args) {
   table.positional("scene", path);
   if (auto status = table.parse(args)) return *status;
   if (path.empty()) return usageError("check", "expected one scene file");
-  const planner::SceneCheck check = planner::checkScene(path, humanik::makeIkSolver);
+  const planner::SceneDocument doc = planner::readSceneDocument(path);
+  const planner::SceneCheck check = planner::checkSceneDocument(doc, humanik::makeIkSolver);
   if (!check.ok()) {
     for (const auto& p : check.problems) std::fprintf(stderr, "%s\n", p.toString().c_str());
     std::fprintf(stderr, "%s: %zu problem%s\n", path.c_str(), check.problems.size(),
                  check.problems.size() == 1 ? "" : "s");
     return 1;
   }
-  if (const std::string unheld = unheldEnds(path, check.workcell); !unheld.empty()) {
+  if (const std::string unheld = unheldEnds(doc, check.workcell); !unheld.empty()) {
     std::fputs(unheld.c_str(), stderr);
     return 1;
   }

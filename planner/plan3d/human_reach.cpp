@@ -140,16 +140,20 @@ std::optional<std::vector<Eigen::VectorXd>> HumanReaches::fewerTurns(const Trans
   bool figure = false;
   for (int arm : task.moving) figure = figure || s_.problem.cell->arms[static_cast<std::size_t>(arm)].posture;
   if (!figure || legTurns(path) <= 1) return std::nullopt;
+  s_.transit.bind(task);
   std::optional<std::vector<Eigen::VectorXd>> tried = path;
-  for (int attempt = 0; attempt < kTurnTries && tried && !s_.stop.stop(); ++attempt) {
-    if (attempt > 0) tried = s_.transit.plan(task, s_.rng, s_.stop);  // binds the task
-    else s_.transit.bind(task);
-    if (!tried) break;
+  for (int attempt = 0; attempt < kTurnTries && !s_.stop.stop(); ++attempt) {
+    if (attempt > 0 && !(tried = s_.transit.plan(task, s_.rng, s_.stop))) break;  // plan binds the task again
     if (legTurns(*tried) <= 1) return tried;
-    const auto certified = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return s_.transit.certifiedFree(a, b); };
-    if (auto out = fewestTurns(*tried, certified, s_.transit.stackedDepths())) return out;
+    if (auto out = boundOneWay(*tried)) return out;
   }
   return std::nullopt;
+}
+
+// fewestTurns over the bound task's composite configurations, each leg certified free.
+std::optional<std::vector<Eigen::VectorXd>> HumanReaches::boundOneWay(const std::vector<Eigen::VectorXd>& path) {
+  const auto certified = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return s_.transit.certifiedFree(a, b); };
+  return fewestTurns(path, certified, s_.transit.stackedDepths());
 }
 
 // `way` of a figure's hands as a path on which no joint turns back more than once (fewestTurns
@@ -159,8 +163,7 @@ std::optional<std::vector<SystemConfig>> HumanReaches::oneWay(const TransitTask&
   s_.transit.bind(task);
   std::vector<Eigen::VectorXd> path;
   for (const SystemConfig& q : way) path.push_back(s_.transit.stacked(q.arms));
-  const auto certified = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return s_.transit.certifiedFree(a, b); };
-  auto steady = fewestTurns(path, certified, s_.transit.stackedDepths());
+  auto steady = boundOneWay(path);
   if (!steady) return std::nullopt;
   std::vector<SystemConfig> out;
   for (const Eigen::VectorXd& x : *steady) {

@@ -36,6 +36,7 @@ class HumanReaches {
   std::optional<std::vector<SystemConfig>> steadiestFree(const TransitTask& task,
                                                          std::vector<std::vector<SystemConfig>> reaches, int tries);
   std::optional<std::vector<SystemConfig>> phased(const TransitTask& task, const std::vector<SystemConfig>& way);
+  std::optional<std::vector<Eigen::VectorXd>> boundOneWay(const std::vector<Eigen::VectorXd>& path);
   std::optional<std::vector<SystemConfig>> oneWay(const TransitTask& task, const std::vector<SystemConfig>& way);
   std::optional<std::vector<SystemConfig>> firstSteady(const TransitTask& task,
                                                        std::vector<std::vector<SystemConfig>> reaches);
