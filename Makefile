@@ -15,7 +15,7 @@ DEB_PACKAGES := g++ cmake make pkg-config \
 # Only for `make bench`: the peer planner of the transit comparison.
 BENCH_PACKAGES := libompl-dev
 
-.PHONY: all deps build test test-unit test-sanitize demo bench sweep variants format clean
+.PHONY: all deps build test test-unit test-sanitize demo bench sweep variants elbow-variants format clean
 
 all: build
 
@@ -104,6 +104,13 @@ VARIANTS_DIR  ?= $(BUILD)/variants
 variants: build
 	scripts/make_variants.py $(VARIANTS_DIR) -n $(VARIANTS_N) --seed $(VARIANTS_SEED)
 	scripts/variants_sweep.py $(VARIANTS_DIR) -b $(BUILD)/taskanim --table $(VARIANTS_DIR)/table.md
+
+# Reaching into a box and between uprights (docs/benchmarks.md): the toy robot out of the open
+# box and the mug onto the shelf, 10 seeded poses each, planned, validated and tabulated.
+ELBOWS_DIR ?= $(BUILD)/elbow_variants
+elbow-variants: build
+	scripts/make_elbow_variants.py $(ELBOWS_DIR) -n 10 --seed 1
+	scripts/variants_sweep.py $(ELBOWS_DIR) -b $(BUILD)/taskanim --table $(ELBOWS_DIR)/table.md
 
 format:
 	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i

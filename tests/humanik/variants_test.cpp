@@ -153,3 +153,18 @@ TEST(ObstacleCarryEndToEnd, ParcelPastAStandingBook) {
   }
   EXPECT_GE(valid, 7) << failures;
 }
+
+// Issue 31's elbows round obstacles: the person lifts the toy robot out of the open box (its head
+// just below the rim, the hand over the box's near wall and down into it) and sets it on the
+// table, and puts the mug onto the shelf's board between its uprights. Each plans and validates
+// at the scene's own pose; on seeded box and shelf poses (scripts/make_elbow_variants.py,
+// docs/benchmarks.md) the share is lower: see there.
+TEST(ObstacleCarryEndToEnd, ToyRobotComesOutOfTheOpenBox) {
+  const auto doc = planner::readSceneDocument(testutil::sourcePath("tests/data/scenes/human_toy_out_of_box.yaml"));
+  EXPECT_EQ(planFails(doc), "");
+}
+
+TEST(ObstacleCarryEndToEnd, MugGoesOntoTheShelfBetweenItsUprights) {
+  const auto doc = planner::readSceneDocument(testutil::sourcePath("tests/data/scenes/human_mug_shelf.yaml"));
+  EXPECT_EQ(planFails(doc), "");
+}
