@@ -5,13 +5,14 @@ mug put onto the shelf between its uprights, each with the box or shelf moved an
 table and the object's start (and the toy's goal) drawn at random. Nothing is hand-picked:
 variant K of a family is a pure function of (family, seed, K).
 
-    scripts/make_elbow_variants.py OUT_DIR [-n PER_FAMILY] [--seed S]
+    scripts/make_elbow_variants.py OUT_DIR [-n PER_FAMILY] [--seed S] [--free-yaw]
 
 Families:
   toy_box    tests/data/scenes/human_toy_out_of_box.yaml: the box 0.55-0.62 m out, 0.12 m either
              side, turned up to 25 deg; the toy anywhere on the box's floor with 4 cm to spare
              from the walls (turned up to 40 deg from the box); its goal on the table at the
-             front, on the side away from the box (0.45-0.55 m out, 0.28-0.40 m to the side)
+             front, on the side away from the box (0.45-0.55 m out, 0.28-0.40 m to the side),
+             turned up to 40 deg; with --free-yaw, turned any way (`yaw: free`)
   mug_shelf  tests/data/scenes/human_mug_shelf.yaml: the shelf 0.55-0.65 m out, 0.05 m right to
              0.15 m left, turned up to 20 deg; the mug at the person's right front (0.45-0.55 m
              out, 0.25-0.38 m right), turned any way; its goal the shelf's board (yaw free)
@@ -36,7 +37,7 @@ def replace_once(text, old, new):
     return text.replace(old, new)
 
 
-def toy_box(rng):
+def toy_box(rng, free_yaw):
     bx, by, byaw = rng.uniform(0.55, 0.62), rng.uniform(-0.12, 0.12), rng.uniform(-25, 25)
     dx, dy = rng.uniform(-0.06, 0.06), rng.uniform(-0.03, 0.03)
     c, s = math.cos(math.radians(byaw)), math.sin(math.radians(byaw))
@@ -48,10 +49,12 @@ def toy_box(rng):
               f"object: {{xyz: [{start[0]:.4f}, {start[1]:.4f}, 0.73], rpy: [0, 0, {start[2]:.2f}]}}"),
              ("object: {xyz: [0.50, -0.35, 0.72], rpy: [0, 0, 0]}",
               f"object: {{xyz: [{goal[0]:.4f}, {goal[1]:.4f}, 0.72], rpy: [0, 0, {goal[2]:.2f}]}}")]
+    if free_yaw:
+        edits.append(("  resting_on: table\n", "  resting_on: table\n  yaw: free\n"))
     return "toy_robot", start, goal, edits
 
 
-def mug_shelf(rng):
+def mug_shelf(rng, free_yaw):
     sx, sy, syaw = rng.uniform(0.55, 0.65), rng.uniform(-0.05, 0.15), rng.uniform(-20, 20)
     start = (rng.uniform(0.45, 0.55), -rng.uniform(0.25, 0.38), rng.uniform(-180, 180))
     goal = (sx, sy, syaw + 90)
@@ -63,9 +66,9 @@ def mug_shelf(rng):
     return "mug", start, goal, edits
 
 
-def variant(family, seed, k, out):
+def variant(family, seed, k, out, free_yaw):
     rng = random.Random(f"{family}/{seed}/{k}")
-    prop, start, goal, edits = {"toy_box": toy_box, "mug_shelf": mug_shelf}[family](rng)
+    prop, start, goal, edits = {"toy_box": toy_box, "mug_shelf": mug_shelf}[family](rng, free_yaw)
     with open(os.path.join(SCENES, TEMPLATES[family])) as f:
         text = f.read()
     for old, new in edits:
@@ -87,11 +90,12 @@ def main():
     ap.add_argument("out")
     ap.add_argument("-n", type=int, default=10, help="variants per family (default 10)")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--free-yaw", action="store_true", help="the toy's goal turned any way (yaw: free)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     rows = ["name\tfamily\tobject\tobstacles\tbetween\tstart\tgoal\n"]
     for family in sorted(TEMPLATES):
-        rows += [variant(family, a.seed, k, a.out) for k in range(a.n)]
+        rows += [variant(family, a.seed, k, a.out, a.free_yaw) for k in range(a.n)]
     tmp = os.path.join(a.out, "variants.tsv.tmp")
     with open(tmp, "w") as f:
         f.writelines(rows)

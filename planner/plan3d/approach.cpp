@@ -17,8 +17,10 @@ constexpr double kRetreatJump = 0.5;  // rad: a retreat farther than this in joi
 // failing that, straight up off the object, or level towards the arm's base; then out sideways
 // along the face it holds as it leaves it, or up and away from the base (`slides`: a hand
 // between the object and the body has no room to back off, and towards the base takes the
-// forearm into the torso). Each with the arm as its IK tracks it there, then its other postures
-// (a person's elbow moved round), nearest first.
+// forearm into the torso); last, a quarter of the distance back or half of it up (a grasp at
+// the edge of the arm's reach, deep in a box, that the arm can leave by no more). These last
+// and the slides must end clear of the object. Each with the arm as its IK tracks it there,
+// then its other postures (a person's elbow moved round), nearest first.
 std::vector<Approaches::Retreat> Approaches::retreats(int m, const Eigen::VectorXd& q) const {
   const Manipulator& man = s_.problem.cell->manipulator(m);
   const WorkcellArm& a = s_.problem.cell->arms[static_cast<std::size_t>(man.arm)];
@@ -32,7 +34,8 @@ std::vector<Approaches::Retreat> Approaches::retreats(int m, const Eigen::Vector
   const Eigen::Vector3d back = -0.5 * d * R.col(2);
   const Eigen::Vector3d moves[] = {-d * R.col(2),          back,          d * up_B,      d * home_B,
                                    0.5 * d * (up_B + home_B), d * R.col(0) + back, -d * R.col(0) + back,
-                                   d * R.col(1) + back,    -d * R.col(1) + back, 0.7 * d * (up_B - home_B)};
+                                   d * R.col(1) + back,    -d * R.col(1) + back, 0.7 * d * (up_B - home_B),
+                                   -0.25 * d * R.col(2),   0.5 * d * up_B};
   constexpr std::size_t kFirstSlide = 5;
   const auto away = [&](const Eigen::VectorXd& x) { return (x - q).cwiseAbs().maxCoeff(); };
   std::vector<Retreat> out;

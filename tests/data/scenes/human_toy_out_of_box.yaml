@@ -4,7 +4,7 @@
 # obstacles". The hand reaches over the box's near wall and down to the toy, whose head is just
 # below the rim; the arm's IK tries the elbow elsewhere on its swivel circle where its own posture
 # collides. ObstacleCarryEndToEnd plans and validates it; docs/benchmarks.md has the same on
-# seeded box and toy poses.
+# seeded box and toy poses (scripts/make_elbow_variants.py).
 name: human_toy_out_of_box
 
 arms:
@@ -83,6 +83,8 @@ initial:
 goal:
   object: {xyz: [0.50, -0.35, 0.72], rpy: [0, 0, 0]}
   resting_on: table
+  # yaw: free (set down turned any way) finds no plan here: the goal's look-alike nearest the
+  # object path's end needs another grasp, and one hand cannot change its grasp in the air
 
 plan3d:
   workspace: {min: [0.3, -0.5, 0.71], max: [1.0, 0.5, 1.25]}
