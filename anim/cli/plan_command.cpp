@@ -216,7 +216,8 @@ int runPlan(const Args& args) {
   planner::plan3d::Plan3dOptions& options = a.options;
   video::PathPlaybackOptions& ro = a.play.options;
 
-  const planner::SceneDocument doc = planner::readSceneDocument(scene_path);
+  planner::SceneDocument doc = planner::readSceneDocument(scene_path);
+  doc.visuals = !a.play.video.empty() || !a.play.sheet.empty();  // the figures' meshes only to draw them
   std::shared_ptr<const planner::Workcell> cell;
   std::unique_ptr<planner::ManipulationPlanner> planner3d;
   StatusLine status(quiet);

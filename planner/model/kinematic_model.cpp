@@ -86,11 +86,12 @@ std::pair<std::string, Eigen::Vector3d> meshFileOf(const urdf::GeometrySharedPtr
 struct ShapeSource {
   std::string base_dir;
   const PackagePath& packages;
+  bool visuals = true;  ///< false: the links' visual shapes are left out
   mutable std::map<std::string, std::vector<MeshPart>> read;
 
   const std::vector<MeshPart>& meshParts(const std::string& path, const Eigen::Vector3d& scale,
                                          const std::string& where) const {
-    char key[64];
+    char key[80];  // three %.17g of at most 24 characters each, spaced
     std::snprintf(key, sizeof key, " %.17g %.17g %.17g", scale.x(), scale.y(), scale.z());
     const auto known = read.find(path + key);
     if (known != read.end()) return known->second;
@@ -218,7 +219,7 @@ Link convertLink(const urdf::Link& ulink, int parent_link, const ShapeSource& sr
   link.parent_link = parent_link;
   const std::string where = "URDF '" + source + "': link '" + ulink.name + "'";
   if (ulink.inertial) link.inertial = convertInertial(*ulink.inertial, where);
-  for (std::size_t i = 0; i < ulink.visual_array.size(); ++i)
+  for (std::size_t i = 0; src.visuals && i < ulink.visual_array.size(); ++i)
     appendVisual(*ulink.visual_array[i], src, where + " visual " + std::to_string(i), link.visuals);
   for (std::size_t i = 0; i < ulink.collision_array.size(); ++i)
     link.collisions.push_back(
@@ -271,12 +272,12 @@ const char* toString(JointType type) {
   return "?";
 }
 
-KinematicModelPtr KinematicModel::fromUrdfFile(const std::string& path, const PackagePath& packages) {
+KinematicModelPtr KinematicModel::fromUrdfFile(const std::string& path, const PackagePath& packages, bool visuals) {
   std::ifstream in(path);
   if (!in) fail("URDF '", path, "': file not found or not readable");
   std::stringstream text;
   text << in.rdbuf();
-  return fromUrdfString(text.str(), directoryOf(path), path, packages);
+  return fromUrdfString(text.str(), directoryOf(path), path, packages, visuals);
 }
 
 namespace {
@@ -301,9 +302,10 @@ urdf::ModelInterfaceSharedPtr parseUrdf(const std::string& xml, const std::strin
 }  // namespace
 
 KinematicModelPtr KinematicModel::fromUrdfString(const std::string& xml, const std::string& base_dir,
-                                                 const std::string& source, const PackagePath& packages) {
+                                                 const std::string& source, const PackagePath& packages,
+                                                 bool visuals) {
   const urdf::ModelInterfaceSharedPtr urdf_model = parseUrdf(xml, source);
-  const ShapeSource shapes{base_dir, packages};
+  const ShapeSource shapes{base_dir, packages, visuals, {}};
   std::vector<Link> links;
   std::vector<Joint> joints;
   // Depth-first, children in the order urdfdom keeps them (by joint name), so that the joints

@@ -74,13 +74,16 @@ class KinematicModel {
  public:
   /// Loads a URDF file; mesh file names resolve relative to the file's folder, package://
   /// names on `packages` (package_path.hpp). Throws planner::Error naming the file and the
-  /// element at fault.
+  /// element at fault. `visuals` false leaves the links' visual shapes out, their mesh files
+  /// unread (what plans and checks need: the collision shapes; a renderer needs them).
   static KinematicModelPtr fromUrdfFile(const std::string& path,
-                                        const PackagePath& packages = PackagePath::fromEnvironment());
+                                        const PackagePath& packages = PackagePath::fromEnvironment(),
+                                        bool visuals = true);
   /// Parses URDF text; `base_dir` resolves relative mesh names, `source` names it in errors.
   static KinematicModelPtr fromUrdfString(const std::string& xml, const std::string& base_dir,
                                           const std::string& source = "<string>",
-                                          const PackagePath& packages = PackagePath::fromEnvironment());
+                                          const PackagePath& packages = PackagePath::fromEnvironment(),
+                                          bool visuals = true);
 
   const std::string& name() const { return name_; }
   const std::string& source() const { return source_; }

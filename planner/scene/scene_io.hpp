@@ -26,6 +26,9 @@ struct SceneDocument {
   std::string base_dir;              ///< relative file names (URDFs, meshes) resolve here
   YAML::Node root;                   ///< the whole document (null when it could not be parsed)
   std::vector<Diagnostic> problems;  ///< why it could not be read or parsed
+  /// Whether reading it loads the arms' visual shapes (their meshes): a renderer needs them;
+  /// planning, checking and validating use the collision shapes only and may set this false.
+  bool visuals = true;
   bool ok() const { return problems.empty(); }
   /// A top-level section (`plan2d`, `view`, ...); a null node when the scene has none.
   YAML::Node section(const std::string& key) const;

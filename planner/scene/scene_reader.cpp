@@ -31,6 +31,7 @@ struct Context {
   ScenePlaces& places;
   bool objects_list = false;  ///< the scene lists `objects:` (states then say where each rests)
   bool no_object = false;     ///< the scene has no movable object (states give the arms only)
+  bool visuals = true;        ///< load the arms' visual shapes (SceneDocument::visuals)
   /// Several objects: the `worn:` / `held:` entries of the state being read, resolved once its
   /// arms are (object k, its entry).
   std::vector<std::pair<int, YAML::Node>> rides;
@@ -50,7 +51,7 @@ bool readArmModel(Context& c, const YAML::Node& a, const std::string& what, Work
     return false;
   }
   try {
-    arm.model = KinematicModel::fromUrdfFile(arm.urdf_path);
+    arm.model = KinematicModel::fromUrdfFile(arm.urdf_path, PackagePath::fromEnvironment(), c.visuals);
   } catch (const Error& e) {
     c.r.error(a["urdf"], what + ": " + e.what());
     return false;
@@ -795,7 +796,7 @@ SceneRead readWorkcell(const SceneDocument& doc, const IkFactory& ik_factory) {
   Reader r(doc.file, doc.base_dir);
   auto cell = std::make_shared<Workcell>();
   cell->source = doc.file;
-  Context c{r, *cell, result.places, false, false, {}, {}};
+  Context c{r, *cell, result.places, false, false, doc.visuals, {}, {}};
   const YAML::Node& root = doc.root;
   if (!r.map(root, "scene",
              {"name", "gravity", "arms", "object", "objects", "obstacles", "supports", "places", "initial", "goal", "view",

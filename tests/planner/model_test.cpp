@@ -5,6 +5,7 @@
 #include "planner/core/random.hpp"
 #include "planner/model/kinematics.hpp"
 #include "planner/model/mesh_file.hpp"
+#include "planner/scene/scene_io.hpp"
 #include "test_util.hpp"
 
 using namespace planner;
@@ -145,6 +146,33 @@ TEST(Model, PumaDrawsItsArmsWithMeshes) {
   EXPECT_EQ(forearm.collisions.at(0).shape.type, ShapeType::Box);
   EXPECT_EQ(forearm.visuals[0].material, "cream");
   EXPECT_NEAR(forearm.visuals[0].rgba[0], 0.86, 1e-6);  // urdfdom keeps colours as floats
+}
+
+// Loaded for planning (no visuals), the seated figure has the same links, joints and collision
+// shapes as loaded to be drawn, and no visual shapes; a scene read so gives its arms such models
+// (the PUMAs draw two meshes each).
+TEST(Model, LoadsWithoutItsVisualsForPlanning) {
+  const std::string figure = testutil::sourcePath("assets/figures/seated_human.urdf");
+  const auto drawn = KinematicModel::fromUrdfFile(figure);
+  const auto planned = KinematicModel::fromUrdfFile(figure, PackagePath::fromEnvironment(), false);
+  ASSERT_EQ(planned->numLinks(), drawn->numLinks());
+  EXPECT_EQ(planned->nq(), drawn->nq());
+  EXPECT_GT(drawn->triangleCount(true), 0u);
+  EXPECT_EQ(planned->triangleCount(true), 0u);
+  EXPECT_EQ(planned->triangleCount(false), drawn->triangleCount(false));
+  for (int l = 0; l < drawn->numLinks(); ++l) {
+    EXPECT_TRUE(planned->link(l).visuals.empty()) << drawn->link(l).name;
+    ASSERT_EQ(planned->link(l).collisions.size(), drawn->link(l).collisions.size()) << drawn->link(l).name;
+    for (std::size_t k = 0; k < drawn->link(l).collisions.size(); ++k)
+      EXPECT_TRUE(planned->link(l).collisions[k].X_BS.isApprox(drawn->link(l).collisions[k].X_BS));
+  }
+  SceneDocument doc = readSceneDocument(testutil::sourcePath("assets/scenes/three_puma_box.yaml"));
+  doc.visuals = false;
+  const auto cell = loadSceneDocument(doc);
+  for (const auto& arm : cell->arms) {
+    EXPECT_GT(KinematicModel::fromUrdfFile(arm.urdf_path)->triangleCount(true), 0u) << arm.name;
+    EXPECT_EQ(arm.model->triangleCount(true), 0u) << arm.name;
+  }
 }
 
 TEST(Model, MeshesLoadThroughAssimp) {
