@@ -17,14 +17,16 @@ Families:
              0.15 m left, turned up to 20 deg; the mug at the person's right front (0.45-0.55 m
              out, 0.25-0.38 m right), turned any way; its goal the shelf's board (yaw free)
 
-Writes OUT_DIR/NAME.yaml for each and OUT_DIR/variants.tsv (the columns of
-scripts/make_variants.py), which scripts/variants_sweep.py reads.
+Writes OUT_DIR/NAME.yaml for each and OUT_DIR/variants.tsv (scripts/make_variants.py's
+manifest, written by its write_manifest), which scripts/variants_sweep.py reads.
 """
 import argparse
 import math
 import os
 import random
 import re
+
+from make_variants import pose_text, write_manifest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCENES = os.path.normpath(os.path.join(HERE, "..", "tests", "data", "scenes"))
@@ -81,8 +83,7 @@ def variant(family, seed, k, out, free_yaw):
     text = replace_once(text, "urdf: " + urdf, "urdf: " + os.path.relpath(figure, out))
     with open(os.path.join(out, name + ".yaml"), "w") as f:
         f.write(text)
-    pose = lambda p: f"{p[0]:.3f} {p[1]:.3f} {p[2]:.1f}"
-    return f"{name}\t{family}\t{prop}\t1\t0\t{pose(start)}\t{pose(goal)}\n"
+    return [name, family, prop, "1", "0", pose_text(start), pose_text(goal)]
 
 
 def main():
@@ -93,14 +94,9 @@ def main():
     ap.add_argument("--free-yaw", action="store_true", help="the toy's goal turned any way (yaw: free)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
-    rows = ["name\tfamily\tobject\tobstacles\tbetween\tstart\tgoal\n"]
-    for family in sorted(TEMPLATES):
-        rows += [variant(family, a.seed, k, a.out, a.free_yaw) for k in range(a.n)]
-    tmp = os.path.join(a.out, "variants.tsv.tmp")
-    with open(tmp, "w") as f:
-        f.writelines(rows)
-    os.replace(tmp, os.path.join(a.out, "variants.tsv"))
-    print(f"wrote {len(rows) - 1} variants to {a.out}")
+    rows = [variant(family, a.seed, k, a.out, a.free_yaw) for family in sorted(TEMPLATES) for k in range(a.n)]
+    write_manifest(a.out, rows)
+    print(f"wrote {len(rows)} variants to {a.out}")
 
 
 if __name__ == "__main__":

@@ -146,6 +146,24 @@ def scene_yaml(name, family, spec, start, goal, obstacles, parts):
     return "".join(lines)
 
 
+MANIFEST_COLUMNS = ["name", "family", "object", "obstacles", "between", "start", "goal"]
+
+
+def pose_text(pose):
+    """A start or goal pose (x, y, yaw) as the manifest writes it."""
+    return "%.3f %.3f %.1f" % tuple(pose)
+
+
+def write_manifest(out, rows):
+    """OUT/variants.tsv, which scripts/variants_sweep.py reads: a header, then a row per variant
+    (its MANIFEST_COLUMNS, as strings); written whole or not at all."""
+    tmp = os.path.join(out, "variants.tsv.tmp")
+    with open(tmp, "w") as f:
+        f.write("\t".join(MANIFEST_COLUMNS) + "\n")
+        f.writelines("\t".join(r) + "\n" for r in rows)
+    os.replace(tmp, os.path.join(out, "variants.tsv"))
+
+
 def variant(family, seed, k, parts):
     """Variant K of a family: its name, scene text and manifest row."""
     rng = random.Random("%s/%d/%d" % (family, seed, k))
@@ -156,8 +174,7 @@ def variant(family, seed, k, parts):
         goal = draw_pose(rng, spec)
     obstacles, between = draw_obstacles(rng, start, goal, spec, rng.randint(0, 3))
     name = "%s_s%d_%03d" % (family, seed, k)
-    row = [name, family, spec["prop"], str(len(obstacles)), str(between),
-           "%.3f %.3f %.1f" % start, "%.3f %.3f %.1f" % goal]
+    row = [name, family, spec["prop"], str(len(obstacles)), str(between), pose_text(start), pose_text(goal)]
     return name, scene_yaml(name, family, spec, start, goal, obstacles, parts), row
 
 
@@ -177,9 +194,7 @@ def main():
             with open(os.path.join(a.out, name + ".yaml"), "w") as f:
                 f.write(text)
             rows.append(row)
-    with open(os.path.join(a.out, "variants.tsv"), "w") as f:
-        f.write("name\tfamily\tobject\tobstacles\tbetween\tstart\tgoal\n")
-        f.writelines("\t".join(r) + "\n" for r in rows)
+    write_manifest(a.out, rows)
     print("%d variants in %s" % (len(rows), a.out))
 
 

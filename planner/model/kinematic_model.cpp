@@ -219,8 +219,9 @@ Link convertLink(const urdf::Link& ulink, int parent_link, const ShapeSource& sr
   link.parent_link = parent_link;
   const std::string where = "URDF '" + source + "': link '" + ulink.name + "'";
   if (ulink.inertial) link.inertial = convertInertial(*ulink.inertial, where);
-  for (std::size_t i = 0; src.visuals && i < ulink.visual_array.size(); ++i)
-    appendVisual(*ulink.visual_array[i], src, where + " visual " + std::to_string(i), link.visuals);
+  if (src.visuals)
+    for (std::size_t i = 0; i < ulink.visual_array.size(); ++i)
+      appendVisual(*ulink.visual_array[i], src, where + " visual " + std::to_string(i), link.visuals);
   for (std::size_t i = 0; i < ulink.collision_array.size(); ++i)
     link.collisions.push_back(
         convertCollision(*ulink.collision_array[i], src, where + " collision " + std::to_string(i)));
