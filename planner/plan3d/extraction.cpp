@@ -65,7 +65,14 @@ Outcome<PlanStatus> PathBuilder::build(std::vector<PathSegment>& out) {
     return result;
   }
   layers_ = std::move(*layers);
-  if (start()) {
+  // The object path is its start alone: a goal that holds the object where it rests is reached
+  // by the hands' approach; any other has nothing to carry.
+  if (layers_.empty() && (held_goal_ < 0 || held_start_ >= 0)) {
+    result.status = PlanStatus::InvalidProblem;
+    result.reason = "the object's goal is where it starts and no hand takes hold of it there: nothing to carry";
+    return result;
+  }
+  if (layers_.empty() ? graspInPlace() : start()) {
     out = std::move(s_.segments);
     s_.stats.transfers = static_cast<int>(layers_.size());
     s_.stats.regrasps = static_cast<int>(s_.changes.size());
@@ -110,6 +117,20 @@ bool PathBuilder::start() {
     s_.segments.resize(mark);
   }
   return false;
+}
+
+// The goal holds the object where it starts: the goal's hands approach their grasps from the
+// initial state and the path ends as the goal holds (a transfer of the goal state alone).
+bool PathBuilder::graspInPlace() {
+  const Workcell& cell = *s_.problem.cell;
+  std::vector<int> grasping;
+  for (const auto& w : s_.assignment(held_goal_).working) grasping.push_back(w.manipulator);
+  ++s_.stats.candidates_tried;
+  auto way = approaches_.connect(cell.initial.config, cell.goal.config, {}, grasping);
+  if (!way) return false;
+  s_.pushSegment(PathSegment::Kind::Transit, {}, {}, std::move(way->configs), std::move(way->rests));
+  pushTransfer(held_goal_, {cell.goal.config});
+  return true;
 }
 
 // The last transfer path, to the goal, then the transit to the goal state (or, for a held goal,

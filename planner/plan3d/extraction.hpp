@@ -39,6 +39,7 @@ class PathBuilder {
 
  private:
   bool start();
+  bool graspInPlace();
   bool walk(std::size_t layer, int carrying, std::size_t since, const SystemConfig& at);
   bool finish(int carrying, std::size_t since, const SystemConfig& at);
   bool finishHeld(int carrying, int held, std::vector<SystemConfig> carry);

@@ -28,14 +28,22 @@ double distance(const SystemConfig& a, const SystemConfig& b, const std::vector<
   return d;
 }
 
+// The segment's configurations with knots between them at most `step` apart, and at least
+// four intervals in all where it moves: a short stroke written at its knots then carries its
+// velocities between its two rests (with one chord its samples were both at rest, however far
+// it moved).
 Dense densify(const PathSegment& seg, const std::vector<int>& arms, double step) {
+  constexpr int kFewestIntervals = 4;
+  double total = 0;
+  for (std::size_t i = 1; i < seg.configs.size(); ++i) total += distance(seg.configs[i - 1], seg.configs[i], arms);
+  if (total > 0) step = std::min(step, total / kFewestIntervals);
   Dense d;
   d.s.push_back(0.0);
   d.q.push_back(seg.configs.front());
   d.at.push_back(0);
   for (std::size_t i = 1; i < seg.configs.size(); ++i) {
     const double length = distance(seg.configs[i - 1], seg.configs[i], arms);
-    const int n = static_cast<int>(std::ceil(length / step));
+    const int n = static_cast<int>(std::ceil(length / step - 1e-9));
     for (int k = 1; k <= n; ++k) {
       d.s.push_back(d.s.back() + length / n);
       // The chord's end is the configuration itself (not interpolated at 1, which rounds).
@@ -349,7 +357,7 @@ PathTimingResult timePath(const Workcell& scene, ManipulationPath& path, const P
       result.place->segment = static_cast<int>(si);
       return result;
     }
-    offset += st.duration;
+    offset = seg.times.back();  // offset + st.duration, as the configurations' times round it
     result.segments.push_back(st);
   }
   result.duration = offset;

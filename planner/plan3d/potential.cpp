@@ -33,24 +33,31 @@ std::vector<Eigen::Vector3d> spread(const Eigen::Vector3d& g, const Eigen::Vecto
 }  // namespace
 
 WorkspaceBitmap::WorkspaceBitmap(const Plan3dProblem& problem, const Eigen::AlignedBox3d& box)
-    : origin_(box.min()), cell_(problem.settings.cell), arms_(static_cast<int>(problem.reaches.size())) {
+    : origin_(box.min()), cell_(problem.settings.cell) {
   for (int a = 0; a < 3; ++a) n_[a] = std::max(4, static_cast<int>(std::ceil(box.sizes()[a] / cell_)));
   const std::size_t total = static_cast<std::size_t>(n_[0]) * n_[1] * n_[2];
   if (total > 60000000u) fail("plan3d: the workspace bitmap would have ", total, " cells; make plan3d cell larger");
   label_.assign(total, Free);
-  reach_.assign(total, 0);
-  const std::vector<ArmReach>& reach = problem.reaches;
-  for (int k = 0; k < n_[2]; ++k)
-    for (int j = 0; j < n_[1]; ++j)
-      for (int i = 0; i < n_[0]; ++i) {
-        const Eigen::Vector3d x = centre(i, j, k);
-        int count = 0;
-        for (const auto& r : reach) count += (x - r.regionCentre()).norm() <= r.regionRadius() ? 1 : 0;
-        reach_[index(i, j, k)] = static_cast<std::uint8_t>(count);
-      }
+  for (const auto& r : problem.reaches) regions_.emplace_back(r.regionCentre(), r.regionRadius());
   const double grow = problem.settings.grow >= 0 ? problem.settings.grow : 0.5 * smallestWidth(problem.cell->object);
   markObstacles(problem, grow);
-  computeCosts();
+  markLifts(problem);
+}
+
+void WorkspaceBitmap::markLifts(const Plan3dProblem& problem) {
+  constexpr double kLiftBand = 0.5;  // m above an obstacle
+  lift_.assign(label_.size(), 0);
+  if (std::none_of(problem.reaches.begin(), problem.reaches.end(), [](const ArmReach& r) { return r.easy.has_value(); }))
+    return;
+  for (int j = 0; j < n_[1]; ++j)
+    for (int i = 0; i < n_[0]; ++i) {
+      int below = -1;  // the highest obstacle cell so far in this column
+      for (int k = 0; k < n_[2]; ++k) {
+        const std::size_t c = index(i, j, k);
+        if (label_[c] == Occupied) below = k;
+        lift_[c] = below >= 0 && (k - below) * cell_ <= kLiftBand ? 1 : 0;
+      }
+    }
 }
 
 void WorkspaceBitmap::markObstacles(const Plan3dProblem& problem, double grow) {
@@ -86,25 +93,35 @@ std::size_t WorkspaceBitmap::count(std::uint8_t l) const {
   return static_cast<std::size_t>(std::count(label_.begin(), label_.end(), l));
 }
 
-// The cost of a step into every cell: 2 in the region all arms reach, 2 more per arm that does
-// not reach it, 20 more in a grown obstacle; 0 (a wall) in an obstacle and on the bitmap's
-// border, so that the wave never needs a bounds check.
-void WorkspaceBitmap::computeCosts() {
-  cost_.assign(label_.size(), 0);
+int WorkspaceBitmap::reachedBy(std::size_t c, double slack) const {
+  const int i = static_cast<int>(c % static_cast<std::size_t>(n_[0]));
+  const int j = static_cast<int>((c / static_cast<std::size_t>(n_[0])) % static_cast<std::size_t>(n_[1]));
+  const int k = static_cast<int>(c / (static_cast<std::size_t>(n_[0]) * n_[1]));
+  const Eigen::Vector3d x = centre(i, j, k);
+  int count = 0;
+  for (const auto& [at, radius] : regions_) count += (x - at).norm() <= radius + slack ? 1 : 0;
+  return count;
+}
+
+StepCosts WorkspaceBitmap::costs(double slack) const {
+  StepCosts cost(label_.size(), 0);
   for (int k = 1; k + 1 < n_[2]; ++k)
     for (int j = 1; j + 1 < n_[1]; ++j)
       for (int i = 1; i + 1 < n_[0]; ++i) {
         const std::size_t c = index(i, j, k);
         if (label_[c] == Occupied) continue;
-        cost_[c] = static_cast<std::uint8_t>(2 + 2 * (arms_ - reach_[c]) + (label_[c] == Grown ? 20 : 0));
+        cost[c] = static_cast<std::uint8_t>(2 + 2 * (arms() - reachedBy(c, slack)) + (label_[c] == Grown ? 20 : 0));
       }
+  return cost;
 }
 
 // Dial's algorithm (buckets of equal distance, reused round-robin) over the 6-neighbour bitmap.
-PointPotential::PointPotential(const WorkspaceBitmap& map, const Eigen::Vector3d& goal)
-    : PointPotential(map, std::vector<Eigen::Vector3d>{goal}) {}
+PointPotential::PointPotential(const WorkspaceBitmap& map, const StepCosts& costs, const Eigen::Vector3d& goal)
+    : PointPotential(map, costs, std::vector<Eigen::Vector3d>{goal}) {}
 
-PointPotential::PointPotential(const WorkspaceBitmap& map, const std::vector<Eigen::Vector3d>& goals) : map_(&map) {
+PointPotential::PointPotential(const WorkspaceBitmap& map, const StepCosts& costs,
+                               const std::vector<Eigen::Vector3d>& goals)
+    : map_(&map) {
   const float unreached = std::numeric_limits<float>::max();
   v_.assign(map.cells(), unreached);
   const long nx = map.size(0), ny = map.size(1);
@@ -128,9 +145,9 @@ PointPotential::PointPotential(const WorkspaceBitmap& map, const std::vector<Eig
       bucket.pop_back();
       --pending;
       if (v_[c] < static_cast<float>(d)) continue;
-      for (long off : offsets) {
-        const std::size_t n = static_cast<std::size_t>(static_cast<long>(c) + off);
-        const int cost = map.cost(n);
+      for (int o = 0; o < 6; ++o) {
+        const std::size_t n = static_cast<std::size_t>(static_cast<long>(c) + offsets[o]);
+        const int cost = o >= 4 && map.lifts(n) ? costs[n] / 2 : costs[n];  // every cost is even
         if (cost == 0 || v_[n] <= static_cast<float>(d + cost)) continue;
         v_[n] = static_cast<float>(d + cost);
         buckets[static_cast<std::size_t>((d + cost) % (max_cost + 1))].push_back(static_cast<std::uint32_t>(n));
@@ -179,9 +196,16 @@ ObjectPotential::ObjectPotential(const Plan3dProblem& problem, const Eigen::Isom
            }()),
       points_(symmetry.followedPoints(problem.settings.control_points,
                                       shapesBounds(problem.cell->object.shapes).sizes().maxCoeff())) {
-  // One wavefront per distinct goal position of a control point over the goal's look-alikes
-  // (and, for a goal area, per distinct spread of it over the area).
-  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> goals;  // the point's goal, the look-alike's origin
+  // One wavefront per distinct goal position and reach slack of a control point over the
+  // goal's look-alikes (and, for a goal area, per distinct spread of it over the area); one cost
+  // map per distinct slack.
+  struct Wave {
+    Eigen::Vector3d goal, origin;  // the point's goal, the look-alike's origin
+    double slack;
+  };
+  std::vector<Wave> waves;
+  std::vector<std::pair<double, StepCosts>> costs;
+  const Eigen::Vector3d centre = shapesBounds(problem.cell->object.shapes).center();
   for (const auto& D : symmetry.elements()) {
     std::vector<std::size_t> row;
     // The look-alike's origin decides where the area spreads a point's goal; without an area
@@ -189,11 +213,18 @@ ObjectPotential::ObjectPotential(const Plan3dProblem& problem, const Eigen::Isom
     const Eigen::Vector3d origin = area ? Eigen::Vector3d((goal * D).translation()) : Eigen::Vector3d::Zero();
     for (const auto& a : points_) {
       const Eigen::Vector3d g = goal * D * a;
+      const double slack = std::round((a - centre).norm() * 1000) / 1000;
       std::size_t w = 0;
-      while (w < goals.size() && ((goals[w].first - g).norm() > 1e-9 || (goals[w].second - origin).norm() > 1e-9)) ++w;
-      if (w == goals.size()) {
-        goals.emplace_back(g, origin);
-        v_.emplace_back(map_, area ? spread(g, origin, *area, map_.cell()) : std::vector<Eigen::Vector3d>{g});
+      while (w < waves.size() && ((waves[w].goal - g).norm() > 1e-9 || (waves[w].origin - origin).norm() > 1e-9 ||
+                                  waves[w].slack != slack))
+        ++w;
+      if (w == waves.size()) {
+        waves.push_back({g, origin, slack});
+        std::size_t c = 0;
+        while (c < costs.size() && costs[c].first != slack) ++c;
+        if (c == costs.size()) costs.emplace_back(slack, map_.costs(slack));
+        v_.emplace_back(map_, costs[c].second,
+                        area ? spread(g, origin, *area, map_.cell()) : std::vector<Eigen::Vector3d>{g});
       }
       row.push_back(w);
     }

@@ -2,7 +2,9 @@
 // The object's potential (thesis appendix C.2): a bitmap of the workspace with the obstacles
 // grown (holes the object cannot pass through plugged), one wavefront potential per control
 // point of the object from that point's goal position, staged by the regions the arms reach
-// (all N arms, N-1, ..., one, none: each outer region costs more to cross), and the
+// (all N arms, N-1, ..., one, none: each outer region costs more to cross; for a control point
+// off the object's centre, each region reaches that much further, since the hands hold the
+// object nearer its centre than the point), and the
 // configuration-space potential U(q) that sums the control points' potentials (the lowest such
 // sum over the goal's look-alikes when the object is symmetric).
 
@@ -14,8 +16,11 @@
 
 namespace planner::plan3d {
 
-/// The workspace bitmap: every cell free, in a grown obstacle, or in an obstacle; and how many
-/// arms reach it.
+/// The wave's cost of a step into each cell of a WorkspaceBitmap; 0 for walls.
+using StepCosts = std::vector<std::uint8_t>;
+
+/// The workspace bitmap: every cell free, in a grown obstacle, or in an obstacle; and the
+/// regions the arms reach.
 class WorkspaceBitmap {
  public:
   enum : std::uint8_t { Free = 0, Grown = 1, Occupied = 2 };
@@ -26,10 +31,18 @@ class WorkspaceBitmap {
     return (static_cast<std::size_t>(k) * n_[1] + j) * static_cast<std::size_t>(n_[0]) + i;
   }
   std::uint8_t label(std::size_t c) const { return label_[c]; }
-  int reachedBy(std::size_t c) const { return reach_[c]; }
-  /// The wave's cost of a step into cell c; 0 for walls (obstacles and the bitmap's border).
-  int cost(std::size_t c) const { return cost_[c]; }
-  int arms() const { return arms_; }
+  /// How many arms' regions, each `slack` wider, hold the centre of cell c.
+  int reachedBy(std::size_t c, double slack) const;
+  /// The cost of a step into every cell, with the regions `slack` wider: 2 where all arms
+  /// reach, 2 more per arm that does not, 20 more in a grown obstacle; 0 (a wall) in an
+  /// obstacle and on the bitmap's border.
+  StepCosts costs(double slack) const;
+  /// Whether cell c lies at most 0.5 m above an obstacle cell of its column, where a person's
+  /// hand works (an arm with an easy reach, ArmReach::easy): there a vertical step of the wave
+  /// costs half, as a person lifts a held object over what stands on a surface rather than
+  /// take it round. Robots' waves cost the same every way, as the thesis's.
+  bool lifts(std::size_t c) const { return lift_[c] != 0; }
+  int arms() const { return static_cast<int>(regions_.size()); }
   double cell() const { return cell_; }
   const Eigen::Vector3d& origin() const { return origin_; }
   /// The cell holding p (clamped into the bitmap).
@@ -41,21 +54,21 @@ class WorkspaceBitmap {
 
  private:
   void markObstacles(const Plan3dProblem& problem, double grow);
-  void computeCosts();
+  void markLifts(const Plan3dProblem& problem);
   Eigen::Vector3d origin_;
   double cell_;
   int n_[3];
-  int arms_;
-  std::vector<std::uint8_t> label_, reach_, cost_;
+  std::vector<std::pair<Eigen::Vector3d, double>> regions_;  ///< each arm's: centre, radius
+  std::vector<std::uint8_t> label_, lift_;
 };
 
 /// One control point's potential: the staged wavefront from its goal position (metres of path,
 /// weighted by region), trilinearly interpolated.
 class PointPotential {
  public:
-  PointPotential(const WorkspaceBitmap& map, const Eigen::Vector3d& goal);
+  PointPotential(const WorkspaceBitmap& map, const StepCosts& costs, const Eigen::Vector3d& goal);
   /// The wave from every one of `goals` at once (0 in each of their cells).
-  PointPotential(const WorkspaceBitmap& map, const std::vector<Eigen::Vector3d>& goals);
+  PointPotential(const WorkspaceBitmap& map, const StepCosts& costs, const std::vector<Eigen::Vector3d>& goals);
   double operator()(const Eigen::Vector3d& p) const;
 
  private:

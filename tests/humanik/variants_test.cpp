@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "humanik/figure.hpp"
+#include "planner/core/manipulation_path.hpp"
 #include "planner/plan3d/end_holds.hpp"
 #include "planner/plan3d/human_motion.hpp"
 #include "planner/plan3d/object_sequence.hpp"
@@ -43,12 +45,14 @@ planner::SceneDocument variant(const std::string& name) {
 }
 
 // Plans the scene (60 s at most) and validates the path: "" when both succeed, else why not.
-std::string planFails(const planner::SceneDocument& doc, planner::plan3d::HumanMotionSummary* motion = nullptr) {
+std::string planFails(const planner::SceneDocument& doc, planner::plan3d::HumanMotionSummary* motion = nullptr,
+                      planner::ManipulationPath* path = nullptr) {
   const auto cell = planner::loadSceneDocument(doc, humanik::makeIkSolver);
   const planner::PlanResult r = planner::plan3d::scenePlanner(doc, cell, {})->solve(planner::Termination::after(60));
   if (!r.ok()) return r.reason;
   if (!planner::validatePath(*cell, r.path).ok()) return "not valid";
   if (motion) *motion = planner::plan3d::summarizeHumanMotion(*cell, r.path);
+  if (path) *path = r.path;
   return "";
 }
 
@@ -133,9 +137,9 @@ std::string parcelPastBook(double x, double y, double yaw) {
 }  // namespace
 
 // Issue 31's parcel past a book: the parcel at the person's right front goes to the table's
-// middle past a standing book in the way, from ten seeded start poses. Measured: 7 of 10 (the
-// issue's target is 9 of 10: not met; the other three find no way to link the transfers: a
-// retreat, an approach or a transit near the book). Before the potential's easy-reach regions,
+// middle past a standing book in the way, from ten seeded start poses. Measured: 9 of 10 since
+// the potential's vertical steps near the table cost half (7 before: the way round the book's
+// near end, hard to link with transits). Before the potential's easy-reach regions,
 // the scene's own pose did not plan (RPP* led the parcel round the book's far end, beyond the
 // hand's reach; the issue reports 0 of 5).
 TEST(ObstacleCarryEndToEnd, ParcelPastAStandingBook) {
@@ -151,7 +155,62 @@ TEST(ObstacleCarryEndToEnd, ParcelPastAStandingBook) {
     valid += why.empty() ? 1 : 0;
     if (!why.empty()) failures += std::to_string(px) + ", " + std::to_string(py) + ": " + why + "\n";
   }
-  EXPECT_GE(valid, 7) << failures;
+  EXPECT_GE(valid, 9) << failures;
+}
+
+namespace {
+
+// human_box_over_cup.yaml with the box's start moved and turned and the cup halfway from there
+// to the goal.
+std::string boxOverCup(double x, double y, double yaw) {
+  std::string text = testutil::slurp(testutil::sourcePath("tests/data/scenes/human_box_over_cup.yaml"));
+  const std::string start = "object: {xyz: [0.56, -0.24, 0.72], rpy: [0, 0, 0]}";
+  const std::string cup = "xyz: [0.56, 0.0, 0.77]";
+  char moved[128], stood[64];
+  std::snprintf(moved, sizeof moved, "object: {xyz: [%.4f, %.4f, 0.72], rpy: [0, 0, %.2f]}", x, y, yaw);
+  std::snprintf(stood, sizeof stood, "xyz: [%.4f, %.4f, 0.77]", 0.5 * (x + 0.56), 0.5 * (y + 0.24));
+  EXPECT_NE(text.find(start), std::string::npos);
+  EXPECT_NE(text.find(cup), std::string::npos);
+  text.replace(text.find(start), start.size(), moved);
+  text.replace(text.find(cup), cup.size(), stood);
+  return text;
+}
+
+// The highest the box's base rises along the path (m above the table top).
+double highestLift(const planner::ManipulationPath& path) {
+  double top = 0;
+  for (const auto& s : path.segments)
+    for (const auto& c : s.configs) top = std::max(top, c.object.translation().z() - 0.72);
+  return top;
+}
+
+}  // namespace
+
+// Issue 31's two-hand carry over an obstacle: the box at the person's right front goes to their
+// left front over the cup halfway, from ten seeded start poses (moved up to 5 cm, turned up to
+// 30 deg: a box a person sets down in front of themselves). Measured: 9 of 10 plan and
+// validate, 8 of them lifting the box over the cup (its base 10 cm up or more). Without the
+// potential's reach slack for control points off the object's centre and its cheaper vertical
+// steps, the scene's own pose planned with 7 changes of grasp, round the cup's near side.
+TEST(ObstacleCarryEndToEnd, BoxCarriedOverACupWithBothHands) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> x(0.52, 0.62), y(-0.30, -0.22), yaw(-30, 30);
+  int valid = 0, over = 0;
+  std::string failures;
+  for (int i = 0; i < 10; ++i) {
+    const double px = x(rng), py = y(rng), turn = yaw(rng);
+    const planner::SceneDocument doc = planner::parseSceneDocument(boxOverCup(px, py, turn), "box.yaml",
+                                                                   testutil::sourcePath("tests/data/scenes"));
+    planner::ManipulationPath path;
+    if (const std::string why = planFails(doc, nullptr, &path); !why.empty()) {
+      failures += std::to_string(px) + ", " + std::to_string(py) + ", " + std::to_string(turn) + ": " + why + "\n";
+      continue;
+    }
+    ++valid;
+    over += highestLift(path) >= 0.10 ? 1 : 0;
+  }
+  EXPECT_GE(valid, 9) << failures;
+  EXPECT_GE(over, 7);
 }
 
 // Issue 31's elbows round obstacles: the person lifts the toy robot out of the open box (its head

@@ -264,6 +264,34 @@ TEST(Plan3d, TooHeavyAnObjectIsRefusedWithTheReason) {
       << r.reason;
 }
 
+// A goal that holds the object where it rests (the UR5's fingers closing on the block on its
+// stand): the path is the approach to the grasp, ending as the goal holds, and it validates.
+// Before, the planner read past the end of its empty list of transfers (a crash). A goal that
+// leaves the object where it is and holds it with nothing has nothing to carry: the reason.
+TEST(Plan3d, AGoalThatHoldsTheObjectWhereItRestsIsTheHandsApproach) {
+  auto problem = std::make_shared<Plan3dProblem>(plan3dProblem(shippedScene("ur5_gripper")));
+  const PlanResult r = Plan3dPlanner(problem).solve(Termination::after(60));
+  ASSERT_TRUE(r.ok()) << r.reason;
+  ASSERT_GE(r.path.segments.size(), 2u);
+  EXPECT_EQ(r.path.segments.front().kind, PathSegment::Kind::Transit);
+  EXPECT_EQ(r.path.segments.back().kind, PathSegment::Kind::Transfer);
+  ASSERT_EQ(r.path.segments.back().grasps.size(), 1u);
+  EXPECT_EQ(r.path.segments.back().grasps[0].grasp, "top");
+  const ValidationReport v = validatePath(*problem->cell, r.path);
+  EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front().message);
+
+  std::string text = shippedScene("ur5_gripper");
+  const std::string held = "  grasps: {ur5: top}\n";
+  ASSERT_NE(text.find(held), std::string::npos);
+  text.erase(text.find(held), held.size());
+  auto unheld = std::make_shared<Plan3dProblem>(plan3dProblem(text));
+  const PlanResult none = Plan3dPlanner(unheld).solve(Termination::after(60));
+  EXPECT_EQ(none.status, PlanStatus::InvalidProblem);
+  EXPECT_NE(none.reason.find("the object's goal is where it starts and no hand takes hold of it there: nothing to carry"),
+            std::string::npos)
+      << none.reason;
+}
+
 TEST(Plan3d, AnEmptyGraspSetAndAGoalNoArmReachesAreRefusedWithTheirReasons) {
   auto empty =
       std::make_shared<Plan3dProblem>(plan3dProblem(withPlan3d("puma_handover", "plan3d:\n  grasp_classes: []\n")));

@@ -91,6 +91,31 @@ TEST(TimedValidation, VelocitiesThatDisagreeWithTheMotionAreTimingProblems) {
       << v.problems.front().message;
 }
 
+// A stroke of one short chord between two rests (a hand's last few centimetres): the timing
+// writes it at four knots at least, so its stored velocities carry the motion between its
+// resting ends. With its two ends alone, both at rest, they integrated to nothing however far
+// it moved (the swap of the boxes, seed 4, once had such a stroke).
+TEST(TimedValidation, AStrokeOfOneShortChordIsTimedWithItsVelocities) {
+  ManipulationPath p = handOver().path;
+  const std::size_t s = movingSegment(p, PathSegment::Kind::Transit);
+  PathSegment& seg = p.segments[s];
+  std::size_t i = 1;
+  while (i < seg.configs.size() && (seg.configs[i].arms == seg.configs[0].arms)) ++i;
+  ASSERT_LT(i, seg.configs.size());
+  seg.configs = {seg.configs[0], seg.configs[i]};
+  seg.rests.clear();
+  p.segments = {seg};
+  for (auto& q : p.segments) q.times.clear(), q.velocities.clear(), q.accelerations.clear();
+  ASSERT_TRUE(plan3d::timePath(*handOver().cell, p).ok());
+  const PathSegment& timed = p.segments[0];
+  ASSERT_GE(timed.configs.size(), 5u);
+  double fastest = 0;
+  for (const auto& qd : timed.velocities)
+    for (const auto& a : qd) fastest = std::max(fastest, a.cwiseAbs().maxCoeff());
+  EXPECT_GT(fastest, 0.0);
+  EXPECT_FALSE(has(validatePath(*handOver().cell, p), ValidationProblem::Kind::Timing));
+}
+
 TEST(TimedValidation, AGripTooWeakForTheCarrySlips) {
   ManipulationPath p = handOver().path;
   p.friction.grip_force = 1.0;  // N: the 1 kg box would slip out
