@@ -191,7 +191,7 @@ double highestLift(const planner::ManipulationPath& path) {
 // 30 deg: a box a person sets down in front of themselves). Measured: 9 of 10 plan and
 // validate, 8 of them lifting the box over the cup (its base 10 cm up or more). Without the
 // potential's reach slack for control points off the object's centre and its cheaper vertical
-// steps, the scene's own pose planned with 7 changes of grasp, round the cup's near side.
+// steps, the scene's own pose planned with 5 changes of grasp, round the cup's near side.
 TEST(ObstacleCarryEndToEnd, BoxCarriedOverACupWithBothHands) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> x(0.52, 0.62), y(-0.30, -0.22), yaw(-30, 30);
