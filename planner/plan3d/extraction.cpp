@@ -65,13 +65,8 @@ Outcome<PlanStatus> PathBuilder::build(std::vector<PathSegment>& out) {
     return result;
   }
   layers_ = std::move(*layers);
-  // The object path is its start alone: a goal that holds the object where it rests is reached
-  // by the hands' approach; any other has nothing to carry.
-  if (layers_.empty() && (held_goal_ < 0 || held_start_ >= 0)) {
-    result.status = PlanStatus::InvalidProblem;
-    result.reason = "the object's goal is where it starts and no hand takes hold of it there: nothing to carry";
-    return result;
-  }
+  // An object path of its start alone: the goal holds the object where it rests (the planner
+  // refuses any other such goal, problemWith).
   if (layers_.empty() ? graspInPlace() : start()) {
     out = std::move(s_.segments);
     s_.stats.transfers = static_cast<int>(layers_.size());
@@ -122,6 +117,7 @@ bool PathBuilder::start() {
 // The goal holds the object where it starts: the goal's hands approach their grasps from the
 // initial state and the path ends as the goal holds (a transfer of the goal state alone).
 bool PathBuilder::graspInPlace() {
+  if (held_goal_ < 0 || held_start_ >= 0) return s_.failure = "the object path has no transfer to make", false;
   const Workcell& cell = *s_.problem.cell;
   std::vector<int> grasping;
   for (const auto& w : s_.assignment(held_goal_).working) grasping.push_back(w.manipulator);

@@ -34,15 +34,17 @@ double distance(const SystemConfig& a, const SystemConfig& b, const std::vector<
 // it moved).
 Dense densify(const PathSegment& seg, const std::vector<int>& arms, double step) {
   constexpr int kFewestIntervals = 4;
+  std::vector<double> lengths(seg.configs.size(), 0.0);  // of the chord into configuration i
   double total = 0;
-  for (std::size_t i = 1; i < seg.configs.size(); ++i) total += distance(seg.configs[i - 1], seg.configs[i], arms);
+  for (std::size_t i = 1; i < seg.configs.size(); ++i)
+    total += lengths[i] = distance(seg.configs[i - 1], seg.configs[i], arms);
   if (total > 0) step = std::min(step, total / kFewestIntervals);
   Dense d;
   d.s.push_back(0.0);
   d.q.push_back(seg.configs.front());
   d.at.push_back(0);
   for (std::size_t i = 1; i < seg.configs.size(); ++i) {
-    const double length = distance(seg.configs[i - 1], seg.configs[i], arms);
+    const double length = lengths[i];
     const int n = static_cast<int>(std::ceil(length / step - 1e-9));
     for (int k = 1; k <= n; ++k) {
       d.s.push_back(d.s.back() + length / n);

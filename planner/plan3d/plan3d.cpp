@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "planner/core/error.hpp"
+#include "planner/core/system_config.hpp"
 #include "planner/plan3d/extraction.hpp"
 #include "planner/plan3d/hand_closing.hpp"
 #include "planner/plan3d/nearer_hand.hpp"
@@ -79,6 +80,13 @@ std::string problemWith(const Plan3dProblem& p) {
   if (!motion)
     return "no motion grasp assignment: none of the " + std::to_string(p.grasps.size()) + " can carry the object's " +
            kg(cell.object.mass) + " (plan3d payload, acceleration_ratio)";
+  // Already where its search ends (a mounted object's goal is a turn, however far): a goal that
+  // takes hold of it there is the hands' approach (PathBuilder::graspInPlace); any other has
+  // nothing for the planner to do.
+  const Eigen::Isometry3d& X0 = cell.initial.config.object;
+  if (!cell.object.mount.mounted() && samePose(X0, cell.nearestGoal(cell.searchGoal(), X0, nullptr)) &&
+      (cell.goal.grasps.empty() || !cell.initial.grasps.empty()))
+    return "the object's goal is where it starts and no hand takes hold of it there: nothing to carry";
   return {};
 }
 

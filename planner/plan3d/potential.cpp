@@ -93,11 +93,7 @@ std::size_t WorkspaceBitmap::count(std::uint8_t l) const {
   return static_cast<std::size_t>(std::count(label_.begin(), label_.end(), l));
 }
 
-int WorkspaceBitmap::reachedBy(std::size_t c, double slack) const {
-  const int i = static_cast<int>(c % static_cast<std::size_t>(n_[0]));
-  const int j = static_cast<int>((c / static_cast<std::size_t>(n_[0])) % static_cast<std::size_t>(n_[1]));
-  const int k = static_cast<int>(c / (static_cast<std::size_t>(n_[0]) * n_[1]));
-  const Eigen::Vector3d x = centre(i, j, k);
+int WorkspaceBitmap::reachedBy(const Eigen::Vector3d& x, double slack) const {
   int count = 0;
   for (const auto& [at, radius] : regions_) count += (x - at).norm() <= radius + slack ? 1 : 0;
   return count;
@@ -110,7 +106,8 @@ StepCosts WorkspaceBitmap::costs(double slack) const {
       for (int i = 1; i + 1 < n_[0]; ++i) {
         const std::size_t c = index(i, j, k);
         if (label_[c] == Occupied) continue;
-        cost[c] = static_cast<std::uint8_t>(2 + 2 * (arms() - reachedBy(c, slack)) + (label_[c] == Grown ? 20 : 0));
+        cost[c] = static_cast<std::uint8_t>(2 + 2 * (arms() - reachedBy(centre(i, j, k), slack)) +
+                                            (label_[c] == Grown ? 20 : 0));
       }
   return cost;
 }

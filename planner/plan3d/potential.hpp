@@ -31,8 +31,8 @@ class WorkspaceBitmap {
     return (static_cast<std::size_t>(k) * n_[1] + j) * static_cast<std::size_t>(n_[0]) + i;
   }
   std::uint8_t label(std::size_t c) const { return label_[c]; }
-  /// How many arms' regions, each `slack` wider, hold the centre of cell c.
-  int reachedBy(std::size_t c, double slack) const;
+  /// How many arms' regions, each `slack` wider, hold point x.
+  int reachedBy(const Eigen::Vector3d& x, double slack) const;
   /// The cost of a step into every cell, with the regions `slack` wider: 2 where all arms
   /// reach, 2 more per arm that does not, 20 more in a grown obstacle; 0 (a wall) in an
   /// obstacle and on the bitmap's border.

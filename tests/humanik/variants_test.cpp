@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -116,22 +117,76 @@ TEST(GeneratedVariantsEndToEnd, FixedSampleOfTwenty) {
 
 namespace {
 
+// Test scene `name` (tests/data/scenes) with its object's start line `start` moved to (x, y,
+// yaw) on the table top and the obstacle pose text `obstacle` replaced by `moved`.
+std::string movedScene(const std::string& name, const std::string& start, double x, double y, double yaw,
+                       const std::string& obstacle, const std::string& moved) {
+  std::string text = testutil::slurp(testutil::sourcePath("tests/data/scenes/" + name));
+  char at[128];
+  std::snprintf(at, sizeof at, "object: {xyz: [%.4f, %.4f, 0.72], rpy: [0, 0, %.2f]}", x, y, yaw);
+  EXPECT_NE(text.find(start), std::string::npos) << name;
+  EXPECT_NE(text.find(obstacle), std::string::npos) << name;
+  text.replace(text.find(start), start.size(), at);
+  text.replace(text.find(obstacle), obstacle.size(), moved);
+  return text;
+}
+
 // human_parcel_over_book.yaml with the parcel's start moved and turned and the book standing
 // across the line from there to the goal, halfway.
 std::string parcelPastBook(double x, double y, double yaw) {
-  std::string text = testutil::slurp(testutil::sourcePath("tests/data/scenes/human_parcel_over_book.yaml"));
-  const std::string start = "object: {xyz: [0.50, -0.28, 0.72], rpy: [0, 0, 20]}";
-  const std::string book = "{box: [0.03, 0.17, 0.24], xyz: [0.525, -0.115, 0.84], rpy: [0, 0, 81.4]";
-  char moved[128], stood[128];
-  std::snprintf(moved, sizeof moved, "object: {xyz: [%.4f, %.4f, 0.72], rpy: [0, 0, %.2f]}", x, y, yaw);
   const double gx = 0.55, gy = 0.05;
+  char stood[128];
   std::snprintf(stood, sizeof stood, "{box: [0.03, 0.17, 0.24], xyz: [%.4f, %.4f, 0.84], rpy: [0, 0, %.2f]",
                 0.5 * (x + gx), 0.5 * (y + gy), std::atan2(gy - y, gx - x) * 180 / M_PI);
-  EXPECT_NE(text.find(start), std::string::npos);
-  EXPECT_NE(text.find(book), std::string::npos);
-  text.replace(text.find(start), start.size(), moved);
-  text.replace(text.find(book), book.size(), stood);
-  return text;
+  return movedScene("human_parcel_over_book.yaml", "object: {xyz: [0.50, -0.28, 0.72], rpy: [0, 0, 20]}", x, y, yaw,
+                    "{box: [0.03, 0.17, 0.24], xyz: [0.525, -0.115, 0.84], rpy: [0, 0, 81.4]", stood);
+}
+
+// human_box_over_cup.yaml with the box's start moved and turned and the cup halfway from there
+// to the goal.
+std::string boxOverCup(double x, double y, double yaw) {
+  char stood[64];
+  std::snprintf(stood, sizeof stood, "xyz: [%.4f, %.4f, 0.77]", 0.5 * (x + 0.56), 0.5 * (y + 0.24));
+  return movedScene("human_box_over_cup.yaml", "object: {xyz: [0.56, -0.24, 0.72], rpy: [0, 0, 0]}", x, y, yaw,
+                    "xyz: [0.56, 0.0, 0.77]", stood);
+}
+
+// Where the seeded start poses are drawn: uniformly in x, y (m) and yaw (deg).
+struct StartPoses {
+  unsigned seed;
+  double x[2], y[2], yaw[2];
+};
+
+// Plans and validates `scene` at ten start poses drawn from `poses`: how many do; why the
+// others do not goes to `failures`, and each valid path to `valid_path`.
+int validAtSeededStarts(const StartPoses& poses, const std::function<std::string(double, double, double)>& scene,
+                        std::string& failures,
+                        const std::function<void(const planner::ManipulationPath&)>& valid_path = nullptr) {
+  std::mt19937 rng(poses.seed);
+  std::uniform_real_distribution<double> x(poses.x[0], poses.x[1]), y(poses.y[0], poses.y[1]),
+      yaw(poses.yaw[0], poses.yaw[1]);
+  int valid = 0;
+  for (int i = 0; i < 10; ++i) {
+    const double px = x(rng), py = y(rng), turn = yaw(rng);
+    const planner::SceneDocument doc =
+        planner::parseSceneDocument(scene(px, py, turn), "seeded.yaml", testutil::sourcePath("tests/data/scenes"));
+    planner::ManipulationPath path;
+    if (const std::string why = planFails(doc, nullptr, &path); !why.empty()) {
+      failures += std::to_string(px) + ", " + std::to_string(py) + ", " + std::to_string(turn) + ": " + why + "\n";
+      continue;
+    }
+    ++valid;
+    if (valid_path) valid_path(path);
+  }
+  return valid;
+}
+
+// The highest the object's origin rises along the path (m above the table top).
+double highestLift(const planner::ManipulationPath& path) {
+  double top = 0;
+  for (const auto& s : path.segments)
+    for (const auto& c : s.configs) top = std::max(top, c.object.translation().z() - 0.72);
+  return top;
 }
 
 }  // namespace
@@ -143,48 +198,10 @@ std::string parcelPastBook(double x, double y, double yaw) {
 // the scene's own pose did not plan (RPP* led the parcel round the book's far end, beyond the
 // hand's reach; the issue reports 0 of 5).
 TEST(ObstacleCarryEndToEnd, ParcelPastAStandingBook) {
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> x(0.45, 0.58), y(-0.36, -0.22), yaw(-180, 180);
-  int valid = 0;
   std::string failures;
-  for (int i = 0; i < 10; ++i) {
-    const double px = x(rng), py = y(rng), turn = yaw(rng);
-    const planner::SceneDocument doc = planner::parseSceneDocument(parcelPastBook(px, py, turn), "parcel.yaml",
-                                                                   testutil::sourcePath("tests/data/scenes"));
-    const std::string why = planFails(doc);
-    valid += why.empty() ? 1 : 0;
-    if (!why.empty()) failures += std::to_string(px) + ", " + std::to_string(py) + ": " + why + "\n";
-  }
-  EXPECT_GE(valid, 9) << failures;
+  EXPECT_GE(validAtSeededStarts({5, {0.45, 0.58}, {-0.36, -0.22}, {-180, 180}}, parcelPastBook, failures), 9)
+      << failures;
 }
-
-namespace {
-
-// human_box_over_cup.yaml with the box's start moved and turned and the cup halfway from there
-// to the goal.
-std::string boxOverCup(double x, double y, double yaw) {
-  std::string text = testutil::slurp(testutil::sourcePath("tests/data/scenes/human_box_over_cup.yaml"));
-  const std::string start = "object: {xyz: [0.56, -0.24, 0.72], rpy: [0, 0, 0]}";
-  const std::string cup = "xyz: [0.56, 0.0, 0.77]";
-  char moved[128], stood[64];
-  std::snprintf(moved, sizeof moved, "object: {xyz: [%.4f, %.4f, 0.72], rpy: [0, 0, %.2f]}", x, y, yaw);
-  std::snprintf(stood, sizeof stood, "xyz: [%.4f, %.4f, 0.77]", 0.5 * (x + 0.56), 0.5 * (y + 0.24));
-  EXPECT_NE(text.find(start), std::string::npos);
-  EXPECT_NE(text.find(cup), std::string::npos);
-  text.replace(text.find(start), start.size(), moved);
-  text.replace(text.find(cup), cup.size(), stood);
-  return text;
-}
-
-// The highest the box's base rises along the path (m above the table top).
-double highestLift(const planner::ManipulationPath& path) {
-  double top = 0;
-  for (const auto& s : path.segments)
-    for (const auto& c : s.configs) top = std::max(top, c.object.translation().z() - 0.72);
-  return top;
-}
-
-}  // namespace
 
 // Issue 31's two-hand carry over an obstacle: the box at the person's right front goes to their
 // left front over the cup halfway, from ten seeded start poses (moved up to 5 cm, turned up to
@@ -193,22 +210,10 @@ double highestLift(const planner::ManipulationPath& path) {
 // potential's reach slack for control points off the object's centre and its cheaper vertical
 // steps, the scene's own pose planned with 5 changes of grasp, round the cup's near side.
 TEST(ObstacleCarryEndToEnd, BoxCarriedOverACupWithBothHands) {
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> x(0.52, 0.62), y(-0.30, -0.22), yaw(-30, 30);
-  int valid = 0, over = 0;
   std::string failures;
-  for (int i = 0; i < 10; ++i) {
-    const double px = x(rng), py = y(rng), turn = yaw(rng);
-    const planner::SceneDocument doc = planner::parseSceneDocument(boxOverCup(px, py, turn), "box.yaml",
-                                                                   testutil::sourcePath("tests/data/scenes"));
-    planner::ManipulationPath path;
-    if (const std::string why = planFails(doc, nullptr, &path); !why.empty()) {
-      failures += std::to_string(px) + ", " + std::to_string(py) + ", " + std::to_string(turn) + ": " + why + "\n";
-      continue;
-    }
-    ++valid;
-    over += highestLift(path) >= 0.10 ? 1 : 0;
-  }
+  int over = 0;
+  const int valid = validAtSeededStarts({3, {0.52, 0.62}, {-0.30, -0.22}, {-30, 30}}, boxOverCup, failures,
+                                        [&](const planner::ManipulationPath& path) { over += highestLift(path) >= 0.10; });
   EXPECT_GE(valid, 9) << failures;
   EXPECT_GE(over, 7);
 }

@@ -97,15 +97,16 @@ TEST(TimedValidation, VelocitiesThatDisagreeWithTheMotionAreTimingProblems) {
 // it moved (the swap of the boxes, seed 4, once had such a stroke).
 TEST(TimedValidation, AStrokeOfOneShortChordIsTimedWithItsVelocities) {
   ManipulationPath p = handOver().path;
-  const std::size_t s = movingSegment(p, PathSegment::Kind::Transit);
-  PathSegment& seg = p.segments[s];
+  PathSegment seg = p.segments[movingSegment(p, PathSegment::Kind::Transit)];
   std::size_t i = 1;
-  while (i < seg.configs.size() && (seg.configs[i].arms == seg.configs[0].arms)) ++i;
+  while (i < seg.configs.size() && seg.configs[i].arms == seg.configs[0].arms) ++i;
   ASSERT_LT(i, seg.configs.size());
   seg.configs = {seg.configs[0], seg.configs[i]};
   seg.rests.clear();
-  p.segments = {seg};
-  for (auto& q : p.segments) q.times.clear(), q.velocities.clear(), q.accelerations.clear();
+  seg.times.clear();
+  seg.velocities.clear();
+  seg.accelerations.clear();
+  p.segments = {std::move(seg)};
   ASSERT_TRUE(plan3d::timePath(*handOver().cell, p).ok());
   const PathSegment& timed = p.segments[0];
   ASSERT_GE(timed.configs.size(), 5u);
