@@ -1,35 +1,50 @@
 #!/usr/bin/env python3
 """Families of generated scenes for the planner's generality study (docs/benchmarks.md,
 "Generated variants"): the seated person and table of the shipped scenes with a props-library
-object whose start and goal are drawn at random on the table within the person's reach, its yaw
-at random, and 0 to 3 random obstacles (books lying and standing, cups, boxes) on the table, some
-of them between the start and the goal. Nothing is hand-picked: variant K of a family is a pure
-function of (family, seed, K).
+object, or a robot on its table with a small box, whose start and goal are drawn at random on
+the table within reach, its yaw at random, and 0 to 3 random obstacles (books lying and
+standing, cups, boxes) on the table, some of them between the start and the goal. Nothing is
+hand-picked: variant K of a family is a pure function of (family, seed, K).
 
     scripts/make_variants.py OUT_DIR [-n PER_FAMILY] [--seed S] [--family NAME ...]
 
 Families:
   one_hand   the mug, the parcel or the book (standing), moved with one hand (grasps generated)
   two_hands  the closed box (30 x 20 x 15 cm), too wide for one hand: carried with two
+  panda      a Franka Panda (7 joints, numeric IK) moving a small box on its open table
+             (assets/scenes/panda_box.yaml: its eight grasps), the box turned at random
 
 Writes OUT_DIR/NAME.yaml for each variant and OUT_DIR/variants.tsv listing them (name, family,
 object, obstacles, how many stand between start and goal, start and goal). Scene files name the
-figure by its path relative to OUT_DIR, in this source tree.
+figure or robot by its path relative to OUT_DIR, in this source tree.
 """
 import argparse
 import math
 import os
 import random
+import re
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ASSETS = os.path.normpath(os.path.join(HERE, "..", "assets"))
-TEMPLATE = os.path.join(HERE, "..", "tests", "data", "scenes", "human_mug.yaml")
 
-TABLE_TOP = 0.72
-TABLE = {"x": (0.38, 1.18), "y": (-0.60, 0.60)}
+# Where each family's scene comes from and what its table offers: the template scene (its arms,
+# its table and, for a robot, its object and plan3d sections are kept), the table top's height
+# and extent (m), and where the obstacles off the way are drawn (x range and |y| bound, or
+# polar about the robot's base: radius range and |bearing| bound in degrees).
+PERSON = {
+    "template": os.path.join(HERE, "..", "tests", "data", "scenes", "human_mug.yaml"),
+    "top": 0.72, "table": {"x": (0.38, 1.18), "y": (-0.60, 0.60)},
+    "clutter": {"x": (0.42, 1.05), "y": 0.5},
+}
+PANDA = {
+    "template": os.path.join(ASSETS, "scenes", "panda_box.yaml"),
+    "top": 0.0, "table": {"x": (-0.25, 0.95), "y": (-0.70, 0.70)},
+    "clutter": {"r": (0.25, 0.75), "bearing": 120},
+}
 
-# What each family moves: the prop, its footprint radius (m), where its start and goal are drawn
-# (x range, |y| bound: within the seated person's reach) and the plan3d workspace's height.
+# What each family moves: the prop (or the template's own object), its footprint radius (m),
+# where its start and goal are drawn (x range and |y| bound within the seated person's reach, or
+# polar about the robot's base) and, for a prop lying otherwise, its pitch and centre height.
 OBJECTS = {
     "one_hand": [
         {"prop": "mug", "radius": 0.06, "x": (0.42, 0.66), "y": 0.42},
@@ -40,7 +55,11 @@ OBJECTS = {
     "two_hands": [
         {"prop": "box", "radius": 0.18, "x": (0.50, 0.64), "y": 0.25},
     ],
+    "panda": [
+        {"prop": None, "name": "box", "radius": 0.04, "r": (0.35, 0.70), "bearing": 110, "z": 0.03},
+    ],
 }
+SETTING = {"one_hand": PERSON, "two_hands": PERSON, "panda": PANDA}
 
 # Obstacles: box size (x, y, z) or a cylinder (radius, height), as they stand on the table.
 OBSTACLES = [
@@ -58,17 +77,34 @@ def footprint(obs):
     return 0.5 * math.hypot(obs["box"][0], obs["box"][1])
 
 
-def template_parts(out):
-    """The template scene's person (its arms section, the figure named relative to `out`) and
-    its obstacles (the table and the floor)."""
-    text = open(TEMPLATE).read()
-    start, end = text.index("arms:\n"), text.index("\nobject:\n")
-    person = text[start:end].replace("../../../assets", os.path.relpath(ASSETS, os.path.abspath(out))) + "\n"
-    start, end = text.index("obstacles:\n") + len("obstacles:\n"), text.index("\ninitial:\n")
-    return person, text[start:end].rstrip("\n") + "\n"
+def sections(text):
+    """The template's top-level sections by key, each its text from the key's line on."""
+    out, key = {}, None
+    for line in text.splitlines(keepends=True):
+        if line[:1].isalpha() and ":" in line:
+            key = line.split(":", 1)[0]
+            out[key] = ""
+        if key is not None:
+            out[key] += line
+    return out
+
+
+def template_parts(out, setting):
+    """The template scene's sections, its arms' file names made relative to `out`; the
+    obstacles section without its key line (the table, and the floor where there is one)."""
+    tdir = os.path.dirname(os.path.abspath(setting["template"]))
+    parts = sections(open(setting["template"]).read())
+    rel = os.path.relpath(tdir, os.path.abspath(out))
+    parts["arms"] = re.sub(r"urdf: (\S+)", lambda m: "urdf: " + os.path.normpath(os.path.join(rel, m.group(1))),
+                           parts["arms"]).rstrip("\n") + "\n\n"
+    parts["obstacles"] = parts["obstacles"].split("\n", 1)[1].rstrip("\n") + "\n"
+    return parts
 
 
 def draw_pose(rng, spec):
+    if "r" in spec:
+        r, bearing = rng.uniform(*spec["r"]), math.radians(rng.uniform(-spec["bearing"], spec["bearing"]))
+        return r * math.cos(bearing), r * math.sin(bearing), rng.uniform(-180, 180)
     x = rng.uniform(*spec["x"])
     y = rng.uniform(-spec["y"], spec["y"])
     return x, y, rng.uniform(-180, 180)
@@ -78,14 +114,17 @@ def clear_of(x, y, r, taken, margin=0.03):
     return all(math.hypot(x - a, y - b) > r + rb + margin for a, b, rb in taken)
 
 
-def on_table(x, y, r):
-    return TABLE["x"][0] + r < x < TABLE["x"][1] - r and TABLE["y"][0] + r < y < TABLE["y"][1] - r
+def on_table(setting, x, y, r):
+    t = setting["table"]
+    return t["x"][0] + r < x < t["x"][1] - r and t["y"][0] + r < y < t["y"][1] - r
 
 
-def draw_obstacles(rng, start, goal, spec, count):
+def draw_obstacles(rng, setting, start, goal, spec, count):
     """Obstacles clear of the object's start and goal and of each other; the first of them, on
     half of the variants, stands across the line from start to goal."""
     taken = [(start[0], start[1], spec["radius"]), (goal[0], goal[1], spec["radius"])]
+    if "r" in setting["clutter"]:
+        taken.append((0.0, 0.0, 0.12))  # the robot's base
     out, between = [], 0
     for i in range(count):
         obs = rng.choice(OBSTACLES)
@@ -99,8 +138,8 @@ def draw_obstacles(rng, start, goal, spec, count):
                 line = math.degrees(math.atan2(goal[1] - start[1], goal[0] - start[0]))
                 yaw = line + rng.uniform(-20, 20)  # its wide side across the way (boxes' x across)
             else:
-                x, y, yaw = rng.uniform(0.42, 1.05), rng.uniform(-0.5, 0.5), rng.uniform(-180, 180)
-            if on_table(x, y, r) and clear_of(x, y, r, taken):
+                x, y, yaw = draw_pose(rng, setting["clutter"])
+            if on_table(setting, x, y, r) and clear_of(x, y, r, taken):
                 taken.append((x, y, r))
                 out.append((obs, x, y, yaw))
                 between += across
@@ -108,41 +147,54 @@ def draw_obstacles(rng, start, goal, spec, count):
     return out, between
 
 
-def obstacle_yaml(obs, x, y, yaw, k):
+def obstacle_yaml(obs, x, y, yaw, k, top):
     c = "[%.2f, %.2f, %.2f]" % obs["color"]
     if "cylinder" in obs:
         r, h = obs["cylinder"]
         shape = "{cylinder: {radius: %.3f, length: %.3f}, xyz: [%.3f, %.3f, %.4f], color: %s}" % (
-            r, h, x, y, TABLE_TOP + h / 2, c)
+            r, h, x, y, top + h / 2, c)
     else:
         sx, sy, sz = obs["box"]
         shape = "{box: [%.3f, %.3f, %.3f], xyz: [%.3f, %.3f, %.4f], rpy: [0, 0, %.1f], color: %s}" % (
-            sx, sy, sz, x, y, TABLE_TOP + sz / 2, yaw, c)
+            sx, sy, sz, x, y, top + sz / 2, yaw, c)
     return "  - name: obstacle%d   # %s\n    shapes:\n      - %s\n" % (k, obs["kind"], shape)
 
 
+def person_tail(name, spec, top):
+    """A person's scene after its states: the plan3d section and the view."""
+    return ("\nplan3d:\n  workspace: {min: [0.3, -0.55, %.2f], max: [1.1, 0.55, 1.2]}\n" % (top - 0.01) +
+            "  payload: {person.right: 2.5, person.left: 2.5}\n  approach: 0.07\n"
+            "\nview:\n  eye: [1.6, -1.4, 1.5]\n  target: [0.55, 0.0, 0.85]\n"
+            '  caption: "%s: the %s across the table"\n' % (name, spec["prop"]))
+
+
+def object_name(spec):
+    return spec["prop"] or spec["name"]
+
+
 def scene_yaml(name, family, spec, start, goal, obstacles, parts):
-    person, table = parts
+    setting = SETTING[family]
+    top = setting["top"]
     lines = [
         "# Generated by scripts/make_variants.py (family %s): %s moved on the table, %d obstacles.\n"
-        % (family, spec["prop"], len(obstacles)),
+        % (family, object_name(spec), len(obstacles)),
         "name: %s\n\n" % name,
-        person,
-        "object:\n  prop: %s\n\n" % spec["prop"],
+        parts["arms"],
+        ("object:\n  prop: %s\n\n" % spec["prop"]) if spec["prop"] else parts["object"],
         "obstacles:\n",
-        table,
+        parts["obstacles"],
     ]
-    lines += [obstacle_yaml(o, x, y, yaw, k) for k, (o, x, y, yaw) in enumerate(obstacles)]
-    lines += [
-        "\ninitial:\n  object: {xyz: [%.3f, %.3f, %.3f], rpy: [0, %g, %.1f]}\n  resting_on: table\n"
-        % (start[0], start[1], TABLE_TOP + spec.get("z", 0), spec.get("pitch", 0), start[2]),
-        "\ngoal:\n  object: {xyz: [%.3f, %.3f, %.3f], rpy: [0, %g, %.1f]}\n  resting_on: table\n"
-        % (goal[0], goal[1], TABLE_TOP + spec.get("z", 0), spec.get("pitch", 0), goal[2]),
-        "\nplan3d:\n  workspace: {min: [0.3, -0.55, %.2f], max: [1.1, 0.55, 1.2]}\n" % (TABLE_TOP - 0.01),
-        "  payload: {person.right: 2.5, person.left: 2.5}\n  approach: 0.07\n",
-        "\nview:\n  eye: [1.6, -1.4, 1.5]\n  target: [0.55, 0.0, 0.85]\n",
-        '  caption: "%s: the %s across the table"\n' % (name, spec["prop"]),
-    ]
+    lines += [obstacle_yaml(o, x, y, yaw, k, top) for k, (o, x, y, yaw) in enumerate(obstacles)]
+    for state, (x, y, yaw) in (("initial", start), ("goal", goal)):
+        arms_line = "  arms: %s\n" % parts[state].split("arms:", 1)[1].strip() if not spec["prop"] else ""
+        lines.append("\n%s:\n  object: {xyz: [%.3f, %.3f, %.3f], rpy: [0, %g, %.1f]}\n  resting_on: table\n%s"
+                     % (state, x, y, top + spec.get("z", 0), spec.get("pitch", 0), yaw, arms_line))
+    if spec["prop"]:
+        lines.append(person_tail(name, spec, top))
+    else:
+        view = parts["view"].replace(parts["view"].split("caption:", 1)[1],
+                                     ' "%s: the %s across the table"\n' % (name, object_name(spec)))
+        lines += ["\n", parts["plan3d"].rstrip("\n") + "\n\n", view]
     return "".join(lines)
 
 
@@ -172,10 +224,10 @@ def variant(family, seed, k, parts):
     goal = draw_pose(rng, spec)
     while math.hypot(goal[0] - start[0], goal[1] - start[1]) < 0.15:
         goal = draw_pose(rng, spec)
-    obstacles, between = draw_obstacles(rng, start, goal, spec, rng.randint(0, 3))
+    obstacles, between = draw_obstacles(rng, SETTING[family], start, goal, spec, rng.randint(0, 3))
     name = "%s_s%d_%03d" % (family, seed, k)
-    row = [name, family, spec["prop"], str(len(obstacles)), str(between), pose_text(start), pose_text(goal)]
-    return name, scene_yaml(name, family, spec, start, goal, obstacles, parts), row
+    row = [name, family, object_name(spec), str(len(obstacles)), str(between), pose_text(start), pose_text(goal)]
+    return name, scene_yaml(name, family, spec, start, goal, obstacles, parts[family]), row
 
 
 def main():
@@ -186,7 +238,7 @@ def main():
     ap.add_argument("--family", action="append", choices=sorted(OBJECTS), help="(repeatable; default all)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
-    parts = template_parts(a.out)
+    parts = {family: template_parts(a.out, SETTING[family]) for family in OBJECTS}
     rows = []
     for family in a.family or sorted(OBJECTS):
         for k in range(a.n):

@@ -11,8 +11,12 @@ outcome (docs/benchmarks.md, "Generated variants"):
   jerk within 2x of the minimum-jerk profile along the same path, hand path within 1.3 of the
   straight distance where nothing obstructs the straight way).
 
-    scripts/variants_sweep.py DIR [--seeds 1,2,3] [-b TASKANIM] [--time-limit S] [--table OUT.md]
-                              [--only NAME,NAME]
+    scripts/variants_sweep.py DIR [--seeds 1] [--robot-seeds 1,2,3] [-b TASKANIM] [--time-limit S]
+                              [--table OUT.md] [--only NAME,NAME]
+
+A scene with a person is planned on --seeds (default 1: it plans the same on every seed, so the
+scenes vary instead); a scene of robots alone on --robot-seeds (default 1, 2 and 3: their
+transits are random).
 
 Prints a line per run and the summary table (markdown); --table also writes it to a file.
 """
@@ -43,7 +47,9 @@ def unreachable(binary, scene):
 def strokes(binary, plan, tmp):
     """(strokes, strokes meeting every target) of a plan's human motions."""
     out = os.path.join(tmp, "motion.csv")
-    if subprocess.run([binary, "motion", plan, "--csv", out], capture_output=True).returncode != 0:
+    if os.path.exists(out):
+        os.remove(out)  # the last plan's
+    if subprocess.run([binary, "motion", plan, "--csv", out], capture_output=True).returncode != 0 or not os.path.exists(out):
         return 0, 0
     n = good = 0
     with open(out) as f:
@@ -103,8 +109,9 @@ def table(rows):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("dir")
-    ap.add_argument("--seeds", default="1", help="comma-separated (default 1: a person-only scene "
-                    "plans the same on every seed)")
+    ap.add_argument("--seeds", default="1", help="comma-separated, for scenes with a person (default 1: "
+                    "a person-only scene plans the same on every seed)")
+    ap.add_argument("--robot-seeds", default="1,2,3", help="comma-separated, for scenes of robots alone")
     ap.add_argument("-b", default=os.path.join(HERE, "..", "build", "taskanim"), help="the taskanim binary")
     ap.add_argument("--time-limit", type=float, default=60)
     ap.add_argument("--table", help="also write the summary table here")
@@ -116,6 +123,7 @@ def main():
         keep = set(a.only.split(","))
         variants = [v for v in variants if v["name"] in keep]
     seeds = [int(s) for s in a.seeds.split(",")]
+    robot_seeds = [int(s) for s in a.robot_seeds.split(",")]
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for i, v in enumerate(variants):
@@ -125,7 +133,9 @@ def main():
                 rows.append({**v, "seed": 0, "status": "unreachable", "time": 0, "why": where, "strokes": (0, 0)})
                 print("[%d/%d] %s: unreachable at the %s" % (i + 1, len(variants), v["name"], where), flush=True)
                 continue
-            for s in seeds:
+            with open(scene) as f:
+                has_person = "ik: humanik" in f.read()
+            for s in seeds if has_person else robot_seeds:
                 r = {**v, "seed": s, **run(a.b, scene, s, a.time_limit, tmp)}
                 rows.append(r)
                 print("[%d/%d] %s seed %d: %s %.1f s %s strokes %d/%d %s" % (

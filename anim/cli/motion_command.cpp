@@ -30,7 +30,8 @@ const char* kMotionHelp =
     "Motions that miss a target are marked; the last line sums them up as taskanim plan does.\n\n"
     "options:\n"
     "  --scene FILE   the scene (default: the one the path names)\n"
-    "  --csv FILE     also write the table as CSV (one row per motion)\n\n"
+    "  --csv FILE     also write the table as CSV (one row per motion; the header\n"
+    "                 alone when no hand of a figure moves)\n\n"
     "exit status: 0 measured (targets missed or not), 1 unreadable path or scene, 2 usage error\n";
 
 struct MotionRow {
@@ -119,6 +120,7 @@ int runMotion(const Args& args) {
   const auto cell = planner::loadScene(scene_path, humanik::makeIkSolver);
   const auto measures = planner::plan3d::measureStrokes(*cell, path);
   if (measures.empty()) {
+    if (!csv.empty()) writeCsv(csv, {});  // the header alone: a table with no rows, not no table
     std::printf("%s: no human motion (no hand of a figure moves %.0f cm)\n", file.c_str(),
                 100 * planner::plan3d::kStillHand);
     return 0;

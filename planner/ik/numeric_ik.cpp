@@ -143,8 +143,70 @@ IkResult NumericIk::track(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& 
   if (q_prev.size() != model_->nq())
     fail("numeric IK track: q_prev has ", q_prev.size(), " entries, expected ", model_->nq());
   IkResult r = solveFrom(X_BT, q_prev);
+  if (r.ok() && chain_.size() > 6) r = awayFromLimits(std::move(r), X_BT);
   if (r.ok()) return r;
   return IkSolver::track(X_BT, q_prev);
+}
+
+namespace {
+// A joint whose limits bound it to less than a turn, and so count in the joint-limit measure.
+bool bounded(const JointLimits& lim) {
+  const double range = lim.upper - lim.lower;
+  return std::isfinite(range) && range < 2.0 * M_PI - 1e-9;
+}
+}  // namespace
+
+// Zghal, Dubey and Euler's joint-limit measure over the chain's bounded joints: the sum of
+// range^2 / (4 (upper - q)(q - lower)), 1 a joint at mid-range, unbounded at a limit.
+double NumericIk::limitMeasure(const Eigen::VectorXd& q) const {
+  double m = 0;
+  for (int i : chain_) {
+    const JointLimits& lim = model_->jointOfQ(i).limits;
+    if (!bounded(lim)) continue;
+    const double range = lim.upper - lim.lower;
+    m += range * range / (4 * std::max(lim.upper - q[i], 1e-9) * std::max(q[i] - lim.lower, 1e-9));
+  }
+  return m;
+}
+
+// limitMeasure's gradient over the chain (in its order).
+Eigen::VectorXd NumericIk::limitGradient(const Eigen::VectorXd& q) const {
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(chain_.size()));
+  for (std::size_t k = 0; k < chain_.size(); ++k) {
+    const JointLimits& lim = model_->jointOfQ(chain_[k]).limits;
+    if (!bounded(lim)) continue;
+    const double range = lim.upper - lim.lower, x = q[chain_[k]];
+    const double up = std::max(lim.upper - x, 1e-9), down = std::max(x - lim.lower, 1e-9);
+    g[static_cast<Eigen::Index>(k)] = range * range * (2 * x - lim.upper - lim.lower) / (4 * up * up * down * down);
+  }
+  return g;
+}
+
+// A redundant chain's answer moved along its self-motion (the null space of the frame's
+// Jacobian, where the hand stays put) down the joint-limit measure by at most kSelfMotionStep
+// rad per joint, then settled on the target again: tracked along a path, the arm keeps its
+// joints off their limits instead of running into one and jumping to another branch. The
+// answer as it was where the move does not settle or gains nothing.
+IkResult NumericIk::awayFromLimits(IkResult r, const Eigen::Isometry3d& X_BT) const {
+  constexpr double kSelfMotionStep = 0.01;
+  KinematicData data(*model_);
+  forwardKinematics(*model_, data, r.q);
+  Matrix6Xd J(6, model_->nq());
+  frameJacobian(*model_, data, frame_, Eigen::Vector3d::Zero(), J);
+  const auto n = static_cast<Eigen::Index>(chain_.size());
+  Eigen::MatrixXd Jc(6, n);
+  for (Eigen::Index k = 0; k < n; ++k) Jc.col(k) = J.col(chain_[static_cast<std::size_t>(k)]);
+  const Eigen::MatrixXd N = Eigen::MatrixXd::Identity(n, n) - Jc.completeOrthogonalDecomposition().pseudoInverse() * Jc;
+  const Eigen::VectorXd g = limitGradient(r.q);
+  Eigen::VectorXd dq = -(N * g);
+  const double largest = dq.cwiseAbs().maxCoeff();
+  if (!(largest > 1e-12)) return r;
+  dq *= kSelfMotionStep / largest;
+  Eigen::VectorXd q = r.q;
+  for (Eigen::Index k = 0; k < n; ++k) q[chain_[static_cast<std::size_t>(k)]] += dq[k];
+  IkResult moved = solveFrom(X_BT, q);
+  if (!moved.ok() || (moved.q - r.q).cwiseAbs().maxCoeff() > 2 * kSelfMotionStep) return r;
+  return limitMeasure(moved.q) < limitMeasure(r.q) ? moved : r;
 }
 
 }  // namespace planner

@@ -33,6 +33,9 @@ class NumericIk final : public IkSolver {
   Eigen::VectorXd seed(int branch, const Eigen::VectorXd& rest, int attempt = 0) const;
 
  private:
+  double limitMeasure(const Eigen::VectorXd& q) const;
+  Eigen::VectorXd limitGradient(const Eigen::VectorXd& q) const;
+  IkResult awayFromLimits(IkResult r, const Eigen::Isometry3d& X_BT) const;
   NumericIkOptions options_;
   std::vector<int> chain_;
 };

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "planner/core/error.hpp"
+#include "planner/core/format.hpp"
 #include "planner/core/system_config.hpp"
 #include "planner/plan3d/extraction.hpp"
 #include "planner/plan3d/hand_closing.hpp"
@@ -57,6 +58,15 @@ std::string heldProblem(const Plan3dProblem& p, const TaskState& state, const st
   return {};
 }
 
+// Where the object's reference point at the state `what` lies outside the object grid's
+// workspace, or "".
+std::string outsideWorkspace(const Plan3dProblem& p, const Eigen::Vector3d& x, const std::string& what) {
+  const Eigen::AlignedBox3d& w = p.settings.workspace;
+  if (w.contains(x)) return {};
+  return "the object's " + what + " position " + formatVector(x) + " m lies outside the plan3d workspace (" +
+         formatVector(w.min()) + " .. " + formatVector(w.max()) + " m): widen plan3d: workspace";
+}
+
 // The start and goal the planner can use: the object resting or held by a motion assignment,
 // all grasp sets non-empty.
 std::string problemWith(const Plan3dProblem& p) {
@@ -80,6 +90,10 @@ std::string problemWith(const Plan3dProblem& p) {
   if (!motion)
     return "no motion grasp assignment: none of the " + std::to_string(p.grasps.size()) + " can carry the object's " +
            kg(cell.object.mass) + " (plan3d payload, acceleration_ratio)";
+  if (!cell.object.mount.mounted()) {
+    if (std::string why = outsideWorkspace(p, cell.initial.config.object.translation(), "initial"); !why.empty()) return why;
+    if (std::string why = outsideWorkspace(p, cell.searchGoal().translation(), "goal"); !why.empty()) return why;
+  }
   // Already where its search ends (a mounted object's goal is a turn, however far): a goal that
   // takes hold of it there is the hands' approach (PathBuilder::graspInPlace); any other has
   // nothing for the planner to do.

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "planner/core/error.hpp"
+#include "planner/model/kinematics.hpp"
 
 namespace planner::plan3d {
 
@@ -60,26 +61,43 @@ void WorkspaceBitmap::markLifts(const Plan3dProblem& problem) {
     }
 }
 
+// The cells of a shape placed at X_WS: inside it Occupied, within `grow` of it Grown.
+void WorkspaceBitmap::markShape(const Shape& shape, const Eigen::Isometry3d& X_WS, double grow) {
+  const Eigen::Isometry3d X_SW = X_WS.inverse();
+  Eigen::AlignedBox3d wb;
+  const Eigen::AlignedBox3d lb = shape.localBounds();
+  for (int c = 0; c < 8; ++c) wb.extend(X_WS * lb.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+  const Eigen::Vector3i lo = cellOf(wb.min() - Eigen::Vector3d::Constant(grow + cell_));
+  const Eigen::Vector3i hi = cellOf(wb.max() + Eigen::Vector3d::Constant(grow + cell_));
+  for (int k = lo.z(); k <= hi.z(); ++k)
+    for (int j = lo.y(); j <= hi.y(); ++j)
+      for (int i = lo.x(); i <= hi.x(); ++i) {
+        const double d = distanceToShape(shape, lb, X_SW * centre(i, j, k));
+        std::uint8_t& l = label_[index(i, j, k)];
+        if (d <= 0)
+          l = Occupied;
+        else if (d <= grow && l == Free)
+          l = Grown;
+      }
+}
+
+// The obstacles, and the links of each arm that never move (its base and what is welded to it:
+// a robot's pedestal stands in the object's way as an obstacle does).
 void WorkspaceBitmap::markObstacles(const Plan3dProblem& problem, double grow) {
   for (const auto& obstacle : problem.cell->obstacles)
-    for (const auto& placed : obstacle.shapes) {
-      const Eigen::Isometry3d X_WS = obstacle.X_WO * placed.X_BS, X_SW = X_WS.inverse();
-      Eigen::AlignedBox3d wb;
-      const Eigen::AlignedBox3d lb = placed.shape.localBounds();
-      for (int c = 0; c < 8; ++c) wb.extend(X_WS * lb.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
-      const Eigen::Vector3i lo = cellOf(wb.min() - Eigen::Vector3d::Constant(grow + cell_));
-      const Eigen::Vector3i hi = cellOf(wb.max() + Eigen::Vector3d::Constant(grow + cell_));
-      for (int k = lo.z(); k <= hi.z(); ++k)
-        for (int j = lo.y(); j <= hi.y(); ++j)
-          for (int i = lo.x(); i <= hi.x(); ++i) {
-            const double d = distanceToShape(placed.shape, lb, X_SW * centre(i, j, k));
-            std::uint8_t& l = label_[index(i, j, k)];
-            if (d <= 0)
-              l = Occupied;
-            else if (d <= grow && l == Free)
-              l = Grown;
-          }
+    for (const auto& placed : obstacle.shapes) markShape(placed.shape, obstacle.X_WO * placed.X_BS, grow);
+  for (const WorkcellArm& arm : problem.cell->arms) {
+    const KinematicModel& model = *arm.model;
+    KinematicData data(model);
+    for (int l = 0; l < model.numLinks(); ++l) {
+      bool fixed = true;
+      for (int k = l; k > 0 && fixed; k = model.link(k).parent_link)
+        fixed = model.joint(model.link(k).parent_joint).type == JointType::Fixed;
+      if (!fixed || model.link(l).collisions.empty()) continue;
+      const Eigen::Isometry3d X_WL = arm.X_WB * linkPose(model, data, arm.home, l);
+      for (const auto& placed : model.link(l).collisions) markShape(placed.shape, X_WL * placed.X_BS, grow);
     }
+  }
 }
 
 Eigen::Vector3i WorkspaceBitmap::cellOf(const Eigen::Vector3d& p) const {

@@ -53,6 +53,7 @@ class WorkspaceBitmap {
   std::size_t count(std::uint8_t l) const;
 
  private:
+  void markShape(const Shape& shape, const Eigen::Isometry3d& X_WS, double grow);
   void markObstacles(const Plan3dProblem& problem, double grow);
   void markLifts(const Plan3dProblem& problem);
   Eigen::Vector3d origin_;

@@ -6,7 +6,6 @@
 #include "planner/core/format.hpp"
 #include "planner/plan3d/human_motion.hpp"
 #include "planner/plan3d/redundancy.hpp"
-#include "planner/search/shortcut.hpp"
 
 namespace planner::plan3d {
 
@@ -100,20 +99,60 @@ int Transfers::transferSteps(const Eigen::Isometry3d& a, const Eigen::Isometry3d
   return objectSteps(a, b, 0.5 * s_.problem.settings.positionStep(), 0.5 * s_.problem.settings.rotationStep());
 }
 
-// Whether g carries the object along the straight motion a -> b, checked at transferSteps.
-bool Transfers::carriedAlong(int g, const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+// The working manipulators' arm configurations once g has carried the object along the straight
+// motion a -> b, starting from `from` (the same, at a), checked at transferSteps; nothing where g
+// does not carry it so. Each sample's arms are tracked from the last sample's, as the transfer
+// will move them: a redundant arm's IK answer at b depends on where it came from.
+std::optional<Transfers::Holds> Transfers::carriedFrom(int g, const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
+                                                       const Holds& from) {
   // A mounted object's straight motion is the shorter turn: a shortcut over half a turn or more
   // would turn it back the other way.
   if (s_.problem.cell->object.mount.mounted() && Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle() > kLongestTurn)
-    return false;
+    return std::nullopt;
+  // The object alone first, between the samples too: a shortcut that grazes an obstacle's edge
+  // between two free samples fails the fine check of the whole motion later.
+  if (!s_.eval.sweptFree(a, b)) return std::nullopt;
+  const GraspAssignment& holding = s_.problem.grasps.assignments[static_cast<std::size_t>(g)];
+  const auto& working = holding.working;
   const int n = transferSteps(a, b);
   ObjectCheck prev(a);
+  for (std::size_t w = 0; w < working.size(); ++w) s_.eval.place(prev, working[w], from[w]);
   for (int k = 1; k <= n; ++k) {
     ObjectCheck next(objectBetween(a, b, static_cast<double>(k) / n));
-    if (!s_.eval.carries(prev, next, g)) return false;
+    if (!s_.eval.carries(prev, next, g)) return std::nullopt;
     prev = std::move(next);
   }
-  return true;
+  Holds out;  // the arms as they hold there (an elbow moved round where the IK's answer collides)
+  for (const auto& w : working) out.push_back(s_.eval.arm(prev, s_.problem.cell->manipulator(w.manipulator).arm, holding).q);
+  return out;
+}
+
+// The working manipulators' arm configurations in `q`.
+Transfers::Holds Transfers::holdsOf(int g, const SystemConfig& q) const {
+  Holds out;
+  for (const auto& w : s_.problem.grasps.assignments[static_cast<std::size_t>(g)].working)
+    out.push_back(q.arms[static_cast<std::size_t>(s_.problem.cell->manipulator(w.manipulator).arm)]);
+  return out;
+}
+
+// Appendix B's smoothing of a transfer's object poses (shortcutPath's spans, halving), each
+// shortcut checked from the arms where the path so far brings them (carriedFrom), not from
+// wherever the IK would put them at the shortcut's start.
+void Transfers::shortcutCarried(int g, std::vector<Eigen::Isometry3d>& poses, const SystemConfig& at) {
+  for (std::size_t span = poses.size() / 2; span >= 1; span /= 2) {
+    Holds here = holdsOf(g, at);
+    for (std::size_t i = 0; i + 1 < poses.size(); ++i) {
+      const std::size_t j = std::min(i + span, poses.size() - 1);
+      std::optional<Holds> next;
+      if (j > i + 1 && (next = carriedFrom(g, poses[i], poses[j], here)))
+        poses.erase(poses.begin() + static_cast<long>(i) + 1, poses.begin() + static_cast<long>(j));
+      else
+        next = carriedFrom(g, poses[i], poses[i + 1], here);
+      if (!next) return;  // the path from here on stays as it is
+      here = std::move(*next);
+    }
+    if (span == 1) break;
+  }
 }
 
 // The transfer path of one layer: its object configurations, shortcut where g carries the object
@@ -122,7 +161,7 @@ std::optional<std::vector<SystemConfig>> Transfers::transfer(int g, std::size_t 
                                                                const SystemConfig& at) {
   std::vector<Eigen::Isometry3d> poses;
   for (std::size_t i = from; i <= to; ++i) poses.push_back(path_[i].X_WO);
-  shortcutPath(poses, [&](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) { return carriedAlong(g, a, b); });
+  shortcutCarried(g, poses, at);
   std::vector<SystemConfig> out{at};
   for (std::size_t i = 1; i < poses.size(); ++i) {
     const int n = transferSteps(poses[i - 1], poses[i]);

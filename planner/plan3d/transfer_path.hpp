@@ -32,7 +32,11 @@ class Transfers {
   std::optional<std::size_t> changedCollision(const GraspAssignment& g, const std::vector<SystemConfig>& configs,
                                               const std::vector<SystemConfig>& planned);
   int transferSteps(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) const;
-  bool carriedAlong(int g, const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
+  /// The working manipulators' arm configurations (one a manipulator, as g.working lists them).
+  using Holds = std::vector<Eigen::VectorXd>;
+  std::optional<Holds> carriedFrom(int g, const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, const Holds& from);
+  Holds holdsOf(int g, const SystemConfig& q) const;
+  void shortcutCarried(int g, std::vector<Eigen::Isometry3d>& poses, const SystemConfig& at);
   std::optional<std::vector<SystemConfig>> steadiedCarry(const GraspAssignment& g, const std::vector<SystemConfig>& way);
 
   ExtractionState& s_;

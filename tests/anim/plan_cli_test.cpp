@@ -163,9 +163,16 @@ TEST(PlanCli, APersonsHandMotionsAreMeasured) {
 TEST(PlanCli, MotionSaysWhenThereIsNoHumanMotionAndNamesAMissingFile) {
   const std::string out = temp("pumas.json");
   ASSERT_EQ(run("plan " + testutil::sourcePath("assets/scenes/puma_handover.yaml") + " -o " + out + " --seed 4 --quiet").status, 0);
-  const CliRun m = run("motion " + out);
+  const std::string csv = temp("pumas_motion.csv");
+  const CliRun m = run("motion " + out + " --csv " + csv);
   EXPECT_EQ(m.status, 0) << m.out;
   EXPECT_NE(m.out.find("no human motion"), std::string::npos) << m.out;
+  std::ifstream table(csv);  // the header, and no rows
+  std::string header, row;
+  ASSERT_TRUE(std::getline(table, header)) << csv;
+  EXPECT_EQ(header.rfind("segment,stroke,kind,hand,", 0), 0u) << header;
+  EXPECT_FALSE(std::getline(table, row)) << row;
+  std::filesystem::remove(csv);
   const CliRun missing = run("motion " + temp("nowhere.json"));
   EXPECT_EQ(missing.status, 1);
   EXPECT_NE(missing.out.find("nowhere.json"), std::string::npos) << missing.out;

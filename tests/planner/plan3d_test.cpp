@@ -398,3 +398,18 @@ TEST(Plan3d, AnObjectSunkIntoItsSupportIsRefusedWithTheReason) {
   EXPECT_EQ(r.status, PlanStatus::InvalidProblem);
   EXPECT_NE(r.reason.find("the object cannot leave its initial configuration"), std::string::npos) << r.reason;
 }
+
+// A start or goal outside the object grid's workspace is named as such, not as a goal whose grid
+// neighbours all collide (a generated scene drew one just past the workspace's edge).
+TEST(Plan3d, AnObjectOutsideTheWorkspaceIsRefusedWithTheReason) {
+  const std::string text = withPlan3d("puma_handover",
+                                      "plan3d:\n  workspace: {min: [-0.6, -1.0, 0.3], max: [1.0, 0.5, 1.4]}\n"
+                                      "  grasp_classes:\n    - {name: one arm, manipulators: [left, right, far], working: 1}\n");
+  auto problem = std::make_shared<Plan3dProblem>(plan3dProblem(text));
+  const PlanResult r = Plan3dPlanner(problem).solve(Termination::after(10));
+  EXPECT_EQ(r.status, PlanStatus::InvalidProblem);
+  EXPECT_NE(r.reason.find("the object's goal position [0.35, 0.55, 0.46] m lies outside the plan3d workspace "
+                          "([-0.6, -1, 0.3] .. [1, 0.5, 1.4] m): widen plan3d: workspace"),
+            std::string::npos)
+      << r.reason;
+}
