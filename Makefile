@@ -96,7 +96,8 @@ sweep: build
 	scripts/plan3d_sweep.sh -b $(BUILD)/taskanim -- --timing
 
 # The planner on generated scenes (docs/benchmarks.md, "Generated variants"): 40 variants of
-# each family, seed 2, planned and validated as a user would, tabulated (some minutes; not part
+# each family (one hand, two hands, the Panda), seed 2, planned and validated as a user would
+# (a person's scenes once, the robot's on seeds 1-3), tabulated (some tens of minutes; not part
 # of make test). VARIANTS_N / VARIANTS_SEED / VARIANTS_DIR change the family size, seed, place.
 VARIANTS_N    ?= 40
 VARIANTS_SEED ?= 2

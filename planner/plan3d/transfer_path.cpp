@@ -100,11 +100,12 @@ int Transfers::transferSteps(const Eigen::Isometry3d& a, const Eigen::Isometry3d
 }
 
 // The working manipulators' arm configurations once g has carried the object along the straight
-// motion a -> b, starting from `from` (the same, at a), checked at transferSteps; nothing where g
-// does not carry it so. Each sample's arms are tracked from the last sample's, as the transfer
-// will move them: a redundant arm's IK answer at b depends on where it came from.
+// motion a -> b, starting from `from` (the same, at a; without it, from the IK's own answers at
+// a), checked at transferSteps; nothing where g does not carry it so. Each sample's arms are
+// tracked from the last sample's, as the transfer will move them: a redundant arm's IK answer
+// at b depends on where it came from.
 std::optional<Transfers::Holds> Transfers::carriedFrom(int g, const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
-                                                       const Holds& from) {
+                                                       const Holds* from) {
   // A mounted object's straight motion is the shorter turn: a shortcut over half a turn or more
   // would turn it back the other way.
   if (s_.problem.cell->object.mount.mounted() && Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle() > kLongestTurn)
@@ -116,7 +117,8 @@ std::optional<Transfers::Holds> Transfers::carriedFrom(int g, const Eigen::Isome
   const auto& working = holding.working;
   const int n = transferSteps(a, b);
   ObjectCheck prev(a);
-  for (std::size_t w = 0; w < working.size(); ++w) s_.eval.place(prev, working[w], from[w]);
+  if (from)
+    for (std::size_t w = 0; w < working.size(); ++w) s_.eval.place(prev, working[w], (*from)[w]);
   for (int k = 1; k <= n; ++k) {
     ObjectCheck next(objectBetween(a, b, static_cast<double>(k) / n));
     if (!s_.eval.carries(prev, next, g)) return std::nullopt;
@@ -137,19 +139,21 @@ Transfers::Holds Transfers::holdsOf(int g, const SystemConfig& q) const {
 
 // Appendix B's smoothing of a transfer's object poses (shortcutPath's spans, halving), each
 // shortcut checked from the arms where the path so far brings them (carriedFrom), not from
-// wherever the IK would put them at the shortcut's start.
+// wherever the IK would put them at the shortcut's start. Where a step of the path itself does
+// not check from there (the object search checked it from the IK's answers), the rest of that
+// pass is checked from the IK's answers, as the search did.
 void Transfers::shortcutCarried(int g, std::vector<Eigen::Isometry3d>& poses, const SystemConfig& at) {
   for (std::size_t span = poses.size() / 2; span >= 1; span /= 2) {
-    Holds here = holdsOf(g, at);
+    std::optional<Holds> here = holdsOf(g, at);
     for (std::size_t i = 0; i + 1 < poses.size(); ++i) {
       const std::size_t j = std::min(i + span, poses.size() - 1);
+      const Holds* from = here ? &*here : nullptr;
       std::optional<Holds> next;
-      if (j > i + 1 && (next = carriedFrom(g, poses[i], poses[j], here)))
+      if (j > i + 1 && (next = carriedFrom(g, poses[i], poses[j], from)))
         poses.erase(poses.begin() + static_cast<long>(i) + 1, poses.begin() + static_cast<long>(j));
-      else
-        next = carriedFrom(g, poses[i], poses[i + 1], here);
-      if (!next) return;  // the path from here on stays as it is
-      here = std::move(*next);
+      else if (here)
+        next = carriedFrom(g, poses[i], poses[i + 1], from);
+      if (here) here = std::move(next);
     }
     if (span == 1) break;
   }
