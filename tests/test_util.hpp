@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -97,6 +98,11 @@ inline planner::KinematicModelPtr withMergedPayload(const planner::KinematicMode
   in.p_LC = c;
   in.mass = M;
   return std::make_shared<KinematicModel>(m.name() + "+payload", m.source(), links, joints);
+}
+
+/// Position error (m) plus orientation error (rad) between two poses: an IK answer's miss.
+inline double poseDistance(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return (a.translation() - b.translation()).norm() + Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
 }
 
 inline const char* const kRobots[] = {"planar3", "scara", "puma560", "general6r"};

@@ -124,21 +124,14 @@ int CollisionWorld::addArm(const std::string& name, KinematicModelPtr model, con
     body.arm = arm_index;
     body.link = l;
     body.shapes = link.collisions;
-    // The root link and links welded to it by fixed joints never move.
-    bool fixed = true;
-    for (int k = l; k > 0; k = model->link(k).parent_link)
-      if (model->joint(model->link(k).parent_joint).type != JointType::Fixed) fixed = false;
-    body.fixed = fixed;
+    body.fixed = model->rigidBase(l) == 0;  // the root link and links welded to it never move
     arm.link_body[static_cast<std::size_t>(l)] = addBody(std::move(body));
   }
   // Adjacent links touch at their joint and are not checked. Links welded together by fixed
   // joints form one rigid group (a motor housing on its link). Two groups are adjacent when one
   // is the nearest group with geometry above the other (groups without shapes in between, such
   // as a wrist housing drawn inside its neighbour, are passed through).
-  auto group = [&](int l) {
-    while (l > 0 && model->joint(model->link(l).parent_joint).type == JointType::Fixed) l = model->link(l).parent_link;
-    return l;
-  };
+  auto group = [&](int l) { return model->rigidBase(l); };
   std::vector<bool> group_has_shape(static_cast<std::size_t>(model->numLinks()), false);
   for (int l = 0; l < model->numLinks(); ++l)
     if (arm.link_body[static_cast<std::size_t>(l)] >= 0) group_has_shape[static_cast<std::size_t>(group(l))] = true;

@@ -406,6 +406,11 @@ bool KinematicModel::withinLimits(const Eigen::VectorXd& q, double tolerance) co
   return true;
 }
 
+int KinematicModel::rigidBase(int link) const {
+  while (link > 0 && joint(this->link(link).parent_joint).type == JointType::Fixed) link = this->link(link).parent_link;
+  return link;
+}
+
 bool KinematicModel::isAncestorOrSelf(int ancestor, int link) const {
   for (int l = link; l >= 0; l = links_[static_cast<std::size_t>(l)].parent_link)
     if (l == ancestor) return true;

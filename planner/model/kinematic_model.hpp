@@ -113,6 +113,9 @@ class KinematicModel {
 
   /// True if `ancestor` is `link` or lies on the path from the root to `link`.
   bool isAncestorOrSelf(int ancestor, int link) const;
+  /// The link that `link` is welded to: up its fixed joints to the first link a joint moves
+  /// (`link` itself when its own joint moves); 0, the root, for a link that never moves.
+  int rigidBase(int link) const;
   /// q indices of the movable joints from the root to `link`, root first (each once: a mimic
   /// joint on the way adds its leader's index if the leader is not on the way itself).
   std::vector<int> chainTo(int link) const;

@@ -90,16 +90,14 @@ std::string problemWith(const Plan3dProblem& p) {
   if (!motion)
     return "no motion grasp assignment: none of the " + std::to_string(p.grasps.size()) + " can carry the object's " +
            kg(cell.object.mass) + " (plan3d payload, acceleration_ratio)";
-  if (!cell.object.mount.mounted()) {
-    if (std::string why = outsideWorkspace(p, cell.initial.config.object.translation(), "initial"); !why.empty()) return why;
-    if (std::string why = outsideWorkspace(p, cell.searchGoal().translation(), "goal"); !why.empty()) return why;
-  }
-  // Already where its search ends (a mounted object's goal is a turn, however far): a goal that
-  // takes hold of it there is the hands' approach (PathBuilder::graspInPlace); any other has
-  // nothing for the planner to do.
+  if (cell.object.mount.mounted()) return {};  // its goal is a turn, however far, about its mount
   const Eigen::Isometry3d& X0 = cell.initial.config.object;
-  if (!cell.object.mount.mounted() && samePose(X0, cell.nearestGoal(cell.searchGoal(), X0, nullptr)) &&
-      (cell.goal.grasps.empty() || !cell.initial.grasps.empty()))
+  const Eigen::Isometry3d goal = cell.searchGoal();
+  if (std::string why = outsideWorkspace(p, X0.translation(), "initial"); !why.empty()) return why;
+  if (std::string why = outsideWorkspace(p, goal.translation(), "goal"); !why.empty()) return why;
+  // Already where its search ends: a goal that takes hold of it there is the hands' approach
+  // (PathBuilder::graspInPlace); any other has nothing for the planner to do.
+  if (samePose(X0, cell.nearestGoal(goal, X0, nullptr)) && (cell.goal.grasps.empty() || !cell.initial.grasps.empty()))
     return "the object's goal is where it starts and no hand takes hold of it there: nothing to carry";
   return {};
 }

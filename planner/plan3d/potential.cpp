@@ -90,10 +90,7 @@ void WorkspaceBitmap::markObstacles(const Plan3dProblem& problem, double grow) {
     const KinematicModel& model = *arm.model;
     KinematicData data(model);
     for (int l = 0; l < model.numLinks(); ++l) {
-      bool fixed = true;
-      for (int k = l; k > 0 && fixed; k = model.link(k).parent_link)
-        fixed = model.joint(model.link(k).parent_joint).type == JointType::Fixed;
-      if (!fixed || model.link(l).collisions.empty()) continue;
+      if (model.rigidBase(l) != 0 || model.link(l).collisions.empty()) continue;
       const Eigen::Isometry3d X_WL = arm.X_WB * linkPose(model, data, arm.home, l);
       for (const auto& placed : model.link(l).collisions) markShape(placed.shape, X_WL * placed.X_BS, grow);
     }

@@ -6,6 +6,7 @@
 #include "planner/core/format.hpp"
 #include "planner/plan3d/human_motion.hpp"
 #include "planner/plan3d/redundancy.hpp"
+#include "planner/search/shortcut.hpp"
 
 namespace planner::plan3d {
 
@@ -113,7 +114,7 @@ std::optional<Transfers::Holds> Transfers::carriedFrom(int g, const Eigen::Isome
   // The object alone first, between the samples too: a shortcut that grazes an obstacle's edge
   // between two free samples fails the fine check of the whole motion later.
   if (!s_.eval.sweptFree(a, b)) return std::nullopt;
-  const GraspAssignment& holding = s_.problem.grasps.assignments[static_cast<std::size_t>(g)];
+  const GraspAssignment& holding = s_.assignment(g);
   const auto& working = holding.working;
   const int n = transferSteps(a, b);
   ObjectCheck prev(a);
@@ -132,31 +133,9 @@ std::optional<Transfers::Holds> Transfers::carriedFrom(int g, const Eigen::Isome
 // The working manipulators' arm configurations in `q`.
 Transfers::Holds Transfers::holdsOf(int g, const SystemConfig& q) const {
   Holds out;
-  for (const auto& w : s_.problem.grasps.assignments[static_cast<std::size_t>(g)].working)
+  for (const auto& w : s_.assignment(g).working)
     out.push_back(q.arms[static_cast<std::size_t>(s_.problem.cell->manipulator(w.manipulator).arm)]);
   return out;
-}
-
-// Appendix B's smoothing of a transfer's object poses (shortcutPath's spans, halving), each
-// shortcut checked from the arms where the path so far brings them (carriedFrom), not from
-// wherever the IK would put them at the shortcut's start. Where a step of the path itself does
-// not check from there (the object search checked it from the IK's answers), the rest of that
-// pass is checked from the IK's answers, as the search did.
-void Transfers::shortcutCarried(int g, std::vector<Eigen::Isometry3d>& poses, const SystemConfig& at) {
-  for (std::size_t span = poses.size() / 2; span >= 1; span /= 2) {
-    std::optional<Holds> here = holdsOf(g, at);
-    for (std::size_t i = 0; i + 1 < poses.size(); ++i) {
-      const std::size_t j = std::min(i + span, poses.size() - 1);
-      const Holds* from = here ? &*here : nullptr;
-      std::optional<Holds> next;
-      if (j > i + 1 && (next = carriedFrom(g, poses[i], poses[j], from)))
-        poses.erase(poses.begin() + static_cast<long>(i) + 1, poses.begin() + static_cast<long>(j));
-      else if (here)
-        next = carriedFrom(g, poses[i], poses[i + 1], from);
-      if (here) here = std::move(next);
-    }
-    if (span == 1) break;
-  }
 }
 
 // The transfer path of one layer: its object configurations, shortcut where g carries the object
@@ -165,7 +144,14 @@ std::optional<std::vector<SystemConfig>> Transfers::transfer(int g, std::size_t 
                                                                const SystemConfig& at) {
   std::vector<Eigen::Isometry3d> poses;
   for (std::size_t i = from; i <= to; ++i) poses.push_back(path_[i].X_WO);
-  shortcutCarried(g, poses, at);
+  // Appendix B's smoothing, each shortcut checked from the arms where the path so far brings
+  // them, not from wherever the IK would put them at the shortcut's start; where a step of the
+  // path itself does not check from there (the object search checked it from the IK's answers),
+  // the rest of that pass is checked from the IK's answers, as the search did.
+  shortcutPathFrom(poses, std::optional<Holds>(holdsOf(g, at)),
+                   [&](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, const Holds* from) {
+                     return carriedFrom(g, a, b, from);
+                   });
   std::vector<SystemConfig> out{at};
   for (std::size_t i = 1; i < poses.size(); ++i) {
     const int n = transferSteps(poses[i - 1], poses[i]);
@@ -187,7 +173,7 @@ std::optional<std::vector<SystemConfig>> Transfers::transfer(int g, std::size_t 
       out.push_back(std::move(*q));
     }
   }
-  const GraspAssignment& holding = s_.problem.grasps.assignments[static_cast<std::size_t>(g)];
+  const GraspAssignment& holding = s_.assignment(g);
   auto free = freeMotion(*s_.problem.cell, s_.problem.settings.arm_step, std::move(out), HandTurns::kKept, [&](const auto& w) { return motionsFree(holding, w); });
   if (!free) return s_.failure = "a transfer motion collides between its configurations", std::nullopt;
   if (auto steady = steadiedCarry(holding, *free)) return steady;

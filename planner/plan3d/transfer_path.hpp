@@ -36,7 +36,6 @@ class Transfers {
   using Holds = std::vector<Eigen::VectorXd>;
   std::optional<Holds> carriedFrom(int g, const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, const Holds* from);
   Holds holdsOf(int g, const SystemConfig& q) const;
-  void shortcutCarried(int g, std::vector<Eigen::Isometry3d>& poses, const SystemConfig& at);
   std::optional<std::vector<SystemConfig>> steadiedCarry(const GraspAssignment& g, const std::vector<SystemConfig>& way);
 
   ExtractionState& s_;

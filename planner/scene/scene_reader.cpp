@@ -466,12 +466,6 @@ void readObjectRests(Context& c, const YAML::Node& node, const std::string& what
 
 int restingLink(const KinematicModel& model, int link);
 
-// The hand of a manipulator's frame link: up its fixed joints to the first link a joint moves.
-int handLink(const KinematicModel& model, int link) {
-  while (link > 0 && model.joint(model.link(link).parent_joint).type == JointType::Fixed) link = model.link(link).parent_link;
-  return link;
-}
-
 // An object's `worn: {arm, frame, xyz, rpy}` (on a frame of an arm, as a worn goal is) or
 // `held: {by, grasp}` (by a manipulator at one of the object's grasp locations) in the state's
 // configuration q: where it is and the link it rides on.
@@ -510,7 +504,7 @@ std::optional<ObjectRest> readRide(Context& c, const YAML::Node& entry, const st
     KinematicData data(model);
     const Eigen::VectorXd& qa = q.arms[static_cast<std::size_t>(man.arm)];
     ride.arm = man.arm;
-    ride.link = handLink(model, man.link);
+    ride.link = model.rigidBase(man.link);  // the hand the frame is welded to
     ride.grasp = *grasp;
     ride.X_LO = linkPose(model, data, qa, ride.link).inverse() * linkPose(model, data, qa, man.link) *
                 object.grasps[static_cast<std::size_t>(g)].X_OG.inverse();

@@ -215,8 +215,7 @@ ContactAllowance Workcell::handContacts(const CollisionWorld& world, int m) cons
   const auto& model = *arms.at(static_cast<std::size_t>(a)).model;
   // The hand: the links rigidly attached to the end effector, up to the last movable joint,
   // and the link just before it (the fingers' palm may sit there).
-  int l = manipulator(m).link;
-  while (l > 0 && model.joint(model.link(l).parent_joint).type == JointType::Fixed) l = model.link(l).parent_link;
+  const int l = model.rigidBase(manipulator(m).link);
   for (int k = 0; k < model.numLinks(); ++k) {
     if (!model.isAncestorOrSelf(l, k)) continue;
     const int body = world.arm(a).link_body[static_cast<std::size_t>(k)];

@@ -40,9 +40,7 @@ planner::KinematicModelPtr figure(const std::string& name = "seated_human") {
   return m;
 }
 
-double poseDistance(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
-  return (a.translation() - b.translation()).norm() + Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
-}
+using testutil::poseDistance;
 
 // A random configuration of the whole figure: arm joints inside their limits (a margin off
 // them), the chair anywhere, the trunk bent anywhere in its range, fingers at rest.

@@ -12,9 +12,7 @@ using namespace planner;
 
 namespace {
 
-double poseDistance(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
-  return (a.translation() - b.translation()).norm() + Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
-}
+using testutil::poseDistance;
 
 // For random reachable targets: every branch that answers reproduces the target through FK to
 // 1e-9, and some branch finds the configuration that made the target.

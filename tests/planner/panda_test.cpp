@@ -46,9 +46,7 @@ Eigen::Isometry3d frankaTcp(const Eigen::VectorXd& q) {
   return X;
 }
 
-double poseDistance(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
-  return (a.translation() - b.translation()).norm() + Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
-}
+using testutil::poseDistance;
 
 PlanResult plan(const std::shared_ptr<Plan3dProblem>& problem, std::uint64_t seed) {
   Plan3dOptions options;

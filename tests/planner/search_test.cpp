@@ -107,6 +107,40 @@ TEST(Shortcut, KeepsTheEndsAndOnlyFreeSegments) {
   EXPECT_LE(detour.size(), 3u);
 }
 
+// The state carried along the path (shortcutPathFrom): each motion is checked from the state
+// the path so far brings, shortcuts included; once a step of the path is refused from it, the
+// rest of the pass is checked without one (null).
+TEST(Shortcut, TheCarriedStateFollowsThePathAndIsDroppedWhereAStepRefusesIt) {
+  // Points 0..6 on a line; the state is the distance travelled so far. From a known state a
+  // motion is allowed while the travel stays within 10; from none, any motion of one step is.
+  std::vector<int> w{0, 1, 2, 3, 4, 5, 6};
+  std::vector<std::pair<int, int>> unknown;  // motions checked without a state
+  shortcutPathFrom(w, std::optional<int>(0), [&](int a, int b, const int* from) -> std::optional<int> {
+    if (!from) {
+      unknown.emplace_back(a, b);
+      return b - a == 1 ? std::optional<int>(0) : std::nullopt;
+    }
+    return *from + (b - a) <= 10 ? std::optional<int>(*from + (b - a)) : std::nullopt;
+  });
+  EXPECT_EQ(w, (std::vector<int>{0, 3, 6}));  // 0 -> 3 -> 6 travels 6: the first pass cuts both halves
+  EXPECT_TRUE(unknown.empty());
+
+  // A budget of 2: the pass's first shortcut (0 -> 3) is refused and the steps 0 -> 1 -> 2 use it
+  // up; the step 2 -> 3 is refused from the state, and what follows is checked without one.
+  std::vector<int> v{0, 1, 2, 3, 4, 5, 6};
+  unknown.clear();
+  shortcutPathFrom(v, std::optional<int>(0), [&](int a, int b, const int* from) -> std::optional<int> {
+    if (!from) {
+      unknown.emplace_back(a, b);
+      return b - a == 1 ? std::optional<int>(0) : std::nullopt;
+    }
+    return *from + (b - a) <= 2 ? std::optional<int>(*from + (b - a)) : std::nullopt;
+  });
+  EXPECT_EQ(v, (std::vector<int>{0, 1, 2, 3, 4, 5, 6}));
+  ASSERT_FALSE(unknown.empty());
+  EXPECT_EQ(unknown.front(), std::make_pair(3, 6));
+}
+
 TEST(OpenList, SmallestKeyFirstAndTiesInInsertionOrder) {
   OpenList open;
   open.push(2.0, 10);

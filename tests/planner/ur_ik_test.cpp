@@ -19,9 +19,7 @@ namespace {
 
 const char* kUr5 = "assets/robots/ur5_description/urdf/ur5.urdf";
 
-double poseDistance(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
-  return (a.translation() - b.translation()).norm() + Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
-}
+using testutil::poseDistance;
 
 // A UR10 written in Denavit-Hartenberg frames (alpha = 90, 0, 0, 90, -90, 0 degrees), with a
 // tool offset and a turned base: another frame convention than the ur5 asset's.
