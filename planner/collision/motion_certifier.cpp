@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "planner/core/error.hpp"
+#include "planner/core/system_config.hpp"
 
 namespace planner {
 
@@ -52,7 +53,7 @@ std::vector<Eigen::VectorXd> pointSpeedBounds(const KinematicModel& model, const
   return out;
 }
 
-MotionCertifier::MotionCertifier(BodyChecker& checker) : checker_(checker) {
+MotionCertifier::MotionCertifier(BodyChecker& checker, double give_up) : checker_(checker), give_up_(give_up) {
   for (int a = 0; a < checker_.world().numArms(); ++a) armChains(a);
 }
 
@@ -85,6 +86,24 @@ void MotionCertifier::armChains(int a) {
 
 void MotionCertifier::bind(std::vector<MovingArm> arms, const std::vector<LinkPoses>& fixed,
                            const Eigen::Isometry3d* X_WO) {
+  object_moves_ = false;
+  bindArms(std::move(arms), fixed, X_WO);
+}
+
+void MotionCertifier::bindMovingObject(std::vector<MovingArm> arms, const std::vector<LinkPoses>& fixed) {
+  const int object = checker_.world().objectBody();
+  object_moves_ = object >= 0;
+  bindArms(std::move(arms), fixed, nullptr);
+  if (!object_moves_) return;
+  addObjectPairs(fixed);
+  const Eigen::AlignedBox3d box = checker_.bodyBounds(object);
+  object_extent_ = 0;
+  for (int c = 0; c < 8 && !box.isEmpty(); ++c)
+    object_extent_ = std::max(object_extent_, box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)).norm());
+}
+
+void MotionCertifier::bindArms(std::vector<MovingArm> arms, const std::vector<LinkPoses>& fixed,
+                               const Eigen::Isometry3d* X_WO) {
   arms_ = std::move(arms);
   pairs_.clear();
   moved_.clear();
@@ -98,6 +117,20 @@ void MotionCertifier::bind(std::vector<MovingArm> arms, const std::vector<LinkPo
   poses_.assign(arms_.size(), {});
   speeds_.assign(arms_.size(), {});
   dq_.assign(arms_.size(), {});
+}
+
+// The moving object's pairs with the obstacles and the links of the arms that stay.
+void MotionCertifier::addObjectPairs(const std::vector<LinkPoses>& fixed) {
+  const CollisionWorld& world = checker_.world();
+  const int object = world.objectBody();
+  auto add = [&](int other) { pairs_.push_back({kObject, -1, object, -1, -1, other}); };
+  for (int o : checker_.obstacles())
+    if (checker_.checks(object, o)) add(o);
+  for (std::size_t f = 0; f < fixed.size(); ++f) {
+    if (fixed[f].empty()) continue;
+    for (const int b : world.arm(static_cast<int>(f)).link_body)
+      if (b >= 0 && checker_.checks(object, b)) add(b);
+  }
 }
 
 // Moving arm k's pairs: its moving links against the obstacles, the object and the arms that
@@ -115,6 +148,7 @@ void MotionCertifier::addPairs(std::size_t k, const std::vector<LinkPoses>& fixe
     for (int o : checker_.obstacles())
       if (checker_.checks(b, o, m.allowed)) add(l, -1, -1, o);
     if (X_WO && object >= 0 && checker_.checks(b, object, m.allowed)) add(l, -1, -1, object);
+    if (object_moves_ && checker_.checks(b, object, m.allowed)) add(l, kObject, -1, object);
     for (std::size_t f = 0; f < fixed.size(); ++f) {
       const auto& other = world.arm(static_cast<int>(f)).link_body;
       for (std::size_t lf = 0; lf < other.size() && !fixed[f].empty(); ++lf)
@@ -144,7 +178,8 @@ void MotionCertifier::addPairs(std::size_t k, const std::vector<LinkPoses>& fixe
   }
 }
 
-void MotionCertifier::place(const Eigen::VectorXd& x) {
+void MotionCertifier::place(const Eigen::VectorXd& x, double t) {
+  if (object_) checker_.place(checker_.world().objectBody(), interpolatePose(object_->from, object_->to, t));
   for (std::size_t k = 0; k < arms_.size(); ++k) {
     MovingArm& m = arms_[k];
     for (std::size_t j = 0; j < m.joints.size(); ++j) m.q[m.joints[j]] = x[m.offset + static_cast<int>(j)];
@@ -194,15 +229,21 @@ double MotionCertifier::sharedTurn(std::size_t k, int link, int from) const {
 
 // How fast the pair's distance d can shrink within the piece: at most moves + shrink * d.
 void MotionCertifier::pairMotion(const Pair& p, double half, double& moves, double& shrink) const {
+  shrink = 0;
+  if (p.k == kObject) {
+    moves = object_speed_;
+    return;
+  }
   const auto k = static_cast<std::size_t>(p.k);
   if (p.own >= 0) {
     moves = speed(k, p.link, half, p.own) + speed(k, p.other_link, half, p.other_own);
     shrink = sharedTurn(k, p.link, p.own);
     return;
   }
-  moves = speeds_[k][static_cast<std::size_t>(p.link)] +
-          (p.other_k >= 0 ? speeds_[static_cast<std::size_t>(p.other_k)][static_cast<std::size_t>(p.other_link)] : 0.0);
-  shrink = 0;
+  const double other = p.other_k >= 0        ? speeds_[static_cast<std::size_t>(p.other_k)][static_cast<std::size_t>(p.other_link)]
+                       : p.other_k == kObject ? object_speed_
+                                              : 0.0;
+  moves = speeds_[k][static_cast<std::size_t>(p.link)] + other;
 }
 
 // The piece's pairs at its middle: a pair farther apart than its points can move in half the
@@ -212,7 +253,7 @@ void MotionCertifier::pairMotion(const Pair& p, double half, double& moves, doub
 bool MotionCertifier::certify(Piece& piece, const Eigen::VectorXd& a, const Eigen::VectorXd& delta, double reach,
                               std::vector<Piece>& next) {
   const double mid = 0.5 * (piece.t0 + piece.t1), half = 0.5 * (piece.t1 - piece.t0);
-  place(a + delta * mid);
+  place(a + delta * mid, mid);
   ++stats_.configurations;
   for (std::size_t k = 0; k < arms_.size(); ++k)
     for (std::size_t l = 0; l < speeds_[k].size(); ++l)
@@ -220,6 +261,7 @@ bool MotionCertifier::certify(Piece& piece, const Eigen::VectorXd& a, const Eige
   std::vector<int> open;
   double around = half;  // the least distance over speed of the pairs left open
   for (int i : piece.pairs) {
+    if (left_out_[static_cast<std::size_t>(i)]) continue;
     const Pair& p = pairs_[static_cast<std::size_t>(i)];
     double moves = 0, shrink = 0;
     pairMotion(p, half, moves, shrink);
@@ -228,7 +270,12 @@ bool MotionCertifier::certify(Piece& piece, const Eigen::VectorXd& a, const Eige
     ++stats_.pair_bounds;
     const double d = checker_.placedClearance(p.body, p.other_body, need);
     if (d >= need) continue;
-    if (d <= 0 || half * reach < kFloor) return false;
+    if (d <= give_up_) {
+      if (give_up_ <= 0) return false;
+      left_out_[static_cast<std::size_t>(i)] = 1;  // the caller checks this pair otherwise
+      continue;
+    }
+    if (half * reach < kFloor) return false;
     around = std::min(around, d / (moves + shrink * d));
     open.push_back(i);
   }
@@ -240,17 +287,51 @@ bool MotionCertifier::certify(Piece& piece, const Eigen::VectorXd& a, const Eige
 }
 
 bool MotionCertifier::free(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  if (object_moves_) fail("MotionCertifier::free: the object moves here; say how (free(a, b, object))");
+  std::vector<int> pairs(pairs_.size());
+  for (std::size_t i = 0; i < pairs.size(); ++i) pairs[i] = static_cast<int>(i);
+  return certifyPairs(a, b, std::move(pairs));
+}
+
+bool MotionCertifier::free(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const ObjectMotion& object) {
+  if (!object_moves_) fail("MotionCertifier::free: bound without a moving object (bindMovingObject)");
+  const auto allowed = [&](int x, int y) {
+    return std::any_of(object.allowed.begin(), object.allowed.end(), [&](const BodyPair& p) {
+      return (p.first == x && p.second == y) || (p.first == y && p.second == x);
+    });
+  };
+  std::vector<int> pairs;
+  for (std::size_t i = 0; i < pairs_.size(); ++i)
+    if (!allowed(pairs_[i].body, pairs_[i].other_body)) pairs.push_back(static_cast<int>(i));
+  // Any point of the object moves at most by its origin's travel plus its turn times its extent.
+  const double turn = Eigen::AngleAxisd(object.from.linear().transpose() * object.to.linear()).angle();
+  object_speed_ = (object.to.translation() - object.from.translation()).norm() + turn * object_extent_;
+  object_ = &object;
+  const bool ok = certifyPairs(a, b, std::move(pairs));
+  object_ = nullptr;
+  return ok;
+}
+
+std::vector<BodyPair> MotionCertifier::leftOut() const {
+  std::vector<BodyPair> out;
+  for (std::size_t i = 0; i < left_out_.size(); ++i)
+    if (left_out_[i]) out.emplace_back(pairs_[i].body, pairs_[i].other_body);
+  return out;
+}
+
+bool MotionCertifier::certifyPairs(const Eigen::VectorXd& a, const Eigen::VectorXd& b, std::vector<int> pairs) {
   ++stats_.motions;
+  left_out_.assign(pairs_.size(), 0);
   const Eigen::VectorXd delta = b - a;
-  const double reach = delta.size() ? delta.cwiseAbs().maxCoeff() : 0.0;
+  double reach = delta.size() ? delta.cwiseAbs().maxCoeff() : 0.0;
+  if (object_) reach = std::max(reach, object_speed_);
   for (std::size_t k = 0; k < arms_.size(); ++k) {
     const MovingArm& m = arms_[k];
     speeds_[k].assign(chains_[static_cast<std::size_t>(m.arm)].size(), 0.0);
     dq_[k] = Eigen::VectorXd::Zero(m.q.size());
     for (std::size_t j = 0; j < m.joints.size(); ++j) dq_[k][m.joints[j]] = std::abs(delta[m.offset + static_cast<int>(j)]);
   }
-  std::vector<Piece> level{{0.0, 1.0, {}}}, next;
-  for (int i = 0; i < static_cast<int>(pairs_.size()); ++i) level[0].pairs.push_back(i);
+  std::vector<Piece> level{{0.0, 1.0, std::move(pairs)}}, next;
   // Level by level (coarse to fine), so that a collision anywhere shows early.
   while (!level.empty()) {
     next.clear();

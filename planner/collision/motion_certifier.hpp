@@ -9,6 +9,8 @@
 // only by the motion of the joints between the axis and the link). Pieces that cannot be certified
 // are halved, down to a floor below which the motion counts as not free (a graze). The answer
 // is exact where a sampled check is not: a motion certified free collides nowhere along it.
+// A caller that can check some pairs otherwise (by samples) may have the certifier leave out the
+// pairs it finds closer than a margin (leftOut) rather than chase them down to the floor.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -37,6 +39,14 @@ struct MovingArm {
   ContactAllowance allowed;
 };
 
+/// The object's straight motion over a motion of the arms, as SystemConfig's interpolation
+/// moves it (its origin along the line, its turn by slerp), and the pairs it may touch on the
+/// way (its holding hands, its support where it rests).
+struct ObjectMotion {
+  Eigen::Isometry3d from = Eigen::Isometry3d::Identity(), to = Eigen::Isometry3d::Identity();
+  ContactAllowance allowed;
+};
+
 struct CertifierStats {
   std::size_t motions = 0, configurations = 0, pair_bounds = 0;
 };
@@ -46,20 +56,35 @@ class MotionCertifier {
   /// The smallest piece of a motion (rad of the largest joint's motion) that is halved further.
   static constexpr double kFloor = 1e-5;
 
-  explicit MotionCertifier(BodyChecker& checker);
+  /// `give_up` (m): 0, free() answers false where a pair touches at a piece's middle; more, a
+  /// pair found at most this far apart is left out of the motion's certificate instead (leftOut:
+  /// a graze, such as a held object slid along a table microns above it, for the caller to
+  /// check by samples).
+  explicit MotionCertifier(BodyChecker& checker, double give_up = 0.0);
   /// The motion's moving arms; `fixed` the poses of every arm (empty for the moving ones and for
   /// arms left out); the object's pose (null: no object). The pairs checked are those in which
   /// a moving link takes part, as BodyChecker::armFree and armsFree take them.
   void bind(std::vector<MovingArm> arms, const std::vector<LinkPoses>& fixed, const Eigen::Isometry3d* X_WO);
+  /// As bind, with the object moving as each call of free(a, b, object) says: its pairs with
+  /// the obstacles, the arms that stay and the moving links are certified too.
+  void bindMovingObject(std::vector<MovingArm> arms, const std::vector<LinkPoses>& fixed);
   /// Whether the straight motion a -> b of the composite configuration (end points included)
   /// keeps every bound pair apart. The pairs no moving joint changes are not checked.
   bool free(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
+  /// As free(a, b), the object moving along `object` (after bindMovingObject); the pairs in
+  /// object.allowed are not checked.
+  bool free(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const ObjectMotion& object);
+  /// The pairs the last free() left out (see the constructor's give_up): its answer holds for
+  /// every other pair.
+  std::vector<BodyPair> leftOut() const;
   const CertifierStats& stats() const { return stats_; }
 
  private:
+  /// A pair's k or other_k for the moving object.
+  static constexpr int kObject = -2;
   struct Pair {
-    int k, link, body;     ///< moving arm (index into arms_), its link and that link's body
-    int other_k, other_link, other_body;  ///< other_k < 0: a body that stays (placed at bind)
+    int k, link, body;     ///< moving arm (index into arms_), its link and that link's body; or kObject
+    int other_k, other_link, other_body;  ///< other_k == -1: a body that stays (placed at bind); kObject
     /// Two links of one arm: how many joints of each link's chain (from the link up) lie below
     /// the joints they share. The shared joints turn both together: they change the links'
     /// distance only in proportion to it. -1: not one arm's.
@@ -83,8 +108,11 @@ class MotionCertifier {
     double t0, t1;
     std::vector<int> pairs;
   };
+  void bindArms(std::vector<MovingArm> arms, const std::vector<LinkPoses>& fixed, const Eigen::Isometry3d* X_WO);
   void addPairs(std::size_t k, const std::vector<LinkPoses>& fixed, const Eigen::Isometry3d* X_WO);
-  void place(const Eigen::VectorXd& x);
+  void addObjectPairs(const std::vector<LinkPoses>& fixed);
+  bool certifyPairs(const Eigen::VectorXd& a, const Eigen::VectorXd& b, std::vector<int> pairs);
+  void place(const Eigen::VectorXd& x, double t);
   double speed(std::size_t k, int link, double half, int joints = -1) const;
   double sharedTurn(std::size_t k, int link, int from) const;
   void pairMotion(const Pair& p, double half, double& moves, double& shrink) const;
@@ -93,6 +121,8 @@ class MotionCertifier {
                std::vector<Piece>& next);
 
   BodyChecker& checker_;
+  double give_up_;
+  std::vector<char> left_out_;  ///< per pair: left out of the motion in hand
   std::vector<MovingArm> arms_;
   std::vector<std::vector<LinkChain>> chains_;  ///< per world arm, per link
   std::vector<Eigen::VectorXd> dq_;            ///< per moving arm: |joint motion| of the motion in hand (dim nq)
@@ -100,6 +130,10 @@ class MotionCertifier {
   std::vector<std::vector<char>> moved_;       ///< per moving arm: linksMovedBy its joints
   std::vector<LinkPoses> poses_;               ///< per moving arm, at the piece's middle
   std::vector<std::vector<double>> speeds_;    ///< per moving arm, per link: in the piece in hand
+  bool object_moves_ = false;                  ///< bound by bindMovingObject
+  const ObjectMotion* object_ = nullptr;       ///< the object's motion in hand
+  double object_extent_ = 0;                   ///< the largest distance of its geometry from its origin
+  double object_speed_ = 0;                    ///< bound on its points' speed along the motion in hand
   CertifierStats stats_;
 };
 

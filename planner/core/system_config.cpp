@@ -20,11 +20,16 @@ SystemConfig interpolate(const SystemConfig& a, const SystemConfig& b, double t)
   SystemConfig c;
   c.arms.resize(a.arms.size());
   for (std::size_t i = 0; i < a.arms.size(); ++i) c.arms[i] = a.arms[i] + t * (b.arms[i] - a.arms[i]);
-  const Eigen::Quaterniond qa(a.object.linear()), qb(b.object.linear());
-  c.object = Eigen::Isometry3d::Identity();
-  c.object.linear() = qa.slerp(t, qb).toRotationMatrix();
-  c.object.translation() = a.object.translation() + t * (b.object.translation() - a.object.translation());
+  c.object = interpolatePose(a.object, b.object, t);
   return c;
+}
+
+Eigen::Isometry3d interpolatePose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double t) {
+  const Eigen::Quaterniond qa(a.linear()), qb(b.linear());
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = qa.slerp(t, qb).toRotationMatrix();
+  X.translation() = a.translation() + t * (b.translation() - a.translation());
+  return X;
 }
 
 double poseDifference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {

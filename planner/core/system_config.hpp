@@ -15,6 +15,9 @@ struct SystemConfig {
 /// Linear interpolation of joints and of the object's position, slerp of its orientation.
 /// Throws planner::Error when a and b do not have the same shape.
 SystemConfig interpolate(const SystemConfig& a, const SystemConfig& b, double t);
+/// The pose a fraction t along a -> b as interpolate() moves the object: its origin along the
+/// line, its turn by slerp.
+Eigen::Isometry3d interpolatePose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double t);
 
 /// How far apart two poses are: the translation (m) or the rotation (rad), whichever is larger.
 double poseDifference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);

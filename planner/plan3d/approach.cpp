@@ -62,7 +62,8 @@ bool Approaches::straightFree(const SystemConfig& a, const SystemConfig& b, cons
   const TransitTask t = transitTaskBetween(*s_.problem.cell, a, b);
   if (t.moving.empty()) return true;
   s_.transit.bind(t, hands);
-  return s_.transit.motionFree(s_.transit.stacked(a.arms), s_.transit.stacked(b.arms), TransitPlanner::kFineStep);
+  const Eigen::VectorXd from = s_.transit.stacked(a.arms), to = s_.transit.stacked(b.arms);
+  return s_.transit.free(to) && s_.transit.fineFree(from, to);
 }
 
 // Whether the hands that move from a to b are clear of everything at b, the object too (a

@@ -12,7 +12,8 @@ ExtractionState::ExtractionState(GraspEvaluator& evaluator, TransitPlanner& tran
       rng(random),
       stop(termination),
       problem(evaluator.problem()),
-      context(std::make_unique<CollisionContext>(evaluator.checker().worldPtr())) {
+      context(std::make_unique<CollisionContext>(evaluator.checker().worldPtr())),
+      carry(evaluator.checker().worldPtr()) {
   for (const auto& arm : problem.cell->arms) kin.emplace_back(*arm.model);
 }
 
@@ -20,13 +21,6 @@ int objectSteps(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double d
   const Eigen::AngleAxisd turn(b.linear() * a.linear().transpose());
   return std::max(
       1, static_cast<int>(std::ceil(std::max((b.translation() - a.translation()).norm() / dp, turn.angle() / dr))));
-}
-
-Eigen::Isometry3d objectBetween(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double t) {
-  SystemConfig ends[2];
-  ends[0].object = a;
-  ends[1].object = b;
-  return interpolate(ends[0], ends[1], t).object;
 }
 
 std::optional<SystemConfig> ExtractionState::configOf(int g, const Eigen::Isometry3d& X_WO, const SystemConfig& others,

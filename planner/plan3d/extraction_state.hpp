@@ -12,6 +12,7 @@
 #include "planner/core/manipulation_path.hpp"
 #include "planner/core/random.hpp"
 #include "planner/model/kinematics.hpp"
+#include "planner/plan3d/carry_certifier.hpp"
 #include "planner/plan3d/grasp_evaluator.hpp"
 #include "planner/plan3d/transit.hpp"
 
@@ -32,6 +33,7 @@ struct ExtractionState {
   const Termination& stop;
   const Plan3dProblem& problem;
   std::unique_ptr<CollisionContext> context;
+  CarryCertifier carry;  ///< the transfers' and slides' motions, certified
   std::vector<KinematicData> kin;  ///< per arm, for forward kinematics
   std::vector<PathSegment> segments;  ///< the path so far
   std::vector<int> changes;  ///< the intermediate assignments of every change of grasp kept
@@ -52,7 +54,5 @@ struct ExtractionState {
 
 /// Steps of at most dp (m) and dr (rad) for the straight object motion a -> b; at least one.
 int objectSteps(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double dp, double dr);
-/// The object pose a fraction t along a -> b (as SystemConfig's interpolation moves the object).
-Eigen::Isometry3d objectBetween(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double t);
 
 }  // namespace planner::plan3d

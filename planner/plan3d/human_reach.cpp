@@ -182,8 +182,10 @@ bool HumanReaches::wayFree(const TransitTask& task, const std::vector<SystemConf
   // each), then what lies between them.
   for (std::size_t i = 1; i < way.size(); ++i)
     if (!s_.transit.free(s_.transit.stacked(way[i].arms))) return false;
-  for (std::size_t i = 1; i < way.size(); ++i)
-    if (!s_.transit.innerFree(s_.transit.stacked(way[i - 1].arms), s_.transit.stacked(way[i].arms), step)) return false;
+  for (std::size_t i = 1; i < way.size(); ++i) {
+    const Eigen::VectorXd a = s_.transit.stacked(way[i - 1].arms), b = s_.transit.stacked(way[i].arms);
+    if (!(step == TransitPlanner::kFineStep ? s_.transit.fineFree(a, b) : s_.transit.innerFree(a, b, step))) return false;
+  }
   return true;
 }
 }  // namespace planner::plan3d

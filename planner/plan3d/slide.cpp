@@ -24,7 +24,7 @@ bool slideGrasp(ExtractionState& s_, Transfers& transfers, int from, int to, Sys
   const int n = objectSteps(g1.X_OG, g2.X_OG, kSlideStep, 10 * kSlideStep);
   std::vector<SystemConfig> out{at};
   for (int k = 1; k <= n; ++k) {
-    const Eigen::Isometry3d X_OG = objectBetween(g1.X_OG, g2.X_OG, static_cast<double>(k) / n);
+    const Eigen::Isometry3d X_OG = interpolatePose(g1.X_OG, g2.X_OG, static_cast<double>(k) / n);
     const IkResult r = man.ik->track(cell.handTarget(m, at.object, X_OG), out.back().arms[a]);
     if (!r.ok()) return s_.failure = "IK fails along a slide", false;
     SystemConfig q = out.back();

@@ -31,16 +31,13 @@ ContactAllowance Transfers::carryContacts(ContactAllowance hands, const SystemCo
   return hands;
 }
 
-// Every motion of a transfer path or a slide checked at the fine step, as the validator will
-// (carryContacts).
+// Every motion of a transfer path or a slide free as the validator will check it (carryContacts),
+// certified rather than sampled (CarryCertifier).
 bool Transfers::motionsFree(const GraspAssignment& g, const std::vector<SystemConfig>& configs) {
   const ContactAllowance hands = holdingContacts(g);
-  for (std::size_t i = 1; i < configs.size(); ++i)
-    if (s_.context->checkSegment(configs[i - 1], configs[i], TransitPlanner::kFineStep,
-                               carryContacts(hands, configs[i - 1], configs[i]))
-            .collision)
-      return false;
-  return true;
+  return s_.carry.free(
+      *s_.context, configs, [&](const SystemConfig& a, const SystemConfig& b) { return carryContacts(hands, a, b); },
+      TransitPlanner::kFineStep);
 }
 
 namespace {
@@ -121,7 +118,7 @@ std::optional<Transfers::Holds> Transfers::carriedFrom(int g, const Eigen::Isome
   if (from)
     for (std::size_t w = 0; w < working.size(); ++w) s_.eval.place(prev, working[w], (*from)[w]);
   for (int k = 1; k <= n; ++k) {
-    ObjectCheck next(objectBetween(a, b, static_cast<double>(k) / n));
+    ObjectCheck next(interpolatePose(a, b, static_cast<double>(k) / n));
     if (!s_.eval.carries(prev, next, g)) return std::nullopt;
     prev = std::move(next);
   }
@@ -157,7 +154,7 @@ std::optional<std::vector<SystemConfig>> Transfers::transfer(int g, std::size_t 
     const int n = transferSteps(poses[i - 1], poses[i]);
     for (int k = 1; k <= n; ++k) {
       const SystemConfig prev = out.back();
-      auto q = s_.configOf(g, objectBetween(poses[i - 1], poses[i], static_cast<double>(k) / n), prev, &prev);
+      auto q = s_.configOf(g, interpolatePose(poses[i - 1], poses[i], static_cast<double>(k) / n), prev, &prev);
       if (!q) return s_.failure = "IK fails along a transfer path", std::nullopt;
       for (std::size_t m = 0; m < q->arms.size(); ++m) {
         Eigen::Index j = 0;

@@ -22,8 +22,9 @@ class Transfers {
   std::optional<std::vector<SystemConfig>> transfer(int g, std::size_t from, std::size_t to, const SystemConfig& at);
   /// The earliest node k >= limit from which g carries the object along the path to node t.
   std::size_t carryBack(int g, std::size_t t, std::size_t limit);
-  /// Every motion of a transfer path or a slide checked at the fine step, as the validator will
-  /// (the hands of g on the object, the object on its support where it rests).
+  /// Whether every motion of a transfer path or a slide is free as the validator will check it
+  /// (the hands of g on the object, the object on its support where it rests), certified along
+  /// its whole length (CarryCertifier).
   bool motionsFree(const GraspAssignment& g, const std::vector<SystemConfig>& configs);
 
  private:

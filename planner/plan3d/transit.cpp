@@ -55,7 +55,7 @@ TransitTask transitTaskBetween(const Workcell& cell, const SystemConfig& from, c
 }
 
 TransitPlanner::TransitPlanner(const Plan3dProblem& problem, BodyChecker& checker)
-    : problem_(problem), checker_(checker), certifier_(checker) {}
+    : problem_(problem), checker_(checker), certifier_(checker), fine_certifier_(checker, kGraze) {}
 
 void TransitPlanner::bind(const TransitTask& task, const std::vector<int>& touching) {
   task_ = &task;
@@ -102,10 +102,15 @@ void TransitPlanner::bind(const TransitTask& task, const std::vector<int>& touch
   lower_ = Eigen::Map<Eigen::VectorXd>(lo.data(), static_cast<long>(lo.size()));
   upper_ = Eigen::Map<Eigen::VectorXd>(hi.data(), static_cast<long>(hi.size()));
   scratch_.assign(task.moving.size(), {});
+  certifier_.bind(movingArms(), fixed_poses_, &task.X_WO);
+  fine_bound_ = false;
+}
+
+std::vector<MovingArm> TransitPlanner::movingArms() const {
   std::vector<MovingArm> arms;
-  for (std::size_t k = 0; k < task.moving.size(); ++k)
-    arms.push_back({task.moving[k], joints_[k], offsets_[k], task.start[static_cast<std::size_t>(task.moving[k])], allowance_[k]});
-  certifier_.bind(std::move(arms), fixed_poses_, &task.X_WO);
+  for (std::size_t k = 0; k < task_->moving.size(); ++k)
+    arms.push_back({task_->moving[k], joints_[k], offsets_[k], task_->start[static_cast<std::size_t>(task_->moving[k])], allowance_[k]});
+  return arms;
 }
 
 Eigen::VectorXd TransitPlanner::stacked(const std::vector<Eigen::VectorXd>& arms) const {
@@ -183,6 +188,14 @@ bool TransitPlanner::certifiedFree(const Eigen::VectorXd& a, const Eigen::Vector
   ++stats_.edge_checks;
   if (still_free_ < 0 && !free(a)) return false;  // free(a) settles the pairs that stay as they are
   return still_free_ == 1 && certifier_.free(a, b);
+}
+
+bool TransitPlanner::fineFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  if (still_free_ == 1) {  // the certifier checks the pairs in which something moves
+    if (!fine_bound_) fine_certifier_.bind(movingArms(), fixed_poses_, &task_->X_WO), fine_bound_ = true;
+    if (fine_certifier_.free(a, b) && fine_certifier_.leftOut().empty()) return true;
+  }
+  return innerFree(a, b, kFineStep);
 }
 
 Eigen::VectorXd TransitPlanner::sample(Rng& rng) const {

@@ -65,6 +65,12 @@ class TransitPlanner {
   /// The same without b itself: the samples strictly between a and b (a caller that checked the
   /// configurations of a path already).
   bool innerFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double step = 0);
+  /// innerFree(a, b, kFineStep)'s answer, sooner: true where the motion is certified from the
+  /// bodies' clearances with no pair left out (a second certifier that leaves out pairs closer
+  /// than kGraze rather than chase them), else the samples decide.
+  bool fineFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
+  /// Closer than this (m), fineFree samples a motion rather than certify it.
+  static constexpr double kGraze = 1e-4;
   /// Every motion of a finished path is checked again at this step (rad), a fifth of the
   /// validator's: sampled checks miss grazes narrower than their step, and the validator samples
   /// other points (a timed transit is written at its spline's knots).
@@ -101,6 +107,7 @@ class TransitPlanner {
   std::vector<Eigen::VectorXd> shortcutCertified(const std::vector<Eigen::VectorXd>& path);
   bool edgeFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
   bool partFree(bool still);
+  std::vector<MovingArm> movingArms() const;
 
   const Plan3dProblem& problem_;
   BodyChecker& checker_;
@@ -119,6 +126,8 @@ class TransitPlanner {
   TransitStats stats_;
   std::vector<LinkPoses> scratch_;
   MotionCertifier certifier_;
+  MotionCertifier fine_certifier_;  ///< fineFree's, bound to the task on its first call
+  bool fine_bound_ = false;
 };
 
 }  // namespace planner::plan3d

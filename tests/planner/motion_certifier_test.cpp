@@ -155,28 +155,53 @@ TEST(MotionCertifier, SphereTreesBoundTheMeshDistance) {
   EXPECT_GT(measured, 20);
 }
 
-// Motions of one arm among the others, the box and the table: whatever the certifier calls free
-// does not collide at any of the validator's samples (0.0005 rad apart), and it certifies most
-// of the motions that sampling finds free.
-TEST(MotionCertifier, CertifiedMotionsNeverCollide) {
+namespace {
+
+// A random turn of up to `most` rad about a random axis.
+Eigen::Matrix3d randomTurn(Rng& rng, double most) {
+  Eigen::Vector3d axis(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+  if (axis.norm() < 1e-3) axis = Eigen::Vector3d::UnitZ();
+  return Eigen::AngleAxisd(rng.uniform(-most, most), axis.normalized()).toRotationMatrix();
+}
+
+std::vector<LinkPoses> stayingArms(BodyChecker& checker, const SystemConfig& q, int moving) {
+  std::vector<LinkPoses> fixed(q.arms.size());
+  for (std::size_t f = 0; f < q.arms.size(); ++f)
+    if (static_cast<int>(f) != moving) checker.armPoses(static_cast<int>(f), q.arms[f], fixed[f]);
+  return fixed;
+}
+
+// Random motions of arm 0 of the PUMA cell between free ends (`reach` of the way to a random
+// configuration), the box still or (`object_moves`) moving on its own line and turn too: whatever
+// the certifier calls free must not collide at the validator's samples (0.0005 rad apart), and it
+// must certify most of what the samples find free.
+void expectCertifiedOnlyWhereFree(std::uint64_t seed, int count, double reach, bool object_moves) {
   auto world = testutil::threePumaCell();
   CollisionContext ctx(world);
   BodyChecker checker(world);
   MotionCertifier certifier(checker);
   const auto puma = testutil::robot("puma560");
-  Rng rng(testutil::seed(12));
+  std::vector<int> joints;
+  for (int i = 0; i < puma->nq(); ++i) joints.push_back(i);
+  Rng rng(testutil::seed(seed));
   int free_samples = 0, certified = 0, blocked = 0;
-  for (int k = 0; k < testutil::cases(80); ++k) {
+  for (int k = 0; k < testutil::cases(count); ++k) {
     SystemConfig a = testutil::randomPumaCellState(*puma, rng);
     SystemConfig b = a;
-    b.arms[0] = a.arms[0] + 0.6 * (sampleConfiguration(*puma, rng) - a.arms[0]);
+    b.arms[0] = a.arms[0] + reach * (sampleConfiguration(*puma, rng) - a.arms[0]);
+    if (object_moves) {
+      b.object.translation() += Eigen::Vector3d(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-0.5, 0.2));
+      b.object.linear() = randomTurn(rng, 1.5) * a.object.linear();
+    }
     if (ctx.check(a).collision || ctx.check(b).collision) continue;
-    std::vector<LinkPoses> fixed(3);
-    for (int f = 1; f < 3; ++f) checker.armPoses(f, a.arms[static_cast<std::size_t>(f)], fixed[static_cast<std::size_t>(f)]);
-    std::vector<int> joints;
-    for (int i = 0; i < puma->nq(); ++i) joints.push_back(i);
-    certifier.bind({{0, joints, 0, a.arms[0], {}}}, fixed, &a.object);
-    const bool says_free = certifier.free(a.arms[0], b.arms[0]);
+    bool says_free = false;
+    if (object_moves) {
+      certifier.bindMovingObject({{0, joints, 0, a.arms[0], {}}}, stayingArms(checker, a, 0));
+      says_free = certifier.free(a.arms[0], b.arms[0], {a.object, b.object, {}});
+    } else {
+      certifier.bind({{0, joints, 0, a.arms[0], {}}}, stayingArms(checker, a, 0), &a.object);
+      says_free = certifier.free(a.arms[0], b.arms[0]);
+    }
     const bool dense_free = !ctx.checkSegment(a, b, 0.0005).collision;
     if (says_free) {
       EXPECT_TRUE(dense_free) << "motion " << k << " certified but collides";
@@ -188,4 +213,55 @@ TEST(MotionCertifier, CertifiedMotionsNeverCollide) {
   EXPECT_GT(blocked, 0);
   EXPECT_GT(free_samples, 10);
   EXPECT_GE(certified, free_samples * 3 / 4) << "the certifier gives up on most free motions";
+}
+
+}  // namespace
+
+// One arm among the others, the box and the table.
+TEST(MotionCertifier, CertifiedMotionsNeverCollide) { expectCertifiedOnlyWhereFree(12, 80, 0.6, false); }
+
+// The box moving too, as SystemConfig's interpolation moves it (a carry).
+TEST(MotionCertifier, AMovingObjectIsCertifiedOnlyWhereSamplingFindsItFree) {
+  expectCertifiedOnlyWhereFree(21, 120, 0.3, true);
+}
+
+// The box passed down through the table between two free poses, the arms still: refused. The
+// same box slid along the table 5 mm above it: certified; with a 1 cm margin the pair is left
+// out for the caller instead (and the answer holds for the rest).
+TEST(MotionCertifier, AnObjectThroughTheTableIsRefusedAndAGrazeLeftOutWhenAsked) {
+  auto world = testutil::threePumaCell();
+  CollisionContext ctx(world);
+  BodyChecker checker(world);
+  const auto puma = testutil::robot("puma560");
+  Rng rng(testutil::seed(4));
+  SystemConfig a;
+  const double top = 0.425 + 0.025, half_height = 0.06;
+  for (int tries = 0; tries < 1000; ++tries) {  // arms clear of the table's middle, above and below
+    a = testutil::randomPumaCellState(*puma, rng);
+    bool clear = true;
+    for (const auto& X : {testutil::translation(0, 0, top - 0.3), testutil::translation(-0.2, 0, top + half_height + 0.005),
+                          testutil::translation(0.2, 0.1, top + half_height + 0.005), testutil::translation(0, 0, top + 0.2)}) {
+      a.object = X;
+      clear = clear && !ctx.check(a).collision;
+    }
+    if (clear) break;
+  }
+  ASSERT_FALSE(ctx.check(a).collision);
+  MotionCertifier certifier(checker);
+  certifier.bindMovingObject({}, stayingArms(checker, a, -1));
+  const Eigen::VectorXd none(0);
+  EXPECT_FALSE(certifier.free(none, none, {a.object, testutil::translation(0, 0, top - 0.3), {}}));
+  const Eigen::Isometry3d from = testutil::translation(-0.2, 0, top + half_height + 0.005);
+  const Eigen::Isometry3d to = testutil::translation(0.2, 0.1, top + half_height + 0.005);
+  EXPECT_TRUE(certifier.free(none, none, {from, to, {}}));
+  EXPECT_TRUE(certifier.leftOut().empty());
+  MotionCertifier margin(checker, 0.01);
+  margin.bindMovingObject({}, stayingArms(checker, a, -1));
+  EXPECT_TRUE(margin.free(none, none, {from, to, {}}));
+  const auto left = margin.leftOut();
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_EQ(left[0], BodyPair(world->objectBody(), *world->findBody("table")));
+  // Allowed, the pair is not checked at all.
+  EXPECT_TRUE(margin.free(none, none, {from, to, {{world->objectBody(), *world->findBody("table")}}}));
+  EXPECT_TRUE(margin.leftOut().empty());
 }
