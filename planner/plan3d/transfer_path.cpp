@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "planner/core/format.hpp"
 #include "planner/plan3d/human_motion.hpp"
@@ -127,6 +128,16 @@ std::optional<Transfers::Holds> Transfers::carriedFrom(int g, const Eigen::Isome
   return out;
 }
 
+// carriedFrom's arguments as a key (its answer depends on them alone).
+std::vector<double> Transfers::carryKey(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, const Holds* from) {
+  std::vector<double> key(a.data(), a.data() + 16);
+  key.insert(key.end(), b.data(), b.data() + 16);
+  key.push_back(from ? 1.0 : 0.0);
+  if (from)
+    for (const Eigen::VectorXd& q : *from) key.insert(key.end(), q.data(), q.data() + q.size());
+  return key;
+}
+
 // The working manipulators' arm configurations in `q`.
 Transfers::Holds Transfers::holdsOf(int g, const SystemConfig& q) const {
   Holds out;
@@ -145,9 +156,13 @@ std::optional<std::vector<SystemConfig>> Transfers::transfer(int g, std::size_t 
   // them, not from wherever the IK would put them at the shortcut's start; where a step of the
   // path itself does not check from there (the object search checked it from the IK's answers),
   // the rest of that pass is checked from the IK's answers, as the search did.
+  // A pass re-tracks the steps the last pass tracked; from the same arms they end the same.
+  std::map<std::vector<double>, std::optional<Holds>> tracked;
   shortcutPathFrom(poses, std::optional<Holds>(holdsOf(g, at)),
                    [&](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, const Holds* from) {
-                     return carriedFrom(g, a, b, from);
+                     std::vector<double> key = carryKey(a, b, from);
+                     if (auto it = tracked.find(key); it != tracked.end()) return it->second;
+                     return tracked.emplace(std::move(key), carriedFrom(g, a, b, from)).first->second;
                    });
   std::vector<SystemConfig> out{at};
   for (std::size_t i = 1; i < poses.size(); ++i) {

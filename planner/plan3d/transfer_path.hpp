@@ -36,6 +36,7 @@ class Transfers {
   /// The working manipulators' arm configurations (one a manipulator, as g.working lists them).
   using Holds = std::vector<Eigen::VectorXd>;
   std::optional<Holds> carriedFrom(int g, const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, const Holds* from);
+  static std::vector<double> carryKey(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, const Holds* from);
   Holds holdsOf(int g, const SystemConfig& q) const;
   std::optional<std::vector<SystemConfig>> steadiedCarry(const GraspAssignment& g, const std::vector<SystemConfig>& way);
 
