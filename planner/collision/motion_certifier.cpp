@@ -20,16 +20,19 @@ double travel(const Joint& j) {
 
 // Per link of an arm, the largest distance of its collision geometry from the link's origin
 // (-1: no geometry).
+// The largest distance of a body's geometry from its frame's origin (-1: no geometry).
+double bodyExtent(const BodyChecker& checker, int body) {
+  const Eigen::AlignedBox3d box = checker.bodyBounds(body);
+  if (box.isEmpty()) return -1.0;
+  double r = 0;
+  for (int c = 0; c < 8; ++c) r = std::max(r, box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)).norm());
+  return r;
+}
+
 std::vector<double> linkExtents(const BodyChecker& checker, const CollisionArm& arm) {
   std::vector<double> out(arm.link_body.size(), -1.0);
-  for (std::size_t l = 0; l < arm.link_body.size(); ++l) {
-    if (arm.link_body[l] < 0) continue;
-    const Eigen::AlignedBox3d box = checker.bodyBounds(arm.link_body[l]);
-    if (box.isEmpty()) continue;
-    double r = 0;
-    for (int c = 0; c < 8; ++c) r = std::max(r, box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)).norm());
-    out[l] = r;
-  }
+  for (std::size_t l = 0; l < arm.link_body.size(); ++l)
+    if (arm.link_body[l] >= 0) out[l] = bodyExtent(checker, arm.link_body[l]);
   return out;
 }
 
@@ -96,10 +99,7 @@ void MotionCertifier::bindMovingObject(std::vector<MovingArm> arms, const std::v
   bindArms(std::move(arms), fixed, nullptr);
   if (!object_moves_) return;
   addObjectPairs(fixed);
-  const Eigen::AlignedBox3d box = checker_.bodyBounds(object);
-  object_extent_ = 0;
-  for (int c = 0; c < 8 && !box.isEmpty(); ++c)
-    object_extent_ = std::max(object_extent_, box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)).norm());
+  object_extent_ = std::max(0.0, bodyExtent(checker_, object));
 }
 
 void MotionCertifier::bindArms(std::vector<MovingArm> arms, const std::vector<LinkPoses>& fixed,
@@ -295,14 +295,9 @@ bool MotionCertifier::free(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 
 bool MotionCertifier::free(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const ObjectMotion& object) {
   if (!object_moves_) fail("MotionCertifier::free: bound without a moving object (bindMovingObject)");
-  const auto allowed = [&](int x, int y) {
-    return std::any_of(object.allowed.begin(), object.allowed.end(), [&](const BodyPair& p) {
-      return (p.first == x && p.second == y) || (p.first == y && p.second == x);
-    });
-  };
   std::vector<int> pairs;
   for (std::size_t i = 0; i < pairs_.size(); ++i)
-    if (!allowed(pairs_[i].body, pairs_[i].other_body)) pairs.push_back(static_cast<int>(i));
+    if (checker_.checks(pairs_[i].body, pairs_[i].other_body, object.allowed)) pairs.push_back(static_cast<int>(i));
   // Any point of the object moves at most by its origin's travel plus its turn times its extent.
   const double turn = Eigen::AngleAxisd(object.from.linear().transpose() * object.to.linear()).angle();
   object_speed_ = (object.to.translation() - object.from.translation()).norm() + turn * object_extent_;
